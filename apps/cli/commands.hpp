@@ -1,0 +1,22 @@
+#pragma once
+// The subcommands of the sbcorla tool. Each adds itself to the root app and returns the
+// function that runs it once the command line is parsed.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace sbcorla::cli {
+
+/// Exit statuses shared by all commands (documented in --help).
+enum Exit : int { kOk = 0, kInvalid = 1, kBadInput = 2, kSolverInput = 3, kFailure = 4 };
+
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Command addCheckCommand(CLI::App& root);
+Command addGenerateCommand(CLI::App& root);
+
+}  // namespace sbcorla::cli

@@ -1,0 +1,28 @@
+#pragma once
+/// @file input_error.hpp
+/// @brief The error raised for bad input files: it names the file, the line and the value.
+
+#include <stdexcept>
+#include <string>
+
+namespace sbcorla {
+
+/// @brief A problem or solution file that breaks a rule. `what()` reads
+/// "file:line:column: message" (line and column 1-based; 0 when unknown).
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, int column, std::string message);
+
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] int line() const { return line_; }
+  [[nodiscard]] int column() const { return column_; }
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string message_;
+};
+
+}  // namespace sbcorla

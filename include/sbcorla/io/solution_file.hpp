@@ -1,0 +1,63 @@
+#pragma once
+/// @file solution_file.hpp
+/// @brief The solution file (spec section 4): JSON in, JSON out, and the check that
+/// resolves a file against a problem and validates it.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sbcorla/model/task.hpp"
+#include "sbcorla/model/team_solution.hpp"
+#include "sbcorla/model/validator.hpp"
+
+namespace sbcorla {
+
+inline constexpr const char* kSolutionFormat = "sbcorla-solution/1";
+
+/// @brief A solution file as written, names unresolved.
+struct SolutionDocument {
+  struct Node {
+    std::string id, robot, schema, role, about;  ///< role/about empty when absent
+  };
+  struct Edge {
+    std::string from, to, info;
+  };
+  std::string algorithm;
+  std::vector<Node> nodes;
+  std::vector<Edge> edges;
+  // Figures as reported by the writer; absent ones are not checked.
+  std::optional<std::vector<std::string>> assigned;
+  std::optional<bool> complete;
+  std::optional<double> cost;
+  std::optional<double> successProbability;
+  nlohmann::json stats = nlohmann::json::object();
+};
+
+/// @brief Parses solution JSON; malformed files raise InputError (source, line, message).
+SolutionDocument parseSolutionText(const std::string& text, const std::string& source);
+/// @brief Reads a solution file from disk.
+SolutionDocument readSolutionFile(const std::filesystem::path& path);
+
+/// @brief The graph of a document, with every name it could not resolve reported as a
+/// `reference` violation (such nodes and their edges are left out of `solution`).
+struct ResolvedSolution {
+  TeamSolution solution;
+  std::vector<Violation> problems;
+};
+ResolvedSolution resolveSolution(const Problem& problem, const SolutionDocument& doc);
+
+/// @brief Resolves, validates, and compares the reported figures with the computed ones.
+ValidationReport checkSolution(const Problem& problem, const SolutionDocument& doc);
+
+/// @brief Serialises a solution with its figures (computed, never trusted from callers).
+nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution, const std::string& algorithm,
+                                      const nlohmann::json& stats = nlohmann::json::object());
+/// @brief Writes solutionToJson(...) to `path` atomically.
+void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,
+                       const std::string& algorithm, const nlohmann::json& stats = nlohmann::json::object());
+
+}  // namespace sbcorla

@@ -1,0 +1,29 @@
+add_library(sbcorla
+  model/team.cpp
+  model/team_solution.cpp
+  model/solution_figures.cpp
+  model/validator.cpp
+  io/input_error.cpp
+  io/yaml_fields.cpp
+  io/problem_reader.cpp
+  io/problem_writer.cpp
+  io/solution_file.cpp
+  io/dot_export.cpp
+  apps/application.cpp
+  apps/app_transport.cpp
+  apps/app_box_pushing.cpp
+  apps/app_formation.cpp
+  apps/app_limited_resource.cpp
+  util/random.cpp
+  util/atomic_file.cpp
+)
+add_library(sbcorla::sbcorla ALIAS sbcorla)
+target_include_directories(sbcorla PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sbcorla PUBLIC sbcorla_build_flags nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp fmt::fmt)
+
+# yaml-cpp 0.7's inline node code trips GCC 12's dangling-pointer analysis (a known false
+# positive in the library's headers, not in our code).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(io/yaml_fields.cpp io/problem_reader.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
+endif()

@@ -1,0 +1,252 @@
+#include "sbcorla/io/solution_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/model/solution_figures.hpp"
+#include "sbcorla/util/atomic_file.hpp"
+
+namespace sbcorla {
+
+namespace {
+
+using json = nlohmann::json;
+
+/// Line (1-based) of a byte offset in `text`.
+int lineOf(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+class DocReader {
+ public:
+  explicit DocReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& message) const { throw InputError(source_, 0, 0, message); }
+
+  void keys(const json& obj, const std::string& what, std::initializer_list<const char*> allowed) const {
+    if (!obj.is_object()) fail(what + " must be a JSON object");
+    for (const auto& [key, value] : obj.items()) {
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+        fail(what + ": unknown key '" + key + "'");
+    }
+  }
+
+  std::string str(const json& obj, const char* key, const std::string& what, bool required) const {
+    auto it = obj.find(key);
+    if (it == obj.end()) {
+      if (required) fail(what + ": missing '" + key + "'");
+      return {};
+    }
+    if (!it->is_string()) fail(what + ": '" + key + "' must be a string, got " + it->dump());
+    if (it->get_ref<const std::string&>().empty()) fail(what + ": '" + key + "' must not be empty");
+    return it->get<std::string>();
+  }
+
+  double num(const json& value, const std::string& what) const {
+    if (!value.is_number()) fail(what + " must be a number, got " + value.dump());
+    const double v = value.get<double>();
+    if (!std::isfinite(v)) fail(what + " must be finite");
+    return v;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+SolutionDocument parseSolutionText(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    const int line = e.byte > 0 ? lineOf(text, e.byte - 1) : 0;
+    std::string msg = e.what();
+    if (auto pos = msg.find("parse error"); pos != std::string::npos) msg = msg.substr(pos);
+    throw InputError(source, line, 0, "not valid JSON: " + msg);
+  }
+  DocReader r(source);
+  r.keys(j, "solution", {"format", "algorithm", "nodes", "edges", "assigned", "complete", "cost", "success_probability",
+                         "stats"});
+  const std::string format = r.str(j, "format", "solution", true);
+  if (format != kSolutionFormat) r.fail(fmt::format("format must be '{}', got '{}'", kSolutionFormat, format));
+  SolutionDocument doc;
+  if (j.contains("algorithm")) doc.algorithm = r.str(j, "algorithm", "solution", false);
+  for (const char* key : {"nodes", "edges"})
+    if (!j.contains(key) || !j[key].is_array()) r.fail(std::string("solution: '") + key + "' must be a list");
+  std::size_t i = 0;
+  for (const auto& n : j["nodes"]) {
+    const std::string what = "node #" + std::to_string(i++);
+    r.keys(n, what, {"id", "robot", "schema", "role", "about"});
+    SolutionDocument::Node node{r.str(n, "id", what, true), r.str(n, "robot", what, true),
+                                r.str(n, "schema", what, true), r.str(n, "role", what, false),
+                                r.str(n, "about", what, false)};
+    if (!node.role.empty() && node.role != "send" && node.role != "receive")
+      r.fail(what + " (" + node.id + "): role must be 'send' or 'receive', got '" + node.role + "'");
+    doc.nodes.push_back(std::move(node));
+  }
+  i = 0;
+  for (const auto& e : j["edges"]) {
+    const std::string what = "edge #" + std::to_string(i++);
+    r.keys(e, what, {"from", "to", "info"});
+    doc.edges.push_back({r.str(e, "from", what, true), r.str(e, "to", what, true), r.str(e, "info", what, true)});
+  }
+  if (j.contains("assigned")) {
+    if (!j["assigned"].is_array()) r.fail("solution: 'assigned' must be a list of robot ids");
+    std::vector<std::string> ids;
+    for (const auto& a : j["assigned"]) {
+      if (!a.is_string()) r.fail("solution: 'assigned' must list robot ids as strings, got " + a.dump());
+      ids.push_back(a.get<std::string>());
+    }
+    doc.assigned = std::move(ids);
+  }
+  if (j.contains("complete")) {
+    if (!j["complete"].is_boolean()) r.fail("solution: 'complete' must be true or false");
+    doc.complete = j["complete"].get<bool>();
+  }
+  if (j.contains("cost")) doc.cost = r.num(j["cost"], "solution: 'cost'");
+  if (j.contains("success_probability"))
+    doc.successProbability = r.num(j["success_probability"], "solution: 'success_probability'");
+  if (j.contains("stats")) doc.stats = j["stats"];
+  return doc;
+}
+
+SolutionDocument readSolutionFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), 0, 0, "cannot read file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parseSolutionText(ss.str(), path.string());
+}
+
+ResolvedSolution resolveSolution(const Problem& problem, const SolutionDocument& doc) {
+  const Team& team = problem.team;
+  ResolvedSolution out;
+  auto problem_ = [&](std::string message) { out.problems.push_back({Rule::Reference, std::move(message)}); };
+  std::unordered_map<std::string, std::uint32_t> index;  // node id -> instance, kNoId if unresolved
+  for (const auto& n : doc.nodes) {
+    if (n.id.rfind("goal:", 0) == 0) {
+      problem_(fmt::format("node {}: ids starting with 'goal:' name goal nodes", n.id));
+      continue;
+    }
+    auto robot = team.findRobot(n.robot);
+    auto schema = team.findSchema(n.schema);
+    std::optional<RobotId> about;
+    if (!n.about.empty()) about = team.findRobot(n.about);
+    if (!robot) problem_(fmt::format("node {}: unknown robot '{}'", n.id, n.robot));
+    if (!schema) problem_(fmt::format("node {}: unknown schema '{}'", n.id, n.schema));
+    if (!n.about.empty() && !about) problem_(fmt::format("node {}: about names unknown robot '{}'", n.id, n.about));
+    const bool ok = robot && schema && (n.about.empty() || about);
+    auto [it, inserted] = index.emplace(n.id, kNoId);
+    if (!inserted) {
+      problem_(fmt::format("node id '{}' is used twice", n.id));
+      it->second = kNoId;
+      continue;
+    }
+    if (!ok) continue;
+    const Role role = n.role == "send" ? Role::Send : n.role == "receive" ? Role::Receive : Role::None;
+    it->second = static_cast<std::uint32_t>(out.solution.nodes.size());
+    out.solution.nodes.push_back({*robot, *schema, role, about.value_or(kNoId)});
+    out.solution.labels.push_back(n.id);
+  }
+  auto end = [&](const std::string& name, bool& ok) -> NodeRef {
+    if (name.rfind("goal:", 0) == 0) {
+      if (auto r = team.findRobot(name.substr(5))) return NodeRef::goal(*r);
+      problem_(fmt::format("edge end '{}': no such robot", name));
+    } else if (auto it = index.find(name); it != index.end()) {
+      if (it->second != kNoId) return NodeRef::instance(it->second);
+    } else {
+      problem_(fmt::format("edge end '{}': no node has this id", name));
+    }
+    ok = false;
+    return {};
+  };
+  for (const auto& e : doc.edges) {
+    bool ok = true;
+    const NodeRef from = end(e.from, ok);
+    const NodeRef to = end(e.to, ok);
+    auto info = team.findInfoType(e.info);
+    if (!info) {
+      problem_(fmt::format("edge {}->{}: unknown information type '{}'", e.from, e.to, e.info));
+      ok = false;
+    }
+    if (ok) out.solution.connect(from, to, *info);
+  }
+  return out;
+}
+
+ValidationReport checkSolution(const Problem& problem, const SolutionDocument& doc) {
+  ResolvedSolution resolved = resolveSolution(problem, doc);
+  ValidationReport report = validate(problem, resolved.solution);
+  report.violations.insert(report.violations.begin(), resolved.problems.begin(), resolved.problems.end());
+  if (!resolved.problems.empty()) return report;
+  const SolutionFigures& f = report.figures;
+  const Team& team = problem.team;
+  auto ids = [&](const std::vector<std::string>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+    return out + "]";
+  };
+  std::vector<std::string> actual;
+  for (RobotId r : f.assigned) actual.push_back(team.robot(r).id);
+  auto fig = [&](std::string message) { report.violations.push_back({Rule::Figures, std::move(message)}); };
+  if (doc.assigned) {
+    auto reported = *doc.assigned;
+    std::sort(reported.begin(), reported.end());
+    auto sortedActual = actual;
+    std::sort(sortedActual.begin(), sortedActual.end());
+    if (reported != sortedActual) fig("reported assigned " + ids(*doc.assigned) + " != " + ids(actual));
+  }
+  if (doc.complete && *doc.complete != f.complete)
+    fig(fmt::format("reported complete {} != {}", *doc.complete, f.complete));
+  if (doc.cost && !nearlyEqual(*doc.cost, f.cost, 1e-6)) fig(fmt::format("reported cost {} != {}", *doc.cost, f.cost));
+  if (doc.successProbability && !nearlyEqual(*doc.successProbability, f.successProbability, 1e-6))
+    fig(fmt::format("reported success_probability {} != {}", *doc.successProbability, f.successProbability));
+  return report;
+}
+
+nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution, const std::string& algorithm,
+                                      const nlohmann::json& stats) {
+  const Team& team = problem.team;
+  const SolutionFigures f = computeFigures(problem, solution);
+  nlohmann::ordered_json j;
+  j["format"] = kSolutionFormat;
+  j["algorithm"] = algorithm;
+  j["nodes"] = nlohmann::ordered_json::array();
+  for (std::uint32_t i = 0; i < solution.nodes.size(); ++i) {
+    const SchemaInstance& n = solution.nodes[i];
+    nlohmann::ordered_json node;
+    node["id"] = solution.name(team, NodeRef::instance(i));
+    node["robot"] = team.robot(n.robot).id;
+    node["schema"] = team.schema(n.schema).name;
+    if (n.role != Role::None) node["role"] = std::string(roleName(n.role));
+    if (n.about != kNoId) node["about"] = team.robot(n.about).id;
+    j["nodes"].push_back(std::move(node));
+  }
+  j["edges"] = nlohmann::ordered_json::array();
+  for (const SolutionEdge& e : solution.edges)
+    j["edges"].push_back({{"from", solution.name(team, e.from)},
+                          {"to", solution.name(team, e.to)},
+                          {"info", team.infoType(e.info).name}});
+  j["assigned"] = nlohmann::ordered_json::array();
+  for (RobotId r : f.assigned) j["assigned"].push_back(team.robot(r).id);
+  j["complete"] = f.complete;
+  j["cost"] = f.cost;
+  j["success_probability"] = f.successProbability;
+  j["stats"] = stats;
+  return j;
+}
+
+void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,
+                       const std::string& algorithm, const nlohmann::json& stats) {
+  writeFileAtomically(path, solutionToJson(problem, solution, algorithm, stats).dump(1) + "\n");
+}
+
+}  // namespace sbcorla
