@@ -20,6 +20,10 @@ namespace {
 std::string dotQuoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    if (c == '\n') {
+      out += "\\n";  // a line break inside a Graphviz label
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
@@ -65,8 +69,8 @@ std::string solutionToDot(const Problem& problem, const TeamSolution& solution) 
     for (auto i : byRobot[r]) {
       const SchemaInstance& n = solution.nodes[i];
       std::string label = team.schema(n.schema).name;
-      if (n.role != Role::None) label += "\\n" + std::string(roleName(n.role));
-      if (n.about != kNoId) label += "\\nabout " + team.robot(n.about).id;
+      if (n.role != Role::None) label += "\n" + std::string(roleName(n.role));
+      if (n.about != kNoId) label += "\nabout " + team.robot(n.about).id;
       const bool comm = team.schema(n.schema).isCommunication();
       out += "    " + dotQuoted(solution.name(team, NodeRef::instance(i))) + " [label=" + dotQuoted(label) +
              (comm ? ", style=\"rounded,filled\", fillcolor=lightyellow" : "") + "];\n";

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per area keeps rebuilds small; every test gets the paths it reads.
+add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp)
+target_link_libraries(sbcorla_test_support PUBLIC sbcorla GTest::gtest fmt::fmt)
+target_include_directories(sbcorla_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sbcorla_test_support PUBLIC
+  SBCORLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SBCORLA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  SBCORLA_CLI="$<TARGET_FILE:sbcorla_cli>")
+
+function(sbcorla_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sbcorla_test_support GTest::gtest_main GTest::gmock fmt::fmt)
+  add_dependencies(${name} sbcorla_cli)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sbcorla_test(test_model test_model.cpp)
+sbcorla_test(test_conformance test_conformance.cpp)
+sbcorla_test(test_problem_reader test_problem_reader.cpp)
+sbcorla_test(test_validator test_validator.cpp)
+sbcorla_test(test_solution_file test_solution_file.cpp)
+sbcorla_test(test_validator_properties test_validator_properties.cpp)
+sbcorla_test(test_applications test_applications.cpp)
+sbcorla_test(test_cli test_cli.cpp)

@@ -1,0 +1,47 @@
+#pragma once
+// Where tests find the repository, the shared contract files and the built CLI.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sbcorla::test {
+
+inline std::filesystem::path sourceDir() { return SBCORLA_SOURCE_DIR; }
+inline std::filesystem::path sharedDir() { return SBCORLA_SHARED_DIR; }
+inline std::filesystem::path conformanceDir() { return sharedDir() / "conformance"; }
+inline std::filesystem::path cliPath() { return SBCORLA_CLI; }
+
+/// A fresh directory under the system temp dir, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path write(const std::string& name, const std::string& content) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// Result of running the sbcorla CLI.
+struct CliResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs the built `sbcorla` with `args` (no shell interpretation of the arguments).
+CliResult runCli(const std::vector<std::string>& args);
+
+/// The team, task and solution blocks of spec section 2/4 (../shared/spec/MODEL.md).
+struct SpecExample {
+  std::string team, task, solution;
+};
+SpecExample specExample();
+
+std::string readText(const std::filesystem::path& path);
+
+}  // namespace sbcorla::test

@@ -1,0 +1,128 @@
+// The sbcorla command as a user runs it: check on the spec's example, --json, --dot/SVG,
+// generate for every application, usage errors.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/dot_export.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+struct SpecFiles {
+  test::TempDir dir;
+  std::filesystem::path team, task, solution;
+  SpecFiles() {
+    const auto ex = test::specExample();
+    team = dir.write("team.yaml", ex.team);
+    task = dir.write("task.yaml", ex.task);
+    solution = dir.write("sol.json", ex.solution);
+  }
+};
+
+TEST(Cli, CheckSpecExamplePrintsValidAssignedAndCost) {
+  SpecFiles f;
+  const auto r = test::runCli({"check", "--team", f.team.string(), "--task", f.task.string(), "--solution",
+                               f.solution.string()});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("valid\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("assigned: r1 r5 (2 of 3 robots)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cost: 9.5\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("complete: no"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("success probability: 0.876159"), std::string::npos) << r.out;
+}
+
+TEST(Cli, CheckJsonOutput) {
+  SpecFiles f;
+  const auto r = test::runCli({"check", "--team", f.team.string(), "--task", f.task.string(), "--solution",
+                               f.solution.string(), "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("valid"), true);
+  EXPECT_EQ(j.at("assigned"), (nlohmann::json{"r1", "r5"}));
+  EXPECT_NEAR(j.at("cost").get<double>(), 9.5, 1e-9);
+  EXPECT_TRUE(j.at("violations").empty());
+}
+
+TEST(Cli, CheckListsEveryViolationAndExitsOne) {
+  const auto dir = test::conformanceDir();
+  const auto r = test::runCli({"check", "--team", (dir / "team.yaml").string(), "--task", (dir / "task.yaml").string(),
+                               "--solution", (dir / "cases/invalid_about_missing.json").string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.out.find("[about] node g1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[figures] reported cost 0 != 12.5"), std::string::npos) << r.out;
+}
+
+TEST(Cli, DotGroupsNodesByRobotAndLabelsEdges) {
+  SpecFiles f;
+  const auto dot = f.dir.path() / "sol.dot";
+  const auto r = test::runCli({"check", "--team", f.team.string(), "--task", f.task.string(), "--solution",
+                               f.solution.string(), "--dot", dot.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string text = test::readText(dot);
+  for (const char* part : {"subgraph \"cluster_r1\"", "subgraph \"cluster_r3\"", "subgraph \"cluster_r5\"",
+                           "\"n3\" -> \"n4\" [label=\"f2\", style=dashed", "\"n0\" -> \"goal:r5\" [label=\"f1\"]",
+                           "label=\"r5 (type 4)\"", "cs_other\\nsend\\nabout r1"})
+    EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
+  // n0..n2 sit in r5's cluster, n4 in r1's.
+  const auto r5 = text.find("cluster_r5"), r1 = text.find("cluster_r1");
+  EXPECT_GT(text.find("\"n0\" [label"), r5);
+  EXPECT_LT(text.find("\"n4\" [label"), r5);
+  EXPECT_GT(text.find("\"n4\" [label"), r1);
+  if (graphvizAvailable()) {
+    const std::string svg = test::readText(f.dir.path() / "sol.svg");
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find("goal r1"), std::string::npos);
+  }
+}
+
+TEST(Cli, HelpAndUsageErrors) {
+  EXPECT_EQ(test::runCli({"--help"}).exitCode, 0);
+  const auto h = test::runCli({"check", "--help"});
+  EXPECT_EQ(h.exitCode, 0);
+  EXPECT_NE(h.out.find("--solution"), std::string::npos);
+  EXPECT_EQ(test::runCli({}).exitCode, 2);
+  EXPECT_EQ(test::runCli({"frobnicate"}).exitCode, 2);
+  EXPECT_EQ(test::runCli({"check", "--team"}).exitCode, 2);
+  test::TempDir dir;
+  const auto bad = test::runCli({"generate", "--app", "Z", "--robots", "5", "--out", (dir.path() / "x").string()});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--app must be A, B, C or D, got 'Z'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x"));
+  EXPECT_EQ(test::runCli({"generate", "--app", "A", "--robots", "0", "--out", (dir.path() / "y").string()}).exitCode,
+            2);
+}
+
+class GenerateApp : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(GenerateApp, WritesFilesThatParseWithTheRightSize) {
+  const auto& [app, robots] = GetParam();
+  test::TempDir dir;
+  const auto out = dir.path() / "gen";
+  const auto r = test::runCli({"generate", "--app", app, "--robots", std::to_string(robots), "--seed", "3", "--out",
+                               out.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Problem p = readProblem(out / "team.yaml", out / "task.yaml");
+  EXPECT_EQ(p.team.robotCount(), static_cast<std::size_t>(robots));
+  EXPECT_FALSE(p.task.required.empty());
+  // Same command, same files.
+  const auto out2 = dir.path() / "gen2";
+  ASSERT_EQ(test::runCli({"generate", "--app", app, "--robots", std::to_string(robots), "--seed", "3", "--out",
+                          out2.string()})
+                .exitCode,
+            0);
+  EXPECT_EQ(test::readText(out / "team.yaml"), test::readText(out2 / "team.yaml"));
+  EXPECT_EQ(test::readText(out / "task.yaml"), test::readText(out2 / "task.yaml"));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllApps, GenerateApp,
+                         ::testing::Combine(::testing::Values("A", "B", "C", "D"), ::testing::Values(5, 25, 100)),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + std::to_string(std::get<1>(info.param));
+                         });
+
+}  // namespace
+}  // namespace sbcorla

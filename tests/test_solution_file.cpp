@@ -1,0 +1,168 @@
+// Solution files (spec section 4): reading, resolving names, writing, round trips.
+
+#include <gtest/gtest.h>
+
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "support/paths.hpp"
+#include "support/solution_builder.hpp"
+
+namespace sbcorla {
+namespace {
+
+Problem specProblem() {
+  const auto ex = test::specExample();
+  auto parsed = parseTeamText(ex.team, "team.yaml");
+  Task task = parseTaskText(ex.task, "task.yaml", parsed.team);
+  return Problem{std::move(parsed.team), std::move(task)};
+}
+
+TEST(SolutionFile, SpecExampleIsValidWithCost9_5) {
+  const Problem p = specProblem();
+  const auto doc = parseSolutionText(test::specExample().solution, "sol.json");
+  EXPECT_EQ(doc.algorithm, "ca");
+  EXPECT_EQ(doc.nodes.size(), 5u);
+  EXPECT_EQ(doc.edges.size(), 6u);
+  EXPECT_DOUBLE_EQ(doc.stats.at("iterations").get<double>(), 120);
+  const auto report = checkSolution(p, doc);
+  ASSERT_TRUE(report.valid());
+  EXPECT_NEAR(report.figures.cost, 9.5, 1e-9);
+  ASSERT_EQ(report.figures.assigned.size(), 2u);
+  EXPECT_EQ(p.team.robot(report.figures.assigned[0]).id, "r1");
+  EXPECT_EQ(p.team.robot(report.figures.assigned[1]).id, "r5");
+}
+
+TEST(SolutionFile, WriteThenReadRoundTrips) {
+  const Problem p = specProblem();
+  const auto doc = parseSolutionText(test::specExample().solution, "sol.json");
+  const auto resolved = resolveSolution(p, doc);
+  ASSERT_TRUE(resolved.problems.empty());
+  test::TempDir dir;
+  const auto file = dir.path() / "out.json";
+  writeSolutionFile(file, p, resolved.solution, "hand", {{"note", "round trip"}});
+  const auto again = readSolutionFile(file);
+  EXPECT_EQ(again.algorithm, "hand");
+  EXPECT_EQ(again.stats.at("note"), "round trip");
+  const auto back = resolveSolution(p, again);
+  EXPECT_EQ(back.solution.nodes, resolved.solution.nodes);
+  EXPECT_EQ(back.solution.edges, resolved.solution.edges);
+  EXPECT_EQ(back.solution.labels, resolved.solution.labels);
+  const auto report = checkSolution(p, again);  // written figures agree with the graph
+  EXPECT_TRUE(report.valid());
+}
+
+TEST(SolutionFile, EmptySolutionIsWrittenAsTheSpecSays) {
+  const Problem p = specProblem();
+  const auto j = solutionToJson(p, TeamSolution{}, "ca");
+  EXPECT_TRUE(j.at("nodes").empty());
+  EXPECT_TRUE(j.at("edges").empty());
+  EXPECT_TRUE(j.at("assigned").empty());
+  EXPECT_EQ(j.at("complete"), false);
+  EXPECT_EQ(j.at("cost"), 0.0);
+  EXPECT_EQ(j.at("success_probability"), 1.0);
+  EXPECT_EQ(j.at("format"), kSolutionFormat);
+}
+
+TEST(SolutionFile, GeneratedIdsAreUniqueAndRoleAboutOnlyWhereDefined) {
+  const Problem p = specProblem();
+  test::SolutionBuilder b(p);
+  const auto l5 = b.node("r5", "ps1_laser");
+  b.goal(l5, "r5", "f1");
+  const auto j = solutionToJson(p, b.solution(), "x");
+  ASSERT_EQ(j.at("nodes").size(), 1u);
+  EXPECT_EQ(j.at("nodes")[0].at("id"), "n0");
+  EXPECT_FALSE(j.at("nodes")[0].contains("role"));
+  EXPECT_FALSE(j.at("nodes")[0].contains("about"));
+  EXPECT_EQ(j.at("edges")[0].at("to"), "goal:r5");
+}
+
+struct BadSolution {
+  std::string name, text, message;
+};
+
+class BadSolutionFile : public ::testing::TestWithParam<BadSolution> {};
+
+TEST_P(BadSolutionFile, IsAnInputErrorAndExitsTwo) {
+  const auto& c = GetParam();
+  try {
+    (void)parseSolutionText(c.text, "sol.json");
+    FAIL() << "accepted " << c.text;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+  }
+  test::TempDir dir;
+  const auto ex = test::specExample();
+  const auto team = dir.write("team.yaml", ex.team);
+  const auto task = dir.write("task.yaml", ex.task);
+  const auto sol = dir.write("sol.json", c.text);
+  const auto r = test::runCli({"check", "--team", team.string(), "--task", task.string(), "--solution", sol.string()});
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("sol.json"), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rules, BadSolutionFile,
+    ::testing::Values(
+        BadSolution{"NotJson", "{\"format\": \"sbcorla-solution/1\",\n \"nodes\": [,]}", "not valid JSON"},
+        BadSolution{"NotAnObject", "[1, 2]", "solution must be a JSON object"},
+        BadSolution{"WrongFormat", R"({"format": "other/2", "nodes": [], "edges": []})", "format must be"},
+        BadSolution{"MissingFormat", R"({"nodes": [], "edges": []})", "missing 'format'"},
+        BadSolution{"UnknownTopKey", R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "cots": 1})",
+                    "unknown key 'cots'"},
+        BadSolution{"NodesNotAList", R"({"format": "sbcorla-solution/1", "nodes": {}, "edges": []})",
+                    "'nodes' must be a list"},
+        BadSolution{"NodeWithoutSchema",
+                    R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1"}], "edges": []})",
+                    "missing 'schema'"},
+        BadSolution{"NodeUnknownKey",
+                    R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1", "schema": "ps3", "abut": "r3"}], "edges": []})",
+                    "unknown key 'abut'"},
+        BadSolution{"BadRole",
+                    R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1", "schema": "cs_own", "role": "transmit"}], "edges": []})",
+                    "role must be 'send' or 'receive'"},
+        BadSolution{"EdgeWithoutInfo", R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [{"from": "a", "to": "b"}]})",
+                    "missing 'info'"},
+        BadSolution{"CostNotANumber", R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "cost": "9.5"})",
+                    "'cost' must be a number"},
+        BadSolution{"AssignedNotStrings", R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "assigned": [1]})",
+                    "robot ids as strings"},
+        BadSolution{"EmptyId", R"({"format": "sbcorla-solution/1", "nodes": [{"id": "", "robot": "r1", "schema": "ps3"}], "edges": []})",
+                    "'id' must not be empty"}),
+    [](const auto& p) { return p.param.name; });
+
+TEST(SolutionFile, JsonSyntaxErrorNamesTheLine) {
+  try {
+    (void)parseSolutionText("{\n\"format\": \"sbcorla-solution/1\",\n\"nodes\": [,]\n}", "sol.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3) << e.what();
+  }
+}
+
+TEST(SolutionFile, UnknownNamesAreReferenceViolations) {
+  const Problem p = specProblem();
+  const auto doc = parseSolutionText(R"({"format": "sbcorla-solution/1",
+    "nodes": [{"id": "a", "robot": "r9", "schema": "ps1_gps"}, {"id": "b", "robot": "r3", "schema": "ps77"},
+              {"id": "c", "robot": "r3", "schema": "ps1_gps"}, {"id": "c", "robot": "r3", "schema": "ps1_gps"},
+              {"id": "d", "robot": "r5", "schema": "ps5", "about": "r42"}],
+    "edges": [{"from": "c", "to": "goal:r8", "info": "f1"}, {"from": "zz", "to": "goal:r3", "info": "f1"},
+              {"from": "c", "to": "goal:r3", "info": "f99"}]})",
+                                     "sol.json");
+  const auto report = checkSolution(p, doc);
+  EXPECT_FALSE(report.valid());
+  std::vector<std::string> refs;
+  for (const auto& v : report.violations)
+    if (v.rule == Rule::Reference) refs.push_back(v.message);
+  const std::vector<std::string> expected = {"unknown robot 'r9'", "unknown schema 'ps77'", "'c' is used twice",
+                                             "unknown robot 'r42'", "'goal:r8': no such robot",
+                                             "'zz': no node has this id", "unknown information type 'f99'"};
+  for (const auto& e : expected) {
+    bool found = false;
+    for (const auto& m : refs) found = found || m.find(e) != std::string::npos;
+    EXPECT_TRUE(found) << e;
+  }
+}
+
+}  // namespace
+}  // namespace sbcorla
