@@ -27,6 +27,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sbcorla_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                          -Wno-sign-conversion)
 endif()
+if(SBCORLA_BUILD_FUZZ)
+  # Coverage instrumentation for everything libFuzzer links against.
+  target_compile_options(sbcorla_build_flags INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(SBCORLA_SANITIZE)
   target_compile_options(sbcorla_build_flags INTERFACE -fsanitize=${SBCORLA_SANITIZE} -fno-omit-frame-pointer
                          -fno-sanitize-recover=all)

@@ -22,8 +22,3 @@ target_include_directories(sbcorla PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE 
 target_link_libraries(sbcorla PUBLIC sbcorla_build_flags nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp fmt::fmt)
 
-# yaml-cpp 0.7's inline node code trips GCC 12's dangling-pointer analysis (a known false
-# positive in the library's headers, not in our code).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(io/yaml_fields.cpp io/problem_reader.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
-endif()

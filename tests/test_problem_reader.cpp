@@ -77,7 +77,7 @@ const std::vector<BadTeam>& badTeams() {
       {"YamlSyntax", {{11, "  - {name: ps1, kind: perceptual"}}, "YAML syntax error", 0},
       {"UnknownTopKey", {{0, "robotz: []"}}, "unknown key 'robotz'", 20},
       {"DuplicateTopKey", {{0, "name: again"}}, "key 'name' appears twice", 20},
-      {"TwoDocuments", {{0, "---"}, {0, "name: other"}}, "holds 2 YAML documents", 0},
+      {"TwoDocuments", {{0, "---"}, {0, "name: other"}}, "a second YAML document starts here", 20},
       {"UnknownSensorKey", {{3, "  gps: {cost: 2.0, price: 3}"}}, "unknown key 'price'", 3},
       {"NegativeSensorCost", {{3, "  gps: {cost: -1}"}}, "cost must be >= 0, got -1", 3},
       {"NonNumericCost", {{3, "  gps: {cost: cheap}"}}, "must be a number, got 'cheap'", 3},
@@ -308,6 +308,17 @@ TEST(ProblemReader, TopLevelMustBeAMap) {
   EXPECT_THROW(parseTeamText("- a\n- b\n", "team.yaml"), InputError);
   EXPECT_THROW(parseTeamText("just text\n", "team.yaml"), InputError);
   EXPECT_THROW(parseTeamText("", "team.yaml"), InputError);
+}
+
+TEST(ProblemReader, FuzzFindingsAreInputErrorsNotHangs) {
+  // yaml-cpp 0.7's LoadAll looped forever on these (found by fuzz/fuzz_problem_reader).
+  for (const char* text : {"!nAz:,", "!a,", "!:,", ",", "[:", "{:"}) {
+    EXPECT_THROW(parseTeamText(text, "team.yaml"), InputError) << text;
+  }
+  // Document markers: a leading '---' is fine, a second document is not.
+  EXPECT_NO_THROW(parseTeamText("---\n" + render(kBaseTeam), "team.yaml"));
+  EXPECT_NO_THROW(parseTeamText("%YAML 1.2\n---\n" + render(kBaseTeam) + "...\n", "team.yaml"));
+  EXPECT_THROW(parseTeamText(render(kBaseTeam) + "...\nname: x\n", "team.yaml"), InputError);
 }
 
 TEST(ProblemReader, MissingFileIsAnInputError) {

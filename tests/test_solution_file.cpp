@@ -140,6 +140,14 @@ TEST(SolutionFile, JsonSyntaxErrorNamesTheLine) {
   }
 }
 
+TEST(SolutionFile, NumberOverflowIsAnInputError) {
+  // Found by fuzz/fuzz_solution_reader: nlohmann throws out_of_range, not parse_error.
+  EXPECT_THROW(parseSolutionText("66666666666666646666666000000000000000000E00000000000000000000000000066660000", "s.json"),
+               InputError);
+  EXPECT_THROW(parseSolutionText(R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "cost": 1e999})", "s.json"),
+               InputError);
+}
+
 TEST(SolutionFile, UnknownNamesAreReferenceViolations) {
   const Problem p = specProblem();
   const auto doc = parseSolutionText(R"({"format": "sbcorla-solution/1",

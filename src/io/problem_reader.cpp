@@ -58,7 +58,7 @@ class TeamParser {
     y_.checkOpenMap(node, "sensors");
     for (auto it = node.begin(); it != node.end(); ++it) {
       Sensor s{y_.name(it->first, "sensor name"), 0.0};
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;  // a copy: yaml-cpp iterators hand out temporaries
       if (YamlFields::present(v)) {
         y_.checkMap(v, "sensor '" + s.name + "'", {"cost"});
         if (auto c = YamlFields::get(v, "cost"); YamlFields::present(c)) {
@@ -74,7 +74,7 @@ class TeamParser {
     y_.checkOpenMap(node, "info_types");
     for (auto it = node.begin(); it != node.end(); ++it) {
       InfoType t{y_.name(it->first, "information type name"), Subject::Self, {}};
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;  // a copy: yaml-cpp iterators hand out temporaries
       if (v.IsScalar()) {
         t.doc = v.Scalar();
       } else if (YamlFields::present(v)) {

@@ -32,7 +32,8 @@ class DocReader {
 
   void keys(const json& obj, const std::string& what, std::initializer_list<const char*> allowed) const {
     if (!obj.is_object()) fail(what + " must be a JSON object");
-    for (const auto& [key, value] : obj.items()) {
+    for (const auto& item : obj.items()) {
+      const std::string& key = item.key();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
         fail(what + ": unknown key '" + key + "'");
     }
@@ -71,6 +72,10 @@ SolutionDocument parseSolutionText(const std::string& text, const std::string& s
     std::string msg = e.what();
     if (auto pos = msg.find("parse error"); pos != std::string::npos) msg = msg.substr(pos);
     throw InputError(source, line, 0, "not valid JSON: " + msg);
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
+    std::string msg = e.what();
+    if (auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
+    throw InputError(source, 0, 0, "not valid JSON: " + msg);
   }
   DocReader r(source);
   r.keys(j, "solution", {"format", "algorithm", "nodes", "edges", "assigned", "complete", "cost", "success_probability",

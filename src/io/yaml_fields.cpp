@@ -1,5 +1,6 @@
 #include "yaml_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -18,15 +19,38 @@ std::string shown(const YAML::Node& node) {
 }  // namespace
 
 YAML::Node YamlFields::load(const std::string& text) const {
-  std::vector<YAML::Node> docs;
+  // yaml-cpp 0.7's LoadAll loops forever, allocating, on some malformed input such as "!a,"
+  // (upstream issue jbeder/yaml-cpp#1040, found by our fuzzer), so one document is loaded
+  // with Load and further documents are detected here.
+  bool content = false, ended = false;
+  std::size_t line = 0;
+  for (std::size_t pos = 0; pos <= text.size(); ++line) {
+    const auto end = std::min(text.find('\n', pos), text.size());
+    const std::string_view l(text.data() + pos, end - pos);
+    pos = end + 1;
+    const bool marker = l.substr(0, 3) == "---" && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    const bool finish = l.substr(0, 3) == "..." && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    const auto first = l.find_first_not_of(" \t\r");
+    const bool blank = first == std::string_view::npos || l[first] == '#' || (first == 0 && l[0] == '%');
+    if ((marker && content) || (!blank && !finish && ended && !marker))
+    {
+      YAML::Mark at;
+      at.line = static_cast<int>(line);
+      fail(at, "a second YAML document starts here; a file holds one document");
+    }
+    if (finish) ended = content;
+    if (!blank && !marker && !finish) content = true;
+    if (marker) content = content || l.find_first_not_of(" \t\r", 3) != std::string_view::npos;
+    if (end == text.size()) break;
+  }
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     fail(e.mark, "YAML syntax error: " + e.msg);
   }
-  if (docs.size() > 1) fail(YAML::Mark::null_mark(), "holds " + std::to_string(docs.size()) + " YAML documents; expected one");
-  if (docs.empty() || docs.front().IsNull()) fail(YAML::Mark::null_mark(), "file is empty");
-  return docs.front();
+  if (!root.IsDefined() || root.IsNull()) fail(YAML::Mark::null_mark(), "file is empty");
+  return root;
 }
 
 void YamlFields::fail(const YAML::Mark& at, const std::string& message) const {
@@ -51,7 +75,7 @@ void YamlFields::checkMap(const YAML::Node& node, std::string_view what,
                           std::initializer_list<std::string_view> allowed) const {
   checkOpenMap(node, what);
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string& key = it->first.Scalar();
+    const std::string key = it->first.Scalar();
     bool known = false;
     for (auto a : allowed) known = known || a == key;
     if (!known) {

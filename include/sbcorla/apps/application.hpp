@@ -30,7 +30,7 @@ std::span<const ApplicationInfo> applications();
 std::optional<Application> parseApplication(std::string_view text);
 const ApplicationInfo& applicationInfo(Application app);
 
-/// @brief Generates a team of `robots` robots (>= 1; application C and D need >= 2)
+/// @brief Generates a team of `robots` robots (A >= 1, B and C >= 2, D >= 3 robots)
 /// and its task. Deterministic: the same (app, robots, seed) always gives the same problem
 /// on every platform. Throws std::invalid_argument for an unsupported size.
 Problem generateApplication(Application app, int robots, std::uint64_t seed);

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages sbcorla needs (only those missing; apt-get as root, or
+# through sudo) and builds the library, the `sbcorla` command and the tests in build/.
+#   scripts/setup.sh            install + build (RelWithDebInfo)
+#   SBCORLA_NO_BUILD=1 ...      install only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config          # compiler and build
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev   # library and CLI
+  libgtest-dev libgmock-dev libbenchmark-dev                   # tests and benchmarks
+  clang libclang-rt-14-dev                  # libFuzzer targets
+  graphviz                                  # SVG drawings of solutions
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+[ -n "${SBCORLA_NO_BUILD:-}" ] && exit 0
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build build -j"$jobs"
