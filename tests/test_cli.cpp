@@ -120,8 +120,8 @@ TEST_P(GenerateApp, WritesFilesThatParseWithTheRightSize) {
 
 INSTANTIATE_TEST_SUITE_P(AllApps, GenerateApp,
                          ::testing::Combine(::testing::Values("A", "B", "C", "D"), ::testing::Values(5, 25, 100)),
-                         [](const auto& info) {
-                           return std::get<0>(info.param) + std::to_string(std::get<1>(info.param));
+                         [](const auto& p) {
+                           return std::get<0>(p.param) + std::to_string(std::get<1>(p.param));
                          });
 
 }  // namespace

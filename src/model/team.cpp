@@ -128,18 +128,41 @@ SchemaId Team::addSchema(Schema schema) {
   return static_cast<SchemaId>(schemas_.size() - 1);
 }
 
+void Team::indexSchemas() {
+  // Each schema is filed under its sensor that the fewest schemas need: per-robot sensors
+  // (formation links, say) then lead straight to their few schemas, and a sensor every
+  // robot has (comm) only to the schemas that need nothing else.
+  std::vector<std::size_t> uses(sensors_.size(), 0);
+  for (const Schema& sc : schemas_)
+    for (SensorId s : sc.sensors) ++uses[s];
+  byRareSensor_.assign(sensors_.size(), {});
+  for (SchemaId id = 0; id < schemas_.size(); ++id) {
+    const auto& need = schemas_[id].sensors;
+    if (need.empty()) {
+      sensorless_.push_back(id);
+      continue;
+    }
+    SensorId rare = need.front();
+    for (SensorId s : need)
+      if (uses[s] < uses[rare]) rare = s;
+    byRareSensor_[rare].push_back(id);
+  }
+}
+
 std::uint32_t Team::classFor(const std::vector<SensorId>& sensors) {
   if (auto it = classIndex_.find(sensors); it != classIndex_.end()) return it->second;
+  if (robots_.empty() && classes_.empty()) indexSchemas();
+  // Only schemas filed under one of the class's sensors can apply, so the work per class
+  // follows what it may have, not the whole schema list.
   SensorClass cls;
   cls.sensors = sensors;
-  cls.has.assign(schemas_.size(), false);
-  for (SchemaId s = 0; s < schemas_.size(); ++s) {
-    const auto& need = schemas_[s].sensors;
-    if (std::includes(sensors.begin(), sensors.end(), need.begin(), need.end())) {
-      cls.schemas.push_back(s);
-      cls.has[s] = true;
+  cls.schemas = sensorless_;
+  for (SensorId s : sensors)
+    for (SchemaId sc : byRareSensor_[s]) {
+      const auto& need = schemas_[sc].sensors;
+      if (std::includes(sensors.begin(), sensors.end(), need.begin(), need.end())) cls.schemas.push_back(sc);
     }
-  }
+  std::sort(cls.schemas.begin(), cls.schemas.end());
   classes_.push_back(std::move(cls));
   const auto id = static_cast<std::uint32_t>(classes_.size() - 1);
   classIndex_.emplace(sensors, id);
@@ -186,8 +209,8 @@ std::optional<RobotId> Team::findRobot(std::string_view id) const { return looku
 std::span<const SchemaId> Team::schemasOf(RobotId robot) const { return classes_[robotClass_.at(robot)].schemas; }
 
 bool Team::hasSchema(RobotId robot, SchemaId schema) const {
-  const auto& has = classes_[robotClass_.at(robot)].has;
-  return schema < has.size() && has[schema];
+  const auto& list = classes_[robotClass_.at(robot)].schemas;
+  return std::binary_search(list.begin(), list.end(), schema);
 }
 
 TypeId Team::outputOf(SchemaId schema, Role role) const {

@@ -80,10 +80,10 @@ class Team {
  private:
   struct SensorClass {
     std::vector<SensorId> sensors;
-    std::vector<SchemaId> schemas;
-    std::vector<bool> has;
+    std::vector<SchemaId> schemas;  ///< sorted
   };
   std::uint32_t classFor(const std::vector<SensorId>& sensors);
+  void indexSchemas();
   void requireNoRobots(const char* what) const;
 
   std::string name_;
@@ -94,6 +94,8 @@ class Team {
   std::vector<Robot> robots_;
   std::vector<std::uint32_t> robotClass_;
   std::vector<SensorClass> classes_;
+  std::vector<SchemaId> sensorless_;                ///< schemas every robot has
+  std::vector<std::vector<SchemaId>> byRareSensor_;  ///< schemas by their least used sensor
   std::map<std::vector<SensorId>, std::uint32_t> classIndex_;
   std::unordered_map<std::string, SensorId> sensorIndex_;
   std::unordered_map<std::string, TypeId> typeIndex_;

@@ -1,0 +1,3 @@
+# Benchmarks (Google Benchmark); scripts/bench.sh runs them and writes CSV under out/bench/.
+add_executable(bench_io bench_io.cpp)
+target_link_libraries(bench_io PRIVATE sbcorla benchmark::benchmark)
