@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The main job: set everything up, then show what sbcorla does today. Later issues extend
+# it with the whole learning loop (learn chunks, solve a new team with ECA, CA, exact).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+sb=build/bin/sbcorla
+mkdir -p out
+
+echo
+echo "== 1. Generate the four applications of chapter 5 (10 robots, seed 1) =="
+for app in A B C D; do
+  "$sb" generate --app "$app" --robots 10 --seed 1 --out "out/app-$app-10"
+done
+
+echo
+echo "== 2. Check the dissertation's example (Tables 3.1/3.2) against its hand-built solution =="
+"$sb" check --team examples/dissertation/team.yaml --task examples/dissertation/task.yaml \
+            --solution examples/dissertation/solution.json --dot out/dissertation.dot
+
+echo
+echo "== 3. A broken solution is rejected with every rule it breaks =="
+if [ -f ../shared/conformance/cases/invalid_subject_laundering.json ]; then
+  "$sb" check --team ../shared/conformance/team.yaml --task ../shared/conformance/task.yaml \
+              --solution ../shared/conformance/cases/invalid_subject_laundering.json || true
+fi
+echo
+echo "Outputs are in out/ (team and task files, out/dissertation.dot and .svg)."
