@@ -14,6 +14,12 @@ add_library(sbcorla
   apps/app_box_pushing.cpp
   apps/app_formation.cpp
   apps/app_limited_resource.cpp
+  search/termination.cpp
+  search/solver.cpp
+  search/potential_solution.cpp
+  search/team_assembler.cpp
+  search/asymtre.cpp
+  search/registry.cpp
   util/random.cpp
   util/atomic_file.cpp
 )

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area keeps rebuilds small; every test gets the paths it reads.
-add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp)
+add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp support/brute_force.cpp)
 target_link_libraries(sbcorla_test_support PUBLIC sbcorla GTest::gtest fmt::fmt)
 target_include_directories(sbcorla_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sbcorla_test_support PUBLIC
@@ -26,3 +26,4 @@ sbcorla_test(test_validator_properties test_validator_properties.cpp)
 sbcorla_test(test_applications test_applications.cpp)
 sbcorla_test(test_cli test_cli.cpp)
 sbcorla_test(test_examples test_examples.cpp)
+sbcorla_test(test_brute_force test_brute_force.cpp)

@@ -1,5 +1,6 @@
 // sbcorla check: validate a solution file against a problem (spec sections 3, 4 and 6).
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -60,6 +61,7 @@ int runCheck(const CheckOptions& o) {
       fmt::print("success probability: {:.6g}\n", f.successProbability);
     }
   }
+  std::fflush(stdout);  // keep the verdict before the messages about the drawing
   if (!o.dot.empty() && !report.has(Rule::Reference)) {
     const auto resolved = resolveSolution(problem, doc);
     writeFileAtomically(o.dot, solutionToDot(problem, resolved.solution));

@@ -18,5 +18,7 @@ struct Command {
 
 Command addCheckCommand(CLI::App& root);
 Command addGenerateCommand(CLI::App& root);
+Command addPotentialCommand(CLI::App& root);
+Command addSolveCommand(CLI::App& root);
 
 }  // namespace sbcorla::cli

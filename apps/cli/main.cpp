@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
       "command line, 3 input a solver cannot take, 4 other failure.\n"
       "Run 'sbcorla COMMAND --help' for the options of a command.");
   app.require_subcommand(1);
-  std::vector<Command> commands{addCheckCommand(app), addGenerateCommand(app)};
+  std::vector<Command> commands{addGenerateCommand(app), addCheckCommand(app), addPotentialCommand(app),
+                                addSolveCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,7 +1,9 @@
 // Application D, limited resource (dissertation ch. 5.1; see docs/applications.md). Every
 // robot must produce its task output `out` from its own state estimate `est`.
-//  - helpers r1..rh carry the `ref` sensor: from their own estimate they compute a
-//    teammate's estimate (ps_reference) and send it (cs_help), received as its own est;
+//  - helpers r1..rh carry the `ref` sensor: they localise cheaply (ps_beacon), and from
+//    their own estimate they compute a teammate's estimate (ps_reference) and send it
+//    (cs_help), received as its own est; help is cheaper than working alone even counting
+//    what the helper spends, so a greedy assignment wants it for every robot;
 //  - middle robots r(h+1)..r(n-m) carry the `own` sensor and can estimate alone (cost 6.5),
 //    but help is far cheaper (2.5 for the pair);
 //  - needy robots r(n-m+1)..rn lack `own`: only cs_help gives them est. They carry extra
@@ -40,7 +42,7 @@ void addDefinitions(Team& team) {
   }};
   addTypes(team, types);
   using K = SchemaKind;
-  const std::array<SchemaRow, 13> schemas{{
+  const std::array<SchemaRow, 14> schemas{{
       {"ps_estimate", K::Perceptual, {}, {"obs"}, "est", "", 1.0, 0.95},
       {"ps_estimate_side", K::Perceptual, {}, {"obs", "side"}, "est", "", 1.2, 0.98},
       {"ms_act", K::Motor, {}, {"est"}, "out", "", 0.5, 0.99},
@@ -49,6 +51,7 @@ void addDefinitions(Team& team) {
       {"ps_observe", K::Perceptual, {"own"}, {}, "obs", "", 2.0, 0.95},
       {"ps_localise", K::Perceptual, {"own"}, {}, "est", "", 3.5, 0.97},
       {"ps_reference", K::Perceptual, {"ref"}, {"est"}, "ref", "", 1.0, 0.97},
+      {"ps_beacon", K::Perceptual, {"ref"}, {}, "est", "", 0.5, 0.99},
       {"ps_aux", K::Perceptual, {"aux"}, {}, "aux", "", 0.5, 0.99},
       {"ps_aux_side", K::Perceptual, {"aux"}, {"aux"}, "side", "", 0.5, 0.98},
       {"ms_act_aux", K::Motor, {"aux"}, {"est", "aux"}, "out", "", 0.4, 0.99},

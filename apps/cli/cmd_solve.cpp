@@ -1,0 +1,131 @@
+// sbcorla solve: run one search and write the solution file (spec section 4).
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "sbcorla/io/dot_export.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/registry.hpp"
+#include "sbcorla/util/atomic_file.hpp"
+
+namespace sbcorla::cli {
+
+namespace {
+
+std::atomic<bool> gCancel{false};
+extern "C" void onInterrupt(int) { gCancel.store(true); }
+
+struct SolveOptionsCli {
+  std::string team, task, algo = "ca", out, dot;
+  double timeLimit = 10;
+  std::optional<std::uint64_t> trials, seed;
+  std::optional<int> maxLocalNodes;
+  bool progress = false;
+};
+
+std::string figuresLine(const Team& team, const SolutionFigures& f) {
+  return fmt::format("{} of {} robots assigned, cost {}, success probability {:.6g}", f.assigned.size(),
+                     team.robotCount(), f.cost, f.successProbability);
+}
+
+int runSolve(const SolveOptionsCli& o) {
+  const Problem p = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
+  nlohmann::json params = nlohmann::json::object();
+  const SolverEntry* entry = nullptr;
+  for (const auto& e : solverRegistry())
+    if (e.name == o.algo) entry = &e;
+  if (!entry) {
+    std::string names;
+    for (const auto& e : solverRegistry()) names += (names.empty() ? "" : ", ") + std::string(e.name);
+    fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", names, o.algo);
+    return kBadInput;
+  }
+  auto accepts = [&](std::string_view k) {
+    return std::find(entry->parameters.begin(), entry->parameters.end(), k) != entry->parameters.end();
+  };
+  if (o.trials && accepts("trials")) params["trials"] = *o.trials;
+  if (o.seed && accepts("seed")) params["seed"] = *o.seed;
+  if (o.maxLocalNodes && accepts("max_local_nodes")) params["max_local_nodes"] = *o.maxLocalNodes;
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = makeSolver(o.algo, params);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  }
+  Termination termination;
+  termination.timeLimit(o.timeLimit).cancelOn(&gCancel);
+  std::signal(SIGINT, onInterrupt);
+  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
+  ProgressFn progress;
+  if (showProgress)
+    progress = [&](const ProgressEvent& e) {
+      fmt::print(stderr, "[{:8.2f} s] {} orderings, best: {}\n", e.elapsedSeconds, e.iterations,
+                 e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
+    };
+  SolveResult result = solver->solve(p, termination, progress);
+  std::signal(SIGINT, SIG_DFL);
+
+  const ValidationReport check = validate(p, result.solution);
+  if (!check.valid()) {
+    fmt::print(stderr, "error: internal: {} produced an invalid solution ({})\n", o.algo,
+               check.violations.front().message);
+    return kFailure;
+  }
+  nlohmann::json stats = result.stats.toJson();
+  stats["status"] = std::string(statusName(result.status));
+  writeSolutionFile(o.out, p, result.solution, o.algo, stats);
+  fmt::print("{}: {}, {}\n", o.algo, statusName(result.status), figuresLine(p.team, result.figures));
+  fmt::print("first solution {}, {} orderings in {:.3f} s ({}), {} potential solutions\n",
+             result.stats.firstSolutionSeconds >= 0 ? fmt::format("{:.4f} s", result.stats.firstSolutionSeconds)
+                                                    : std::string("none"),
+             result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),
+             result.stats.extra.value("potential_solutions", 0));
+  std::fflush(stdout);
+  if (!o.dot.empty()) {
+    writeFileAtomically(o.dot, solutionToDot(p, result.solution));
+    std::filesystem::path svg(o.dot);
+    svg.replace_extension(".svg");
+    if (!renderDot(o.dot, svg)) fmt::print(stderr, "graphviz 'dot' not available: wrote {} only\n", o.dot);
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Command addSolveCommand(CLI::App& root) {
+  auto o = std::make_shared<SolveOptionsCli>();
+  CLI::App* app = root.add_subcommand("solve", "Run one search and write the solution file.");
+  app->add_option("--team", o->team, "Team YAML file (or team + task)")->required()->check(CLI::ExistingFile);
+  app->add_option("--task", o->task, "Task YAML file")->check(CLI::ExistingFile);
+  std::string algos;
+  for (const auto& e : solverRegistry()) algos += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
+  app->add_option("--algo", o->algo, "Search algorithm:" + algos)->capture_default_str();
+  app->add_option("--out", o->out, "Solution JSON to write")->required();
+  app->add_option("--dot", o->dot, "Also draw the solution (DOT, and SVG beside it when graphviz is installed)");
+  app->add_option("--time-limit", o->timeLimit, "Seconds; the best solution so far is returned when it runs out")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app->add_option("--trials", o->trials, "Orderings to evaluate (CA: default all n!; RA: default 10000)");
+  app->add_option("--seed", o->seed, "Random seed (RA; default 1)");
+  app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
+  app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
+  app->footer("Ctrl-C stops the search and writes the best solution found so far. A search that finds none "
+              "writes the empty solution and exits 0.");
+  return {app, [o] { return runSolve(*o); }};
+}
+
+}  // namespace sbcorla::cli

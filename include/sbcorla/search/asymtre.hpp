@@ -1,0 +1,57 @@
+#pragma once
+/// @file asymtre.hpp
+/// @brief The two ASyMTRe searches the dissertation compares against: CA (Algorithm 1,
+/// greedy over robot orderings) and RA (Algorithm 2, random choices), both anytime.
+
+#include <cstdint>
+
+#include "sbcorla/search/potential_solution.hpp"
+#include "sbcorla/search/solver.hpp"
+
+namespace sbcorla {
+
+/// @brief Parameters of CA (defaults: every ordering, until the termination stops it).
+struct CaParams {
+  std::uint64_t trials = 0;  ///< orderings to evaluate; 0 = all n!
+  PotentialOptions potential;
+  /// @brief Throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+/// @brief Parameters of RA.
+struct RaParams {
+  std::uint64_t seed = 1;
+  std::uint64_t trials = 10000;  ///< random orderings to evaluate (>= 1)
+  PotentialOptions potential;
+  void validate() const;
+};
+
+/// @brief Centralized ASyMTRe. Robots start in ascending order of their number of
+/// schemas; each robot in turn takes, among its potential solutions that can be assigned
+/// now (helpers tried less capable first), the one that adds the least cost; the next
+/// ordering is the next permutation (lexicographic). Orderings that share a prefix
+/// reuse its assignment, and all orderings past a prefix that already failed are skipped
+/// (they fail too), which changes speed, not answers.
+class CaSolver final : public Solver {
+ public:
+  explicit CaSolver(CaParams params = {});
+  [[nodiscard]] std::string_view name() const override { return "ca"; }
+  SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+
+ private:
+  CaParams params_;
+};
+
+/// @brief Randomized ASyMTRe: random orderings, and each robot takes the first
+/// assignable potential solution in a random order. Reproducible by seed.
+class RaSolver final : public Solver {
+ public:
+  explicit RaSolver(RaParams params = {});
+  [[nodiscard]] std::string_view name() const override { return "ra"; }
+  SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+
+ private:
+  RaParams params_;
+};
+
+}  // namespace sbcorla

@@ -1,0 +1,95 @@
+#pragma once
+/// @file team_assembler.hpp
+/// @brief Grows a team solution robot by robot (CA/RA step 5): binds a potential
+/// solution's helper roles to real robots, lets helpers produce what they must send from
+/// their own schemas and what they already hold, reuses every instance that exists (a
+/// helper's schemas serve its own goal and those it helps and are paid once), checks MTH
+/// and MSS, and undoes a failed attempt exactly.
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+#include "sbcorla/model/task.hpp"
+#include "sbcorla/model/team_solution.hpp"
+#include "sbcorla/search/potential_solution.hpp"
+
+namespace sbcorla {
+
+class TeamAssembler {
+ public:
+  explicit TeamAssembler(const Problem& problem);
+
+  /// @brief A point to roll back to.
+  struct Mark {
+    std::size_t log = 0;
+  };
+  [[nodiscard]] Mark mark() const { return {log_.size()}; }
+  void rollback(Mark m);
+
+  /// @brief Serves `robot` with `ps`, trying helpers in `helperOrder` (earlier first).
+  /// On success the graph holds the new nodes and edges and true is returned; on failure
+  /// nothing changed.
+  bool assign(RobotId robot, const PotentialSolution& ps, const std::vector<RobotId>& helperOrder);
+
+  [[nodiscard]] const TeamSolution& solution() const { return solution_; }
+  /// @brief Cost of the graph so far (section 3).
+  [[nodiscard]] double cost() const { return cost_; }
+  [[nodiscard]] bool served(RobotId r) const { return served_[r]; }
+
+ private:
+  struct Key {
+    RobotId robot;
+    SchemaId schema;
+    Role role;
+    RobotId about;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const;
+  };
+  enum class Op : std::uint8_t { Node, Edge, Target, Served };
+  struct LogEntry {
+    Op op;
+    std::uint32_t a = 0, b = 0;
+  };
+
+  std::uint32_t addNode(const SchemaInstance& n);
+  void addEdge(NodeRef from, NodeRef to, TypeId info);
+  bool addTarget(RobotId sender, RobotId receiver);  ///< false when MTH would break
+  std::optional<std::uint32_t> find(const SchemaInstance& n) const;
+  RobotId outputSubject(std::uint32_t node) const;
+
+  // Materialising a potential solution on robot `self_` under `binding_`.
+  std::optional<std::uint32_t> materialize(std::uint16_t templateNode);
+  std::optional<std::uint32_t> ensureSend(RobotId sender, SchemaId channel, RobotId subject);
+  /// Cheapest way for `robot` to hold `type` about `subject` from its own schemas and
+  /// what it holds already (no further help): cost, or +inf.
+  double planCost(RobotId robot, TypeId type, RobotId subject, int depth) const;
+  std::optional<std::uint32_t> produce(RobotId robot, TypeId type, RobotId subject, int depth);
+  std::optional<std::uint32_t> existingProducer(RobotId robot, TypeId type, RobotId subject) const;
+  bool withinSubteam(RobotId robot) const;
+  bool bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder);
+
+  const Problem& problem_;
+  const Team& team_;
+  TeamSolution solution_;
+  std::unordered_map<Key, std::uint32_t, KeyHash> index_;
+  std::vector<std::vector<std::uint32_t>> byRobot_;
+  std::vector<std::vector<std::uint32_t>> in_;  ///< producers feeding each node
+  std::vector<std::set<RobotId>> targets_;
+  std::map<std::pair<RobotId, SensorId>, int> sensorUse_;
+  std::vector<bool> served_;
+  std::vector<LogEntry> log_;
+  double cost_ = 0;
+
+  // State of the assign() in progress.
+  RobotId self_ = kNoId;
+  const PotentialSolution* ps_ = nullptr;
+  std::vector<RobotId> binding_;
+  std::vector<std::optional<std::uint32_t>> memo_;
+};
+
+}  // namespace sbcorla

@@ -1,0 +1,71 @@
+#include "sbcorla/search/registry.hpp"
+
+#include <array>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+
+#include "sbcorla/search/asymtre.hpp"
+
+namespace sbcorla {
+
+namespace {
+
+void onlyKeys(const nlohmann::json& params, std::string_view algo, std::initializer_list<const char*> keys) {
+  if (!params.is_object()) throw std::invalid_argument(std::string(algo) + ": parameters must be a JSON object");
+  for (const auto& item : params.items()) {
+    bool known = false;
+    for (const char* k : keys) known = known || item.key() == k;
+    if (!known) throw std::invalid_argument(std::string(algo) + ": unknown parameter '" + item.key() + "'");
+  }
+}
+
+std::uint64_t count(const nlohmann::json& params, const char* key, std::uint64_t fallback) {
+  if (!params.contains(key)) return fallback;
+  const auto& v = params[key];
+  if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
+    throw std::invalid_argument(std::string(key) + " must be a non-negative integer, got " + v.dump());
+  return v.get<std::uint64_t>();
+}
+
+int intParam(const nlohmann::json& params, const char* key, int fallback) {
+  if (!params.contains(key)) return fallback;
+  const auto& v = params[key];
+  if (!v.is_number_integer()) throw std::invalid_argument(std::string(key) + " must be an integer, got " + v.dump());
+  return v.get<int>();
+}
+
+const std::array<SolverEntry, 2> kSolvers{{
+    {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       onlyKeys(p, "ca", {"trials", "max_local_nodes"});
+       CaParams c;
+       c.trials = count(p, "trials", c.trials);
+       c.potential.maxLocalNodes = intParam(p, "max_local_nodes", c.potential.maxLocalNodes);
+       return std::make_unique<CaSolver>(c);
+     }},
+    {"ra", "Randomized ASyMTRe (Algorithm 2): random orderings and choices, seeded",
+     {"trials", "seed", "max_local_nodes"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       onlyKeys(p, "ra", {"trials", "seed", "max_local_nodes"});
+       RaParams r;
+       r.trials = count(p, "trials", r.trials);
+       r.seed = count(p, "seed", r.seed);
+       r.potential.maxLocalNodes = intParam(p, "max_local_nodes", r.potential.maxLocalNodes);
+       return std::make_unique<RaSolver>(r);
+     }},
+}};
+
+}  // namespace
+
+std::span<const SolverEntry> solverRegistry() { return kSolvers; }
+
+std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params) {
+  for (const auto& e : kSolvers)
+    if (e.name == name) return e.make(params);
+  std::string names;
+  for (const auto& e : kSolvers) names += (names.empty() ? "" : ", ") + std::string(e.name);
+  throw std::invalid_argument("unknown algorithm '" + std::string(name) + "' (available: " + names + ")");
+}
+
+}  // namespace sbcorla

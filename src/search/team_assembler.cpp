@@ -1,0 +1,273 @@
+#include "sbcorla/search/team_assembler.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace sbcorla {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kHelperDepth = 4;  // how deep a helper may derive what it sends
+}  // namespace
+
+std::size_t TeamAssembler::KeyHash::operator()(const Key& k) const {
+  std::size_t h = k.robot;
+  h = h * 1000003u ^ k.schema;
+  h = h * 1000003u ^ static_cast<std::size_t>(k.role);
+  h = h * 1000003u ^ k.about;
+  return h;
+}
+
+TeamAssembler::TeamAssembler(const Problem& problem)
+    : problem_(problem),
+      team_(problem.team),
+      byRobot_(problem.team.robotCount()),
+      targets_(problem.team.robotCount()),
+      served_(problem.team.robotCount(), false) {}
+
+std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
+  const auto id = solution_.add(n);
+  index_.emplace(Key{n.robot, n.schema, n.role, n.about}, id);
+  byRobot_[n.robot].push_back(id);
+  in_.emplace_back();
+  const Schema& s = team_.schema(n.schema);
+  cost_ += s.cost;
+  for (SensorId x : s.sensors)
+    if (sensorUse_[{n.robot, x}]++ == 0) cost_ += team_.sensor(x).cost;
+  log_.push_back({Op::Node, id, 0});
+  return id;
+}
+
+void TeamAssembler::addEdge(NodeRef from, NodeRef to, TypeId info) {
+  solution_.connect(from, to, info);
+  if (!to.isGoal()) in_[to.index].push_back(from.index);
+  log_.push_back({Op::Edge, 0, 0});
+}
+
+bool TeamAssembler::addTarget(RobotId sender, RobotId receiver) {
+  auto& t = targets_[sender];
+  if (t.count(receiver)) return true;
+  if (static_cast<int>(t.size()) >= team_.limits().maxHelp) return false;
+  t.insert(receiver);
+  log_.push_back({Op::Target, sender, receiver});
+  return true;
+}
+
+void TeamAssembler::rollback(Mark m) {
+  while (log_.size() > m.log) {
+    const LogEntry e = log_.back();
+    log_.pop_back();
+    switch (e.op) {
+      case Op::Node: {
+        const SchemaInstance n = solution_.nodes.back();
+        index_.erase(Key{n.robot, n.schema, n.role, n.about});
+        byRobot_[n.robot].pop_back();
+        in_.pop_back();
+        const Schema& s = team_.schema(n.schema);
+        cost_ -= s.cost;
+        for (SensorId x : s.sensors)
+          if (--sensorUse_[{n.robot, x}] == 0) cost_ -= team_.sensor(x).cost;
+        solution_.nodes.pop_back();
+        break;
+      }
+      case Op::Edge: {
+        const SolutionEdge ed = solution_.edges.back();
+        if (!ed.to.isGoal()) in_[ed.to.index].pop_back();
+        solution_.edges.pop_back();
+        break;
+      }
+      case Op::Target: targets_[e.a].erase(e.b); break;
+      case Op::Served: served_[e.a] = false; break;
+    }
+  }
+  if (solution_.nodes.empty()) cost_ = 0;  // no drift from repeated sums
+}
+
+std::optional<std::uint32_t> TeamAssembler::find(const SchemaInstance& n) const {
+  auto it = index_.find(Key{n.robot, n.schema, n.role, n.about});
+  if (it == index_.end()) return std::nullopt;
+  return it->second;
+}
+
+RobotId TeamAssembler::outputSubject(std::uint32_t node) const {
+  const auto& n = solution_.nodes[node];
+  return team_.isOther(team_.outputOf(n.schema, n.role)) ? n.about : n.robot;
+}
+
+std::optional<std::uint32_t> TeamAssembler::existingProducer(RobotId robot, TypeId type, RobotId subject) const {
+  for (auto id : byRobot_[robot]) {
+    const auto& n = solution_.nodes[id];
+    if (n.role != Role::Send && team_.outputOf(n.schema, n.role) == type && outputSubject(id) == subject) return id;
+  }
+  return std::nullopt;
+}
+
+double TeamAssembler::planCost(RobotId robot, TypeId type, RobotId subject, int depth) const {
+  if (existingProducer(robot, type, subject)) return 0;
+  if (depth <= 0) return kInf;
+  double best = kInf;
+  for (SchemaId sc : team_.schemasOf(robot)) {
+    const Schema& s = team_.schema(sc);
+    if (s.isCommunication() || s.output != type) continue;
+    RobotId about = kNoId;
+    if (team_.isOther(type)) {
+      if (subject == robot) continue;
+      about = subject;
+    } else if (subject != robot || team_.isRelational(sc, Role::None)) {
+      continue;  // a helper chooses no partners of its own
+    }
+    double c = s.cost;
+    for (SensorId x : s.sensors) {
+      auto it = sensorUse_.find({robot, x});
+      if (it == sensorUse_.end() || it->second == 0) c += team_.sensor(x).cost;
+    }
+    for (TypeId in : s.inputs) {
+      c += planCost(robot, in, team_.isOther(in) ? about : robot, depth - 1);
+      if (c >= best) break;
+    }
+    (void)about;
+    best = std::min(best, c);
+  }
+  return best;
+}
+
+std::optional<std::uint32_t> TeamAssembler::produce(RobotId robot, TypeId type, RobotId subject, int depth) {
+  if (auto e = existingProducer(robot, type, subject)) return e;
+  if (depth <= 0) return std::nullopt;
+  // Choose the cheapest schema by planning, then build it.
+  double best = kInf;
+  SchemaId choice = kNoId;
+  for (SchemaId sc : team_.schemasOf(robot)) {
+    const Schema& s = team_.schema(sc);
+    if (s.isCommunication() || s.output != type) continue;
+    if (team_.isOther(type) ? subject == robot : (subject != robot || team_.isRelational(sc, Role::None))) continue;
+    const RobotId about = team_.isOther(type) ? subject : kNoId;
+    double c = s.cost;
+    for (SensorId x : s.sensors) {
+      auto it = sensorUse_.find({robot, x});
+      if (it == sensorUse_.end() || it->second == 0) c += team_.sensor(x).cost;
+    }
+    for (TypeId in : s.inputs) c += planCost(robot, in, team_.isOther(in) ? about : robot, depth - 1);
+    if (c < best) best = c, choice = sc;
+  }
+  if (choice == kNoId || best == kInf) return std::nullopt;
+  const Schema& s = team_.schema(choice);
+  const RobotId about = team_.isOther(type) ? subject : kNoId;
+  std::vector<std::uint32_t> feeds;
+  for (TypeId in : s.inputs) {
+    auto f = produce(robot, in, team_.isOther(in) ? about : robot, depth - 1);
+    if (!f) return std::nullopt;
+    feeds.push_back(*f);
+  }
+  if (find({robot, choice, Role::None, about})) return std::nullopt;  // built meanwhile: inconsistent
+  const auto id = addNode({robot, choice, Role::None, about});
+  for (std::size_t i = 0; i < feeds.size(); ++i) addEdge(NodeRef::instance(feeds[i]), NodeRef::instance(id), s.inputs[i]);
+  return id;
+}
+
+std::optional<std::uint32_t> TeamAssembler::ensureSend(RobotId sender, SchemaId channel, RobotId subject) {
+  const Schema& c = team_.schema(channel);
+  if (!team_.hasSchema(sender, channel)) return std::nullopt;
+  const RobotId about = team_.isOther(c.send) ? subject : kNoId;
+  if (about == sender) return std::nullopt;
+  if (!team_.isOther(c.send) && subject != sender) return std::nullopt;
+  if (auto s = find({sender, channel, Role::Send, about})) return s;
+  auto producer = produce(sender, c.send, subject, kHelperDepth);
+  if (!producer) return std::nullopt;
+  const auto id = addNode({sender, channel, Role::Send, about});
+  addEdge(NodeRef::instance(*producer), NodeRef::instance(id), c.send);
+  return id;
+}
+
+std::optional<std::uint32_t> TeamAssembler::materialize(std::uint16_t k) {
+  if (memo_[k]) return memo_[k];
+  const auto& t = ps_->nodes[k];
+  const RobotId about = t.about == kNoRole ? kNoId : binding_[t.about];
+  const SchemaInstance inst{self_, t.schema, t.role, about};
+  if (auto e = find(inst)) return memo_[k] = *e;  // already there: its inputs are fed
+  std::vector<std::pair<std::uint32_t, TypeId>> feeds;
+  for (const auto& e : ps_->edges)
+    if (e.to == k) {
+      auto f = materialize(e.from);
+      if (!f) return std::nullopt;
+      feeds.emplace_back(*f, e.info);
+    }
+  std::optional<std::uint32_t> link;
+  if (t.role == Role::Receive) {
+    for (const auto& d : ps_->demands) {
+      if (d.receiveNode != k) continue;
+      const RobotId sender = binding_[d.sender];
+      link = ensureSend(sender, t.schema, binding_[d.subject]);
+      if (!link || !addTarget(sender, self_)) return std::nullopt;
+    }
+    if (!link) return std::nullopt;
+  }
+  if (find(inst)) return std::nullopt;  // created meanwhile by a helper's derivation
+  const auto id = addNode(inst);
+  if (link) addEdge(NodeRef::instance(*link), NodeRef::instance(id), team_.schema(t.schema).send);
+  for (const auto& [from, info] : feeds) addEdge(NodeRef::instance(from), NodeRef::instance(id), info);
+  return memo_[k] = id;
+}
+
+bool TeamAssembler::withinSubteam(RobotId robot) const {
+  std::set<RobotId> robots{robot};
+  std::vector<bool> seen(solution_.nodes.size(), false);
+  std::vector<std::uint32_t> stack;
+  for (const auto& e : solution_.edges)
+    if (e.to.isGoal() && e.to.index == robot && !seen[e.from.index]) seen[e.from.index] = true, stack.push_back(e.from.index);
+  while (!stack.empty()) {
+    const auto v = stack.back();
+    stack.pop_back();
+    robots.insert(solution_.nodes[v].robot);
+    if (static_cast<int>(robots.size()) > team_.limits().maxSubteam) return false;
+    for (auto u : in_[v])
+      if (!seen[u]) seen[u] = true, stack.push_back(u);
+  }
+  return true;
+}
+
+bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder) {
+  if (role == binding_.size()) {
+    const Mark m = mark();
+    memo_.assign(ps_->nodes.size(), std::nullopt);
+    bool ok = true;
+    for (const auto& g : ps_->goals) {
+      auto n = materialize(g.node);
+      if (!n) {
+        ok = false;
+        break;
+      }
+      addEdge(NodeRef::instance(*n), NodeRef::goal(self_), g.info);
+    }
+    if (ok && withinSubteam(self_)) return true;
+    rollback(m);
+    return false;
+  }
+  for (RobotId r : helperOrder) {
+    if (r == self_ || std::find(binding_.begin(), binding_.begin() + static_cast<std::ptrdiff_t>(role), r) !=
+                          binding_.begin() + static_cast<std::ptrdiff_t>(role))
+      continue;
+    // A sender must at least have the channel.
+    bool fits = true;
+    for (const auto& d : ps_->demands)
+      if (d.sender == role && !team_.hasSchema(r, ps_->nodes[d.receiveNode].schema)) fits = false;
+    if (!fits) continue;
+    binding_[role] = r;
+    if (bindRoles(role + 1, helperOrder)) return true;
+  }
+  return false;
+}
+
+bool TeamAssembler::assign(RobotId robot, const PotentialSolution& ps, const std::vector<RobotId>& helperOrder) {
+  if (served_[robot]) return false;
+  self_ = robot;
+  ps_ = &ps;
+  binding_.assign(ps.roles, kNoId);
+  binding_[kSelfRole] = robot;
+  if (!bindRoles(1, helperOrder)) return false;
+  served_[robot] = true;
+  log_.push_back({Op::Served, robot, 0});
+  return true;
+}
+
+}  // namespace sbcorla
