@@ -46,14 +46,21 @@ class AsymtreRun {
   /// CA's choice for one robot: the assignable potential solution adding the least cost.
   bool assignGreedy(RobotId r) {
     const double before = assembler_.cost();
+    // Candidates by a lower bound of what they add; once the bound passes the best found,
+    // nothing later can win (ties go to the earlier potential solution, as without bounds).
+    std::vector<std::pair<double, std::uint32_t>> candidates;
+    for (auto idx : perRobot_[r]) candidates.emplace_back(assembler_.lowerBound(r, all_[idx]), idx);
+    std::sort(candidates.begin(), candidates.end());
     double best = std::numeric_limits<double>::infinity();
     std::int64_t choice = -1;
-    for (auto idx : perRobot_[r]) {
+    for (const auto& [lb, idx] : candidates) {
+      if (lb > best + 1e-12 || (lb > best - 1e-12 && static_cast<std::int64_t>(idx) > choice)) continue;
       const auto m = assembler_.mark();
       if (!assembler_.assign(r, all_[idx], order_)) continue;
       const double added = assembler_.cost() - before;
       assembler_.rollback(m);
-      if (added < best - 1e-12) best = added, choice = idx;
+      if (added < best - 1e-12 || (added < best + 1e-12 && static_cast<std::int64_t>(idx) < choice))
+        best = added, choice = idx;
     }
     return choice >= 0 && assembler_.assign(r, all_[static_cast<std::size_t>(choice)], order_);
   }

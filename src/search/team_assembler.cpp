@@ -35,6 +35,7 @@ std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
   for (SensorId x : s.sensors)
     if (sensorUse_[{n.robot, x}]++ == 0) cost_ += team_.sensor(x).cost;
   log_.push_back({Op::Node, id, 0});
+  version_ = ++versions_;
   return id;
 }
 
@@ -42,6 +43,7 @@ void TeamAssembler::addEdge(NodeRef from, NodeRef to, TypeId info) {
   solution_.connect(from, to, info);
   if (!to.isGoal()) in_[to.index].push_back(from.index);
   log_.push_back({Op::Edge, 0, 0});
+  version_ = ++versions_;
 }
 
 bool TeamAssembler::addTarget(RobotId sender, RobotId receiver) {
@@ -50,6 +52,7 @@ bool TeamAssembler::addTarget(RobotId sender, RobotId receiver) {
   if (static_cast<int>(t.size()) >= team_.limits().maxHelp) return false;
   t.insert(receiver);
   log_.push_back({Op::Target, sender, receiver});
+  version_ = ++versions_;
   return true;
 }
 
@@ -81,6 +84,19 @@ void TeamAssembler::rollback(Mark m) {
     }
   }
   if (solution_.nodes.empty()) cost_ = 0;  // no drift from repeated sums
+  version_ = m.version;
+}
+
+double TeamAssembler::sendCost(RobotId sender, SchemaId channel, RobotId subject) const {
+  if (sendCostVersion_ != version_) sendCost_.clear(), sendCostVersion_ = version_;
+  const std::uint64_t key = (static_cast<std::uint64_t>(sender) * team_.schemas().size() + channel) *
+                                (team_.robotCount() + 1) + subject;
+  if (auto it = sendCost_.find(key); it != sendCost_.end()) return it->second;
+  const Schema& c = team_.schema(channel);
+  const RobotId about = team_.isOther(c.send) ? subject : kNoId;
+  const double cost = find({sender, channel, Role::Send, about}) ? 0 : planCost(sender, c.send, subject, kHelperDepth);
+  sendCost_.emplace(key, cost);
+  return cost;
 }
 
 std::optional<std::uint32_t> TeamAssembler::find(const SchemaInstance& n) const {
@@ -102,9 +118,23 @@ std::optional<std::uint32_t> TeamAssembler::existingProducer(RobotId robot, Type
   return std::nullopt;
 }
 
+void TeamAssembler::newPlan() const {
+  const std::size_t size = team_.infoTypes().size() * (team_.robotCount() + 1) * (kHelperDepth + 1);
+  if (memoStamp_.size() != size) memoStamp_.assign(size, 0), memoValue_.assign(size, 0), memoGeneration_ = 0;
+  if (++memoGeneration_ == 0) std::fill(memoStamp_.begin(), memoStamp_.end(), 0), memoGeneration_ = 1;
+}
+
 double TeamAssembler::planCost(RobotId robot, TypeId type, RobotId subject, int depth) const {
+  newPlan();
+  return planCostMemo(robot, type, subject, depth);
+}
+
+double TeamAssembler::planCostMemo(RobotId robot, TypeId type, RobotId subject, int depth) const {
   if (existingProducer(robot, type, subject)) return 0;
   if (depth <= 0) return kInf;
+  const std::size_t who = subject == kNoId ? team_.robotCount() : subject;
+  const std::size_t slot = (type * (team_.robotCount() + 1) + who) * (kHelperDepth + 1) + static_cast<std::size_t>(depth);
+  if (memoStamp_[slot] == memoGeneration_) return memoValue_[slot];
   double best = kInf;
   for (SchemaId sc : team_.schemasOf(robot)) {
     const Schema& s = team_.schema(sc);
@@ -122,12 +152,13 @@ double TeamAssembler::planCost(RobotId robot, TypeId type, RobotId subject, int 
       if (it == sensorUse_.end() || it->second == 0) c += team_.sensor(x).cost;
     }
     for (TypeId in : s.inputs) {
-      c += planCost(robot, in, team_.isOther(in) ? about : robot, depth - 1);
+      c += planCostMemo(robot, in, team_.isOther(in) ? about : robot, depth - 1);
       if (c >= best) break;
     }
-    (void)about;
     best = std::min(best, c);
   }
+  memoStamp_[slot] = memoGeneration_;
+  memoValue_[slot] = best;
   return best;
 }
 
@@ -135,6 +166,7 @@ std::optional<std::uint32_t> TeamAssembler::produce(RobotId robot, TypeId type, 
   if (auto e = existingProducer(robot, type, subject)) return e;
   if (depth <= 0) return std::nullopt;
   // Choose the cheapest schema by planning, then build it.
+  newPlan();
   double best = kInf;
   SchemaId choice = kNoId;
   for (SchemaId sc : team_.schemasOf(robot)) {
@@ -147,7 +179,7 @@ std::optional<std::uint32_t> TeamAssembler::produce(RobotId robot, TypeId type, 
       auto it = sensorUse_.find({robot, x});
       if (it == sensorUse_.end() || it->second == 0) c += team_.sensor(x).cost;
     }
-    for (TypeId in : s.inputs) c += planCost(robot, in, team_.isOther(in) ? about : robot, depth - 1);
+    for (TypeId in : s.inputs) c += planCostMemo(robot, in, team_.isOther(in) ? about : robot, depth - 1);
     if (c < best) best = c, choice = sc;
   }
   if (choice == kNoId || best == kInf) return std::nullopt;
@@ -209,6 +241,28 @@ std::optional<std::uint32_t> TeamAssembler::materialize(std::uint16_t k) {
   return memo_[k] = id;
 }
 
+double TeamAssembler::lowerBound(RobotId robot, const PotentialSolution& ps) const {
+  double lb = 0;
+  std::vector<SensorId> sensors;
+  for (const auto& t : ps.nodes) {
+    const bool present = std::any_of(byRobot_[robot].begin(), byRobot_[robot].end(), [&](std::uint32_t id) {
+      const auto& n = solution_.nodes[id];
+      return n.schema == t.schema && n.role == t.role;
+    });
+    if (present) continue;
+    const Schema& sc = team_.schema(t.schema);
+    lb += sc.cost;
+    for (SensorId x : sc.sensors) {
+      auto it = sensorUse_.find({robot, x});
+      if ((it == sensorUse_.end() || it->second == 0) && std::find(sensors.begin(), sensors.end(), x) == sensors.end()) {
+        sensors.push_back(x);
+        lb += team_.sensor(x).cost;
+      }
+    }
+  }
+  return lb;
+}
+
 bool TeamAssembler::withinSubteam(RobotId robot) const {
   std::set<RobotId> robots{robot};
   std::vector<bool> seen(solution_.nodes.size(), false);
@@ -247,12 +301,19 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
     if (r == self_ || std::find(binding_.begin(), binding_.begin() + static_cast<std::ptrdiff_t>(role), r) !=
                           binding_.begin() + static_cast<std::ptrdiff_t>(role))
       continue;
-    // A sender must at least have the channel.
-    bool fits = true;
-    for (const auto& d : ps_->demands)
-      if (d.sender == role && !team_.hasSchema(r, ps_->nodes[d.receiveNode].schema)) fits = false;
-    if (!fits) continue;
     binding_[role] = r;
+    // A sender must have the channel and be able to produce what it sends (checked as
+    // soon as the subject is bound).
+    bool fits = true;
+    for (const auto& d : ps_->demands) {
+      if (d.sender != role && !(d.subject == role && d.sender < role)) continue;
+      const RobotId sender = binding_[d.sender];
+      const SchemaId channel = ps_->nodes[d.receiveNode].schema;
+      if (!team_.hasSchema(sender, channel)) fits = false;
+      if (!fits || d.subject > role) continue;
+      if (sendCost(sender, channel, binding_[d.subject]) == kInf) fits = false;
+    }
+    if (!fits) continue;
     if (bindRoles(role + 1, helperOrder)) return true;
   }
   return false;
@@ -267,6 +328,7 @@ bool TeamAssembler::assign(RobotId robot, const PotentialSolution& ps, const std
   if (!bindRoles(1, helperOrder)) return false;
   served_[robot] = true;
   log_.push_back({Op::Served, robot, 0});
+  version_ = ++versions_;
   return true;
 }
 

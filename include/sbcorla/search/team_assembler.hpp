@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -25,14 +26,20 @@ class TeamAssembler {
   /// @brief A point to roll back to.
   struct Mark {
     std::size_t log = 0;
+    std::uint64_t version = 0;
   };
-  [[nodiscard]] Mark mark() const { return {log_.size()}; }
+  [[nodiscard]] Mark mark() const { return {log_.size(), version_}; }
   void rollback(Mark m);
 
   /// @brief Serves `robot` with `ps`, trying helpers in `helperOrder` (earlier first).
   /// On success the graph holds the new nodes and edges and true is returned; on failure
   /// nothing changed.
   bool assign(RobotId robot, const PotentialSolution& ps, const std::vector<RobotId>& helperOrder);
+
+  /// @brief A lower bound of what assign(robot, ps) would add to the cost: the served
+  /// robot's nodes that cannot be reused (no instance of their schema there yet) and the
+  /// sensors they would switch on.
+  [[nodiscard]] double lowerBound(RobotId robot, const PotentialSolution& ps) const;
 
   [[nodiscard]] const TeamSolution& solution() const { return solution_; }
   /// @brief Cost of the graph so far (section 3).
@@ -68,6 +75,8 @@ class TeamAssembler {
   /// Cheapest way for `robot` to hold `type` about `subject` from its own schemas and
   /// what it holds already (no further help): cost, or +inf.
   double planCost(RobotId robot, TypeId type, RobotId subject, int depth) const;
+  double planCostMemo(RobotId robot, TypeId type, RobotId subject, int depth) const;
+  void newPlan() const;
   std::optional<std::uint32_t> produce(RobotId robot, TypeId type, RobotId subject, int depth);
   std::optional<std::uint32_t> existingProducer(RobotId robot, TypeId type, RobotId subject) const;
   bool withinSubteam(RobotId robot) const;
@@ -84,6 +93,16 @@ class TeamAssembler {
   std::vector<bool> served_;
   std::vector<LogEntry> log_;
   double cost_ = 0;
+  // Memo of planCost within one planning step, reset by bumping the generation.
+  mutable std::vector<double> memoValue_;
+  mutable std::vector<std::uint32_t> memoStamp_;
+  mutable std::uint32_t memoGeneration_ = 0;
+  // Every state of the graph has its own version (a rollback returns to the version it had),
+  // so what a helper can send is computed once per state, not once per candidate.
+  std::uint64_t version_ = 0, versions_ = 0;
+  mutable std::unordered_map<std::uint64_t, double> sendCost_;
+  mutable std::uint64_t sendCostVersion_ = ~std::uint64_t{0};
+  double sendCost(RobotId sender, SchemaId channel, RobotId subject) const;
 
   // State of the assign() in progress.
   RobotId self_ = kNoId;
