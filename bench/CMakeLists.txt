@@ -1,3 +1,5 @@
 # Benchmarks (Google Benchmark); scripts/bench.sh runs them and writes CSV under out/bench/.
 add_executable(bench_io bench_io.cpp)
 target_link_libraries(bench_io PRIVATE sbcorla benchmark::benchmark)
+add_executable(bench_asymtre bench_asymtre.cpp)
+target_link_libraries(bench_asymtre PRIVATE sbcorla fmt::fmt)

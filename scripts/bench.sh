@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
-# Builds and runs the benchmarks, writing CSV to out/bench/ (one file per benchmark binary).
-#   scripts/bench.sh [extra Google Benchmark flags, e.g. --benchmark_filter=Parse]
+# Builds and runs the benchmarks, writing CSV to out/bench/:
+#   out/bench/bench_io.csv   parsing/writing/generating/validating (Google Benchmark)
+#   out/bench/asymtre.csv    CA and RA on A-D at 5-25 robots under a time limit
+#   scripts/bench.sh [TIME_LIMIT_SECONDS (default 5)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh >/dev/null
 mkdir -p out/bench
-for b in build/bin/bench_*; do
-  name=$(basename "$b")
-  "$b" --benchmark_out="out/bench/$name.csv" --benchmark_out_format=csv "$@"
-  echo "wrote out/bench/$name.csv"
-done
+build/bin/bench_io --benchmark_out=out/bench/bench_io.csv --benchmark_out_format=csv
+build/bin/bench_asymtre --time-limit "${1:-5}" --out out/bench/asymtre.csv

@@ -10,30 +10,22 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kHelperDepth = 4;  // how deep a helper may derive what it sends
 }  // namespace
 
-std::size_t TeamAssembler::KeyHash::operator()(const Key& k) const {
-  std::size_t h = k.robot;
-  h = h * 1000003u ^ k.schema;
-  h = h * 1000003u ^ static_cast<std::size_t>(k.role);
-  h = h * 1000003u ^ k.about;
-  return h;
-}
-
 TeamAssembler::TeamAssembler(const Problem& problem)
     : problem_(problem),
       team_(problem.team),
       byRobot_(problem.team.robotCount()),
       targets_(problem.team.robotCount()),
+      sensorUse_(problem.team.robotCount() * problem.team.sensors().size(), 0),
       served_(problem.team.robotCount(), false) {}
 
 std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
   const auto id = solution_.add(n);
-  index_.emplace(Key{n.robot, n.schema, n.role, n.about}, id);
   byRobot_[n.robot].push_back(id);
-  in_.emplace_back();
+  inHead_.push_back(kNoId);
   const Schema& s = team_.schema(n.schema);
   cost_ += s.cost;
   for (SensorId x : s.sensors)
-    if (sensorUse_[{n.robot, x}]++ == 0) cost_ += team_.sensor(x).cost;
+    if (sensorUse_[n.robot * team_.sensors().size() + x]++ == 0) cost_ += team_.sensor(x).cost;
   log_.push_back({Op::Node, id, 0});
   version_ = ++versions_;
   return id;
@@ -41,7 +33,13 @@ std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
 
 void TeamAssembler::addEdge(NodeRef from, NodeRef to, TypeId info) {
   solution_.connect(from, to, info);
-  if (!to.isGoal()) in_[to.index].push_back(from.index);
+  const auto e = static_cast<std::uint32_t>(solution_.edges.size() - 1);
+  if (!to.isGoal()) {
+    inNext_.push_back(inHead_[to.index]);
+    inHead_[to.index] = e;
+  } else {
+    inNext_.push_back(kNoId);
+  }
   log_.push_back({Op::Edge, 0, 0});
   version_ = ++versions_;
 }
@@ -63,19 +61,19 @@ void TeamAssembler::rollback(Mark m) {
     switch (e.op) {
       case Op::Node: {
         const SchemaInstance n = solution_.nodes.back();
-        index_.erase(Key{n.robot, n.schema, n.role, n.about});
         byRobot_[n.robot].pop_back();
-        in_.pop_back();
+        inHead_.pop_back();
         const Schema& s = team_.schema(n.schema);
         cost_ -= s.cost;
         for (SensorId x : s.sensors)
-          if (--sensorUse_[{n.robot, x}] == 0) cost_ -= team_.sensor(x).cost;
+          if (--sensorUse_[n.robot * team_.sensors().size() + x] == 0) cost_ -= team_.sensor(x).cost;
         solution_.nodes.pop_back();
         break;
       }
       case Op::Edge: {
         const SolutionEdge ed = solution_.edges.back();
-        if (!ed.to.isGoal()) in_[ed.to.index].pop_back();
+        if (!ed.to.isGoal()) inHead_[ed.to.index] = inNext_.back();
+        inNext_.pop_back();
         solution_.edges.pop_back();
         break;
       }
@@ -100,9 +98,9 @@ double TeamAssembler::sendCost(RobotId sender, SchemaId channel, RobotId subject
 }
 
 std::optional<std::uint32_t> TeamAssembler::find(const SchemaInstance& n) const {
-  auto it = index_.find(Key{n.robot, n.schema, n.role, n.about});
-  if (it == index_.end()) return std::nullopt;
-  return it->second;
+  for (auto id : byRobot_[n.robot])
+    if (solution_.nodes[id] == n) return id;
+  return std::nullopt;
 }
 
 RobotId TeamAssembler::outputSubject(std::uint32_t node) const {
@@ -118,9 +116,15 @@ std::optional<std::uint32_t> TeamAssembler::existingProducer(RobotId robot, Type
   return std::nullopt;
 }
 
+std::size_t TeamAssembler::memoSlot(TypeId type, RobotId subject, int depth) const {
+  const std::size_t who = subject == kNoId ? team_.robotCount() : subject;
+  return (type * (team_.robotCount() + 1) + who) * (kHelperDepth + 1) + static_cast<std::size_t>(depth);
+}
+
 void TeamAssembler::newPlan() const {
   const std::size_t size = team_.infoTypes().size() * (team_.robotCount() + 1) * (kHelperDepth + 1);
-  if (memoStamp_.size() != size) memoStamp_.assign(size, 0), memoValue_.assign(size, 0), memoGeneration_ = 0;
+  if (memoStamp_.size() != size)
+    memoStamp_.assign(size, 0), memoValue_.assign(size, 0), memoChoice_.assign(size, kNoId), memoGeneration_ = 0;
   if (++memoGeneration_ == 0) std::fill(memoStamp_.begin(), memoStamp_.end(), 0), memoGeneration_ = 1;
 }
 
@@ -132,9 +136,9 @@ double TeamAssembler::planCost(RobotId robot, TypeId type, RobotId subject, int 
 double TeamAssembler::planCostMemo(RobotId robot, TypeId type, RobotId subject, int depth) const {
   if (existingProducer(robot, type, subject)) return 0;
   if (depth <= 0) return kInf;
-  const std::size_t who = subject == kNoId ? team_.robotCount() : subject;
-  const std::size_t slot = (type * (team_.robotCount() + 1) + who) * (kHelperDepth + 1) + static_cast<std::size_t>(depth);
+  const std::size_t slot = memoSlot(type, subject, depth);
   if (memoStamp_[slot] == memoGeneration_) return memoValue_[slot];
+  SchemaId choice = kNoId;
   double best = kInf;
   for (SchemaId sc : team_.schemasOf(robot)) {
     const Schema& s = team_.schema(sc);
@@ -147,47 +151,35 @@ double TeamAssembler::planCostMemo(RobotId robot, TypeId type, RobotId subject, 
       continue;  // a helper chooses no partners of its own
     }
     double c = s.cost;
-    for (SensorId x : s.sensors) {
-      auto it = sensorUse_.find({robot, x});
-      if (it == sensorUse_.end() || it->second == 0) c += team_.sensor(x).cost;
-    }
+    for (SensorId x : s.sensors)
+      if (!sensorActive(robot, x)) c += team_.sensor(x).cost;
     for (TypeId in : s.inputs) {
       c += planCostMemo(robot, in, team_.isOther(in) ? about : robot, depth - 1);
       if (c >= best) break;
     }
-    best = std::min(best, c);
+    if (c < best) best = c, choice = sc;
   }
   memoStamp_[slot] = memoGeneration_;
   memoValue_[slot] = best;
+  memoChoice_[slot] = choice;
   return best;
 }
 
 std::optional<std::uint32_t> TeamAssembler::produce(RobotId robot, TypeId type, RobotId subject, int depth) {
+  // Plan once (memoised argmin over the helper's schemas), then build the plan.
+  if (planCost(robot, type, subject, depth) == kInf) return std::nullopt;
+  return build(robot, type, subject, depth);
+}
+
+std::optional<std::uint32_t> TeamAssembler::build(RobotId robot, TypeId type, RobotId subject, int depth) {
   if (auto e = existingProducer(robot, type, subject)) return e;
-  if (depth <= 0) return std::nullopt;
-  // Choose the cheapest schema by planning, then build it.
-  newPlan();
-  double best = kInf;
-  SchemaId choice = kNoId;
-  for (SchemaId sc : team_.schemasOf(robot)) {
-    const Schema& s = team_.schema(sc);
-    if (s.isCommunication() || s.output != type) continue;
-    if (team_.isOther(type) ? subject == robot : (subject != robot || team_.isRelational(sc, Role::None))) continue;
-    const RobotId about = team_.isOther(type) ? subject : kNoId;
-    double c = s.cost;
-    for (SensorId x : s.sensors) {
-      auto it = sensorUse_.find({robot, x});
-      if (it == sensorUse_.end() || it->second == 0) c += team_.sensor(x).cost;
-    }
-    for (TypeId in : s.inputs) c += planCostMemo(robot, in, team_.isOther(in) ? about : robot, depth - 1);
-    if (c < best) best = c, choice = sc;
-  }
-  if (choice == kNoId || best == kInf) return std::nullopt;
+  const SchemaId choice = memoChoice_[memoSlot(type, subject, depth)];
+  if (depth <= 0 || choice == kNoId) return std::nullopt;
   const Schema& s = team_.schema(choice);
   const RobotId about = team_.isOther(type) ? subject : kNoId;
   std::vector<std::uint32_t> feeds;
   for (TypeId in : s.inputs) {
-    auto f = produce(robot, in, team_.isOther(in) ? about : robot, depth - 1);
+    auto f = build(robot, in, team_.isOther(in) ? about : robot, depth - 1);
     if (!f) return std::nullopt;
     feeds.push_back(*f);
   }
@@ -253,8 +245,7 @@ double TeamAssembler::lowerBound(RobotId robot, const PotentialSolution& ps) con
     const Schema& sc = team_.schema(t.schema);
     lb += sc.cost;
     for (SensorId x : sc.sensors) {
-      auto it = sensorUse_.find({robot, x});
-      if ((it == sensorUse_.end() || it->second == 0) && std::find(sensors.begin(), sensors.end(), x) == sensors.end()) {
+      if (!sensorActive(robot, x) && std::find(sensors.begin(), sensors.end(), x) == sensors.end()) {
         sensors.push_back(x);
         lb += team_.sensor(x).cost;
       }
@@ -263,19 +254,24 @@ double TeamAssembler::lowerBound(RobotId robot, const PotentialSolution& ps) con
   return lb;
 }
 
-bool TeamAssembler::withinSubteam(RobotId robot) const {
-  std::set<RobotId> robots{robot};
+bool TeamAssembler::withinSubteam(RobotId robot, const std::vector<std::uint32_t>& goalFeeders) const {
+  std::vector<RobotId> robots{robot};
   std::vector<bool> seen(solution_.nodes.size(), false);
   std::vector<std::uint32_t> stack;
-  for (const auto& e : solution_.edges)
-    if (e.to.isGoal() && e.to.index == robot && !seen[e.from.index]) seen[e.from.index] = true, stack.push_back(e.from.index);
+  for (auto v : goalFeeders)
+    if (!seen[v]) seen[v] = true, stack.push_back(v);
   while (!stack.empty()) {
     const auto v = stack.back();
     stack.pop_back();
-    robots.insert(solution_.nodes[v].robot);
-    if (static_cast<int>(robots.size()) > team_.limits().maxSubteam) return false;
-    for (auto u : in_[v])
+    const RobotId owner = solution_.nodes[v].robot;
+    if (std::find(robots.begin(), robots.end(), owner) == robots.end()) {
+      robots.push_back(owner);
+      if (static_cast<int>(robots.size()) > team_.limits().maxSubteam) return false;
+    }
+    for (auto e = inHead_[v]; e != kNoId; e = inNext_[e]) {
+      const auto u = solution_.edges[e].from.index;
       if (!seen[u]) seen[u] = true, stack.push_back(u);
+    }
   }
   return true;
 }
@@ -285,6 +281,7 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
     const Mark m = mark();
     memo_.assign(ps_->nodes.size(), std::nullopt);
     bool ok = true;
+    std::vector<std::uint32_t> feeders;
     for (const auto& g : ps_->goals) {
       auto n = materialize(g.node);
       if (!n) {
@@ -292,8 +289,9 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
         break;
       }
       addEdge(NodeRef::instance(*n), NodeRef::goal(self_), g.info);
+      feeders.push_back(*n);
     }
-    if (ok && withinSubteam(self_)) return true;
+    if (ok && withinSubteam(self_, feeders)) return true;
     rollback(m);
     return false;
   }

@@ -47,16 +47,6 @@ class TeamAssembler {
   [[nodiscard]] bool served(RobotId r) const { return served_[r]; }
 
  private:
-  struct Key {
-    RobotId robot;
-    SchemaId schema;
-    Role role;
-    RobotId about;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const;
-  };
   enum class Op : std::uint8_t { Node, Edge, Target, Served };
   struct LogEntry {
     Op op;
@@ -67,6 +57,9 @@ class TeamAssembler {
   void addEdge(NodeRef from, NodeRef to, TypeId info);
   bool addTarget(RobotId sender, RobotId receiver);  ///< false when MTH would break
   std::optional<std::uint32_t> find(const SchemaInstance& n) const;
+  [[nodiscard]] bool sensorActive(RobotId robot, SensorId sensor) const {
+    return sensorUse_[robot * team_.sensors().size() + sensor] > 0;
+  }
   RobotId outputSubject(std::uint32_t node) const;
 
   // Materialising a potential solution on robot `self_` under `binding_`.
@@ -78,24 +71,28 @@ class TeamAssembler {
   double planCostMemo(RobotId robot, TypeId type, RobotId subject, int depth) const;
   void newPlan() const;
   std::optional<std::uint32_t> produce(RobotId robot, TypeId type, RobotId subject, int depth);
+  std::optional<std::uint32_t> build(RobotId robot, TypeId type, RobotId subject, int depth);
+  std::size_t memoSlot(TypeId type, RobotId subject, int depth) const;
   std::optional<std::uint32_t> existingProducer(RobotId robot, TypeId type, RobotId subject) const;
-  bool withinSubteam(RobotId robot) const;
+  bool withinSubteam(RobotId robot, const std::vector<std::uint32_t>& goalFeeders) const;
   bool bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder);
 
   const Problem& problem_;
   const Team& team_;
   TeamSolution solution_;
-  std::unordered_map<Key, std::uint32_t, KeyHash> index_;
-  std::vector<std::vector<std::uint32_t>> byRobot_;
-  std::vector<std::vector<std::uint32_t>> in_;  ///< producers feeding each node
+  std::vector<std::vector<std::uint32_t>> byRobot_;  ///< instances per robot (few: searched linearly)
+  // Incoming edges per node as intrusive lists (no allocation per node): inHead_[node] is
+  // its last incoming edge, inNext_[edge] the one before.
+  std::vector<std::uint32_t> inHead_, inNext_;
   std::vector<std::set<RobotId>> targets_;
-  std::map<std::pair<RobotId, SensorId>, int> sensorUse_;
+  std::vector<int> sensorUse_;  ///< nodes using each (robot, sensor), robot * sensors + sensor
   std::vector<bool> served_;
   std::vector<LogEntry> log_;
   double cost_ = 0;
   // Memo of planCost within one planning step, reset by bumping the generation.
   mutable std::vector<double> memoValue_;
   mutable std::vector<std::uint32_t> memoStamp_;
+  mutable std::vector<SchemaId> memoChoice_;
   mutable std::uint32_t memoGeneration_ = 0;
   // Every state of the graph has its own version (a rollback returns to the version it had),
   // so what a helper can send is computed once per state, not once per candidate.
