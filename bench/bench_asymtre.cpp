@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
           const auto r = solver->solve(p, Termination().timeLimit(timeLimit));
           const bool valid = validate(p, r.solution).valid();
           const std::string row = fmt::format(
-              "{},{},{},{},{},{},{},{:.6f},{},{},{},{},{},{}", info.letter, n, seed, algo, timeLimit,
+              "{},{},{},{},{},{},{},{:.6f},{},{},{},{},{:.10g},{}", info.letter, n, seed, algo, timeLimit,
               statusName(r.status),
               r.stats.firstSolutionSeconds >= 0 ? fmt::format("{:.6f}", r.stats.firstSolutionSeconds) : "",
               r.stats.elapsedSeconds, r.stats.iterations, r.stats.extra.value("potential_solutions", 0),

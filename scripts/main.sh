@@ -19,7 +19,16 @@ echo "== 2. Check the dissertation's example (Tables 3.1/3.2) against its hand-b
             --solution examples/dissertation/solution.json --dot out/dissertation.dot
 
 echo
-echo "== 3. A broken solution is rejected with every rule it breaks =="
+echo "== 3. CA and RA on application A with 15 robots (5 s each), then check CA's answer =="
+"$sb" generate --app A --robots 15 --seed 3 --out out/app-A-15 >/dev/null
+for algo in ca ra; do
+  "$sb" solve --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --algo "$algo" --time-limit 5 \
+              --out "out/app-A-15/$algo.json" --dot "out/app-A-15/$algo.dot"
+done
+"$sb" check --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --solution out/app-A-15/ca.json | head -1
+
+echo
+echo "== 4. A broken solution is rejected with every rule it breaks =="
 if [ -f ../shared/conformance/cases/invalid_subject_laundering.json ]; then
   "$sb" check --team ../shared/conformance/team.yaml --task ../shared/conformance/task.yaml \
               --solution ../shared/conformance/cases/invalid_subject_laundering.json || true
