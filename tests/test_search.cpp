@@ -125,7 +125,8 @@ class EveryApplication : public ::testing::TestWithParam<std::tuple<Application,
 
 TEST_P(EveryApplication, CaAndRaSolutionsAreValidAndComplete) {
   const auto [app, robots] = GetParam();
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  const std::uint64_t seeds = app == Application::B ? 3 : 12;  // B's CA is the slow one
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     const Problem p = generateApplication(app, robots, seed);
     for (const char* algo : {"ca", "ra"}) {
       auto solver = makeSolver(algo, {{"trials", 6}});
