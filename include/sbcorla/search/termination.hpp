@@ -36,7 +36,6 @@ class Termination {
   [[nodiscard]] bool shouldStop(std::uint64_t iterations) const { return check(iterations).has_value(); }
   /// @brief Seconds since the clock started.
   [[nodiscard]] double elapsed() const;
-  [[nodiscard]] std::optional<double> timeLimitSeconds() const { return seconds_; }
 
  private:
   Clock::time_point start_;
