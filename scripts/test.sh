@@ -13,7 +13,7 @@ if [ -z "${SBCORLA_SKIP_SANITIZERS:-}" ]; then
   echo "== fuzz targets: smoke run on the seed corpus =="
   scripts/fuzz.sh 20
   echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSBCORLA_SANITIZE=address,undefined \
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSBCORLA_SANITIZE=address,undefined \
         -DSBCORLA_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
