@@ -20,6 +20,7 @@ add_library(sbcorla
   search/team_assembler.cpp
   search/asymtre.cpp
   search/registry.cpp
+  evolve/el_params.cpp
   util/random.cpp
   util/atomic_file.cpp
 )
