@@ -21,6 +21,7 @@ add_library(sbcorla
   search/asymtre.cpp
   search/registry.cpp
   evolve/el_params.cpp
+  chunks/harvest.cpp
   util/random.cpp
   util/atomic_file.cpp
 )

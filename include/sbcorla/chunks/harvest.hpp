@@ -1,0 +1,23 @@
+#pragma once
+/// @file harvest.hpp
+/// @brief Harvesting (Algorithm 4): every goal edge of a solution traced backwards into a
+/// first-level chunk; identical chunks are returned once.
+
+#include <vector>
+
+#include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/model/task.hpp"
+#include "sbcorla/model/team_solution.hpp"
+
+namespace sbcorla {
+
+/// @brief The distinct first-level chunks of a valid solution, in order of first harvest
+/// (goal edges in the solution's order). Throws std::invalid_argument when the solution is
+/// not valid (a chunk of an invalid flow would teach a wrong thing).
+std::vector<FirstLevelChunk> harvestChunks(const Problem& problem, const TeamSolution& solution);
+
+/// @brief The fingerprint of the definitions a set of schemas relies on (the schemas
+/// themselves, their sensors, and the types they name), independent of schema order.
+std::string definitionFingerprint(const Team& team, const std::vector<SchemaId>& schemas);
+
+}  // namespace sbcorla
