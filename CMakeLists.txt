@@ -18,6 +18,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 # Warnings and sanitizers are applied through an interface target so that every
 # project target (library, CLI, tests, benches) is built the same way.

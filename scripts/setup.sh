@@ -9,6 +9,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config          # compiler and build
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev   # library and CLI
+  libsqlite3-dev                            # the chunk repository
   libgtest-dev libgmock-dev libbenchmark-dev                   # tests and benchmarks
   clang libclang-rt-14-dev                  # libFuzzer targets
   graphviz                                  # SVG drawings of solutions

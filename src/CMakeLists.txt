@@ -22,11 +22,14 @@ add_library(sbcorla
   search/registry.cpp
   evolve/el_params.cpp
   chunks/harvest.cpp
+  chunks/chunk_json.cpp
+  chunks/repository.cpp
   util/random.cpp
+  util/sqlite.cpp
   util/atomic_file.cpp
 )
 add_library(sbcorla::sbcorla ALIAS sbcorla)
 target_include_directories(sbcorla PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sbcorla PUBLIC sbcorla_build_flags nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp fmt::fmt)
+                      PRIVATE yaml-cpp fmt::fmt SQLite::SQLite3)
 

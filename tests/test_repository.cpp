@@ -1,0 +1,146 @@
+// The SCS repository: chunks stored once, queried by output and robot type, JSON round
+// trips, several processes writing at once, and a writer killed mid-way.
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+std::vector<FirstLevelChunk> exampleChunks() {
+  const auto dir = test::sourceDir() / "examples" / "dissertation";
+  const Problem p = readProblem(dir / "team.yaml", dir / "task.yaml");
+  return harvestChunks(p, resolveSolution(p, readSolutionFile(dir / "solution.json")).solution);
+}
+
+/// A distinct synthetic chunk per (writer, index).
+FirstLevelChunk synthetic(int writer, int i) {
+  FirstLevelChunk c;
+  c.outputType = i % 2 ? "f1" : "f4";
+  c.robotTypes = {"t" + std::to_string(writer)};
+  c.nodes = {{"ps1_gps", Role::None, 0, kChunkNoRole}};
+  c.edges = {{0, kChunkOutput, c.outputType}};
+  c.cost = i;
+  c.fingerprint = "w" + std::to_string(writer) + "-" + std::to_string(i);
+  return c;
+}
+
+TEST(ChunkJson, RoundTripsEveryField) {
+  for (const auto& c : exampleChunks()) {
+    const auto back = chunkFromJson(nlohmann::json::parse(chunkToJson(c).dump()));
+    EXPECT_EQ(back.key(), c.key());
+    EXPECT_DOUBLE_EQ(back.cost, c.cost);
+  }
+  EXPECT_THROW(chunkFromJson(nlohmann::json::parse(R"({"output": "f1"})")), std::invalid_argument);
+  auto j = chunkToJson(exampleChunks()[1]);
+  j["nodes"][0]["about"] = 7;  // no such role
+  EXPECT_THROW(chunkFromJson(j), std::invalid_argument);
+}
+
+TEST(Repository, StoresEachChunkOnceAndQueriesByTypes) {
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db";
+  const auto chunks = exampleChunks();
+  {
+    ChunkRepository repo(file);
+    const auto first = repo.store(chunks);
+    EXPECT_EQ(first.added, 3u);
+    EXPECT_EQ(first.present, 0u);
+    const auto again = repo.store(chunks);
+    EXPECT_EQ(again.added, 0u);
+    EXPECT_EQ(again.present, 3u);
+  }
+  ChunkRepository repo(file);  // reopened: everything persisted
+  EXPECT_EQ(repo.size(), 3u);
+  EXPECT_TRUE(repo.integrityOk());
+  const auto all = repo.query();
+  ASSERT_EQ(all.size(), 3u);
+  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].key(), chunks[i].key());
+  EXPECT_EQ(repo.query("f1", "6").size(), 1u);
+  EXPECT_EQ(repo.query(std::nullopt, "4").size(), 1u);
+  EXPECT_EQ(repo.query("f1").size(), 3u);
+  EXPECT_TRUE(repo.query("f4").empty());
+}
+
+TEST(Repository, RejectsAFileThatIsNotOne) {
+  test::TempDir dir;
+  const auto file = dir.write("not.db", "this is not a database, just text that is long enough to look like one\n");
+  EXPECT_THROW(ChunkRepository{file}, std::runtime_error);
+}
+
+TEST(Repository, TwoProcessesWritingAtOnceLoseNothing) {
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db";
+  { ChunkRepository init(file); }
+  constexpr int kPerWriter = 150;
+  std::vector<pid_t> kids;
+  for (int w = 0; w < 2; ++w) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      try {
+        ChunkRepository repo(file);
+        for (int i = 0; i < kPerWriter; ++i) repo.store({synthetic(w, i), synthetic(w, (i + 1) % kPerWriter)});
+        _exit(0);
+      } catch (...) {
+        _exit(1);
+      }
+    }
+    kids.push_back(pid);
+  }
+  for (pid_t k : kids) {
+    int status = 0;
+    waitpid(k, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  ChunkRepository repo(file);
+  EXPECT_EQ(repo.size(), 2u * kPerWriter);
+  EXPECT_TRUE(repo.integrityOk());
+}
+
+TEST(Repository, WriterKilledMidwayLeavesEveryCommittedChunk) {
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db";
+  { ChunkRepository init(file); }
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    close(fds[0]);
+    ChunkRepository repo(file);
+    for (int i = 0;; ++i) {
+      repo.store({synthetic(7, i)});
+      const int committed = i + 1;
+      if (write(fds[1], &committed, sizeof committed) != sizeof committed) _exit(1);
+    }
+  }
+  close(fds[1]);
+  int committed = 0, last = 0;
+  while (last < 200 && read(fds[0], &committed, sizeof committed) == sizeof committed) last = committed;
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  while (read(fds[0], &committed, sizeof committed) == sizeof committed) last = committed;  // drain
+  close(fds[0]);
+  EXPECT_TRUE(WIFSIGNALED(status));
+  ChunkRepository repo(file);
+  EXPECT_TRUE(repo.integrityOk());
+  EXPECT_GE(repo.size(), static_cast<std::size_t>(last));  // every reported commit is there
+  EXPECT_LE(repo.size(), static_cast<std::size_t>(last) + 1);  // at most the one in flight
+}
+
+}  // namespace
+}  // namespace sbcorla
