@@ -142,5 +142,38 @@ TEST(Repository, WriterKilledMidwayLeavesEveryCommittedChunk) {
   EXPECT_LE(repo.size(), static_cast<std::size_t>(last) + 1);  // at most the one in flight
 }
 
+TEST(ChunksCommand, HarvestListExportImport) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const auto repo = (dir.path() / "scs.db").string();
+  const std::vector<std::string> problem{"--team", (ex / "team.yaml").string(), "--task", (ex / "task.yaml").string()};
+  auto run = [&](std::vector<std::string> args) { return test::runCli(args); };
+  std::vector<std::string> harvest{"chunks", "harvest", "--repo", repo, "--solution", (ex / "solution.json").string()};
+  harvest.insert(harvest.end(), problem.begin(), problem.end());
+  auto r = run(harvest);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("harvested 3 distinct chunks: 3 new"), std::string::npos) << r.out;
+  r = run(harvest);
+  EXPECT_NE(r.out.find("0 new, 3 already"), std::string::npos) << r.out;
+  r = run({"chunks", "list", "--repo", repo, "--robot-type", "6"});
+  EXPECT_NE(r.out.find("1 chunks"), std::string::npos) << r.out;
+  const auto file = (dir.path() / "chunks.json").string();
+  ASSERT_EQ(run({"chunks", "export", "--repo", repo, "--out", file}).exitCode, 0);
+  const auto other = (dir.path() / "other.db").string();
+  r = run({"chunks", "import", "--repo", other, file});
+  EXPECT_NE(r.out.find("imported 3 chunks: 3 new"), std::string::npos) << r.out;
+  ChunkRepository a(repo), b(other);
+  const auto ca = a.query(), cb = b.query();
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(ca[i].key(), cb[i].key());
+  // An invalid solution is refused, and nothing is stored.
+  std::vector<std::string> bad{"chunks", "harvest", "--repo", other, "--team",
+                               (test::conformanceDir() / "team.yaml").string(), "--task",
+                               (test::conformanceDir() / "task.yaml").string(), "--solution",
+                               (test::conformanceDir() / "cases/invalid_cycle.json").string()};
+  EXPECT_EQ(run(bad).exitCode, 3);
+  EXPECT_EQ(b.size(), 3u);
+}
+
 }  // namespace
 }  // namespace sbcorla

@@ -20,5 +20,6 @@ Command addCheckCommand(CLI::App& root);
 Command addGenerateCommand(CLI::App& root);
 Command addPotentialCommand(CLI::App& root);
 Command addSolveCommand(CLI::App& root);
+Command addChunksCommand(CLI::App& root);
 
 }  // namespace sbcorla::cli

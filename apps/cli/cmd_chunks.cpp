@@ -1,0 +1,154 @@
+// sbcorla chunks: the SCS repository from the command line (harvest, list, show, export, import).
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/util/atomic_file.hpp"
+
+namespace sbcorla::cli {
+
+namespace {
+
+struct ChunksOptions {
+  std::string repo = "scs.db";
+  std::string output, robotType;  // filters
+  std::string team, task, solution;
+  std::string file;  // export/import
+  std::size_t index = 0;
+};
+
+std::optional<std::string> opt(const std::string& s) { return s.empty() ? std::nullopt : std::optional(s); }
+
+std::string summary(const FirstLevelChunk& c) {
+  std::string types;
+  for (std::size_t i = 1; i < c.robotTypes.size(); ++i) types += (i > 1 ? "," : "") + c.robotTypes[i];
+  return fmt::format("{:<6} for type {:<16} cost {:<7} schemas {:<3} robots {}{}", c.outputType, c.receiverType(),
+                     c.cost, c.schemaCount(), c.robotCount(), types.empty() ? "" : " (helpers: " + types + ")");
+}
+
+int runHarvest(const ChunksOptions& o) {
+  const Problem p = readProblem(o.team, opt(o.task) ? std::optional<std::filesystem::path>(o.task) : std::nullopt);
+  const auto doc = readSolutionFile(o.solution);
+  const auto report = checkSolution(p, doc);
+  if (!report.valid()) {
+    fmt::print(stderr, "error: {} is not a valid solution ({}); run sbcorla check for every problem\n", o.solution,
+               report.violations.front().message);
+    return kSolverInput;
+  }
+  const auto chunks = harvestChunks(p, resolveSolution(p, doc).solution);
+  ChunkRepository repo(o.repo);
+  const auto r = repo.store(chunks);
+  fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
+             o.repo, repo.size());
+  return kOk;
+}
+
+int runList(const ChunksOptions& o) {
+  ChunkRepository repo(o.repo);
+  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  for (std::size_t i = 0; i < chunks.size(); ++i) fmt::print("{:>4}  {}\n", i, summary(chunks[i]));
+  fmt::print("{} chunks\n", chunks.size());
+  return kOk;
+}
+
+int runShow(const ChunksOptions& o) {
+  ChunkRepository repo(o.repo);
+  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  if (o.index >= chunks.size()) {
+    fmt::print(stderr, "error: no chunk {} (the query has {})\n", o.index, chunks.size());
+    return kBadInput;
+  }
+  fmt::print("{}\n", chunkToJson(chunks[o.index]).dump(1));
+  return kOk;
+}
+
+int runExport(const ChunksOptions& o) {
+  ChunkRepository repo(o.repo);
+  nlohmann::ordered_json j;
+  j["format"] = "sbcorla-chunks/1";
+  j["chunks"] = nlohmann::ordered_json::array();
+  for (const auto& c : repo.query(opt(o.output), opt(o.robotType))) j["chunks"].push_back(chunkToJson(c));
+  const std::string text = j.dump(1) + "\n";
+  if (o.file.empty() || o.file == "-")
+    fmt::print("{}", text);
+  else
+    writeFileAtomically(o.file, text);
+  return kOk;
+}
+
+int runImport(const ChunksOptions& o) {
+  std::ifstream in(o.file);
+  if (!in) throw InputError(o.file, 0, 0, "cannot read file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::vector<FirstLevelChunk> chunks;
+  try {
+    const auto j = nlohmann::json::parse(ss.str());
+    if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
+      throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
+    for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(o.file, 0, 0, std::string("not valid chunk JSON: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(o.file, 0, 0, e.what());
+  }
+  ChunkRepository repo(o.repo);
+  const auto r = repo.store(chunks);
+  fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
+             repo.size(), o.repo);
+  return kOk;
+}
+
+}  // namespace
+
+Command addChunksCommand(CLI::App& root) {
+  auto o = std::make_shared<ChunksOptions>();
+  CLI::App* app = root.add_subcommand("chunks", "Read and write the SCS repository of first-level chunks.");
+  app->require_subcommand(1);
+  app->fallthrough();  // `chunks list --repo R` as well as `chunks --repo R list`
+  app->add_option("--repo", o->repo, "Repository file (SQLite)")->capture_default_str();
+  auto filters = [&](CLI::App* sub) {
+    sub->add_option("--output", o->output, "Only chunks providing this information type");
+    sub->add_option("--robot-type", o->robotType, "Only chunks for this receiving robot type");
+  };
+  auto* harvest = app->add_subcommand("harvest", "Harvest the chunks of a valid solution into the repository");
+  harvest->add_option("--team", o->team, "Team YAML")->required()->check(CLI::ExistingFile);
+  harvest->add_option("--task", o->task, "Task YAML")->check(CLI::ExistingFile);
+  harvest->add_option("--solution", o->solution, "Solution JSON")->required()->check(CLI::ExistingFile);
+  auto* list = app->add_subcommand("list", "One line per chunk");
+  filters(list);
+  auto* show = app->add_subcommand("show", "One chunk as JSON");
+  filters(show);
+  show->add_option("index", o->index, "Position in the (filtered) list")->required();
+  auto* exp = app->add_subcommand("export", "Chunks as JSON (sbcorla-chunks/1)");
+  filters(exp);
+  exp->add_option("--out", o->file, "File to write (default: standard output)");
+  auto* imp = app->add_subcommand("import", "Add the chunks of an exported file");
+  imp->add_option("file", o->file, "sbcorla-chunks/1 JSON file")->required()->check(CLI::ExistingFile);
+  return {app, [o, harvest, list, show, exp, imp] {
+            if (harvest->parsed()) return runHarvest(*o);
+            if (list->parsed()) return runList(*o);
+            if (show->parsed()) return runShow(*o);
+            if (exp->parsed()) return runExport(*o);
+            if (imp->parsed()) return runImport(*o);
+            return static_cast<int>(kBadInput);
+          }};
+}
+
+}  // namespace sbcorla::cli
