@@ -11,8 +11,7 @@ constexpr int kHelperDepth = 4;  // how deep a helper may derive what it sends
 }  // namespace
 
 TeamAssembler::TeamAssembler(const Problem& problem)
-    : problem_(problem),
-      team_(problem.team),
+    : team_(problem.team),
       byRobot_(problem.team.robotCount()),
       targets_(problem.team.robotCount()),
       sensorUse_(problem.team.robotCount() * problem.team.sensors().size(), 0),

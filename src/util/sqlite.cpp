@@ -64,8 +64,13 @@ SqliteDatabase::SqliteDatabase(const std::filesystem::path& file, int busyTimeou
     throw std::runtime_error("sqlite: cannot open " + file.string() + ": " + msg);
   }
   sqlite3_busy_timeout(db_, busyTimeoutMs);
-  exec("PRAGMA journal_mode=WAL");
-  exec("PRAGMA synchronous=NORMAL");
+  try {
+    exec("PRAGMA journal_mode=WAL");  // fails here for a file that is not a database
+    exec("PRAGMA synchronous=NORMAL");
+  } catch (...) {
+    sqlite3_close(db_);  // the destructor does not run for a constructor that throws
+    throw;
+  }
 }
 
 SqliteDatabase::~SqliteDatabase() { sqlite3_close(db_); }

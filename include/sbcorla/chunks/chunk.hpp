@@ -7,15 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "sbcorla/model/roles.hpp"
 #include "sbcorla/model/schema.hpp"
 
 namespace sbcorla {
 
-/// @brief Roles inside a chunk: 0 is the robot that gets the output ("self"), 1.. the
-/// helpers, numbered by first appearance in the canonical traversal.
-using ChunkRole = std::uint8_t;
-inline constexpr ChunkRole kChunkSelf = 0;
-inline constexpr ChunkRole kChunkNoRole = 0xFF;
+/// @brief Roles inside a chunk (model/roles.hpp): 0 is the robot that gets the output, 1..
+/// the helpers, numbered by first appearance in the canonical traversal.
+using ChunkRole = RoleIndex;
+inline constexpr ChunkRole kChunkSelf = kSelfRole;
+inline constexpr ChunkRole kChunkNoRole = kNoRole;
 
 struct ChunkNode {
   std::string schema;       ///< schema name (definitions are pinned by the fingerprint)

@@ -13,13 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "sbcorla/model/roles.hpp"
 #include "sbcorla/model/task.hpp"
 
 namespace sbcorla {
-
-using RoleIndex = std::uint8_t;
-inline constexpr RoleIndex kSelfRole = 0;
-inline constexpr RoleIndex kNoRole = 0xFF;
 
 struct PotentialSolution {
   struct Node {

@@ -77,7 +77,6 @@ class TeamAssembler {
   bool withinSubteam(RobotId robot, const std::vector<std::uint32_t>& goalFeeders) const;
   bool bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder);
 
-  const Problem& problem_;
   const Team& team_;
   TeamSolution solution_;
   std::vector<std::vector<std::uint32_t>> byRobot_;  ///< instances per robot (few: searched linearly)
