@@ -21,6 +21,12 @@ add_library(sbcorla
   search/asymtre.cpp
   search/registry.cpp
   evolve/el_params.cpp
+  evolve/genome_space.cpp
+  evolve/genome.cpp
+  evolve/fitness.cpp
+  evolve/pruning.cpp
+  evolve/selection.cpp
+  evolve/el_solver.cpp
   chunks/harvest.cpp
   chunks/chunk_json.cpp
   chunks/repository.cpp

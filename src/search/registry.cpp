@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/search/asymtre.hpp"
 
 namespace sbcorla {
@@ -35,7 +36,7 @@ int intParam(const nlohmann::json& params, const char* key, int fallback) {
   return v.get<int>();
 }
 
-const std::array<SolverEntry, 2> kSolvers{{
+const std::array<SolverEntry, 3> kSolvers{{
     {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "ca", {"trials", "max_local_nodes"});
@@ -54,6 +55,9 @@ const std::array<SolverEntry, 2> kSolvers{{
        r.potential.maxLocalNodes = intParam(p, "max_local_nodes", r.potential.maxLocalNodes);
        return std::make_unique<RaSolver>(r);
      }},
+    {"el", "Evolutionary learning (Algorithm 3): genetic algorithm over schema connections, seeded; may be partial",
+     elParamNames(),
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> { return std::make_unique<ElSolver>(elParamsFromJson(p)); }},
 }};
 
 }  // namespace

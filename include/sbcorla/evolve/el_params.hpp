@@ -5,6 +5,10 @@
 
 #include <cstdint>
 #include <optional>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace sbcorla {
 
@@ -38,5 +42,14 @@ struct ElParams {
   /// ("mutation rate (-m) must be in [0, 1], got 1.3").
   void validate() const;
 };
+
+/// @brief The JSON keys of ElParams (`population`, `mutation_rate`, ...), in Table A.3 order.
+const std::vector<std::string_view>& elParamNames();
+/// @brief ElParams from a JSON object of those keys (others rejected); missing keys keep
+/// their defaults. Throws std::invalid_argument for an unknown key, a wrong JSON type or a
+/// value `validate()` rejects.
+ElParams elParamsFromJson(const nlohmann::json& params);
+/// @brief Every field under its key (optional limits only when set).
+nlohmann::json toJson(const ElParams& params);
 
 }  // namespace sbcorla

@@ -1,0 +1,74 @@
+#pragma once
+/// @file el_solver.hpp
+/// @brief EL, the evolutionary search of Algorithm 3: a genetic algorithm over
+/// schema-connection graphs whose pruned individuals are valid team solutions.
+///
+/// Each generation: the un-pruned population is evaluated (every individual pruned, its
+/// fitness that of its pruned solution, spec section 6); the fittest is kept unchanged
+/// (elitism of one); ξ individuals are selected (fitness-proportionate or tournament);
+/// pairs drawn from them by the same method are crossed at rate γ (Figure 4.1) and each
+/// child mutated at rate δ. The search stops when a pruned individual serves every
+/// robot, after `-j` generations without a fitter pruned best, after `-g` generations, or
+/// when the termination says so. It returns the best pruned solution in the order of
+/// solutions (spec section 3) among all evaluated, and the per-generation trace.
+///
+/// Randomness: initialisation draws individual i from stream i of the seed, breeding uses
+/// its own stream, and delete_alternate_ways draws per (generation, individual); results
+/// are gathered by index, so the thread count never changes the outcome.
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sbcorla/evolve/el_params.hpp"
+#include "sbcorla/search/solver.hpp"
+
+namespace sbcorla {
+
+/// @brief One row of the trace: the fittest pruned individual of a generation.
+struct ElGeneration {
+  int generation = 0;       ///< 0 is the initial population
+  double bestFitness = 0;   ///< fitness of the generation's fittest pruned individual
+  double cost = 0;          ///< its cost
+  std::size_t complexity = 0;      ///< its number of edges
+  std::size_t assigned = 0;        ///< its assigned robots
+  std::size_t fulfilledTypes = 0;  ///< its goal edges
+  double meanFitness = 0;   ///< mean over the population
+  double elapsedSeconds = 0;
+};
+
+/// @brief The EL search. Parameters are validated at construction (std::invalid_argument).
+class ElSolver final : public Solver {
+ public:
+  explicit ElSolver(ElParams params);
+
+  [[nodiscard]] std::string_view name() const override { return "el"; }
+  [[nodiscard]] const ElParams& params() const { return params_; }
+
+  /// @brief Called after every generation (including the initial population).
+  void onGeneration(std::function<void(const ElGeneration&)> f) { onGeneration_ = std::move(f); }
+  /// @brief Receives warnings: a normalising maximum (-d, -y, -t) exceeded, once each per
+  /// run, with the largest value seen in that generation; a sensor dearer than -e.
+  void onWarning(std::function<void(const std::string&)> f) { onWarning_ = std::move(f); }
+
+  SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+
+  /// @brief The trace of the last solve, one row per generation.
+  [[nodiscard]] const std::vector<ElGeneration>& trace() const { return trace_; }
+
+ private:
+  ElParams params_;
+  std::function<void(const ElGeneration&)> onGeneration_;
+  std::function<void(const std::string&)> onWarning_;
+  std::vector<ElGeneration> trace_;
+};
+
+/// @brief The number of schema nodes of the EL graph for a problem (`-f`, NEED_SUM_SCHEMA):
+/// one per robot and schema, two per communication schema (send and receive).
+std::size_t schemaNodeCount(const Problem& problem);
+
+/// @brief The problem with MSS and MTH replaced by the overrides that are set.
+Problem withLimits(const Problem& problem, std::optional<int> maxSubteam, std::optional<int> maxHelp);
+
+}  // namespace sbcorla

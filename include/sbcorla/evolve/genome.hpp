@@ -1,0 +1,71 @@
+#pragma once
+/// @file genome.hpp
+/// @brief An EL individual: the set of connections it contains, as a bitset over a
+/// GenomeSpace, and the genetic operators of Algorithm 3 (initialisation, Figure 4.1's
+/// crossover, single-connection mutation, delete_alternate_ways).
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "sbcorla/evolve/genome_space.hpp"
+#include "sbcorla/util/random.hpp"
+
+namespace sbcorla {
+
+/// @brief A set of connection ids of one GenomeSpace.
+class Genome {
+ public:
+  Genome() = default;
+  explicit Genome(std::size_t connections) : words_((connections + 63) / 64, 0), size_(connections) {}
+
+  [[nodiscard]] std::size_t size() const { return size_; }
+  [[nodiscard]] bool has(std::uint32_t c) const { return (words_[c >> 6] >> (c & 63)) & 1u; }
+  void set(std::uint32_t c) { words_[c >> 6] |= std::uint64_t{1} << (c & 63); }
+  void reset(std::uint32_t c) { words_[c >> 6] &= ~(std::uint64_t{1} << (c & 63)); }
+  void assign(std::uint32_t c, bool on) { on ? set(c) : reset(c); }
+  void flip(std::uint32_t c) { words_[c >> 6] ^= std::uint64_t{1} << (c & 63); }
+  /// @brief Number of connections present (the individual's complexity as is).
+  [[nodiscard]] std::size_t count() const;
+  /// @brief The k-th present connection in id order (k < count()).
+  [[nodiscard]] std::uint32_t nth(std::size_t k) const;
+  /// @brief Present connection ids in ascending order.
+  [[nodiscard]] std::vector<std::uint32_t> ids() const;
+  /// @brief Calls f(id) for every present connection, ascending.
+  template <class F>
+  void forEach(F&& f) const {
+    for (std::size_t w = 0; w < words_.size(); ++w)
+      for (std::uint64_t bits = words_[w]; bits; bits &= bits - 1)
+        f(static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(__builtin_ctzll(bits))));
+  }
+  friend bool operator==(const Genome&, const Genome&) = default;
+
+ private:
+  std::vector<std::uint64_t> words_;
+  std::size_t size_ = 0;
+};
+
+/// @brief Algorithm 3, step 2: every local and goal connection present with probability
+/// `connectRate` (κ), every link with probability `csConnectRate` (ρ).
+Genome randomGenome(const GenomeSpace& space, double connectRate, double csConnectRate, Rng& rng);
+
+/// @brief Figure 4.1's crossover at connection `point` (S_i -> S_j) of `first`: the
+/// connection itself and every connection leaving S_j or a node downstream of S_j in
+/// `first` are exchanged between the two parents; connections elsewhere stay.
+/// Returns the children (first', second').
+std::pair<Genome, Genome> crossover(const GenomeSpace& space, const Genome& first, const Genome& second,
+                                    std::uint32_t point);
+
+/// @brief Crossover at a uniformly chosen connection of `first`; copies when it has none.
+std::pair<Genome, Genome> crossover(const GenomeSpace& space, const Genome& first, const Genome& second, Rng& rng);
+
+/// @brief Single-point mutation: adds or deletes one connection chosen uniformly among
+/// all possible ones. Returns its id.
+std::uint32_t mutate(const GenomeSpace& space, Genome& genome, Rng& rng);
+
+/// @brief delete_alternate_ways (Appendix A.3): wherever several present connections
+/// feed the same input of a node (or the same goal type), keeps one at random and
+/// deletes the others. Returns the number deleted.
+std::size_t deleteAlternateWays(const GenomeSpace& space, Genome& genome, Rng& rng);
+
+}  // namespace sbcorla

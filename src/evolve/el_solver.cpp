@@ -1,0 +1,249 @@
+#include "sbcorla/evolve/el_solver.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "sbcorla/evolve/fitness.hpp"
+#include "sbcorla/evolve/genome.hpp"
+#include "sbcorla/evolve/genome_space.hpp"
+#include "sbcorla/evolve/pruning.hpp"
+#include "sbcorla/evolve/selection.hpp"
+#include "sbcorla/util/random.hpp"
+
+namespace sbcorla {
+
+namespace {
+
+constexpr std::uint64_t kBreedStream = 0xB4EEDull << 40;
+constexpr std::uint64_t kPruneStream = 0xA17ull << 44;
+
+/// Runs f(index, worker) for index in [0, count) on `workers` threads; stops handing out
+/// work once `stop()` is true. Returns false when it stopped early.
+template <class F, class Stop>
+bool parallelFor(std::size_t count, std::size_t workers, F&& f, Stop&& stop) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> aborted{false};
+  std::exception_ptr error;
+  std::mutex errorMutex;
+  const auto work = [&](std::size_t worker) {
+    try {
+      for (std::size_t i; (i = next.fetch_add(1)) < count;) {
+        if (aborted.load() || stop()) {
+          aborted.store(true);
+          return;
+        }
+        f(i, worker);
+      }
+    } catch (...) {
+      const std::lock_guard lock(errorMutex);
+      if (!error) error = std::current_exception();
+      aborted.store(true);
+    }
+  };
+  {
+    std::vector<std::jthread> threads;
+    for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work, w);
+    work(0);
+  }
+  if (error) std::rethrow_exception(error);
+  return !aborted.load();
+}
+
+struct Evaluated {
+  PrunedSolution pruned;
+  FitnessValue fitness;
+};
+
+}  // namespace
+
+std::size_t schemaNodeCount(const Problem& problem) { return GenomeSpace(problem).schemaNodeCount(); }
+
+Problem withLimits(const Problem& problem, std::optional<int> maxSubteam, std::optional<int> maxHelp) {
+  Problem p = problem;
+  TeamLimits limits = p.team.limits();
+  if (maxSubteam) limits.maxSubteam = *maxSubteam;
+  if (maxHelp) limits.maxHelp = *maxHelp;
+  p.team.setLimits(limits);
+  return p;
+}
+
+ElSolver::ElSolver(ElParams params) : params_(params) { params_.validate(); }
+
+SolveResult ElSolver::solve(const Problem& input, const Termination& termination, const ProgressFn& progress) {
+  const ElParams& P = params_;
+  const Problem problem = withLimits(input, P.maxSubteam, P.maxHelp);
+  const std::size_t n = problem.team.robotCount();
+  const GenomeSpace space(problem);
+  const std::size_t workers = std::max<std::size_t>(
+      1, P.threads > 0 ? static_cast<std::size_t>(P.threads) : std::thread::hardware_concurrency());
+  std::vector<Pruner> pruners;
+  for (std::size_t w = 0; w < workers; ++w) pruners.emplace_back(space, problem.team.limits());
+  const auto warn = [&](const std::string& message) {
+    if (onWarning_) onWarning_(message);
+  };
+  for (const Sensor& s : problem.team.sensors())
+    if (s.cost > P.maxSensorCost)
+      warn(fmt::format("sensor '{}' costs {}, more than MAX_SENSOR_COST (-e {})", s.name, s.cost, P.maxSensorCost));
+
+  SolveResult result;
+  result.solution = {};
+  result.figures = computeFigures(problem, result.solution);
+  trace_.clear();
+  const Rng seedRng(P.seed);
+  Rng breed = seedRng.split(kBreedStream);
+  const auto pop = static_cast<std::size_t>(P.population);
+  std::vector<Genome> population(pop);
+  for (std::size_t i = 0; i < pop; ++i) {
+    Rng r = seedRng.split(i);
+    population[i] = randomGenome(space, P.connectRate, P.csConnectRate, r);
+  }
+
+  std::vector<Evaluated> evaluated(pop);
+  std::vector<double> fitnessValues(pop);
+  bool warnedCost = false, warnedComplexity = false, warnedTypes = false;
+  double bestFitnessSoFar = -1;
+  int sinceImprovement = 0;
+  bool haveSolution = false;
+  std::string stop = "generations";
+  StopReason stoppedBy = StopReason::Completed;
+  int generation = 0;
+
+  for (;; ++generation) {
+    if (const auto reason = termination.check(static_cast<std::uint64_t>(generation))) {
+      stoppedBy = *reason;
+      stop = "termination";
+      break;
+    }
+    const bool complete = parallelFor(
+        pop, workers,
+        [&](std::size_t i, std::size_t worker) {
+          if (P.deleteAlternateWays) {
+            Rng r = seedRng.split(kPruneStream + static_cast<std::uint64_t>(generation) * pop + i);
+            deleteAlternateWays(space, population[i], r);
+          }
+          Evaluated& e = evaluated[i];
+          e.pruned = pruners[worker].prune(population[i]);
+          e.fitness = fitness(P, {e.pruned.figures.cost, e.pruned.complexity(), e.pruned.fulfilledTypes,
+                                  e.pruned.figures.assigned.size(), n});
+        },
+        [&] { return termination.shouldStop(static_cast<std::uint64_t>(generation)); });
+    if (!complete) {
+      stoppedBy = termination.check(static_cast<std::uint64_t>(generation)).value_or(StopReason::Cancelled);
+      stop = "termination";
+      break;
+    }
+
+    // Fittest (first on ties) and best in the order of solutions (first on ties).
+    std::size_t fittest = 0, ordered = 0;
+    double sum = 0, maxCost = 0;
+    std::size_t maxComplexity = 0, maxTypes = 0;
+    for (std::size_t i = 0; i < pop; ++i) {
+      const Evaluated& e = evaluated[i];
+      fitnessValues[i] = e.fitness.value;
+      sum += e.fitness.value;
+      if (e.fitness.value > evaluated[fittest].fitness.value) fittest = i;
+      if (isBetter(e.pruned.figures, evaluated[ordered].pruned.figures)) ordered = i;
+      maxCost = std::max(maxCost, e.pruned.figures.cost);
+      maxComplexity = std::max(maxComplexity, e.pruned.complexity());
+      maxTypes = std::max(maxTypes, e.pruned.fulfilledTypes);
+    }
+    if (!warnedCost && maxCost > P.maxCost) {
+      warnedCost = true;
+      warn(fmt::format("generation {}: a pruned individual costs {}, more than MAX_COST (-d {}); its cost term is 0",
+                       generation, maxCost, P.maxCost));
+    }
+    if (!warnedComplexity && static_cast<double>(maxComplexity) > P.maxComplexity) {
+      warnedComplexity = true;
+      warn(fmt::format("generation {}: a pruned individual has {} edges, more than MAX_COMPLEXITY (-y {}); its "
+                       "complexity term is 0",
+                       generation, maxComplexity, P.maxComplexity));
+    }
+    if (!warnedTypes && static_cast<double>(maxTypes) > P.maxTypes) {
+      warnedTypes = true;
+      warn(fmt::format("generation {}: a pruned individual delivers {} required types, more than MAX_UTILITY (-t {}); "
+                       "its fulfilled-types term is 1",
+                       generation, maxTypes, P.maxTypes));
+    }
+
+    const double elapsed = termination.elapsed();
+    const Evaluated& best = evaluated[fittest];
+    trace_.push_back({generation, best.fitness.value, best.pruned.figures.cost, best.pruned.complexity(),
+                      best.pruned.figures.assigned.size(), best.pruned.fulfilledTypes,
+                      sum / static_cast<double>(pop), elapsed});
+    if (onGeneration_) onGeneration_(trace_.back());
+
+    const bool improvedFitness = best.fitness.value > bestFitnessSoFar + 1e-12;
+    if (improvedFitness) {
+      bestFitnessSoFar = best.fitness.value;
+      sinceImprovement = 0;
+      ++result.stats.improvements;
+    } else {
+      ++sinceImprovement;
+    }
+    const Evaluated& candidate = evaluated[ordered];
+    bool improvedSolution = false;
+    if (!candidate.pruned.figures.assigned.empty() &&
+        (!haveSolution || isBetter(candidate.pruned.figures, result.figures))) {
+      result.solution = candidate.pruned.solution;
+      result.figures = candidate.pruned.figures;
+      result.stats.bestSolutionSeconds = elapsed;
+      if (!haveSolution) result.stats.firstSolutionSeconds = elapsed;
+      haveSolution = true;
+      improvedSolution = true;
+    }
+    if (progress) progress({elapsed, static_cast<std::uint64_t>(generation), improvedSolution,
+                            haveSolution ? &result.figures : nullptr});
+
+    if (result.figures.complete) {
+      stop = "all robots served";
+      break;
+    }
+    if (sinceImprovement >= P.noImprovement) {
+      stop = "no improvement";
+      break;
+    }
+    if (generation >= P.generations) break;
+
+    // Breed the next generation from the un-pruned population.
+    const Selector everyone(fitnessValues, P.fitnessProportionate, P.tournamentRate);
+    const std::vector<std::size_t> pool = everyone.pick(static_cast<std::size_t>(P.selected), breed);
+    std::vector<double> poolFitness(pool.size());
+    for (std::size_t k = 0; k < pool.size(); ++k) poolFitness[k] = fitnessValues[pool[k]];
+    const Selector parents(poolFitness, P.fitnessProportionate, P.tournamentRate);
+    std::vector<Genome> next;
+    next.reserve(pop);
+    next.push_back(population[fittest]);
+    while (next.size() < pop) {
+      const Genome& a = population[pool[parents.pick(breed)]];
+      const Genome& b = population[pool[parents.pick(breed)]];
+      auto children = breed.chance(P.crossoverRate) ? crossover(space, a, b, breed) : std::pair{a, b};
+      for (Genome* child : {&children.first, &children.second}) {
+        if (next.size() == pop) break;
+        if (breed.chance(P.mutationRate)) mutate(space, *child, breed);
+        next.push_back(std::move(*child));
+      }
+    }
+    population = std::move(next);
+  }
+
+  result.status = haveSolution ? SolveStatus::Feasible : SolveStatus::Timeout;
+  result.stats.elapsedSeconds = termination.elapsed();
+  result.stats.iterations = static_cast<std::uint64_t>(trace_.size());
+  result.stats.stoppedBy = stoppedBy;
+  result.stats.extra = {{"generations", trace_.empty() ? 0 : trace_.back().generation},
+                        {"stop", stop},
+                        {"best_fitness", trace_.empty() ? 0.0 : bestFitnessSoFar},
+                        {"population", P.population},
+                        {"seed", P.seed},
+                        {"threads", workers},
+                        {"genome_nodes", space.nodeCount()},
+                        {"genome_connections", space.connectionCount()}};
+  return result;
+}
+
+}  // namespace sbcorla

@@ -1,0 +1,497 @@
+#include "sbcorla/evolve/pruning.hpp"
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "sbcorla/model/task.hpp"
+
+namespace sbcorla {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr RobotId kAny = kNoId - 1;                // a goal's `other` input: any robot but its own
+constexpr std::uint64_t kMaxEvaluations = 4'000'000;  // per individual; beyond it, nothing new is derivable
+constexpr std::uint32_t kMaxBuildSteps = 4'000;       // per goal type, bounds backtracking in build()
+
+/// An instance to derive: genome node, partner (kNoId when not relational), links allowed
+/// on any path below it.
+struct State {
+  std::uint32_t node;
+  RobotId partner;
+  std::uint8_t budget;
+};
+
+std::uint64_t partnerCode(RobotId p) { return p == kNoId ? 0xFFFFFFu : p; }
+std::uint64_t instanceKey(const State& s) { return (std::uint64_t{s.node} << 24) | partnerCode(s.partner); }
+std::uint64_t stateKey(const State& s) { return (instanceKey(s) << 8) | s.budget; }
+std::uint64_t demandKey(std::uint32_t consumer, std::size_t slot, std::uint8_t budget) {
+  return (std::uint64_t{consumer} << 16) | (std::uint64_t{static_cast<std::uint8_t>(slot)} << 8) | budget;
+}
+
+/// Items in progress that a derivation ran into (it was cut there to avoid deriving an
+/// item from itself). A result is valid wherever those items are in progress too, and
+/// everywhere when there are none. More than kMaxDeps makes it uncacheable.
+constexpr std::size_t kMaxDeps = 4;
+struct Deps {
+  std::array<std::uint64_t, kMaxDeps> items{};
+  std::uint8_t count = 0;
+  bool overflow = false;
+  void add(std::uint64_t item) {
+    for (std::uint8_t i = 0; i < count; ++i)
+      if (items[i] == item) return;
+    if (count == kMaxDeps) overflow = true;
+    else items[count++] = item;
+  }
+  void merge(const Deps& o) {
+    overflow = overflow || o.overflow;
+    for (std::uint8_t i = 0; i < o.count; ++i) add(o.items[i]);
+  }
+  void remove(std::uint64_t item) {
+    for (std::uint8_t i = 0; i < count; ++i)
+      if (items[i] == item) {
+        items[i] = items[--count];
+        return;
+      }
+  }
+};
+
+struct Eval {
+  double cost = 0;
+  Deps deps;
+};
+
+/// Open-addressing map from 64-bit keys to evaluations, cleared in O(1) by a stamp: the
+/// pruner's memo is rebuilt for every individual, so it must not allocate per entry.
+class FlatMemo {
+ public:
+  const Eval* find(std::uint64_t key) const {
+    if (slots_.empty()) return nullptr;
+    for (std::size_t i = hash(key) & mask_;; i = (i + 1) & mask_) {
+      const Slot& s = slots_[i];
+      if (s.stamp != stamp_) return nullptr;
+      if (s.key == key) return &s.value;
+    }
+  }
+  void put(std::uint64_t key, const Eval& value) {
+    if ((size_ + 1) * 2 > slots_.size()) grow();
+    for (std::size_t i = hash(key) & mask_;; i = (i + 1) & mask_) {
+      Slot& s = slots_[i];
+      if (s.stamp != stamp_) {
+        s = {key, stamp_, value};
+        ++size_;
+        return;
+      }
+      if (s.key == key) {
+        s.value = value;
+        return;
+      }
+    }
+  }
+  void clear() {
+    size_ = 0;
+    if (++stamp_ == 0) {  // wrapped: really clear
+      for (Slot& s : slots_) s.stamp = 0;
+      stamp_ = 1;
+    }
+  }
+
+ private:
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint32_t stamp = 0;
+    Eval value;
+  };
+  static std::size_t hash(std::uint64_t k) {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdull;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    const std::uint32_t oldStamp = stamp_;
+    slots_.assign(std::max<std::size_t>(1024, old.size() * 2), Slot{});
+    mask_ = slots_.size() - 1;
+    stamp_ = 1;
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.stamp == oldStamp) put(s.key, s.value);
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0, size_ = 0;
+  std::uint32_t stamp_ = 1;
+};
+
+struct Candidate {
+  std::uint32_t connection;
+  State state;
+  double cost;
+  bool exists;
+  std::uint32_t order;
+};
+
+}  // namespace
+
+struct Pruner::Impl {
+  const GenomeSpace& space;
+  const Team& team;
+  TeamLimits limits;
+  const Genome* genome = nullptr;
+
+  // Derivation costs, memoised; an item (robot, type, subject) is never derived from itself.
+  FlatMemo stateMemo, demandMemo;
+  std::vector<std::uint64_t> inProgress;  // items being derived (a short stack)
+  std::uint64_t evaluations = 0;
+  std::vector<std::vector<RobotId>> senders;  // robots with a present link into each robot
+
+  // The solution under construction and what rollback needs.
+  TeamSolution solution;
+  std::vector<std::uint64_t> keys;                   // instance key per solution node
+  std::vector<std::vector<RobotId>> upstream;        // robots feeding each solution node, sorted
+  std::unordered_map<std::uint64_t, std::uint32_t> instances;
+  std::unordered_set<std::uint64_t> building;        // instances on the build stack
+  std::vector<std::vector<RobotId>> receivers;       // MTH: robots each robot links to
+  std::vector<std::pair<RobotId, RobotId>> linkLog;  // receivers additions, for rollback
+  std::vector<std::vector<RobotId>> subteam;         // MSS: robots feeding each goal
+  RobotId current = kNoId;                           // robot whose goal is being served
+  std::uint32_t buildSteps = 0;
+
+  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l) {}
+
+  [[nodiscard]] RobotId robotOf(std::uint32_t node) const { return space.node(node).robot; }
+
+  // ---- candidates ------------------------------------------------------------------
+
+  /// Feeds of input `type` of `consumer` whose output is about `subject` (kAny: any robot
+  /// but the consumer's).
+  template <class F>
+  void forEachLocalFeed(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget, F&& f) const {
+    const RobotId r = robotOf(consumer);
+    const bool other = team.isOther(type);
+    for (std::uint32_t c : space.incoming(consumer)) {
+      const Connection& conn = space.connection(c);
+      if (conn.type != type || !genome->has(c)) continue;
+      if (!space.isRelational(conn.from)) {
+        f(c, State{conn.from, kNoId, budget});
+      } else if (other && subject != kAny) {
+        f(c, State{conn.from, subject, budget});
+      } else {
+        // The partner is free: a node whose output is its own robot's takes a robot that
+        // links to it; a goal asking for information about "another robot" likewise, or
+        // any robot when none links to it.
+        const auto& from = senders[r];
+        if (!from.empty() || !space.node(consumer).isGoal()) {
+          for (RobotId p : from) f(c, State{conn.from, p, budget});
+        } else {
+          for (RobotId p = 0; p < team.robotCount(); ++p)
+            if (p != r) f(c, State{conn.from, p, budget});
+        }
+      }
+    }
+  }
+
+  /// Links into the receive instance `s` that deliver the right subject (spec section 3,
+  /// link rule): a `self` receive type must carry information about the receiver, an
+  /// `other` one information about the receive node's partner.
+  template <class F>
+  void forEachLinkFeed(const State& s, F&& f) const {
+    const RobotId r = robotOf(s.node);
+    const SchemaId c = space.node(s.node).schema;
+    const Schema& schema = team.schema(c);
+    const bool sendOther = team.isOther(schema.send);
+    const auto below = static_cast<std::uint8_t>(s.budget - 1);
+    if (!team.isOther(schema.receive)) {
+      if (!sendOther) return;  // the sender's own information can never be the receiver's
+      for (std::uint32_t conn : space.incoming(s.node))
+        if (genome->has(conn)) f(conn, State{space.connection(conn).from, r, below});
+      return;
+    }
+    const RobotId p = s.partner;
+    if (!sendOther) {  // the sender's own information: only p can send it
+      const std::uint32_t send = space.find(p, c, Role::Send);
+      const std::uint32_t conn = send == kNoId ? kNoId : space.findConnection(send, s.node);
+      if (conn != kNoId && genome->has(conn)) f(conn, State{send, kNoId, below});
+      return;
+    }
+    for (std::uint32_t conn : space.incoming(s.node)) {
+      const std::uint32_t send = space.connection(conn).from;
+      if (genome->has(conn) && robotOf(send) != p) f(conn, State{send, p, below});
+    }
+  }
+
+  // ---- derivation costs ------------------------------------------------------------
+
+  /// The information a state produces: its robot, output type and subject; what a send
+  /// node transmits is a separate item from what its robot holds.
+  [[nodiscard]] std::uint64_t itemOf(const State& s) const {
+    const GenomeNode& g = space.node(s.node);
+    const Schema& schema = team.schema(g.schema);
+    const TypeId type = g.role == Role::Send ? schema.send : space.outputOf(s.node);
+    const RobotId subject = team.isOther(type) ? s.partner : g.robot;
+    const std::uint64_t n = team.robotCount();
+    const std::uint64_t types = team.infoTypes().size();
+    return (((std::uint64_t{g.robot} * types + type) * n + subject) << 1) | (g.role == Role::Send ? 1u : 0u);
+  }
+
+  [[nodiscard]] bool deriving(std::uint64_t item) const {
+    return std::find(inProgress.begin(), inProgress.end(), item) != inProgress.end();
+  }
+
+  [[nodiscard]] bool valid(const Eval& e) const {
+    if (e.deps.overflow) return false;
+    for (std::uint8_t i = 0; i < e.deps.count; ++i)
+      if (!deriving(e.deps.items[i])) return false;
+    return true;
+  }
+
+  template <class Compute>
+  Eval memoised(FlatMemo& memo, std::uint64_t key, Compute&& compute) {
+    if (const Eval* e = memo.find(key); e && valid(*e)) return *e;
+    if (++evaluations > kMaxEvaluations) {
+      Eval none{kInf, {}};
+      none.deps.overflow = true;
+      return none;
+    }
+    Eval result = compute();
+    if (!result.deps.overflow) memo.put(key, result);
+    return result;
+  }
+
+  static void takeMin(Eval& best, const Eval& e) {
+    best.cost = std::min(best.cost, e.cost);
+    best.deps.merge(e.deps);
+  }
+
+  Eval feeds(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget) {
+    Eval best{kInf, {}};
+    forEachLocalFeed(consumer, type, subject, budget, [&](std::uint32_t, const State& s) { takeMin(best, evalState(s)); });
+    return best;
+  }
+
+  /// Inputs about the consumer's own robot (and goal inputs) do not depend on the
+  /// consumer's partner: memoised per (consumer, input, budget).
+  Eval demand(std::uint32_t consumer, std::size_t slot, std::uint8_t budget) {
+    return memoised(demandMemo, demandKey(consumer, slot, budget), [&] {
+      const TypeId type = space.inputsOf(consumer)[slot];
+      const RobotId subject = team.isOther(type) ? kAny : robotOf(consumer);
+      return feeds(consumer, type, subject, budget);
+    });
+  }
+
+  Eval evalState(const State& s) {
+    const std::uint64_t item = itemOf(s);
+    if (deriving(item)) {
+      Eval cut{kInf, {}};
+      cut.deps.add(item);
+      return cut;
+    }
+    return memoised(stateMemo, stateKey(s), [&] {
+      inProgress.push_back(item);
+      Eval total{space.standaloneCost(s.node), {}};
+      const auto add = [&](const Eval& e) {
+        total.cost += e.cost;
+        total.deps.merge(e.deps);
+      };
+      if (space.node(s.node).role == Role::Receive) {
+        if (s.budget == 0) {
+          total.cost = kInf;
+        } else {
+          Eval best{kInf, {}};
+          forEachLinkFeed(s, [&](std::uint32_t, const State& from) { takeMin(best, evalState(from)); });
+          add(best);
+        }
+      } else {
+        const auto inputs = space.inputsOf(s.node);
+        for (std::size_t slot = 0; slot < inputs.size() && total.cost < kInf; ++slot)
+          add(team.isOther(inputs[slot]) ? feeds(s.node, inputs[slot], s.partner, s.budget)
+                                         : demand(s.node, slot, s.budget));
+      }
+      inProgress.pop_back();
+      total.deps.remove(item);
+      return total;
+    });
+  }
+
+  // ---- building the solution -------------------------------------------------------
+
+  struct Checkpoint {
+    std::size_t nodes, edges, links;
+    std::vector<RobotId> subteam;
+  };
+
+  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), linkLog.size(), subteam[current]}; }
+
+  void rollback(const Checkpoint& cp) {
+    for (std::size_t i = cp.nodes; i < keys.size(); ++i) instances.erase(keys[i]);
+    solution.nodes.resize(cp.nodes);
+    keys.resize(cp.nodes);
+    upstream.resize(cp.nodes);
+    solution.edges.resize(cp.edges);
+    while (linkLog.size() > cp.links) {
+      auto& to = receivers[linkLog.back().first];
+      to.erase(std::find(to.begin(), to.end(), linkLog.back().second));
+      linkLog.pop_back();
+    }
+    subteam[current] = cp.subteam;
+  }
+
+  bool joinSubteam(const std::vector<RobotId>& robots) {
+    std::vector<RobotId> merged;
+    std::set_union(subteam[current].begin(), subteam[current].end(), robots.begin(), robots.end(),
+                   std::back_inserter(merged));
+    if (merged.size() > static_cast<std::size_t>(limits.maxSubteam)) return false;
+    subteam[current] = std::move(merged);
+    return true;
+  }
+
+  bool allowLink(RobotId from, RobotId to) {
+    auto& list = receivers[from];
+    if (std::find(list.begin(), list.end(), to) != list.end()) return true;
+    if (list.size() >= static_cast<std::size_t>(limits.maxHelp)) return false;
+    list.push_back(to);
+    linkLog.emplace_back(from, to);
+    return true;
+  }
+
+  /// Ranks feeds: existing instances first (they cost nothing more), then by derivation
+  /// cost, then in connection order.
+  template <class ForEach>
+  std::vector<Candidate> rank(ForEach&& forEach) {
+    std::vector<Candidate> out;
+    forEach([&](std::uint32_t conn, const State& s) {
+      const bool exists = instances.count(instanceKey(s)) != 0;
+      const double cost = exists ? 0.0 : evalState(s).cost;
+      if (exists || cost < kInf) out.push_back({conn, s, cost, exists, static_cast<std::uint32_t>(out.size())});
+    });
+    std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+      if (a.exists != b.exists) return a.exists;
+      if (a.cost != b.cost) return a.cost < b.cost;
+      return a.order < b.order;
+    });
+    return out;
+  }
+
+  /// Creates (or reuses) the instance of `s` with all its inputs fed; on failure the
+  /// caller rolls back to its checkpoint.
+  std::optional<std::uint32_t> build(const State& s) {
+    if (++buildSteps > kMaxBuildSteps) return std::nullopt;
+    const std::uint64_t key = instanceKey(s);
+    if (const auto it = instances.find(key); it != instances.end()) {
+      if (!joinSubteam(upstream[it->second])) return std::nullopt;
+      return it->second;
+    }
+    if (!building.insert(key).second) return std::nullopt;  // would close a cycle
+    const GenomeNode& g = space.node(s.node);
+    std::vector<std::pair<std::uint32_t, TypeId>> fed;  // (instance, type) per input
+    bool ok = true;
+    const auto feedFrom = [&](std::vector<Candidate> candidates, TypeId type, bool link) {
+      for (const Candidate& c : candidates) {
+        const Checkpoint cp = mark();
+        const auto inst = build(c.state);
+        if (inst && (!link || allowLink(robotOf(c.state.node), g.robot))) {
+          fed.emplace_back(*inst, type);
+          return true;
+        }
+        rollback(cp);
+      }
+      return false;
+    };
+    if (g.role == Role::Receive) {
+      ok = s.budget > 0 &&
+           feedFrom(rank([&](auto&& f) { forEachLinkFeed(s, f); }), team.schema(g.schema).send, true);
+    } else {
+      const auto inputs = space.inputsOf(s.node);
+      for (std::size_t slot = 0; slot < inputs.size() && ok; ++slot) {
+        const TypeId type = inputs[slot];
+        const RobotId subject = team.isOther(type) ? s.partner : g.robot;
+        ok = feedFrom(rank([&](auto&& f) { forEachLocalFeed(s.node, type, subject, s.budget, f); }), type, false);
+      }
+    }
+    building.erase(key);
+    if (!ok) return std::nullopt;
+
+    const auto index = solution.add({g.robot, g.schema, g.role, space.isRelational(s.node) ? s.partner : kNoId});
+    keys.push_back(key);
+    instances.emplace(key, index);
+    std::vector<RobotId> up{g.robot};
+    for (const auto& [inst, type] : fed) {
+      std::vector<RobotId> merged;
+      std::set_union(up.begin(), up.end(), upstream[inst].begin(), upstream[inst].end(), std::back_inserter(merged));
+      up = std::move(merged);
+      solution.connect(NodeRef::instance(inst), NodeRef::instance(index), type);
+    }
+    upstream.push_back(std::move(up));
+    if (!joinSubteam(upstream.back())) return std::nullopt;
+    return index;
+  }
+
+  PrunedSolution run(const Genome& g) {
+    genome = &g;
+    const std::size_t n = team.robotCount();
+    stateMemo.clear();
+    demandMemo.clear();
+    evaluations = 0;
+    inProgress.clear();
+    senders.assign(n, {});
+    for (std::uint32_t c = space.linkBegin(); c < space.connectionCount(); ++c)
+      if (g.has(c)) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
+    for (auto& list : senders) list.erase(std::unique(list.begin(), list.end()), list.end());  // links run by sender
+
+    solution = {};
+    keys.clear();
+    upstream.clear();
+    instances.clear();
+    building.clear();
+    receivers.assign(n, {});
+    subteam.assign(n, {});
+    linkLog.clear();
+
+    const auto& required = space.problem().task.required;
+    std::vector<char> served(n * required.size(), 0);
+    PrunedSolution out;
+    const int passes = limits.maxSubteam > 1 ? 2 : 1;
+    for (int pass = 0; pass < passes; ++pass) {
+      const auto budget = static_cast<std::uint8_t>(pass == 0 ? 0 : std::min(limits.maxSubteam - 1, 255));
+      for (RobotId r = 0; r < n; ++r) {
+        current = r;
+        const std::uint32_t goal = space.goalNode(r);
+        for (std::size_t slot = 0; slot < required.size(); ++slot) {
+          if (served[r * required.size() + slot]) continue;
+          const TypeId type = required[slot];
+          const RobotId subject = team.isOther(type) ? kAny : r;
+          for (const Candidate& c : rank([&](auto&& f) { forEachLocalFeed(goal, type, subject, budget, f); })) {
+            const Checkpoint cp = mark();
+            buildSteps = 0;
+            if (const auto inst = build(c.state)) {
+              solution.connect(NodeRef::instance(*inst), NodeRef::goal(r), type);
+              served[r * required.size() + slot] = 1;
+              ++out.fulfilledTypes;
+              break;
+            }
+            rollback(cp);
+          }
+        }
+      }
+    }
+    out.solution = std::move(solution);
+    solution = {};
+    out.figures = computeFigures(space.problem(), out.solution);
+    return out;
+  }
+};
+
+Pruner::Pruner(const GenomeSpace& space, TeamLimits limits) : impl_(std::make_unique<Impl>(space, limits)) {}
+Pruner::~Pruner() = default;
+Pruner::Pruner(Pruner&&) noexcept = default;
+Pruner& Pruner::operator=(Pruner&&) noexcept = default;
+
+PrunedSolution Pruner::prune(const Genome& genome) { return impl_->run(genome); }
+
+}  // namespace sbcorla
