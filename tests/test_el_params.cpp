@@ -15,6 +15,10 @@ TEST(ElParams, DefaultsAreTableA3AndValid) {
   EXPECT_EQ(p.population, 500);
   EXPECT_EQ(p.generations, 100);
   EXPECT_EQ(p.noImprovement, 20);
+  EXPECT_EQ(p.selectedCount(), 200);  // Table 4.1: 200 of 500
+  ElParams small;
+  small.population = 100;
+  EXPECT_EQ(small.selectedCount(), 40);
   EXPECT_DOUBLE_EQ(p.connectRate, 0.8);
   EXPECT_DOUBLE_EQ(p.csConnectRate, 0.8);
   EXPECT_DOUBLE_EQ(p.crossoverRate, 0.6);
@@ -61,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"NaNConnectRate", [](ElParams& p) { p.connectRate = std::nan(""); },
             "intra-robot connection rate (-k) must be in [0, 1], got nan"},
         Bad{"TinyPopulation", [](ElParams& p) { p.population = 1; }, "population (-p) must be >= 2, got 1"},
-        Bad{"SelectedAbovePopulation", [](ElParams& p) { p.population = 50; },
+        Bad{"SelectedAbovePopulation", [](ElParams& p) { p.population = 50; p.selected = 200; },
             "individuals selected for reproduction (200) must not exceed the population (-p 50)"},
         Bad{"ZeroGenerations", [](ElParams& p) { p.generations = 0; }, "generations (-g) must be >= 1, got 0"},
         Bad{"NegativeWeight", [](ElParams& p) { p.weightCost = -1; }, "cost weight (-c) must be >= 0, got -1"},

@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "el_options.hpp"
+#include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/dot_export.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -34,15 +36,30 @@ struct SolveOptionsCli {
   std::optional<std::uint64_t> trials, seed;
   std::optional<int> maxLocalNodes;
   bool progress = false;
+  ElOptions el;
 };
 
 std::string figuresLine(const Team& team, const SolutionFigures& f) {
-  return fmt::format("{} of {} robots assigned, cost {}, success probability {:.6g}", f.assigned.size(),
+  return fmt::format("{} of {} robots assigned, cost {:.10g}, success probability {:.6g}", f.assigned.size(),
                      team.robotCount(), f.cost, f.successProbability);
 }
 
 int runSolve(const SolveOptionsCli& o) {
-  const Problem p = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
+  const Problem input = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
+  if (o.el.needSumSchema) {
+    fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
+               input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
+    return kOk;
+  }
+  if (CLI::Option* given = firstElOptionGiven(o.el); given && o.algo != "el") {
+    fmt::print(stderr, "error: {} applies to --algo el only (got --algo {})\n", given->get_name(), o.algo);
+    return kBadInput;
+  }
+  if (o.out.empty()) {
+    fmt::print(stderr, "error: --out is required\n");
+    return kBadInput;
+  }
+  const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   nlohmann::json params = nlohmann::json::object();
   const SolverEntry* entry = nullptr;
   for (const auto& e : solverRegistry())
@@ -59,6 +76,10 @@ int runSolve(const SolveOptionsCli& o) {
   if (o.trials && accepts("trials")) params["trials"] = *o.trials;
   if (o.seed && accepts("seed")) params["seed"] = *o.seed;
   if (o.maxLocalNodes && accepts("max_local_nodes")) params["max_local_nodes"] = *o.maxLocalNodes;
+  if (o.algo == "el") {
+    params = toJson(o.el.params);
+    if (o.seed) params["seed"] = *o.seed;
+  }
   std::unique_ptr<Solver> solver;
   try {
     solver = makeSolver(o.algo, params);
@@ -71,7 +92,8 @@ int runSolve(const SolveOptionsCli& o) {
   std::signal(SIGINT, onInterrupt);
   const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
   ProgressFn progress;
-  if (showProgress)
+  attachElReporting(*solver, p.team, showProgress);
+  if (showProgress && o.algo != "el")
     progress = [&](const ProgressEvent& e) {
       fmt::print(stderr, "[{:8.2f} s] {} orderings, best: {}\n", e.elapsedSeconds, e.iterations,
                  e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
@@ -89,11 +111,17 @@ int runSolve(const SolveOptionsCli& o) {
   stats["status"] = std::string(statusName(result.status));
   writeSolutionFile(o.out, p, result.solution, o.algo, stats);
   fmt::print("{}: {}, {}\n", o.algo, statusName(result.status), figuresLine(p.team, result.figures));
-  fmt::print("first solution {}, {} orderings in {:.3f} s ({}), {} potential solutions\n",
-             result.stats.firstSolutionSeconds >= 0 ? fmt::format("{:.4f} s", result.stats.firstSolutionSeconds)
-                                                    : std::string("none"),
-             result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),
-             result.stats.extra.value("potential_solutions", 0));
+  const std::string first = result.stats.firstSolutionSeconds >= 0
+                                ? fmt::format("{:.4f} s", result.stats.firstSolutionSeconds)
+                                : std::string("none");
+  if (o.algo == "el")
+    fmt::print("first solution {}, {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}\n", first,
+               result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
+               result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0));
+  else
+    fmt::print("first solution {}, {} orderings in {:.3f} s ({}), {} potential solutions\n", first,
+               result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),
+               result.stats.extra.value("potential_solutions", 0));
   std::fflush(stdout);
   if (!o.dot.empty()) {
     writeFileAtomically(o.dot, solutionToDot(p, result.solution));
@@ -114,15 +142,16 @@ Command addSolveCommand(CLI::App& root) {
   std::string algos;
   for (const auto& e : solverRegistry()) algos += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
   app->add_option("--algo", o->algo, "Search algorithm:" + algos)->capture_default_str();
-  app->add_option("--out", o->out, "Solution JSON to write")->required();
+  app->add_option("--out", o->out, "Solution JSON to write");
   app->add_option("--dot", o->dot, "Also draw the solution (DOT, and SVG beside it when graphviz is installed)");
   app->add_option("--time-limit", o->timeLimit, "Seconds; the best solution so far is returned when it runs out")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app->add_option("--trials", o->trials, "Orderings to evaluate (CA: default all n!; RA: default 10000)");
-  app->add_option("--seed", o->seed, "Random seed (RA; default 1)");
+  app->add_option("--seed", o->seed, "Random seed (RA, EL; default 1)");
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
+  addElOptions(app, o->el);
   app->footer("Ctrl-C stops the search and writes the best solution found so far. A search that finds none "
               "writes the empty solution and exits 0.");
   return {app, [o] { return runSolve(*o); }};

@@ -21,5 +21,6 @@ Command addGenerateCommand(CLI::App& root);
 Command addPotentialCommand(CLI::App& root);
 Command addSolveCommand(CLI::App& root);
 Command addChunksCommand(CLI::App& root);
+Command addLearnCommand(CLI::App& root);
 
 }  // namespace sbcorla::cli

@@ -32,7 +32,7 @@ void atLeast(const char* what, long long v, long long min) {
 
 void ElParams::validate() const {
   atLeast("population (-p)", population, 2);
-  atLeast("individuals selected for reproduction", selected, 2);
+  if (selected != 0) atLeast("individuals selected for reproduction (--selected, 0 for 2/5 of -p)", selected, 2);
   if (selected > population)
     throw std::invalid_argument(
         fmt::format("individuals selected for reproduction ({}) must not exceed the population (-p {})", selected,

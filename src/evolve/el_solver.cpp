@@ -175,7 +175,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     trace_.push_back({generation, best.fitness.value, best.pruned.figures.cost, best.pruned.complexity(),
                       best.pruned.figures.assigned.size(), best.pruned.fulfilledTypes,
                       sum / static_cast<double>(pop), elapsed});
-    if (onGeneration_) onGeneration_(trace_.back());
+    if (onGeneration_) onGeneration_(trace_.back(), best.pruned.solution);
 
     const bool improvedFitness = best.fitness.value > bestFitnessSoFar + 1e-12;
     if (improvedFitness) {
@@ -211,7 +211,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
 
     // Breed the next generation from the un-pruned population.
     const Selector everyone(fitnessValues, P.fitnessProportionate, P.tournamentRate);
-    const std::vector<std::size_t> pool = everyone.pick(static_cast<std::size_t>(P.selected), breed);
+    const std::vector<std::size_t> pool = everyone.pick(static_cast<std::size_t>(P.selectedCount()), breed);
     std::vector<double> poolFitness(pool.size());
     for (std::size_t k = 0; k < pool.size(); ++k) poolFitness[k] = fitnessValues[pool[k]];
     const Selector parents(poolFitness, P.fitnessProportionate, P.tournamentRate);

@@ -3,6 +3,7 @@
 /// @brief Parameters of EL, the evolutionary search (Algorithm 3), with the defaults of the
 /// dissertation's Table A.3; each field names its command-line tag.
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -15,7 +16,9 @@ namespace sbcorla {
 /// @brief EL parameters. Defaults are Table A.3's (Table 4.1 for the number selected).
 struct ElParams {
   int population = 500;           ///< -p POPULATION
-  int selected = 200;             ///< ξ: individuals selected for reproduction (Table 4.1)
+  /// ξ: individuals selected for reproduction. 0 (the default) means 2/5 of the population,
+  /// Table 4.1's 200 of 500, so that -p alone keeps the table's proportion.
+  int selected = 0;
   int generations = 100;          ///< -g MAX_GENERATION
   int noImprovement = 20;         ///< -j MAX_NO_IMPROVEMENT
   double connectRate = 0.8;       ///< -k CONNECT_RATE, κ: intra-robot connection rate
@@ -41,6 +44,9 @@ struct ElParams {
   /// @brief Throws std::invalid_argument naming the parameter, its range and the value
   /// ("mutation rate (-m) must be in [0, 1], got 1.3").
   void validate() const;
+
+  /// @brief ξ as used: `selected`, or 2/5 of the population (at least 2) when it is 0.
+  [[nodiscard]] int selectedCount() const { return selected > 0 ? selected : std::max(2, population * 2 / 5); }
 };
 
 /// @brief The JSON keys of ElParams (`population`, `mutation_rate`, ...), in Table A.3 order.

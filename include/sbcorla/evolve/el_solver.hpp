@@ -46,8 +46,10 @@ class ElSolver final : public Solver {
   [[nodiscard]] std::string_view name() const override { return "el"; }
   [[nodiscard]] const ElParams& params() const { return params_; }
 
-  /// @brief Called after every generation (including the initial population).
-  void onGeneration(std::function<void(const ElGeneration&)> f) { onGeneration_ = std::move(f); }
+  /// @brief Called after every generation (including the initial population) with its
+  /// trace row and the fittest pruned individual's solution.
+  using GenerationFn = std::function<void(const ElGeneration&, const TeamSolution&)>;
+  void onGeneration(GenerationFn f) { onGeneration_ = std::move(f); }
   /// @brief Receives warnings: a normalising maximum (-d, -y, -t) exceeded, once each per
   /// run, with the largest value seen in that generation; a sensor dearer than -e.
   void onWarning(std::function<void(const std::string&)> f) { onWarning_ = std::move(f); }
@@ -59,7 +61,7 @@ class ElSolver final : public Solver {
 
  private:
   ElParams params_;
-  std::function<void(const ElGeneration&)> onGeneration_;
+  GenerationFn onGeneration_;
   std::function<void(const std::string&)> onWarning_;
   std::vector<ElGeneration> trace_;
 };

@@ -1,0 +1,119 @@
+// sbcorla learn: EL, then harvesting of first-level chunks into the SCS repository.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "el_options.hpp"
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/registry.hpp"
+#include "sbcorla/util/atomic_file.hpp"
+
+namespace sbcorla::cli {
+
+namespace {
+
+std::atomic<bool> gCancel{false};
+extern "C" void onLearnInterrupt(int) { gCancel.store(true); }
+
+struct LearnOptions {
+  std::string team, task, repo = "scs.db", trace, out;
+  std::optional<double> timeLimit;
+  std::optional<std::uint64_t> seed;
+  bool progress = false;
+  ElOptions el;
+};
+
+std::string traceCsv(const std::vector<ElGeneration>& trace) {
+  std::string csv = "generation,best_fitness,cost,complexity,assigned,fulfilled_types,elapsed_s,mean_fitness\n";
+  for (const ElGeneration& g : trace)
+    csv += fmt::format("{},{:.6f},{:.10g},{},{},{},{:.4f},{:.6f}\n", g.generation, g.bestFitness, g.cost, g.complexity,
+                       g.assigned, g.fulfilledTypes, g.elapsedSeconds, g.meanFitness);
+  return csv;
+}
+
+int runLearn(const LearnOptions& o) {
+  const Problem input = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
+  if (o.el.needSumSchema) {
+    fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
+               input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
+    return kOk;
+  }
+  const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
+  nlohmann::json params = toJson(o.el.params);
+  if (o.seed) params["seed"] = *o.seed;
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = makeSolver("el", params);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  }
+  attachElReporting(*solver, p.team, o.progress || ::isatty(STDERR_FILENO));
+  Termination termination;
+  if (o.timeLimit) termination.timeLimit(*o.timeLimit);
+  termination.cancelOn(&gCancel);
+  std::signal(SIGINT, onLearnInterrupt);
+  const SolveResult result = solver->solve(p, termination);
+  std::signal(SIGINT, SIG_DFL);
+
+  const ValidationReport check = validate(p, result.solution);
+  if (!check.valid()) {
+    fmt::print(stderr, "error: internal: EL produced an invalid solution ({})\n", check.violations.front().message);
+    return kFailure;
+  }
+  const auto& el = dynamic_cast<const ElSolver&>(*solver);
+  if (!o.trace.empty()) writeFileAtomically(o.trace, traceCsv(el.trace()));
+  nlohmann::json stats = result.stats.toJson();
+  stats["status"] = std::string(statusName(result.status));
+  if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, "el", stats);
+  fmt::print("el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution: {} of {} robots "
+             "assigned, cost {:.10g}\n",
+             result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
+             result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
+             result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
+
+  const auto chunks = harvestChunks(p, result.solution);
+  ChunkRepository repo(o.repo);
+  const auto stored = repo.store(chunks);
+  fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), stored.added,
+             stored.present, o.repo, repo.size());
+  return kOk;
+}
+
+}  // namespace
+
+Command addLearnCommand(CLI::App& root) {
+  auto o = std::make_shared<LearnOptions>();
+  CLI::App* app = root.add_subcommand(
+      "learn", "Offline learning: run EL, then harvest the first-level chunks of its best solution into the repository.");
+  app->add_option("--team", o->team, "Team YAML file (or team + task)")->required()->check(CLI::ExistingFile);
+  app->add_option("--task", o->task, "Task YAML file")->check(CLI::ExistingFile);
+  app->add_option("--repo", o->repo, "SCS repository (SQLite file, created when missing)")->capture_default_str();
+  app->add_option("--trace", o->trace,
+                  "Write one CSV row per generation: generation, best fitness, its cost, complexity, assigned "
+                  "robots, fulfilled types, elapsed seconds, mean fitness");
+  app->add_option("--out", o->out, "Also write the best solution (JSON, spec section 4)");
+  app->add_option("--time-limit", o->timeLimit, "Seconds (default: none); the best so far is used when it runs out")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--seed", o->seed, "Random seed (default 1)");
+  app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
+  addElOptions(app, o->el);
+  app->footer("Ctrl-C stops EL and harvests the best solution found so far.");
+  return {app, [o] { return runLearn(*o); }};
+}
+
+}  // namespace sbcorla::cli
