@@ -163,7 +163,70 @@ struct Pruner::Impl {
   RobotId current = kNoId;                           // robot whose goal is being served
   std::uint32_t buildSteps = 0;
 
-  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l) {}
+  // Cheapest derivation of each node with every connection present and subjects ignored,
+  // per link budget: a lower bound for any individual, used to skip feeds that cannot win.
+  std::vector<std::vector<double>> bound;  // [budget][node]
+  std::vector<std::pair<double, State>> scratch;  // candidate stack shared by nested calls
+
+  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l) { computeBounds(); }
+
+  void computeBounds() {
+    const int budgets = std::clamp(limits.maxSubteam, 1, 256);
+    bound.assign(static_cast<std::size_t>(budgets), std::vector<double>(space.nodeCount(), kInf));
+    for (int b = 0; b < budgets; ++b) {
+      auto& lb = bound[static_cast<std::size_t>(b)];
+      for (bool changed = true; changed;) {  // costs are >= 0: converges
+        changed = false;
+        for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
+          double total = space.standaloneCost(node);
+          if (space.node(node).role == Role::Receive) {
+            double best = kInf;
+            if (b > 0)
+              for (std::uint32_t c : space.incoming(node))
+                best = std::min(best, bound[static_cast<std::size_t>(b - 1)][space.connection(c).from]);
+            total += best;
+          } else {
+            const auto in = space.incoming(node);
+            for (TypeId type : space.inputsOf(node)) {
+              double best = kInf;
+              for (std::uint32_t c : in)
+                if (space.connection(c).type == type) best = std::min(best, lb[space.connection(c).from]);
+              total += best;
+            }
+          }
+          if (total < lb[node]) {
+            lb[node] = total;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] double lowerBound(const State& s) const {
+    return bound[std::min<std::size_t>(s.budget, bound.size() - 1)][s.node];
+  }
+
+  /// The cheapest of the candidates `forEach` offers, visited by ascending lower bound and
+  /// stopping at the first whose bound cannot beat the best found.
+  template <class ForEach>
+  Eval cheapest(ForEach&& forEach) {
+    const std::size_t base = scratch.size();
+    forEach([&](std::uint32_t, const State& st) {
+      const double lb = lowerBound(st);
+      if (lb < kInf) scratch.emplace_back(lb, st);
+    });
+    std::stable_sort(scratch.begin() + static_cast<std::ptrdiff_t>(base), scratch.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    Eval best{kInf, {}};
+    for (std::size_t i = base; i < scratch.size(); ++i) {
+      if (scratch[i].first >= best.cost) break;
+      const State st = scratch[i].second;  // evalState may grow (reallocate) the stack
+      takeMin(best, evalState(st));
+    }
+    scratch.resize(base);
+    return best;
+  }
 
   [[nodiscard]] RobotId robotOf(std::uint32_t node) const { return space.node(node).robot; }
 
@@ -270,9 +333,7 @@ struct Pruner::Impl {
   }
 
   Eval feeds(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget) {
-    Eval best{kInf, {}};
-    forEachLocalFeed(consumer, type, subject, budget, [&](std::uint32_t, const State& s) { takeMin(best, evalState(s)); });
-    return best;
+    return cheapest([&](auto&& f) { forEachLocalFeed(consumer, type, subject, budget, f); });
   }
 
   /// Inputs about the consumer's own robot (and goal inputs) do not depend on the
@@ -303,9 +364,7 @@ struct Pruner::Impl {
         if (s.budget == 0) {
           total.cost = kInf;
         } else {
-          Eval best{kInf, {}};
-          forEachLinkFeed(s, [&](std::uint32_t, const State& from) { takeMin(best, evalState(from)); });
-          add(best);
+          add(cheapest([&](auto&& f) { forEachLinkFeed(s, f); }));
         }
       } else {
         const auto inputs = space.inputsOf(s.node);
@@ -439,6 +498,7 @@ struct Pruner::Impl {
     demandMemo.clear();
     evaluations = 0;
     inProgress.clear();
+    scratch.clear();
     senders.assign(n, {});
     for (std::uint32_t c = space.linkBegin(); c < space.connectionCount(); ++c)
       if (g.has(c)) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
