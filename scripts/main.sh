@@ -28,10 +28,21 @@ done
 "$sb" check --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --solution out/app-A-15/ca.json | head -1
 
 echo
-echo "== 4. A broken solution is rejected with every rule it breaks =="
+echo "== 4. EL learns on application A with 15 robots; its chunks go into out/scs.db =="
+"$sb" learn --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --repo out/scs.db \
+            --trace out/app-A-15/el_trace.csv --out out/app-A-15/el.json --seed 1 --time-limit 60
+"$sb" check --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --solution out/app-A-15/el.json | head -1
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  /usr/bin/python3 scripts/plot_el.py trace out/app-A-15/el_trace.csv out/app-A-15/el_trace.png "EL, application A, 15 robots"
+  echo "trace plotted: out/app-A-15/el_trace.png"
+fi
+"$sb" chunks list --repo out/scs.db | tail -3
+
+echo
+echo "== 5. A broken solution is rejected with every rule it breaks =="
 if [ -f ../shared/conformance/cases/invalid_subject_laundering.json ]; then
   "$sb" check --team ../shared/conformance/team.yaml --task ../shared/conformance/task.yaml \
               --solution ../shared/conformance/cases/invalid_subject_laundering.json || true
 fi
 echo
-echo "Outputs are in out/ (team and task files, out/dissertation.dot and .svg)."
+echo "Outputs are in out/ (team and task files, solutions, out/dissertation.dot and .svg, EL's trace)."

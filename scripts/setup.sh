@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev                   # tests and benchmarks
   clang libclang-rt-14-dev                  # libFuzzer targets
   graphviz                                  # SVG drawings of solutions
+  python3-matplotlib                        # plots of benchmarks and EL traces (Debian python3)
 )
 missing=()
 for p in "${packages[@]}"; do

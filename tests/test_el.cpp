@@ -173,6 +173,13 @@ TEST(ElSolver, ReachesCompleteSolutionsOnTheDissertationExampleAndOnAWithFiveRob
     EXPECT_TRUE(validate(p, r.result.solution).valid());
     EXPECT_GE(r.result.figures.cost, 17.0 - 1e-9);  // the optimum (brute force, examples/dissertation)
     EXPECT_EQ(r.result.stats.extra["stop"], "all robots served");
+    ElParams keepGoing;
+    keepGoing.stopWhenComplete = false;
+    keepGoing.noImprovement = 5;
+    const ElRun k = run(p, keepGoing);
+    EXPECT_TRUE(k.result.figures.complete);
+    EXPECT_GT(k.trace.size(), r.trace.size());
+    EXPECT_FALSE(isBetter(r.result.figures, k.result.figures));  // more generations never hurt the answer
   }
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const Problem p = generateApplication(Application::A, 5, seed);

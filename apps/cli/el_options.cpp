@@ -48,6 +48,11 @@ void addElOptions(CLI::App* app, ElOptions& o) {
                                    "every node and delete the others (Appendix A.3)")
                          ->group(g);
   o.elOnly.push_back(del);
+  CLI::Option* keep = app->add_flag_function(
+                             "--keep-going", [&p](std::int64_t) { p.stopWhenComplete = false; },
+                             "keep evolving after a generation serves every robot (until -g, -j or the time limit)")
+                          ->group(g);
+  o.elOnly.push_back(keep);
   add("--threads", p.threads, "evaluation threads (0: all cores); results do not depend on it");
   CLI::Option* f = app->add_flag("-f,--need-sum-schema", o.needSumSchema,
                                  "NEED_SUM_SCHEMA: print the number of schema instances of the EL graph "

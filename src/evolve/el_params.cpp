@@ -96,6 +96,7 @@ const std::vector<Field>& fields() {
       {"max_subteam", Field::OptInt, nullptr, nullptr, nullptr, &ElParams::maxSubteam},
       {"max_help", Field::OptInt, nullptr, nullptr, nullptr, &ElParams::maxHelp},
       {"delete_alternate_ways", Field::Bool, nullptr, nullptr, &ElParams::deleteAlternateWays},
+      {"stop_when_complete", Field::Bool, nullptr, nullptr, &ElParams::stopWhenComplete},
       {"seed", Field::Seed},
       {"threads", Field::Int, &ElParams::threads},
   };

@@ -199,7 +199,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     if (progress) progress({elapsed, static_cast<std::uint64_t>(generation), improvedSolution,
                             haveSolution ? &result.figures : nullptr});
 
-    if (result.figures.complete) {
+    if (P.stopWhenComplete && result.figures.complete) {
       stop = "all robots served";
       break;
     }

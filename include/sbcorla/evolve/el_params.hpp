@@ -38,6 +38,9 @@ struct ElParams {
   std::optional<int> maxSubteam;  ///< -a MSS (default: the team's limits)
   std::optional<int> maxHelp;     ///< -b MTH (default: the team's limits)
   bool deleteAlternateWays = false;  ///< delete_alternate_ways (Appendix A.3)
+  /// Stop as soon as a pruned individual serves every robot (Algorithm 3). False keeps
+  /// evolving to -g/-j/time limit, for cheaper complete solutions or benchmarking.
+  bool stopWhenComplete = true;
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores; results do not depend on it
 
