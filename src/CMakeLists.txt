@@ -30,6 +30,9 @@ add_library(sbcorla
   chunks/harvest.cpp
   chunks/chunk_json.cpp
   chunks/repository.cpp
+  chunks/chunk_library.cpp
+  chunks/chunk_assembler.cpp
+  chunks/eca.cpp
   util/random.cpp
   util/sqlite.cpp
   util/atomic_file.cpp

@@ -31,7 +31,7 @@ std::atomic<bool> gCancel{false};
 extern "C" void onInterrupt(int) { gCancel.store(true); }
 
 struct SolveOptionsCli {
-  std::string team, task, algo = "ca", out, dot;
+  std::string team, task, algo = "ca", out, dot, repo = "scs.db";
   double timeLimit = 10;
   std::optional<std::uint64_t> trials, seed;
   std::optional<int> maxLocalNodes;
@@ -80,6 +80,14 @@ int runSolve(const SolveOptionsCli& o) {
     params = toJson(o.el.params);
     if (o.seed) params["seed"] = *o.seed;
   }
+  if (accepts("repo")) {
+    if (!std::filesystem::exists(o.repo)) {
+      fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n", o.repo,
+                 o.repo);
+      return kBadInput;
+    }
+    params["repo"] = o.repo;
+  }
   std::unique_ptr<Solver> solver;
   try {
     solver = makeSolver(o.algo, params);
@@ -114,7 +122,22 @@ int runSolve(const SolveOptionsCli& o) {
   const std::string first = result.stats.firstSolutionSeconds >= 0
                                 ? fmt::format("{:.4f} s", result.stats.firstSolutionSeconds)
                                 : std::string("none");
-  if (o.algo == "el")
+  for (const auto& gap : result.stats.extra.value("uncovered", nlohmann::json::array())) {
+    std::string robots;
+    for (const auto& r : gap["robots"]) robots += (robots.empty() ? "" : " ") + r.get<std::string>();
+    std::string types;
+    for (const auto& t : gap["missing_types"]) types += (types.empty() ? "" : ", ") + t.get<std::string>();
+    fmt::print(stderr, "warning: no chunk gives robot type {} ({}) {}: those robots are not assigned\n",
+               gap["robot_type"].get<std::string>(), robots, types);
+  }
+  if (o.algo == "eca" || o.algo == "era")
+    fmt::print("first solution {}, {} orderings in {:.4f} s ({}), {} relevant chunks of {} ({} with changed "
+               "definitions), {} second-level chunks\n",
+               first, result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),
+               result.stats.extra.value("chunks_relevant", 0), result.stats.extra.value("chunks_offered", 0),
+               result.stats.extra.value("chunks_rejected_definitions", 0),
+               result.stats.extra.value("second_level_chunks", 0));
+  else if (o.algo == "el")
     fmt::print("first solution {}, {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}\n", first,
                result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
                result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0));
@@ -147,8 +170,11 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--time-limit", o->timeLimit, "Seconds; the best solution so far is returned when it runs out")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app->add_option("--trials", o->trials, "Orderings to evaluate (CA: default all n!; RA: default 10000)");
-  app->add_option("--seed", o->seed, "Random seed (RA, EL; default 1)");
+  app->add_option("--trials", o->trials,
+                  "Orderings to evaluate (CA: default all n!; RA, ERA: default 10000; ECA: default all robot-type "
+                  "orderings)");
+  app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA; default 1)");
+  app->add_option("--repo", o->repo, "SCS repository the chunk searches read (ECA, ERA)")->capture_default_str();
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/search/asymtre.hpp"
 
@@ -36,7 +37,20 @@ int intParam(const nlohmann::json& params, const char* key, int fallback) {
   return v.get<int>();
 }
 
-const std::array<SolverEntry, 3> kSolvers{{
+EcaParams ecaParams(const nlohmann::json& p, std::string_view algo) {
+  onlyKeys(p, algo, {"repo", "trials", "seed", "max_bindings"});
+  EcaParams e;
+  if (p.contains("repo")) {
+    if (!p["repo"].is_string()) throw std::invalid_argument("repo must be a file name, got " + p["repo"].dump());
+    e.repository = p["repo"].get<std::string>();
+  }
+  e.trials = count(p, "trials", e.trials);
+  e.seed = count(p, "seed", e.seed);
+  e.maxBindings = count(p, "max_bindings", e.maxBindings);
+  return e;
+}
+
+const std::array<SolverEntry, 5> kSolvers{{
     {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "ca", {"trials", "max_local_nodes"});
@@ -58,6 +72,17 @@ const std::array<SolverEntry, 3> kSolvers{{
     {"el", "Evolutionary learning (Algorithm 3): genetic algorithm over schema connections, seeded; may be partial",
      elParamNames(),
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> { return std::make_unique<ElSolver>(elParamsFromJson(p)); }},
+    {"eca", "Chunk-based online search (Algorithm 5): second-level chunks from the repository, robot-type orderings",
+     {"repo", "trials", "max_bindings"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       if (p.contains("seed")) throw std::invalid_argument("eca: unknown parameter 'seed' (ERA takes one)");
+       return std::make_unique<ChunkSearchSolver>(ecaParams(p, "eca"), false);
+     }},
+    {"era", "Randomised chunk-based search: random robot-type orderings and chunk choices, seeded",
+     {"repo", "trials", "seed", "max_bindings"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       return std::make_unique<ChunkSearchSolver>(ecaParams(p, "era"), true);
+     }},
 }};
 
 }  // namespace

@@ -1,0 +1,70 @@
+#pragma once
+/// @file chunk_library.hpp
+/// @brief The specific repository for one team and task (Algorithm 5, step 1): the
+/// relevant first-level chunks, combined into ranked second-level chunks per robot type,
+/// and what no chunk covers.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/model/task.hpp"
+
+namespace sbcorla {
+
+/// @brief One first-level chunk per required type, for one robot type (spec section 5).
+/// Nodes the parts share on the receiving robot are counted once; helpers of different
+/// parts are counted apart here and may turn out to be the same robot when bound.
+struct SecondLevelChunk {
+  std::string robotType;
+  std::vector<std::size_t> parts;  ///< index into ChunkLibrary::relevant(), in task order
+  double cost = 0;                 ///< merged: shared nodes and sensors once
+  std::size_t schemas = 0;         ///< merged node count
+  std::size_t robots = 0;          ///< roles: the receiver plus every part's helpers
+};
+
+/// @brief A robot type of the team that no chunk serves completely.
+struct CoverageGap {
+  std::string robotType;
+  std::vector<RobotId> robots;           ///< the team's robots of that type
+  std::vector<std::string> missingTypes; ///< required types without an applicable chunk
+};
+
+/// @brief Limits on how many combinations step 1 builds.
+struct ChunkLibraryLimits {
+  std::size_t perTypeAndOutput = 32;  ///< best first-level chunks kept per (robot type, output)
+  std::size_t perRobotType = 256;     ///< second-level chunks per robot type, cheapest parts first
+};
+
+/// @brief Relevant chunks for a problem: output type required by the task, every role's
+/// robot type present in the team, every schema known to the team with the same
+/// definitions (the fingerprint matches). Second-level chunks combine one relevant chunk
+/// per required type for a robot type (the combinations with the cheapest parts, up to
+/// the limit; each combination once), sorted by merged cost, then schemas, then robots.
+class ChunkLibrary {
+ public:
+  ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits = {});
+
+  [[nodiscard]] const std::vector<FirstLevelChunk>& relevant() const { return relevant_; }
+  /// @brief Chunks offered that were not relevant, and of those the ones rejected only
+  /// because their definitions changed (fingerprint mismatch).
+  [[nodiscard]] std::size_t rejected() const { return rejected_; }
+  [[nodiscard]] std::size_t rejectedDefinitions() const { return rejectedDefinitions_; }
+  /// @brief Ranked second-level chunks of a robot type (empty when it is not covered).
+  [[nodiscard]] const std::vector<SecondLevelChunk>& forType(const std::string& robotType) const;
+  [[nodiscard]] std::size_t secondLevelCount() const;
+  [[nodiscard]] const std::vector<CoverageGap>& gaps() const { return gaps_; }
+  /// @brief Schema ids of each relevant chunk's nodes, resolved against the team.
+  [[nodiscard]] const std::vector<SchemaId>& schemaIds(std::size_t chunk) const { return schemaIds_[chunk]; }
+
+ private:
+  std::vector<FirstLevelChunk> relevant_;
+  std::vector<std::vector<SchemaId>> schemaIds_;
+  std::vector<std::string> types_;                 // robot types of the team, first appearance
+  std::vector<std::vector<SecondLevelChunk>> byType_;
+  std::vector<CoverageGap> gaps_;
+  std::size_t rejected_ = 0, rejectedDefinitions_ = 0;
+};
+
+}  // namespace sbcorla

@@ -1,0 +1,50 @@
+#pragma once
+/// @file eca.hpp
+/// @brief ECA and ERA (Algorithm 5): online search with learned chunks. Second-level
+/// chunks are built per robot type from the relevant first-level chunks of the repository
+/// (chunk_library.hpp); the robots are then visited in orderings of their *types* (each
+/// distinct multiset permutation once, n!/(t1!...tm!)) and each robot takes the first
+/// second-level chunk that can be bound to real helpers (chunk_assembler.hpp). ECA tries
+/// the chunks best first and the orderings in lexicographic order; ERA tries both at
+/// random, seeded. Anytime: the best solution in the order of solutions so far. Robots of a
+/// type that no chunk covers stay unassigned and are reported (SolveStats::extra "uncovered").
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/chunks/chunk_library.hpp"
+#include "sbcorla/search/solver.hpp"
+
+namespace sbcorla {
+
+/// @brief Parameters of ECA and ERA.
+struct EcaParams {
+  std::string repository = "scs.db";  ///< SQLite file of first-level chunks
+  std::uint64_t trials = 0;           ///< orderings; 0: all (ECA), ERA default 10000
+  std::uint64_t seed = 1;             ///< ERA only
+  std::size_t maxBindings = 32;       ///< helper bindings tried per chunk part
+  ChunkLibraryLimits limits;
+  /// @brief Throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+/// @brief ECA (`randomised` false) or ERA (true).
+class ChunkSearchSolver final : public Solver {
+ public:
+  ChunkSearchSolver(EcaParams params, bool randomised);
+  /// @brief Uses these chunks instead of reading the repository (tests, embedding).
+  ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks);
+
+  [[nodiscard]] std::string_view name() const override { return randomised_ ? "era" : "eca"; }
+  SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+
+ private:
+  EcaParams params_;
+  bool randomised_;
+  std::optional<std::vector<FirstLevelChunk>> chunks_;
+};
+
+}  // namespace sbcorla

@@ -1,0 +1,253 @@
+#include "sbcorla/chunks/chunk_assembler.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+namespace sbcorla {
+
+namespace {
+
+struct InstanceKey {
+  RobotId robot;
+  SchemaId schema;
+  Role role;
+  RobotId about;
+  friend bool operator==(const InstanceKey&, const InstanceKey&) = default;
+};
+
+struct KeyHash {
+  std::size_t operator()(const InstanceKey& k) const {
+    std::uint64_t h = (std::uint64_t{k.robot} * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t{k.schema} << 20) ^
+                      (std::uint64_t{k.about} * 0xC2B2AE3D27D4EB4Full) ^ static_cast<std::uint64_t>(k.role);
+    h ^= h >> 29;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+}  // namespace
+
+struct ChunkAssembler::Impl {
+  const Problem& problem;
+  const Team& team;
+  const ChunkLibrary& library;
+  std::map<std::string, std::vector<RobotId>> robotsOfType;
+
+  TeamSolution solution;
+  std::vector<InstanceKey> keys;
+  std::vector<std::vector<RobotId>> upstream;  // robots feeding each node, sorted
+  std::unordered_map<InstanceKey, std::uint32_t, KeyHash> instances;
+  std::vector<std::vector<RobotId>> receivers;  // MTH
+  std::vector<std::pair<RobotId, RobotId>> linkLog;
+  std::unordered_map<std::uint64_t, std::uint32_t> sensorUsers;  // (robot, sensor) -> nodes using it
+
+  Impl(const Problem& p, const ChunkLibrary& l) : problem(p), team(p.team), library(l) {
+    for (RobotId r = 0; r < team.robotCount(); ++r) robotsOfType[team.robot(r).type].push_back(r);
+    receivers.assign(team.robotCount(), {});
+  }
+
+  struct Checkpoint {
+    std::size_t nodes, edges, links;
+  };
+  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), linkLog.size()}; }
+  void rollback(const Checkpoint& cp) {
+    for (std::size_t i = cp.nodes; i < keys.size(); ++i) instances.erase(keys[i]);
+    solution.nodes.resize(cp.nodes);
+    keys.resize(cp.nodes);
+    upstream.resize(cp.nodes);
+    solution.edges.resize(cp.edges);
+    while (linkLog.size() > cp.links) {
+      auto& to = receivers[linkLog.back().first];
+      to.erase(std::find(to.begin(), to.end(), linkLog.back().second));
+      linkLog.pop_back();
+    }
+  }
+
+  bool allowLink(RobotId from, RobotId to) {
+    auto& list = receivers[from];
+    if (std::find(list.begin(), list.end(), to) != list.end()) return true;
+    if (list.size() >= static_cast<std::size_t>(team.limits().maxHelp)) return false;
+    list.push_back(to);
+    linkLog.emplace_back(from, to);
+    return true;
+  }
+
+  /// Instantiates the chunk's output node (and what it needs) with roles bound to robots.
+  std::optional<std::uint32_t> instantiate(std::size_t ci, const std::vector<RobotId>& binding) {
+    const FirstLevelChunk& c = library.relevant()[ci];
+    const auto& ids = library.schemaIds(ci);
+    std::vector<std::vector<const ChunkEdge*>> feeders(c.nodes.size());
+    std::uint16_t output = kChunkOutput;
+    for (const ChunkEdge& e : c.edges) {
+      if (e.to == kChunkOutput) output = e.from;
+      else feeders[e.to].push_back(&e);
+    }
+    if (output == kChunkOutput) return std::nullopt;
+    std::vector<std::uint32_t> made(c.nodes.size(), kNoId);
+    // Post-order over the chunk DAG: a node is created after its feeders, and an instance
+    // that already exists is reused as it is (its inputs are fed already).
+    const auto make = [&](const auto& self, std::uint16_t n) -> std::optional<std::uint32_t> {
+      if (made[n] != kNoId) return made[n];
+      const ChunkNode& node = c.nodes[n];
+      const InstanceKey key{binding[node.robot], ids[n], node.role,
+                            node.about == kChunkNoRole ? kNoId : binding[node.about]};
+      if (!team.hasSchema(key.robot, key.schema)) return std::nullopt;
+      if (const auto it = instances.find(key); it != instances.end()) return made[n] = it->second;
+      std::vector<std::pair<std::uint32_t, TypeId>> fed;
+      for (const ChunkEdge* e : feeders[n]) {
+        const auto from = self(self, e->from);
+        const auto type = team.findInfoType(e->info);
+        if (!from || !type) return std::nullopt;
+        fed.emplace_back(*from, *type);
+      }
+      if (node.role == Role::Receive && (fed.size() != 1 || !allowLink(solution.nodes[fed[0].first].robot, key.robot)))
+        return std::nullopt;
+      const auto index = solution.add({key.robot, key.schema, key.role, key.about});
+      keys.push_back(key);
+      instances.emplace(key, index);
+      std::vector<RobotId> up{key.robot};
+      for (const auto& [inst, type] : fed) {
+        std::vector<RobotId> merged;
+        std::set_union(up.begin(), up.end(), upstream[inst].begin(), upstream[inst].end(), std::back_inserter(merged));
+        up = std::move(merged);
+        solution.connect(NodeRef::instance(inst), NodeRef::instance(index), type);
+      }
+      upstream.push_back(std::move(up));
+      return made[n] = index;
+    };
+    return make(make, output);
+  }
+
+  /// What the nodes added since `cp` cost: their schemas, and each (robot, sensor) that no
+  /// earlier node of that robot already pays for.
+  double costSince(const Checkpoint& cp) const {
+    double cost = 0;
+    std::vector<std::pair<RobotId, SensorId>> paid;
+    for (std::size_t i = cp.nodes; i < solution.nodes.size(); ++i) {
+      const SchemaInstance& n = solution.nodes[i];
+      cost += team.schema(n.schema).cost;
+      for (SensorId x : team.schema(n.schema).sensors) {
+        const std::pair key{n.robot, x};
+        if (std::find(paid.begin(), paid.end(), key) != paid.end()) continue;
+        paid.push_back(key);
+        const auto& users = sensorUsers.find((std::uint64_t{n.robot} << 32) | x);
+        if (users == sensorUsers.end() || users->second == 0) cost += team.sensor(x).cost;
+      }
+    }
+    return cost;
+  }
+
+  void countSensors(std::size_t from, int delta) {
+    for (std::size_t i = from; i < solution.nodes.size(); ++i)
+      for (SensorId x : team.schema(solution.nodes[i].schema).sensors)
+        sensorUsers[(std::uint64_t{solution.nodes[i].robot} << 32) | x] += delta;
+  }
+
+  std::vector<RobotId> joined(const std::vector<RobotId>& a, const std::vector<RobotId>& b) const {
+    std::vector<RobotId> merged;
+    std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(merged));
+    return merged;
+  }
+
+  /// Binds the chunk's helper roles (depth-first over candidates: helpers this robot
+  /// already uses, then robots already in the solution, then the rest, each group by
+  /// fewest robots helped, then id), instantiates each binding, and keeps the one that adds
+  /// the least cost and keeps the sub-team within MSS.
+  std::optional<std::uint32_t> bindPart(RobotId robot, std::size_t ci, std::vector<RobotId>& helpers,
+                                        std::vector<RobotId>& subteam, std::size_t maxBindings) {
+    const FirstLevelChunk& c = library.relevant()[ci];
+    std::vector<RobotId> binding(c.robotCount(), kNoId), best;
+    binding[kChunkSelf] = robot;
+    double bestCost = 0;
+    std::size_t tried = 0;
+    std::vector<char> present(team.robotCount(), 0);
+    for (const SchemaInstance& n : solution.nodes) present[n.robot] = 1;
+    const auto choose = [&](const auto& self, std::size_t role) -> bool {  // true: stop
+      if (role == binding.size()) {
+        const Checkpoint cp = mark();
+        if (const auto out = instantiate(ci, binding)) {
+          const double cost = costSince(cp);
+          const bool fits = joined(subteam, upstream[*out]).size() <= static_cast<std::size_t>(team.limits().maxSubteam);
+          if (fits && (best.empty() || cost < bestCost)) {
+            best = binding;
+            bestCost = cost;
+          }
+        }
+        rollback(cp);
+        return ++tried >= maxBindings || (!best.empty() && bestCost == 0);
+      }
+      const auto it = robotsOfType.find(c.robotTypes[role]);
+      if (it == robotsOfType.end()) return false;
+      std::vector<RobotId> candidates = it->second;
+      const auto group = [&](RobotId h) {
+        if (std::find(helpers.begin(), helpers.end(), h) != helpers.end()) return 0;
+        return present[h] ? 1 : 2;
+      };
+      std::stable_sort(candidates.begin(), candidates.end(), [&](RobotId a, RobotId b) {
+        if (group(a) != group(b)) return group(a) < group(b);
+        return receivers[a].size() < receivers[b].size();
+      });
+      for (RobotId h : candidates) {
+        if (std::find(binding.begin(), binding.begin() + static_cast<std::ptrdiff_t>(role), h) !=
+            binding.begin() + static_cast<std::ptrdiff_t>(role))
+          continue;  // roles of one chunk are distinct robots
+        binding[role] = h;
+        if (self(self, role + 1)) return true;
+      }
+      binding[role] = kNoId;
+      return false;
+    };
+    choose(choose, 1);
+    if (best.empty()) return std::nullopt;
+    const std::size_t before = solution.nodes.size();
+    const auto out = instantiate(ci, best);  // deterministic: the same as when it was measured
+    if (!out) return std::nullopt;
+    countSensors(before, +1);
+    subteam = joined(subteam, upstream[*out]);
+    for (std::size_t role = 1; role < best.size(); ++role)
+      if (std::find(helpers.begin(), helpers.end(), best[role]) == helpers.end()) helpers.push_back(best[role]);
+    return out;
+  }
+
+  bool assign(RobotId robot, const SecondLevelChunk& chunk, std::size_t maxBindings) {
+    const Checkpoint cp = mark();
+    std::vector<RobotId> helpers, subteam{robot};
+    std::vector<std::pair<std::uint32_t, TypeId>> outputs;
+    for (std::size_t k = 0; k < chunk.parts.size(); ++k) {
+      const auto out = bindPart(robot, chunk.parts[k], helpers, subteam, maxBindings);
+      if (!out) {
+        countSensors(cp.nodes, -1);
+        rollback(cp);
+        return false;
+      }
+      outputs.emplace_back(*out, problem.task.required[k]);
+    }
+    for (const auto& [inst, type] : outputs) solution.connect(NodeRef::instance(inst), NodeRef::goal(robot), type);
+    return true;
+  }
+};
+
+ChunkAssembler::ChunkAssembler(const Problem& problem, const ChunkLibrary& library)
+    : impl_(std::make_unique<Impl>(problem, library)) {}
+ChunkAssembler::~ChunkAssembler() = default;
+
+void ChunkAssembler::reset() {
+  Impl& s = *impl_;
+  s.solution = {};
+  s.keys.clear();
+  s.upstream.clear();
+  s.instances.clear();
+  for (auto& r : s.receivers) r.clear();
+  s.linkLog.clear();
+  s.sensorUsers.clear();
+}
+
+bool ChunkAssembler::assign(RobotId robot, const SecondLevelChunk& chunk, std::size_t maxBindings) {
+  return impl_->assign(robot, chunk, maxBindings);
+}
+
+const TeamSolution& ChunkAssembler::solution() const { return impl_->solution; }
+
+}  // namespace sbcorla

@@ -1,0 +1,149 @@
+#include "sbcorla/chunks/chunk_library.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "sbcorla/chunks/harvest.hpp"
+
+namespace sbcorla {
+
+namespace {
+
+bool ranksBefore(double ca, std::size_t sa, std::size_t ra, double cb, std::size_t sb, std::size_t rb) {
+  return std::tie(ca, sa, ra) < std::tie(cb, sb, rb);
+}
+
+}  // namespace
+
+ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits) {
+  const Team& team = problem.team;
+  for (const Robot& r : team.robots())
+    if (std::find(types_.begin(), types_.end(), r.type) == types_.end()) types_.push_back(r.type);
+  std::set<std::string> required;
+  for (TypeId t : problem.task.required) required.insert(team.infoType(t).name);
+
+  for (FirstLevelChunk& c : candidates) {
+    bool ok = required.count(c.outputType) != 0;
+    for (const std::string& type : c.robotTypes)
+      ok = ok && std::find(types_.begin(), types_.end(), type) != types_.end();
+    std::vector<SchemaId> ids;
+    for (const ChunkNode& n : c.nodes) {
+      const auto id = team.findSchema(n.schema);
+      if (!id) {
+        ok = false;
+        break;
+      }
+      ids.push_back(*id);
+    }
+    if (!ok) {
+      ++rejected_;
+      continue;
+    }
+    std::vector<SchemaId> distinct = ids;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    if (definitionFingerprint(team, distinct) != c.fingerprint) {
+      ++rejected_;
+      ++rejectedDefinitions_;
+      continue;
+    }
+    relevant_.push_back(std::move(c));
+    schemaIds_.push_back(std::move(ids));
+  }
+
+  const auto chunkLess = [&](std::size_t a, std::size_t b) {
+    const FirstLevelChunk& x = relevant_[a];
+    const FirstLevelChunk& y = relevant_[b];
+    if (x.cost != y.cost || x.schemaCount() != y.schemaCount() || x.robotCount() != y.robotCount())
+      return ranksBefore(x.cost, x.schemaCount(), x.robotCount(), y.cost, y.schemaCount(), y.robotCount());
+    return x.key() < y.key();  // a total order, independent of the repository's row order
+  };
+
+  byType_.resize(types_.size());
+  for (std::size_t ti = 0; ti < types_.size(); ++ti) {
+    const std::string& type = types_[ti];
+    std::vector<std::vector<std::size_t>> lists;
+    CoverageGap gap{type, {}, {}};
+    for (TypeId t : problem.task.required) {
+      std::vector<std::size_t> list;
+      for (std::size_t i = 0; i < relevant_.size(); ++i)
+        if (relevant_[i].receiverType() == type && relevant_[i].outputType == team.infoType(t).name) list.push_back(i);
+      std::sort(list.begin(), list.end(), chunkLess);
+      if (list.size() > limits.perTypeAndOutput) list.resize(limits.perTypeAndOutput);
+      if (list.empty()) gap.missingTypes.push_back(team.infoType(t).name);
+      lists.push_back(std::move(list));
+    }
+    if (!gap.missingTypes.empty()) {
+      for (RobotId r = 0; r < team.robotCount(); ++r)
+        if (team.robot(r).type == type) gap.robots.push_back(r);
+      gaps_.push_back(std::move(gap));
+      continue;
+    }
+    // Combinations in ascending order of the sum of their parts' costs (best-first over
+    // the ranked lists), each merged and measured; the merged cost is at most that sum.
+    auto& out = byType_[ti];
+    using Combo = std::vector<std::size_t>;
+    const auto sumCost = [&](const Combo& at) {
+      double sum = 0;
+      for (std::size_t k = 0; k < at.size(); ++k) sum += relevant_[lists[k][at[k]]].cost;
+      return sum;
+    };
+    std::set<std::pair<double, Combo>> frontier{{sumCost(Combo(lists.size(), 0)), Combo(lists.size(), 0)}};
+    std::set<Combo> seen{Combo(lists.size(), 0)};
+    while (!frontier.empty() && out.size() < limits.perRobotType) {
+      const Combo at = frontier.begin()->second;
+      frontier.erase(frontier.begin());
+      for (std::size_t k = 0; k < at.size(); ++k) {
+        Combo next = at;
+        if (++next[k] < lists[k].size() && seen.insert(next).second) frontier.emplace(sumCost(next), next);
+      }
+      SecondLevelChunk s{type, {}, 0, 0, 1};
+      // Merged node key: (schema, role, robot role, about role) with helpers numbered per part.
+      std::set<std::tuple<SchemaId, Role, std::size_t, std::size_t>> nodes;
+      std::set<std::pair<std::size_t, SensorId>> sensors;
+      std::size_t helperBase = 0;
+      for (std::size_t k = 0; k < lists.size(); ++k) {
+        const std::size_t ci = lists[k][at[k]];
+        s.parts.push_back(ci);
+        const FirstLevelChunk& c = relevant_[ci];
+        const auto global = [&](ChunkRole role) -> std::size_t {
+          if (role == kChunkNoRole) return SIZE_MAX;
+          return role == kChunkSelf ? 0 : helperBase + role;
+        };
+        for (std::size_t n = 0; n < c.nodes.size(); ++n) {
+          const SchemaId id = schemaIds_[ci][n];
+          const auto robotRole = global(c.nodes[n].robot);
+          if (nodes.insert({id, c.nodes[n].role, robotRole, global(c.nodes[n].about)}).second) {
+            s.cost += team.schema(id).cost;
+            for (SensorId x : team.schema(id).sensors)
+              if (sensors.insert({robotRole, x}).second) s.cost += team.sensor(x).cost;
+          }
+        }
+        helperBase += c.robotCount() - 1;
+      }
+      s.schemas = nodes.size();
+      s.robots = 1 + helperBase;
+      out.push_back(std::move(s));
+    }
+    std::stable_sort(out.begin(), out.end(), [](const SecondLevelChunk& a, const SecondLevelChunk& b) {
+      return ranksBefore(a.cost, a.schemas, a.robots, b.cost, b.schemas, b.robots);
+    });
+  }
+}
+
+const std::vector<SecondLevelChunk>& ChunkLibrary::forType(const std::string& robotType) const {
+  static const std::vector<SecondLevelChunk> none;
+  const auto it = std::find(types_.begin(), types_.end(), robotType);
+  return it == types_.end() ? none : byType_[static_cast<std::size_t>(it - types_.begin())];
+}
+
+std::size_t ChunkLibrary::secondLevelCount() const {
+  std::size_t n = 0;
+  for (const auto& list : byType_) n += list.size();
+  return n;
+}
+
+}  // namespace sbcorla

@@ -1,0 +1,144 @@
+#include "sbcorla/chunks/eca.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sbcorla/chunks/chunk_assembler.hpp"
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/util/random.hpp"
+
+namespace sbcorla {
+
+void EcaParams::validate() const {
+  if (repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
+  if (maxBindings < 1) throw std::invalid_argument(fmt::format("max bindings must be >= 1, got {}", maxBindings));
+  if (limits.perTypeAndOutput < 1 || limits.perRobotType < 1)
+    throw std::invalid_argument("chunk library limits must be >= 1");
+}
+
+ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised)
+    : params_(std::move(params)), randomised_(randomised) {
+  params_.validate();
+}
+
+ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks)
+    : params_(std::move(params)), randomised_(randomised), chunks_(std::move(chunks)) {
+  params_.validate();
+}
+
+SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& termination,
+                                     const ProgressFn& progress) {
+  const Team& team = problem.team;
+  std::vector<FirstLevelChunk> chunks;
+  if (chunks_) {
+    chunks = *chunks_;
+  } else {
+    ChunkRepository repo(params_.repository);
+    for (TypeId t : problem.task.required) {
+      auto some = repo.query(team.infoType(t).name);
+      std::move(some.begin(), some.end(), std::back_inserter(chunks));
+    }
+  }
+  const double loaded = termination.elapsed();
+  const std::size_t offered = chunks.size();
+  const ChunkLibrary library(problem, std::move(chunks), params_.limits);
+  const double built = termination.elapsed();
+
+  // The ordering: one entry per robot that some chunk covers, its type's index; the k-th
+  // occurrence of a type is the k-th robot of that type (ids ascending).
+  std::vector<std::string> types;
+  std::vector<std::vector<RobotId>> robotsOf;
+  for (RobotId r = 0; r < team.robotCount(); ++r) {
+    const std::string& type = team.robot(r).type;
+    if (library.forType(type).empty()) continue;
+    auto it = std::find(types.begin(), types.end(), type);
+    if (it == types.end()) {
+      types.push_back(type);
+      robotsOf.emplace_back();
+      it = types.end() - 1;
+    }
+    robotsOf[static_cast<std::size_t>(it - types.begin())].push_back(r);
+  }
+  std::vector<std::size_t> order;
+  for (std::size_t t = 0; t < types.size(); ++t) order.insert(order.end(), robotsOf[t].size(), t);
+
+  SolveResult result;
+  result.figures = computeFigures(problem, result.solution);
+  ChunkAssembler assembler(problem, library);
+  Rng rng(params_.seed);
+  const std::uint64_t trials = params_.trials ? params_.trials : (randomised_ ? 10000 : 0);
+  std::uint64_t iterations = 0, improvements = 0;
+  bool exhausted = false, have = false;
+  StopReason stopped = StopReason::Completed;
+  std::vector<std::size_t> next(types.size());
+  std::vector<std::size_t> tryOrder;
+  for (;;) {
+    if (const auto reason = termination.check(iterations)) {
+      stopped = *reason;
+      break;
+    }
+    if (trials && iterations >= trials) {
+      stopped = StopReason::IterationLimit;
+      break;
+    }
+    if (randomised_) rng.shuffle(order);
+    assembler.reset();
+    std::fill(next.begin(), next.end(), 0);
+    for (std::size_t t : order) {
+      const RobotId robot = robotsOf[t][next[t]++];
+      const auto& options = library.forType(types[t]);
+      tryOrder.resize(options.size());
+      for (std::size_t i = 0; i < options.size(); ++i) tryOrder[i] = i;
+      if (randomised_) rng.shuffle(tryOrder);
+      for (std::size_t i : tryOrder)
+        if (assembler.assign(robot, options[i], params_.maxBindings)) break;
+    }
+    ++iterations;
+    const SolutionFigures figures = computeFigures(problem, assembler.solution());
+    bool improved = false;
+    if (!figures.assigned.empty() && (!have || isBetter(figures, result.figures))) {
+      result.solution = assembler.solution();
+      result.figures = figures;
+      result.stats.bestSolutionSeconds = termination.elapsed();
+      if (!have) result.stats.firstSolutionSeconds = result.stats.bestSolutionSeconds;
+      have = improved = true;
+      ++improvements;
+    }
+    if (progress && (improved || iterations % 1000 == 0))
+      progress({termination.elapsed(), iterations, improved, have ? &result.figures : nullptr});
+    if (have && result.figures.assigned.size() == team.robotCount() && !randomised_ && types.size() <= 1) {
+      exhausted = true;  // one type: every ordering is the same
+      break;
+    }
+    if (!randomised_ && !std::next_permutation(order.begin(), order.end())) {
+      exhausted = true;
+      break;
+    }
+  }
+
+  result.status = have ? SolveStatus::Feasible : (exhausted ? SolveStatus::Infeasible : SolveStatus::Timeout);
+  result.stats.elapsedSeconds = termination.elapsed();
+  result.stats.iterations = iterations;
+  result.stats.improvements = improvements;
+  result.stats.stoppedBy = stopped;
+  nlohmann::json uncovered = nlohmann::json::array();
+  for (const CoverageGap& g : library.gaps()) {
+    nlohmann::json robots = nlohmann::json::array();
+    for (RobotId r : g.robots) robots.push_back(team.robot(r).id);
+    uncovered.push_back({{"robot_type", g.robotType}, {"robots", robots}, {"missing_types", g.missingTypes}});
+  }
+  result.stats.extra = {{"chunks_offered", offered},
+                        {"chunks_relevant", library.relevant().size()},
+                        {"chunks_rejected_definitions", library.rejectedDefinitions()},
+                        {"second_level_chunks", library.secondLevelCount()},
+                        {"load_s", loaded},
+                        {"second_level_s", built - loaded},
+                        {"orderings_exhausted", exhausted},
+                        {"uncovered", uncovered}};
+  if (randomised_) result.stats.extra["seed"] = params_.seed;
+  return result;
+}
+
+}  // namespace sbcorla

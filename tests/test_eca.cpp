@@ -1,0 +1,216 @@
+// ECA and ERA (Algorithm 5): second-level chunks, robot-type orderings, binding helpers;
+// learned chunks reused on other teams; changed definitions refused; every answer valid.
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "sbcorla/apps/application.hpp"
+#include "sbcorla/chunks/chunk_library.hpp"
+#include "sbcorla/chunks/eca.hpp"
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/problem_writer.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/registry.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+Problem dissertation() {
+  const auto dir = test::sourceDir() / "examples" / "dissertation";
+  return readProblem(dir / "team.yaml", dir / "task.yaml");
+}
+
+TeamSolution handBuilt(const Problem& p) {
+  const auto dir = test::sourceDir() / "examples" / "dissertation";
+  return resolveSolution(p, readSolutionFile(dir / "solution.json")).solution;
+}
+
+std::string dump(const ValidationReport& r) {
+  std::string s;
+  for (const auto& v : r.violations) s += "[" + std::string(ruleName(v.rule)) + "] " + v.message + "\n";
+  return s;
+}
+
+/// EL (small population) then harvest: the chunks `sbcorla learn` would store.
+std::vector<FirstLevelChunk> learn(const Problem& p, std::uint64_t seed) {
+  ElParams params;
+  params.population = 100;
+  params.seed = seed;
+  ElSolver el(params);
+  const SolveResult r = el.solve(p, Termination{});
+  return harvestChunks(p, r.solution);
+}
+
+SolveResult eca(const Problem& p, std::vector<FirstLevelChunk> chunks, bool randomised = false,
+                std::uint64_t trials = 0, std::uint64_t seed = 1) {
+  EcaParams params;
+  params.trials = trials;
+  params.seed = seed;
+  ChunkSearchSolver solver(params, randomised, std::move(chunks));
+  Termination t;
+  t.timeLimit(20);
+  return solver.solve(p, t);
+}
+
+TEST(Eca, BadParametersAreRejected) {
+  EXPECT_THROW(makeSolver("eca", {{"seed", 3}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("era", {{"trails", 3}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("eca", {{"repo", 5}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("eca", {{"max_bindings", 0}}), std::invalid_argument);
+  EcaParams p;
+  p.repository.clear();
+  EXPECT_THROW((ChunkSearchSolver{p, false}), std::invalid_argument);
+}
+
+TEST(Eca, RebuildsTheDissertationOptimumFromItsOwnChunks) {
+  const Problem p = dissertation();
+  const auto chunks = harvestChunks(p, handBuilt(p));  // three chunks (test_chunks)
+  const ChunkLibrary library(p, chunks);
+  EXPECT_EQ(library.relevant().size(), 3u);
+  EXPECT_EQ(library.secondLevelCount(), 3u);  // one per robot type: the task has one type
+  EXPECT_TRUE(library.gaps().empty());
+  const SolveResult r = eca(p, chunks);
+  const ValidationReport report = validate(p, r.solution);
+  ASSERT_TRUE(report.valid()) << dump(report);
+  EXPECT_TRUE(r.figures.complete);
+  // The chunks share what the hand-built solution shares (r3's GPS position feeds both
+  // r3's goal and r5's derivation), so the first ordering already rebuilds cost 17.
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);
+  // Robot types 6, 6, 5, 5, 4: 5!/(2! 2! 1!) = 30 distinct orderings, each visited once.
+  EXPECT_EQ(r.stats.iterations, 30u);
+  EXPECT_TRUE(r.stats.extra["orderings_exhausted"].get<bool>());
+}
+
+TEST(Eca, LearnedOnSomeTeamsSolvesAnotherTeamOfTheApplication) {
+  test::TempDir dir;
+  const auto repoFile = (dir.path() / "scs.db").string();
+  {
+    ChunkRepository repo(repoFile);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed)
+      repo.store(learn(generateApplication(Application::A, 25, seed), seed));
+  }
+  // Another seed and another size: none of these robots was seen while learning.
+  const Problem target = generateApplication(Application::A, 12, 7);
+  EcaParams params;
+  params.repository = repoFile;
+  params.trials = 200;
+  ChunkSearchSolver solver(params, false);
+  Termination t;
+  t.timeLimit(2);
+  const SolveResult r = solver.solve(target, t);
+  const ValidationReport report = validate(target, r.solution);
+  ASSERT_TRUE(report.valid()) << dump(report);
+  EXPECT_TRUE(r.figures.complete);
+  EXPECT_GE(r.stats.firstSolutionSeconds, 0.0);
+  EXPECT_GT(r.stats.extra["second_level_chunks"].get<int>(), 0);
+  EXPECT_TRUE(r.stats.extra["uncovered"].empty());
+}
+
+TEST(Eca, ChunksWithChangedDefinitionsAreNotReused) {
+  const Problem p = dissertation();
+  const auto chunks = harvestChunks(p, handBuilt(p));
+  // The same team with ps1_gps dearer: every chunk using it (all three: type 5 localises by
+  // GPS, and types 4 and 6 through a type-5 robot) has another fingerprint now.
+  std::string team = teamToYaml(p.team);
+  const auto at = team.find("name: ps1_gps");
+  ASSERT_NE(at, std::string::npos);
+  const auto costAt = team.find("cost: 1", at);
+  ASSERT_NE(costAt, std::string::npos);
+  team.replace(costAt, 7, "cost: 1.25");
+  auto parsed = parseTeamText(team, "changed.yaml");
+  Problem changed{std::move(parsed.team), {}};
+  changed.task = parseTaskText(taskToYaml(p.team, p.task), "task.yaml", changed.team);
+  const ChunkLibrary library(changed, chunks);
+  EXPECT_EQ(library.rejectedDefinitions(), 3u);
+  EXPECT_TRUE(library.relevant().empty());
+  EXPECT_EQ(library.gaps().size(), 3u);
+  const SolveResult r = eca(changed, chunks);
+  EXPECT_TRUE(r.solution.empty());
+  EXPECT_EQ(r.stats.extra["uncovered"].size(), 3u);
+  // A change elsewhere (a schema no chunk uses) keeps them all.
+  std::string other = teamToYaml(p.team);
+  const auto ms = other.find("name: ms");
+  other.replace(other.find("cost: 0.5", ms), 9, "cost: 0.75");
+  auto parsedOther = parseTeamText(other, "other.yaml");
+  Problem unrelated{std::move(parsedOther.team), {}};
+  unrelated.task = parseTaskText(taskToYaml(p.team, p.task), "task.yaml", unrelated.team);
+  EXPECT_EQ(ChunkLibrary(unrelated, chunks).relevant().size(), 3u);
+}
+
+TEST(Eca, ReportsRobotTypesNoChunkCovers) {
+  const Problem p = dissertation();
+  auto chunks = harvestChunks(p, handBuilt(p));
+  // Keep only the chunk for type 5 (GPS): types 6 and 4 are uncovered.
+  std::erase_if(chunks, [](const FirstLevelChunk& c) { return c.receiverType() != "5"; });
+  ASSERT_EQ(chunks.size(), 1u);
+  const SolveResult r = eca(p, chunks);
+  EXPECT_TRUE(validate(p, r.solution).valid());
+  EXPECT_EQ(r.figures.assigned.size(), 2u);  // r3 and r4
+  const auto& gaps = r.stats.extra["uncovered"];
+  ASSERT_EQ(gaps.size(), 2u);
+  std::set<std::string> types;
+  for (const auto& g : gaps) {
+    types.insert(g["robot_type"].get<std::string>());
+    EXPECT_EQ(g["missing_types"], nlohmann::json::array({"f1"}));
+  }
+  EXPECT_EQ(types, (std::set<std::string>{"4", "6"}));
+}
+
+TEST(Eca, EveryApplicationEverySolutionValid) {
+  for (Application app : {Application::A, Application::B, Application::C, Application::D}) {
+    const Problem learnedOn = generateApplication(app, 10, 1);
+    const auto chunks = learn(learnedOn, 1);
+    ASSERT_FALSE(chunks.empty()) << applicationInfo(app).letter;
+    for (std::uint64_t seed : {2, 3}) {
+      const Problem target = generateApplication(app, 8, seed);
+      for (bool randomised : {false, true}) {
+        const SolveResult r = eca(target, chunks, randomised, 300, seed);
+        const ValidationReport report = validate(target, r.solution);
+        ASSERT_TRUE(report.valid()) << applicationInfo(app).letter << " seed " << seed << (randomised ? " era" : " eca")
+                                    << "\n" << dump(report);
+        EXPECT_EQ(r.figures.assigned, report.figures.assigned);
+      }
+    }
+  }
+}
+
+TEST(Era, SameSeedSameAnswerAndTrialsBound) {
+  const Problem p = generateApplication(Application::D, 10, 2);
+  const auto chunks = learn(p, 2);
+  const SolveResult a = eca(p, chunks, true, 50, 9), b = eca(p, chunks, true, 50, 9);
+  EXPECT_EQ(a.solution.nodes, b.solution.nodes);
+  EXPECT_EQ(a.solution.edges, b.solution.edges);
+  EXPECT_EQ(a.stats.iterations, 50u);
+  EXPECT_TRUE(validate(p, a.solution).valid());
+}
+
+TEST(EcaCli, SolveReadsTheRepository) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
+  const auto repo = (dir.path() / "scs.db").string(), out = (dir.path() / "eca.json").string();
+  auto r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "eca", "--repo", repo, "--out", out});
+  EXPECT_EQ(r.exitCode, 2);  // no repository yet
+  EXPECT_NE(r.err.find("no such repository"), std::string::npos) << r.err;
+  r = test::runCli({"chunks", "harvest", "--repo", repo, "--team", team, "--task", task, "--solution",
+                    (ex / "solution.json").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "eca", "--repo", repo, "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("5 of 5 robots assigned, cost 17"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 second-level chunks"), std::string::npos) << r.out;
+  EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
+  r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "era", "--repo", repo, "--seed", "4",
+                    "--trials", "20", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
+}
+
+}  // namespace
+}  // namespace sbcorla
