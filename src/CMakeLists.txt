@@ -29,6 +29,7 @@ add_library(sbcorla
   evolve/el_solver.cpp
   chunks/harvest.cpp
   chunks/chunk_json.cpp
+  chunks/chunk_text.cpp
   chunks/repository.cpp
   chunks/chunk_library.cpp
   chunks/chunk_assembler.cpp

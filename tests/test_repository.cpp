@@ -10,6 +10,9 @@
 #include <cstdio>
 
 #include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/chunk_text.hpp"
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/util/sqlite.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/problem_reader.hpp"
@@ -47,6 +50,72 @@ TEST(ChunkJson, RoundTripsEveryField) {
   auto j = chunkToJson(exampleChunks()[1]);
   j["nodes"][0]["about"] = 7;  // no such role
   EXPECT_THROW(chunkFromJson(j), std::invalid_argument);
+}
+
+void expectSameChunks(const std::vector<FirstLevelChunk>& a, const std::vector<FirstLevelChunk>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].key(), b[i].key());  // output, robot types, nodes, edges, fingerprint
+    EXPECT_DOUBLE_EQ(a[i].cost, b[i].cost);
+    EXPECT_EQ(a[i].edges.size(), b[i].edges.size());
+  }
+}
+
+TEST(ChunkText, RoundTripsEveryFieldInFigure42sFormat) {
+  const auto chunks = exampleChunks();
+  const std::string text = chunksToText(chunks);
+  // Figure 4.3's chunk, in our roles: type 6 receives its position from a type-4 helper.
+  EXPECT_NE(text.find("robot 3 6 self 4 helper1 5 helper2"), std::string::npos) << text;
+  EXPECT_NE(text.find("n0 cs_other receive 6 self 0 -> out:f1"), std::string::npos) << text;
+  expectSameChunks(chunksFromText(text, "chunks.txt"), chunks);
+  EXPECT_EQ(chunksToText(chunksFromText(text, "chunks.txt")), text);
+  EXPECT_TRUE(chunksFromText("# nothing\n\n", "empty.txt").empty());
+}
+
+TEST(ChunkText, MalformedInputNamesTheLine) {
+  const std::string good = chunksToText({exampleChunks()[0]});
+  const auto lineOf = [](const std::string& text) {
+    try {
+      chunksFromText(text, "bad.txt");
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "bad.txt");
+      return e.line();
+    }
+    return -1;
+  };
+  EXPECT_EQ(lineOf("robot 1 5 self\n"), 1);                         // no header
+  std::string noEnd = good.substr(0, good.rfind("$$"));
+  EXPECT_EQ(lineOf(noEnd), static_cast<int>(std::count(noEnd.begin(), noEnd.end(), '\n')));  // not closed
+  std::string badRole = good;
+  badRole.replace(badRole.find("self 0"), 6, "boss 0");
+  EXPECT_EQ(lineOf(badRole), 3);
+  std::string badTarget = good;
+  badTarget.replace(badTarget.find("out:"), 4, "n9:");
+  EXPECT_EQ(lineOf(badTarget), 3);
+  std::string badCount = good;
+  badCount.replace(badCount.find(" 1 1 f1"), 7, " 7 1 f1");
+  EXPECT_GT(lineOf(badCount), 0);
+}
+
+TEST(Repository, MigratesVersion1Keys) {
+  test::TempDir dir;
+  const auto file = dir.path() / "old.db";
+  const auto chunks = exampleChunks();
+  { ChunkRepository(file).store(chunks); }
+  {
+    // What a version-1 file looks like: other keys, and (as can happen there) a chunk
+    // stored twice under two keys.
+    SqliteDatabase db(file);
+    db.exec("UPDATE chunks SET key = 'v1-' || id");
+    db.exec("INSERT INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body) "
+            "SELECT 'v1-copy', output_type, robot_type, cost, schemas, robots, fingerprint, body FROM chunks "
+            "WHERE id = 1");
+    db.exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
+  }
+  ChunkRepository repo(file);
+  EXPECT_EQ(repo.size(), chunks.size());
+  EXPECT_EQ(repo.store(chunks).added, 0u);  // the keys are today's again
+  EXPECT_TRUE(repo.integrityOk());
 }
 
 TEST(Repository, StoresEachChunkOnceAndQueriesByTypes) {
@@ -166,6 +235,13 @@ TEST(ChunksCommand, HarvestListExportImport) {
   const auto ca = a.query(), cb = b.query();
   ASSERT_EQ(ca.size(), cb.size());
   for (std::size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(ca[i].key(), cb[i].key());
+  // The text format both ways, through the command.
+  const auto textFile = (dir.path() / "chunks.txt").string();
+  ASSERT_EQ(run({"chunks", "export", "--repo", repo, "--format", "text", "--out", textFile}).exitCode, 0);
+  const auto third = (dir.path() / "third.db").string();
+  r = run({"chunks", "import", "--repo", third, textFile});
+  EXPECT_NE(r.out.find("imported 3 chunks: 3 new"), std::string::npos) << r.out << r.err;
+  expectSameChunks(ChunkRepository(third).query(), ca);
   // An invalid solution is refused, and nothing is stored.
   std::vector<std::string> bad{"chunks", "harvest", "--repo", other, "--team",
                                (test::conformanceDir() / "team.yaml").string(), "--task",

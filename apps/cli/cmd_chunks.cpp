@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -30,6 +31,7 @@ struct ChunksOptions {
   std::string output, robotType;  // filters
   std::string team, task, solution;
   std::string file;  // export/import
+  std::string format = "json";
   std::size_t index = 0;
 };
 
@@ -80,11 +82,17 @@ int runShow(const ChunksOptions& o) {
 
 int runExport(const ChunksOptions& o) {
   ChunkRepository repo(o.repo);
-  nlohmann::ordered_json j;
-  j["format"] = "sbcorla-chunks/1";
-  j["chunks"] = nlohmann::ordered_json::array();
-  for (const auto& c : repo.query(opt(o.output), opt(o.robotType))) j["chunks"].push_back(chunkToJson(c));
-  const std::string text = j.dump(1) + "\n";
+  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  std::string text;
+  if (o.format == "text") {
+    text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks);
+  } else {
+    nlohmann::ordered_json j;
+    j["format"] = "sbcorla-chunks/1";
+    j["chunks"] = nlohmann::ordered_json::array();
+    for (const auto& c : chunks) j["chunks"].push_back(chunkToJson(c));
+    text = j.dump(1) + "\n";
+  }
   if (o.file.empty() || o.file == "-")
     fmt::print("{}", text);
   else
@@ -98,8 +106,12 @@ int runImport(const ChunksOptions& o) {
   std::stringstream ss;
   ss << in.rdbuf();
   std::vector<FirstLevelChunk> chunks;
-  try {
-    const auto j = nlohmann::json::parse(ss.str());
+  const std::string content = ss.str();
+  const auto first = content.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
+    chunks = chunksFromText(content, o.file);  // InputError names the line
+  } else try {
+    const auto j = nlohmann::json::parse(content);
     if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
       throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
     for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
@@ -136,11 +148,16 @@ Command addChunksCommand(CLI::App& root) {
   auto* show = app->add_subcommand("show", "One chunk as JSON");
   filters(show);
   show->add_option("index", o->index, "Position in the (filtered) list")->required();
-  auto* exp = app->add_subcommand("export", "Chunks as JSON (sbcorla-chunks/1)");
+  auto* exp = app->add_subcommand("export", "Chunks as JSON (sbcorla-chunks/1) or in Figure 4.2's text format");
   filters(exp);
+  exp->add_option("--format", o->format, "json or text (Figure 4.2)")
+      ->check(CLI::IsMember({"json", "text"}))
+      ->capture_default_str();
   exp->add_option("--out", o->file, "File to write (default: standard output)");
   auto* imp = app->add_subcommand("import", "Add the chunks of an exported file");
-  imp->add_option("file", o->file, "sbcorla-chunks/1 JSON file")->required()->check(CLI::ExistingFile);
+  imp->add_option("file", o->file, "An exported file: JSON (sbcorla-chunks/1) or text (Figure 4.2), detected")
+      ->required()
+      ->check(CLI::ExistingFile);
   return {app, [o, harvest, list, show, exp, imp] {
             if (harvest->parsed()) return runHarvest(*o);
             if (list->parsed()) return runList(*o);

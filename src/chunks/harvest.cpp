@@ -19,7 +19,11 @@ std::string FirstLevelChunk::key() const {
     k += fmt::format("{}/{}/{}/{};", n.schema, static_cast<int>(n.role), static_cast<int>(n.robot),
                      static_cast<int>(n.about));
   k += "|";
-  for (const auto& e : edges) k += fmt::format("{}>{}:{};", e.from, e.to, e.info);
+  // Edges in a canonical order: the same chunk written in any edge order has one key.
+  std::vector<std::string> parts;
+  for (const auto& e : edges) parts.push_back(fmt::format("{}>{}:{};", e.from, e.to, e.info));
+  std::sort(parts.begin(), parts.end());
+  for (const auto& part : parts) k += part;
   return k + "|" + fingerprint;
 }
 

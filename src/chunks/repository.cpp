@@ -19,9 +19,11 @@ ChunkRepository::ChunkRepository(const std::filesystem::path& file)
   SqliteStatement version(db_->handle(), "SELECT value FROM meta WHERE key = 'schema_version'");
   if (version.step()) {
     const int v = std::stoi(version.text(0));
+    version.reset();
     if (v > kSchemaVersion)
       throw std::runtime_error(file.string() + ": repository schema version " + std::to_string(v) +
                                " is newer than this sbcorla's (" + std::to_string(kSchemaVersion) + ")");
+    if (v == 1) migrateKeysFromVersion1();
   } else {
     SqliteStatement set(db_->handle(), "INSERT INTO meta (key, value) VALUES ('schema_version', ?)");
     set.bind(1, std::to_string(kSchemaVersion));
@@ -35,6 +37,32 @@ ChunkRepository::ChunkRepository(const std::filesystem::path& file)
 }
 
 ChunkRepository::~ChunkRepository() = default;
+
+// Version 1 keyed chunks with their edges in harvest order; version 2 sorts them, so that a
+// chunk read back from the text format has the same key. Rekey every row (dropping rows
+// that turn out to be the same chunk) inside the opening transaction.
+void ChunkRepository::migrateKeysFromVersion1() {
+  std::vector<std::pair<std::int64_t, std::string>> rows;
+  {
+    SqliteStatement all(db_->handle(), "SELECT id, body FROM chunks ORDER BY id");
+    while (all.step()) rows.emplace_back(all.integer(0), all.text(1));
+  }
+  SqliteStatement find(db_->handle(), "SELECT id FROM chunks WHERE key = ? AND id <> ?");
+  SqliteStatement rekey(db_->handle(), "UPDATE chunks SET key = ? WHERE id = ?");
+  SqliteStatement drop(db_->handle(), "DELETE FROM chunks WHERE id = ?");
+  for (const auto& [id, body] : rows) {
+    const std::string key = chunkFromJson(nlohmann::json::parse(body)).key();
+    find.bind(1, key).bind(2, id);
+    const bool duplicate = find.step();
+    find.reset();
+    SqliteStatement& st = duplicate ? drop : rekey;
+    if (!duplicate) st.bind(1, key).bind(2, id);
+    else st.bind(1, id);
+    st.step();
+    st.reset();
+  }
+  db_->exec("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+}
 
 ChunkRepository::StoreResult ChunkRepository::store(const std::vector<FirstLevelChunk>& chunks) {
   StoreResult r;

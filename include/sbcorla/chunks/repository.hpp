@@ -19,7 +19,7 @@ class SqliteStatement;
 
 class ChunkRepository {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;  ///< 2: keys with edges in canonical order
 
   /// @brief Opens or creates the repository; throws std::runtime_error for a file that is
   /// not one, or that a newer sbcorla wrote.
@@ -44,6 +44,7 @@ class ChunkRepository {
   [[nodiscard]] bool integrityOk() const;
 
  private:
+  void migrateKeysFromVersion1();
   std::unique_ptr<SqliteDatabase> db_;
   std::unique_ptr<SqliteStatement> insert_;
 };
