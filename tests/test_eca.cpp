@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <future>
 #include <set>
 
 #include "sbcorla/apps/application.hpp"
@@ -188,6 +189,41 @@ TEST(Era, SameSeedSameAnswerAndTrialsBound) {
   EXPECT_EQ(a.solution.edges, b.solution.edges);
   EXPECT_EQ(a.stats.iterations, 50u);
   EXPECT_TRUE(validate(p, a.solution).valid());
+}
+
+TEST(LearnCli, TwoLearnersIntoOneRepositoryAtOnceLoseNothing) {
+  test::TempDir dir;
+  std::vector<std::vector<std::string>> problems;
+  for (std::uint64_t seed : {1, 2}) {
+    const auto sub = dir.path() / ("B" + std::to_string(seed));
+    std::filesystem::create_directories(sub);
+    ASSERT_EQ(test::runCli({"generate", "--app", "B", "--robots", "12", "--seed", std::to_string(seed), "--out",
+                            sub.string()})
+                  .exitCode,
+              0);
+    problems.push_back({"--team", (sub / "team.yaml").string(), "--task", (sub / "task.yaml").string()});
+  }
+  const auto learn = [&](std::size_t k, const std::string& repo) {
+    std::vector<std::string> args{"learn", "--repo", repo, "-p", "120", "-g", "15", "--seed", "5"};
+    args.insert(args.end(), problems[k].begin(), problems[k].end());
+    return test::runCli(args);
+  };
+  const auto shared = (dir.path() / "shared.db").string();
+  auto a = std::async(std::launch::async, [&] { return learn(0, shared); });
+  auto b = std::async(std::launch::async, [&] { return learn(1, shared); });
+  ASSERT_EQ(a.get().exitCode, 0);
+  ASSERT_EQ(b.get().exitCode, 0);
+  // Each learner alone (same seed: the same chunks) into its own file.
+  ASSERT_EQ(learn(0, (dir.path() / "one.db").string()).exitCode, 0);
+  ASSERT_EQ(learn(1, (dir.path() / "two.db").string()).exitCode, 0);
+  std::set<std::string> expected, got;
+  for (const char* f : {"one.db", "two.db"})
+    for (const auto& c : ChunkRepository(dir.path() / f).query()) expected.insert(c.key());
+  ChunkRepository both(shared);
+  for (const auto& c : both.query()) got.insert(c.key());
+  EXPECT_EQ(got, expected);
+  EXPECT_GT(expected.size(), 5u);
+  EXPECT_TRUE(both.integrityOk());
 }
 
 TEST(EcaCli, SolveReadsTheRepository) {
