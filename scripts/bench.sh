@@ -4,6 +4,7 @@
 #   asymtre.csv          CA and RA on A-D at 5-25 robots under a time limit
 #   el.csv, el_generation.png   EL time per generation, A-D at 5-100 robots (Figs 5.13-5.14)
 #   el_trace_A25.csv/.png, el_trace_B25.csv/.png   EL traces at 25 robots (Figs 5.16-5.17)
+#   eca.csv              learn + harvest, then ECA vs CA vs RA on unseen teams (Figs 5.8-5.12, 5.21-5.24)
 #   scripts/bench.sh [TIME_LIMIT_SECONDS (default 5)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,7 @@ mkdir -p out/bench
 build/bin/bench_io --benchmark_out=out/bench/bench_io.csv --benchmark_out_format=csv
 build/bin/bench_asymtre --time-limit "${1:-5}" --out out/bench/asymtre.csv
 build/bin/bench_el --out out/bench/el.csv
+build/bin/bench_eca --time-limit "${1:-5}" --out out/bench/eca.csv
 /usr/bin/python3 scripts/plot_el.py generations out/bench/el.csv out/bench/el_generation.png
 for app in A B; do
   dir=out/bench/problem_${app}25

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job: set everything up, then show what sbcorla does today. Later issues extend
-# it with the whole learning loop (learn chunks, solve a new team with ECA, CA, exact).
+# The main job: set everything up, then show what sbcorla does: generate the applications,
+# check solutions, search with CA/RA, learn chunks with EL, reuse them with ECA on a new team.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -39,7 +39,15 @@ fi
 "$sb" chunks list --repo out/scs.db | tail -3
 
 echo
-echo "== 5. A broken solution is rejected with every rule it breaks =="
+echo "== 5. ECA reuses those chunks on a team it has never seen (A, 12 robots, seed 8) =="
+"$sb" learn --team out/app-A-10/team.yaml --task out/app-A-10/task.yaml --repo out/scs.db --seed 2 | tail -1
+"$sb" generate --app A --robots 12 --seed 8 --out out/app-A-12 >/dev/null
+"$sb" solve --team out/app-A-12/team.yaml --task out/app-A-12/task.yaml --algo eca --repo out/scs.db \
+            --time-limit 1 --out out/app-A-12/eca.json
+"$sb" check --team out/app-A-12/team.yaml --task out/app-A-12/task.yaml --solution out/app-A-12/eca.json | head -3
+
+echo
+echo "== 6. A broken solution is rejected with every rule it breaks =="
 if [ -f ../shared/conformance/cases/invalid_subject_laundering.json ]; then
   "$sb" check --team ../shared/conformance/team.yaml --task ../shared/conformance/task.yaml \
               --solution ../shared/conformance/cases/invalid_subject_laundering.json || true
