@@ -88,29 +88,36 @@ TEST(Eca, RebuildsTheDissertationOptimumFromItsOwnChunks) {
   EXPECT_TRUE(r.stats.extra["orderings_exhausted"].get<bool>());
 }
 
-TEST(Eca, LearnedOnSomeTeamsSolvesAnotherTeamOfTheApplication) {
+TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
   test::TempDir dir;
   const auto repoFile = (dir.path() / "scs.db").string();
-  {
-    ChunkRepository repo(repoFile);
-    for (std::uint64_t seed = 1; seed <= 3; ++seed)
-      repo.store(learn(generateApplication(Application::A, 25, seed), seed));
-  }
-  // Another seed and another size: none of these robots was seen while learning.
+  const Problem learnedOn = generateApplication(Application::A, 25, 1);
+  { ChunkRepository(repoFile).store(learn(learnedOn, 1)); }
+  // Another seed and another size: none of these robots was seen while learning, but
+  // their robot types were (ECA needs that: the dissertation's section 4.3).
   const Problem target = generateApplication(Application::A, 12, 7);
+  std::set<std::string> known;
+  for (const Robot& r : learnedOn.team.robots()) known.insert(r.type);
+  for (const Robot& r : target.team.robots()) ASSERT_TRUE(known.count(r.type)) << r.type;
   EcaParams params;
   params.repository = repoFile;
   params.trials = 200;
   ChunkSearchSolver solver(params, false);
-  Termination t;
-  t.timeLimit(2);
-  const SolveResult r = solver.solve(target, t);
+  const SolveResult r = solver.solve(target, Termination{});
   const ValidationReport report = validate(target, r.solution);
   ASSERT_TRUE(report.valid()) << dump(report);
   EXPECT_TRUE(r.figures.complete);
   EXPECT_GE(r.stats.firstSolutionSeconds, 0.0);
   EXPECT_GT(r.stats.extra["second_level_chunks"].get<int>(), 0);
   EXPECT_TRUE(r.stats.extra["uncovered"].empty());
+  // A team with a robot type the learned team lacks (A, 12 robots, seed 5 has two
+  // comm-only robots): those robots are reported and left out, the rest is served.
+  const Problem unseen = generateApplication(Application::A, 12, 5);
+  const SolveResult partial = solver.solve(unseen, Termination{});
+  EXPECT_TRUE(validate(unseen, partial.solution).valid());
+  ASSERT_EQ(partial.stats.extra["uncovered"].size(), 1u);
+  EXPECT_EQ(partial.stats.extra["uncovered"][0]["robot_type"], "comm");
+  EXPECT_EQ(partial.figures.assigned.size(), 12u - partial.stats.extra["uncovered"][0]["robots"].size());
 }
 
 TEST(Eca, ChunksWithChangedDefinitionsAreNotReused) {
