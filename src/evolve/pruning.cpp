@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "flat_memo.hpp"
 #include "sbcorla/model/task.hpp"
 
 namespace sbcorla {
@@ -67,68 +68,6 @@ struct Eval {
   Deps deps;
 };
 
-/// Open-addressing map from 64-bit keys to evaluations, cleared in O(1) by a stamp: the
-/// pruner's memo is rebuilt for every individual, so it must not allocate per entry.
-class FlatMemo {
- public:
-  const Eval* find(std::uint64_t key) const {
-    if (slots_.empty()) return nullptr;
-    for (std::size_t i = hash(key) & mask_;; i = (i + 1) & mask_) {
-      const Slot& s = slots_[i];
-      if (s.stamp != stamp_) return nullptr;
-      if (s.key == key) return &s.value;
-    }
-  }
-  void put(std::uint64_t key, const Eval& value) {
-    if ((size_ + 1) * 2 > slots_.size()) grow();
-    for (std::size_t i = hash(key) & mask_;; i = (i + 1) & mask_) {
-      Slot& s = slots_[i];
-      if (s.stamp != stamp_) {
-        s = {key, stamp_, value};
-        ++size_;
-        return;
-      }
-      if (s.key == key) {
-        s.value = value;
-        return;
-      }
-    }
-  }
-  void clear() {
-    size_ = 0;
-    if (++stamp_ == 0) {  // wrapped: really clear
-      for (Slot& s : slots_) s.stamp = 0;
-      stamp_ = 1;
-    }
-  }
-
- private:
-  struct Slot {
-    std::uint64_t key = 0;
-    std::uint32_t stamp = 0;
-    Eval value;
-  };
-  static std::size_t hash(std::uint64_t k) {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdull;
-    k ^= k >> 33;
-    return static_cast<std::size_t>(k);
-  }
-  void grow() {
-    std::vector<Slot> old = std::move(slots_);
-    const std::uint32_t oldStamp = stamp_;
-    slots_.assign(std::max<std::size_t>(1024, old.size() * 2), Slot{});
-    mask_ = slots_.size() - 1;
-    stamp_ = 1;
-    size_ = 0;
-    for (const Slot& s : old)
-      if (s.stamp == oldStamp) put(s.key, s.value);
-  }
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0, size_ = 0;
-  std::uint32_t stamp_ = 1;
-};
-
 struct Candidate {
   std::uint32_t connection;
   State state;
@@ -146,7 +85,7 @@ struct Pruner::Impl {
   const Genome* genome = nullptr;
 
   // Derivation costs, memoised; an item (robot, type, subject) is never derived from itself.
-  FlatMemo stateMemo, demandMemo;
+  detail::FlatMemo<Eval> stateMemo, demandMemo;
   std::vector<std::uint64_t> inProgress;  // items being derived (a short stack)
   std::uint64_t evaluations = 0;
   std::vector<std::vector<RobotId>> senders;  // robots with a present link into each robot
@@ -315,7 +254,7 @@ struct Pruner::Impl {
   }
 
   template <class Compute>
-  Eval memoised(FlatMemo& memo, std::uint64_t key, Compute&& compute) {
+  Eval memoised(detail::FlatMemo<Eval>& memo, std::uint64_t key, Compute&& compute) {
     if (const Eval* e = memo.find(key); e && valid(*e)) return *e;
     if (++evaluations > kMaxEvaluations) {
       Eval none{kInf, {}};
