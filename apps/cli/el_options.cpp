@@ -56,7 +56,7 @@ void addElOptions(CLI::App* app, ElOptions& o) {
   add("--threads", p.threads, "evaluation threads (0: all cores); results do not depend on it");
   CLI::Option* f = app->add_flag("-f,--need-sum-schema", o.needSumSchema,
                                  "NEED_SUM_SCHEMA: print the number of schema instances of the EL graph "
-                                 "(SUM_SCHEMA) and exit")
+                                 "(SUM_SCHEMA) and exit; -n NUM_R and -s SUM_SCHEMA are computed from the team, not given")
                        ->group(g);
   o.elOnly.push_back(f);
   app->add_option("-a,--mss", o.maxSubteam, "MSS: max sub-team size (default: the team's limits)")
