@@ -170,8 +170,8 @@ TEST(InitialPopulation, ConnectionRatesAreRespected) {
   const Genome g = randomGenome(space, 0.8, 0.2, rng);
   std::size_t local = 0, links = 0;
   g.forEach([&](std::uint32_t c) { (c < space.linkBegin() ? local : links) += 1; });
-  EXPECT_NEAR(double(local) / space.linkBegin(), 0.8, 0.05);
-  EXPECT_NEAR(double(links) / space.linkCount(), 0.2, 0.03);
+  EXPECT_NEAR(double(local) / double(space.linkBegin()), 0.8, 0.05);
+  EXPECT_NEAR(double(links) / double(space.linkCount()), 0.2, 0.03);
   const Genome none = randomGenome(space, 0, 0, rng);
   EXPECT_EQ(none.count(), 0u);
   const Genome all = randomGenome(space, 1, 1, rng);
@@ -189,8 +189,10 @@ TEST(DeleteAlternateWays, LeavesAtMostOneFeedPerInput) {
   for (std::uint32_t node = 0; node < space.nodeCount(); ++node) {
     std::map<TypeId, int> feeds;
     for (std::uint32_t c : space.incoming(node)) {
-      if (g.has(c)) ++feeds[space.connection(c).type];
-      if (g.has(c)) EXPECT_TRUE(before.has(c));  // only deletes
+      if (g.has(c)) {
+        ++feeds[space.connection(c).type];
+        EXPECT_TRUE(before.has(c));  // only deletes
+      }
     }
     for (const auto& [type, count] : feeds) EXPECT_EQ(count, 1);
     // ... and never empties an input that had feeds.
@@ -290,7 +292,9 @@ TEST(Pruning, LinksDecidePartnersAsInTheSpecExample) {
   EXPECT_NEAR(out.figures.cost, 9.5, 1e-9);  // the spec example's cost
   EXPECT_NEAR(out.figures.successProbability, 0.876159, 1e-6);
   for (const SchemaInstance& n : out.solution.nodes)
-    if (p.team.isRelational(n.schema, n.role)) EXPECT_EQ(n.about, r1);
+    if (p.team.isRelational(n.schema, n.role)) {
+      EXPECT_EQ(n.about, r1);
+    }
   EXPECT_EQ(out.solution.nodes.size(), 5u);
 }
 
