@@ -19,6 +19,8 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)  # COIN-OR CBC (Debian: coinor-libcbc-dev), the exact solver
 
 # Warnings and sanitizers are applied through an interface target so that every
 # project target (library, CLI, tests, benches) is built the same way.

@@ -34,6 +34,8 @@ add_library(sbcorla
   chunks/chunk_library.cpp
   chunks/chunk_assembler.cpp
   chunks/eca.cpp
+  exact/flow_enumeration.cpp
+  exact/exact_solver.cpp
   util/random.cpp
   util/sqlite.cpp
   util/atomic_file.cpp
@@ -41,5 +43,5 @@ add_library(sbcorla
 add_library(sbcorla::sbcorla ALIAS sbcorla)
 target_include_directories(sbcorla PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sbcorla PUBLIC sbcorla_build_flags nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp fmt::fmt SQLite::SQLite3)
+                      PRIVATE yaml-cpp fmt::fmt SQLite::SQLite3 PkgConfig::CBC Threads::Threads)
 

@@ -7,6 +7,7 @@
 
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/search/asymtre.hpp"
 
 namespace sbcorla {
@@ -50,7 +51,7 @@ EcaParams ecaParams(const nlohmann::json& p, std::string_view algo) {
   return e;
 }
 
-const std::array<SolverEntry, 5> kSolvers{{
+const std::array<SolverEntry, 6> kSolvers{{
     {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "ca", {"trials", "max_local_nodes"});
@@ -82,6 +83,18 @@ const std::array<SolverEntry, 5> kSolvers{{
      {"repo", "trials", "seed", "max_bindings"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        return std::make_unique<ChunkSearchSolver>(ecaParams(p, "era"), true);
+     }},
+    {"exact", "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality",
+     {"gap", "max_flows"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       onlyKeys(p, "exact", {"gap", "max_flows"});
+       ExactParams e;
+       if (p.contains("gap")) {
+         if (!p["gap"].is_number()) throw std::invalid_argument("gap must be a number, got " + p["gap"].dump());
+         e.gap = p["gap"].get<double>();
+       }
+       e.limits.perDemand = count(p, "max_flows", e.limits.perDemand);
+       return std::make_unique<ExactSolver>(e);
      }},
 }};
 

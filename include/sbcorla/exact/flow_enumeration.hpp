@@ -1,0 +1,56 @@
+#pragma once
+/// @file flow_enumeration.hpp
+/// @brief Every way to deliver one required type to one robot (a *flow*): the
+/// upstream-closed set of schema instances, each with exactly one feed per input, that ends
+/// in the robot's goal, within MSS. The exact solver chooses among them (flow_model.hpp).
+///
+/// Instances are placed with their feeds ("placed nodes", hash-consed): two flows that
+/// share an instance fed the same way share the placed node, and a solution may contain at
+/// most one placed node per instance. No flow derives an item (robot, type, subject) from
+/// the same item: some optimal solution never needs that (the inner provider serves every
+/// consumer of the outer one at lower cost), so the enumeration stays finite and exact.
+
+#include <cstdint>
+#include <vector>
+
+#include "sbcorla/model/task.hpp"
+#include "sbcorla/model/team_solution.hpp"
+
+namespace sbcorla {
+
+/// @brief An instance with the placed nodes feeding its inputs (in input order; a receive
+/// node's single feed is the send node its link comes from).
+struct PlacedNode {
+  std::uint32_t instance = 0;          ///< index into FlowSet::instances
+  std::vector<std::uint32_t> feeds;    ///< placed node ids
+};
+
+/// @brief A flow: placed nodes (sorted by instance, one per instance), its root (the node
+/// feeding the goal), the robots owning its nodes, and its standalone cost.
+struct Flow {
+  std::vector<std::uint32_t> placed;   ///< placed node ids, sorted by their instance
+  std::uint32_t root = 0;
+  std::vector<RobotId> robots;         ///< sorted
+  double cost = 0;                     ///< its nodes and each (robot, sensor) once
+};
+
+/// @brief Bounds on the enumeration; hitting one makes it incomplete (no proof of optimality).
+struct FlowLimits {
+  std::size_t perDemand = 20000;   ///< flows kept for one (robot, type, subject) demand
+  std::size_t total = 400000;      ///< placed nodes in all
+};
+
+/// @brief All flows of a problem.
+struct FlowSet {
+  std::vector<SchemaInstance> instances;
+  std::vector<PlacedNode> placed;
+  /// flows[r][k]: the flows delivering required type k (task order) to robot r.
+  std::vector<std::vector<std::vector<Flow>>> flows;
+  bool complete = true;  ///< false when a limit cut the enumeration
+  std::uint64_t combinations = 0;  ///< sub-flow combinations examined
+};
+
+/// @brief Enumerates every flow of `problem` (see the file comment).
+FlowSet enumerateFlows(const Problem& problem, const FlowLimits& limits = {});
+
+}  // namespace sbcorla

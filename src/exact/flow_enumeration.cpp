@@ -1,0 +1,281 @@
+#include "sbcorla/exact/flow_enumeration.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+#include <tuple>
+#include <unordered_map>
+
+namespace sbcorla {
+
+namespace {
+
+constexpr RobotId kAny = kNoId - 1;  // a goal's `other` input: about any robot but its own
+
+struct Result {
+  std::vector<Flow> flows;
+  std::vector<std::uint64_t> deps;  // items in progress above that cut this result
+};
+
+class Enumerator {
+ public:
+  Enumerator(const Problem& p, const FlowLimits& limits, FlowSet& out)
+      : p_(p), team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())), limits_(limits), out_(out) {}
+
+  void run() {
+    out_.flows.assign(n_, std::vector<std::vector<Flow>>(p_.task.required.size()));
+    for (RobotId r = 0; r < n_; ++r)
+      for (std::size_t k = 0; k < p_.task.required.size(); ++k) {
+        const TypeId t = p_.task.required[k];
+        out_.flows[r][k] = demand(r, t, team_.isOther(t) ? kAny : r).flows;
+      }
+  }
+
+ private:
+  // ---- tables ----------------------------------------------------------------------
+  std::uint32_t instanceId(const SchemaInstance& i) {
+    const auto key = std::make_tuple(i.robot, i.schema, i.role, i.about);
+    const auto [it, added] = instanceIds_.try_emplace(key, static_cast<std::uint32_t>(out_.instances.size()));
+    if (added) out_.instances.push_back(i);
+    return it->second;
+  }
+
+  std::uint32_t place(std::uint32_t instance, std::vector<std::uint32_t> feeds) {
+    std::vector<std::uint32_t> key{instance};
+    key.insert(key.end(), feeds.begin(), feeds.end());
+    const auto [it, added] = placedIds_.try_emplace(key, static_cast<std::uint32_t>(out_.placed.size()));
+    if (added) {
+      out_.placed.push_back({instance, std::move(feeds)});
+      if (out_.placed.size() > limits_.total) out_.complete = false;
+    }
+    return it->second;
+  }
+
+  [[nodiscard]] std::uint32_t instanceOf(std::uint32_t placed) const { return out_.placed[placed].instance; }
+
+  void recost(Flow& f) const {
+    f.cost = 0;
+    std::set<std::pair<RobotId, SensorId>> sensors;
+    for (std::uint32_t pid : f.placed) {
+      const SchemaInstance& i = out_.instances[instanceOf(pid)];
+      f.cost += team_.schema(i.schema).cost;
+      for (SensorId s : team_.schema(i.schema).sensors)
+        if (sensors.insert({i.robot, s}).second) f.cost += team_.sensor(s).cost;
+    }
+  }
+
+  /// The union of two flows, or nothing when an instance would be fed two ways or the
+  /// robots exceed MSS.
+  std::optional<Flow> merge(const Flow& a, const Flow& b) const {
+    Flow m;
+    std::size_t i = 0, j = 0;
+    while (i < a.placed.size() || j < b.placed.size()) {
+      if (j == b.placed.size() || (i < a.placed.size() && instanceOf(a.placed[i]) < instanceOf(b.placed[j]))) {
+        m.placed.push_back(a.placed[i++]);
+      } else if (i == a.placed.size() || instanceOf(b.placed[j]) < instanceOf(a.placed[i])) {
+        m.placed.push_back(b.placed[j++]);
+      } else {
+        if (a.placed[i] != b.placed[j]) return std::nullopt;  // one instance, two feedings
+        m.placed.push_back(a.placed[i]);
+        ++i;
+        ++j;
+      }
+    }
+    std::set_union(a.robots.begin(), a.robots.end(), b.robots.begin(), b.robots.end(), std::back_inserter(m.robots));
+    if (m.robots.size() > static_cast<std::size_t>(team_.limits().maxSubteam)) return std::nullopt;
+    return m;
+  }
+
+  /// Adds the placed node on top of `f` (which holds its feeds): a new flow rooted at it.
+  std::optional<Flow> crown(Flow f, std::uint32_t instance, std::vector<std::uint32_t> feeds) {
+    const auto pos = std::lower_bound(f.placed.begin(), f.placed.end(), instance,
+                                      [&](std::uint32_t pid, std::uint32_t inst) { return instanceOf(pid) < inst; });
+    if (pos != f.placed.end() && instanceOf(*pos) == instance) return std::nullopt;  // its own ancestor
+    const std::uint32_t pid = place(instance, std::move(feeds));
+    f.placed.insert(pos, pid);
+    f.root = pid;
+    const RobotId owner = out_.instances[instance].robot;
+    const auto r = std::lower_bound(f.robots.begin(), f.robots.end(), owner);
+    if (r == f.robots.end() || *r != owner) f.robots.insert(r, owner);
+    if (f.robots.size() > static_cast<std::size_t>(team_.limits().maxSubteam)) return std::nullopt;
+    if (!mthOk(f)) return std::nullopt;
+    recost(f);
+    return f;
+  }
+
+  [[nodiscard]] bool mthOk(const Flow& f) const {
+    std::map<RobotId, std::set<RobotId>> to;
+    for (std::uint32_t pid : f.placed) {
+      const SchemaInstance& i = out_.instances[instanceOf(pid)];
+      if (i.role != Role::Receive) continue;
+      const RobotId from = out_.instances[instanceOf(out_.placed[pid].feeds.front())].robot;
+      to[from].insert(i.robot);
+      if (to[from].size() > static_cast<std::size_t>(team_.limits().maxHelp)) return false;
+    }
+    return true;
+  }
+
+  void keepBest(std::vector<Flow>& flows) {
+    std::sort(flows.begin(), flows.end(), [](const Flow& a, const Flow& b) {
+      return std::tie(a.cost, a.placed) < std::tie(b.cost, b.placed);
+    });
+    flows.erase(std::unique(flows.begin(), flows.end(),
+                            [](const Flow& a, const Flow& b) { return a.root == b.root && a.placed == b.placed; }),
+                flows.end());
+    if (flows.size() > limits_.perDemand) {
+      flows.resize(limits_.perDemand);
+      out_.complete = false;
+    }
+  }
+
+  // ---- derivations -----------------------------------------------------------------
+  [[nodiscard]] std::uint64_t item(RobotId robot, TypeId type, RobotId subject, bool sent) const {
+    const std::uint64_t types = team_.infoTypes().size();
+    return (((std::uint64_t{robot} * types + type) * (n_ + 1u) + subject) << 1) | (sent ? 1u : 0u);
+  }
+
+  static void addDeps(std::vector<std::uint64_t>& to, const std::vector<std::uint64_t>& from) {
+    for (auto d : from)
+      if (std::find(to.begin(), to.end(), d) == to.end()) to.push_back(d);
+  }
+
+  [[nodiscard]] bool valid(const Result& r) const {
+    for (auto d : r.deps)
+      if (std::find(stack_.begin(), stack_.end(), d) == stack_.end()) return false;
+    return true;
+  }
+
+  /// Flows whose root is held by robot h, has type t and is about q (kAny: any robot but h).
+  Result demand(RobotId h, TypeId t, RobotId q) {
+    Result res;
+    for (SchemaId s : team_.schemasOf(h)) {
+      const Schema& schema = team_.schema(s);
+      if (schema.isCommunication()) {
+        if (schema.receive != t) continue;
+        const bool recvOther = team_.isOther(schema.receive);
+        if (!recvOther) {
+          if (q == h) absorb(res, receive(h, s, kNoId));
+        } else {
+          for (RobotId about = 0; about < n_; ++about)
+            if (about != h && (q == kAny || q == about)) absorb(res, receive(h, s, about));
+        }
+        continue;
+      }
+      if (schema.output != t) continue;
+      if (!team_.isRelational(s, Role::None)) {
+        if (q == h) absorb(res, node(h, s, Role::None, kNoId));
+      } else if (team_.isOther(t)) {
+        for (RobotId about = 0; about < n_; ++about)
+          if (about != h && (q == kAny || q == about)) absorb(res, node(h, s, Role::None, about));
+      } else if (q == h) {
+        for (RobotId about = 0; about < n_; ++about)
+          if (about != h) absorb(res, node(h, s, Role::None, about));
+      }
+    }
+    keepBest(res.flows);
+    return res;
+  }
+
+  void absorb(Result& into, Result&& part) {
+    addDeps(into.deps, part.deps);
+    std::move(part.flows.begin(), part.flows.end(), std::back_inserter(into.flows));
+  }
+
+  /// A plain or send node with every way to feed its inputs.
+  Result node(RobotId h, SchemaId s, Role role, RobotId about) {
+    const Schema& schema = team_.schema(s);
+    const TypeId produced = role == Role::Send ? schema.send : schema.output;
+    const RobotId subject = team_.isOther(produced) ? about : h;
+    const std::uint64_t it = item(h, produced, subject, role == Role::Send);
+    if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}};
+    const auto key = std::make_tuple(h, s, role, about);
+    if (const auto m = memo_.find(key); m != memo_.end() && valid(m->second)) return m->second;
+    stack_.push_back(it);
+    Result res;
+    const auto inputs = team_.inputsOf(s, role);
+    // Cartesian product of the inputs' flows, with the roots chosen for each input.
+    std::vector<std::pair<Flow, std::vector<std::uint32_t>>> partial{{Flow{}, {}}};
+    for (TypeId in : inputs) {
+      Result feed = demand(h, in, team_.isOther(in) ? about : h);
+      addDeps(res.deps, feed.deps);
+      std::vector<std::pair<Flow, std::vector<std::uint32_t>>> next;
+      for (const auto& [f, roots] : partial)
+        for (const Flow& g : feed.flows) {
+          ++out_.combinations;
+          auto m = merge(f, g);
+          if (!m) continue;
+          auto r = roots;
+          r.push_back(g.root);
+          next.emplace_back(std::move(*m), std::move(r));
+          if (next.size() > limits_.perDemand) break;
+        }
+      if (next.size() > limits_.perDemand) out_.complete = false;
+      partial = std::move(next);
+      if (partial.empty()) break;
+    }
+    const std::uint32_t instance = instanceId({h, s, role, team_.isRelational(s, role) ? about : kNoId});
+    for (auto& [f, roots] : partial)
+      if (auto crowned = crown(std::move(f), instance, std::move(roots))) res.flows.push_back(std::move(*crowned));
+    stack_.pop_back();
+    res.deps.erase(std::remove(res.deps.begin(), res.deps.end(), it), res.deps.end());
+    keepBest(res.flows);
+    memo_[key] = res;
+    return res;
+  }
+
+  /// A receive node of channel c on h (about `about` for an `other` receive type), fed by
+  /// the link rule of spec section 3.
+  Result receive(RobotId h, SchemaId c, RobotId about) {
+    const Schema& schema = team_.schema(c);
+    const bool sendOther = team_.isOther(schema.send);
+    const std::uint64_t it = item(h, schema.receive, about == kNoId ? h : about, false);
+    if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}};
+    stack_.push_back(it);
+    Result res;
+    const std::uint32_t instance = instanceId({h, c, Role::Receive, about});
+    for (RobotId j = 0; j < n_; ++j) {
+      if (j == h || !team_.hasSchema(j, c)) continue;
+      RobotId sendAbout = kNoId;
+      if (about == kNoId) {  // receive type self: the transmitted information is about h
+        if (!sendOther) continue;
+        sendAbout = h;
+      } else if (!sendOther) {  // the sender's own information, so the sender is `about`
+        if (j != about) continue;
+      } else {
+        if (j == about) continue;
+        sendAbout = about;
+      }
+      Result sends = node(j, c, Role::Send, sendAbout);
+      addDeps(res.deps, sends.deps);
+      for (Flow& f : sends.flows) {
+        const std::uint32_t sendRoot = f.root;
+        if (auto crowned = crown(std::move(f), instance, {sendRoot})) res.flows.push_back(std::move(*crowned));
+      }
+    }
+    stack_.pop_back();
+    res.deps.erase(std::remove(res.deps.begin(), res.deps.end(), it), res.deps.end());
+    keepBest(res.flows);
+    return res;
+  }
+
+  const Problem& p_;
+  const Team& team_;
+  RobotId n_;
+  FlowLimits limits_;
+  FlowSet& out_;
+  std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::uint32_t> instanceIds_;
+  std::map<std::vector<std::uint32_t>, std::uint32_t> placedIds_;
+  std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, Result> memo_;
+  std::vector<std::uint64_t> stack_;
+};
+
+}  // namespace
+
+FlowSet enumerateFlows(const Problem& problem, const FlowLimits& limits) {
+  FlowSet out;
+  Enumerator(problem, limits, out).run();
+  return out;
+}
+
+}  // namespace sbcorla
