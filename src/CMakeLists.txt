@@ -20,6 +20,7 @@ add_library(sbcorla
   search/team_assembler.cpp
   search/asymtre.cpp
   search/registry.cpp
+  search/hybrid.cpp
   evolve/el_params.cpp
   evolve/genome_space.cpp
   evolve/genome.cpp
@@ -41,5 +42,5 @@ add_library(sbcorla
 add_library(sbcorla::sbcorla ALIAS sbcorla)
 target_include_directories(sbcorla PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sbcorla PUBLIC sbcorla_build_flags nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp fmt::fmt SQLite::SQLite3)
+                      PRIVATE yaml-cpp fmt::fmt SQLite::SQLite3 Threads::Threads)
 

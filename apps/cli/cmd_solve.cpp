@@ -31,7 +31,8 @@ std::atomic<bool> gCancel{false};
 extern "C" void onInterrupt(int) { gCancel.store(true); }
 
 struct SolveOptionsCli {
-  std::string team, task, algo = "ca", out, dot, repo = "scs.db";
+  std::string team, task, algo = "hybrid", out, dot;
+  std::optional<std::string> repo;
   double timeLimit = 10;
   std::optional<std::uint64_t> trials, seed;
   std::optional<int> maxLocalNodes;
@@ -80,13 +81,14 @@ int runSolve(const SolveOptionsCli& o) {
     params = toJson(o.el.params);
     if (o.seed) params["seed"] = *o.seed;
   }
-  if (accepts("repo")) {
-    if (!std::filesystem::exists(o.repo)) {
-      fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n", o.repo,
-                 o.repo);
+  if (accepts("repo") && (o.repo || o.algo != "hybrid")) {
+    const std::string repo = o.repo.value_or("scs.db");
+    if (!std::filesystem::exists(repo)) {
+      fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n", repo,
+                 repo);
       return kBadInput;
     }
-    params["repo"] = o.repo;
+    params["repo"] = repo;
   }
   std::unique_ptr<Solver> solver;
   try {
@@ -103,8 +105,12 @@ int runSolve(const SolveOptionsCli& o) {
   attachElReporting(*solver, p.team, showProgress);
   if (showProgress && o.algo != "el")
     progress = [&](const ProgressEvent& e) {
-      fmt::print(stderr, "[{:8.2f} s] {} orderings, best: {}\n", e.elapsedSeconds, e.iterations,
-                 e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
+      if (!e.source.empty())
+        fmt::print(stderr, "[{:8.2f} s] {}: {}\n", e.elapsedSeconds, e.source,
+                   e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
+      else
+        fmt::print(stderr, "[{:8.2f} s] {} orderings, best: {}\n", e.elapsedSeconds, e.iterations,
+                   e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
     };
   SolveResult result = solver->solve(p, termination, progress);
   std::signal(SIGINT, SIG_DFL);
@@ -130,7 +136,15 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "warning: no chunk gives robot type {} ({}) {}: those robots are not assigned\n",
                gap["robot_type"].get<std::string>(), robots, types);
   }
-  if (o.algo == "eca" || o.algo == "era")
+  if (o.algo == "hybrid") {
+    std::string members;
+    for (const auto& [name, m] : result.stats.extra["members"].items())
+      members += fmt::format("{}{} {} ({} assigned, cost {:.10g})", members.empty() ? "" : "; ", name,
+                             m["status"].get<std::string>(), m["assigned"].get<std::size_t>(), m["cost"].get<double>());
+    fmt::print("best from {} (first solution {}, {:.3f} s in all); members: {}\n",
+               result.stats.extra.value("best_from", std::string("none")), first, result.stats.elapsedSeconds,
+               members);
+  } else if (o.algo == "eca" || o.algo == "era")
     fmt::print("first solution {}, {} orderings in {:.4f} s ({}), {} relevant chunks of {} ({} with changed "
                "definitions), {} second-level chunks\n",
                first, result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),
@@ -164,7 +178,8 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--task", o->task, "Task YAML file")->check(CLI::ExistingFile);
   std::string algos;
   for (const auto& e : solverRegistry()) algos += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
-  app->add_option("--algo", o->algo, "Search algorithm:" + algos)->capture_default_str();
+  app->add_option("--algo", o->algo, "Search algorithm (default: hybrid, the portfolio):" + algos)
+      ->capture_default_str();
   app->add_option("--out", o->out, "Solution JSON to write");
   app->add_option("--dot", o->dot, "Also draw the solution (DOT, and SVG beside it when graphviz is installed)");
   app->add_option("--time-limit", o->timeLimit, "Seconds; the best solution so far is returned when it runs out")
@@ -174,7 +189,8 @@ Command addSolveCommand(CLI::App& root) {
                   "Orderings to evaluate (CA: default all n!; RA, ERA: default 10000; ECA: default all robot-type "
                   "orderings)");
   app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA; default 1)");
-  app->add_option("--repo", o->repo, "SCS repository the chunk searches read (ECA, ERA)")->capture_default_str();
+  app->add_option("--repo", o->repo,
+                  "SCS repository the chunk searches read (ECA, ERA: default scs.db; hybrid: ECA joins when given)");
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);

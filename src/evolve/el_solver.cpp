@@ -197,7 +197,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
       improvedSolution = true;
     }
     if (progress) progress({elapsed, static_cast<std::uint64_t>(generation), improvedSolution,
-                            haveSolution ? &result.figures : nullptr});
+                            haveSolution ? &result.figures : nullptr, {}});
 
     if (P.stopWhenComplete && result.figures.complete) {
       stop = "all robots served";

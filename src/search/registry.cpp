@@ -8,6 +8,7 @@
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/search/hybrid.hpp"
 
 namespace sbcorla {
 
@@ -50,7 +51,7 @@ EcaParams ecaParams(const nlohmann::json& p, std::string_view algo) {
   return e;
 }
 
-const std::array<SolverEntry, 5> kSolvers{{
+const std::array<SolverEntry, 6> kSolvers{{
     {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "ca", {"trials", "max_local_nodes"});
@@ -82,6 +83,26 @@ const std::array<SolverEntry, 5> kSolvers{{
      {"repo", "trials", "seed", "max_bindings"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        return std::make_unique<ChunkSearchSolver>(ecaParams(p, "era"), true);
+     }},
+    {"hybrid", "Portfolio (Figure 4.6): CA, RA, EL and, with --repo, ECA in parallel; the best of them, anytime",
+     {"repo", "seed", "members"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       onlyKeys(p, "hybrid", {"repo", "seed", "members"});
+       HybridParams h;
+       if (p.contains("repo")) {
+         if (!p["repo"].is_string()) throw std::invalid_argument("repo must be a file name, got " + p["repo"].dump());
+         h.repository = p["repo"].get<std::string>();
+       }
+       h.seed = count(p, "seed", h.seed);
+       if (p.contains("members")) {
+         if (!p["members"].is_array()) throw std::invalid_argument("members must be a list of algorithm names");
+         h.members.clear();
+         for (const auto& m : p["members"]) {
+           if (!m.is_string()) throw std::invalid_argument("members must be algorithm names, got " + m.dump());
+           h.members.push_back(m.get<std::string>());
+         }
+       }
+       return std::make_unique<HybridSolver>(h);
      }},
 }};
 

@@ -1,5 +1,7 @@
 #include "sbcorla/search/termination.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -35,6 +37,11 @@ std::optional<StopReason> Termination::check(std::uint64_t iterations) const {
   if (iterations >= iterations_) return StopReason::IterationLimit;
   if (seconds_ && elapsed() >= *seconds_) return StopReason::TimeLimit;
   return std::nullopt;
+}
+
+std::optional<double> Termination::remainingSeconds() const {
+  if (!seconds_) return std::nullopt;
+  return std::max(0.0, *seconds_ - elapsed());
 }
 
 }  // namespace sbcorla

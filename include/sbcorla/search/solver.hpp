@@ -54,6 +54,7 @@ struct ProgressEvent {
   std::uint64_t iterations = 0;
   bool improved = false;
   const SolutionFigures* best = nullptr;  ///< null until a solution exists
+  std::string_view source;  ///< the member that found it (portfolio solvers), else empty
 };
 using ProgressFn = std::function<void(const ProgressEvent&)>;
 

@@ -36,6 +36,10 @@ class Termination {
   [[nodiscard]] bool shouldStop(std::uint64_t iterations) const { return check(iterations).has_value(); }
   /// @brief Seconds since the clock started.
   [[nodiscard]] double elapsed() const;
+  /// @brief Seconds left before the time limit (never below 0), or nullopt without one.
+  [[nodiscard]] std::optional<double> remainingSeconds() const;
+  /// @brief Whether the cancellation flag is set.
+  [[nodiscard]] bool cancelled() const { return cancel_ && cancel_->load(); }
 
  private:
   Clock::time_point start_;

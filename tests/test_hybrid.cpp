@@ -1,0 +1,113 @@
+// The hybrid portfolio (Figure 4.6): members run in parallel under one termination; the
+// answer is valid and no worse than any member's; cancellation returns the best so far.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "sbcorla/apps/application.hpp"
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/hybrid.hpp"
+#include "sbcorla/search/registry.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+Problem dissertation() {
+  const auto dir = test::sourceDir() / "examples" / "dissertation";
+  return readProblem(dir / "team.yaml", dir / "task.yaml");
+}
+
+void expectNoWorseThanEveryMember(const SolveResult& r) {
+  for (const auto& [name, m] : r.stats.extra["members"].items()) {
+    const auto assigned = m["assigned"].get<std::size_t>();
+    EXPECT_GE(r.figures.assigned.size(), assigned) << name;
+    if (assigned == r.figures.assigned.size() && assigned > 0) {
+      EXPECT_LE(r.figures.cost, m["cost"].get<double>() + 1e-9) << name;
+    }
+  }
+}
+
+TEST(Hybrid, BadParametersAreRejected) {
+  EXPECT_THROW(makeSolver("hybrid", {{"members", {"ca", "simplex"}}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("hybrid", {{"members", {"hybrid"}}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("hybrid", {{"members", nlohmann::json::array()}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("hybrid", {{"members", "ca"}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("hybrid", {{"speed", 3}}), std::invalid_argument);
+}
+
+TEST(Hybrid, ValidAndNoWorseThanAnyMember) {
+  std::vector<Problem> problems{dissertation()};
+  for (Application app : {Application::A, Application::B, Application::C, Application::D})
+    problems.push_back(generateApplication(app, 6, 2));
+  for (const Problem& p : problems) {
+    HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, "", 3});
+    Termination t;
+    t.timeLimit(2);
+    const SolveResult r = hybrid.solve(p, t);
+    const ValidationReport report = validate(p, r.solution);
+    ASSERT_TRUE(report.valid()) << p.team.name();
+    EXPECT_EQ(r.figures.assigned, report.figures.assigned);
+    EXPECT_EQ(r.stats.extra["members"].size(), 3u);
+    expectNoWorseThanEveryMember(r);
+    if (!r.figures.assigned.empty()) {
+      EXPECT_FALSE(r.stats.extra["best_from"].get<std::string>().empty());
+    }
+  }
+}
+
+TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
+  test::TempDir dir;
+  const Problem p = dissertation();
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const auto repo = (dir.path() / "scs.db").string();
+  ChunkRepository(repo).store(harvestChunks(p, resolveSolution(p, readSolutionFile(ex / "solution.json")).solution));
+  HybridSolver hybrid(HybridParams{{"ca", "eca"}, repo, 1});
+  Termination t;
+  t.timeLimit(2);
+  const SolveResult r = hybrid.solve(p, t);
+  EXPECT_TRUE(r.stats.extra["members"].contains("eca"));
+  EXPECT_TRUE(validate(p, r.solution).valid());
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);  // ECA rebuilds the optimum from these chunks; CA gives 18.5
+  EXPECT_EQ(r.stats.extra["best_from"], "eca");
+  expectNoWorseThanEveryMember(r);
+  // Without the file ECA simply does not take part.
+  HybridSolver without(HybridParams{{"ca", "eca"}, (dir.path() / "missing.db").string(), 1});
+  const SolveResult w = without.solve(p, Termination{}.timeLimit(1));
+  EXPECT_FALSE(w.stats.extra["members"].contains("eca"));
+}
+
+TEST(Hybrid, CancellationReturnsTheBestSoFar) {
+  const Problem p = generateApplication(Application::D, 15, 1);  // CA alone finds nothing quickly here
+  std::atomic<bool> cancel{true};
+  HybridSolver hybrid(HybridParams{{"ca", "ra"}, "", 1});
+  Termination t;
+  t.cancelOn(&cancel);
+  const SolveResult r = hybrid.solve(p, t);
+  EXPECT_TRUE(validate(p, r.solution).valid());
+  EXPECT_EQ(r.stats.stoppedBy, StopReason::Cancelled);
+}
+
+TEST(HybridCli, IsTheDefaultAlgorithm) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
+  const auto out = (dir.path() / "h.json").string();
+  const auto r = test::runCli({"solve", "--team", team, "--task", task, "--time-limit", "1", "--out", out, "--progress"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("hybrid: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("best from "), std::string::npos) << r.out;
+  // Improvements name their source (which member is first depends on the scheduling).
+  const bool named = r.err.find("] ca: ") != std::string::npos || r.err.find("] ra: ") != std::string::npos ||
+                     r.err.find("] el: ") != std::string::npos;
+  EXPECT_TRUE(named) << r.err;
+  EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
+}
+
+}  // namespace
+}  // namespace sbcorla
