@@ -20,6 +20,7 @@ add_library(sbcorla
   search/team_assembler.cpp
   search/asymtre.cpp
   search/registry.cpp
+  search/hybrid.cpp
   evolve/el_params.cpp
   evolve/genome_space.cpp
   evolve/genome.cpp

@@ -9,6 +9,7 @@
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/search/hybrid.hpp"
 
 namespace sbcorla {
 
@@ -51,7 +52,7 @@ EcaParams ecaParams(const nlohmann::json& p, std::string_view algo) {
   return e;
 }
 
-const std::array<SolverEntry, 6> kSolvers{{
+const std::array<SolverEntry, 7> kSolvers{{
     {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "ca", {"trials", "max_local_nodes"});
@@ -83,6 +84,26 @@ const std::array<SolverEntry, 6> kSolvers{{
      {"repo", "trials", "seed", "max_bindings"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        return std::make_unique<ChunkSearchSolver>(ecaParams(p, "era"), true);
+     }},
+    {"hybrid", "Portfolio (Figure 4.6): CA, RA, EL and, with --repo, ECA in parallel; the best of them, anytime",
+     {"repo", "seed", "members"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       onlyKeys(p, "hybrid", {"repo", "seed", "members"});
+       HybridParams h;
+       if (p.contains("repo")) {
+         if (!p["repo"].is_string()) throw std::invalid_argument("repo must be a file name, got " + p["repo"].dump());
+         h.repository = p["repo"].get<std::string>();
+       }
+       h.seed = count(p, "seed", h.seed);
+       if (p.contains("members")) {
+         if (!p["members"].is_array()) throw std::invalid_argument("members must be a list of algorithm names");
+         h.members.clear();
+         for (const auto& m : p["members"]) {
+           if (!m.is_string()) throw std::invalid_argument("members must be algorithm names, got " + m.dump());
+           h.members.push_back(m.get<std::string>());
+         }
+       }
+       return std::make_unique<HybridSolver>(h);
      }},
     {"exact", "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality",
      {"gap", "max_flows"},
