@@ -12,37 +12,20 @@
 
 #include <fmt/format.h>
 
+#include "bench_options.hpp"
 #include "sbcorla/apps/application.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/registry.hpp"
 
 int main(int argc, char** argv) {
   using namespace sbcorla;
-  double timeLimit = 5;
-  int seeds = 1;
-  std::vector<int> sizes{5, 10, 15, 20, 25};
-  std::string out = "out/bench/asymtre.csv";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--time-limit") timeLimit = std::stod(v);
-    else if (k == "--seeds") seeds = std::stoi(v);
-    else if (k == "--out") out = v;
-    else if (k == "--sizes") {
-      sizes.clear();
-      std::stringstream ss(v);
-      for (std::string x; std::getline(ss, x, ',');) sizes.push_back(std::stoi(x));
-    } else {
-      std::cerr << "unknown option " << k << "\n";
-      return 2;
-    }
-  }
-  std::ofstream csv(out);
-  if (!csv) {
-    std::cerr << "cannot write " << out << "\n";
-    return 4;
-  }
-  csv << "app,robots,seed,algo,time_limit_s,status,first_solution_s,elapsed_s,orderings,potential_solutions,"
-         "assigned,complete,cost,valid\n";
+  const bench::Options o(argc, argv, {"--time-limit", "--seeds", "--sizes", "--out"});
+  const double timeLimit = o.number("--time-limit", 5);
+  const int seeds = static_cast<int>(o.number("--seeds", 1));
+  const std::vector<int> sizes = o.list("--sizes", {5, 10, 15, 20, 25});
+  std::ofstream csv = bench::openCsv(o.text("--out", "out/bench/asymtre.csv"),
+                                     "app,robots,seed,algo,time_limit_s,status,first_solution_s,elapsed_s,orderings,"
+                                     "potential_solutions,assigned,complete,cost,valid");
   for (const auto& info : applications())
     for (int n : sizes)
       for (int seed = 1; seed <= seeds; ++seed) {
@@ -64,6 +47,6 @@ int main(int argc, char** argv) {
           if (!valid) return 1;
         }
       }
-  std::cerr << "wrote " << out << "\n";
+  std::cerr << "wrote " << o.text("--out", "out/bench/asymtre.csv") << "\n";
   return 0;
 }

@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_options.hpp"
 #include "sbcorla/apps/application.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
@@ -26,29 +27,13 @@
 
 int main(int argc, char** argv) {
   using namespace sbcorla;
-  std::string apps = "ABCD", out = "out/bench/eca.csv";
-  std::vector<int> sizes{5, 10, 15, 20, 25, 50, 100};
-  double timeLimit = 5;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--apps") apps = v;
-    else if (k == "--time-limit") timeLimit = std::stod(v);
-    else if (k == "--out") out = v;
-    else if (k == "--sizes") {
-      sizes.clear();
-      std::stringstream ss(v);
-      for (std::string x; std::getline(ss, x, ',');) sizes.push_back(std::stoi(x));
-    } else {
-      std::cerr << "unknown option " << k << "\n";
-      return 2;
-    }
-  }
-  std::ofstream csv(out);
-  if (!csv) {
-    std::cerr << "cannot write " << out << "\n";
-    return 2;
-  }
-  csv << "app,robots,phase,algo,seconds,first_solution_s,search_first_s,assigned,complete,cost,chunks\n";
+  const bench::Options o(argc, argv, {"--apps", "--sizes", "--time-limit", "--out"});
+  const std::string apps = o.text("--apps", "ABCD");
+  const std::vector<int> sizes = o.list("--sizes", {5, 10, 15, 20, 25, 50, 100});
+  const double timeLimit = o.number("--time-limit", 5);
+  std::ofstream csv = bench::openCsv(o.text("--out", "out/bench/eca.csv"),
+                                     "app,robots,phase,algo,seconds,first_solution_s,search_first_s,assigned,complete,"
+                                     "cost,chunks");
   const auto row = [&](const std::string& line) {
     csv << line << "\n" << std::flush;
     std::cerr << line << "\n";

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_options.hpp"
 #include "sbcorla/apps/application.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
@@ -19,32 +20,15 @@
 
 int main(int argc, char** argv) {
   using namespace sbcorla;
-  std::vector<int> sizes{5, 10, 15, 20, 25, 50, 100};
-  std::string apps = "ABCD", out = "out/bench/el.csv";
-  int seeds = 1, generations = 3, threads = 0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--sizes") {
-      sizes.clear();
-      std::stringstream ss(v);
-      for (std::string x; std::getline(ss, x, ',');) sizes.push_back(std::stoi(x));
-    } else if (k == "--apps") apps = v;
-    else if (k == "--seeds") seeds = std::stoi(v);
-    else if (k == "--generations") generations = std::stoi(v);
-    else if (k == "--threads") threads = std::stoi(v);
-    else if (k == "--out") out = v;
-    else {
-      std::cerr << "unknown option " << k << "\n";
-      return 2;
-    }
-  }
-  std::ofstream csv(out);
-  if (!csv) {
-    std::cerr << "cannot write " << out << "\n";
-    return 2;
-  }
-  csv << "app,robots,seed,threads,genome_nodes,genome_connections,population,generations,init_s,"
-         "per_generation_s,best_assigned,best_cost,best_fitness\n";
+  const bench::Options o(argc, argv, {"--sizes", "--apps", "--seeds", "--generations", "--threads", "--out"});
+  const std::vector<int> sizes = o.list("--sizes", {5, 10, 15, 20, 25, 50, 100});
+  const std::string apps = o.text("--apps", "ABCD");
+  const int seeds = static_cast<int>(o.number("--seeds", 1));
+  const int generations = static_cast<int>(o.number("--generations", 3));
+  const int threads = static_cast<int>(o.number("--threads", 0));
+  std::ofstream csv = bench::openCsv(o.text("--out", "out/bench/el.csv"),
+                                     "app,robots,seed,threads,genome_nodes,genome_connections,population,generations,"
+                                     "init_s,per_generation_s,best_assigned,best_cost,best_fitness");
   for (char letter : apps) {
     const auto app = parseApplication(std::string(1, letter));
     if (!app) {

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area keeps rebuilds small; every test gets the paths it reads.
-add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp support/brute_force.cpp)
+add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp support/brute_force.cpp support/fixtures.cpp)
 target_link_libraries(sbcorla_test_support PUBLIC sbcorla GTest::gtest fmt::fmt)
 target_include_directories(sbcorla_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sbcorla_test_support PUBLIC

@@ -17,26 +17,14 @@
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/registry.hpp"
+#include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
 namespace {
 
-Problem dissertation() {
-  const auto dir = test::sourceDir() / "examples" / "dissertation";
-  return readProblem(dir / "team.yaml", dir / "task.yaml");
-}
-
-TeamSolution handBuilt(const Problem& p) {
-  const auto dir = test::sourceDir() / "examples" / "dissertation";
-  return resolveSolution(p, readSolutionFile(dir / "solution.json")).solution;
-}
-
-std::string dump(const ValidationReport& r) {
-  std::string s;
-  for (const auto& v : r.violations) s += "[" + std::string(ruleName(v.rule)) + "] " + v.message + "\n";
-  return s;
-}
+using test::dissertation;
+using test::dump;
 
 /// EL (small population) then harvest: the chunks `sbcorla learn` would store.
 std::vector<FirstLevelChunk> learn(const Problem& p, std::uint64_t seed) {
@@ -71,7 +59,7 @@ TEST(Eca, BadParametersAreRejected) {
 
 TEST(Eca, RebuildsTheDissertationOptimumFromItsOwnChunks) {
   const Problem p = dissertation();
-  const auto chunks = harvestChunks(p, handBuilt(p));  // three chunks (test_chunks)
+  const auto chunks = harvestChunks(p, test::dissertationSolution(p));  // three chunks (test_chunks)
   const ChunkLibrary library(p, chunks);
   EXPECT_EQ(library.relevant().size(), 3u);
   EXPECT_EQ(library.secondLevelCount(), 3u);  // one per robot type: the task has one type
@@ -122,7 +110,7 @@ TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
 
 TEST(Eca, ChunksWithChangedDefinitionsAreNotReused) {
   const Problem p = dissertation();
-  const auto chunks = harvestChunks(p, handBuilt(p));
+  const auto chunks = harvestChunks(p, test::dissertationSolution(p));
   // The same team with ps1_gps dearer: every chunk using it (all three: type 5 localises by
   // GPS, and types 4 and 6 through a type-5 robot) has another fingerprint now.
   std::string team = teamToYaml(p.team);
@@ -153,7 +141,7 @@ TEST(Eca, ChunksWithChangedDefinitionsAreNotReused) {
 
 TEST(Eca, ReportsRobotTypesNoChunkCovers) {
   const Problem p = dissertation();
-  auto chunks = harvestChunks(p, handBuilt(p));
+  auto chunks = harvestChunks(p, test::dissertationSolution(p));
   // Keep only the chunk for type 5 (GPS): types 6 and 4 are uncovered.
   std::erase_if(chunks, [](const FirstLevelChunk& c) { return c.receiverType() != "5"; });
   ASSERT_EQ(chunks.size(), 1u);

@@ -17,22 +17,15 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/registry.hpp"
 #include "support/brute_force.hpp"
+#include "support/fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/random_problem.hpp"
 
 namespace sbcorla {
 namespace {
 
-Problem dissertation() {
-  const auto dir = test::sourceDir() / "examples" / "dissertation";
-  return readProblem(dir / "team.yaml", dir / "task.yaml");
-}
-
-std::string dump(const ValidationReport& r) {
-  std::string s;
-  for (const auto& v : r.violations) s += "[" + std::string(ruleName(v.rule)) + "] " + v.message + "\n";
-  return s;
-}
+using test::dissertation;
+using test::dump;
 
 ElParams small(std::uint64_t seed = 1) {
   ElParams p;

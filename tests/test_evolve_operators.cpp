@@ -15,22 +15,15 @@
 #include "sbcorla/evolve/selection.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/model/validator.hpp"
+#include "support/fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/random_problem.hpp"
 
 namespace sbcorla {
 namespace {
 
-Problem dissertation() {
-  const auto dir = test::sourceDir() / "examples" / "dissertation";
-  return readProblem(dir / "team.yaml", dir / "task.yaml");
-}
-
-std::string dump(const ValidationReport& r) {
-  std::string s;
-  for (const auto& v : r.violations) s += "[" + std::string(ruleName(v.rule)) + "] " + v.message + "\n";
-  return s;
-}
+using test::dissertation;
+using test::dump;
 
 /// The connection (robot a, schema a, role a) -> (robot b, schema b, role b), or a goal.
 std::uint32_t conn(const GenomeSpace& space, const char* ra, const char* sa, Role roleA, const char* rb,

@@ -13,15 +13,13 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/hybrid.hpp"
 #include "sbcorla/search/registry.hpp"
+#include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
 namespace {
 
-Problem dissertation() {
-  const auto dir = test::sourceDir() / "examples" / "dissertation";
-  return readProblem(dir / "team.yaml", dir / "task.yaml");
-}
+using test::dissertation;
 
 void expectNoWorseThanEveryMember(const SolveResult& r) {
   for (const auto& [name, m] : r.stats.extra["members"].items()) {
@@ -64,9 +62,8 @@ TEST(Hybrid, ValidAndNoWorseThanAnyMember) {
 TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
   test::TempDir dir;
   const Problem p = dissertation();
-  const auto ex = test::sourceDir() / "examples" / "dissertation";
   const auto repo = (dir.path() / "scs.db").string();
-  ChunkRepository(repo).store(harvestChunks(p, resolveSolution(p, readSolutionFile(ex / "solution.json")).solution));
+  ChunkRepository(repo).store(harvestChunks(p, test::dissertationSolution(p)));
   HybridSolver hybrid(HybridParams{{"ca", "eca"}, repo, 1});
   Termination t;
   t.timeLimit(2);

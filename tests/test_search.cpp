@@ -11,21 +11,14 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/registry.hpp"
+#include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
 namespace {
 
-Problem dissertation() {
-  const auto dir = test::sourceDir() / "examples" / "dissertation";
-  return readProblem(dir / "team.yaml", dir / "task.yaml");
-}
-
-std::string dump(const ValidationReport& r) {
-  std::string s;
-  for (const auto& v : r.violations) s += "[" + std::string(ruleName(v.rule)) + "] " + v.message + "\n";
-  return s;
-}
+using test::dissertation;
+using test::dump;
 
 TEST(SearchParams, BadParametersAreRejectedWithTheValue) {
   RaParams ra;

@@ -1,5 +1,7 @@
 #include "sbcorla/chunks/chunk_assembler.hpp"
 
+#include "sbcorla/model/help_ledger.hpp"
+
 #include <algorithm>
 #include <iterator>
 #include <map>
@@ -39,40 +41,28 @@ struct ChunkAssembler::Impl {
   std::vector<InstanceKey> keys;
   std::vector<std::vector<RobotId>> upstream;  // robots feeding each node, sorted
   std::unordered_map<InstanceKey, std::uint32_t, KeyHash> instances;
-  std::vector<std::vector<RobotId>> receivers;  // MTH
-  std::vector<std::pair<RobotId, RobotId>> linkLog;
+  HelpLedger links;  // MTH
   std::unordered_map<std::uint64_t, std::uint32_t> sensorUsers;  // (robot, sensor) -> nodes using it
 
   Impl(const Problem& p, const ChunkLibrary& l) : problem(p), team(p.team), library(l) {
     for (RobotId r = 0; r < team.robotCount(); ++r) robotsOfType[team.robot(r).type].push_back(r);
-    receivers.assign(team.robotCount(), {});
+    links.reset(team.robotCount(), team.limits().maxHelp);
   }
 
   struct Checkpoint {
     std::size_t nodes, edges, links;
   };
-  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), linkLog.size()}; }
+  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), links.mark()}; }
   void rollback(const Checkpoint& cp) {
     for (std::size_t i = cp.nodes; i < keys.size(); ++i) instances.erase(keys[i]);
     solution.nodes.resize(cp.nodes);
     keys.resize(cp.nodes);
     upstream.resize(cp.nodes);
     solution.edges.resize(cp.edges);
-    while (linkLog.size() > cp.links) {
-      auto& to = receivers[linkLog.back().first];
-      to.erase(std::find(to.begin(), to.end(), linkLog.back().second));
-      linkLog.pop_back();
-    }
+    links.rollback(cp.links);
   }
 
-  bool allowLink(RobotId from, RobotId to) {
-    auto& list = receivers[from];
-    if (std::find(list.begin(), list.end(), to) != list.end()) return true;
-    if (list.size() >= static_cast<std::size_t>(team.limits().maxHelp)) return false;
-    list.push_back(to);
-    linkLog.emplace_back(from, to);
-    return true;
-  }
+
 
   /// Instantiates the chunk's output node (and what it needs) with roles bound to robots.
   std::optional<std::uint32_t> instantiate(std::size_t ci, const std::vector<RobotId>& binding) {
@@ -102,7 +92,7 @@ struct ChunkAssembler::Impl {
         if (!from || !type) return std::nullopt;
         fed.emplace_back(*from, *type);
       }
-      if (node.role == Role::Receive && (fed.size() != 1 || !allowLink(solution.nodes[fed[0].first].robot, key.robot)))
+      if (node.role == Role::Receive && (fed.size() != 1 || !links.allow(solution.nodes[fed[0].first].robot, key.robot)))
         return std::nullopt;
       const auto index = solution.add({key.robot, key.schema, key.role, key.about});
       keys.push_back(key);
@@ -187,7 +177,7 @@ struct ChunkAssembler::Impl {
       };
       std::stable_sort(candidates.begin(), candidates.end(), [&](RobotId a, RobotId b) {
         if (group(a) != group(b)) return group(a) < group(b);
-        return receivers[a].size() < receivers[b].size();
+        return links.helped(a) < links.helped(b);
       });
       for (RobotId h : candidates) {
         if (std::find(binding.begin(), binding.begin() + static_cast<std::ptrdiff_t>(role), h) !=
@@ -239,8 +229,7 @@ void ChunkAssembler::reset() {
   s.keys.clear();
   s.upstream.clear();
   s.instances.clear();
-  for (auto& r : s.receivers) r.clear();
-  s.linkLog.clear();
+  s.links.reset(s.team.robotCount(), s.team.limits().maxHelp);
   s.sensorUsers.clear();
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flat_memo.hpp"
+#include "sbcorla/model/help_ledger.hpp"
 #include "sbcorla/model/task.hpp"
 
 namespace sbcorla {
@@ -96,8 +97,7 @@ struct Pruner::Impl {
   std::vector<std::vector<RobotId>> upstream;        // robots feeding each solution node, sorted
   std::unordered_map<std::uint64_t, std::uint32_t> instances;
   std::unordered_set<std::uint64_t> building;        // instances on the build stack
-  std::vector<std::vector<RobotId>> receivers;       // MTH: robots each robot links to
-  std::vector<std::pair<RobotId, RobotId>> linkLog;  // receivers additions, for rollback
+  HelpLedger links;                                  // MTH
   std::vector<std::vector<RobotId>> subteam;         // MSS: robots feeding each goal
   RobotId current = kNoId;                           // robot whose goal is being served
   std::uint32_t buildSteps = 0;
@@ -324,7 +324,7 @@ struct Pruner::Impl {
     std::vector<RobotId> subteam;
   };
 
-  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), linkLog.size(), subteam[current]}; }
+  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), links.mark(), subteam[current]}; }
 
   void rollback(const Checkpoint& cp) {
     for (std::size_t i = cp.nodes; i < keys.size(); ++i) instances.erase(keys[i]);
@@ -332,11 +332,7 @@ struct Pruner::Impl {
     keys.resize(cp.nodes);
     upstream.resize(cp.nodes);
     solution.edges.resize(cp.edges);
-    while (linkLog.size() > cp.links) {
-      auto& to = receivers[linkLog.back().first];
-      to.erase(std::find(to.begin(), to.end(), linkLog.back().second));
-      linkLog.pop_back();
-    }
+    links.rollback(cp.links);
     subteam[current] = cp.subteam;
   }
 
@@ -349,14 +345,7 @@ struct Pruner::Impl {
     return true;
   }
 
-  bool allowLink(RobotId from, RobotId to) {
-    auto& list = receivers[from];
-    if (std::find(list.begin(), list.end(), to) != list.end()) return true;
-    if (list.size() >= static_cast<std::size_t>(limits.maxHelp)) return false;
-    list.push_back(to);
-    linkLog.emplace_back(from, to);
-    return true;
-  }
+
 
   /// Ranks feeds: existing instances first (they cost nothing more), then by derivation
   /// cost, then in connection order.
@@ -393,7 +382,7 @@ struct Pruner::Impl {
       for (const Candidate& c : candidates) {
         const Checkpoint cp = mark();
         const auto inst = build(c.state);
-        if (inst && (!link || allowLink(robotOf(c.state.node), g.robot))) {
+        if (inst && (!link || links.allow(robotOf(c.state.node), g.robot))) {
           fed.emplace_back(*inst, type);
           return true;
         }
@@ -448,9 +437,8 @@ struct Pruner::Impl {
     upstream.clear();
     instances.clear();
     building.clear();
-    receivers.assign(n, {});
+    links.reset(n, limits.maxHelp);
     subteam.assign(n, {});
-    linkLog.clear();
 
     const auto& required = space.problem().task.required;
     std::vector<char> served(n * required.size(), 0);
