@@ -1,6 +1,6 @@
 #include "sbcorla/chunks/chunk_assembler.hpp"
 
-#include "sbcorla/model/help_ledger.hpp"
+#include "sbcorla/model/growing_solution.hpp"
 
 #include <algorithm>
 #include <iterator>
@@ -37,30 +37,18 @@ struct ChunkAssembler::Impl {
   const ChunkLibrary& library;
   std::map<std::string, std::vector<RobotId>> robotsOfType;
 
-  TeamSolution solution;
-  std::vector<InstanceKey> keys;
-  std::vector<std::vector<RobotId>> upstream;  // robots feeding each node, sorted
-  std::unordered_map<InstanceKey, std::uint32_t, KeyHash> instances;
-  HelpLedger links;  // MTH
+  GrowingSolution<InstanceKey, KeyHash> grown;
   std::unordered_map<std::uint64_t, std::uint32_t> sensorUsers;  // (robot, sensor) -> nodes using it
 
   Impl(const Problem& p, const ChunkLibrary& l) : problem(p), team(p.team), library(l) {
     for (RobotId r = 0; r < team.robotCount(); ++r) robotsOfType[team.robot(r).type].push_back(r);
-    links.reset(team.robotCount(), team.limits().maxHelp);
+    grown.reset(team.robotCount(), team.limits().maxHelp);
   }
 
-  struct Checkpoint {
-    std::size_t nodes, edges, links;
-  };
-  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), links.mark()}; }
-  void rollback(const Checkpoint& cp) {
-    for (std::size_t i = cp.nodes; i < keys.size(); ++i) instances.erase(keys[i]);
-    solution.nodes.resize(cp.nodes);
-    keys.resize(cp.nodes);
-    upstream.resize(cp.nodes);
-    solution.edges.resize(cp.edges);
-    links.rollback(cp.links);
-  }
+  using Checkpoint = GrowingSolution<InstanceKey, KeyHash>::Checkpoint;
+  [[nodiscard]] const TeamSolution& solution() const { return grown.solution(); }
+  Checkpoint mark() const { return grown.mark(); }
+  void rollback(const Checkpoint& cp) { grown.rollback(cp); }
 
 
 
@@ -84,7 +72,7 @@ struct ChunkAssembler::Impl {
       const InstanceKey key{binding[node.robot], ids[n], node.role,
                             node.about == kChunkNoRole ? kNoId : binding[node.about]};
       if (!team.hasSchema(key.robot, key.schema)) return std::nullopt;
-      if (const auto it = instances.find(key); it != instances.end()) return made[n] = it->second;
+      if (const auto existing = grown.find(key)) return made[n] = *existing;
       std::vector<std::pair<std::uint32_t, TypeId>> fed;
       for (const ChunkEdge* e : feeders[n]) {
         const auto from = self(self, e->from);
@@ -92,20 +80,9 @@ struct ChunkAssembler::Impl {
         if (!from || !type) return std::nullopt;
         fed.emplace_back(*from, *type);
       }
-      if (node.role == Role::Receive && (fed.size() != 1 || !links.allow(solution.nodes[fed[0].first].robot, key.robot)))
+      if (node.role == Role::Receive && (fed.size() != 1 || !grown.links().allow(solution().nodes[fed[0].first].robot, key.robot)))
         return std::nullopt;
-      const auto index = solution.add({key.robot, key.schema, key.role, key.about});
-      keys.push_back(key);
-      instances.emplace(key, index);
-      std::vector<RobotId> up{key.robot};
-      for (const auto& [inst, type] : fed) {
-        std::vector<RobotId> merged;
-        std::set_union(up.begin(), up.end(), upstream[inst].begin(), upstream[inst].end(), std::back_inserter(merged));
-        up = std::move(merged);
-        solution.connect(NodeRef::instance(inst), NodeRef::instance(index), type);
-      }
-      upstream.push_back(std::move(up));
-      return made[n] = index;
+      return made[n] = grown.add(key, {key.robot, key.schema, key.role, key.about}, fed);
     };
     return make(make, output);
   }
@@ -115,8 +92,8 @@ struct ChunkAssembler::Impl {
   double costSince(const Checkpoint& cp) const {
     double cost = 0;
     std::vector<std::pair<RobotId, SensorId>> paid;
-    for (std::size_t i = cp.nodes; i < solution.nodes.size(); ++i) {
-      const SchemaInstance& n = solution.nodes[i];
+    for (std::size_t i = cp.nodes; i < solution().nodes.size(); ++i) {
+      const SchemaInstance& n = solution().nodes[i];
       cost += team.schema(n.schema).cost;
       for (SensorId x : team.schema(n.schema).sensors) {
         const std::pair key{n.robot, x};
@@ -130,16 +107,12 @@ struct ChunkAssembler::Impl {
   }
 
   void countSensors(std::size_t from, int delta) {
-    for (std::size_t i = from; i < solution.nodes.size(); ++i)
-      for (SensorId x : team.schema(solution.nodes[i].schema).sensors)
-        sensorUsers[(std::uint64_t{solution.nodes[i].robot} << 32) | x] += delta;
+    const auto& nodes = solution().nodes;
+    for (std::size_t i = from; i < nodes.size(); ++i)
+      for (SensorId x : team.schema(nodes[i].schema).sensors) sensorUsers[(std::uint64_t{nodes[i].robot} << 32) | x] += delta;
   }
 
-  std::vector<RobotId> joined(const std::vector<RobotId>& a, const std::vector<RobotId>& b) const {
-    std::vector<RobotId> merged;
-    std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(merged));
-    return merged;
-  }
+
 
   /// Binds the chunk's helper roles (depth-first over candidates: helpers this robot
   /// already uses, then robots already in the solution, then the rest, each group by
@@ -153,13 +126,13 @@ struct ChunkAssembler::Impl {
     double bestCost = 0;
     std::size_t tried = 0;
     std::vector<char> present(team.robotCount(), 0);
-    for (const SchemaInstance& n : solution.nodes) present[n.robot] = 1;
+    for (const SchemaInstance& n : solution().nodes) present[n.robot] = 1;
     const auto choose = [&](const auto& self, std::size_t role) -> bool {  // true: stop
       if (role == binding.size()) {
         const Checkpoint cp = mark();
         if (const auto out = instantiate(ci, binding)) {
           const double cost = costSince(cp);
-          const bool fits = joined(subteam, upstream[*out]).size() <= static_cast<std::size_t>(team.limits().maxSubteam);
+          const bool fits = robotUnion(subteam, grown.upstream(*out)).size() <= static_cast<std::size_t>(team.limits().maxSubteam);
           if (fits && (best.empty() || cost < bestCost)) {
             best = binding;
             bestCost = cost;
@@ -177,7 +150,7 @@ struct ChunkAssembler::Impl {
       };
       std::stable_sort(candidates.begin(), candidates.end(), [&](RobotId a, RobotId b) {
         if (group(a) != group(b)) return group(a) < group(b);
-        return links.helped(a) < links.helped(b);
+        return grown.links().helped(a) < grown.links().helped(b);
       });
       for (RobotId h : candidates) {
         if (std::find(binding.begin(), binding.begin() + static_cast<std::ptrdiff_t>(role), h) !=
@@ -191,11 +164,11 @@ struct ChunkAssembler::Impl {
     };
     choose(choose, 1);
     if (best.empty()) return std::nullopt;
-    const std::size_t before = solution.nodes.size();
+    const std::size_t before = solution().nodes.size();
     const auto out = instantiate(ci, best);  // deterministic: the same as when it was measured
     if (!out) return std::nullopt;
     countSensors(before, +1);
-    subteam = joined(subteam, upstream[*out]);
+    subteam = robotUnion(subteam, grown.upstream(*out));
     for (std::size_t role = 1; role < best.size(); ++role)
       if (std::find(helpers.begin(), helpers.end(), best[role]) == helpers.end()) helpers.push_back(best[role]);
     return out;
@@ -214,7 +187,7 @@ struct ChunkAssembler::Impl {
       }
       outputs.emplace_back(*out, problem.task.required[k]);
     }
-    for (const auto& [inst, type] : outputs) solution.connect(NodeRef::instance(inst), NodeRef::goal(robot), type);
+    for (const auto& [inst, type] : outputs) grown.connectGoal(inst, robot, type);
     return true;
   }
 };
@@ -225,11 +198,7 @@ ChunkAssembler::~ChunkAssembler() = default;
 
 void ChunkAssembler::reset() {
   Impl& s = *impl_;
-  s.solution = {};
-  s.keys.clear();
-  s.upstream.clear();
-  s.instances.clear();
-  s.links.reset(s.team.robotCount(), s.team.limits().maxHelp);
+  s.grown.reset(s.team.robotCount(), s.team.limits().maxHelp);
   s.sensorUsers.clear();
 }
 
@@ -237,6 +206,6 @@ bool ChunkAssembler::assign(RobotId robot, const SecondLevelChunk& chunk, std::s
   return impl_->assign(robot, chunk, maxBindings);
 }
 
-const TeamSolution& ChunkAssembler::solution() const { return impl_->solution; }
+const TeamSolution& ChunkAssembler::solution() const { return impl_->solution(); }
 
 }  // namespace sbcorla

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "flat_memo.hpp"
-#include "sbcorla/model/help_ledger.hpp"
+#include "sbcorla/model/growing_solution.hpp"
 #include "sbcorla/model/task.hpp"
 
 namespace sbcorla {
@@ -92,12 +92,8 @@ struct Pruner::Impl {
   std::vector<std::vector<RobotId>> senders;  // robots with a present link into each robot
 
   // The solution under construction and what rollback needs.
-  TeamSolution solution;
-  std::vector<std::uint64_t> keys;                   // instance key per solution node
-  std::vector<std::vector<RobotId>> upstream;        // robots feeding each solution node, sorted
-  std::unordered_map<std::uint64_t, std::uint32_t> instances;
+  GrowingSolution<std::uint64_t> grown;
   std::unordered_set<std::uint64_t> building;        // instances on the build stack
-  HelpLedger links;                                  // MTH
   std::vector<std::vector<RobotId>> subteam;         // MSS: robots feeding each goal
   RobotId current = kNoId;                           // robot whose goal is being served
   std::uint32_t buildSteps = 0;
@@ -320,26 +316,19 @@ struct Pruner::Impl {
   // ---- building the solution -------------------------------------------------------
 
   struct Checkpoint {
-    std::size_t nodes, edges, links;
+    GrowingSolution<std::uint64_t>::Checkpoint grown;
     std::vector<RobotId> subteam;
   };
 
-  Checkpoint mark() const { return {solution.nodes.size(), solution.edges.size(), links.mark(), subteam[current]}; }
+  Checkpoint mark() const { return {grown.mark(), subteam[current]}; }
 
   void rollback(const Checkpoint& cp) {
-    for (std::size_t i = cp.nodes; i < keys.size(); ++i) instances.erase(keys[i]);
-    solution.nodes.resize(cp.nodes);
-    keys.resize(cp.nodes);
-    upstream.resize(cp.nodes);
-    solution.edges.resize(cp.edges);
-    links.rollback(cp.links);
+    grown.rollback(cp.grown);
     subteam[current] = cp.subteam;
   }
 
   bool joinSubteam(const std::vector<RobotId>& robots) {
-    std::vector<RobotId> merged;
-    std::set_union(subteam[current].begin(), subteam[current].end(), robots.begin(), robots.end(),
-                   std::back_inserter(merged));
+    std::vector<RobotId> merged = robotUnion(subteam[current], robots);
     if (merged.size() > static_cast<std::size_t>(limits.maxSubteam)) return false;
     subteam[current] = std::move(merged);
     return true;
@@ -353,7 +342,7 @@ struct Pruner::Impl {
   std::vector<Candidate> rank(ForEach&& forEach) {
     std::vector<Candidate> out;
     forEach([&](std::uint32_t conn, const State& s) {
-      const bool exists = instances.count(instanceKey(s)) != 0;
+      const bool exists = grown.find(instanceKey(s)).has_value();
       const double cost = exists ? 0.0 : evalState(s).cost;
       if (exists || cost < kInf) out.push_back({conn, s, cost, exists, static_cast<std::uint32_t>(out.size())});
     });
@@ -370,9 +359,9 @@ struct Pruner::Impl {
   std::optional<std::uint32_t> build(const State& s) {
     if (++buildSteps > kMaxBuildSteps) return std::nullopt;
     const std::uint64_t key = instanceKey(s);
-    if (const auto it = instances.find(key); it != instances.end()) {
-      if (!joinSubteam(upstream[it->second])) return std::nullopt;
-      return it->second;
+    if (const auto existing = grown.find(key)) {
+      if (!joinSubteam(grown.upstream(*existing))) return std::nullopt;
+      return existing;
     }
     if (!building.insert(key).second) return std::nullopt;  // would close a cycle
     const GenomeNode& g = space.node(s.node);
@@ -382,7 +371,7 @@ struct Pruner::Impl {
       for (const Candidate& c : candidates) {
         const Checkpoint cp = mark();
         const auto inst = build(c.state);
-        if (inst && (!link || links.allow(robotOf(c.state.node), g.robot))) {
+        if (inst && (!link || grown.links().allow(robotOf(c.state.node), g.robot))) {
           fed.emplace_back(*inst, type);
           return true;
         }
@@ -404,18 +393,8 @@ struct Pruner::Impl {
     building.erase(key);
     if (!ok) return std::nullopt;
 
-    const auto index = solution.add({g.robot, g.schema, g.role, space.isRelational(s.node) ? s.partner : kNoId});
-    keys.push_back(key);
-    instances.emplace(key, index);
-    std::vector<RobotId> up{g.robot};
-    for (const auto& [inst, type] : fed) {
-      std::vector<RobotId> merged;
-      std::set_union(up.begin(), up.end(), upstream[inst].begin(), upstream[inst].end(), std::back_inserter(merged));
-      up = std::move(merged);
-      solution.connect(NodeRef::instance(inst), NodeRef::instance(index), type);
-    }
-    upstream.push_back(std::move(up));
-    if (!joinSubteam(upstream.back())) return std::nullopt;
+    const auto index = grown.add(key, {g.robot, g.schema, g.role, space.isRelational(s.node) ? s.partner : kNoId}, fed);
+    if (!joinSubteam(grown.upstream(index))) return std::nullopt;
     return index;
   }
 
@@ -432,12 +411,8 @@ struct Pruner::Impl {
       if (g.has(c)) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
     for (auto& list : senders) list.erase(std::unique(list.begin(), list.end()), list.end());  // links run by sender
 
-    solution = {};
-    keys.clear();
-    upstream.clear();
-    instances.clear();
+    grown.reset(n, limits.maxHelp);
     building.clear();
-    links.reset(n, limits.maxHelp);
     subteam.assign(n, {});
 
     const auto& required = space.problem().task.required;
@@ -457,7 +432,7 @@ struct Pruner::Impl {
             const Checkpoint cp = mark();
             buildSteps = 0;
             if (const auto inst = build(c.state)) {
-              solution.connect(NodeRef::instance(*inst), NodeRef::goal(r), type);
+              grown.connectGoal(*inst, r, type);
               served[r * required.size() + slot] = 1;
               ++out.fulfilledTypes;
               break;
@@ -467,8 +442,7 @@ struct Pruner::Impl {
         }
       }
     }
-    out.solution = std::move(solution);
-    solution = {};
+    out.solution = grown.take();
     out.figures = computeFigures(space.problem(), out.solution);
     return out;
   }

@@ -1,0 +1,101 @@
+#pragma once
+/// @file growing_solution.hpp
+/// @brief A team solution grown node by node and rolled back on failure, as EL's pruning
+/// and ECA's assembler do: instances looked up by a solver-chosen key, the robots upstream
+/// of every node (for MSS), the links each robot sends (MTH, HelpLedger), and checkpoints.
+
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+#include <optional>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "sbcorla/model/help_ledger.hpp"
+#include "sbcorla/model/team_solution.hpp"
+
+namespace sbcorla {
+
+/// @brief The sorted union of two sorted robot lists.
+inline std::vector<RobotId> robotUnion(const std::vector<RobotId>& a, const std::vector<RobotId>& b) {
+  std::vector<RobotId> out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+template <class Key, class Hash = std::hash<Key>>
+class GrowingSolution {
+ public:
+  struct Checkpoint {
+    std::size_t nodes, edges, links;
+  };
+
+  void reset(std::size_t robots, int maxHelp) {
+    solution_ = {};
+    keys_.clear();
+    upstream_.clear();
+    index_.clear();
+    links_.reset(robots, maxHelp);
+  }
+
+  /// @brief The node with this key, if it exists.
+  [[nodiscard]] std::optional<std::uint32_t> find(const Key& key) const {
+    const auto it = index_.find(key);
+    return it == index_.end() ? std::nullopt : std::optional<std::uint32_t>(it->second);
+  }
+
+  /// @brief Adds `instance` under `key`, fed by (node, type) pairs in input order; its
+  /// upstream robots are its own and its feeders'.
+  std::uint32_t add(const Key& key, const SchemaInstance& instance,
+                    const std::vector<std::pair<std::uint32_t, TypeId>>& fed) {
+    const auto index = solution_.add(instance);
+    keys_.push_back(key);
+    index_.emplace(key, index);
+    std::vector<RobotId> up{instance.robot};
+    for (const auto& [from, type] : fed) {
+      up = robotUnion(up, upstream_[from]);
+      solution_.connect(NodeRef::instance(from), NodeRef::instance(index), type);
+    }
+    upstream_.push_back(std::move(up));
+    return index;
+  }
+
+  void connectGoal(std::uint32_t node, RobotId robot, TypeId type) {
+    solution_.connect(NodeRef::instance(node), NodeRef::goal(robot), type);
+  }
+
+  [[nodiscard]] Checkpoint mark() const { return {solution_.nodes.size(), solution_.edges.size(), links_.mark()}; }
+  void rollback(const Checkpoint& cp) {
+    for (std::size_t i = cp.nodes; i < keys_.size(); ++i) index_.erase(keys_[i]);
+    solution_.nodes.resize(cp.nodes);
+    keys_.resize(cp.nodes);
+    upstream_.resize(cp.nodes);
+    solution_.edges.resize(cp.edges);
+    links_.rollback(cp.links);
+  }
+
+  [[nodiscard]] const std::vector<RobotId>& upstream(std::uint32_t node) const { return upstream_[node]; }
+  [[nodiscard]] const TeamSolution& solution() const { return solution_; }
+  /// @brief Hands the solution over and starts empty (links kept until reset()).
+  TeamSolution take() {
+    TeamSolution s = std::move(solution_);
+    solution_ = {};
+    keys_.clear();
+    upstream_.clear();
+    index_.clear();
+    return s;
+  }
+  HelpLedger& links() { return links_; }
+  [[nodiscard]] const HelpLedger& links() const { return links_; }
+
+ private:
+  TeamSolution solution_;
+  std::vector<Key> keys_;
+  std::vector<std::vector<RobotId>> upstream_;
+  std::unordered_map<Key, std::uint32_t, Hash> index_;
+  HelpLedger links_;
+};
+
+}  // namespace sbcorla
