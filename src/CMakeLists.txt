@@ -37,6 +37,8 @@ add_library(sbcorla
   chunks/eca.cpp
   exact/flow_enumeration.cpp
   exact/exact_solver.cpp
+  exact/flow_model.cpp
+  exact/milp.cpp
   util/random.cpp
   util/sqlite.cpp
   util/atomic_file.cpp

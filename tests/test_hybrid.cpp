@@ -44,7 +44,7 @@ TEST(Hybrid, ValidAndNoWorseThanAnyMember) {
   for (Application app : {Application::A, Application::B, Application::C, Application::D})
     problems.push_back(generateApplication(app, 6, 2));
   for (const Problem& p : problems) {
-    HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, "", 3});
+    HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, "", 3, 0, ""});
     Termination t;
     t.timeLimit(2);
     const SolveResult r = hybrid.solve(p, t);
@@ -64,7 +64,7 @@ TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
   const Problem p = dissertation();
   const auto repo = (dir.path() / "scs.db").string();
   ChunkRepository(repo).store(harvestChunks(p, test::dissertationSolution(p)));
-  HybridSolver hybrid(HybridParams{{"ca", "eca"}, repo, 1});
+  HybridSolver hybrid(HybridParams{{"ca", "eca"}, repo, 1, 0, ""});
   Termination t;
   t.timeLimit(2);
   const SolveResult r = hybrid.solve(p, t);
@@ -74,7 +74,7 @@ TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
   EXPECT_EQ(r.stats.extra["best_from"], "eca");
   expectNoWorseThanEveryMember(r);
   // Without the file ECA simply does not take part.
-  HybridSolver without(HybridParams{{"ca", "eca"}, (dir.path() / "missing.db").string(), 1});
+  HybridSolver without(HybridParams{{"ca", "eca"}, (dir.path() / "missing.db").string(), 1, 0, ""});
   const SolveResult w = without.solve(p, Termination{}.timeLimit(1));
   EXPECT_FALSE(w.stats.extra["members"].contains("eca"));
 }
@@ -82,7 +82,7 @@ TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
 TEST(Hybrid, CancellationReturnsTheBestSoFar) {
   const Problem p = generateApplication(Application::D, 15, 1);  // CA alone finds nothing quickly here
   std::atomic<bool> cancel{true};
-  HybridSolver hybrid(HybridParams{{"ca", "ra"}, "", 1});
+  HybridSolver hybrid(HybridParams{{"ca", "ra"}, "", 1, 0, ""});
   Termination t;
   t.cancelOn(&cancel);
   const SolveResult r = hybrid.solve(p, t);
@@ -101,7 +101,7 @@ TEST(HybridCli, IsTheDefaultAlgorithm) {
   EXPECT_NE(r.out.find("best from "), std::string::npos) << r.out;
   // Improvements name their source (which member is first depends on the scheduling).
   const bool named = r.err.find("] ca: ") != std::string::npos || r.err.find("] ra: ") != std::string::npos ||
-                     r.err.find("] el: ") != std::string::npos;
+                     r.err.find("] el: ") != std::string::npos || r.err.find("] exact: ") != std::string::npos;
   EXPECT_TRUE(named) << r.err;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
 }

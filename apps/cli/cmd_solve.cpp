@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -32,7 +33,8 @@ extern "C" void onInterrupt(int) { gCancel.store(true); }
 
 struct SolveOptionsCli {
   std::string team, task, algo = "hybrid", out, dot;
-  std::optional<std::string> repo;
+  std::optional<std::string> repo, start;
+  std::optional<double> gap;
   double timeLimit = 10;
   std::optional<std::uint64_t> trials, seed;
   std::optional<int> maxLocalNodes;
@@ -74,6 +76,14 @@ int runSolve(const SolveOptionsCli& o) {
   auto accepts = [&](std::string_view k) {
     return std::find(entry->parameters.begin(), entry->parameters.end(), k) != entry->parameters.end();
   };
+  for (const auto& [flag, given, key] : {std::tuple{"--gap", o.gap.has_value(), "gap"},
+                                         std::tuple{"--start", o.start.has_value(), "start"}})
+    if (given && !accepts(key)) {
+      fmt::print(stderr, "error: {} applies to --algo exact and hybrid only (got --algo {})\n", flag, o.algo);
+      return kBadInput;
+    }
+  if (o.gap) params["gap"] = *o.gap;
+  if (o.start) params["start"] = *o.start;
   if (o.trials && accepts("trials")) params["trials"] = *o.trials;
   if (o.seed && accepts("seed")) params["seed"] = *o.seed;
   if (o.maxLocalNodes && accepts("max_local_nodes")) params["max_local_nodes"] = *o.maxLocalNodes;
@@ -151,7 +161,17 @@ int runSolve(const SolveOptionsCli& o) {
                result.stats.extra.value("chunks_relevant", 0), result.stats.extra.value("chunks_offered", 0),
                result.stats.extra.value("chunks_rejected_definitions", 0),
                result.stats.extra.value("second_level_chunks", 0));
-  else if (o.algo == "el")
+  else if (o.algo == "exact") {
+    const auto& x = result.stats.extra;
+    const auto& lower = x["cost_lower_bound"];
+    fmt::print("{}; first solution {}, best at {:.3f} s, {:.3f} s in all; cost bound {}, gap {:.4g}%; {} flows "
+               "({} enumeration, {:.3f} s), model {} columns x {} rows\n",
+               x.value("proven_optimal", false) ? "proven optimal" : "optimality not proven", first,
+               result.stats.bestSolutionSeconds, result.stats.elapsedSeconds,
+               lower.is_number() ? fmt::format("{:.10g}", lower.get<double>()) : std::string("unknown"),
+               100 * x.value("gap", 1.0), x.value("flows", 0), x.value("enumeration_complete", false) ? "complete" : "incomplete",
+               x.value("enumeration_s", 0.0), x.value("columns", 0), x.value("rows", 0));
+  } else if (o.algo == "el")
     fmt::print("first solution {}, {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}\n", first,
                result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
                result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0));
@@ -191,6 +211,11 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA; default 1)");
   app->add_option("--repo", o->repo,
                   "SCS repository the chunk searches read (ECA, ERA: default scs.db; hybrid: ECA joins when given)");
+  app->add_option("--gap", o->gap, "Exact (and hybrid): stop within this relative cost gap of the bound (default 0)")
+      ->check(CLI::Range(0.0, 0.999999));
+  app->add_option("--start", o->start,
+                  "Exact (and hybrid): a solution file (e.g. from another solver) to start from; it must be valid")
+      ->check(CLI::ExistingFile);
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);

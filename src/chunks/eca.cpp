@@ -107,7 +107,8 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
       ++improvements;
     }
     if (progress && (improved || iterations % 1000 == 0))
-      progress({termination.elapsed(), iterations, improved, have ? &result.figures : nullptr, {}});
+      progress({termination.elapsed(), iterations, improved, have ? &result.figures : nullptr, {},
+                have ? &result.solution : nullptr});
     if (have && result.figures.assigned.size() == team.robotCount() && !randomised_ && types.size() <= 1) {
       exhausted = true;  // one type: every ordering is the same
       break;

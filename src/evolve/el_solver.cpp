@@ -196,8 +196,9 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
       haveSolution = true;
       improvedSolution = true;
     }
-    if (progress) progress({elapsed, static_cast<std::uint64_t>(generation), improvedSolution,
-                            haveSolution ? &result.figures : nullptr, {}});
+    if (progress)
+      progress({elapsed, static_cast<std::uint64_t>(generation), improvedSolution,
+                haveSolution ? &result.figures : nullptr, {}, haveSolution ? &result.solution : nullptr});
 
     if (P.stopWhenComplete && result.figures.complete) {
       stop = "all robots served";

@@ -20,16 +20,17 @@ struct Result {
 
 class Enumerator {
  public:
-  Enumerator(const Problem& p, const FlowLimits& limits, FlowSet& out)
-      : p_(p), team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())), limits_(limits), out_(out) {}
+  Enumerator(const Problem& p, const FlowLimits& limits, const Termination* stop, FlowSet& out)
+      : p_(p), team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())), limits_(limits), stop_(stop), out_(out) {}
 
   void run() {
     out_.flows.assign(n_, std::vector<std::vector<Flow>>(p_.task.required.size()));
-    for (RobotId r = 0; r < n_; ++r)
-      for (std::size_t k = 0; k < p_.task.required.size(); ++k) {
+    for (RobotId r = 0; r < n_ && !stopped_; ++r)
+      for (std::size_t k = 0; k < p_.task.required.size() && !stopped_; ++k) {
         const TypeId t = p_.task.required[k];
         out_.flows[r][k] = demand(r, t, team_.isOther(t) ? kAny : r).flows;
       }
+    if (stopped_) out_.complete = false;
   }
 
  private:
@@ -47,23 +48,12 @@ class Enumerator {
     const auto [it, added] = placedIds_.try_emplace(key, static_cast<std::uint32_t>(out_.placed.size()));
     if (added) {
       out_.placed.push_back({instance, std::move(feeds)});
-      if (out_.placed.size() > limits_.total) out_.complete = false;
+      if (out_.placed.size() > limits_.total) stopped_ = true;  // memory bound: stop, incomplete
     }
     return it->second;
   }
 
   [[nodiscard]] std::uint32_t instanceOf(std::uint32_t placed) const { return out_.placed[placed].instance; }
-
-  void recost(Flow& f) const {
-    f.cost = 0;
-    std::set<std::pair<RobotId, SensorId>> sensors;
-    for (std::uint32_t pid : f.placed) {
-      const SchemaInstance& i = out_.instances[instanceOf(pid)];
-      f.cost += team_.schema(i.schema).cost;
-      for (SensorId s : team_.schema(i.schema).sensors)
-        if (sensors.insert({i.robot, s}).second) f.cost += team_.sensor(s).cost;
-    }
-  }
 
   /// The union of two flows, or nothing when an instance would be fed two ways or the
   /// robots exceed MSS.
@@ -92,16 +82,22 @@ class Enumerator {
     const auto pos = std::lower_bound(f.placed.begin(), f.placed.end(), instance,
                                       [&](std::uint32_t pid, std::uint32_t inst) { return instanceOf(pid) < inst; });
     if (pos != f.placed.end() && instanceOf(*pos) == instance) return std::nullopt;  // its own ancestor
-    const std::uint32_t pid = place(instance, std::move(feeds));
-    f.placed.insert(pos, pid);
-    f.root = pid;
     const RobotId owner = out_.instances[instance].robot;
     const auto r = std::lower_bound(f.robots.begin(), f.robots.end(), owner);
     if (r == f.robots.end() || *r != owner) f.robots.insert(r, owner);
     if (f.robots.size() > static_cast<std::size_t>(team_.limits().maxSubteam)) return std::nullopt;
+    const std::uint32_t pid = place(instance, std::move(feeds));
+    f.placed.insert(pos, pid);
+    f.root = pid;
     if (!mthOk(f)) return std::nullopt;
-    recost(f);
+    f.cost = flowCost(out_, team_, f);
     return f;
+  }
+
+  /// Counts a unit of work; true once the termination has fired (then everything unwinds).
+  bool tick() {
+    if ((++out_.combinations & 1023u) == 0 && stop_ && stop_->shouldStop(0)) stopped_ = true;
+    return stopped_;
   }
 
   [[nodiscard]] bool mthOk(const Flow& f) const {
@@ -202,7 +198,7 @@ class Enumerator {
       std::vector<std::pair<Flow, std::vector<std::uint32_t>>> next;
       for (const auto& [f, roots] : partial)
         for (const Flow& g : feed.flows) {
-          ++out_.combinations;
+          if (tick()) break;
           auto m = merge(f, g);
           if (!m) continue;
           auto r = roots;
@@ -263,6 +259,8 @@ class Enumerator {
   const Team& team_;
   RobotId n_;
   FlowLimits limits_;
+  const Termination* stop_;
+  bool stopped_ = false;
   FlowSet& out_;
   std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::uint32_t> instanceIds_;
   std::map<std::vector<std::uint32_t>, std::uint32_t> placedIds_;
@@ -272,10 +270,116 @@ class Enumerator {
 
 }  // namespace
 
-FlowSet enumerateFlows(const Problem& problem, const FlowLimits& limits) {
+double flowCost(const FlowSet& fs, const Team& team, const Flow& flow) {
+  double cost = 0;
+  std::set<std::pair<RobotId, SensorId>> sensors;
+  for (std::uint32_t pid : flow.placed) {
+    const SchemaInstance& i = fs.instances[fs.placed[pid].instance];
+    cost += team.schema(i.schema).cost;
+    for (SensorId s : team.schema(i.schema).sensors)
+      if (sensors.insert({i.robot, s}).second) cost += team.sensor(s).cost;
+  }
+  return cost;
+}
+
+FlowSet enumerateFlows(const Problem& problem, const FlowLimits& limits, const Termination* stop) {
   FlowSet out;
-  Enumerator(problem, limits, out).run();
+  Enumerator(problem, limits, stop, out).run();
   return out;
+}
+
+}  // namespace sbcorla
+
+namespace sbcorla {
+
+std::vector<std::vector<int>> addSolutionFlows(FlowSet& fs, const Problem& problem, const TeamSolution& solution) {
+  const Team& team = problem.team;
+  const auto& required = problem.task.required;
+  std::vector<std::vector<int>> chosen(team.robotCount(), std::vector<int>(required.size(), -1));
+  if (fs.flows.size() != team.robotCount()) fs.flows.assign(team.robotCount(), std::vector<std::vector<Flow>>(required.size()));
+
+  std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::uint32_t> instanceIds;
+  for (std::uint32_t i = 0; i < fs.instances.size(); ++i) {
+    const auto& s = fs.instances[i];
+    instanceIds.emplace(std::make_tuple(s.robot, s.schema, s.role, s.about), i);
+  }
+  std::map<std::vector<std::uint32_t>, std::uint32_t> placedIds;
+  for (std::uint32_t p = 0; p < fs.placed.size(); ++p) {
+    std::vector<std::uint32_t> key{fs.placed[p].instance};
+    key.insert(key.end(), fs.placed[p].feeds.begin(), fs.placed[p].feeds.end());
+    placedIds.emplace(std::move(key), p);
+  }
+  std::vector<std::vector<const SolutionEdge*>> into(solution.nodes.size());
+  for (const SolutionEdge& e : solution.edges)
+    if (!e.to.isGoal() && e.to.index < solution.nodes.size()) into[e.to.index].push_back(&e);
+
+  std::map<std::uint32_t, std::uint32_t> placedOfNode;
+  // The placed node of solution node v (its instance with its feeds, recursively).
+  const auto placedOf = [&](const auto& self, std::uint32_t v) -> std::optional<std::uint32_t> {
+    if (const auto it = placedOfNode.find(v); it != placedOfNode.end()) return it->second;
+    const SchemaInstance& inst = solution.nodes[v];
+    std::vector<TypeId> inputs;
+    if (inst.role == Role::Receive) {
+      inputs.push_back(team.schema(inst.schema).send);
+    } else {
+      const auto in = team.inputsOf(inst.schema, inst.role);
+      inputs.assign(in.begin(), in.end());
+    }
+    std::vector<const SolutionEdge*> edges = into[v];
+    std::vector<std::uint32_t> feeds;
+    for (TypeId t : inputs) {
+      const auto e = std::find_if(edges.begin(), edges.end(), [&](const SolutionEdge* x) { return x && x->info == t; });
+      if (e == edges.end() || (*e)->from.isGoal()) return std::nullopt;
+      const auto feed = self(self, (*e)->from.index);
+      if (!feed) return std::nullopt;
+      feeds.push_back(*feed);
+      *e = nullptr;
+    }
+    const auto [ii, addedInstance] = instanceIds.try_emplace(std::make_tuple(inst.robot, inst.schema, inst.role, inst.about),
+                                                             static_cast<std::uint32_t>(fs.instances.size()));
+    if (addedInstance) fs.instances.push_back(inst);
+    std::vector<std::uint32_t> key{ii->second};
+    key.insert(key.end(), feeds.begin(), feeds.end());
+    const auto [pi, addedPlaced] = placedIds.try_emplace(key, static_cast<std::uint32_t>(fs.placed.size()));
+    if (addedPlaced) fs.placed.push_back({ii->second, std::move(feeds)});
+    placedOfNode.emplace(v, pi->second);
+    return pi->second;
+  };
+
+  for (const SolutionEdge& e : solution.edges) {
+    if (!e.to.isGoal() || e.from.isGoal() || e.from.index >= solution.nodes.size()) continue;
+    const RobotId r = e.to.index;
+    const auto k = static_cast<std::size_t>(std::find(required.begin(), required.end(), e.info) - required.begin());
+    if (r >= team.robotCount() || k == required.size()) continue;
+    const auto root = placedOf(placedOf, e.from.index);
+    if (!root) continue;
+    Flow f;
+    f.root = *root;
+    std::vector<std::uint32_t> stack{*root};
+    std::set<std::uint32_t> seen;
+    while (!stack.empty()) {
+      const std::uint32_t p = stack.back();
+      stack.pop_back();
+      if (!seen.insert(p).second) continue;
+      for (std::uint32_t q : fs.placed[p].feeds) stack.push_back(q);
+    }
+    f.placed.assign(seen.begin(), seen.end());
+    std::sort(f.placed.begin(), f.placed.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return fs.placed[a].instance < fs.placed[b].instance; });
+    const bool oneEach = std::adjacent_find(f.placed.begin(), f.placed.end(), [&](std::uint32_t a, std::uint32_t b) {
+                           return fs.placed[a].instance == fs.placed[b].instance;
+                         }) == f.placed.end();
+    if (!oneEach) continue;
+    for (std::uint32_t p : f.placed) f.robots.push_back(fs.instances[fs.placed[p].instance].robot);
+    std::sort(f.robots.begin(), f.robots.end());
+    f.robots.erase(std::unique(f.robots.begin(), f.robots.end()), f.robots.end());
+    f.cost = flowCost(fs, team, f);
+    auto& flows = fs.flows[r][k];
+    const auto same = std::find_if(flows.begin(), flows.end(), [&](const Flow& g) { return g.root == f.root; });
+    chosen[r][k] = static_cast<int>(same - flows.begin());
+    if (same == flows.end()) flows.push_back(std::move(f));
+  }
+  return chosen;
 }
 
 }  // namespace sbcorla

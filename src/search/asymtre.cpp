@@ -94,6 +94,7 @@ class AsymtreRun {
     e.iterations = stats_.iterations;
     e.improved = improved;
     e.best = bestFigures_ ? &*bestFigures_ : nullptr;
+    e.solution = best_ ? &*best_ : nullptr;
     progress_(e);
   }
 

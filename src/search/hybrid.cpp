@@ -8,12 +8,14 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/search/registry.hpp"
 
 namespace sbcorla {
 
 void HybridParams::validate() const {
   if (members.empty()) throw std::invalid_argument("hybrid: at least one member is needed");
+  if (!(gap >= 0 && gap < 1)) throw std::invalid_argument("hybrid: gap must be in [0, 1), got " + std::to_string(gap));
   for (const std::string& m : members) {
     if (m == "hybrid") throw std::invalid_argument("hybrid: cannot be its own member");
     bool known = false;
@@ -44,6 +46,10 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
       p["threads"] = 1;  // the portfolio's threads are the parallelism
       p["stop_when_complete"] = false;
     }
+    if (name == "exact") {
+      if (params_.gap > 0) p["gap"] = params_.gap;
+      if (!params_.startFile.empty()) p["start"] = params_.startFile;
+    }
     members.push_back({name, makeSolver(name, p), {}, nullptr});
   }
 
@@ -51,6 +57,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
   std::atomic<int> running{static_cast<int>(members.size())};
   std::mutex mutex;
   SolutionFigures bestFigures;
+  TeamSolution bestSolution;  // the members' best so far, for the exact member's cutoff
   bool haveBest = false;
   nlohmann::json log = nlohmann::json::array();
   const auto report = [&](const std::string& source, const ProgressEvent& e) {
@@ -58,11 +65,19 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     const std::lock_guard lock(mutex);
     if (haveBest && !isBetter(*e.best, bestFigures)) return;
     bestFigures = *e.best;
+    if (e.solution) bestSolution = *e.solution;
     haveBest = true;
     const double t = termination.elapsed();
     log.push_back({{"t", t}, {"source", source}, {"assigned", e.best->assigned.size()}, {"cost", e.best->cost}});
     if (progress) progress({t, e.iterations, true, &bestFigures, source});
   };
+  for (Member& m : members)
+    if (auto* exact = dynamic_cast<ExactSolver*>(m.solver.get()))
+      exact->setIncumbentSource([&]() -> std::optional<TeamSolution> {
+        const std::lock_guard lock(mutex);
+        if (!haveBest || bestSolution.empty()) return std::nullopt;
+        return bestSolution;
+      });
   {
     std::vector<std::jthread> threads;
     for (Member& m : members) {
@@ -79,6 +94,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
             done.elapsedSeconds = t.elapsed();
             done.improved = true;
             done.best = &mp->result.figures;
+            done.solution = &mp->result.solution;
             report(mp->name, done);
           }
           if (mp->result.status == SolveStatus::Optimal) stop.store(true);

@@ -32,6 +32,20 @@ std::uint64_t count(const nlohmann::json& params, const char* key, std::uint64_t
   return v.get<std::uint64_t>();
 }
 
+double number(const nlohmann::json& params, const char* key, double fallback) {
+  if (!params.contains(key)) return fallback;
+  const auto& v = params[key];
+  if (!v.is_number()) throw std::invalid_argument(std::string(key) + " must be a number, got " + v.dump());
+  return v.get<double>();
+}
+
+std::string text(const nlohmann::json& params, const char* key, std::string fallback) {
+  if (!params.contains(key)) return fallback;
+  const auto& v = params[key];
+  if (!v.is_string()) throw std::invalid_argument(std::string(key) + " must be a string, got " + v.dump());
+  return v.get<std::string>();
+}
+
 int intParam(const nlohmann::json& params, const char* key, int fallback) {
   if (!params.contains(key)) return fallback;
   const auto& v = params[key];
@@ -85,11 +99,15 @@ const std::array<SolverEntry, 7> kSolvers{{
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        return std::make_unique<ChunkSearchSolver>(ecaParams(p, "era"), true);
      }},
-    {"hybrid", "Portfolio (Figure 4.6): CA, RA, EL and, with --repo, ECA in parallel; the best of them, anytime",
-     {"repo", "seed", "members"},
+    {"hybrid",
+     "Portfolio (Figure 4.6): CA, RA, EL, the exact solver and, with --repo, ECA in parallel, sharing the best "
+     "solution; anytime",
+     {"repo", "seed", "members", "gap", "start"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
-       onlyKeys(p, "hybrid", {"repo", "seed", "members"});
+       onlyKeys(p, "hybrid", {"repo", "seed", "members", "gap", "start"});
        HybridParams h;
+       h.gap = number(p, "gap", h.gap);
+       h.startFile = text(p, "start", h.startFile);
        if (p.contains("repo")) {
          if (!p["repo"].is_string()) throw std::invalid_argument("repo must be a file name, got " + p["repo"].dump());
          h.repository = p["repo"].get<std::string>();
@@ -105,16 +123,17 @@ const std::array<SolverEntry, 7> kSolvers{{
        }
        return std::make_unique<HybridSolver>(h);
      }},
-    {"exact", "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality",
-     {"gap", "max_flows"},
+    {"exact",
+     "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality, anytime",
+     {"gap", "max_flows", "max_placed", "enumeration_share", "start"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
-       onlyKeys(p, "exact", {"gap", "max_flows"});
+       onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start"});
        ExactParams e;
-       if (p.contains("gap")) {
-         if (!p["gap"].is_number()) throw std::invalid_argument("gap must be a number, got " + p["gap"].dump());
-         e.gap = p["gap"].get<double>();
-       }
+       e.startFile = text(p, "start", e.startFile);
+       e.gap = number(p, "gap", e.gap);
+       e.enumerationShare = number(p, "enumeration_share", e.enumerationShare);
        e.limits.perDemand = count(p, "max_flows", e.limits.perDemand);
+       e.limits.total = count(p, "max_placed", e.limits.total);
        return std::make_unique<ExactSolver>(e);
      }},
 }};

@@ -12,9 +12,14 @@
 /// indicators; MTH through per-pair link indicators. Stage 1 maximises assigned robots
 /// and minimises cost at once (a weight above every possible cost); stage 2 maximises the
 /// success probability (sum of log-successes) at that cost.
+///
+/// Anytime: a start solution (`ExactParams::start`, or the incumbent source a portfolio
+/// sets) is reported at once and becomes CBC's cutoff; the enumeration gets at most
+/// `enumerationShare` of the time left; the result carries the proven bound and gap.
 
-#include <cstdint>
+#include <functional>
 #include <optional>
+#include <string>
 
 #include "sbcorla/exact/flow_enumeration.hpp"
 #include "sbcorla/search/solver.hpp"
@@ -24,19 +29,34 @@ namespace sbcorla {
 /// @brief Parameters of the exact solver.
 struct ExactParams {
   FlowLimits limits;
-  double gap = 0;  ///< relative gap at which CBC may stop (0: prove optimality)
-  std::optional<TeamSolution> start;  ///< a valid solution to start from (its flows must exist)
+  double gap = 0;                      ///< relative cost gap at which CBC may stop (0: prove optimality)
+  double enumerationShare = 0.5;       ///< of the time left, the most the enumeration may take
+  std::optional<TeamSolution> start;   ///< a valid solution to start from (e.g. another solver's)
+  std::string startFile;               ///< or a solution file (spec section 4) to start from
   void validate() const;
 };
+
+/// @brief The best solution found elsewhere so far (a portfolio's), asked for once the
+/// model is built; nullopt when there is none yet.
+using IncumbentSource = std::function<std::optional<TeamSolution>()>;
 
 class ExactSolver final : public Solver {
  public:
   explicit ExactSolver(ExactParams params = {});
   [[nodiscard]] std::string_view name() const override { return "exact"; }
+  /// @brief Extra start solutions (checked with the validator; invalid ones are ignored).
+  void setIncumbentSource(IncumbentSource source) { incumbent_ = std::move(source); }
+  /// @brief Throws std::invalid_argument when the start solution is not valid for `problem`,
+  /// InputError when its file cannot be read.
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
  private:
   ExactParams params_;
+  IncumbentSource incumbent_;
 };
+
+/// @brief A lower bound on the cost of any solution that serves every robot: each robot
+/// needs, for each required type, its own instance producing it (sensors not counted).
+double completeCostLowerBound(const Problem& problem);
 
 }  // namespace sbcorla

@@ -15,6 +15,7 @@
 
 #include "sbcorla/model/task.hpp"
 #include "sbcorla/model/team_solution.hpp"
+#include "sbcorla/search/termination.hpp"
 
 namespace sbcorla {
 
@@ -50,7 +51,16 @@ struct FlowSet {
   std::uint64_t combinations = 0;  ///< sub-flow combinations examined
 };
 
-/// @brief Enumerates every flow of `problem` (see the file comment).
-FlowSet enumerateFlows(const Problem& problem, const FlowLimits& limits = {});
+/// @brief Enumerates every flow of `problem` (see the file comment). When `stop` fires,
+/// the enumeration ends early and the set is marked incomplete.
+FlowSet enumerateFlows(const Problem& problem, const FlowLimits& limits = {}, const Termination* stop = nullptr);
+
+/// @brief Standalone cost of a flow: its instances, and each (robot, sensor) once.
+double flowCost(const FlowSet& flows, const Team& team, const Flow& flow);
+
+/// @brief Adds the flows of a valid `solution` (for each goal edge, the instances upstream
+/// of it with their feeds) to `flows`, reusing equal ones. Returns, per robot and required
+/// type, the index of the solution's flow in `flows.flows[r][k]`, or -1 when it has none.
+std::vector<std::vector<int>> addSolutionFlows(FlowSet& flows, const Problem& problem, const TeamSolution& solution);
 
 }  // namespace sbcorla

@@ -17,10 +17,14 @@ namespace sbcorla {
 /// @brief Parameters of the portfolio.
 struct HybridParams {
   /// Members by registry name; "eca" takes part only when `repository` names an existing
-  /// file. Default: CA, RA and EL (one evaluation thread), and ECA when a repository is given.
-  std::vector<std::string> members{"ca", "ra", "el", "eca"};
+  /// file. Default: CA, RA, EL (one evaluation thread), the exact solver (which takes the
+  /// others' best solution as its start once its model is built), and ECA when a
+  /// repository is given.
+  std::vector<std::string> members{"ca", "ra", "el", "eca", "exact"};
   std::string repository;  ///< SQLite repository for ECA (empty: no ECA)
   std::uint64_t seed = 1;  ///< for the stochastic members
+  double gap = 0;          ///< the exact member's relative gap
+  std::string startFile;   ///< a solution file the exact member starts from (empty: none)
   void validate() const;
 };
 

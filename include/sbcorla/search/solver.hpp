@@ -55,6 +55,7 @@ struct ProgressEvent {
   bool improved = false;
   const SolutionFigures* best = nullptr;  ///< null until a solution exists
   std::string_view source;  ///< the member that found it (portfolio solvers), else empty
+  const TeamSolution* solution = nullptr;  ///< the best solution (set on improvements), else null
 };
 using ProgressFn = std::function<void(const ProgressEvent&)>;
 

@@ -1,0 +1,168 @@
+#include "flow_model.hpp"
+
+#include <cmath>
+
+namespace sbcorla::detail {
+
+namespace {
+constexpr double kInf = 1e30;
+}
+
+FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(problem), fs_(fs) {
+  const Team& team = problem.team;
+  const std::size_t n = team.robotCount();
+  const auto& required = problem.task.required;
+  for (const SchemaInstance& i : fs.instances) {
+    weight_ += team.schema(i.schema).cost;
+    for (SensorId s : team.schema(i.schema).sensors) weight_ += team.sensor(s).cost;
+  }
+  flowCol_.assign(n, std::vector<std::vector<int>>(required.size()));
+  assignedCol_.resize(n);
+  for (RobotId r = 0; r < n; ++r) assignedCol_[r] = milp_.column(-weight_);
+  for (RobotId r = 0; r < n; ++r) {
+    for (std::size_t k = 0; k < required.size(); ++k) {
+      std::vector<std::pair<int, double>> one, covers{{assignedCol_[r], 1}};
+      std::map<std::uint32_t, std::vector<std::pair<int, double>>> uses;
+      std::map<RobotId, std::vector<std::pair<int, double>>> members;
+      for (const Flow& f : fs.flows[r][k]) {
+        const int c = milp_.column(0);
+        ++flowCount_;
+        flowCol_[r][k].push_back(c);
+        one.emplace_back(c, 1);
+        covers.emplace_back(c, -1);
+        for (std::uint32_t p : f.placed) uses[p].emplace_back(c, 1);
+        for (RobotId j : f.robots) members[j].emplace_back(c, 1);
+      }
+      if (!one.empty()) milp_.row(one, -kInf, 1);  // at most one flow per demand
+      milp_.row(covers, -kInf, 0);                  // assigned only when every type has a flow
+      // Aggregated linking: the flows of one demand that use a placed node need it.
+      for (auto& [p, terms] : uses) {
+        terms.emplace_back(placedColumn(p), -1);
+        milp_.row(terms, -kInf, 0);
+      }
+      for (auto& [j, terms] : members) {
+        const auto [uc, added] = mssCol_.try_emplace({r, j}, 0);
+        if (added) uc->second = milp_.column(0);
+        terms.emplace_back(uc->second, -1);
+        milp_.row(terms, -kInf, 0);
+      }
+    }
+  }
+  std::map<std::uint32_t, std::vector<std::pair<int, double>>> perInstance;
+  for (const auto& [p, c] : placedCol_) perInstance[fs.placed[p].instance].emplace_back(c, 1);
+  for (auto& [i, terms] : perInstance)
+    if (terms.size() > 1) milp_.row(terms, -kInf, 1);  // one feeding per instance
+  std::map<RobotId, std::vector<std::pair<int, double>>> mssRows, mthRows;
+  for (const auto& [key, c] : mssCol_) mssRows[key.first].emplace_back(c, 1);
+  for (const auto& [key, c] : mthCol_) mthRows[key.first].emplace_back(c, 1);
+  for (auto& [r, terms] : mssRows) milp_.row(terms, -kInf, team.limits().maxSubteam);
+  for (auto& [j, terms] : mthRows) milp_.row(terms, -kInf, team.limits().maxHelp);
+}
+
+int FlowModel::placedColumn(std::uint32_t p) {
+  const Team& team = problem_.team;
+  const auto [it, added] = placedCol_.try_emplace(p, 0);
+  if (!added) return it->second;
+  const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
+  it->second = milp_.column(team.schema(inst.schema).cost);
+  for (SensorId s : team.schema(inst.schema).sensors) {
+    const auto [sc, sensorAdded] = sensorCol_.try_emplace({inst.robot, s}, 0);
+    if (sensorAdded) sc->second = milp_.column(team.sensor(s).cost);
+    milp_.row({{it->second, 1}, {sc->second, -1}}, -kInf, 0);  // the sensor is paid
+  }
+  if (inst.role == Role::Receive) {
+    const RobotId from = fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot;
+    const auto [lc, linkAdded] = mthCol_.try_emplace({from, inst.robot}, 0);
+    if (linkAdded) lc->second = milp_.column(0);
+    milp_.row({{it->second, 1}, {lc->second, -1}}, -kInf, 0);
+  }
+  return it->second;
+}
+
+Milp FlowModel::probabilityStage(std::size_t assigned, double cost) const {
+  Milp prob = milp_;
+  std::vector<std::pair<int, double>> robots, paid;
+  for (int c : assignedCol_) robots.emplace_back(c, 1);
+  prob.row(robots, static_cast<double>(assigned), kInf);
+  for (std::size_t c = 0; c < milp_.objective.size(); ++c)
+    if (milp_.objective[c] > 0) paid.emplace_back(static_cast<int>(c), milp_.objective[c]);
+  prob.row(paid, -kInf, cost * (1 + 1e-9) + 1e-9);
+  std::fill(prob.objective.begin(), prob.objective.end(), 0.0);
+  for (const auto& [p, c] : placedCol_) {
+    const double s = problem_.team.schema(fs_.instances[fs_.placed[p].instance].schema).success;
+    prob.objective[static_cast<std::size_t>(c)] = s > 0 ? -std::log(s) : 1e6;
+  }
+  return prob;
+}
+
+TeamSolution FlowModel::extract(const std::vector<double>& x) const {
+  const Team& team = problem_.team;
+  TeamSolution sol;
+  std::map<std::uint32_t, std::uint32_t> nodeOf;  // placed id -> solution node
+  const auto add = [&](const auto& self, std::uint32_t p) -> std::uint32_t {
+    if (const auto it = nodeOf.find(p); it != nodeOf.end()) return it->second;
+    const PlacedNode& pn = fs_.placed[p];
+    std::vector<std::uint32_t> feeds;
+    for (std::uint32_t f : pn.feeds) feeds.push_back(self(self, f));
+    const SchemaInstance& inst = fs_.instances[pn.instance];
+    const std::uint32_t v = sol.add(inst);
+    nodeOf.emplace(p, v);
+    if (inst.role == Role::Receive) {
+      sol.connect(NodeRef::instance(feeds.front()), NodeRef::instance(v), team.schema(inst.schema).send);
+    } else {
+      const auto inputs = team.inputsOf(inst.schema, inst.role);
+      for (std::size_t i = 0; i < feeds.size(); ++i)
+        sol.connect(NodeRef::instance(feeds[i]), NodeRef::instance(v), inputs[i]);
+    }
+    return v;
+  };
+  const auto& required = problem_.task.required;
+  for (RobotId r = 0; r < flowCol_.size(); ++r)
+    for (std::size_t k = 0; k < required.size(); ++k)
+      for (std::size_t f = 0; f < flowCol_[r][k].size(); ++f)
+        if (x[static_cast<std::size_t>(flowCol_[r][k][f])] > 0.5)
+          sol.connect(NodeRef::instance(add(add, fs_.flows[r][k][f].root)), NodeRef::goal(r), required[k]);
+  return sol;
+}
+
+std::optional<std::pair<std::vector<double>, double>> FlowModel::columnsOf(
+    const std::vector<std::vector<int>>& chosen) const {
+  std::vector<double> x(milp_.objective.size(), 0.0);
+  const auto& required = problem_.task.required;
+  for (RobotId r = 0; r < chosen.size(); ++r) {
+    bool all = true;
+    for (std::size_t k = 0; k < required.size(); ++k) {
+      const int f = chosen[r][k];
+      if (f < 0) {
+        all = false;
+        continue;
+      }
+      const Flow& flow = fs_.flows[r][k][static_cast<std::size_t>(f)];
+      x[static_cast<std::size_t>(flowCol_[r][k][static_cast<std::size_t>(f)])] = 1;
+      for (std::uint32_t p : flow.placed) x[static_cast<std::size_t>(placedCol_.at(p))] = 1;
+      for (RobotId j : flow.robots) x[static_cast<std::size_t>(mssCol_.at({r, j}))] = 1;
+    }
+    if (all) x[static_cast<std::size_t>(assignedCol_[r])] = 1;
+  }
+  // Sensors and links follow from the placed nodes.
+  const Team& team = problem_.team;
+  for (const auto& [p, c] : placedCol_) {
+    if (x[static_cast<std::size_t>(c)] < 0.5) continue;
+    const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
+    for (SensorId s : team.schema(inst.schema).sensors) x[static_cast<std::size_t>(sensorCol_.at({inst.robot, s}))] = 1;
+    if (inst.role == Role::Receive) {
+      const RobotId from = fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot;
+      x[static_cast<std::size_t>(mthCol_.at({from, inst.robot}))] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < milp_.rows.size(); ++i) {
+    double a = 0;
+    for (const auto& [c, v] : milp_.rows[i]) a += v * x[static_cast<std::size_t>(c)];
+    if (a < milp_.rowLower[i] - 1e-9 || a > milp_.rowUpper[i] + 1e-9) return std::nullopt;
+  }
+  double objective = 0;
+  for (std::size_t c = 0; c < x.size(); ++c) objective += milp_.objective[c] * x[c];
+  return std::make_pair(std::move(x), objective);
+}
+
+}  // namespace sbcorla::detail

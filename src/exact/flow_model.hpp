@@ -1,0 +1,51 @@
+#pragma once
+// The MILP over a FlowSet (see exact_solver.hpp for the formulation) and the way back from
+// its solutions to team solutions and from team solutions to its columns.
+
+#include <map>
+#include <vector>
+
+#include "milp.hpp"
+#include "sbcorla/exact/flow_enumeration.hpp"
+#include "sbcorla/model/task.hpp"
+#include "sbcorla/model/team_solution.hpp"
+
+namespace sbcorla::detail {
+
+class FlowModel {
+ public:
+  FlowModel(const Problem& problem, const FlowSet& flows);
+
+  /// Stage 1: cost - weight * assigned, with `weight` above every possible cost.
+  [[nodiscard]] const Milp& milp() const { return milp_; }
+  [[nodiscard]] double weight() const { return weight_; }
+  [[nodiscard]] std::size_t flowCount() const { return flowCount_; }
+
+  /// Stage 2: the same rows, at least `assigned` robots and cost at most `cost`,
+  /// maximising the sum of log-successes (as a minimisation of -log).
+  [[nodiscard]] Milp probabilityStage(std::size_t assigned, double cost) const;
+
+  /// The team solution of a column vector (the union of its chosen flows).
+  [[nodiscard]] TeamSolution extract(const std::vector<double>& values) const;
+
+  /// The column vector choosing flow `chosen[r][k]` (-1: none) for each demand, and the
+  /// stage-1 objective of that choice; nullopt when it breaks a row (e.g. MTH).
+  [[nodiscard]] std::optional<std::pair<std::vector<double>, double>> columnsOf(
+      const std::vector<std::vector<int>>& chosen) const;
+
+ private:
+  int placedColumn(std::uint32_t placed);
+
+  const Problem& problem_;
+  const FlowSet& fs_;
+  Milp milp_;
+  double weight_ = 1;
+  std::size_t flowCount_ = 0;
+  std::vector<std::vector<std::vector<int>>> flowCol_;  // [r][k][flow]
+  std::vector<int> assignedCol_;
+  std::map<std::uint32_t, int> placedCol_;
+  std::map<std::pair<RobotId, SensorId>, int> sensorCol_;
+  std::map<std::pair<RobotId, RobotId>, int> mssCol_, mthCol_;
+};
+
+}  // namespace sbcorla::detail

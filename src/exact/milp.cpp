@@ -1,0 +1,109 @@
+#include "milp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "CbcEventHandler.hpp"
+#include "CbcModel.hpp"
+#include "CbcSolver.hpp"
+#include "CoinPackedMatrix.hpp"
+#include "OsiClpSolverInterface.hpp"
+
+namespace sbcorla::detail {
+
+namespace {
+
+constexpr int kPreprocessLimit = 20000;  // columns
+
+/// Asks CBC to stop when the termination fires (cancellation, or a time limit that CBC's
+/// own -sec would only see later). CBC clones handlers, so the pointer is shared.
+class StopHandler final : public CbcEventHandler {
+ public:
+  explicit StopHandler(const Termination* termination) : stop_(termination) {}
+  CbcAction event(CbcEvent) override { return stop_ && stop_->shouldStop(0) ? stop : noAction; }
+  [[nodiscard]] CbcEventHandler* clone() const override { return new StopHandler(*this); }
+
+ private:
+  const Termination* stop_;
+};
+
+}  // namespace
+
+std::size_t Milp::nonzeros() const {
+  std::size_t n = 0;
+  for (const auto& r : rows) n += r.size();
+  return n;
+}
+
+MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
+  const int n = static_cast<int>(m.objective.size());
+  // Row-ordered arrays in one go (appending rows one by one is quadratic in CoinUtils).
+  std::vector<CoinBigIndex> start;
+  std::vector<int> length, index;
+  std::vector<double> element;
+  start.reserve(m.rows.size());
+  for (const auto& r : m.rows) {
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+    length.push_back(static_cast<int>(r.size()));
+    for (const auto& [c, v] : r) {
+      index.push_back(c);
+      element.push_back(v);
+    }
+  }
+  const CoinPackedMatrix matrix(false, n, static_cast<int>(m.rows.size()), static_cast<CoinBigIndex>(index.size()),
+                                element.data(), index.data(), start.data(), length.data());
+  const std::vector<double> lower(static_cast<std::size_t>(n), 0.0), upper(static_cast<std::size_t>(n), 1.0);
+  OsiClpSolverInterface solver;
+  solver.loadProblem(matrix, lower.data(), upper.data(), m.objective.data(), m.rowLower.data(), m.rowUpper.data());
+  for (int c = 0; c < n; ++c) solver.setInteger(c);
+  solver.messageHandler()->setLogLevel(0);
+  // The root LP of a large model can take longer than the whole budget (degenerate
+  // linking rows); CBC's -sec is only checked after it, Clp's own limit inside it.
+  solver.getModelPtr()->setMaximumWallSeconds(std::max(0.01, options.seconds));
+  CbcModel model(solver);
+  const StopHandler handler(options.stop);
+  model.passInEventHandler(&handler);
+  CbcSolverUsefulData data;
+  CbcMain0(model, data);
+  model.setLogLevel(0);
+  // SBCORLA_CBC_LOG=1 shows CBC's own log (for diagnosing hard models).
+  const char* log = std::getenv("SBCORLA_CBC_LOG");
+  model.setLogLevel(log ? 1 : 0);
+  std::vector<std::string> args{"sbcorla", "-log", log ? "1" : "0", "-sec", fmt::format("{:.3f}", std::max(0.01, options.seconds)),
+                                "-allow", fmt::format("{:.9g}", options.absoluteGap)};
+  if (options.cutoff) {
+    args.emplace_back("-cutoff");
+    args.push_back(fmt::format("{:.12g}", *options.cutoff));
+  }
+  // On large models CBC's preprocessing eats the time without a first solution (measured
+  // on application A: none in 17 s with it, one in 30 s without); small ones gain from it.
+  if (n > kPreprocessLimit) {
+    args.emplace_back("-preprocess");
+    args.emplace_back("off");
+  }
+  args.emplace_back("-solve");
+  args.emplace_back("-quit");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  CbcMain1(static_cast<int>(argv.size()), argv.data(), model, [](CbcModel*, int) { return 0; }, data);
+
+  MilpResult r;
+  const bool stopped = model.isSecondsLimitReached() || (options.stop && options.stop->shouldStop(0));
+  r.proven = !stopped && (model.isProvenOptimal() || model.isProvenInfeasible());
+  // Stopped before the root was done, CBC's bound may come from an unfinished LP: unknown.
+  r.bound = stopped && model.getNodeCount() == 0 ? -std::numeric_limits<double>::infinity()
+                                                 : model.getBestPossibleObjValue();
+  if (model.bestSolution() && (!options.cutoff || model.getObjValue() < *options.cutoff)) {
+    r.values.assign(model.bestSolution(), model.bestSolution() + n);
+    r.objective = model.getObjValue();
+  }
+  if (r.proven) r.bound = r.found() ? r.objective : options.cutoff.value_or(r.bound);
+  return r;
+}
+
+}  // namespace sbcorla::detail

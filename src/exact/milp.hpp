@@ -1,0 +1,49 @@
+#pragma once
+// A small sparse binary MILP and its solution by CBC (CbcMain0/CbcMain1, with CBC's
+// preprocessing, cuts and heuristics), stopped by a Termination through an event handler.
+
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "sbcorla/search/termination.hpp"
+
+namespace sbcorla::detail {
+
+/// Binary columns, rows `lower <= a.x <= upper`.
+struct Milp {
+  std::vector<double> objective;
+  std::vector<std::vector<std::pair<int, double>>> rows;
+  std::vector<double> rowLower, rowUpper;
+
+  int column(double cost) {
+    objective.push_back(cost);
+    return static_cast<int>(objective.size()) - 1;
+  }
+  void row(std::vector<std::pair<int, double>> terms, double lower, double upper) {
+    rows.push_back(std::move(terms));
+    rowLower.push_back(lower);
+    rowUpper.push_back(upper);
+  }
+  [[nodiscard]] std::size_t nonzeros() const;
+};
+
+struct MilpOptions {
+  double seconds = 1e7;
+  double absoluteGap = 0;         ///< objective gap at which CBC may stop
+  std::optional<double> cutoff;   ///< only solutions with objective below it are wanted
+  const Termination* stop = nullptr;
+};
+
+struct MilpResult {
+  std::vector<double> values;     ///< the best solution (empty when none)
+  double objective = 0;
+  double bound = 0;               ///< proven lower bound on the objective (with the cutoff)
+  bool proven = false;            ///< optimal, or no solution below the cutoff exists
+  [[nodiscard]] bool found() const { return !values.empty(); }
+};
+
+MilpResult solveMilp(const Milp& milp, const MilpOptions& options);
+
+}  // namespace sbcorla::detail

@@ -1,0 +1,217 @@
+// The exact optimiser (exact/exact_solver.hpp): the test trio (bad parameters, the same
+// answer every time, valid and optimal against the exhaustive reference), every heuristic
+// no better than its optimum, anytime behaviour under a time limit, start solutions, and
+// the CLI.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "sbcorla/apps/application.hpp"
+#include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/search/hybrid.hpp"
+#include "sbcorla/search/registry.hpp"
+#include "support/brute_force.hpp"
+#include "support/fixtures.hpp"
+#include "support/paths.hpp"
+#include "support/random_problem.hpp"
+
+namespace sbcorla {
+namespace {
+
+using test::dissertation;
+
+SolveResult solveExact(const Problem& p, ExactParams params = {}, Termination t = {}) {
+  return ExactSolver(std::move(params)).solve(p, t);
+}
+
+void expectValid(const Problem& p, const SolveResult& r, const std::string& what) {
+  const ValidationReport report = validate(p, r.solution);
+  ASSERT_TRUE(report.valid()) << what << "\n" << test::dump(report);
+  EXPECT_EQ(report.figures.assigned, r.figures.assigned) << what;
+  EXPECT_NEAR(report.figures.cost, r.figures.cost, 1e-9) << what;
+}
+
+TEST(Exact, BadParametersAreRejected) {
+  EXPECT_THROW(makeSolver("exact", {{"gap", 1.3}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"gap", -0.1}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"gap", "small"}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"enumeration_share", 0}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"max_flows", 0}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"max_flows", -3}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"start", 5}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"seed", 5}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("hybrid", {{"gap", 2}}), std::invalid_argument);
+  // A start solution that breaks a rule is misuse.
+  const Problem p = dissertation();
+  TeamSolution broken = test::dissertationSolution(p);
+  broken.edges.pop_back();
+  ExactParams e;
+  e.start = broken;
+  EXPECT_THROW(solveExact(p, e), std::invalid_argument);
+}
+
+TEST(Exact, ProvesTheDissertationsOptimum) {
+  const Problem p = dissertation();
+  const SolveResult r = solveExact(p);
+  expectValid(p, r, "dissertation");
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_TRUE(r.stats.extra["proven_optimal"].get<bool>());
+  EXPECT_EQ(r.figures.assigned.size(), 5u);
+  // The hand-built optimum of examples/dissertation, and the exhaustive reference's.
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);
+  const auto brute = test::bruteForceOptimum(p, false);
+  ASSERT_TRUE(brute.exhausted);
+  EXPECT_EQ(compareSolutions(r.figures, brute.figures), 0)
+      << "exact " << r.figures.cost << " p " << r.figures.successProbability << ", brute force " << brute.figures.cost
+      << " p " << brute.figures.successProbability;
+  EXPECT_DOUBLE_EQ(r.stats.extra["gap"].get<double>(), 0.0);
+  EXPECT_NEAR(r.stats.extra["cost_lower_bound"].get<double>(), 17.0, 1e-6);
+}
+
+TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
+  int compared = 0;
+  for (int seed = 1; seed <= 40; ++seed) {
+    Rng rng(static_cast<std::uint64_t>(seed) * 7919);
+    test::RandomProblemOptions o;
+    o.minRobots = 2;
+    o.maxRobots = 4;
+    const Problem p = test::randomProblem(rng, o);
+    const auto brute = test::bruteForceOptimum(p, false, 2'000'000);
+    if (!brute.exhausted) continue;  // too big for the reference: no verdict
+    // Some random problems have tens of thousands of flows (seed 27: 24,658), where CBC
+    // needs minutes: those get a budget and, without a proof, no verdict.
+    const SolveResult r = solveExact(p, {}, Termination{}.timeLimit(5));
+    expectValid(p, r, "seed " + std::to_string(seed));
+    ASSERT_TRUE(r.stats.extra["enumeration_complete"].get<bool>()) << "seed " << seed;
+    if (r.status != SolveStatus::Optimal && r.status != SolveStatus::Infeasible) {
+      EXPECT_GE(compareSolutions(r.figures, brute.figures), 0) << "seed " << seed << ": better than the optimum";
+      continue;
+    }
+    EXPECT_EQ(r.figures.assigned.size(), brute.figures.assigned.size()) << "seed " << seed;
+    EXPECT_NEAR(r.figures.cost, brute.figures.cost, 1e-9) << "seed " << seed;
+    EXPECT_NEAR(r.figures.successProbability, brute.figures.successProbability, 1e-9) << "seed " << seed;
+    ++compared;
+  }
+  std::printf("exact = exhaustive optimum on %d of 40 random problems (the others unproven in 5 s or too big for "
+              "the reference)\n",
+              compared);
+  EXPECT_GE(compared, 25);
+}
+
+TEST(Exact, SameAnswerEveryTime) {
+  const Problem p = generateApplication(Application::D, 8, 3);
+  const SolveResult a = solveExact(p), b = solveExact(p);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(compareSolutions(a.figures, b.figures), 0);
+  EXPECT_EQ(solutionToJson(p, a.solution, "exact").dump(), solutionToJson(p, b.solution, "exact").dump());
+}
+
+// Property: no heuristic beats the proven optimum, on random problems and on applications
+// C and D, where the exact solver proves optimality quickly.
+TEST(Exact, NoHeuristicIsBetterThanTheOptimum) {
+  std::vector<Problem> problems;
+  for (int seed = 1; seed <= 12; ++seed) {
+    Rng rng(static_cast<std::uint64_t>(seed) * 15485863);
+    test::RandomProblemOptions o;
+    o.minRobots = 3;
+    o.maxRobots = 5;
+    problems.push_back(test::randomProblem(rng, o));
+  }
+  for (int n : {4, 6, 8}) {
+    problems.push_back(generateApplication(Application::C, n, 1));
+    problems.push_back(generateApplication(Application::D, n, 1));
+  }
+  problems.push_back(dissertation());
+  int proven = 0;
+  for (const Problem& p : problems) {
+    const SolveResult exact = solveExact(p, {}, Termination{}.timeLimit(5));
+    expectValid(p, exact, p.team.name());
+    if (exact.status != SolveStatus::Optimal) continue;
+    ++proven;
+    nlohmann::json el = {{"seed", 2}, {"population", 40}, {"generations", 15}, {"threads", 1}};
+    for (const auto& [algo, params] : {std::pair<std::string, nlohmann::json>{"ca", {{"trials", 200}}},
+                                       {"ra", {{"trials", 300}, {"seed", 4}}},
+                                       {"el", el}}) {
+      const SolveResult h = makeSolver(algo, params)->solve(p, Termination{}.timeLimit(20));
+      expectValid(p, h, algo + " on " + p.team.name());
+      EXPECT_GE(compareSolutions(h.figures, exact.figures), 0)
+          << algo << " beats the proven optimum on " << p.team.name() << ": " << h.figures.cost << " < "
+          << exact.figures.cost;
+    }
+  }
+  EXPECT_GE(proven, 15);
+}
+
+TEST(Exact, TimeLimitedRunReturnsAValidIncumbentAndABound) {
+  // Application A's flows multiply through helper chains: no proof within a second.
+  const Problem p = generateApplication(Application::A, 6, 1);
+  const SolveResult ca = CaSolver().solve(p, Termination{}.timeLimit(5));
+  ASSERT_FALSE(ca.solution.empty());
+  ExactParams e;
+  e.start = ca.solution;
+  const SolveResult r = solveExact(p, e, Termination{}.timeLimit(1));
+  expectValid(p, r, "A-6");
+  EXPECT_GE(compareSolutions(ca.figures, r.figures), 0) << "worse than its start";
+  EXPECT_GE(r.stats.firstSolutionSeconds, 0.0);
+  ASSERT_TRUE(r.stats.extra["cost_lower_bound"].is_number()) << r.stats.extra.dump();
+  const double bound = r.stats.extra["cost_lower_bound"].get<double>();
+  EXPECT_LE(bound, r.figures.cost + 1e-9);
+  EXPECT_GE(bound, completeCostLowerBound(p) - 1e-9);
+  const double gap = r.stats.extra["gap"].get<double>();
+  EXPECT_NEAR(gap, (r.figures.cost - bound) / r.figures.cost, 1e-9);
+  if (r.status != SolveStatus::Optimal) {
+    EXPECT_FALSE(r.stats.extra["proven_optimal"].get<bool>());
+  }
+}
+
+TEST(Exact, StartsFromAnotherSolversSolution) {
+  const Problem p = dissertation();
+  ExactParams e;
+  e.start = test::dissertationSolution(p);  // optimal already: the proof is what remains
+  const SolveResult r = solveExact(p, e);
+  expectValid(p, r, "dissertation from its optimum");
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);
+  EXPECT_EQ(r.stats.extra["starts"].get<int>(), 1);
+  // With CA's 18.5 as the start the optimum is still found.
+  e.start = CaSolver().solve(p, Termination{}).solution;
+  const SolveResult fromCa = solveExact(p, e);
+  EXPECT_EQ(fromCa.status, SolveStatus::Optimal);
+  EXPECT_NEAR(fromCa.figures.cost, 17.0, 1e-9);
+}
+
+TEST(Exact, HybridStopsAtTheExactMembersProof) {
+  const Problem p = generateApplication(Application::D, 8, 2);
+  const SolveResult exact = solveExact(p);
+  ASSERT_EQ(exact.status, SolveStatus::Optimal);
+  HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, "", 1, 0, ""});
+  const SolveResult r = hybrid.solve(p, Termination{}.timeLimit(60));
+  expectValid(p, r, "hybrid");
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(compareSolutions(r.figures, exact.figures), 0);
+  EXPECT_EQ(r.stats.stoppedBy, StopReason::Completed);  // stopped by the proof, not the clock
+}
+
+TEST(ExactCli, SolvesWithAStartAndRejectsMisplacedOptions) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
+  const auto ca = (dir.path() / "ca.json").string(), out = (dir.path() / "exact.json").string();
+  ASSERT_EQ(test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--out", ca}).exitCode, 0);
+  const auto r = test::runCli(
+      {"solve", "--team", team, "--task", task, "--algo", "exact", "--start", ca, "--gap", "0", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("exact: optimal, 5 of 5 robots assigned, cost 17,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("proven optimal"), std::string::npos) << r.out;
+  EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
+  const auto misplaced = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--gap", "0.1", "--out", out});
+  EXPECT_EQ(misplaced.exitCode, 2);
+  EXPECT_NE(misplaced.err.find("--gap applies to --algo exact and hybrid only"), std::string::npos) << misplaced.err;
+}
+
+}  // namespace
+}  // namespace sbcorla
