@@ -35,6 +35,7 @@ add_library(sbcorla
   chunks/chunk_library.cpp
   chunks/chunk_assembler.cpp
   chunks/eca.cpp
+  chunks/eca_v2.cpp
   exact/flow_enumeration.cpp
   exact/exact_solver.cpp
   exact/flow_model.cpp

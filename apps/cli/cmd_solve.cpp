@@ -93,7 +93,9 @@ int runSolve(const SolveOptionsCli& o) {
   }
   if (accepts("repo") && (o.repo || o.algo != "hybrid")) {
     const std::string repo = o.repo.value_or("scs.db");
-    if (!std::filesystem::exists(repo)) {
+    if (!std::filesystem::exists(repo) && o.algo == "eca2") {
+      fmt::print(stderr, "warning: --repo {}: no such repository; ECA v.2 serves every robot from schemas\n", repo);
+    } else if (!std::filesystem::exists(repo)) {
       fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n", repo,
                  repo);
       return kBadInput;
@@ -154,7 +156,11 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print("best from {} (first solution {}, {:.3f} s in all); members: {}\n",
                result.stats.extra.value("best_from", std::string("none")), first, result.stats.elapsedSeconds,
                members);
-  } else if (o.algo == "eca" || o.algo == "era")
+  } else if (o.algo == "eca2")
+    fmt::print("first solution {}, {:.4f} s in all; best from {}: {} robots served by chunks, {} from schemas\n",
+               first, result.stats.elapsedSeconds, result.stats.extra.value("best_from", std::string("none")),
+               result.stats.extra.value("chunk_assigned", 0), result.stats.extra.value("schema_assigned", 0));
+  else if (o.algo == "eca" || o.algo == "era")
     fmt::print("first solution {}, {} orderings in {:.4f} s ({}), {} relevant chunks of {} ({} with changed "
                "definitions), {} second-level chunks\n",
                first, result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),

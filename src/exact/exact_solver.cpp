@@ -12,6 +12,7 @@
 #include "milp.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/asymtre.hpp"
 
 namespace sbcorla {
 
@@ -86,6 +87,12 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     if (!resolved.problems.empty())
       throw std::invalid_argument(params_.startFile + ": " + resolved.problems.front().message);
     start = std::move(resolved.solution);
+  }
+  if (!start && params_.warmStartTrials > 0) {
+    RaParams warm;
+    warm.trials = params_.warmStartTrials;
+    SolveResult ra = RaSolver(warm).solve(problem, termination);
+    if (!ra.figures.assigned.empty()) start = std::move(ra.solution);
   }
   if (start) {
     if (const auto report = validate(problem, *start); !report.valid())

@@ -96,7 +96,7 @@ class Enumerator {
 
   /// Counts a unit of work; true once the termination has fired (then everything unwinds).
   bool tick() {
-    if ((++out_.combinations & 1023u) == 0 && stop_ && stop_->shouldStop(0)) stopped_ = true;
+    if ((++out_.combinations & 255u) == 0 && stop_ && stop_->shouldStop(0)) stopped_ = true;
     return stopped_;
   }
 
@@ -145,6 +145,7 @@ class Enumerator {
   /// Flows whose root is held by robot h, has type t and is about q (kAny: any robot but h).
   Result demand(RobotId h, TypeId t, RobotId q) {
     Result res;
+    if (tick()) return res;
     for (SchemaId s : team_.schemasOf(h)) {
       const Schema& schema = team_.schema(s);
       if (schema.isCommunication()) {
@@ -180,6 +181,7 @@ class Enumerator {
 
   /// A plain or send node with every way to feed its inputs.
   Result node(RobotId h, SchemaId s, Role role, RobotId about) {
+    if (tick()) return {};
     const Schema& schema = team_.schema(s);
     const TypeId produced = role == Role::Send ? schema.send : schema.output;
     const RobotId subject = team_.isOther(produced) ? about : h;
@@ -211,8 +213,10 @@ class Enumerator {
       if (partial.empty()) break;
     }
     const std::uint32_t instance = instanceId({h, s, role, team_.isRelational(s, role) ? about : kNoId});
-    for (auto& [f, roots] : partial)
+    for (auto& [f, roots] : partial) {
+      if (tick()) break;
       if (auto crowned = crown(std::move(f), instance, std::move(roots))) res.flows.push_back(std::move(*crowned));
+    }
     stack_.pop_back();
     res.deps.erase(std::remove(res.deps.begin(), res.deps.end(), it), res.deps.end());
     keepBest(res.flows);
@@ -231,6 +235,7 @@ class Enumerator {
     Result res;
     const std::uint32_t instance = instanceId({h, c, Role::Receive, about});
     for (RobotId j = 0; j < n_; ++j) {
+      if (tick()) break;
       if (j == h || !team_.hasSchema(j, c)) continue;
       RobotId sendAbout = kNoId;
       if (about == kNoId) {  // receive type self: the transmitted information is about h
@@ -245,6 +250,7 @@ class Enumerator {
       Result sends = node(j, c, Role::Send, sendAbout);
       addDeps(res.deps, sends.deps);
       for (Flow& f : sends.flows) {
+        if (tick()) break;
         const std::uint32_t sendRoot = f.root;
         if (auto crowned = crown(std::move(f), instance, {sendRoot})) res.flows.push_back(std::move(*crowned));
       }

@@ -143,7 +143,14 @@ CaSolver::CaSolver(CaParams params) : params_(params) { params_.validate(); }
 
 SolveResult CaSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
   AsymtreRun run(problem, params_.potential, termination, progress);
-  const std::size_t n = problem.team.robotCount();
+  // The robots to order: all of them, or those the base solution does not serve.
+  std::vector<RobotId> pending = run.order_;
+  if (params_.base) {
+    const SolutionFigures base = computeFigures(problem, *params_.base);
+    run.assembler_.adopt(*params_.base, base.assigned);
+    std::erase_if(pending, [&](RobotId r) { return run.assembler_.served(r); });
+  }
+  const std::size_t n = pending.size();
   std::vector<std::size_t> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
   std::vector<TeamAssembler::Mark> marks(n + 1);
@@ -162,7 +169,7 @@ SolveResult CaSolver::solve(const Problem& problem, const Termination& terminati
     run.assembler_.rollback(marks[valid]);
     std::size_t failedAt = n;
     for (std::size_t i = valid; i < n; ++i) {
-      if (!run.assignGreedy(run.order_[perm[i]])) {
+      if (!run.assignGreedy(pending[perm[i]])) {
         failedAt = i;
         break;
       }

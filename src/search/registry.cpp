@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sbcorla/chunks/eca.hpp"
+#include "sbcorla/chunks/eca_v2.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/search/asymtre.hpp"
@@ -66,7 +67,7 @@ EcaParams ecaParams(const nlohmann::json& p, std::string_view algo) {
   return e;
 }
 
-const std::array<SolverEntry, 7> kSolvers{{
+const std::array<SolverEntry, 8> kSolvers{{
     {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "ca", {"trials", "max_local_nodes"});
@@ -99,6 +100,18 @@ const std::array<SolverEntry, 7> kSolvers{{
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        return std::make_unique<ChunkSearchSolver>(ecaParams(p, "era"), true);
      }},
+    {"eca2",
+     "ECA v.2 (Appendix A.4): chunks serve whom they can, CA's schemas serve the rest; solves teams no chunk covers",
+     {"repo", "trials", "max_bindings", "ca_trials"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       onlyKeys(p, "eca2", {"repo", "trials", "max_bindings", "ca_trials"});
+       EcaV2Params e;
+       nlohmann::json chunkKeys = p;
+       chunkKeys.erase("ca_trials");
+       e.eca = ecaParams(chunkKeys, "eca2");
+       e.ca.trials = count(p, "ca_trials", e.ca.trials);
+       return std::make_unique<EcaV2Solver>(e);
+     }},
     {"hybrid",
      "Portfolio (Figure 4.6): CA, RA, EL, the exact solver and, with --repo, ECA in parallel, sharing the best "
      "solution; anytime",
@@ -125,15 +138,16 @@ const std::array<SolverEntry, 7> kSolvers{{
      }},
     {"exact",
      "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality, anytime",
-     {"gap", "max_flows", "max_placed", "enumeration_share", "start"},
+     {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
-       onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start"});
+       onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials"});
        ExactParams e;
        e.startFile = text(p, "start", e.startFile);
        e.gap = number(p, "gap", e.gap);
        e.enumerationShare = number(p, "enumeration_share", e.enumerationShare);
        e.limits.perDemand = count(p, "max_flows", e.limits.perDemand);
        e.limits.total = count(p, "max_placed", e.limits.total);
+       e.warmStartTrials = count(p, "warm_start_trials", e.warmStartTrials);
        return std::make_unique<ExactSolver>(e);
      }},
 }};

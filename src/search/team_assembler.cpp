@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace sbcorla {
 
@@ -314,6 +315,25 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
     if (bindRoles(role + 1, helperOrder)) return true;
   }
   return false;
+}
+
+void TeamAssembler::adopt(const TeamSolution& base, const std::vector<RobotId>& served) {
+  if (!solution_.nodes.empty() || !solution_.edges.empty())
+    throw std::logic_error("TeamAssembler::adopt needs an empty assembler");
+  for (const SchemaInstance& n : base.nodes) addNode(n);
+  std::vector<bool> keep(team_.robotCount(), false);
+  for (RobotId r : served) keep[r] = true;
+  for (const SolutionEdge& e : base.edges) {
+    if (e.to.isGoal() && !keep[e.to.index]) continue;
+    addEdge(e.from, e.to, e.info);
+    if (!e.to.isGoal() && !e.from.isGoal() && base.nodes[e.to.index].role == Role::Receive)
+      addTarget(base.nodes[e.from.index].robot, base.nodes[e.to.index].robot);
+  }
+  for (RobotId r : served) {
+    served_[r] = true;
+    log_.push_back({Op::Served, r, 0});
+  }
+  version_ = ++versions_;
 }
 
 bool TeamAssembler::assign(RobotId robot, const PotentialSolution& ps, const std::vector<RobotId>& helperOrder) {

@@ -4,6 +4,7 @@
 /// greedy over robot orderings) and RA (Algorithm 2, random choices), both anytime.
 
 #include <cstdint>
+#include <optional>
 
 #include "sbcorla/search/potential_solution.hpp"
 #include "sbcorla/search/solver.hpp"
@@ -14,6 +15,9 @@ namespace sbcorla {
 struct CaParams {
   std::uint64_t trials = 0;  ///< orderings to evaluate; 0 = all n!
   PotentialOptions potential;
+  /// A valid partial solution to complete (ECA v.2: what chunks served): its served robots
+  /// stay as they are, the others are ordered and served from schemas, reusing its nodes.
+  std::optional<TeamSolution> base;
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };

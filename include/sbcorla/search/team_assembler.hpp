@@ -36,6 +36,11 @@ class TeamAssembler {
   /// nothing changed.
   bool assign(RobotId robot, const PotentialSolution& ps, const std::vector<RobotId>& helperOrder);
 
+  /// @brief Starts from `base` (a valid solution, e.g. assembled from chunks) on an empty
+  /// assembler: its instances, edges and links become the graph, `served` its served
+  /// robots; later assignments reuse them. Goal edges of robots not in `served` are left out.
+  void adopt(const TeamSolution& base, const std::vector<RobotId>& served);
+
   /// @brief A lower bound of what assign(robot, ps) would add to the cost: the served
   /// robot's nodes that cannot be reused (no instance of their schema there yet) and the
   /// sensors they would switch on.
