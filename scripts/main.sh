@@ -1,56 +1,60 @@
 #!/usr/bin/env bash
-# The main job: set everything up, then show what sbcorla does: generate the applications,
-# check solutions, search with CA/RA, learn chunks with EL, reuse them with ECA on a new team.
+# The main job: set everything up, then run the whole learning loop on an embedded example.
+#   1. EL learns chunks on one team of application A (15 robots) into a local SQLite repository;
+#   2. a different, larger team (25 robots, never seen) is solved online with ECA, ECA v.2, CA,
+#      the exact solver and the hybrid portfolio (the default, best available);
+#   3. a table compares them (time to first solution, cost, assigned robots, valid per the
+#      validator), and the best solution is written as JSON and drawn as SVG.
+# Everything goes to out/main/.   scripts/main.sh [SECONDS_PER_SOLVER (default 5)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 sb=build/bin/sbcorla
-mkdir -p out
+limit="${1:-5}"
+out=out/main
+rm -rf "$out"
+mkdir -p "$out"
 
 echo
-echo "== 1. Generate the four applications of chapter 5 (10 robots, seed 1) =="
-for app in A B C D; do
-  "$sb" generate --app "$app" --robots 10 --seed 1 --out "out/app-$app-10"
-done
-
-echo
-echo "== 2. Check the dissertation's example (Tables 3.1/3.2) against its hand-built solution =="
+echo "== 0. The dissertation's example (Tables 3.1/3.2): its hand-built optimum passes the validator =="
 "$sb" check --team examples/dissertation/team.yaml --task examples/dissertation/task.yaml \
-            --solution examples/dissertation/solution.json --dot out/dissertation.dot
+            --solution examples/dissertation/solution.json --dot "$out/dissertation.dot" | head -1
 
 echo
-echo "== 3. CA and RA on application A with 15 robots (5 s each), then check CA's answer =="
-"$sb" generate --app A --robots 15 --seed 3 --out out/app-A-15 >/dev/null
-for algo in ca ra; do
-  "$sb" solve --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --algo "$algo" --time-limit 5 \
-              --out "out/app-A-15/$algo.json" --dot "out/app-A-15/$algo.dot"
-done
-"$sb" check --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --solution out/app-A-15/ca.json | head -1
-
-echo
-echo "== 4. EL learns on application A with 15 robots; its chunks go into out/scs.db =="
-"$sb" learn --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --repo out/scs.db \
-            --trace out/app-A-15/el_trace.csv --out out/app-A-15/el.json --seed 1 --time-limit 60
-"$sb" check --team out/app-A-15/team.yaml --task out/app-A-15/task.yaml --solution out/app-A-15/el.json | head -1
+echo "== 1. Learn: EL on application A, 15 robots (seed 3); first-level chunks into $out/scs.db =="
+"$sb" generate --app A --robots 15 --seed 3 --out "$out/learn-A15" >/dev/null
+"$sb" learn --team "$out/learn-A15/team.yaml" --task "$out/learn-A15/task.yaml" --repo "$out/scs.db" \
+            --trace "$out/learn-A15/el_trace.csv" --out "$out/learn-A15/el.json" --seed 1 --keep-going --time-limit 60
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-  /usr/bin/python3 scripts/plot_el.py trace out/app-A-15/el_trace.csv out/app-A-15/el_trace.png "EL, application A, 15 robots"
-  echo "trace plotted: out/app-A-15/el_trace.png"
+  /usr/bin/python3 scripts/plot_el.py trace "$out/learn-A15/el_trace.csv" "$out/learn-A15/el_trace.png" \
+    "EL, application A, 15 robots" && echo "EL's trace: $out/learn-A15/el_trace.png"
 fi
-"$sb" chunks list --repo out/scs.db | tail -3
 
 echo
-echo "== 5. ECA reuses those chunks on a team it has never seen (A, 12 robots, seed 8) =="
-"$sb" learn --team out/app-A-10/team.yaml --task out/app-A-10/task.yaml --repo out/scs.db --seed 2 | tail -1
-"$sb" generate --app A --robots 12 --seed 8 --out out/app-A-12 >/dev/null
-"$sb" solve --team out/app-A-12/team.yaml --task out/app-A-12/task.yaml --algo eca --repo out/scs.db \
-            --time-limit 1 --out out/app-A-12/eca.json
-"$sb" check --team out/app-A-12/team.yaml --task out/app-A-12/task.yaml --solution out/app-A-12/eca.json | head -3
+echo "== 2. Reuse: a team EL never saw (application A, 25 robots, seed 8), ${limit} s per solver =="
+team="$out/solve-A25/team.yaml" task="$out/solve-A25/task.yaml"
+"$sb" generate --app A --robots 25 --seed 8 --out "$out/solve-A25" >/dev/null
+algos=(eca eca2 ca ra exact hybrid)
+for algo in "${algos[@]}"; do
+  repo=()
+  case "$algo" in eca|eca2|hybrid) repo=(--repo "$out/scs.db") ;; esac
+  "$sb" solve --team "$team" --task "$task" --algo "$algo" "${repo[@]}" --time-limit "$limit" \
+              --out "$out/solve-A25/$algo.json" 2>"$out/solve-A25/$algo.log" | head -1
+done
 
 echo
-echo "== 6. A broken solution is rejected with every rule it breaks =="
-if [ -f ../shared/conformance/cases/invalid_subject_laundering.json ]; then
-  "$sb" check --team ../shared/conformance/team.yaml --task ../shared/conformance/task.yaml \
-              --solution ../shared/conformance/cases/invalid_subject_laundering.json || true
-fi
+echo "== 3. Side by side (valid: sbcorla check on each solution) =="
+valid=()
+for algo in "${algos[@]}"; do
+  if "$sb" check --team "$team" --task "$task" --solution "$out/solve-A25/$algo.json" >/dev/null; then
+    valid+=("$algo=yes")
+  else
+    valid+=("$algo=NO")
+  fi
+done
+best=$(/usr/bin/python3 scripts/solution_table.py "$out/solve-A25" "${valid[@]}")
+cp "$out/solve-A25/$best.json" "$out/best.json"
+"$sb" check --team "$team" --task "$task" --solution "$out/best.json" --dot "$out/best.dot" >/dev/null
 echo
-echo "Outputs are in out/ (team and task files, solutions, out/dissertation.dot and .svg, EL's trace)."
+echo "Best: $best -> $out/best.json, drawn in $out/best.svg (graphviz) / $out/best.dot"
+echo "Also in $out/: the chunk repository scs.db, EL's trace and plot, each solver's solution and log."

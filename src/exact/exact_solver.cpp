@@ -89,10 +89,10 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     start = std::move(resolved.solution);
   }
   if (!start && params_.warmStartTrials > 0) {
-    RaParams warm;
+    CaParams warm;
     warm.trials = params_.warmStartTrials;
-    SolveResult ra = RaSolver(warm).solve(problem, termination);
-    if (!ra.figures.assigned.empty()) start = std::move(ra.solution);
+    SolveResult ca = CaSolver(warm).solve(problem, termination);
+    if (!ca.figures.assigned.empty()) start = std::move(ca.solution);
   }
   if (start) {
     if (const auto report = validate(problem, *start); !report.valid())

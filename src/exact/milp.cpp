@@ -60,8 +60,8 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   const std::vector<double> lower(static_cast<std::size_t>(n), 0.0), upper(static_cast<std::size_t>(n), 1.0);
   OsiClpSolverInterface solver;
   solver.loadProblem(matrix, lower.data(), upper.data(), m.objective.data(), m.rowLower.data(), m.rowUpper.data());
-  for (int c = 0; c < n; ++c) solver.setInteger(c);
   solver.messageHandler()->setLogLevel(0);
+  for (int c = 0; c < n; ++c) solver.setInteger(c);
   // The root LP of a large model can take longer than the whole budget (degenerate
   // linking rows); CBC's -sec is only checked after it, Clp's own limit inside it.
   solver.getModelPtr()->setMaximumWallSeconds(std::max(0.01, options.seconds));
@@ -74,7 +74,7 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // SBCORLA_CBC_LOG=1 shows CBC's own log (for diagnosing hard models).
   const char* log = std::getenv("SBCORLA_CBC_LOG");
   model.setLogLevel(log ? 1 : 0);
-  std::vector<std::string> args{"sbcorla", "-log", log ? "1" : "0", "-sec", fmt::format("{:.3f}", std::max(0.01, options.seconds)),
+  std::vector<std::string> args{"sbcorla", "-log", log ? "1" : "0", "-timeMode", "elapsed", "-sec", fmt::format("{:.3f}", std::max(0.01, options.seconds)),
                                 "-allow", fmt::format("{:.9g}", options.absoluteGap)};
   if (options.cutoff) {
     args.emplace_back("-cutoff");
@@ -95,9 +95,12 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   MilpResult r;
   const bool stopped = model.isSecondsLimitReached() || (options.stop && options.stop->shouldStop(0));
   r.proven = !stopped && (model.isProvenOptimal() || model.isProvenInfeasible());
-  // Stopped before the root was done, CBC's bound may come from an unfinished LP: unknown.
-  r.bound = stopped && model.getNodeCount() == 0 ? -std::numeric_limits<double>::infinity()
-                                                 : model.getBestPossibleObjValue();
+  // Stopped at the root, the bound is the root LP's when it was solved to optimality (an
+  // unfinished LP's objective bounds nothing), else unknown.
+  if (stopped && model.getNodeCount() == 0)
+    r.bound = model.solver()->isProvenOptimal() ? model.solver()->getObjValue() : -std::numeric_limits<double>::infinity();
+  else
+    r.bound = model.getBestPossibleObjValue();
   if (model.bestSolution() && (!options.cutoff || model.getObjValue() < *options.cutoff)) {
     r.values.assign(model.bestSolution(), model.bestSolution() + n);
     r.objective = model.getObjValue();

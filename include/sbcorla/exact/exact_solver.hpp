@@ -34,9 +34,9 @@ struct ExactParams {
   double enumerationShare = 0.5;       ///< of the time left, the most the enumeration may take
   std::optional<TeamSolution> start;   ///< a valid solution to start from (e.g. another solver's)
   std::string startFile;               ///< or a solution file (spec section 4) to start from
-  /// Without a start, RA with this many orderings (seed 1) gives the first incumbent, so
-  /// that a run the MILP cannot finish still answers (0: no warm start).
-  std::uint64_t warmStartTrials = 100;
+  /// Without a start, CA with this many orderings gives the first incumbent, so that a
+  /// run the MILP cannot finish still answers (0: no warm start).
+  std::uint64_t warmStartTrials = 20;
   void validate() const;
 };
 
