@@ -39,6 +39,7 @@ add_library(sbcorla
   exact/flow_enumeration.cpp
   exact/exact_solver.cpp
   exact/flow_model.cpp
+  exact/solution_flows.cpp
   exact/milp.cpp
   util/random.cpp
   util/sqlite.cpp
