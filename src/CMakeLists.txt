@@ -28,6 +28,7 @@ add_library(sbcorla
   evolve/pruning.cpp
   evolve/selection.cpp
   evolve/el_solver.cpp
+  evolve/el_trace.cpp
   chunks/harvest.cpp
   chunks/chunk_json.cpp
   chunks/chunk_text.cpp
@@ -35,6 +36,12 @@ add_library(sbcorla
   chunks/chunk_library.cpp
   chunks/chunk_assembler.cpp
   chunks/eca.cpp
+  experiment/run_spec.cpp
+  experiment/study.cpp
+  experiment/csv_log.cpp
+  experiment/run_record.cpp
+  experiment/execute_run.cpp
+  experiment/runner.cpp
   util/random.cpp
   util/sqlite.cpp
   util/atomic_file.cpp

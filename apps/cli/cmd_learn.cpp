@@ -16,6 +16,7 @@
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/evolve/el_trace.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -36,14 +37,6 @@ struct LearnOptions {
   bool progress = false;
   ElOptions el;
 };
-
-std::string traceCsv(const std::vector<ElGeneration>& trace) {
-  std::string csv = "generation,best_fitness,cost,complexity,assigned,fulfilled_types,elapsed_s,mean_fitness\n";
-  for (const ElGeneration& g : trace)
-    csv += fmt::format("{},{:.6f},{:.10g},{},{},{},{:.4f},{:.6f}\n", g.generation, g.bestFitness, g.cost, g.complexity,
-                       g.assigned, g.fulfilledTypes, g.elapsedSeconds, g.meanFitness);
-  return csv;
-}
 
 int runLearn(const LearnOptions& o) {
   const Problem input = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
@@ -76,7 +69,7 @@ int runLearn(const LearnOptions& o) {
     return kFailure;
   }
   const auto& el = dynamic_cast<const ElSolver&>(*solver);
-  if (!o.trace.empty()) writeFileAtomically(o.trace, traceCsv(el.trace()));
+  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(el.trace()));
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
   if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, "el", stats);

@@ -22,5 +22,6 @@ Command addPotentialCommand(CLI::App& root);
 Command addSolveCommand(CLI::App& root);
 Command addChunksCommand(CLI::App& root);
 Command addLearnCommand(CLI::App& root);
+Command addExperimentCommand(CLI::App& root);
 
 }  // namespace sbcorla::cli

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
       "Run 'sbcorla COMMAND --help' for the options of a command.");
   app.require_subcommand(1);
   std::vector<Command> commands{addGenerateCommand(app), addCheckCommand(app), addPotentialCommand(app),
-                                addSolveCommand(app), addLearnCommand(app), addChunksCommand(app)};
+                                addSolveCommand(app), addLearnCommand(app), addChunksCommand(app),
+                                addExperimentCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -41,6 +41,7 @@ class AsymtreRun {
     std::stable_sort(order_.begin(), order_.end(), [&](RobotId a, RobotId b) {
       return team_.schemasOf(a).size() < team_.schemasOf(b).size();
     });
+    preprocessSeconds_ = termination_.elapsed();
   }
 
   /// CA's choice for one robot: the assignable potential solution adding the least cost.
@@ -111,6 +112,7 @@ class AsymtreRun {
     r.stats.elapsedSeconds = termination_.elapsed();
     r.stats.stoppedBy = stop.value_or(StopReason::Completed);
     r.stats.extra["potential_solutions"] = all_.size();
+    r.stats.extra["preprocess_s"] = preprocessSeconds_;
     if (best_) {
       r.solution = *best_;
       r.figures = *bestFigures_;
@@ -128,6 +130,7 @@ class AsymtreRun {
   const ProgressFn& progress_;
   TeamAssembler assembler_;
   std::vector<PotentialSolution> all_;
+  double preprocessSeconds_ = 0;  // steps 1-2: potential solutions listed and given to robots
   std::vector<std::vector<std::uint32_t>> perRobot_;
   std::vector<RobotId> order_;
   std::optional<TeamSolution> best_;

@@ -1,0 +1,134 @@
+// sbcorla experiment: run a study (experiments/*.yaml) into a CSV, resumably, in parallel.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "sbcorla/experiment/runner.hpp"
+#include "sbcorla/experiment/study.hpp"
+
+namespace sbcorla::cli {
+
+namespace {
+
+std::atomic<bool> gCancel{false};
+extern "C" void onExperimentInterrupt(int) { gCancel.store(true); }
+
+struct ExperimentOptions {
+  std::string study, variant = "quick", out;
+  unsigned jobs = 0;
+  bool dryRun = false;
+};
+
+std::string clock(double seconds) {
+  const auto s = static_cast<long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60) : fmt::format("{}:{:02}", s / 60, s % 60);
+}
+
+/// A bar redrawn in place on a terminal; otherwise a line at most every 10 s and at the end.
+class ProgressDisplay {
+ public:
+  explicit ProgressDisplay(bool tty) : tty_(tty) {}
+
+  void update(const StudyProgress& p) {
+    const std::size_t todo = p.total - p.skipped;
+    const double eta = p.done ? p.elapsedSeconds / static_cast<double>(p.done) * static_cast<double>(todo - p.done) : 0;
+    const std::string last = p.last ? p.last->spec.label() : std::string();
+    if (tty_) {
+      constexpr int width = 30;
+      const int filled = todo ? static_cast<int>(width * p.done / todo) : width;
+      fmt::print(stderr, "\r\033[K[{}{}] {}/{} runs{} {} elapsed, ~{} left  {}", std::string(filled, '#'),
+                 std::string(width - filled, '.'), p.done, todo, p.invalid ? fmt::format(" ({} INVALID)", p.invalid) : "",
+                 clock(p.elapsedSeconds), clock(eta), last.substr(0, 60));
+      std::fflush(stderr);
+    } else if (p.done == todo || p.elapsedSeconds >= nextLine_) {
+      nextLine_ = p.elapsedSeconds + 10;
+      fmt::print(stderr, "[{}] {}/{} runs done{}, ~{} left; last: {}\n", clock(p.elapsedSeconds), p.done, todo,
+                 p.invalid ? fmt::format(" ({} invalid)", p.invalid) : "", clock(eta), last);
+    }
+  }
+  void finish() const {
+    if (tty_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  bool tty_;
+  double nextLine_ = 0;
+};
+
+int runExperiment(const ExperimentOptions& o) {
+  const Study study = loadStudy(o.study, o.variant);  // InputError: exit 2 (main)
+  for (const auto& w : study.warnings) fmt::print(stderr, "warning: {}\n", w);
+  const std::filesystem::path out =
+      o.out.empty() ? std::filesystem::path("out/experiments") / fmt::format("{}-{}.csv", study.name, o.variant)
+                    : std::filesystem::path(o.out);
+  std::unique_ptr<CsvLog> log;
+  try {
+    log = std::make_unique<CsvLog>(out, recordColumns());
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  }
+  if (log->truncatedPartialLine()) fmt::print(stderr, "note: {}: dropped a half-written last row\n", out.string());
+  const auto pending = pendingRuns(study, *log);
+  fmt::print("study {} ({}): {} runs, {} already in {}, {} to run\n", study.name, o.variant, study.runs.size(),
+             study.runs.size() - pending.size(), out.string(), pending.size());
+  if (o.dryRun) {
+    for (const RunSpec& r : study.runs) {
+      const bool todo = std::find(pending.begin(), pending.end(), &r) != pending.end();
+      fmt::print("{} {}  (time limit {} s)\n", todo ? "pending" : "done   ", r.label(), formatSeconds(r.timeLimit));
+    }
+    return kOk;
+  }
+  RunnerOptions options;
+  options.jobs = o.jobs;
+  options.cancel = &gCancel;
+  ProgressDisplay display(::isatty(STDERR_FILENO) != 0);
+  options.progress = [&](const StudyProgress& p) { display.update(p); };
+  std::signal(SIGINT, onExperimentInterrupt);
+  std::signal(SIGTERM, onExperimentInterrupt);
+  const StudySummary s = runStudy(study, *log, options);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  display.finish();
+  fmt::print("{} runs written to {} in {}{}\n", s.progress.done, out.string(), clock(s.progress.elapsedSeconds),
+             s.cancelled ? "; interrupted: run the same command again to resume" : "");
+  if (s.progress.invalid) {
+    fmt::print(stderr, "error: {} runs have valid=false (a solution the validator rejects, or an error): see the "
+                       "note column of {}\n", s.progress.invalid, out.string());
+    return kFailure;
+  }
+  return s.cancelled ? kFailure : kOk;
+}
+
+}  // namespace
+
+Command addExperimentCommand(CLI::App& root) {
+  auto o = std::make_shared<ExperimentOptions>();
+  CLI::App* app = root.add_subcommand(
+      "experiment", "Run a study (experiments/*.yaml): one CSV row per run, in parallel, resumable.");
+  app->add_option("--study", o->study, "Study YAML file (docs/experiments.md)")->required()->check(CLI::ExistingFile);
+  app->add_option("--variant", o->variant, "Which variant of the study to run")
+      ->check(CLI::IsMember({"quick", "full"}))
+      ->capture_default_str();
+  app->add_option("--out", o->out, "CSV to write or resume (default: out/experiments/STUDY-VARIANT.csv)");
+  app->add_option("--jobs", o->jobs, "Runs at once (default: every core); each run is single-threaded")
+      ->check(CLI::PositiveNumber);
+  app->add_flag("--dry-run", o->dryRun, "List the runs (done or pending) and exit");
+  app->footer("A rerun skips the runs already in the CSV; Ctrl-C abandons the runs in flight (they are not "
+              "written) so that the same command resumes. EL traces of runs with `trace: true` go to "
+              "STUDY-VARIANT-traces/ beside the CSV. Exit status 4 when a run's solution fails validation.");
+  return {app, [o] { return runExperiment(*o); }};
+}
+
+}  // namespace sbcorla::cli

@@ -1,0 +1,64 @@
+#pragma once
+/// @file runner.hpp
+/// @brief Executes a study's runs: each run single-threaded (EL with one evaluation
+/// thread) so that its results do not depend on how many run at once, on a pool of
+/// worker threads; each finished run is appended to the CSV at once (completion order),
+/// runs already in the CSV are skipped, and a cancellation abandons the runs in flight
+/// (they are not written, so a rerun does them again).
+
+#include <atomic>
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sbcorla/experiment/csv_log.hpp"
+#include "sbcorla/experiment/run_record.hpp"
+#include "sbcorla/experiment/study.hpp"
+
+namespace sbcorla {
+
+/// @brief Where one run may write and how it is stopped.
+struct RunContext {
+  /// @brief The run's stop flag: the runner raises it to cancel; the run raises it itself
+  /// to stop a solver at its first solution. Never null.
+  std::atomic<bool>* stop = nullptr;
+  std::filesystem::path traceDir;    ///< EL traces (runs with `trace`); the CSV's directory + name
+  std::filesystem::path scratchDir;  ///< temporary chunk repositories (learn_then_eca)
+};
+
+/// @brief Runs one run: generates the team, runs the solver(s), validates every solution.
+/// Throws only for a failure outside the solvers (e.g. an unwritable trace directory).
+RunRecord executeRun(const RunSpec& spec, const RunContext& context);
+
+/// @brief Where a study stands, sent after every finished run.
+struct StudyProgress {
+  std::size_t total = 0;    ///< runs in the study
+  std::size_t skipped = 0;  ///< already in the CSV when it started
+  std::size_t done = 0;     ///< finished and written by this invocation
+  std::size_t invalid = 0;  ///< of those, with a solution the validator rejected (or an error)
+  double elapsedSeconds = 0;
+  const RunRecord* last = nullptr;  ///< the run just written
+};
+
+struct RunnerOptions {
+  unsigned jobs = 0;  ///< worker threads; 0: the hardware's concurrency
+  const std::atomic<bool>* cancel = nullptr;  ///< raised (e.g. by Ctrl-C): abandon and return
+  std::function<void(const StudyProgress&)> progress;  ///< called under a lock
+  std::filesystem::path traceDir;    ///< default: <csv stem>-traces beside the CSV
+  std::filesystem::path scratchDir;  ///< default: the system's temporary directory
+};
+
+struct StudySummary {
+  StudyProgress progress;  ///< the final counts
+  bool cancelled = false;  ///< stopped before every run was done
+};
+
+/// @brief The runs of `study` whose key is not among `log`'s rows, in study order.
+std::vector<const RunSpec*> pendingRuns(const Study& study, const CsvLog& log);
+
+/// @brief Runs the pending runs of `study` into `log` (whose header must be recordColumns()).
+StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& options);
+
+}  // namespace sbcorla
