@@ -72,6 +72,17 @@ int runExperiment(const ExperimentOptions& o) {
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("out/experiments") / fmt::format("{}-{}.csv", study.name, o.variant)
                     : std::filesystem::path(o.out);
+  if (o.dryRun) {
+    const auto pending =
+        pendingRuns(study, std::filesystem::exists(out) ? readCsv(out).rows : std::vector<std::vector<std::string>>{});
+    fmt::print("study {} ({}): {} runs, {} already in {}, {} to run\n", study.name, o.variant, study.runs.size(),
+               study.runs.size() - pending.size(), out.string(), pending.size());
+    for (const RunSpec& r : study.runs) {
+      const bool todo = std::find(pending.begin(), pending.end(), &r) != pending.end();
+      fmt::print("{} {}  (time limit {} s)\n", todo ? "pending" : "done   ", r.label(), formatSeconds(r.timeLimit));
+    }
+    return kOk;
+  }
   std::unique_ptr<CsvLog> log;
   try {
     log = std::make_unique<CsvLog>(out, recordColumns());
@@ -80,16 +91,10 @@ int runExperiment(const ExperimentOptions& o) {
     return kBadInput;
   }
   if (log->truncatedPartialLine()) fmt::print(stderr, "note: {}: dropped a half-written last row\n", out.string());
-  const auto pending = pendingRuns(study, *log);
+  const auto pending = pendingRuns(study, log->existingRows());
   fmt::print("study {} ({}): {} runs, {} already in {}, {} to run\n", study.name, o.variant, study.runs.size(),
              study.runs.size() - pending.size(), out.string(), pending.size());
-  if (o.dryRun) {
-    for (const RunSpec& r : study.runs) {
-      const bool todo = std::find(pending.begin(), pending.end(), &r) != pending.end();
-      fmt::print("{} {}  (time limit {} s)\n", todo ? "pending" : "done   ", r.label(), formatSeconds(r.timeLimit));
-    }
-    return kOk;
-  }
+  std::fflush(stdout);
   RunnerOptions options;
   options.jobs = o.jobs;
   options.cancel = &gCancel;

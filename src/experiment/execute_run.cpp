@@ -118,6 +118,7 @@ std::vector<FirstLevelChunk> learn(const RunSpec& spec, const RunContext& ctx, c
   rec.valid = checkSolution(p, result, "el", figures, rec.note);
   l.assigned = figures.assigned.size();
   l.cost = figures.cost;
+  l.edges = result.solution.edges.size();
   l.complete = figures.complete;
   std::vector<FirstLevelChunk> chunks;
   if (rec.valid) {
@@ -223,7 +224,7 @@ void runLearnThenEca(const RunSpec& spec, const RunContext& ctx, RunRecord& rec)
   if (spec.algorithm == "era") params["seed"] = spec.seed;
   std::unique_ptr<Solver> solver = makeSolver(spec.algorithm, params);
   Termination termination;
-  termination.timeLimit(spec.timeLimit).cancelOn(ctx.stop);
+  termination.timeLimit(spec.onlineTimeLimit.value_or(spec.timeLimit)).cancelOn(ctx.stop);
   const SolveResult r = solver->solve(test, termination, firstSolutionStop(spec, ctx.stop));
   SolutionFigures f;
   rec.valid = checkSolution(test, r, spec.algorithm, f, rec.note) && elValid;

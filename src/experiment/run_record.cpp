@@ -20,7 +20,7 @@ const std::vector<std::string>& recordColumns() {
          {"status", "stopped_by", "parse_s", "preprocess_s", "first_solution_s", "first_online_s", "total_s", "cost",
           "success_probability", "assigned", "complete", "valid", "iterations", "el_preprocess_s", "generations",
           "max_no_improvement", "per_generation_s", "el_total_s", "harvest_s", "second_level_s", "chunks",
-          "el_assigned", "el_cost", "el_complete", "el_stop", "test_seed", "trace_file", "note"})
+          "el_assigned", "el_cost", "el_edges", "el_complete", "el_stop", "test_seed", "trace_file", "note"})
       c.emplace_back(name);
     return c;
   }();
@@ -41,10 +41,10 @@ std::vector<std::string> RunRecord::cells() const {
     for (std::string v : {seconds(l.preprocessSeconds), std::to_string(l.generations),
                           std::to_string(l.maxNoImprovement), seconds(l.perGenerationSeconds), seconds(l.totalSeconds),
                           seconds(l.harvestSeconds), seconds(l.secondLevelSeconds), std::to_string(l.chunks),
-                          std::to_string(l.assigned), number(l.cost), boolean(l.complete), l.stop})
+                          std::to_string(l.assigned), number(l.cost), std::to_string(l.edges), boolean(l.complete), l.stop})
       c.push_back(std::move(v));
   } else {
-    c.insert(c.end(), 12, std::string());
+    c.insert(c.end(), 13, std::string());
   }
   c.push_back(testSeed ? std::to_string(*testSeed) : std::string());
   c.push_back(traceFile);

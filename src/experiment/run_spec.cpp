@@ -32,6 +32,7 @@ std::string RunSpec::optionsText() const {
   if (stopAtFirst) add("first");
   if (trace) add("trace");
   if (kind == RunKind::LearnThenEca && ecaTeam == EcaTeam::Other) add("other");
+  if (kind == RunKind::LearnThenEca && onlineTimeLimit) add(("online=" + formatSeconds(*onlineTimeLimit)).c_str());
   return options;
 }
 

@@ -8,10 +8,10 @@
 
 namespace sbcorla {
 
-std::vector<const RunSpec*> pendingRuns(const Study& study, const CsvLog& log) {
+std::vector<const RunSpec*> pendingRuns(const Study& study, const std::vector<std::vector<std::string>>& rows) {
   const std::size_t n = identityColumns().size();
   std::set<std::string> done;
-  for (const auto& row : log.existingRows())
+  for (const auto& row : rows)
     if (row.size() >= n) done.insert(joinKey(std::vector<std::string>(row.begin(), row.begin() + static_cast<long>(n))));
   std::vector<const RunSpec*> pending;
   for (const RunSpec& r : study.runs)
@@ -22,7 +22,7 @@ std::vector<const RunSpec*> pendingRuns(const Study& study, const CsvLog& log) {
 StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  const std::vector<const RunSpec*> pending = pendingRuns(study, log);
+  const std::vector<const RunSpec*> pending = pendingRuns(study, log.existingRows());
   StudySummary summary;
   summary.progress.total = study.runs.size();
   summary.progress.skipped = study.runs.size() - pending.size();

@@ -66,6 +66,7 @@ struct Block {
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> algorithms;
   double timeLimit = 10;
+  std::optional<double> onlineTimeLimit;
   bool stopAtFirst = false, trace = false;
   EcaTeam ecaTeam = EcaTeam::Same;
   std::vector<Point> points{Point{}};
@@ -109,7 +110,8 @@ class Parser {
  private:
   Block readBlock(const YAML::Node& node, std::vector<std::string>& warnings) {
     y_.checkMap(node, "block", {"kind", "series", "apps", "robots", "seeds", "algorithms", "optional_algorithms",
-                                "time_limit", "params", "grid", "zip", "stop_at_first", "trace", "eca_team"});
+                                "time_limit", "online_time_limit", "params", "grid", "zip", "stop_at_first", "trace",
+                                "eca_team"});
     Block b;
     b.node = node;
     const YAML::Node kind = YamlFields::get(node, "kind");
@@ -148,6 +150,11 @@ class Parser {
     if (const YAML::Node t = YamlFields::get(node, "time_limit"); YamlFields::present(t)) {
       b.timeLimit = y_.number(t, "time_limit");
       if (b.timeLimit <= 0) y_.fail(t, fmt::format("time_limit must be > 0 seconds, got {}", t.Scalar()));
+    }
+    if (const YAML::Node t = YamlFields::get(node, "online_time_limit"); YamlFields::present(t)) {
+      if (b.kind != RunKind::LearnThenEca) y_.fail(t, "online_time_limit applies to learn_then_eca blocks only");
+      b.onlineTimeLimit = y_.number(t, "online_time_limit");
+      if (*b.onlineTimeLimit <= 0) y_.fail(t, fmt::format("online_time_limit must be > 0 seconds, got {}", t.Scalar()));
     }
     b.stopAtFirst = flag(node, "stop_at_first");
     b.trace = flag(node, "trace");
@@ -314,6 +321,7 @@ class Parser {
               r.params = nlohmann::json(pt);
               if (r.params.is_null()) r.params = nlohmann::json::object();
               r.timeLimit = b.timeLimit;
+              r.onlineTimeLimit = b.onlineTimeLimit;
               r.stopAtFirst = b.stopAtFirst;
               r.trace = b.trace;
               r.ecaTeam = b.ecaTeam;

@@ -25,6 +25,7 @@ struct LearnFigures {
   std::size_t chunks = 0;            ///< distinct first-level chunks harvested
   std::size_t assigned = 0;
   double cost = 0;
+  std::size_t edges = 0;             ///< complexity: the edges of EL's best solution
   bool complete = false;
   std::string stop;                  ///< why EL stopped
 };

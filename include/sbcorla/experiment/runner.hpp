@@ -55,8 +55,9 @@ struct StudySummary {
   bool cancelled = false;  ///< stopped before every run was done
 };
 
-/// @brief The runs of `study` whose key is not among `log`'s rows, in study order.
-std::vector<const RunSpec*> pendingRuns(const Study& study, const CsvLog& log);
+/// @brief The runs of `study` whose key is not among `rows` (a CSV's rows, identity cells
+/// first), in study order.
+std::vector<const RunSpec*> pendingRuns(const Study& study, const std::vector<std::vector<std::string>>& rows);
 
 /// @brief Runs the pending runs of `study` into `log` (whose header must be recordColumns()).
 StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& options);
