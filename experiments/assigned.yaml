@@ -8,14 +8,14 @@ quick:
   - kind: learn_then_eca
     series: assigned-default
     apps: [A, B, C, D]
-    robots: [5, 10, 15]
+    robots: [5, 10, 15, 20, 25]
     seeds: [1]
     time_limit: 120
     online_time_limit: 2
   - kind: learn_then_eca
     series: assigned-rates095
     apps: [C]
-    robots: [5, 10, 15]
+    robots: [5, 10, 15, 20, 25]
     seeds: [1]
     params: {connect_rate: 0.95, cs_connect_rate: 0.95}
     time_limit: 120
@@ -23,7 +23,7 @@ quick:
   - kind: learn_then_eca
     series: assigned-intra1
     apps: [D]
-    robots: [5, 10, 15]
+    robots: [5, 10, 15, 20, 25]
     seeds: [1]
     params: {connect_rate: 1.0}
     time_limit: 120

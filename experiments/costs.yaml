@@ -11,7 +11,7 @@ quick:
   - kind: solve
     series: costs
     apps: [A, B, C, D]
-    robots: [5, 10, 15]
+    robots: [5, 10, 15, 20, 25]
     seeds: [1]
     algorithms: [ca, ra]
     optional_algorithms: [exact]
@@ -19,7 +19,7 @@ quick:
   - kind: learn_then_eca
     series: costs
     apps: [A, B, C, D]
-    robots: [5, 10, 15]
+    robots: [5, 10, 15, 20, 25]
     seeds: [1]
     algorithms: [eca]
     time_limit: 120

@@ -13,18 +13,18 @@ description: EL sensitivity to connection rates, fitness weights, mutation rate 
 figures: ["5.25", "5.26", "5.27", "5.28", "5.29", "5.30", "5.31", "5.32", "5.33", "5.34", "5.35"]
 quick:
   - {kind: learn, series: rates-inter, apps: [A, B, C, D], robots: [15], seeds: [1], time_limit: 120,
-     grid: {cs_connect_rate: [0.1, 0.4, 0.7, 1.0]}}
+     grid: {cs_connect_rate: [0.1, 0.3, 0.5, 0.8, 1.0]}}
   - {kind: learn, series: rates-intra, apps: [A, B, C, D], robots: [15], seeds: [1], time_limit: 120,
-     grid: {connect_rate: [0.1, 0.4, 0.7, 1.0]}}
+     grid: {connect_rate: [0.1, 0.3, 0.5, 0.8, 1.0]}}
   - {kind: learn, series: rates-both, apps: [A, B, C, D], robots: [15], seeds: [1], time_limit: 120,
-     zip: {connect_rate: [0.1, 0.4, 0.7, 1.0], cs_connect_rate: [0.1, 0.4, 0.7, 1.0]}}
+     zip: {connect_rate: [0.1, 0.3, 0.5, 0.8, 1.0], cs_connect_rate: [0.1, 0.3, 0.5, 0.8, 1.0]}}
   - {kind: learn, series: weights, apps: [A, B, C, D], robots: [15], seeds: [1], time_limit: 120,
      zip: {weight_complexity: [0, 0.2, 0.4, 0.6, 0.8], weight_robots: [0.8, 0.6, 0.4, 0.2, 0]}}
-  - {kind: learn, series: mutation, apps: [A, B, C, D], robots: [5, 10, 15], seeds: [1], time_limit: 120,
+  - {kind: learn, series: mutation, apps: [A, B, C, D], robots: [5, 10, 15, 20], seeds: [1], time_limit: 120,
      grid: {mutation_rate: [0, 0.01, 0.1]}}
-  - {kind: learn_then_eca, series: gen-default, apps: [A, B], robots: [5, 10], seeds: [1], time_limit: 120,
+  - {kind: learn_then_eca, series: gen-default, apps: [A, B], robots: [5, 10, 15], seeds: [1], time_limit: 120,
      online_time_limit: 2}
-  - {kind: learn_then_eca, series: gen-long, apps: [A, B], robots: [5, 10], seeds: [1], time_limit: 120,
+  - {kind: learn_then_eca, series: gen-long, apps: [A, B], robots: [5, 10, 15], seeds: [1], time_limit: 120,
      online_time_limit: 2, params: {generations: 1000, no_improvement: 200}}
 full:
   - {kind: learn, series: rates-inter, apps: [A, B, C, D], robots: [15], seeds: [1], time_limit: 300,

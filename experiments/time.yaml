@@ -9,16 +9,16 @@ quick:
   - kind: solve
     series: time
     apps: [A, B, C, D]
-    robots: [5, 10, 15]
-    seeds: [1, 2]
+    robots: [5, 10, 15, 20]
+    seeds: [1, 2, 3]
     algorithms: [ca, ra]
     stop_at_first: true
     time_limit: 5
   - kind: learn_then_eca      # EL's pre-processing, then ECA's first solution on the same team
     series: time
     apps: [A, B, C, D]
-    robots: [5, 10, 15]
-    seeds: [1, 2]
+    robots: [5, 10, 15, 20]
+    seeds: [1, 2, 3]
     algorithms: [eca]
     stop_at_first: true
     time_limit: 60

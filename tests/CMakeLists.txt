@@ -37,3 +37,10 @@ sbcorla_test(test_el test_el.cpp)
 sbcorla_test(test_eca test_eca.cpp)
 sbcorla_test(test_hybrid test_hybrid.cpp)
 sbcorla_test(test_experiment test_experiment.cpp)
+
+# The experiment plots (Debian's python3 with python3-matplotlib; skipped without matplotlib).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME plot_experiments COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_experiments_test.py
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(plot_experiments PROPERTIES SKIP_RETURN_CODE 77)
+endif()

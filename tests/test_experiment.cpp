@@ -1,11 +1,20 @@
 // sbcorla experiment: study files, the resumable CSV, the runner, the CLI command.
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <map>
 #include <set>
 #include <string>
 
+#include <fcntl.h>
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -292,6 +301,58 @@ TEST(ExperimentCli, RunsResumesAndReportsBadStudies) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:6:18: unknown algorithm 'exact_typo'"));
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad.csv"));
+}
+
+extern "C" char** environ;
+
+TEST(ExperimentCli, ASigkilledStudyResumesWithExactlyTheFullSetOfRows) {
+  // Twelve RA runs of 0.25 s each (more trials than fit), one at a time: killed with SIGKILL
+  // once three rows are on disk, then resumed.
+  const test::TempDir dir;
+  const auto studyFile = dir.write("slow.yaml", R"(quick:
+  - kind: solve
+    apps: [A]
+    robots: [6]
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
+    algorithms: [ra]
+    params: {trials: 1000000000}
+    time_limit: 0.25
+)");
+  const auto csv = dir.path() / "slow.csv";
+  const std::string cli = test::cliPath().string();
+  std::vector<std::string> args{cli, "experiment", "--study", studyFile.string(), "--out", csv.string(), "--jobs", "1"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, cli.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  std::size_t rows = 0;
+  int status = 0;
+  bool exited = false;
+  while (rows < 3 && !exited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (std::filesystem::exists(csv)) rows = keysOf(csv).size();
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+  }
+  ASSERT_FALSE(exited) << "the study finished before it could be killed";
+  ::kill(pid, SIGKILL);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status));
+  const std::size_t written = keysOf(csv).size();
+  EXPECT_GE(written, 3U);
+  EXPECT_LT(written, 12U);
+
+  const auto r = test::runCli({"experiment", "--study", studyFile.string(), "--out", csv.string(), "--jobs", "2"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr(fmt::format("12 runs, {} already in", written)));
+  const auto keys = keysOf(csv);
+  EXPECT_EQ(keys.size(), 12U);
+  EXPECT_EQ(std::set<std::string>(keys.begin(), keys.end()).size(), 12U) << "a run was written twice";
 }
 
 TEST(ExperimentStudies, EveryShippedStudyLoadsInBothVariants) {
