@@ -106,7 +106,8 @@ class Figure:
         else:
             ax.plot(xs, ys, label=text, color=color, marker=marker, linestyle=linestyle)
         if none and limit is not None:
-            ax.plot(none, [limit] * len(none), linestyle="none", marker="x", markersize=10, color=color or "black")
+            ax.plot(none, [limit] * len(none), linestyle="none", marker="x", markersize=10, color=color or "black",
+                    label=f"{label}: no solution within {limit:g} s")
         key = f"{ax.get_title() or 'main'}: {label}"
         self.series[key] = {"x": xs, "y": ys, "none": none}
 
