@@ -29,7 +29,8 @@ struct RunContext {
 };
 
 /// @brief Runs one run: generates the team, runs the solver(s), validates every solution.
-/// Throws only for a failure outside the solvers (e.g. an unwritable trace directory).
+/// A run that fails (a solver's exception, an unwritable trace directory) does not throw:
+/// its record has status "error", valid false and the message in `note`.
 RunRecord executeRun(const RunSpec& spec, const RunContext& context);
 
 /// @brief Where a study stands, sent after every finished run.
