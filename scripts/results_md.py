@@ -352,7 +352,8 @@ def main():
                                                        "the dissertation)" if a.variant == "quick" else "") +
         f", {a.jobs} runs at a time on a 2-core machine. Regenerate with `scripts/experiments.sh {a.variant}`; "
         f"`scripts/experiments.sh {other}` gives the {other} variant"
-        + (" (the dissertation's sizes: teams of 5-25 robots, five seeds for the time figures; about 45 minutes)"
+        + (" (the dissertation's sizes: teams of 5-25 robots, five seeds for the time figures; an estimated "
+           "hour on 2 cores, not run yet)"
            if other == "full" else "") + ". Numbers and verdicts are computed from the CSVs "
         "(`out/experiments/`); the dissertation's claims and the explanations are hand-written in "
         "`scripts/results_md.py`. Every run's solution passed the validator unless the table below says "
