@@ -28,6 +28,7 @@ add_library(sbcorla
   evolve/pruning.cpp
   evolve/selection.cpp
   evolve/el_solver.cpp
+  evolve/el_trace.cpp
   chunks/harvest.cpp
   chunks/chunk_json.cpp
   chunks/chunk_text.cpp
@@ -41,6 +42,12 @@ add_library(sbcorla
   exact/flow_model.cpp
   exact/solution_flows.cpp
   exact/milp.cpp
+  experiment/run_spec.cpp
+  experiment/study.cpp
+  experiment/csv_log.cpp
+  experiment/run_record.cpp
+  experiment/execute_run.cpp
+  experiment/runner.cpp
   util/random.cpp
   util/sqlite.cpp
   util/atomic_file.cpp
