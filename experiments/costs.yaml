@@ -1,9 +1,9 @@
 # Figures 5.21-5.24: solution cost of ECA (from EL's chunks, same team), CA and RA, A-D at
 # 5-25 robots, one run per point. Every solver gets the same time limit; CA's and RA's answer
 # is their best when it runs out (CA enumerates n! orderings).
-# The exact solver (registry name "exact", another branch) joins through
-# optional_algorithms: its runs are included when this build has it, else left out with a
-# warning.
+# The exact solver joins through optional_algorithms (a build without it leaves its runs
+# out with a warning): proven optima where its flow model is tractable (C, D, small teams),
+# else its best incumbent with the proven bound in the stats.
 study: costs
 description: Solution costs, ECA vs CA vs RA (and the exact optimum where available)
 figures: ["5.21", "5.22", "5.23", "5.24"]

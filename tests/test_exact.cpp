@@ -168,6 +168,30 @@ TEST(Exact, TimeLimitedRunReturnsAValidIncumbentAndABound) {
   }
 }
 
+// Whatever a budget lets it prove must hold for the proven optimum: its cost bound is
+// never above the optimum's cost, its bound on robots never below the optimum's robots.
+// (On D-25 a bound read from the wrong LP once claimed a gap of 0 after 30 s; that case
+// needs 30 s of CBC, too long for a test, so this checks the invariant on small budgets.)
+TEST(Exact, BoundsUnderAnyBudgetHoldForTheOptimum) {
+  for (const auto& [n, seed] : {std::pair{10, 1}, {12, 2}, {12, 3}}) {
+    const Problem p = generateApplication(Application::D, n, static_cast<std::uint64_t>(seed));
+    const SolveResult optimum = solveExact(p, {}, Termination{}.timeLimit(120));
+    ASSERT_EQ(optimum.status, SolveStatus::Optimal) << p.team.name();
+    for (double budget : {0.02, 0.1, 0.4}) {
+      ExactParams e;
+      e.warmStartTrials = 0;  // bounds from the model alone
+      const SolveResult r = solveExact(p, e, Termination{}.timeLimit(budget));
+      expectValid(p, r, p.team.name());
+      EXPECT_GE(compareSolutions(r.figures, optimum.figures), 0);
+      EXPECT_GE(r.stats.extra["assigned_upper_bound"].get<std::size_t>(), optimum.figures.assigned.size());
+      const auto& bound = r.stats.extra["cost_lower_bound"];
+      if (bound.is_number() && r.figures.assigned.size() == optimum.figures.assigned.size()) {
+        EXPECT_LE(bound.get<double>(), optimum.figures.cost + 1e-6) << p.team.name() << " budget " << budget;
+      }
+    }
+  }
+}
+
 TEST(Exact, StartsFromAnotherSolversSolution) {
   const Problem p = dissertation();
   ExactParams e;

@@ -95,12 +95,11 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   MilpResult r;
   const bool stopped = model.isSecondsLimitReached() || (options.stop && options.stop->shouldStop(0));
   r.proven = !stopped && (model.isProvenOptimal() || model.isProvenInfeasible());
-  // Stopped at the root, the bound is the root LP's when it was solved to optimality (an
-  // unfinished LP's objective bounds nothing), else unknown.
-  if (stopped && model.getNodeCount() == 0)
-    r.bound = model.solver()->isProvenOptimal() ? model.solver()->getObjValue() : -std::numeric_limits<double>::infinity();
-  else
-    r.bound = model.getBestPossibleObjValue();
+  // Stopped inside the root LP, CBC's "best possible" is that unfinished LP's objective,
+  // which bounds nothing (measured: above the LP optimum); once Clp has finished the root
+  // (its solver is left optimal) CBC's bound holds.
+  const bool rootUnfinished = stopped && model.getNodeCount() == 0 && !model.solver()->isProvenOptimal();
+  r.bound = rootUnfinished ? -std::numeric_limits<double>::infinity() : model.getBestPossibleObjValue();
   if (model.bestSolution() && (!options.cutoff || model.getObjValue() < *options.cutoff)) {
     r.values.assign(model.bestSolution(), model.bestSolution() + n);
     r.objective = model.getObjValue();
