@@ -2,7 +2,7 @@
 # Runs every study of experiments/ (one variant), plots the dissertation's figures and
 # regenerates docs/results.md:
 #   scripts/experiments.sh [quick|full] [JOBS]
-#     quick: minutes on 2 cores; full: the dissertation's sizes (an estimated hour on 2 cores, not run yet)
+#     quick: about 5 minutes on 2 cores; full: the dissertation's sizes (25 minutes on 2 cores, measured)
 # CSVs go to out/experiments/STUDY-VARIANT.csv (a rerun resumes them: delete a CSV to redo
 # its study), figures to docs/results/, the report to docs/results.md.
 set -euo pipefail

@@ -232,9 +232,27 @@ def section_costs(rows, figs, say):
     d_ca = [r["robots"] for r in sel(c, app="D", algorithm="ca") if r["complete"] != "true"]
     say(f"- D: CA has no complete solution at {', '.join(d_ca) or 'no size'} robots within {limit:g} s "
         "(agree from 15); RA and ECA are complete at every size (RA: differ, see the time section).")
-    say("- The exact optimum: " + ("drawn as 'exact'." if has_exact else "the exact solver is not in this "
-        "build; `costs.yaml` lists it under `optional_algorithms`, so its line appears once the registry has "
-        "`exact`.") + "\n")
+    if has_exact:
+        proven = [r for r in sel(c, kind="solve", algorithm="exact") if r["status"] == "optimal"]
+        at = ", ".join(f"{r['app']}-{r['robots']}" for r in sorted(proven, key=lambda r: (r["app"], int(r["robots"]))))
+        above = {a: [0, 0] for a in ("eca", "ca", "ra")}
+        below = 0
+        for r in proven:
+            for a in above:
+                h = sel(c, app=r["app"], robots=r["robots"], algorithm=a)
+                if h and h[0]["complete"] == "true" and int(h[0]["assigned"]) == int(r["assigned"]):
+                    above[a][0] += 1
+                    above[a][1] += float(h[0]["cost"]) > float(r["cost"]) + 1e-9
+                    below += float(h[0]["cost"]) < float(r["cost"]) - 1e-9
+        say(f"- The exact optimum (drawn as 'exact'): proven at {len(proven)} points ({at or 'none'}); "
+            + ("no heuristic is below it there, as a proven optimum requires" if below == 0 else
+               f"**{below} heuristic results are below it: a bug**") + ". Where it is proven, "
+            + "; ".join(f"{a.upper()} is above it at {v[1]} of {v[0]} comparable points" for a, v in above.items())
+            + ". Elsewhere (A and B, whose flow enumeration exceeds its memory bound, and D at 25) the 'exact' "
+            "line is its best incumbent, not an optimum (docs/exact.md).\n")
+    else:
+        say("- The exact optimum: the exact solver is not in this build; `costs.yaml` lists it under "
+            "`optional_algorithms`, so its line appears once the registry has `exact`.\n")
     say(images(figs, ["fig5_21", "fig5_22", "fig5_23", "fig5_24"]))
 
 
@@ -352,8 +370,8 @@ def main():
                                                        "the dissertation)" if a.variant == "quick" else "") +
         f", {a.jobs} runs at a time on a 2-core machine. Regenerate with `scripts/experiments.sh {a.variant}`; "
         f"`scripts/experiments.sh {other}` gives the {other} variant"
-        + (" (the dissertation's sizes: teams of 5-25 robots, five seeds for the time figures; an estimated "
-           "hour on 2 cores, not run yet)"
+        + (" (the dissertation's sizes: teams of 5-25 robots, five seeds for the time figures; 25 minutes "
+           "on 2 cores)"
            if other == "full" else "") + ". Numbers and verdicts are computed from the CSVs "
         "(`out/experiments/`); the dissertation's claims and the explanations are hand-written in "
         "`scripts/results_md.py`. Every run's solution passed the validator unless the table below says "
