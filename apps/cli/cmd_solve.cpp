@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -38,6 +39,7 @@ struct SolveOptionsCli {
   double timeLimit = 10;
   std::optional<std::uint64_t> trials, seed;
   std::optional<int> maxLocalNodes;
+  std::vector<std::string> settings;  // --set key=value
   bool progress = false;
   ElOptions el;
 };
@@ -90,6 +92,23 @@ int runSolve(const SolveOptionsCli& o) {
   if (o.algo == "el") {
     params = toJson(o.el.params);
     if (o.seed) params["seed"] = *o.seed;
+  }
+  for (const std::string& setting : o.settings) {
+    const auto eq = setting.find('=');
+    const std::string key = setting.substr(0, eq);
+    if (eq == std::string::npos || key.empty()) {
+      fmt::print(stderr, "error: --set expects KEY=VALUE, got '{}'\n", setting);
+      return kBadInput;
+    }
+    if (!accepts(key)) {
+      std::string keys;
+      for (const auto& k : entry->parameters) keys += (keys.empty() ? "" : ", ") + std::string(k);
+      fmt::print(stderr, "error: --set {}: --algo {} has no parameter '{}' (it has: {})\n", setting, o.algo, key, keys);
+      return kBadInput;
+    }
+    const std::string value = setting.substr(eq + 1);
+    const nlohmann::json number = nlohmann::json::parse(value, nullptr, false);
+    params[key] = number.is_number() ? number : nlohmann::json(value);
   }
   if (accepts("repo") && (o.repo || o.algo != "hybrid")) {
     const std::string repo = o.repo.value_or("scs.db");
@@ -222,6 +241,9 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--start", o->start,
                   "Exact (and hybrid): a solution file (e.g. from another solver) to start from; it must be valid")
       ->check(CLI::ExistingFile);
+  app->add_option("--set", o->settings,
+                  "KEY=VALUE: a parameter of the chosen --algo by its registry name (repeatable), e.g. "
+                  "--set flows=generate for exact");
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);

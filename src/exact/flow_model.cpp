@@ -1,6 +1,7 @@
 #include "flow_model.hpp"
 
 #include <cmath>
+#include <set>
 
 namespace sbcorla::detail {
 
@@ -24,13 +25,23 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
       std::vector<std::pair<int, double>> one, covers{{assignedCol_[r], 1}};
       std::map<std::uint32_t, std::vector<std::pair<int, double>>> uses;
       std::map<RobotId, std::vector<std::pair<int, double>>> members;
+      // Sensors aggregated per demand as well: the flows of a demand that need a (robot,
+      // sensor), through whichever instances, sum to at most its z (through each placed node
+      // alone the LP pays a sensor once for flows that each use another instance of it).
+      std::map<std::pair<RobotId, SensorId>, std::vector<std::pair<int, double>>> sensorUses;
       for (const Flow& f : fs.flows[r][k]) {
         const int c = milp_.column(0);
         ++flowCount_;
         flowCol_[r][k].push_back(c);
         one.emplace_back(c, 1);
         covers.emplace_back(c, -1);
-        for (std::uint32_t p : f.placed) uses[p].emplace_back(c, 1);
+        std::set<std::pair<RobotId, SensorId>> sensors;
+        for (std::uint32_t p : f.placed) {
+          uses[p].emplace_back(c, 1);
+          const SchemaInstance& inst = fs.instances[fs.placed[p].instance];
+          for (SensorId s : team.schema(inst.schema).sensors) sensors.insert({inst.robot, s});
+        }
+        for (const auto& rs : sensors) sensorUses[rs].emplace_back(c, 1);
         for (RobotId j : f.robots) members[j].emplace_back(c, 1);
       }
       if (!one.empty()) milp_.row(one, -kInf, 1);  // at most one flow per demand
@@ -38,6 +49,10 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
       // Aggregated linking: the flows of one demand that use a placed node need it.
       for (auto& [p, terms] : uses) {
         terms.emplace_back(placedColumn(p), -1);
+        milp_.row(terms, -kInf, 0);
+      }
+      for (auto& [rs, terms] : sensorUses) {
+        terms.emplace_back(sensorColumn(rs.first, rs.second), -1);
         milp_.row(terms, -kInf, 0);
       }
       for (auto& [j, terms] : members) {
@@ -59,17 +74,20 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
   for (auto& [j, terms] : mthRows) milp_.row(terms, -kInf, team.limits().maxHelp);
 }
 
+int FlowModel::sensorColumn(RobotId robot, SensorId sensor) {
+  const auto [it, added] = sensorCol_.try_emplace({robot, sensor}, 0);
+  if (added) it->second = milp_.column(problem_.team.sensor(sensor).cost);
+  return it->second;
+}
+
 int FlowModel::placedColumn(std::uint32_t p) {
   const Team& team = problem_.team;
   const auto [it, added] = placedCol_.try_emplace(p, 0);
   if (!added) return it->second;
   const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
   it->second = milp_.column(team.schema(inst.schema).cost);
-  for (SensorId s : team.schema(inst.schema).sensors) {
-    const auto [sc, sensorAdded] = sensorCol_.try_emplace({inst.robot, s}, 0);
-    if (sensorAdded) sc->second = milp_.column(team.sensor(s).cost);
-    milp_.row({{it->second, 1}, {sc->second, -1}}, -kInf, 0);  // the sensor is paid
-  }
+  for (SensorId s : team.schema(inst.schema).sensors)
+    milp_.row({{it->second, 1}, {sensorColumn(inst.robot, s), -1}}, -kInf, 0);  // the sensor is paid
   if (inst.role == Role::Receive) {
     const RobotId from = fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot;
     const auto [lc, linkAdded] = mthCol_.try_emplace({from, inst.robot}, 0);

@@ -35,6 +35,7 @@ class FlowModel {
 
  private:
   int placedColumn(std::uint32_t placed);
+  int sensorColumn(RobotId robot, SensorId sensor);
 
   const Problem& problem_;
   const FlowSet& fs_;
