@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include "sbcorla/apps/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
@@ -236,6 +239,30 @@ TEST(ExactCli, SolvesWithAStartAndRejectsMisplacedOptions) {
   const auto misplaced = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--gap", "0.1", "--out", out});
   EXPECT_EQ(misplaced.exitCode, 2);
   EXPECT_NE(misplaced.err.find("--gap applies to --algo exact and hybrid only"), std::string::npos) << misplaced.err;
+}
+
+TEST(ExactCli, SetPassesRegistryParametersAndRejectsUnknownOnes) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
+  const auto out = (dir.path() / "out.json").string();
+  const auto one = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--set", "trials=1", "--out", out});
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const auto stats = nlohmann::json::parse(test::readText(out))["stats"];
+  EXPECT_EQ(stats["orderings_evaluated"], 1);  // the parameter reached the solver
+  EXPECT_EQ(stats["stopped_by"], "iteration_limit");
+  std::filesystem::remove(out);
+  for (const auto& [setting, message] :
+       {std::pair{"nosuch=1", "--algo ca has no parameter 'nosuch' (it has: trials, max_local_nodes)"},
+        std::pair{"trials", "--set expects KEY=VALUE, got 'trials'"}}) {
+    const auto r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--set", setting, "--out", out});
+    EXPECT_EQ(r.exitCode, 2) << setting;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  const auto bad = test::runCli({"solve", "--team", team, "--task", task, "--algo", "exact", "--set", "max_flows=0", "--out", out});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("flow limits must be >= 1"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(out));  // nothing half-written
 }
 
 }  // namespace
