@@ -46,7 +46,8 @@ TEST(Exact, BadParametersAreRejected) {
   EXPECT_THROW(makeSolver("exact", {{"max_flows", 0}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("exact", {{"max_flows", -3}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("exact", {{"start", 5}}), std::invalid_argument);
-  EXPECT_THROW(makeSolver("exact", {{"seed", 5}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"trials", 5}}), std::invalid_argument);  // not one of its keys
+  EXPECT_THROW(makeSolver("exact", {{"warm_start_random_trials", -1}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("hybrid", {{"gap", 2}}), std::invalid_argument);
   // A start solution that breaks a rule is misuse.
   const Problem p = dissertation();
@@ -210,6 +211,27 @@ TEST(Exact, StartsFromAnotherSolversSolution) {
   const SolveResult fromCa = solveExact(p, e);
   EXPECT_EQ(fromCa.status, SolveStatus::Optimal);
   EXPECT_NEAR(fromCa.figures.cost, 17.0, 1e-9);
+}
+
+TEST(Exact, RandomWarmStartIsTheFirstIncumbentWithoutCa) {
+  const Problem p = generateApplication(Application::D, 8, 2);
+  ExactParams e;
+  e.warmStartTrials = 0;  // no CA: RA's orderings give the first incumbent
+  e.warmStartRandomTrials = 300;
+  e.seed = 4;
+  std::optional<SolutionFigures> first;
+  const SolveResult r = ExactSolver(e).solve(p, Termination{}, [&](const ProgressEvent& ev) {
+    if (ev.improved && ev.best && !first) first = *ev.best;
+  });
+  expectValid(p, r, "exact from RA's start");
+  RaParams ra;
+  ra.trials = 300;
+  ra.seed = 4;
+  const SolveResult alone = RaSolver(ra).solve(p, Termination{});
+  ASSERT_FALSE(alone.figures.assigned.empty());
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(compareSolutions(*first, alone.figures), 0);  // the same seed, the same orderings
+  EXPECT_LE(compareSolutions(r.figures, alone.figures), 0);  // and never worse than it
 }
 
 TEST(Exact, HybridStopsAtTheExactMembersProof) {

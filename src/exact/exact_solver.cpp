@@ -94,6 +94,15 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     SolveResult ca = CaSolver(warm).solve(problem, termination);
     if (!ca.figures.assigned.empty()) start = std::move(ca.solution);
   }
+  if (!params_.start && params_.startFile.empty() && params_.warmStartRandomTrials > 0 &&
+      (!start || computeFigures(problem, *start).assigned.size() < n)) {
+    RaParams warm;
+    warm.trials = params_.warmStartRandomTrials;
+    warm.seed = params_.seed;
+    SolveResult ra = RaSolver(warm).solve(problem, termination);
+    if (!ra.figures.assigned.empty() && (!start || isBetter(ra.figures, computeFigures(problem, *start))))
+      start = std::move(ra.solution);
+  }
   if (start) {
     if (const auto report = validate(problem, *start); !report.valid())
       throw std::invalid_argument("the start solution is not valid: " + report.violations.front().message);

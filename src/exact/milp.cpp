@@ -1,6 +1,7 @@
 #include "milp.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -65,6 +66,16 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // The root LP of a large model can take longer than the whole budget (degenerate
   // linking rows); CBC's -sec is only checked after it, Clp's own limit inside it.
   solver.getModelPtr()->setMaximumWallSeconds(std::max(0.01, options.seconds));
+  // The root LP solved here first: its optimum bounds the objective whatever CBC does
+  // next (CBC's own bound is unknown when its preprocessing or heuristics use up the time
+  // before its search starts), and its basis starts CBC's root.
+  const auto began = std::chrono::steady_clock::now();
+  double rootBound = -std::numeric_limits<double>::infinity();
+  solver.initialSolve();
+  if (solver.isProvenOptimal()) rootBound = solver.getObjValue();
+  const double seconds =
+      std::max(0.01, options.seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
+  solver.getModelPtr()->setMaximumWallSeconds(seconds);
   CbcModel model(solver);
   const StopHandler handler(options.stop);
   model.passInEventHandler(&handler);
@@ -74,7 +85,7 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // SBCORLA_CBC_LOG=1 shows CBC's own log (for diagnosing hard models).
   const char* log = std::getenv("SBCORLA_CBC_LOG");
   model.setLogLevel(log ? 1 : 0);
-  std::vector<std::string> args{"sbcorla", "-log", log ? "1" : "0", "-timeMode", "elapsed", "-sec", fmt::format("{:.3f}", std::max(0.01, options.seconds)),
+  std::vector<std::string> args{"sbcorla", "-log", log ? "1" : "0", "-timeMode", "elapsed", "-sec", fmt::format("{:.3f}", seconds),
                                 "-allow", fmt::format("{:.9g}", options.absoluteGap)};
   if (options.cutoff) {
     args.emplace_back("-cutoff");
@@ -99,7 +110,7 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // which bounds nothing (measured: above the LP optimum); once Clp has finished the root
   // (its solver is left optimal) CBC's bound holds.
   const bool rootUnfinished = stopped && model.getNodeCount() == 0 && !model.solver()->isProvenOptimal();
-  r.bound = rootUnfinished ? -std::numeric_limits<double>::infinity() : model.getBestPossibleObjValue();
+  r.bound = std::max(rootBound, rootUnfinished ? -std::numeric_limits<double>::infinity() : model.getBestPossibleObjValue());
   if (model.bestSolution() && (!options.cutoff || model.getObjValue() < *options.cutoff)) {
     r.values.assign(model.bestSolution(), model.bestSolution() + n);
     r.objective = model.getObjValue();

@@ -48,6 +48,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     }
     if (name == "exact") {
       if (params_.gap > 0) p["gap"] = params_.gap;
+      p["seed"] = params_.seed;
       if (!params_.startFile.empty()) p["start"] = params_.startFile;
     }
     members.push_back({name, makeSolver(name, p), {}, nullptr});

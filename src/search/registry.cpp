@@ -138,9 +138,11 @@ const std::array<SolverEntry, 8> kSolvers{{
      }},
     {"exact",
      "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality, anytime",
-     {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials"},
+     {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials", "warm_start_random_trials",
+      "seed"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
-       onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials"});
+       onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials",
+                             "warm_start_random_trials", "seed"});
        ExactParams e;
        e.startFile = text(p, "start", e.startFile);
        e.gap = number(p, "gap", e.gap);
@@ -148,6 +150,8 @@ const std::array<SolverEntry, 8> kSolvers{{
        e.limits.perDemand = count(p, "max_flows", e.limits.perDemand);
        e.limits.total = count(p, "max_placed", e.limits.total);
        e.warmStartTrials = count(p, "warm_start_trials", e.warmStartTrials);
+       e.warmStartRandomTrials = count(p, "warm_start_random_trials", e.warmStartRandomTrials);
+       e.seed = count(p, "seed", e.seed);
        return std::make_unique<ExactSolver>(e);
      }},
 }};

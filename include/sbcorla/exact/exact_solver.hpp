@@ -37,6 +37,10 @@ struct ExactParams {
   /// Without a start, CA with this many orderings gives the first incumbent, so that a
   /// run the MILP cannot finish still answers (0: no warm start).
   std::uint64_t warmStartTrials = 20;
+  /// When CA's orderings serve fewer than every robot (application D, where CA serves the
+  /// needy robots last), RA with this many random orderings (seeded) tries too (0: no).
+  std::uint64_t warmStartRandomTrials = 1000;
+  std::uint64_t seed = 1;              ///< RA's seed for that warm start
   void validate() const;
 };
 
