@@ -85,6 +85,10 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // SBCORLA_CBC_LOG=1 shows CBC's own log (for diagnosing hard models).
   const char* log = std::getenv("SBCORLA_CBC_LOG");
   model.setLogLevel(log ? 1 : 0);
+  if (!m.priority.empty()) {
+    model.findIntegers(true);
+    model.passInPriorities(m.priority.data(), false);
+  }
   std::vector<std::string> args{"sbcorla", "-log", log ? "1" : "0", "-timeMode", "elapsed", "-sec", fmt::format("{:.3f}", seconds),
                                 "-allow", fmt::format("{:.9g}", options.absoluteGap)};
   if (options.cutoff) {

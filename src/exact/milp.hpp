@@ -16,6 +16,8 @@ struct Milp {
   std::vector<double> objective;
   std::vector<std::vector<std::pair<int, double>>> rows;
   std::vector<double> rowLower, rowUpper;
+  /// Branching priorities by column (lower first; empty: CBC's own order).
+  std::vector<int> priority;
 
   int column(double cost) {
     objective.push_back(cost);
