@@ -243,7 +243,7 @@ Command addSolveCommand(CLI::App& root) {
       ->check(CLI::ExistingFile);
   app->add_option("--set", o->settings,
                   "KEY=VALUE: a parameter of the chosen --algo by its registry name (repeatable), e.g. "
-                  "--set flows=generate for exact");
+                  "--set max_placed=2000000 for exact");
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);
