@@ -48,6 +48,7 @@ TEST(Exact, BadParametersAreRejected) {
   EXPECT_THROW(makeSolver("exact", {{"start", 5}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("exact", {{"trials", 5}}), std::invalid_argument);  // not one of its keys
   EXPECT_THROW(makeSolver("exact", {{"warm_start_random_trials", -1}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"warm_start_share", 1.5}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("hybrid", {{"gap", 2}}), std::invalid_argument);
   // A start solution that breaks a rule is misuse.
   const Problem p = dissertation();

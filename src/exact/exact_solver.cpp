@@ -18,6 +18,8 @@ namespace sbcorla {
 
 void ExactParams::validate() const {
   if (!(gap >= 0 && gap < 1)) throw std::invalid_argument(fmt::format("gap must be in [0, 1), got {}", gap));
+  if (!(warmStartShare >= 0 && warmStartShare <= 1))
+    throw std::invalid_argument(fmt::format("warm start share must be in [0, 1], got {}", warmStartShare));
   if (!(enumerationShare > 0 && enumerationShare <= 1))
     throw std::invalid_argument(fmt::format("enumeration share must be in (0, 1], got {}", enumerationShare));
   if (limits.perDemand < 1 || limits.total < 1) throw std::invalid_argument("flow limits must be >= 1");
@@ -88,10 +90,13 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
       throw std::invalid_argument(params_.startFile + ": " + resolved.problems.front().message);
     start = std::move(resolved.solution);
   }
+  Termination warmStop = termination;
+  if (const auto left = termination.remainingSeconds())
+    warmStop.timeLimit(termination.elapsed() + params_.warmStartShare * *left);
   if (!start && params_.warmStartTrials > 0) {
     CaParams warm;
     warm.trials = params_.warmStartTrials;
-    SolveResult ca = CaSolver(warm).solve(problem, termination);
+    SolveResult ca = CaSolver(warm).solve(problem, warmStop);
     if (!ca.figures.assigned.empty()) start = std::move(ca.solution);
   }
   if (!params_.start && params_.startFile.empty() && params_.warmStartRandomTrials > 0 &&
@@ -99,7 +104,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     RaParams warm;
     warm.trials = params_.warmStartRandomTrials;
     warm.seed = params_.seed;
-    SolveResult ra = RaSolver(warm).solve(problem, termination);
+    SolveResult ra = RaSolver(warm).solve(problem, warmStop);
     if (!ra.figures.assigned.empty() && (!start || isBetter(ra.figures, computeFigures(problem, *start))))
       start = std::move(ra.solution);
   }

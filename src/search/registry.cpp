@@ -139,10 +139,10 @@ const std::array<SolverEntry, 8> kSolvers{{
     {"exact",
      "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality, anytime",
      {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials", "warm_start_random_trials",
-      "seed"},
+      "warm_start_share", "seed"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials",
-                             "warm_start_random_trials", "seed"});
+                             "warm_start_random_trials", "warm_start_share", "seed"});
        ExactParams e;
        e.startFile = text(p, "start", e.startFile);
        e.gap = number(p, "gap", e.gap);
@@ -151,6 +151,7 @@ const std::array<SolverEntry, 8> kSolvers{{
        e.limits.total = count(p, "max_placed", e.limits.total);
        e.warmStartTrials = count(p, "warm_start_trials", e.warmStartTrials);
        e.warmStartRandomTrials = count(p, "warm_start_random_trials", e.warmStartRandomTrials);
+       e.warmStartShare = number(p, "warm_start_share", e.warmStartShare);
        e.seed = count(p, "seed", e.seed);
        return std::make_unique<ExactSolver>(e);
      }},

@@ -36,7 +36,9 @@ struct ExactParams {
   std::string startFile;               ///< or a solution file (spec section 4) to start from
   /// Without a start, CA with this many orderings gives the first incumbent, so that a
   /// run the MILP cannot finish still answers (0: no warm start).
-  std::uint64_t warmStartTrials = 20;
+  std::uint64_t warmStartTrials = 2000;
+  /// Of the time limit, the most the warm starts (CA, then RA) may take together.
+  double warmStartShare = 0.1;
   /// When CA's orderings serve fewer than every robot (application D, where CA serves the
   /// needy robots last), RA with this many random orderings (seeded) tries too (0: no).
   std::uint64_t warmStartRandomTrials = 1000;
