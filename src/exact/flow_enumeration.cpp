@@ -16,6 +16,7 @@ constexpr RobotId kAny = kNoId - 1;  // a goal's `other` input: about any robot 
 struct Result {
   std::vector<Flow> flows;
   std::vector<std::uint64_t> deps;  // items in progress above that cut this result
+  std::vector<RobotId> path;        // robots of the items in progress when it was computed
 };
 
 class Enumerator {
@@ -139,7 +140,28 @@ class Enumerator {
   [[nodiscard]] bool valid(const Result& r) const {
     for (auto d : r.deps)
       if (std::find(stack_.begin(), stack_.end(), d) == stack_.end()) return false;
+    // Computed with these robots on the path, it holds every flow that fits in MSS together
+    // with them, hence with any superset of them.
+    for (RobotId j : r.path)
+      if (pathCount_[j] == 0) return false;
     return true;
+  }
+
+  // A flow holds a node of every robot whose item is in progress above it, so a chain that
+  // reaches more than MSS robots can have no flow: it is cut before it is explored.
+  [[nodiscard]] std::vector<RobotId> path() const {
+    std::vector<RobotId> robots;
+    for (RobotId j = 0; j < n_; ++j)
+      if (pathCount_[j] > 0) robots.push_back(j);
+    return robots;
+  }
+  bool enter(RobotId h) {
+    if (pathCount_[h] == 0 && pathSize_ >= static_cast<std::size_t>(team_.limits().maxSubteam)) return false;
+    if (pathCount_[h]++ == 0) ++pathSize_;
+    return true;
+  }
+  void leave(RobotId h) {
+    if (--pathCount_[h] == 0) --pathSize_;
   }
 
   /// Flows whose root is held by robot h, has type t and is about q (kAny: any robot but h).
@@ -186,11 +208,13 @@ class Enumerator {
     const TypeId produced = role == Role::Send ? schema.send : schema.output;
     const RobotId subject = team_.isOther(produced) ? about : h;
     const std::uint64_t it = item(h, produced, subject, role == Role::Send);
-    if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}};
+    if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}, {}};
     const auto key = std::make_tuple(h, s, role, about);
     if (const auto m = memo_.find(key); m != memo_.end() && valid(m->second)) return m->second;
-    stack_.push_back(it);
     Result res;
+    res.path = path();
+    if (!enter(h)) return res;
+    stack_.push_back(it);
     const auto inputs = team_.inputsOf(s, role);
     // Cartesian product of the inputs' flows, with the roots chosen for each input.
     std::vector<std::pair<Flow, std::vector<std::uint32_t>>> partial{{Flow{}, {}}};
@@ -218,6 +242,7 @@ class Enumerator {
       if (auto crowned = crown(std::move(f), instance, std::move(roots))) res.flows.push_back(std::move(*crowned));
     }
     stack_.pop_back();
+    leave(h);
     res.deps.erase(std::remove(res.deps.begin(), res.deps.end(), it), res.deps.end());
     keepBest(res.flows);
     memo_[key] = res;
@@ -230,7 +255,8 @@ class Enumerator {
     const Schema& schema = team_.schema(c);
     const bool sendOther = team_.isOther(schema.send);
     const std::uint64_t it = item(h, schema.receive, about == kNoId ? h : about, false);
-    if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}};
+    if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}, {}};
+    if (!enter(h)) return {};
     stack_.push_back(it);
     Result res;
     const std::uint32_t instance = instanceId({h, c, Role::Receive, about});
@@ -256,6 +282,7 @@ class Enumerator {
       }
     }
     stack_.pop_back();
+    leave(h);
     res.deps.erase(std::remove(res.deps.begin(), res.deps.end(), it), res.deps.end());
     keepBest(res.flows);
     return res;
@@ -272,6 +299,8 @@ class Enumerator {
   std::map<std::vector<std::uint32_t>, std::uint32_t> placedIds_;
   std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, Result> memo_;
   std::vector<std::uint64_t> stack_;
+  std::vector<int> pathCount_ = std::vector<int>(n_, 0);  // per robot: its items in progress
+  std::size_t pathSize_ = 0;                              // robots with items in progress
 };
 
 }  // namespace
