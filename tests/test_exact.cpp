@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -75,6 +76,42 @@ TEST(Exact, ProvesTheDissertationsOptimum) {
       << " p " << brute.figures.successProbability;
   EXPECT_DOUBLE_EQ(r.stats.extra["gap"].get<double>(), 0.0);
   EXPECT_NEAR(r.stats.extra["cost_lower_bound"].get<double>(), 17.0, 1e-6);
+}
+
+// What a placed node produces: (robot, type, subject, sent), as the enumeration sees items.
+std::tuple<RobotId, TypeId, RobotId, bool> producedItem(const Team& team, const SchemaInstance& i) {
+  const Schema& s = team.schema(i.schema);
+  if (i.role == Role::Receive) return {i.robot, s.receive, i.about == kNoId ? i.robot : i.about, false};
+  const TypeId t = i.role == Role::Send ? s.send : s.output;
+  return {i.robot, t, team.isOther(t) ? i.about : i.robot, i.role == Role::Send};
+}
+
+TEST(Exact, NoFlowExceedsMssOrDerivesAnItemFromItself) {
+  for (const Problem& p : {generateApplication(Application::A, 5, 105), generateApplication(Application::B, 3, 7),
+                           generateApplication(Application::D, 6, 3)}) {
+    const FlowSet fs = enumerateFlows(p);
+    ASSERT_TRUE(fs.complete) << p.team.name();
+    std::size_t flows = 0;
+    for (const auto& perRobot : fs.flows)
+      for (const auto& perType : perRobot)
+        for (const Flow& f : perType) {
+          ++flows;
+          EXPECT_LE(f.robots.size(), static_cast<std::size_t>(p.team.limits().maxSubteam));
+          // Along every path from the root down, no item appears twice.
+          std::vector<std::tuple<RobotId, TypeId, RobotId, bool>> onPath;
+          bool repeated = false;
+          const auto walk = [&](const auto& self, std::uint32_t pid) -> void {
+            const auto it = producedItem(p.team, fs.instances[fs.placed[pid].instance]);
+            if (std::find(onPath.begin(), onPath.end(), it) != onPath.end()) repeated = true;
+            onPath.push_back(it);
+            for (std::uint32_t feed : fs.placed[pid].feeds) self(self, feed);
+            onPath.pop_back();
+          };
+          walk(walk, f.root);
+          EXPECT_FALSE(repeated) << p.team.name() << ": a flow of robot " << f.robots.front() << " derives an item from itself";
+        }
+    EXPECT_GT(flows, 0u);
+  }
 }
 
 TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {

@@ -83,6 +83,10 @@ class Enumerator {
     const auto pos = std::lower_bound(f.placed.begin(), f.placed.end(), instance,
                                       [&](std::uint32_t pid, std::uint32_t inst) { return instanceOf(pid) < inst; });
     if (pos != f.placed.end() && instanceOf(*pos) == instance) return std::nullopt;  // its own ancestor
+    // An item derived from itself (the stack cuts most; a memoised sub-flow can bring one).
+    const std::uint64_t produced = itemOf(instance);
+    for (std::uint32_t pid : f.placed)
+      if (itemOf(instanceOf(pid)) == produced) return std::nullopt;
     const RobotId owner = out_.instances[instance].robot;
     const auto r = std::lower_bound(f.robots.begin(), f.robots.end(), owner);
     if (r == f.robots.end() || *r != owner) f.robots.insert(r, owner);
@@ -130,6 +134,15 @@ class Enumerator {
   [[nodiscard]] std::uint64_t item(RobotId robot, TypeId type, RobotId subject, bool sent) const {
     const std::uint64_t types = team_.infoTypes().size();
     return (((std::uint64_t{robot} * types + type) * (n_ + 1u) + subject) << 1) | (sent ? 1u : 0u);
+  }
+
+  /// The item an instance produces (its output, what it sends, or what it receives).
+  [[nodiscard]] std::uint64_t itemOf(std::uint32_t instance) const {
+    const SchemaInstance& i = out_.instances[instance];
+    const Schema& schema = team_.schema(i.schema);
+    if (i.role == Role::Receive) return item(i.robot, schema.receive, i.about == kNoId ? i.robot : i.about, false);
+    const TypeId t = i.role == Role::Send ? schema.send : schema.output;
+    return item(i.robot, t, team_.isOther(t) ? i.about : i.robot, i.role == Role::Send);
   }
 
   static void addDeps(std::vector<std::uint64_t>& to, const std::vector<std::uint64_t>& from) {
