@@ -120,6 +120,11 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     enumerationStop.timeLimit(termination.elapsed() + params_.enumerationShare * *left);
   FlowSet fs = enumerateFlows(problem, params_.limits, &enumerationStop);
   const double enumerated = termination.elapsed();
+  if (termination.shouldStop(0)) {  // no time for a model of them: only the starts' flows
+    for (auto& perRobot : fs.flows)
+      for (auto& perType : perRobot) perType.clear();
+    fs.complete = false;
+  }
   std::vector<TeamSolution> starts;
   if (start) starts.push_back(*start);
   if (incumbent_)
@@ -143,7 +148,13 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   MilpOptions stage1{secondsLeft(), params_.gap * referenceCost, {}, &termination};
   if (cutoff) stage1.cutoff = *cutoff - 1e-7 * std::max(1.0, std::abs(*cutoff));
   ++step;
-  const detail::MilpResult costly = solveMilp(model.milp(), stage1);
+  // Loading a model into CBC and starting its root cannot be interrupted: about 2 µs per
+  // nonzero (measured: B-5's 6 million nonzeros took 11 s with 0.3 s left), so a run
+  // without that much time left does not start it.
+  const auto left = termination.remainingSeconds();
+  detail::MilpResult costly;
+  costly.bound = -std::numeric_limits<double>::infinity();
+  if (!left || *left > 2e-6 * static_cast<double>(model.milp().nonzeros())) costly = solveMilp(model.milp(), stage1);
   if (costly.found()) offer(model.extract(costly.values));
   const double incumbentObjective =
       result.figures.cost - model.weight() * static_cast<double>(result.figures.assigned.size());
