@@ -124,7 +124,7 @@ TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
     const Problem p = test::randomProblem(rng, o);
     const auto brute = test::bruteForceOptimum(p, false, 2'000'000);
     if (!brute.exhausted) continue;  // too big for the reference: no verdict
-    // Some random problems have tens of thousands of flows (seed 27: 24,658), where CBC
+    // Some random problems have many thousands of flows (seed 27 had 24,658), where CBC
     // needs minutes: those get a budget and, without a proof, only "not better than the
     // optimum" (the budget, not the answer, depends on the machine's speed).
     const SolveResult r = solveExact(p, {}, Termination{}.timeLimit(5));
