@@ -99,13 +99,15 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     SolveResult ca = CaSolver(warm).solve(problem, warmStop);
     if (!ca.figures.assigned.empty()) start = std::move(ca.solution);
   }
+  const std::optional<SolutionFigures> startFigures =
+      start ? std::optional(computeFigures(problem, *start)) : std::nullopt;
   if (!params_.start && params_.startFile.empty() && params_.warmStartRandomTrials > 0 &&
-      (!start || computeFigures(problem, *start).assigned.size() < n)) {
+      (!startFigures || startFigures->assigned.size() < n)) {
     RaParams warm;
     warm.trials = params_.warmStartRandomTrials;
     warm.seed = params_.seed;
     SolveResult ra = RaSolver(warm).solve(problem, warmStop);
-    if (!ra.figures.assigned.empty() && (!start || isBetter(ra.figures, computeFigures(problem, *start))))
+    if (!ra.figures.assigned.empty() && (!startFigures || isBetter(ra.figures, *startFigures)))
       start = std::move(ra.solution);
   }
   if (start) {

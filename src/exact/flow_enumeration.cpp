@@ -84,9 +84,9 @@ class Enumerator {
                                       [&](std::uint32_t pid, std::uint32_t inst) { return instanceOf(pid) < inst; });
     if (pos != f.placed.end() && instanceOf(*pos) == instance) return std::nullopt;  // its own ancestor
     // An item derived from itself (the stack cuts most; a memoised sub-flow can bring one).
-    const std::uint64_t produced = itemOf(instance);
+    const std::uint64_t produced = itemOfInstance(instance);
     for (std::uint32_t pid : f.placed)
-      if (itemOf(instanceOf(pid)) == produced) return std::nullopt;
+      if (itemOfInstance(instanceOf(pid)) == produced) return std::nullopt;
     const RobotId owner = out_.instances[instance].robot;
     const auto r = std::lower_bound(f.robots.begin(), f.robots.end(), owner);
     if (r == f.robots.end() || *r != owner) f.robots.insert(r, owner);
@@ -137,12 +137,18 @@ class Enumerator {
   }
 
   /// The item an instance produces (its output, what it sends, or what it receives).
-  [[nodiscard]] std::uint64_t itemOf(std::uint32_t instance) const {
-    const SchemaInstance& i = out_.instances[instance];
+  [[nodiscard]] std::uint64_t itemOf(const SchemaInstance& i) const {
     const Schema& schema = team_.schema(i.schema);
     if (i.role == Role::Receive) return item(i.robot, schema.receive, i.about == kNoId ? i.robot : i.about, false);
     const TypeId t = i.role == Role::Send ? schema.send : schema.output;
     return item(i.robot, t, team_.isOther(t) ? i.about : i.robot, i.role == Role::Send);
+  }
+  /// The same by instance id, cached (checked for every node of every flow crowned).
+  [[nodiscard]] std::uint64_t itemOfInstance(std::uint32_t instance) {
+    if (instance >= instanceItems_.size()) instanceItems_.resize(out_.instances.size(), kNoItem);
+    std::uint64_t& it = instanceItems_[instance];
+    if (it == kNoItem) it = itemOf(out_.instances[instance]);
+    return it;
   }
 
   static void addDeps(std::vector<std::uint64_t>& to, const std::vector<std::uint64_t>& from) {
@@ -217,10 +223,7 @@ class Enumerator {
   /// A plain or send node with every way to feed its inputs.
   Result node(RobotId h, SchemaId s, Role role, RobotId about) {
     if (tick()) return {};
-    const Schema& schema = team_.schema(s);
-    const TypeId produced = role == Role::Send ? schema.send : schema.output;
-    const RobotId subject = team_.isOther(produced) ? about : h;
-    const std::uint64_t it = item(h, produced, subject, role == Role::Send);
+    const std::uint64_t it = itemOf({h, s, role, team_.isRelational(s, role) ? about : kNoId});
     if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}, {}};
     const auto key = std::make_tuple(h, s, role, about);
     if (const auto m = memo_.find(key); m != memo_.end() && valid(m->second)) return m->second;
@@ -267,7 +270,7 @@ class Enumerator {
   Result receive(RobotId h, SchemaId c, RobotId about) {
     const Schema& schema = team_.schema(c);
     const bool sendOther = team_.isOther(schema.send);
-    const std::uint64_t it = item(h, schema.receive, about == kNoId ? h : about, false);
+    const std::uint64_t it = itemOf({h, c, Role::Receive, about});
     if (std::find(stack_.begin(), stack_.end(), it) != stack_.end()) return {{}, {it}, {}};
     if (!enter(h)) return {};
     stack_.push_back(it);
@@ -312,6 +315,8 @@ class Enumerator {
   std::map<std::vector<std::uint32_t>, std::uint32_t> placedIds_;
   std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, Result> memo_;
   std::vector<std::uint64_t> stack_;
+  static constexpr std::uint64_t kNoItem = ~std::uint64_t{0};
+  std::vector<std::uint64_t> instanceItems_;              // per instance id: itemOf, cached
   std::vector<int> pathCount_ = std::vector<int>(n_, 0);  // per robot: its items in progress
   std::size_t pathSize_ = 0;                              // robots with items in progress
 };
