@@ -63,6 +63,10 @@ Bounds fromObjectiveBound(double objectiveBound, double w, std::size_t assigned,
   return b;
 }
 
+/// Flow nodes (nonzeros of the linking rows, roughly) above which an incomplete flow set
+/// is not modelled.
+constexpr std::size_t kIncompleteModelNodes = 1000000;
+
 }  // namespace
 
 SolveResult ExactSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
@@ -122,7 +126,13 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     enumerationStop.timeLimit(termination.elapsed() + params_.enumerationShare * *left);
   FlowSet fs = enumerateFlows(problem, params_.limits, &enumerationStop);
   const double enumerated = termination.elapsed();
-  if (termination.shouldStop(0)) {  // no time for a model of them: only the starts' flows
+  // No time for a model of them, or an incomplete set (no proof) too large for CBC to
+  // search within a budget (B at 10 robots: a million columns): only the starts' flows.
+  std::size_t flowNodes = 0;
+  for (const auto& perRobot : fs.flows)
+    for (const auto& perType : perRobot)
+      for (const Flow& f : perType) flowNodes += f.placed.size();
+  if (termination.shouldStop(0) || (!fs.complete && flowNodes > kIncompleteModelNodes)) {
     for (auto& perRobot : fs.flows)
       for (auto& perType : perRobot) perType.clear();
     fs.complete = false;
@@ -210,6 +220,9 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
                         {"assigned_upper_bound", bounds.assignedUpper},
                         {"cost_lower_bound", bounds.costLower ? nlohmann::json(*bounds.costLower) : nlohmann::json()},
                         {"gap", gap}};
+  // The root LP's bound on the cost of serving every robot (what the relaxation gives).
+  if (fs.complete && std::isfinite(costly.rootBound))
+    result.stats.extra["root_lp_cost_bound"] = costly.rootBound + model.weight() * static_cast<double>(n);
   return result;
 }
 

@@ -90,13 +90,22 @@ class Enumerator {
     const RobotId owner = out_.instances[instance].robot;
     const auto r = std::lower_bound(f.robots.begin(), f.robots.end(), owner);
     if (r == f.robots.end() || *r != owner) f.robots.insert(r, owner);
-    if (f.robots.size() > static_cast<std::size_t>(team_.limits().maxSubteam)) return std::nullopt;
+    if (!fits(f)) return std::nullopt;
     const std::uint32_t pid = place(instance, std::move(feeds));
     f.placed.insert(pos, pid);
     f.root = pid;
     if (!mthOk(f)) return std::nullopt;
     f.cost = flowCost(out_, team_, f);
     return f;
+  }
+
+  /// Whether a flow can still be part of a demand's flow: the robots with items in
+  /// progress above it will all hold a node of that flow, so they count towards MSS.
+  [[nodiscard]] bool fits(const Flow& f) const {
+    std::size_t robots = pathSize_;
+    for (RobotId j : f.robots)
+      if (pathCount_[j] == 0) ++robots;
+    return robots <= static_cast<std::size_t>(team_.limits().maxSubteam);
   }
 
   /// Counts a unit of work; true once the termination has fired (then everything unwinds).
@@ -241,6 +250,7 @@ class Enumerator {
       for (const auto& [f, roots] : partial)
         for (const Flow& g : feed.flows) {
           if (tick()) break;
+          if (!fits(g)) continue;
           auto m = merge(f, g);
           if (!m) continue;
           auto r = roots;

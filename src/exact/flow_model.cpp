@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 namespace sbcorla::detail {
 
@@ -29,6 +30,7 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
       // sensor), through whichever instances, sum to at most its z (through each placed node
       // alone the LP pays a sensor once for flows that each use another instance of it).
       std::map<std::pair<RobotId, SensorId>, std::vector<std::pair<int, double>>> sensorUses;
+      std::map<std::tuple<RobotId, SensorId, RobotId>, std::vector<std::pair<int, double>>> helperUses;
       for (const Flow& f : fs.flows[r][k]) {
         const int c = milp_.column(0);
         ++flowCount_;
@@ -42,6 +44,7 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
           for (SensorId s : team.schema(inst.schema).sensors) sensors.insert({inst.robot, s});
         }
         for (const auto& rs : sensors) sensorUses[rs].emplace_back(c, 1);
+        for (const auto& key : helperKeys(f)) helperUses[key].emplace_back(c, 1);
         for (RobotId j : f.robots) members[j].emplace_back(c, 1);
       }
       if (!one.empty()) milp_.row(one, -kInf, 1);  // at most one flow per demand
@@ -53,6 +56,12 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
       }
       for (auto& [rs, terms] : sensorUses) {
         terms.emplace_back(sensorColumn(rs.first, rs.second), -1);
+        milp_.row(terms, -kInf, 0);
+      }
+      for (auto& [key, terms] : helperUses) {
+        const auto [hc, added] = helperCol_.try_emplace(key, 0);
+        if (added) hc->second = milp_.column(0);
+        terms.emplace_back(hc->second, -1);
         milp_.row(terms, -kInf, 0);
       }
       for (auto& [j, terms] : members) {
@@ -67,12 +76,38 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
   for (const auto& [p, c] : placedCol_) perInstance[fs.placed[p].instance].emplace_back(c, 1);
   for (auto& [i, terms] : perInstance)
     if (terms.size() > 1) milp_.row(terms, -kInf, 1);  // one feeding per instance
+  std::map<std::pair<RobotId, SensorId>, std::vector<std::pair<int, double>>> helperRows;
+  for (const auto& [key, c] : helperCol_) {
+    const auto& [from, sensor, to] = key;
+    const int z = sensorCol_.at({from, sensor});
+    milp_.row({{c, 1}, {z, -1}}, -kInf, 0);
+    auto& terms = helperRows[{from, sensor}];
+    if (terms.empty()) terms.emplace_back(z, -static_cast<double>(team.limits().maxHelp));
+    terms.emplace_back(c, 1);
+  }
+  for (auto& [rs, terms] : helperRows) milp_.row(terms, -kInf, 0);
   std::map<RobotId, std::vector<std::pair<int, double>>> mssRows, mthRows;
   for (const auto& [key, c] : mssCol_) mssRows[key.first].emplace_back(c, 1);
   for (const auto& [key, c] : mthCol_) mthRows[key.first].emplace_back(c, 1);
   for (auto& [r, terms] : mssRows) milp_.row(terms, -kInf, team.limits().maxSubteam);
   for (auto& [j, terms] : mthRows) milp_.row(terms, -kInf, team.limits().maxHelp);
   if (!milp_.priority.empty()) milp_.priority.resize(milp_.objective.size(), 1000);
+}
+
+std::set<std::tuple<RobotId, SensorId, RobotId>> FlowModel::helperKeys(const Flow& f) const {
+  const Team& team = problem_.team;
+  std::set<std::tuple<RobotId, SensorId, RobotId>> keys;
+  for (std::uint32_t p : f.placed) {
+    const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
+    if (inst.role != Role::Receive) continue;
+    const RobotId from = fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot;
+    for (std::uint32_t q : f.placed) {
+      const SchemaInstance& used = fs_.instances[fs_.placed[q].instance];
+      if (used.robot == from)
+        for (SensorId s : team.schema(used.schema).sensors) keys.emplace(from, s, inst.robot);
+    }
+  }
+  return keys;
 }
 
 int FlowModel::sensorColumn(RobotId robot, SensorId sensor) {
@@ -166,6 +201,8 @@ std::optional<std::pair<std::vector<double>, double>> FlowModel::columnsOf(
       x[static_cast<std::size_t>(flowCol_[r][k][static_cast<std::size_t>(f)])] = 1;
       for (std::uint32_t p : flow.placed) x[static_cast<std::size_t>(placedCol_.at(p))] = 1;
       for (RobotId j : flow.robots) x[static_cast<std::size_t>(mssCol_.at({r, j}))] = 1;
+      for (const auto& key : helperKeys(flow))
+        if (const auto h = helperCol_.find(key); h != helperCol_.end()) x[static_cast<std::size_t>(h->second)] = 1;
     }
     if (all) x[static_cast<std::size_t>(assignedCol_[r])] = 1;
   }

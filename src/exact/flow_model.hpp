@@ -3,6 +3,8 @@
 // its solutions to team solutions and from team solutions to its columns.
 
 #include <map>
+#include <set>
+#include <tuple>
 #include <vector>
 
 #include "milp.hpp"
@@ -20,6 +22,8 @@ class FlowModel {
   [[nodiscard]] const Milp& milp() const { return milp_; }
   [[nodiscard]] double weight() const { return weight_; }
   [[nodiscard]] std::size_t flowCount() const { return flowCount_; }
+  /// The column of flow f of robot r's required type k.
+  [[nodiscard]] int flowColumn(RobotId r, std::size_t k, std::size_t f) const { return flowCol_[r][k][f]; }
 
   /// Stage 2: the same rows, at least `assigned` robots and cost at most `cost`,
   /// maximising the sum of log-successes (as a minimisation of -log).
@@ -35,6 +39,8 @@ class FlowModel {
 
  private:
   int placedColumn(std::uint32_t placed);
+  /// (sender, sensor of the sender that the flow uses, receiver) of each link of a flow.
+  [[nodiscard]] std::set<std::tuple<RobotId, SensorId, RobotId>> helperKeys(const Flow& f) const;
   int sensorColumn(RobotId robot, SensorId sensor);
 
   const Problem& problem_;
@@ -47,6 +53,7 @@ class FlowModel {
   std::map<std::uint32_t, int> placedCol_;
   std::map<std::pair<RobotId, SensorId>, int> sensorCol_;
   std::map<std::pair<RobotId, RobotId>, int> mssCol_, mthCol_;
+  std::map<std::tuple<RobotId, SensorId, RobotId>, int> helperCol_;  // (sender, its sensor, receiver)
 };
 
 }  // namespace sbcorla::detail

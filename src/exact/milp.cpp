@@ -108,6 +108,7 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   CbcMain1(static_cast<int>(argv.size()), argv.data(), model, [](CbcModel*, int) { return 0; }, data);
 
   MilpResult r;
+  r.rootBound = rootBound;
   const bool stopped = model.isSecondsLimitReached() || (options.stop && options.stop->shouldStop(0));
   r.proven = !stopped && (model.isProvenOptimal() || model.isProvenInfeasible());
   // Stopped inside the root LP, CBC's "best possible" is that unfinished LP's objective,

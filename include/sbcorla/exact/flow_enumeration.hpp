@@ -38,7 +38,7 @@ struct Flow {
 /// @brief Bounds on the enumeration; hitting one makes it incomplete (no proof of optimality).
 struct FlowLimits {
   std::size_t perDemand = 200000;  ///< flows kept for one (robot, type, subject) demand
-  std::size_t total = 400000;      ///< placed nodes in all
+  std::size_t total = 1000000;     ///< placed nodes in all (about 300 bytes each)
 };
 
 /// @brief All flows of a problem.
