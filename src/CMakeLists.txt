@@ -42,6 +42,7 @@ add_library(sbcorla
   exact/flow_model.cpp
   exact/solution_flows.cpp
   exact/milp.cpp
+  exact/lagrangian_bound.cpp
   experiment/run_spec.cpp
   experiment/study.cpp
   experiment/csv_log.cpp

@@ -115,7 +115,7 @@ TEST(Exact, NoFlowExceedsMssOrDerivesAnItemFromItself) {
 }
 
 TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
-  int compared = 0;
+  int compared = 0, withFlowsFixed = 0;
   for (int seed = 1; seed <= 40; ++seed) {
     Rng rng(static_cast<std::uint64_t>(seed) * 7919);
     test::RandomProblemOptions o;
@@ -129,6 +129,12 @@ TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
     // optimum" (the budget, not the answer, depends on the machine's speed).
     const SolveResult r = solveExact(p, {}, Termination{}.timeLimit(5));
     expectValid(p, r, "seed " + std::to_string(seed));
+    // The Lagrangian bound (on complete solutions) holds, and the flows it removed did not
+    // remove the optimum (the comparison below).
+    if (r.stats.extra.contains("lagrangian_cost_bound") && brute.figures.assigned.size() == p.team.robotCount()) {
+      EXPECT_LE(r.stats.extra["lagrangian_cost_bound"].get<double>(), brute.figures.cost + 1e-6) << "seed " << seed;
+    }
+    if (r.stats.extra["flows_fixed"].get<std::size_t>() > 0) ++withFlowsFixed;
     if (r.status != SolveStatus::Optimal && r.status != SolveStatus::Infeasible) {
       EXPECT_GE(compareSolutions(r.figures, brute.figures), 0) << "seed " << seed << ": better than the optimum";
       continue;
@@ -140,9 +146,10 @@ TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
     ++compared;
   }
   std::printf("exact = exhaustive optimum on %d of 40 random problems (the others unproven in 5 s or too big for "
-              "the reference)\n",
-              compared);
+              "the reference); the Lagrangian bound removed flows in %d\n",
+              compared, withFlowsFixed);
   EXPECT_GE(compared, 20);
+  EXPECT_GE(withFlowsFixed, 5);  // the removal is exercised
 }
 
 TEST(Exact, SameAnswerEveryTime) {

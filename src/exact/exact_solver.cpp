@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "flow_model.hpp"
+#include "lagrangian_bound.hpp"
 #include "milp.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -23,6 +24,8 @@ void ExactParams::validate() const {
   if (!(enumerationShare > 0 && enumerationShare <= 1))
     throw std::invalid_argument(fmt::format("enumeration share must be in (0, 1], got {}", enumerationShare));
   if (limits.perDemand < 1 || limits.total < 1) throw std::invalid_argument("flow limits must be >= 1");
+  if (!(lagrangianShare >= 0 && lagrangianShare <= 1))
+    throw std::invalid_argument(fmt::format("lagrangian share must be in [0, 1], got {}", lagrangianShare));
 }
 
 ExactSolver::ExactSolver(ExactParams params) : params_(std::move(params)) { params_.validate(); }
@@ -66,6 +69,11 @@ Bounds fromObjectiveBound(double objectiveBound, double w, std::size_t assigned,
 /// Flow nodes (nonzeros of the linking rows, roughly) above which an incomplete flow set
 /// is not modelled.
 constexpr std::size_t kIncompleteModelNodes = 1000000;
+
+/// Model nonzeros above which Clp's root LP takes longer than a minute here (measured:
+/// application A at 10 robots, 150,000 nonzeros, 28-42 s; at 15 robots, 1.3 million,
+/// unfinished after 40 s).
+constexpr std::size_t kLpOutOfReach = 400000;
 
 }  // namespace
 
@@ -147,11 +155,63 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   std::vector<std::vector<std::vector<int>>> startFlows;
   for (const TeamSolution& s : starts) startFlows.push_back(addSolutionFlows(fs, problem, s));
 
+  auto model = std::make_unique<const FlowModel>(problem, fs);
+
+  // ---- a Lagrangian bound, and the flows it proves useless -----------------------------
+  // Only for complete flows and a complete incumbent: then the optimum serves every robot
+  // too, so the bound on complete solutions (the assigned columns fixed at 1) is a bound.
+  std::optional<double> lagrangian;  // on the stage-1 objective
+  std::size_t flowsFixed = 0;
+  int lagrangianIterations = 0;
+  if (fs.complete && params_.lagrangianShare > 0 && params_.lagrangianIterations > 0 &&
+      result.figures.assigned.size() == n && !termination.shouldStop(0)) {
+    ++step;
+    const double objective = result.figures.cost - model->weight() * static_cast<double>(n);
+    // Above kLpOutOfReach nonzeros the root LP does not finish within a minute, so CBC
+    // would add nothing: the Lagrangian bound gets nearly all the time there.
+    const double share =
+        model->milp().nonzeros() > kLpOutOfReach ? std::max(params_.lagrangianShare, 0.9) : params_.lagrangianShare;
+    Termination lagrangianStop = termination;
+    if (const auto left = termination.remainingSeconds())
+      lagrangianStop.timeLimit(termination.elapsed() + share * *left);
+    detail::LagrangianOptions options;
+    options.convexityRows = model->demandRows();
+    options.fixedOne.assign(model->milp().objective.size(), 0);
+    for (int c : model->assignedColumns()) options.fixedOne[static_cast<std::size_t>(c)] = 1;
+    options.upperBound = objective;
+    options.maxIterations = static_cast<int>(std::min<std::uint64_t>(params_.lagrangianIterations, 1u << 30));
+    options.stop = &lagrangianStop;
+    options.initial = model->fairShares();
+    const detail::LagrangianResult lag = detail::lagrangianBound(model->milp(), options);
+    lagrangianIterations = lag.iterations;
+    if (lag.found) {
+      lagrangian = lag.bound;
+      // A flow whose penalties (its own, its nodes', sensors', links'...) lift the bound
+      // above the incumbent is in no solution as good: it leaves the model.
+      const double limit = objective + 1e-7 * std::max(1.0, std::abs(objective));
+      for (RobotId r = 0; r < n; ++r)
+        for (std::size_t k = 0; k < fs.flows[r].size(); ++k) {
+          std::vector<Flow> kept;
+          for (std::size_t f = 0; f < fs.flows[r][k].size(); ++f) {
+            double penalty = 0;
+            for (int c : model->forcedColumns(r, k, f)) penalty += lag.penalty[static_cast<std::size_t>(c)];
+            if (lag.bound + penalty <= limit) kept.push_back(std::move(fs.flows[r][k][f]));
+          }
+          flowsFixed += fs.flows[r][k].size() - kept.size();
+          fs.flows[r][k] = std::move(kept);
+        }
+      if (flowsFixed > 0) {
+        startFlows.clear();
+        for (const TeamSolution& s : starts) startFlows.push_back(addSolutionFlows(fs, problem, s));
+        model = std::make_unique<const FlowModel>(problem, fs);
+      }
+    }
+  }
+
   // ---- stage 1: robots and cost --------------------------------------------------------
-  const FlowModel model(problem, fs);
   std::optional<double> cutoff;
   for (const auto& chosen : startFlows)
-    if (const auto cols = model.columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
+    if (const auto cols = model->columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
   const auto secondsLeft = [&] { return termination.remainingSeconds().value_or(1e7); };
   // The gap is relative to the cost; CBC's objective carries -w per robot, so it gets the
   // gap as an absolute one on a cost it cannot beat (the start's, or a lower bound).
@@ -166,19 +226,29 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   const auto left = termination.remainingSeconds();
   detail::MilpResult costly;
   costly.bound = -std::numeric_limits<double>::infinity();
-  if (!left || *left > 2e-6 * static_cast<double>(model.milp().nonzeros())) costly = solveMilp(model.milp(), stage1);
-  if (costly.found()) offer(model.extract(costly.values));
+  const double startObjective =
+      result.figures.cost - model->weight() * static_cast<double>(result.figures.assigned.size());
+  if (lagrangian && *lagrangian >= startObjective - 1e-9 * std::max(1.0, std::abs(startObjective))) {
+    costly.proven = true;  // the bound meets the incumbent: nothing is better, CBC is not needed
+    costly.bound = startObjective;
+  } else if (lagrangian && params_.gap > 0 && *lagrangian >= startObjective - stage1.absoluteGap) {
+    // within the gap asked for: CBC is not needed either
+  } else if (!left || *left > 2e-6 * static_cast<double>(model->milp().nonzeros())) {
+    costly = solveMilp(model->milp(), stage1);
+  }
+  if (lagrangian) costly.bound = std::max(costly.bound, *lagrangian);
+  if (costly.found()) offer(model->extract(costly.values));
   const double incumbentObjective =
-      result.figures.cost - model.weight() * static_cast<double>(result.figures.assigned.size());
+      result.figures.cost - model->weight() * static_cast<double>(result.figures.assigned.size());
   bool proven = costly.proven && fs.complete;
 
   // ---- stage 2: success probability at that cost ---------------------------------------
   bool probabilityProven = false;
   if (proven && !result.figures.assigned.empty() && !termination.shouldStop(0)) {
     ++step;
-    const detail::MilpResult likely = solveMilp(model.probabilityStage(result.figures.assigned.size(), result.figures.cost),
+    const detail::MilpResult likely = solveMilp(model->probabilityStage(result.figures.assigned.size(), result.figures.cost),
                                                 {secondsLeft(), 0, {}, &termination});
-    if (likely.found()) offer(model.extract(likely.values));
+    if (likely.found()) offer(model->extract(likely.values));
     probabilityProven = likely.proven;
   }
 
@@ -189,7 +259,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   if (fs.complete) {
     const double objectiveBound =
         proven && params_.gap == 0 ? incumbentObjective : std::min(costly.bound, incumbentObjective);
-    bounds = fromObjectiveBound(objectiveBound, model.weight(), assigned, n);
+    bounds = fromObjectiveBound(objectiveBound, model->weight(), assigned, n);
   }
   if (assigned == n && bounds.assignedUpper == n)  // every robot served: the structural bound holds too
     bounds.costLower = std::max(bounds.costLower.value_or(0.0), completeCostLowerBound(problem));
@@ -206,23 +276,26 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   result.stats.elapsedSeconds = termination.elapsed();
   result.stats.iterations = step;
   result.stats.stoppedBy = termination.check(0).value_or(StopReason::Completed);
-  const auto& m = model.milp();
+  const auto& m = model->milp();
   result.stats.extra = {{"proven_optimal", optimal},
                         {"enumeration_complete", fs.complete},
                         {"enumeration_s", enumerated},
                         {"instances", fs.instances.size()},
                         {"placed_nodes", fs.placed.size()},
-                        {"flows", model.flowCount()},
+                        {"flows", model->flowCount()},
                         {"columns", m.objective.size()},
                         {"rows", m.rows.size()},
                         {"nonzeros", m.nonzeros()},
                         {"starts", starts.size()},
                         {"assigned_upper_bound", bounds.assignedUpper},
                         {"cost_lower_bound", bounds.costLower ? nlohmann::json(*bounds.costLower) : nlohmann::json()},
-                        {"gap", gap}};
+                        {"gap", gap},
+                        {"lagrangian_iterations", lagrangianIterations},
+                        {"flows_fixed", flowsFixed}};
+  if (lagrangian) result.stats.extra["lagrangian_cost_bound"] = *lagrangian + model->weight() * static_cast<double>(n);
   // The root LP's bound on the cost of serving every robot (what the relaxation gives).
   if (fs.complete && std::isfinite(costly.rootBound))
-    result.stats.extra["root_lp_cost_bound"] = costly.rootBound + model.weight() * static_cast<double>(n);
+    result.stats.extra["root_lp_cost_bound"] = costly.rootBound + model->weight() * static_cast<double>(n);
   return result;
 }
 

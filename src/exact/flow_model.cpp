@@ -1,6 +1,7 @@
 #include "flow_model.hpp"
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <tuple>
 
@@ -47,15 +48,23 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
         for (const auto& key : helperKeys(f)) helperUses[key].emplace_back(c, 1);
         for (RobotId j : f.robots) members[j].emplace_back(c, 1);
       }
-      if (!one.empty()) milp_.row(one, -kInf, 1);  // at most one flow per demand
+      if (!one.empty()) {  // at most one flow per demand
+        demandRows_.push_back(static_cast<int>(milp_.rows.size()));
+        milp_.row(one, -kInf, 1);
+      }
+      coverRows_.push_back(static_cast<int>(milp_.rows.size()));
       milp_.row(covers, -kInf, 0);                  // assigned only when every type has a flow
       // Aggregated linking: the flows of one demand that use a placed node need it.
       for (auto& [p, terms] : uses) {
-        terms.emplace_back(placedColumn(p), -1);
+        const int payer = placedColumn(p);
+        terms.emplace_back(payer, -1);
+        payerRows_.emplace_back(static_cast<int>(milp_.rows.size()), payer);
         milp_.row(terms, -kInf, 0);
       }
       for (auto& [rs, terms] : sensorUses) {
-        terms.emplace_back(sensorColumn(rs.first, rs.second), -1);
+        const int payer = sensorColumn(rs.first, rs.second);
+        terms.emplace_back(payer, -1);
+        payerRows_.emplace_back(static_cast<int>(milp_.rows.size()), payer);
         milp_.row(terms, -kInf, 0);
       }
       for (auto& [key, terms] : helperUses) {
@@ -137,6 +146,42 @@ int FlowModel::placedColumn(std::uint32_t p) {
     milp_.row({{it->second, 1}, {lc->second, -1}}, -kInf, 0);
   }
   return it->second;
+}
+
+std::vector<double> FlowModel::fairShares() const {
+  std::vector<double> lambda(milp_.rows.size(), 0.0), share(milp_.objective.size(), 0.0);
+  std::map<int, int> payments;
+  for (const auto& [row, payer] : payerRows_) ++payments[payer];
+  for (const auto& [row, payer] : payerRows_) {
+    const auto i = static_cast<std::size_t>(row);
+    lambda[i] = milp_.objective[static_cast<std::size_t>(payer)] / payments[payer];
+    for (const auto& [c, v] : milp_.rows[i])
+      if (v > 0) share[static_cast<std::size_t>(c)] += lambda[i];
+  }
+  for (int row : coverRows_) {
+    const auto i = static_cast<std::size_t>(row);
+    double cheapest = std::numeric_limits<double>::infinity();
+    for (const auto& [c, v] : milp_.rows[i])
+      if (v < 0) cheapest = std::min(cheapest, share[static_cast<std::size_t>(c)]);
+    if (std::isfinite(cheapest)) lambda[i] = cheapest;
+  }
+  return lambda;
+}
+
+std::vector<int> FlowModel::forcedColumns(RobotId r, std::size_t k, std::size_t fi) const {
+  const Team& team = problem_.team;
+  const Flow& flow = fs_.flows[r][k][fi];
+  std::set<int> cols{flowCol_[r][k][fi]};
+  for (std::uint32_t p : flow.placed) {
+    cols.insert(placedCol_.at(p));
+    const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
+    for (SensorId s : team.schema(inst.schema).sensors) cols.insert(sensorCol_.at({inst.robot, s}));
+    if (inst.role == Role::Receive)
+      cols.insert(mthCol_.at({fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot, inst.robot}));
+  }
+  for (RobotId j : flow.robots) cols.insert(mssCol_.at({r, j}));
+  for (const auto& key : helperKeys(flow)) cols.insert(helperCol_.at(key));
+  return {cols.begin(), cols.end()};
 }
 
 Milp FlowModel::probabilityStage(std::size_t assigned, double cost) const {

@@ -22,6 +22,16 @@ class FlowModel {
   [[nodiscard]] const Milp& milp() const { return milp_; }
   [[nodiscard]] double weight() const { return weight_; }
   [[nodiscard]] std::size_t flowCount() const { return flowCount_; }
+  /// The rows `at most one flow` of each demand, and the columns `robot r is assigned`.
+  [[nodiscard]] const std::vector<int>& demandRows() const { return demandRows_; }
+  [[nodiscard]] const std::vector<int>& assignedColumns() const { return assignedCol_; }
+  /// Multipliers for a Lagrangian bound that split each placed node's and sensor's cost
+  /// equally over the demands whose flows use it, and price each demand's cover row at
+  /// its cheapest flow under that split (a bound by itself: fair shares).
+  [[nodiscard]] std::vector<double> fairShares() const;
+  /// The columns a solution with flow f of (r, k) has at 1: the flow's, its placed nodes',
+  /// sensors', links', sub-team members' and helper columns.
+  [[nodiscard]] std::vector<int> forcedColumns(RobotId r, std::size_t k, std::size_t f) const;
   /// The column of flow f of robot r's required type k.
   [[nodiscard]] int flowColumn(RobotId r, std::size_t k, std::size_t f) const { return flowCol_[r][k][f]; }
 
@@ -50,6 +60,8 @@ class FlowModel {
   std::size_t flowCount_ = 0;
   std::vector<std::vector<std::vector<int>>> flowCol_;  // [r][k][flow]
   std::vector<int> assignedCol_;
+  std::vector<int> demandRows_, coverRows_;
+  std::vector<std::pair<int, int>> payerRows_;  // (row, the column paying for it): per-demand linking
   std::map<std::uint32_t, int> placedCol_;
   std::map<std::pair<RobotId, SensorId>, int> sensorCol_;
   std::map<std::pair<RobotId, RobotId>, int> mssCol_, mthCol_;

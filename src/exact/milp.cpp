@@ -73,6 +73,13 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   double rootBound = -std::numeric_limits<double>::infinity();
   solver.initialSolve();
   if (solver.isProvenOptimal()) rootBound = solver.getObjValue();
+  // Within the gap of the cutoff (a known solution) already: CBC, which only looks below
+  // the cutoff, would never see that it may stop.
+  if (options.cutoff && options.absoluteGap > 0 && rootBound >= *options.cutoff - options.absoluteGap) {
+    MilpResult r;
+    r.rootBound = r.bound = rootBound;
+    return r;
+  }
   const double seconds =
       std::max(0.01, options.seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
   solver.getModelPtr()->setMaximumWallSeconds(seconds);

@@ -42,7 +42,7 @@ struct MilpResult {
   std::vector<double> values;     ///< the best solution (empty when none)
   double objective = 0;
   double bound = 0;               ///< proven lower bound on the objective (with the cutoff)
-  double rootBound = 0;           ///< the root LP's optimum (-inf when it did not finish)
+  double rootBound = -1e300;      ///< the root LP's optimum (-1e300 when it did not finish)
   bool proven = false;            ///< optimal, or no solution below the cutoff exists
   [[nodiscard]] bool found() const { return !values.empty(); }
 };

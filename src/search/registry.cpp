@@ -139,10 +139,11 @@ const std::array<SolverEntry, 8> kSolvers{{
     {"exact",
      "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality, anytime",
      {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials", "warm_start_random_trials",
-      "warm_start_share", "seed"},
+      "warm_start_share", "seed", "lagrangian_share", "lagrangian_iterations"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials",
-                             "warm_start_random_trials", "warm_start_share", "seed"});
+                             "warm_start_random_trials", "warm_start_share", "seed", "lagrangian_share",
+                             "lagrangian_iterations"});
        ExactParams e;
        e.startFile = text(p, "start", e.startFile);
        e.gap = number(p, "gap", e.gap);
@@ -153,6 +154,8 @@ const std::array<SolverEntry, 8> kSolvers{{
        e.warmStartRandomTrials = count(p, "warm_start_random_trials", e.warmStartRandomTrials);
        e.warmStartShare = number(p, "warm_start_share", e.warmStartShare);
        e.seed = count(p, "seed", e.seed);
+       e.lagrangianShare = number(p, "lagrangian_share", e.lagrangianShare);
+       e.lagrangianIterations = count(p, "lagrangian_iterations", e.lagrangianIterations);
        return std::make_unique<ExactSolver>(e);
      }},
 }};

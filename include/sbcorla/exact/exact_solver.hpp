@@ -43,6 +43,11 @@ struct ExactParams {
   /// needy robots last), RA with this many random orderings (seeded) tries too (0: no).
   std::uint64_t warmStartRandomTrials = 1000;
   std::uint64_t seed = 1;              ///< RA's seed for that warm start
+  /// When the flows are complete and the incumbent serves every robot, a Lagrangian bound
+  /// (the volume algorithm) runs first, for at most this share of the time left (0: no);
+  /// it bounds the cost where the LP is too slow, and removes the flows it proves useless.
+  double lagrangianShare = 0.3;
+  std::uint64_t lagrangianIterations = 5000;  ///< its iterations at most
   void validate() const;
 };
 
