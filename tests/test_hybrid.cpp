@@ -59,6 +59,27 @@ TEST(Hybrid, ValidAndNoWorseThanAnyMember) {
   }
 }
 
+TEST(Hybrid, ReportsTheExactMembersBoundAndGap) {
+  for (Application app : {Application::A, Application::D}) {
+    const Problem p = generateApplication(app, 6, 2);
+    HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, "", 3, 0, ""});
+    const SolveResult r = hybrid.solve(p, Termination{}.timeLimit(5));
+    ASSERT_TRUE(validate(p, r.solution).valid());
+    ASSERT_TRUE(r.stats.extra.contains("cost_lower_bound")) << p.team.name();
+    const double lower = r.stats.extra["cost_lower_bound"].get<double>(), gap = r.stats.extra["gap"].get<double>();
+    EXPECT_LE(lower, r.figures.cost + 1e-9);
+    for (const auto& [name, m] : r.stats.extra["members"].items())
+      if (m["assigned"].get<std::size_t>() == r.figures.assigned.size()) {
+        EXPECT_LE(lower, m["cost"].get<double>() + 1e-9) << name;
+      }
+    EXPECT_GE(gap, 0.0);
+    EXPECT_NEAR(gap, (r.figures.cost - lower) / r.figures.cost, 1e-9);
+    if (r.status == SolveStatus::Optimal) {
+      EXPECT_NEAR(lower, r.figures.cost, 1e-6);
+    }
+  }
+}
+
 TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
   test::TempDir dir;
   const Problem p = dissertation();

@@ -172,9 +172,13 @@ int runSolve(const SolveOptionsCli& o) {
     for (const auto& [name, m] : result.stats.extra["members"].items())
       members += fmt::format("{}{} {} ({} assigned, cost {:.10g})", members.empty() ? "" : "; ", name,
                              m["status"].get<std::string>(), m["assigned"].get<std::size_t>(), m["cost"].get<double>());
-    fmt::print("best from {} (first solution {}, {:.3f} s in all); members: {}\n",
-               result.stats.extra.value("best_from", std::string("none")), first, result.stats.elapsedSeconds,
-               members);
+    const auto& x = result.stats.extra;
+    const std::string bound = x.contains("cost_lower_bound")
+                                  ? fmt::format(", cost bound {:.10g}, gap {:.4g}%", x["cost_lower_bound"].get<double>(),
+                                                100 * x.value("gap", 1.0))
+                                  : std::string();
+    fmt::print("best from {} (first solution {}, {:.3f} s in all{}); members: {}\n",
+               x.value("best_from", std::string("none")), first, result.stats.elapsedSeconds, bound, members);
   } else if (o.algo == "eca2")
     fmt::print("first solution {}, {:.4f} s in all; best from {}: {} robots served by chunks, {} from schemas\n",
                first, result.stats.elapsedSeconds, result.stats.extra.value("best_from", std::string("none")),

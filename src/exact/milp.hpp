@@ -3,6 +3,7 @@
 // preprocessing, cuts and heuristics), stopped by a Termination through an event handler.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -42,7 +43,7 @@ struct MilpResult {
   std::vector<double> values;     ///< the best solution (empty when none)
   double objective = 0;
   double bound = 0;               ///< proven lower bound on the objective (with the cutoff)
-  double rootBound = -1e300;      ///< the root LP's optimum (-1e300 when it did not finish)
+  double rootBound = -std::numeric_limits<double>::infinity();  ///< the root LP's optimum (-inf: unfinished)
   bool proven = false;            ///< optimal, or no solution below the cutoff exists
   [[nodiscard]] bool found() const { return !values.empty(); }
 };

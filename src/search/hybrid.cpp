@@ -1,5 +1,6 @@
 #include "sbcorla/search/hybrid.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -145,6 +146,18 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
   }
   best.stats.stoppedBy = termination.check(0).value_or(StopReason::Completed);
   best.stats.extra = {{"best_from", from}, {"improvement_log", log}, {"members", summary}};
+  // The exact member's bound holds for every solution: with the best's robots, it gives the gap.
+  for (const Member& m : members) {
+    const nlohmann::json& x = m.result.stats.extra;
+    if (m.name != "exact" || !x.contains("cost_lower_bound") || !x["cost_lower_bound"].is_number() ||
+        x.value("assigned_upper_bound", std::size_t{0}) != best.figures.assigned.size())
+      continue;
+    const double lower = x["cost_lower_bound"].get<double>();
+    best.stats.extra["cost_lower_bound"] = lower;
+    best.stats.extra["gap"] = best.status == SolveStatus::Optimal || best.figures.cost <= 0
+                                  ? 0.0
+                                  : std::max(0.0, (best.figures.cost - lower) / best.figures.cost);
+  }
   return best;
 }
 
