@@ -43,6 +43,7 @@ add_library(sbcorla
   exact/solution_flows.cpp
   exact/milp.cpp
   exact/lagrangian_bound.cpp
+  exact/flow_rounding.cpp
   experiment/run_spec.cpp
   experiment/study.cpp
   experiment/csv_log.cpp

@@ -5,12 +5,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
+#include "flow_model.hpp"
+#include "flow_rounding.hpp"
 #include "lagrangian_bound.hpp"
 #include "sbcorla/apps/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/model/validator.hpp"
+#include "sbcorla/util/random.hpp"
+#include "support/random_problem.hpp"
 
 namespace sbcorla {
 namespace {
@@ -121,6 +127,56 @@ TEST(Lagrangian, BoundsTheExactSolversLp) {
   EXPECT_LE(lagrangian.stats.extra.at("cost_lower_bound").get<double>(), lagrangian.figures.cost + 1e-9);
   // CA's start is optimal here: the bound is close enough to prove some flows useless.
   EXPECT_GT(lagrangian.stats.extra.at("flows_fixed").get<std::size_t>(), 0u);
+}
+
+// The rounding heuristic: whatever the trust it is given, the flows it chooses make a valid
+// solution together; trusting an optimal solution's flows gives that optimum back.
+TEST(FlowRounding, AnyTrustGivesAValidSolutionAndTheOptimumsFlowsGiveTheOptimum) {
+  std::vector<Problem> problems{generateApplication(Application::A, 5, 105), generateApplication(Application::B, 3, 1),
+                                generateApplication(Application::D, 6, 2)};
+  Rng rng(11);
+  for (int i = 0; i < 12; ++i) problems.push_back(test::randomProblem(rng));
+  int withRobots = 0, optima = 0;
+  for (const Problem& p : problems) {
+    const FlowSet fs = enumerateFlows(p);
+    if (!fs.complete) continue;
+    const detail::FlowModel model(p, fs);
+    const std::size_t columns = model.milp().objective.size();
+    for (int draw = 0; draw < 5; ++draw) {
+      std::vector<double> trust(columns), tie(columns);
+      for (std::size_t c = 0; c < columns; ++c) {
+        trust[c] = rng.chance(0.3) ? rng.uniform() : 0.0;
+        tie[c] = rng.uniform();
+      }
+      const auto chosen = detail::roundFlows(p, fs, model, trust, tie);
+      const auto cols = model.columnsOf(chosen);
+      ASSERT_TRUE(cols) << p.team.name() << ": the chosen flows break a row";
+      const TeamSolution s = model.extract(cols->first);
+      const ValidationReport report = validate(p, s);
+      ASSERT_TRUE(report.valid()) << p.team.name();
+      if (!report.figures.assigned.empty()) ++withRobots;
+    }
+    // Trusting exactly the flows of a proven optimum.
+    const SolveResult optimum = ExactSolver().solve(p, Termination{}.timeLimit(3));
+    if (optimum.status != SolveStatus::Optimal) continue;
+    ++optima;
+    FlowSet withOptimum = fs;
+    const auto optimal = addSolutionFlows(withOptimum, p, optimum.solution);
+    const detail::FlowModel m2(p, withOptimum);
+    std::vector<double> trust(m2.milp().objective.size(), 0.0), tie(trust.size(), 0.0);
+    for (RobotId r = 0; r < optimal.size(); ++r)
+      for (std::size_t k = 0; k < optimal[r].size(); ++k)
+        if (optimal[r][k] >= 0) trust[static_cast<std::size_t>(m2.flowColumn(r, k, static_cast<std::size_t>(optimal[r][k])))] = 1;
+    const auto cols = m2.columnsOf(detail::roundFlows(p, withOptimum, m2, trust, tie));
+    ASSERT_TRUE(cols);
+    const ValidationReport report = validate(p, m2.extract(cols->first));
+    ASSERT_TRUE(report.valid());
+    EXPECT_EQ(report.figures.assigned, optimum.figures.assigned) << p.team.name();
+    EXPECT_NEAR(report.figures.cost, optimum.figures.cost, 1e-9) << p.team.name();
+  }
+  EXPECT_GT(withRobots, 20);
+  std::printf("rounding the flows of %d proven optima gave them back\n", optima);
+  EXPECT_GE(optima, 5);
 }
 
 TEST(Lagrangian, BadParametersAreRejected) {

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "flow_model.hpp"
+#include "flow_rounding.hpp"
 #include "lagrangian_bound.hpp"
 #include "milp.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -186,9 +187,20 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     lagrangianIterations = lag.iterations;
     if (lag.found) {
       lagrangian = lag.bound;
+      // The averaged choices, rounded, may beat the incumbent (and sharpen the fixing below).
+      bool improved = false;
+      for (const auto mode : {detail::Rounding::MostTrusted, detail::Rounding::CheapestMargin})
+        if (const auto cols = model->columnsOf(detail::roundFlows(problem, fs, *model, lag.primal, lag.penalty, mode))) {
+          TeamSolution rounded = model->extract(cols->first);
+          if (validate(problem, rounded).valid() && offer(rounded)) {
+            starts.push_back(std::move(rounded));
+            improved = true;
+          }
+        }
+      const double incumbent = result.figures.cost - model->weight() * static_cast<double>(n);
       // A flow whose penalties (its own, its nodes', sensors', links'...) lift the bound
       // above the incumbent is in no solution as good: it leaves the model.
-      const double limit = objective + 1e-7 * std::max(1.0, std::abs(objective));
+      const double limit = incumbent + 1e-7 * std::max(1.0, std::abs(incumbent));
       for (RobotId r = 0; r < n; ++r)
         for (std::size_t k = 0; k < fs.flows[r].size(); ++k) {
           std::vector<Flow> kept;
@@ -200,7 +212,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
           flowsFixed += fs.flows[r][k].size() - kept.size();
           fs.flows[r][k] = std::move(kept);
         }
-      if (flowsFixed > 0) {
+      if (flowsFixed > 0 || improved) {
         startFlows.clear();
         for (const TeamSolution& s : starts) startFlows.push_back(addSolutionFlows(fs, problem, s));
         model = std::make_unique<const FlowModel>(problem, fs);

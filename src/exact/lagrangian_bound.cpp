@@ -155,6 +155,7 @@ LagrangianResult lagrangianBound(const Milp& m, const LagrangianOptions& o) {
     const double denom = gg - 2 * gv + vv;
     const double a = std::clamp(denom > 0 ? (vv - gv) / denom : kAlphaMax, kAlphaMax / 10, kAlphaMax);
     for (std::size_t i = 0; i < nRows; ++i) va[i] = a * g[i] + (1 - a) * va[i];
+    for (std::size_t c = 0; c < average.size(); ++c) average[c] = a * x[c] + (1 - a) * average[c];
     if (bound > best + 1e-9 * std::max(1.0, std::abs(best))) {
       best = bound;
       center.swap(trial);
@@ -169,6 +170,7 @@ LagrangianResult lagrangianBound(const Milp& m, const LagrangianOptions& o) {
   // The penalties at the best multipliers (evaluated again: the same bound).
   result.bound = rel.evaluate(center, x, rc, groupBest);
   result.penalty = rel.penalties(x, rc, groupBest);
+  result.primal = std::move(average);
   result.found = true;
   return result;
 }

@@ -33,6 +33,8 @@ struct LagrangianResult {
   /// At the best multipliers: for each column, how much setting it to 1 (instead of the
   /// subproblem's choice) raises the bound at least (0 for columns the subproblem takes).
   std::vector<double> penalty;
+  /// The running average of the subproblem's choices by column: an approximate LP solution.
+  std::vector<double> primal;
 };
 
 /// Rows with a finite lower bound are left out (a relaxation of them is still a bound).
