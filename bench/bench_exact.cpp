@@ -3,7 +3,9 @@
 // at each), and the cost ratio to the exact solver's best of CA, RA, EL+ECA (chunks
 // learned by EL on another team of the same size) and the hybrid portfolio. One CSV row per
 // run; every solution validated. Not a test: timings are noisy.
-//   bench_exact [--apps ABCD] [--sizes 5,10,15,20,25] [--short S] [--long S] [--heuristic S] [--out FILE.csv]
+//   bench_exact [--apps ABCD] [--sizes 5,10,15,20,25] [--large 50] [--large-apps CD] [--short S] [--long S]
+//               [--heuristic S] [--out FILE.csv]
+// --large: sizes added for the applications of --large-apps (where the exact solver gets there).
 
 #include <unistd.h>
 
@@ -24,9 +26,9 @@
 
 int main(int argc, char** argv) {
   using namespace sbcorla;
-  const bench::Options o(argc, argv, {"--apps", "--sizes", "--short", "--long", "--heuristic", "--out"});
-  const std::string apps = o.text("--apps", "ABCD");
-  const std::vector<int> sizes = o.list("--sizes", {5, 10, 15, 20, 25});
+  const bench::Options o(argc, argv, {"--apps", "--sizes", "--large", "--large-apps", "--short", "--long", "--heuristic", "--out"});
+  const std::string apps = o.text("--apps", "ABCD"), largeApps = o.text("--large-apps", "CD");
+  const std::vector<int> baseSizes = o.list("--sizes", {5, 10, 15, 20, 25}), largeSizes = o.list("--large", {50});
   const double shortLimit = o.number("--short", 10), longLimit = o.number("--long", 60);
   const double heuristicLimit = o.number("--heuristic", 10);
   std::ofstream csv = bench::openCsv(o.text("--out", "out/bench/exact.csv"),
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
   for (char letter : apps) {
     const auto app = parseApplication(std::string(1, letter));
     if (!app) return 2;
+    std::vector<int> sizes = baseSizes;
+    if (largeApps.find(letter) != std::string::npos) sizes.insert(sizes.end(), largeSizes.begin(), largeSizes.end());
     for (int robots : sizes) {
       const Problem p = generateApplication(*app, robots, 100 + static_cast<std::uint64_t>(robots));
       std::optional<SolutionFigures> exactBest;

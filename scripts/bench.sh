@@ -6,7 +6,7 @@
 #   el_trace_A25.csv/.png, el_trace_B25.csv/.png   EL traces at 25 robots (Figs 5.16-5.17)
 #   eca.csv              learn + harvest, then ECA vs CA vs RA on unseen teams (Figs 5.8-5.12, 5.21-5.24)
 #   exact.csv            the exact solver (10 s and 60 s budgets: proof, bound, gap) and the cost ratios of
-#                        CA, RA, EL+ECA and the hybrid to its best, A-D at 5-25 robots (issue 6)
+#                        CA, RA, EL+ECA and the hybrid to its best, A-D at 5-25 robots and C, D at 50 (issue 6)
 #   scripts/bench.sh [TIME_LIMIT_SECONDS (default 5)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
