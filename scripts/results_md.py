@@ -235,6 +235,9 @@ def section_costs(rows, figs, say):
     if has_exact:
         proven = [r for r in sel(c, kind="solve", algorithm="exact") if r["status"] == "optimal"]
         at = ", ".join(f"{r['app']}-{r['robots']}" for r in sorted(proven, key=lambda r: (r["app"], int(r["robots"]))))
+        unproven = [f"{r['app']}-{r['robots']}"
+                    for r in sorted(sel(c, kind="solve", algorithm="exact"), key=lambda r: (r["app"], int(r["robots"])))
+                    if r["status"] != "optimal"]
         above = {a: [0, 0] for a in ("eca", "ca", "ra")}
         below = 0
         for r in proven:
@@ -248,8 +251,8 @@ def section_costs(rows, figs, say):
             + ("no heuristic is below it there, as a proven optimum requires" if below == 0 else
                f"**{below} heuristic results are below it: a bug**") + ". Where it is proven, "
             + "; ".join(f"{a.upper()} is above it at {v[1]} of {v[0]} comparable points" for a, v in above.items())
-            + ". Elsewhere (A and B, whose flow enumeration exceeds its memory bound, and D at 25) the 'exact' "
-            "line is its best incumbent, not an optimum (docs/exact.md).\n")
+            + ". Elsewhere (" + (", ".join(unproven) or "nowhere") + ") the 'exact' line is its best incumbent "
+            "within the time limit, with a proven bound but not an optimum (docs/exact.md).\n")
     else:
         say("- The exact optimum: the exact solver is not in this build; `costs.yaml` lists it under "
             "`optional_algorithms`, so its line appears once the registry has `exact`.\n")
