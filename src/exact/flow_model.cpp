@@ -109,7 +109,7 @@ std::set<std::tuple<RobotId, SensorId, RobotId>> FlowModel::helperKeys(const Flo
   for (std::uint32_t p : f.placed) {
     const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
     if (inst.role != Role::Receive) continue;
-    const RobotId from = fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot;
+    const RobotId from = senderOf(fs_, p);
     for (std::uint32_t q : f.placed) {
       const SchemaInstance& used = fs_.instances[fs_.placed[q].instance];
       if (used.robot == from)
@@ -140,7 +140,7 @@ int FlowModel::placedColumn(std::uint32_t p) {
   for (SensorId s : team.schema(inst.schema).sensors)
     milp_.row({{it->second, 1}, {sensorColumn(inst.robot, s), -1}}, -kInf, 0);  // the sensor is paid
   if (inst.role == Role::Receive) {
-    const RobotId from = fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot;
+    const RobotId from = senderOf(fs_, p);
     const auto [lc, linkAdded] = mthCol_.try_emplace({from, inst.robot}, 0);
     if (linkAdded) lc->second = milp_.column(0);
     milp_.row({{it->second, 1}, {lc->second, -1}}, -kInf, 0);
@@ -177,7 +177,7 @@ std::vector<int> FlowModel::forcedColumns(RobotId r, std::size_t k, std::size_t 
     const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
     for (SensorId s : team.schema(inst.schema).sensors) cols.insert(sensorCol_.at({inst.robot, s}));
     if (inst.role == Role::Receive)
-      cols.insert(mthCol_.at({fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot, inst.robot}));
+      cols.insert(mthCol_.at({senderOf(fs_, p), inst.robot}));
   }
   for (RobotId j : flow.robots) cols.insert(mssCol_.at({r, j}));
   for (const auto& key : helperKeys(flow)) cols.insert(helperCol_.at(key));
@@ -258,7 +258,7 @@ std::optional<std::pair<std::vector<double>, double>> FlowModel::columnsOf(
     const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
     for (SensorId s : team.schema(inst.schema).sensors) x[static_cast<std::size_t>(sensorCol_.at({inst.robot, s}))] = 1;
     if (inst.role == Role::Receive) {
-      const RobotId from = fs_.instances[fs_.placed[fs_.placed[p].feeds.front()].instance].robot;
+      const RobotId from = senderOf(fs_, p);
       x[static_cast<std::size_t>(mthCol_.at({from, inst.robot}))] = 1;
     }
   }

@@ -24,7 +24,7 @@ class Chosen {
       if (const auto it = node_.find(pn.instance); it != node_.end() && it->second != pid) return false;
       const SchemaInstance& inst = fs_.instances[pn.instance];
       if (inst.role != Role::Receive) continue;
-      const RobotId from = fs_.instances[fs_.placed[pn.feeds.front()].instance].robot;
+      const RobotId from = senderOf(fs_, pid);
       const auto known = receivers_.find(from);
       if (known != receivers_.end() && known->second.count(inst.robot)) continue;
       auto& extra = added[from];
@@ -43,7 +43,7 @@ class Chosen {
       node_.emplace(pn.instance, pid);
       const SchemaInstance& inst = fs_.instances[pn.instance];
       if (inst.role == Role::Receive)
-        receivers_[fs_.instances[fs_.placed[pn.feeds.front()].instance].robot].insert(inst.robot);
+        receivers_[senderOf(fs_, pid)].insert(inst.robot);
     }
     subteam_[r].insert(f.robots.begin(), f.robots.end());
     for (std::uint32_t pid : f.placed) {

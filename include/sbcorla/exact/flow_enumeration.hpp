@@ -51,6 +51,11 @@ struct FlowSet {
   std::uint64_t combinations = 0;  ///< sub-flow combinations examined
 };
 
+/// @brief The robot sending to a receive node: the owner of its single feed.
+inline RobotId senderOf(const FlowSet& flows, std::uint32_t receivePlaced) {
+  return flows.instances[flows.placed[flows.placed[receivePlaced].feeds.front()].instance].robot;
+}
+
 /// @brief Enumerates every flow of `problem` (see the file comment). When `stop` fires,
 /// the enumeration ends early and the set is marked incomplete.
 FlowSet enumerateFlows(const Problem& problem, const FlowLimits& limits = {}, const Termination* stop = nullptr);
