@@ -44,6 +44,7 @@ add_library(sbcorla
   exact/milp.cpp
   exact/lagrangian_bound.cpp
   exact/flow_rounding.cpp
+  exact/restricted_flows.cpp
   experiment/run_spec.cpp
   experiment/study.cpp
   experiment/csv_log.cpp

@@ -12,6 +12,7 @@
 #include "flow_rounding.hpp"
 #include "lagrangian_bound.hpp"
 #include "milp.hpp"
+#include "restricted_flows.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
@@ -27,6 +28,9 @@ void ExactParams::validate() const {
   if (limits.perDemand < 1 || limits.total < 1) throw std::invalid_argument("flow limits must be >= 1");
   if (!(lagrangianShare >= 0 && lagrangianShare <= 1))
     throw std::invalid_argument(fmt::format("lagrangian share must be in [0, 1], got {}", lagrangianShare));
+  if (!(restrictedShare >= 0 && restrictedShare <= 1))
+    throw std::invalid_argument(fmt::format("restricted share must be in [0, 1], got {}", restrictedShare));
+  if (restrictedFlows < 1) throw std::invalid_argument("restricted flows must be >= 1, got 0");
 }
 
 ExactSolver::ExactSolver(ExactParams params) : params_(std::move(params)) { params_.validate(); }
@@ -164,43 +168,55 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   std::optional<double> lagrangian;  // on the stage-1 objective
   std::size_t flowsFixed = 0;
   int lagrangianIterations = 0;
+  detail::RestrictedRuns restricted;
   if (fs.complete && params_.lagrangianShare > 0 && params_.lagrangianIterations > 0 &&
       result.figures.assigned.size() == n && !termination.shouldStop(0)) {
     ++step;
-    const double objective = result.figures.cost - model->weight() * static_cast<double>(n);
+    const auto incumbentObjective = [&] { return result.figures.cost - model->weight() * static_cast<double>(n); };
     // Above kLpOutOfReach nonzeros the root LP does not finish within a minute, so CBC
-    // would add nothing: the Lagrangian bound gets nearly all the time there.
-    const double share =
-        model->milp().nonzeros() > kLpOutOfReach ? std::max(params_.lagrangianShare, 0.9) : params_.lagrangianShare;
+    // would add nothing: the Lagrangian bound gets nearly all the time there, and the
+    // restricted models the rest.
+    const bool outOfReach = model->milp().nonzeros() > kLpOutOfReach;
     Termination lagrangianStop = termination;
     if (const auto left = termination.remainingSeconds())
-      lagrangianStop.timeLimit(termination.elapsed() + share * *left);
+      lagrangianStop.timeLimit(termination.elapsed() +
+                               (outOfReach ? std::max(params_.lagrangianShare, 0.9) : params_.lagrangianShare) * *left);
     detail::LagrangianOptions options;
     options.convexityRows = model->demandRows();
     options.fixedOne.assign(model->milp().objective.size(), 0);
     for (int c : model->assignedColumns()) options.fixedOne[static_cast<std::size_t>(c)] = 1;
-    options.upperBound = objective;
+    options.upperBound = incumbentObjective();
     options.maxIterations = static_cast<int>(std::min<std::uint64_t>(params_.lagrangianIterations, 1u << 30));
     options.stop = &lagrangianStop;
     options.initial = model->fairShares();
     const detail::LagrangianResult lag = detail::lagrangianBound(model->milp(), options);
     lagrangianIterations = lag.iterations;
     if (lag.found) {
-      lagrangian = lag.bound;
       // The averaged choices, rounded, may beat the incumbent (and sharpen the fixing below).
-      bool improved = false;
       for (const auto mode : {detail::Rounding::MostTrusted, detail::Rounding::CheapestMargin})
         if (const auto cols = model->columnsOf(detail::roundFlows(problem, fs, *model, lag.primal, lag.penalty, mode))) {
           TeamSolution rounded = model->extract(cols->first);
-          if (validate(problem, rounded).valid() && offer(rounded)) {
-            starts.push_back(std::move(rounded));
-            improved = true;
-          }
+          if (validate(problem, rounded).valid() && offer(rounded)) starts.push_back(std::move(rounded));
         }
-      const double incumbent = result.figures.cost - model->weight() * static_cast<double>(n);
+      // So may the MILP over the flows of least reduced cost (restricted_flows.hpp).
+      if (params_.restrictedShare > 0 && !termination.shouldStop(0) && lag.bound < incumbentObjective() - 1e-9) {
+        ++step;
+        Termination restrictedStop = termination;
+        if (const auto left = termination.remainingSeconds())
+          restrictedStop.timeLimit(termination.elapsed() + (outOfReach ? 0.95 : params_.restrictedShare) * *left);
+        restricted = detail::solveRestricted(problem, fs, *model, lag.penalty, params_.restrictedFlows, result.solution,
+                                             restrictedStop, [&](const TeamSolution& s) { return offer(s); });
+        if (restricted.improved) starts.push_back(result.solution);
+      }
+      lagrangian = lag.bound;
+    }
+    // A smaller model is of use only to CBC, which needs time for it (see below).
+    const auto left = termination.remainingSeconds();
+    if (lag.found && (!left || *left > 2e-6 * static_cast<double>(model->milp().nonzeros()))) {
+      const bool improved = starts.size() > startFlows.size();  // a start found above
       // A flow whose penalties (its own, its nodes', sensors', links'...) lift the bound
       // above the incumbent is in no solution as good: it leaves the model.
-      const double limit = incumbent + 1e-7 * std::max(1.0, std::abs(incumbent));
+      const double limit = incumbentObjective() + 1e-7 * std::max(1.0, std::abs(incumbentObjective()));
       for (RobotId r = 0; r < n; ++r)
         for (std::size_t k = 0; k < fs.flows[r].size(); ++k) {
           std::vector<Flow> kept;
@@ -303,7 +319,9 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
                         {"cost_lower_bound", bounds.costLower ? nlohmann::json(*bounds.costLower) : nlohmann::json()},
                         {"gap", gap},
                         {"lagrangian_iterations", lagrangianIterations},
-                        {"flows_fixed", flowsFixed}};
+                        {"flows_fixed", flowsFixed},
+                        {"restricted_models", restricted.models},
+                        {"restricted_flows_per_demand", restricted.largestPerDemand}};
   if (lagrangian) result.stats.extra["lagrangian_cost_bound"] = *lagrangian + model->weight() * static_cast<double>(n);
   // The root LP's bound on the cost of serving every robot (what the relaxation gives).
   if (fs.complete && std::isfinite(costly.rootBound))

@@ -139,11 +139,11 @@ const std::array<SolverEntry, 8> kSolvers{{
     {"exact",
      "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality, anytime",
      {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials", "warm_start_random_trials",
-      "warm_start_share", "seed", "lagrangian_share", "lagrangian_iterations"},
+      "warm_start_share", "seed", "lagrangian_share", "lagrangian_iterations", "restricted_share", "restricted_flows"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials",
                              "warm_start_random_trials", "warm_start_share", "seed", "lagrangian_share",
-                             "lagrangian_iterations"});
+                             "lagrangian_iterations", "restricted_share", "restricted_flows"});
        ExactParams e;
        e.startFile = text(p, "start", e.startFile);
        e.gap = number(p, "gap", e.gap);
@@ -156,6 +156,8 @@ const std::array<SolverEntry, 8> kSolvers{{
        e.seed = count(p, "seed", e.seed);
        e.lagrangianShare = number(p, "lagrangian_share", e.lagrangianShare);
        e.lagrangianIterations = count(p, "lagrangian_iterations", e.lagrangianIterations);
+       e.restrictedShare = number(p, "restricted_share", e.restrictedShare);
+       e.restrictedFlows = count(p, "restricted_flows", e.restrictedFlows);
        return std::make_unique<ExactSolver>(e);
      }},
 }};

@@ -48,6 +48,11 @@ struct ExactParams {
   /// it bounds the cost where the LP is too slow, and removes the flows it proves useless.
   double lagrangianShare = 0.3;
   std::uint64_t lagrangianIterations = 5000;  ///< its iterations at most
+  /// After the Lagrangian bound, CBC solves restricted models (each demand's
+  /// `restrictedFlows` flows of least reduced cost, doubled while each is solved) for at
+  /// most this share of the time left (0: no), for a better incumbent.
+  double restrictedShare = 0.25;
+  std::uint64_t restrictedFlows = 4;
   void validate() const;
 };
 

@@ -1,0 +1,36 @@
+#pragma once
+// A primal heuristic: the MILP over a few flows per demand, those the Lagrangian bound
+// prices best (the least reduced cost), is small enough for CBC to solve in a fraction of
+// the time the whole model would need, and its optimum is often the whole model's.
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "flow_model.hpp"
+
+namespace sbcorla::detail {
+
+/// The flow set with `perDemand` times as many flows as there are demands: those of least
+/// reduced cost over all demands (the sum of `penalty`, by column of `model` built on
+/// `flows`, over the columns the flow forces to 1), and each demand's best. Instances and
+/// placed nodes are kept; `complete` tells whether every flow was kept.
+FlowSet restrictFlows(const FlowSet& flows, const FlowModel& model, const std::vector<double>& penalty,
+                      std::size_t perDemand);
+
+struct RestrictedRuns {
+  bool improved = false;        ///< some restricted model beat the incumbent
+  int models = 0;               ///< restricted models solved or started
+  std::size_t largestPerDemand = 0;  ///< flows per demand in the last one
+};
+
+/// Solves restricted models with `perDemand`, then twice, four times... as many flows per
+/// demand (and the incumbent's flows) with CBC, each below the incumbent's objective and
+/// within half the time left, until `stop` fires, a model is not solved to optimality
+/// within its time or a model holds every flow. Each
+/// solution found goes to `offer` (which returns whether it was better).
+RestrictedRuns solveRestricted(const Problem& problem, const FlowSet& flows, const FlowModel& model,
+                               const std::vector<double>& penalty, std::size_t perDemand, TeamSolution incumbent,
+                               const Termination& stop, const std::function<bool(const TeamSolution&)>& offer);
+
+}  // namespace sbcorla::detail
