@@ -45,6 +45,7 @@ add_library(sbcorla
   exact/lagrangian_bound.cpp
   exact/flow_rounding.cpp
   exact/restricted_flows.cpp
+  exact/cost_unit.cpp
   experiment/run_spec.cpp
   experiment/study.cpp
   experiment/csv_log.cpp

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cost_unit.hpp"
 #include "flow_model.hpp"
 #include "flow_rounding.hpp"
 #include "lagrangian_bound.hpp"
@@ -177,6 +178,27 @@ TEST(FlowRounding, AnyTrustGivesAValidSolutionAndTheOptimumsFlowsGiveTheOptimum)
   EXPECT_GT(withRobots, 20);
   std::printf("rounding the flows of %d proven optima gave them back\n", optima);
   EXPECT_GE(optima, 5);
+}
+
+// Bounds are rounded up to the unit every cost is a multiple of (cost_unit.hpp).
+TEST(CostUnit, IsTheLargestCommonDivisorOfTheCostsAndRoundsBoundsUp) {
+  // A's and C's costs are halves; B has 0.3 (ps_status_contact), D 0.4 and 1.2.
+  EXPECT_DOUBLE_EQ(detail::costUnit(generateApplication(Application::A, 5, 1).team), 0.5);
+  EXPECT_DOUBLE_EQ(detail::costUnit(generateApplication(Application::B, 5, 1).team), 0.1);
+  EXPECT_DOUBLE_EQ(detail::costUnit(generateApplication(Application::C, 5, 1).team), 0.5);
+  EXPECT_DOUBLE_EQ(detail::costUnit(generateApplication(Application::D, 5, 1).team), 0.1);
+  Team team;
+  team.addSensor({"s1", 0.3});
+  team.addSensor({"s2", 0.5});
+  EXPECT_NEAR(detail::costUnit(team), 0.1, 1e-12);
+  team.addSensor({"s3", 1.0 / 3.0});
+  EXPECT_EQ(detail::costUnit(team), 0.0);  // no unit: bounds stay as they are
+  EXPECT_EQ(detail::roundUpToUnit(40.85, 0.0), 40.85);
+  EXPECT_DOUBLE_EQ(detail::roundUpToUnit(40.85, 0.5), 41.0);
+  EXPECT_DOUBLE_EQ(detail::roundUpToUnit(41.0, 0.5), 41.0);
+  EXPECT_DOUBLE_EQ(detail::roundUpToUnit(41.0 - 1e-12, 0.5), 41.0);  // a rounding error, not a lower bound
+  EXPECT_DOUBLE_EQ(detail::roundUpToUnit(41.01, 0.5), 41.5);
+  EXPECT_DOUBLE_EQ(detail::roundUpToUnit(0.21, 0.1), 0.3);
 }
 
 TEST(Lagrangian, BadParametersAreRejected) {

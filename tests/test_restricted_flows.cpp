@@ -126,18 +126,29 @@ TEST(RestrictedFlows, OfferValidImprovementsAndTheWholeModelGivesTheOptimum) {
 }
 
 TEST(RestrictedFlows, RunInTheExactSolverAndBadParametersAreRejected) {
-  // D at 15 robots: CA's start is not optimal, so restricted models run after the bound.
-  const Problem p = generateApplication(Application::D, 15, 115);
-  const SolveResult r = ExactSolver().solve(p, Termination{}.timeLimit(60));
-  ASSERT_TRUE(validate(p, r.solution).valid());
-  EXPECT_GE(r.stats.extra.at("restricted_models").get<int>(), 1);
+  // A at 5 robots: the bound (20.69, 21 rounded) stays below CA's 22, so restricted models
+  // run after it; switched off, none does.
+  const Problem a5 = generateApplication(Application::A, 5, 105);
   ExactParams off;
   off.restrictedShare = 0;
-  const SolveResult without = ExactSolver(off).solve(p, Termination{}.timeLimit(60));
-  EXPECT_EQ(without.stats.extra.at("restricted_models").get<int>(), 0);
-  if (r.status == SolveStatus::Optimal && without.status == SolveStatus::Optimal) {
-    EXPECT_EQ(compareSolutions(r.figures, without.figures), 0);
+  for (const ExactParams& params : {ExactParams{}, off}) {
+    const SolveResult r = ExactSolver(params).solve(a5, Termination{}.timeLimit(5));
+    ASSERT_TRUE(validate(a5, r.solution).valid());
+    EXPECT_LE(r.stats.extra.at("cost_lower_bound").get<double>(), r.figures.cost);
+    if (params.restrictedShare > 0) {
+      EXPECT_GE(r.stats.extra.at("restricted_models").get<int>(), 1);
+    } else {
+      EXPECT_EQ(r.stats.extra.at("restricted_models").get<int>(), 0);
+    }
   }
+  // With or without them, D at 15 robots has the same proven optimum.
+  const Problem d15 = generateApplication(Application::D, 15, 115);
+  const SolveResult with = ExactSolver().solve(d15, Termination{}.timeLimit(60));
+  const SolveResult without = ExactSolver(off).solve(d15, Termination{}.timeLimit(60));
+  ASSERT_EQ(with.status, SolveStatus::Optimal);
+  ASSERT_EQ(without.status, SolveStatus::Optimal);
+  EXPECT_TRUE(validate(d15, with.solution).valid());
+  EXPECT_EQ(compareSolutions(with.figures, without.figures), 0);
   EXPECT_THROW(makeSolver("exact", {{"restricted_share", 1.5}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("exact", {{"restricted_share", -0.5}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("exact", {{"restricted_flows", 0}}), std::invalid_argument);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cost_unit.hpp"
 #include "flow_model.hpp"
 #include "flow_rounding.hpp"
 #include "lagrangian_bound.hpp"
@@ -100,6 +101,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     if (progress) progress({termination.elapsed(), step, true, &result.figures, {}, &result.solution});
     return true;
   };
+  const double unit = detail::costUnit(problem.team);
   std::optional<TeamSolution> start = params_.start;
   if (!params_.startFile.empty()) {
     ResolvedSolution resolved = resolveSolution(problem, readSolutionFile(params_.startFile));
@@ -165,7 +167,8 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   // ---- a Lagrangian bound, and the flows it proves useless -----------------------------
   // Only for complete flows and a complete incumbent: then the optimum serves every robot
   // too, so the bound on complete solutions (the assigned columns fixed at 1) is a bound.
-  std::optional<double> lagrangian;  // on the stage-1 objective
+  std::optional<double> lagrangian;      // on the stage-1 objective, rounded up to the cost unit
+  std::optional<double> lagrangianCost;  // the bound itself, on the cost of complete solutions
   std::size_t flowsFixed = 0;
   int lagrangianIterations = 0;
   detail::RestrictedRuns restricted;
@@ -189,9 +192,15 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
     options.maxIterations = static_cast<int>(std::min<std::uint64_t>(params_.lagrangianIterations, 1u << 30));
     options.stop = &lagrangianStop;
     options.initial = model->fairShares();
+    // Every cost is a multiple of the unit, so a bound above the incumbent's objective less
+    // a unit proves it.
+    if (unit > 0) options.stopAt = incumbentObjective() - unit + 1e-6 * unit;
     const detail::LagrangianResult lag = detail::lagrangianBound(model->milp(), options);
     lagrangianIterations = lag.iterations;
     if (lag.found) {
+      const double complete = model->weight() * static_cast<double>(n);
+      lagrangianCost = lag.bound + complete;
+      lagrangian = detail::roundUpToUnit(*lagrangianCost, unit) - complete;
       // The averaged choices, rounded, may beat the incumbent (and sharpen the fixing below).
       for (const auto mode : {detail::Rounding::MostTrusted, detail::Rounding::CheapestMargin})
         if (const auto cols = model->columnsOf(detail::roundFlows(problem, fs, *model, lag.primal, lag.penalty, mode))) {
@@ -199,7 +208,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
           if (validate(problem, rounded).valid() && offer(rounded)) starts.push_back(std::move(rounded));
         }
       // So may the MILP over the flows of least reduced cost (restricted_flows.hpp).
-      if (params_.restrictedShare > 0 && !termination.shouldStop(0) && lag.bound < incumbentObjective() - 1e-9) {
+      if (params_.restrictedShare > 0 && !termination.shouldStop(0) && *lagrangian < incumbentObjective() - 1e-9) {
         ++step;
         Termination restrictedStop = termination;
         if (const auto left = termination.remainingSeconds())
@@ -208,7 +217,6 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
                                              restrictedStop, [&](const TeamSolution& s) { return offer(s); });
         if (restricted.improved) starts.push_back(result.solution);
       }
-      lagrangian = lag.bound;
     }
     // A smaller model is of use only to CBC, which needs time for it (see below).
     const auto left = termination.remainingSeconds();
@@ -291,6 +299,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   }
   if (assigned == n && bounds.assignedUpper == n)  // every robot served: the structural bound holds too
     bounds.costLower = std::max(bounds.costLower.value_or(0.0), completeCostLowerBound(problem));
+  if (bounds.costLower) bounds.costLower = detail::roundUpToUnit(*bounds.costLower, unit);
   double gap = 1;
   if (bounds.costLower && bounds.assignedUpper == assigned)
     gap = result.figures.cost > 0 ? std::max(0.0, (result.figures.cost - *bounds.costLower) / result.figures.cost) : 0.0;
@@ -322,7 +331,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
                         {"flows_fixed", flowsFixed},
                         {"restricted_models", restricted.models},
                         {"restricted_flows_per_demand", restricted.largestPerDemand}};
-  if (lagrangian) result.stats.extra["lagrangian_cost_bound"] = *lagrangian + model->weight() * static_cast<double>(n);
+  if (lagrangianCost) result.stats.extra["lagrangian_cost_bound"] = *lagrangianCost;
   // The root LP's bound on the cost of serving every robot (what the relaxation gives).
   if (fs.complete && std::isfinite(costly.rootBound))
     result.stats.extra["root_lp_cost_bound"] = costly.rootBound + model->weight() * static_cast<double>(n);

@@ -6,6 +6,7 @@
 // reduced costs at it: a column whose reduced cost alone lifts the bound above the known
 // objective is in no better solution (reduced-cost fixing).
 
+#include <limits>
 #include <vector>
 
 #include "milp.hpp"
@@ -21,6 +22,8 @@ struct LagrangianOptions {
   /// The objective of a known solution (with the fixed columns at 1): the steps' target.
   double upperBound = 0;
   int maxIterations = 5000;
+  /// The iterations stop once the bound reaches it (e.g. when that proves the known solution).
+  double stopAt = std::numeric_limits<double>::infinity();
   /// Starting multipliers by row (empty: 0); negative ones and those of kept rows are ignored.
   std::vector<double> initial;
   const Termination* stop = nullptr;
