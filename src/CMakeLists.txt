@@ -46,6 +46,7 @@ add_library(sbcorla
   exact/flow_rounding.cpp
   exact/restricted_flows.cpp
   exact/cost_unit.cpp
+  exact/charged_bound.cpp
   experiment/run_spec.cpp
   experiment/study.cpp
   experiment/csv_log.cpp

@@ -41,6 +41,8 @@ sbcorla_test(test_lagrangian test_lagrangian.cpp)
 target_include_directories(test_lagrangian PRIVATE ${PROJECT_SOURCE_DIR}/src/exact)
 sbcorla_test(test_restricted_flows test_restricted_flows.cpp)
 target_include_directories(test_restricted_flows PRIVATE ${PROJECT_SOURCE_DIR}/src/exact)
+sbcorla_test(test_charged_bound test_charged_bound.cpp)
+target_include_directories(test_charged_bound PRIVATE ${PROJECT_SOURCE_DIR}/src/exact)
 sbcorla_test(test_eca_v2 test_eca_v2.cpp)
 sbcorla_test(test_experiment test_experiment.cpp)
 

@@ -97,7 +97,6 @@ TEST(RestrictedFlows, OfferValidImprovementsAndTheWholeModelGivesTheOptimum) {
     std::vector<double> penalty(model.milp().objective.size());
     for (double& v : penalty) v = rng.uniform();
     std::optional<SolutionFigures> last;
-    int offers = 0;
     const auto offer = [&](const TeamSolution& s) {
       const ValidationReport report = validate(p, s);
       EXPECT_TRUE(report.valid()) << "seed " << seed;
@@ -106,14 +105,20 @@ TEST(RestrictedFlows, OfferValidImprovementsAndTheWholeModelGivesTheOptimum) {
       }
       EXPECT_GE(compareSolutions(report.figures, brute.figures), 0) << "seed " << seed << ": better than the optimum";
       last = report.figures;
-      ++offers;
       return true;
     };
+    // The smallest first (they may stop before the whole, at a model CBC does not solve
+    // within its time), then the whole at once, which must reach the optimum.
     const detail::RestrictedRuns runs =
-        detail::solveRestricted(p, fs, model, penalty, 1, TeamSolution{}, Termination{}, offer);
+        detail::solveRestricted(p, fs, model, penalty, 1, TeamSolution{}, Termination{}, offer, 1.0);
     EXPECT_GE(runs.models, 1);
+    last.reset();
+    const detail::RestrictedRuns whole =
+        detail::solveRestricted(p, fs, model, penalty, flows, TeamSolution{}, Termination{}, offer);
+    EXPECT_EQ(whole.models, 1);
+    EXPECT_TRUE(whole.wholeSolved) << "seed " << seed;
     if (brute.figures.assigned.empty()) {
-      EXPECT_EQ(offers, 0) << "seed " << seed;
+      EXPECT_FALSE(last) << "seed " << seed;
       continue;
     }
     ASSERT_TRUE(last) << "seed " << seed << ": nothing found, though the optimum serves robots";

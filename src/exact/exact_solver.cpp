@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "charged_bound.hpp"
 #include "cost_unit.hpp"
 #include "flow_model.hpp"
 #include "flow_rounding.hpp"
@@ -152,6 +153,11 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
       for (auto& perType : perRobot) perType.clear();
     fs.complete = false;
   }
+  // Without every flow the model bounds nothing: the charged bound (charged_bound.hpp)
+  // bounds complete solutions instead (B at 10 robots: 70 where the structural bound is 15).
+  std::optional<double> charged;
+  if (!fs.complete && !termination.shouldStop(0))
+    if (const double b = detail::chargedCostLowerBound(problem, &termination).cost; std::isfinite(b)) charged = b;
   std::vector<TeamSolution> starts;
   if (start) starts.push_back(*start);
   if (incumbent_)
@@ -297,8 +303,10 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
         proven && params_.gap == 0 ? incumbentObjective : std::min(costly.bound, incumbentObjective);
     bounds = fromObjectiveBound(objectiveBound, model->weight(), assigned, n);
   }
-  if (assigned == n && bounds.assignedUpper == n)  // every robot served: the structural bound holds too
+  if (assigned == n && bounds.assignedUpper == n) {  // every robot served: the structural bound holds too
     bounds.costLower = std::max(bounds.costLower.value_or(0.0), completeCostLowerBound(problem));
+    if (charged) bounds.costLower = std::max(*bounds.costLower, *charged);
+  }
   if (bounds.costLower) bounds.costLower = detail::roundUpToUnit(*bounds.costLower, unit);
   double gap = 1;
   if (bounds.costLower && bounds.assignedUpper == assigned)
@@ -332,6 +340,7 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
                         {"restricted_models", restricted.models},
                         {"restricted_flows_per_demand", restricted.largestPerDemand}};
   if (lagrangianCost) result.stats.extra["lagrangian_cost_bound"] = *lagrangianCost;
+  if (charged) result.stats.extra["charged_cost_bound"] = *charged;
   // The root LP's bound on the cost of serving every robot (what the relaxation gives).
   if (fs.complete && std::isfinite(costly.rootBound))
     result.stats.extra["root_lp_cost_bound"] = costly.rootBound + model->weight() * static_cast<double>(n);

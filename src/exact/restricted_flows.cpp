@@ -61,23 +61,39 @@ FlowSet restrictFlows(const FlowSet& flows, const FlowModel& model, const std::v
 
 RestrictedRuns solveRestricted(const Problem& problem, const FlowSet& flows, const FlowModel& model,
                                const std::vector<double>& penalty, std::size_t perDemand, TeamSolution incumbent,
-                               const Termination& stop, const std::function<bool(const TeamSolution&)>& offer) {
+                               const Termination& stop, const std::function<bool(const TeamSolution&)>& offer,
+                               double mostFlows) {
   RestrictedRuns runs;
+  std::size_t total = 0, demands = 0;
+  for (const auto& perRobot : flows.flows)
+    for (const auto& perType : perRobot) {
+      total += perType.size();
+      demands += perType.empty() ? 0 : 1;
+    }
+  double previous = 0;  // seconds the previous model took
   for (std::size_t k = perDemand; !stop.shouldStop(0); k *= 2) {
+    // Beyond a tenth of the flows a restricted model is nearly as hard as the whole one,
+    // which CBC solves next (B at 3 robots: 4.3 s without restricted models, 26 s with
+    // models up to 1,024 flows per demand of its 1,184).
+    if (runs.models > 0 && static_cast<double>(k * demands) > mostFlows * static_cast<double>(total)) break;
     FlowSet sub = restrictFlows(flows, model, penalty, k);
     const bool whole = sub.complete;
     const auto chosen = addSolutionFlows(sub, problem, incumbent);
     const FlowModel restricted(problem, sub);
     // Half the time left to each model (a larger one follows), all of it to one that holds
-    // every flow.
+    // every flow, but no more than 2 s and four times what the previous one took: a model
+    // CBC cannot solve soon is as hard as the whole.
     MilpOptions options;
-    options.seconds = stop.remainingSeconds().value_or(1e7) * (whole ? 1.0 : 0.5);
+    const double left = stop.remainingSeconds().value_or(1e7);
+    options.seconds = whole ? left : std::min(0.5 * left, 2.0 + 4 * previous);
+    const double began = stop.elapsed();
     options.stop = &stop;
     if (const auto cols = restricted.columnsOf(chosen))
       options.cutoff = cols->second - 1e-7 * std::max(1.0, std::abs(cols->second));
     ++runs.models;
     runs.largestPerDemand = k;
     const MilpResult solved = solveMilp(restricted.milp(), options);
+    previous = stop.elapsed() - began;
     if (solved.found()) {
       TeamSolution found = restricted.extract(solved.values);
       if (validate(problem, found).valid() && offer(found)) {
@@ -85,6 +101,7 @@ RestrictedRuns solveRestricted(const Problem& problem, const FlowSet& flows, con
         incumbent = std::move(found);
       }
     }
+    runs.wholeSolved = whole && solved.proven;
     if (whole || !solved.proven) break;  // a larger model would not be solved either
   }
   return runs;

@@ -22,15 +22,18 @@ struct RestrictedRuns {
   bool improved = false;        ///< some restricted model beat the incumbent
   int models = 0;               ///< restricted models solved or started
   std::size_t largestPerDemand = 0;  ///< flows per demand in the last one
+  bool wholeSolved = false;     ///< the last held every flow and was solved to optimality
 };
 
 /// Solves restricted models with `perDemand`, then twice, four times... as many flows per
 /// demand (and the incumbent's flows) with CBC, each below the incumbent's objective and
-/// within half the time left, until `stop` fires, a model is not solved to optimality
-/// within its time or a model holds every flow. Each
-/// solution found goes to `offer` (which returns whether it was better).
+/// within half the time left (at most 2 s and four times the previous model's time), until
+/// `stop` fires, a model is not solved to optimality within its time, a model holds every
+/// flow, or the next would hold more than `mostFlows` of them. Each solution found goes to
+/// `offer` (which returns whether it was better).
 RestrictedRuns solveRestricted(const Problem& problem, const FlowSet& flows, const FlowModel& model,
                                const std::vector<double>& penalty, std::size_t perDemand, TeamSolution incumbent,
-                               const Termination& stop, const std::function<bool(const TeamSolution&)>& offer);
+                               const Termination& stop, const std::function<bool(const TeamSolution&)>& offer,
+                               double mostFlows = 0.1);
 
 }  // namespace sbcorla::detail

@@ -1,0 +1,211 @@
+#include "charged_bound.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <tuple>
+
+#include "milp.hpp"
+#include "sbcorla/model/team_solution.hpp"
+
+namespace sbcorla::detail {
+
+namespace {
+
+constexpr double kInf = 1e30;
+constexpr RobotId kAny = kNoId - 1;  // a goal's `other` input: about any robot but its own
+
+/// Every instance that can be upstream of some goal, with what each needs: one list of
+/// possible producers per input (a receive's single input: the sends it may be linked to),
+/// following the derivation rules of the flow enumeration (flow_enumeration.cpp).
+class Candidates {
+ public:
+  explicit Candidates(const Problem& p) : team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())) {
+    goals_.resize(n_);
+    for (RobotId r = 0; r < n_; ++r)
+      for (TypeId t : p.task.required) goals_[r].push_back(producers(r, t, team_.isOther(t) ? kAny : r));
+    while (!pending_.empty()) {
+      const std::size_t v = pending_.back();
+      pending_.pop_back();
+      const SchemaInstance inst = instances_[v];
+      std::vector<std::vector<std::size_t>> needs;
+      if (inst.role == Role::Receive) {
+        needs.push_back(senders(inst));
+      } else {
+        for (TypeId in : team_.inputsOf(inst.schema, inst.role))
+          needs.push_back(producers(inst.robot, in, team_.isOther(in) ? inst.about : inst.robot));
+      }
+      needs_[v] = std::move(needs);
+    }
+  }
+
+  [[nodiscard]] std::size_t size() const { return instances_.size(); }
+  [[nodiscard]] const SchemaInstance& instance(std::size_t v) const { return instances_[v]; }
+  [[nodiscard]] const std::vector<std::vector<std::size_t>>& needs(std::size_t v) const { return needs_[v]; }
+  [[nodiscard]] const std::vector<std::vector<std::size_t>>& goals(RobotId r) const { return goals_[r]; }
+
+ private:
+  std::size_t id(const SchemaInstance& i) {
+    const auto [it, added] = ids_.try_emplace(std::make_tuple(i.robot, i.schema, i.role, i.about), instances_.size());
+    if (added) {
+      instances_.push_back(i);
+      needs_.emplace_back();
+      pending_.push_back(it->second);
+    }
+    return it->second;
+  }
+
+  /// Instances on h producing type t about q (kAny: about any robot but h).
+  std::vector<std::size_t> producers(RobotId h, TypeId t, RobotId q) {
+    const auto key = std::make_tuple(h, t, q);
+    if (const auto it = producers_.find(key); it != producers_.end()) return it->second;
+    std::vector<std::size_t> out;
+    for (SchemaId s : team_.schemasOf(h)) {
+      const Schema& schema = team_.schema(s);
+      if (schema.isCommunication()) {
+        if (schema.receive != t) continue;
+        if (!team_.isOther(schema.receive)) {
+          if (q == h) out.push_back(id({h, s, Role::Receive, kNoId}));
+        } else {
+          for (RobotId about = 0; about < n_; ++about)
+            if (about != h && (q == kAny || q == about)) out.push_back(id({h, s, Role::Receive, about}));
+        }
+        continue;
+      }
+      if (schema.output != t) continue;
+      if (!team_.isRelational(s, Role::None)) {
+        if (q == h) out.push_back(id({h, s, Role::None, kNoId}));
+      } else if (team_.isOther(t)) {
+        for (RobotId about = 0; about < n_; ++about)
+          if (about != h && (q == kAny || q == about)) out.push_back(id({h, s, Role::None, about}));
+      } else if (q == h) {
+        for (RobotId about = 0; about < n_; ++about)
+          if (about != h) out.push_back(id({h, s, Role::None, about}));
+      }
+    }
+    producers_.emplace(key, out);
+    return out;
+  }
+
+  /// The send instances a receive may be linked to (spec section 3's link rule).
+  std::vector<std::size_t> senders(const SchemaInstance& r) {
+    const bool sendOther = team_.isOther(team_.schema(r.schema).send);
+    std::vector<std::size_t> out;
+    for (RobotId j = 0; j < n_; ++j) {
+      if (j == r.robot || !team_.hasSchema(j, r.schema)) continue;
+      RobotId sendAbout = kNoId;
+      if (r.about == kNoId) {
+        if (!sendOther) continue;
+        sendAbout = r.robot;
+      } else if (!sendOther) {
+        if (j != r.about) continue;
+      } else {
+        if (j == r.about) continue;
+        sendAbout = r.about;
+      }
+      out.push_back(id({j, r.schema, Role::Send, team_.isRelational(r.schema, Role::Send) ? sendAbout : kNoId}));
+    }
+    return out;
+  }
+
+  const Team& team_;
+  RobotId n_;
+  std::vector<SchemaInstance> instances_;
+  std::vector<std::vector<std::vector<std::size_t>>> needs_;
+  std::vector<std::vector<std::vector<std::size_t>>> goals_;
+  std::vector<std::size_t> pending_;
+  std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::size_t> ids_;
+  std::map<std::tuple<RobotId, TypeId, RobotId>, std::vector<std::size_t>> producers_;
+};
+
+RobotId chargedTo(const SchemaInstance& i) { return i.role != Role::Receive && i.about != kNoId ? i.about : i.robot; }
+
+/// Robot j's cheapest derivation, counting what is charged to it (see the header).
+double robotBound(const Problem& p, const Candidates& c, RobotId j, const Termination* stop) {
+  const Team& team = p.team;
+  const auto charged = [&](std::size_t v) {
+    const SchemaInstance& i = c.instance(v);
+    double cost = chargedTo(i) == j ? team.schema(i.schema).cost : 0.0;
+    if (i.robot == j)
+      for (SensorId s : team.schema(i.schema).sensors) cost += team.sensor(s).cost;
+    return cost;
+  };
+  // Instances j can have for nothing, with everything they need: they satisfy a need alone.
+  std::vector<char> freeOk(c.size(), 0);
+  const auto satisfied = [&](const std::vector<std::size_t>& producers) {
+    return std::any_of(producers.begin(), producers.end(), [&](std::size_t u) { return freeOk[u] != 0; });
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t v = 0; v < c.size(); ++v) {
+      if (freeOk[v] || charged(v) > 0) continue;
+      const auto& needs = c.needs(v);
+      if (std::all_of(needs.begin(), needs.end(), satisfied)) freeOk[v] = changed = true;
+    }
+  }
+  // The model: the instances reachable from j's goals through needs not met for nothing.
+  Milp m;
+  std::map<std::size_t, int> column;
+  std::map<SensorId, int> sensorColumn;
+  std::vector<std::size_t> queue;
+  const auto columnOf = [&](std::size_t v) {
+    const auto [it, added] = column.try_emplace(v, 0);
+    if (added) {
+      const SchemaInstance& i = c.instance(v);
+      it->second = m.column(chargedTo(i) == j ? team.schema(i.schema).cost : 0.0);
+      if (i.robot == j)
+        for (SensorId s : team.schema(i.schema).sensors) {
+          if (team.sensor(s).cost <= 0) continue;
+          const auto [z, fresh] = sensorColumn.try_emplace(s, 0);
+          if (fresh) z->second = m.column(team.sensor(s).cost);
+          m.row({{it->second, 1}, {z->second, -1}}, -kInf, 0);
+        }
+      queue.push_back(v);
+    }
+    return it->second;
+  };
+  for (const auto& goal : c.goals(j)) {
+    if (goal.empty()) return std::numeric_limits<double>::infinity();
+    if (satisfied(goal)) continue;
+    std::vector<std::pair<int, double>> terms;
+    for (std::size_t u : goal) terms.emplace_back(columnOf(u), 1);
+    m.row(std::move(terms), 1, kInf);
+  }
+  while (!queue.empty()) {
+    const std::size_t v = queue.back();
+    queue.pop_back();
+    const int x = column.at(v);
+    for (const auto& producers : c.needs(v)) {
+      if (satisfied(producers)) continue;
+      std::vector<std::pair<int, double>> terms{{x, -1}};
+      for (std::size_t u : producers) terms.emplace_back(columnOf(u), 1);
+      m.row(std::move(terms), 0, kInf);
+    }
+  }
+  if (m.objective.empty()) return 0;
+  MilpOptions options;
+  options.stop = stop;
+  if (stop && stop->remainingSeconds()) options.seconds = *stop->remainingSeconds();
+  const MilpResult r = solveMilp(m, options);
+  if (r.proven) return r.found() ? r.objective : std::numeric_limits<double>::infinity();
+  return std::max(0.0, r.bound);
+}
+
+}  // namespace
+
+ChargedBound chargedCostLowerBound(const Problem& problem, const Termination* stop) {
+  const Candidates candidates(problem);
+  ChargedBound b;
+  for (RobotId j = 0; j < problem.team.robotCount(); ++j) {
+    if (stop && stop->shouldStop(0)) {
+      b.complete = false;
+      b.perRobot.push_back(0);
+      continue;
+    }
+    b.perRobot.push_back(robotBound(problem, candidates, j, stop));
+    b.cost += b.perRobot.back();
+  }
+  return b;
+}
+
+}  // namespace sbcorla::detail
