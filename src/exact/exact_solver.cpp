@@ -153,10 +153,12 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
       for (auto& perType : perRobot) perType.clear();
     fs.complete = false;
   }
-  // Without every flow the model bounds nothing: the charged bound (charged_bound.hpp)
-  // bounds complete solutions instead (B at 10 robots: 70 where the structural bound is 15).
+  // The charged bound (charged_bound.hpp) on complete solutions: where the flows are not
+  // all enumerated the model bounds nothing (B at 10 robots: 70 where the structural bound
+  // is 15), and where they are it is there before the model's (B at 5 robots: 35, where
+  // the Lagrangian bound had 12 after 10 s). It takes 0.01-0.3 s (A at 25 robots: 1.3 s).
   std::optional<double> charged;
-  if (!fs.complete && !termination.shouldStop(0))
+  if (!termination.shouldStop(0))
     if (const double b = detail::chargedCostLowerBound(problem, &termination).cost; std::isfinite(b)) charged = b;
   std::vector<TeamSolution> starts;
   if (start) starts.push_back(*start);
