@@ -19,6 +19,7 @@ add_library(sbcorla
   search/potential_solution.cpp
   search/team_assembler.cpp
   search/asymtre.cpp
+  search/sensor_search.cpp
   search/registry.cpp
   search/hybrid.cpp
   evolve/el_params.cpp

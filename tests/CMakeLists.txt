@@ -44,6 +44,7 @@ target_include_directories(test_restricted_flows PRIVATE ${PROJECT_SOURCE_DIR}/s
 sbcorla_test(test_charged_bound test_charged_bound.cpp)
 target_include_directories(test_charged_bound PRIVATE ${PROJECT_SOURCE_DIR}/src/exact)
 sbcorla_test(test_eca_v2 test_eca_v2.cpp)
+sbcorla_test(test_sensor_search test_sensor_search.cpp)
 sbcorla_test(test_experiment test_experiment.cpp)
 
 # The experiment plots (Debian's python3 with python3-matplotlib; skipped without matplotlib).

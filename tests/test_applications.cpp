@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 
 #include "sbcorla/apps/application.hpp"
+#include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -172,11 +175,12 @@ struct TransportBuilder : Builder {
     edge(node(r, "ps2"), ms, "f4");
     goal(ms, r, "f5");
   }
-  // Helper h watches r, computes r's global position and sends it: r's own f1.
-  std::uint32_t computedFor(RobotId h, RobotId r) {
+  // Helper h watches r, computes r's global position and sends it: r's own f1. The
+  // helper's own f1 comes from `helperF1` when given, else from its gps or laser.
+  std::uint32_t computedFor(RobotId h, RobotId r, std::optional<std::uint32_t> helperF1 = std::nullopt) {
     const auto w = node(h, has(p.team, h, "camera") ? "ps5_camera" : "ps5_laser", Role::None, r);
     const auto g = node(h, "ps3", Role::None, r);
-    edge(ownF1(h), g, "f1");
+    edge(helperF1 ? *helperF1 : ownF1(h), g, "f1");
     edge(w, g, "f3");
     return link("cs_other", h, r, g, "f2", r, kNoId);
   }
@@ -250,6 +254,61 @@ TEST(ApplicationA, EveryTeamHasACompleteSolutionAndAFairShareNeedsHelp) {
   }
   EXPECT_GE(needy, total * 15 / 100);
   EXPECT_LE(needy, total * 30 / 100);
+}
+
+// The best solutions known for the benchmark's teams (seed 100 + size), built by hand
+// (docs/exact.md, "Application A by hand"): robots with gps localise themselves; the
+// others are served by hubs, robots with a camera and no gps that derive their own f1 from
+// a gps partner's (ps4) and then compute it for up to three others (ps3). Each robot costs
+// 4 (ms_goto and ps2 1, gps 3, or a hub's help 3); a hub adds its camera (2) less what
+// ps4 saves against help (0.5); a partner's send (0.5) serves up to three hubs. So a team
+// with n robots, h hubs and q partners costs 4n + 1.5h + 0.5q.
+TEST(ApplicationA, HubSolutionsOfTheBenchmarkTeams) {
+  struct Case {
+    int robots;
+    double cost;  // 4n + 1.5h + 0.5q, worked out by hand
+  };
+  for (const Case c : {Case{5, 22}, Case{10, 42}, Case{15, 63.5}, Case{20, 85}, Case{25, 105}}) {
+    const Problem p = generateApplication(Application::A, c.robots, 100 + static_cast<std::uint64_t>(c.robots));
+    const Team& t = p.team;
+    const std::size_t maxHelp = t.limits().maxHelp;
+    std::vector<RobotId> gps, needy;
+    for (RobotId r = 0; r < t.robotCount(); ++r) (has(t, r, "gps") ? gps : needy).push_back(r);
+    // As few hubs as can serve every needy robot (each serves itself and maxHelp others).
+    const std::size_t hubCount = (needy.size() + maxHelp) / (maxHelp + 1);
+    std::stable_partition(needy.begin(), needy.end(), [&](RobotId r) { return has(t, r, "camera"); });
+    ASSERT_FALSE(gps.empty());
+    ASSERT_GE(std::count_if(needy.begin(), needy.end(), [&](RobotId r) { return has(t, r, "camera"); }),
+              static_cast<std::ptrdiff_t>(hubCount));
+    TransportBuilder b(p);
+    for (RobotId r : gps) b.drive(r, b.ownF1(r));
+    std::vector<std::uint32_t> hubF1;
+    for (std::size_t h = 0; h < hubCount; ++h) {
+      hubF1.push_back(b.derivedFrom(gps[h / maxHelp], needy[h]));  // a partner serves maxHelp hubs
+      b.drive(needy[h], hubF1.back());
+    }
+    for (std::size_t i = hubCount; i < needy.size(); ++i) {
+      const std::size_t h = (i - hubCount) / maxHelp;
+      b.drive(needy[i], b.computedFor(needy[h], needy[i], hubF1[h]));
+    }
+    const auto rep = b.check();
+    ASSERT_TRUE(rep.valid()) << t.name() << "\n" << violations(rep);
+    EXPECT_TRUE(rep.figures.complete) << t.name();
+    const double partners = std::ceil(static_cast<double>(hubCount) / static_cast<double>(maxHelp));
+    EXPECT_DOUBLE_EQ(rep.figures.cost, 4.0 * c.robots + 1.5 * static_cast<double>(hubCount) + 0.5 * partners);
+    EXPECT_DOUBLE_EQ(rep.figures.cost, c.cost) << t.name();
+    if (c.robots != 15) continue;
+    // No bound the exact solver proves may exceed a known solution's cost (here its own
+    // incumbent is worse: 66 after 60 s).
+    const SolveResult r = ExactSolver().solve(p, Termination{}.timeLimit(8));
+    ASSERT_TRUE(validate(p, r.solution).valid());
+    ASSERT_EQ(r.figures.assigned.size(), t.robotCount());
+    EXPECT_LE(r.stats.extra.at("cost_lower_bound").get<double>(), c.cost);
+    EXPECT_LE(r.stats.extra.at("charged_cost_bound").get<double>(), c.cost);
+    if (r.stats.extra.contains("lagrangian_cost_bound")) {
+      EXPECT_LE(r.stats.extra.at("lagrangian_cost_bound").get<double>(), c.cost);
+    }
+  }
 }
 
 // ---------------------------------------------------------------- B: box pushing

@@ -117,7 +117,7 @@ TEST(Study, BadFilesNameTheLineAndTheKey) {
   EXPECT_THAT(errorOf(head + "    robots: [3]\n    algorithms: [ca]\n    robotz: 4\n"),
               HasSubstr("bad.yaml:7:5: block: unknown key 'robotz'"));
   EXPECT_THAT(errorOf(head + "    robots: [3]\n    algorithms: [ca, cx]\n"),
-              HasSubstr("bad.yaml:6:22: unknown algorithm 'cx' (available: ca, ra, el, eca, era,"));
+              HasSubstr("bad.yaml:6:22: unknown algorithm 'cx' (available: ca, ra, sensors, el, eca, era,"));
   EXPECT_THAT(errorOf("quick:\n  - kind: solve\n    apps: [A, E]\n    robots: [3]\n    seeds: [1]\n    algorithms: [ca]\n"),
               HasSubstr("bad.yaml:3:15: apps: 'E' is not an application"));
   EXPECT_THAT(errorOf(head + "    robots: [3, -4]\n    algorithms: [ca]\n"),

@@ -81,7 +81,8 @@ int runSolve(const SolveOptionsCli& o) {
   for (const auto& [flag, given, key] : {std::tuple{"--gap", o.gap.has_value(), "gap"},
                                          std::tuple{"--start", o.start.has_value(), "start"}})
     if (given && !accepts(key)) {
-      fmt::print(stderr, "error: {} applies to --algo exact and hybrid only (got --algo {})\n", flag, o.algo);
+      fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag,
+                 std::string_view(key) == "gap" ? "exact and hybrid" : "exact, hybrid and sensors", o.algo);
       return kBadInput;
     }
   if (o.gap) params["gap"] = *o.gap;
@@ -200,7 +201,11 @@ int runSolve(const SolveOptionsCli& o) {
                lower.is_number() ? fmt::format("{:.10g}", lower.get<double>()) : std::string("unknown"),
                100 * x.value("gap", 1.0), x.value("flows", 0), x.value("enumeration_complete", false) ? "complete" : "incomplete",
                x.value("enumeration_s", 0.0), x.value("columns", 0), x.value("rows", 0));
-  } else if (o.algo == "el")
+  } else if (o.algo == "sensors")
+    fmt::print("first solution {}, best at {:.3f} s, {} sensor sets and {} kicks in {:.3f} s ({})\n", first,
+               result.stats.bestSolutionSeconds, result.stats.iterations, result.stats.extra.value("kicks", 0),
+               result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>());
+  else if (o.algo == "el")
     fmt::print("first solution {}, {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}\n", first,
                result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
                result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0));
@@ -236,14 +241,15 @@ Command addSolveCommand(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--trials", o->trials,
                   "Orderings to evaluate (CA: default all n!; RA, ERA: default 10000; ECA: default all robot-type "
-                  "orderings)");
-  app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA; default 1)");
+                  "orderings; sensors: CA's orderings per sensor set, default 50)");
+  app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA, sensors; default 1)");
   app->add_option("--repo", o->repo,
                   "SCS repository the chunk searches read (ECA, ERA: default scs.db; hybrid: ECA joins when given)");
   app->add_option("--gap", o->gap, "Exact (and hybrid): stop within this relative cost gap of the bound (default 0)")
       ->check(CLI::Range(0.0, 0.999999));
   app->add_option("--start", o->start,
-                  "Exact (and hybrid): a solution file (e.g. from another solver) to start from; it must be valid")
+                  "Exact, hybrid and sensors: a solution file (e.g. from another solver) to start from; it must be "
+                  "valid")
       ->check(CLI::ExistingFile);
   app->add_option("--set", o->settings,
                   "KEY=VALUE: a parameter of the chosen --algo by its registry name (repeatable), e.g. "

@@ -41,7 +41,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
       if (params_.repository.empty() || !std::filesystem::exists(params_.repository)) continue;
       p["repo"] = params_.repository;
     }
-    if (name == "ra" || name == "era") p["seed"] = params_.seed;
+    if (name == "ra" || name == "era" || name == "sensors") p["seed"] = params_.seed;
     if (name == "el") {
       p["seed"] = params_.seed;
       p["threads"] = 1;  // the portfolio's threads are the parallelism
@@ -51,6 +51,9 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
       if (params_.gap > 0) p["gap"] = params_.gap;
       p["seed"] = params_.seed;
       if (!params_.startFile.empty()) p["start"] = params_.startFile;
+      // The sensors member does that search for everyone (its best reaches the exact one).
+      if (std::find(params_.members.begin(), params_.members.end(), "sensors") != params_.members.end())
+        p["sensor_search_trials"] = 0;
     }
     members.push_back({name, makeSolver(name, p), {}, nullptr});
   }

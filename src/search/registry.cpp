@@ -11,6 +11,7 @@
 #include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/hybrid.hpp"
+#include "sbcorla/search/sensor_search.hpp"
 
 namespace sbcorla {
 
@@ -67,7 +68,7 @@ EcaParams ecaParams(const nlohmann::json& p, std::string_view algo) {
   return e;
 }
 
-const std::array<SolverEntry, 8> kSolvers{{
+const std::array<SolverEntry, 9> kSolvers{{
     {"ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", {"trials", "max_local_nodes"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "ca", {"trials", "max_local_nodes"});
@@ -85,6 +86,21 @@ const std::array<SolverEntry, 8> kSolvers{{
        r.seed = count(p, "seed", r.seed);
        r.potential.maxLocalNodes = intParam(p, "max_local_nodes", r.potential.maxLocalNodes);
        return std::make_unique<RaSolver>(r);
+     }},
+    {"sensors",
+     "Sensor-set local search: drops, swaps or adds one sensor at a time; CA and RA serve the team with only those "
+     "sensors; seeded",
+     {"trials", "random_trials", "seed", "patience", "start", "max_local_nodes"},
+     [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
+       onlyKeys(p, "sensors", {"trials", "random_trials", "seed", "patience", "start", "max_local_nodes"});
+       SensorSearchParams s;
+       s.caTrials = count(p, "trials", s.caTrials);
+       s.raTrials = count(p, "random_trials", s.raTrials);
+       s.seed = count(p, "seed", s.seed);
+       s.patience = count(p, "patience", s.patience);
+       s.startFile = text(p, "start", s.startFile);
+       s.potential.maxLocalNodes = intParam(p, "max_local_nodes", s.potential.maxLocalNodes);
+       return std::make_unique<SensorSearchSolver>(s);
      }},
     {"el", "Evolutionary learning (Algorithm 3): genetic algorithm over schema connections, seeded; may be partial",
      elParamNames(),
@@ -139,11 +155,13 @@ const std::array<SolverEntry, 8> kSolvers{{
     {"exact",
      "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC); proves optimality, anytime",
      {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials", "warm_start_random_trials",
-      "warm_start_share", "seed", "lagrangian_share", "lagrangian_iterations", "restricted_share", "restricted_flows"},
+      "warm_start_share", "seed", "lagrangian_share", "lagrangian_iterations", "restricted_share", "restricted_flows",
+      "sensor_search_trials", "sensor_search_share"},
      [](const nlohmann::json& p) -> std::unique_ptr<Solver> {
        onlyKeys(p, "exact", {"gap", "max_flows", "max_placed", "enumeration_share", "start", "warm_start_trials",
                              "warm_start_random_trials", "warm_start_share", "seed", "lagrangian_share",
-                             "lagrangian_iterations", "restricted_share", "restricted_flows"});
+                             "lagrangian_iterations", "restricted_share", "restricted_flows", "sensor_search_trials",
+                             "sensor_search_share"});
        ExactParams e;
        e.startFile = text(p, "start", e.startFile);
        e.gap = number(p, "gap", e.gap);
@@ -158,6 +176,8 @@ const std::array<SolverEntry, 8> kSolvers{{
        e.lagrangianIterations = count(p, "lagrangian_iterations", e.lagrangianIterations);
        e.restrictedShare = number(p, "restricted_share", e.restrictedShare);
        e.restrictedFlows = count(p, "restricted_flows", e.restrictedFlows);
+       e.sensorSearchTrials = count(p, "sensor_search_trials", e.sensorSearchTrials);
+       e.sensorSearchShare = number(p, "sensor_search_share", e.sensorSearchShare);
        return std::make_unique<ExactSolver>(e);
      }},
 }};

@@ -42,7 +42,12 @@ struct ExactParams {
   /// When CA's orderings serve fewer than every robot (application D, where CA serves the
   /// needy robots last), RA with this many random orderings (seeded) tries too (0: no).
   std::uint64_t warmStartRandomTrials = 1000;
-  std::uint64_t seed = 1;              ///< RA's seed for that warm start
+  std::uint64_t seed = 1;              ///< RA's seed for that warm start (and the sensor search's)
+  /// Then the sensor-set local search (search/sensor_search.hpp) improves the start, with
+  /// this many CA orderings and as many RA ones per sensor set (0: no), for at most
+  /// `sensorSearchShare` of the time limit (it ends sooner at a settled local optimum).
+  std::uint64_t sensorSearchTrials = 50;
+  double sensorSearchShare = 0.1;
   /// When the flows are complete and the incumbent serves every robot, a Lagrangian bound
   /// (the volume algorithm) runs first, for at most this share of the time left (0: no);
   /// it bounds the cost where the LP is too slow, and removes the flows it proves useless.

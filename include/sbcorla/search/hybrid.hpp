@@ -17,10 +17,11 @@ namespace sbcorla {
 /// @brief Parameters of the portfolio.
 struct HybridParams {
   /// Members by registry name; "eca" takes part only when `repository` names an existing
-  /// file. Default: CA, RA, EL (one evaluation thread), the exact solver (which takes the
-  /// others' best solution as its start once its model is built), and ECA when a
-  /// repository is given.
-  std::vector<std::string> members{"ca", "ra", "el", "eca", "exact"};
+  /// file. Default: CA, RA, the sensor-set local search, EL (one evaluation thread), the
+  /// exact solver (which takes the others' best solution as its start once its model is
+  /// built, and leaves the sensor search to that member), and ECA when a repository is
+  /// given.
+  std::vector<std::string> members{"ca", "ra", "sensors", "el", "eca", "exact"};
   std::string repository;  ///< SQLite repository for ECA (empty: no ECA)
   std::uint64_t seed = 1;  ///< for the stochastic members
   double gap = 0;          ///< the exact member's relative gap

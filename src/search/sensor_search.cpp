@@ -1,0 +1,241 @@
+#include "sbcorla/search/sensor_search.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/util/random.hpp"
+
+namespace sbcorla {
+
+void SensorSearchParams::validate() const {
+  if (caTrials == 0 && raTrials == 0)
+    throw std::invalid_argument("sensor search needs CA or RA trials per sensor set, got 0 and 0");
+  if (potential.maxLocalNodes < 1)
+    throw std::invalid_argument("potential-solution size bound must be >= 1, got " +
+                                std::to_string(potential.maxLocalNodes));
+}
+
+Problem withSensors(const Problem& problem, const std::vector<std::vector<SensorId>>& sensors) {
+  const Team& from = problem.team;
+  if (sensors.size() != from.robotCount())
+    throw std::invalid_argument("sensors for " + std::to_string(sensors.size()) + " robots, the team has " +
+                                std::to_string(from.robotCount()));
+  Team team;
+  team.setName(from.name());
+  for (const Sensor& s : from.sensors()) team.addSensor(s);
+  for (const InfoType& t : from.infoTypes()) team.addInfoType(t);
+  for (const Schema& s : from.schemas()) team.addSchema(s);
+  team.setLimits(from.limits());
+  for (RobotId r = 0; r < from.robotCount(); ++r) {
+    Robot robot = from.robot(r);
+    std::vector<SensorId> kept = sensors[r];
+    std::sort(kept.begin(), kept.end());
+    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+    for (SensorId s : kept)
+      if (!std::binary_search(robot.sensors.begin(), robot.sensors.end(), s))
+        throw std::invalid_argument("robot '" + robot.id + "' has no sensor " + std::to_string(s));
+    robot.sensors = std::move(kept);
+    robot.typeLabel.clear();  // a label would tie robots that now differ
+    robot.type.clear();
+    team.addRobot(std::move(robot));
+  }
+  return Problem{std::move(team), problem.task};
+}
+
+SensorSearchSolver::SensorSearchSolver(SensorSearchParams params) : params_(std::move(params)) { params_.validate(); }
+
+namespace {
+
+/// The search's state: which (robot, sensor) pairs with a cost are on. Free sensors are
+/// always on: leaving one out can only lose solutions.
+class SensorSets {
+ public:
+  explicit SensorSets(const Team& team) : team_(team) {
+    for (RobotId r = 0; r < team.robotCount(); ++r)
+      for (SensorId s : team.robot(r).sensors)
+        if (team.sensor(s).cost > 0) {
+          index_.emplace(std::make_pair(r, s), keys_.size());
+          keys_.emplace_back(r, s);
+        }
+  }
+  [[nodiscard]] std::size_t size() const { return keys_.size(); }
+  [[nodiscard]] SensorId kind(std::size_t i) const { return keys_[i].second; }
+
+  [[nodiscard]] std::vector<char> usedBy(const TeamSolution& s) const {
+    std::vector<char> on(keys_.size(), 0);
+    for (const SchemaInstance& n : s.nodes)
+      for (SensorId sensor : team_.schema(n.schema).sensors)
+        if (const auto it = index_.find({n.robot, sensor}); it != index_.end()) on[it->second] = 1;
+    return on;
+  }
+
+  [[nodiscard]] std::vector<std::vector<SensorId>> robotsSensors(const std::vector<char>& on) const {
+    std::vector<std::vector<SensorId>> out(team_.robotCount());
+    for (RobotId r = 0; r < team_.robotCount(); ++r)
+      for (SensorId s : team_.robot(r).sensors)
+        if (team_.sensor(s).cost <= 0) out[r].push_back(s);
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+      if (on[i]) out[keys_[i].first].push_back(keys_[i].second);
+    return out;
+  }
+
+ private:
+  const Team& team_;
+  std::vector<std::pair<RobotId, SensorId>> keys_;
+  std::map<std::pair<RobotId, SensorId>, std::size_t> index_;
+};
+
+/// Drops first (they save a sensor outright), then swaps within a kind, then adds, each
+/// group in a seeded random order.
+std::vector<std::vector<char>> neighbours(const SensorSets& sets, const std::vector<char>& on, Rng& rng) {
+  std::vector<std::vector<char>> drops, swaps, adds;
+  for (std::size_t u = 0; u < on.size(); ++u) {
+    auto next = on;
+    next[u] = static_cast<char>(!on[u]);
+    if (!on[u]) {
+      adds.push_back(std::move(next));
+      continue;
+    }
+    for (std::size_t v = 0; v < on.size(); ++v)
+      if (!on[v] && sets.kind(v) == sets.kind(u)) {
+        auto swapped = next;
+        swapped[v] = 1;
+        swaps.push_back(std::move(swapped));
+      }
+    drops.push_back(std::move(next));
+  }
+  std::vector<std::vector<char>> all;
+  for (auto* group : {&drops, &swaps, &adds}) {
+    rng.shuffle(*group);
+    for (auto& n : *group) all.push_back(std::move(n));
+  }
+  return all;
+}
+
+}  // namespace
+
+SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination& termination,
+                                      const ProgressFn& progress) {
+  const SensorSets sets(problem.team);
+  Rng rng(params_.seed);
+  SolveResult best;
+  best.figures = computeFigures(problem, best.solution);
+  std::uint64_t evaluations = 0;
+  std::optional<StopReason> stop;
+  // The inner searches stop with the outer clock and cancellation, not with its budget,
+  // which counts sensor sets.
+  Termination inner = termination;
+  inner.iterationLimit(std::numeric_limits<std::uint64_t>::max());
+
+  const auto keepIfBest = [&](const SolveResult& found) {
+    if (found.figures.assigned.empty() || !isBetter(found.figures, best.figures)) return;
+    best.solution = found.solution;
+    best.figures = found.figures;
+    best.stats.bestSolutionSeconds = termination.elapsed();
+    if (best.stats.firstSolutionSeconds < 0) best.stats.firstSolutionSeconds = best.stats.bestSolutionSeconds;
+    ++best.stats.improvements;
+    if (progress) {
+      ProgressEvent e;
+      e.elapsedSeconds = termination.elapsed();
+      e.iterations = evaluations;
+      e.improved = true;
+      e.best = &best.figures;
+      e.solution = &best.solution;
+      progress(e);
+    }
+  };
+  // CA's and RA's best on the team with only the sensors `on` (every sensor when null).
+  const auto judge = [&](const std::vector<char>* on) {
+    const Problem sub = on ? withSensors(problem, sets.robotsSensors(*on)) : problem;
+    ++evaluations;
+    std::optional<SolveResult> found;
+    const auto take = [&](SolveResult r) {
+      if (!r.figures.assigned.empty() && (!found || isBetter(r.figures, found->figures))) found = std::move(r);
+    };
+    if (params_.caTrials > 0) {
+      CaParams ca;
+      ca.trials = params_.caTrials;
+      ca.potential = params_.potential;
+      take(CaSolver(ca).solve(sub, inner));
+    }
+    if (params_.raTrials > 0 && !inner.shouldStop(0)) {
+      RaParams ra;
+      ra.trials = params_.raTrials;
+      ra.seed = params_.seed * 0x9E3779B97F4A7C15ULL + evaluations;
+      ra.potential = params_.potential;
+      take(RaSolver(ra).solve(sub, inner));
+    }
+    if (found) keepIfBest(*found);
+    return found;
+  };
+
+  SolveResult current;
+  std::optional<TeamSolution> start = params_.start;
+  if (!start && !params_.startFile.empty()) {
+    ResolvedSolution resolved = resolveSolution(problem, readSolutionFile(params_.startFile));
+    if (!resolved.problems.empty())
+      throw std::invalid_argument(params_.startFile + ": " + resolved.problems.front().message);
+    start = std::move(resolved.solution);
+  }
+  if (start) {
+    if (const auto report = validate(problem, *start); !report.valid())
+      throw std::invalid_argument("the start solution is not valid: " + report.violations.front().message);
+    current.solution = *start;
+    current.figures = computeFigures(problem, current.solution);
+    keepIfBest(current);
+  } else if (auto found = judge(nullptr)) {
+    current = std::move(*found);
+  }
+
+  std::set<std::vector<char>> tried;
+  std::uint64_t kicks = 0, fruitless = 0, improvementsAtKick = best.stats.improvements;
+  while (!current.figures.assigned.empty() && !(stop = termination.check(evaluations))) {
+    // Local search: the first better neighbour of the current solution's sensors, until none.
+    for (bool moved = true; moved && !stop;) {
+      moved = false;
+      const std::vector<char> on = sets.usedBy(current.solution);
+      tried.insert(on);
+      for (const auto& next : neighbours(sets, on, rng)) {
+        if ((stop = termination.check(evaluations))) break;
+        if (!tried.insert(next).second) continue;
+        if (auto found = judge(&next); found && isBetter(found->figures, current.figures)) {
+          current = std::move(*found);
+          moved = true;
+          break;
+        }
+      }
+    }
+    if (stop) break;
+    // A local optimum: kick the best's sensors (a few random flips) and search from there,
+    // until `patience` kicks in a row found nothing better.
+    fruitless = best.stats.improvements > improvementsAtKick ? 0 : fruitless + (kicks > 0 ? 1 : 0);
+    if (fruitless >= params_.patience) break;
+    improvementsAtKick = best.stats.improvements;
+    ++kicks;
+    std::vector<char> kicked = sets.usedBy(best.solution);
+    const std::size_t flips = 2 + rng.below(3);
+    for (std::size_t i = 0; i < flips && kicked.size() > 0; ++i) {
+      const std::size_t u = rng.below(kicked.size());
+      kicked[u] = static_cast<char>(!kicked[u]);
+    }
+    if (!tried.insert(kicked).second) continue;
+    if (auto found = judge(&kicked)) current = std::move(*found);
+  }
+  best.status = best.figures.assigned.empty() ? SolveStatus::Timeout : SolveStatus::Feasible;
+  best.stats.iterations = evaluations;
+  best.stats.elapsedSeconds = termination.elapsed();
+  best.stats.stoppedBy = stop.value_or(StopReason::Completed);
+  best.stats.extra["sensor_sets"] = evaluations;
+  best.stats.extra["sensors_with_cost"] = sets.size();
+  best.stats.extra["kicks"] = kicks;
+  best.stats.extra["seed"] = params_.seed;
+  return best;
+}
+
+}  // namespace sbcorla
