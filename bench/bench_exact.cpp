@@ -1,8 +1,8 @@
 // The exact optimiser against the heuristics (issue 6's benchmark): per application and
 // team size, the exact solver with a short and a long budget (time to proven optimum, gap
-// at each), and the cost ratio to the exact solver's best of CA, RA, EL+ECA (chunks
-// learned by EL on another team of the same size) and the hybrid portfolio. One CSV row per
-// run; every solution validated. Not a test: timings are noisy.
+// at each), and the cost ratio to the exact solver's best of CA, RA, the sensor-set local
+// search, EL+ECA (chunks learned by EL on another team of the same size) and the hybrid
+// portfolio. One CSV row per run; every solution validated. Not a test: timings are noisy.
 //   bench_exact [--apps ABCD] [--sizes 5,10,15,20,25] [--large 50] [--large-apps CD] [--short S] [--long S]
 //               [--heuristic S] [--out FILE.csv]
 // --large: sizes added for the applications of --large-apps (where the exact solver gets there).
@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
       if (quick.status != SolveStatus::Optimal && longLimit > shortLimit) run("exact", nlohmann::json::object(), longLimit);
       run("ca", nlohmann::json::object(), heuristicLimit);
       run("ra", {{"seed", 1}}, heuristicLimit);
+      run("sensors", {{"seed", 1}}, heuristicLimit);
       // EL learns on another team of the same size; ECA reuses its chunks here.
       const auto repo = dir / fmt::format("{}{}.db", letter, robots);
       {

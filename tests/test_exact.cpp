@@ -50,6 +50,8 @@ TEST(Exact, BadParametersAreRejected) {
   EXPECT_THROW(makeSolver("exact", {{"trials", 5}}), std::invalid_argument);  // not one of its keys
   EXPECT_THROW(makeSolver("exact", {{"warm_start_random_trials", -1}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("exact", {{"warm_start_share", 1.5}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"sensor_search_share", 1.5}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("exact", {{"sensor_search_trials", -1}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("hybrid", {{"gap", 2}}), std::invalid_argument);
   // A start solution that breaks a rule is misuse.
   const Problem p = dissertation();
@@ -185,6 +187,7 @@ TEST(Exact, NoHeuristicIsBetterThanTheOptimum) {
     nlohmann::json el = {{"seed", 2}, {"population", 40}, {"generations", 15}, {"threads", 1}};
     for (const auto& [algo, params] : {std::pair<std::string, nlohmann::json>{"ca", {{"trials", 200}}},
                                        {"ra", {{"trials", 300}, {"seed", 4}}},
+                                       {"sensors", {{"seed", 3}}},
                                        {"el", el}}) {
       const SolveResult h = makeSolver(algo, params)->solve(p, Termination{}.timeLimit(20));
       expectValid(p, h, algo + " on " + p.team.name());

@@ -10,11 +10,13 @@
 #include <cstdio>
 
 #include "sbcorla/apps/application.hpp"
+#include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/registry.hpp"
 #include "sbcorla/search/sensor_search.hpp"
 #include "support/brute_force.hpp"
+#include "support/paths.hpp"
 #include "support/random_problem.hpp"
 
 namespace sbcorla {
@@ -150,6 +152,37 @@ TEST(SensorSearch, ReachesApplicationAsBestKnownSolutions) {
     std::printf("%s: sensor search %.1f (%llu sensor sets), CA with 2000 orderings %.1f\n", p.team.name().c_str(),
                 s.figures.cost, static_cast<unsigned long long>(s.stats.iterations), ca.figures.cost);
   }
+}
+
+// The exact solver improves its start with it (stat sensor_sets), unless told not to.
+TEST(SensorSearch, ExactSolversWarmStartUsesIt) {
+  const Problem p = generateApplication(Application::A, 5, 105);
+  const SolveResult with = ExactSolver().solve(p, Termination{}.timeLimit(3));
+  ASSERT_TRUE(validate(p, with.solution).valid());
+  EXPECT_GT(with.stats.extra.at("sensor_sets").get<std::uint64_t>(), 0u);
+  ExactParams off;
+  off.sensorSearchTrials = 0;
+  const SolveResult without = ExactSolver(off).solve(p, Termination{}.timeLimit(3));
+  ASSERT_TRUE(validate(p, without.solution).valid());
+  EXPECT_EQ(without.stats.extra.at("sensor_sets").get<std::uint64_t>(), 0u);
+}
+
+TEST(SensorSearchCli, SolvesFromAStartFile) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
+  const auto ca = (dir.path() / "ca.json").string(), out = (dir.path() / "sensors.json").string();
+  ASSERT_EQ(test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--out", ca}).exitCode, 0);
+  const auto r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "sensors", "--start", ca, "--seed",
+                               "2", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // CA's 18.5 (docs/search.md) improved to the hand-computed optimum 17.
+  EXPECT_NE(r.out.find("sensors: feasible, 5 of 5 robots assigned, cost 17,"), std::string::npos) << r.out;
+  EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
+  const auto misplaced = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ra", "--start", ca, "--out", out});
+  EXPECT_EQ(misplaced.exitCode, 2);
+  EXPECT_NE(misplaced.err.find("--start applies to --algo exact, hybrid and sensors only"), std::string::npos)
+      << misplaced.err;
 }
 
 }  // namespace

@@ -141,18 +141,19 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   // The sensor-set local search from there: on application A at 15 robots it finds 63.5 in
   // under a second, where CA's orderings give 67 and the MILP had 66 after 60 s.
   std::uint64_t sensorSets = 0;
-  if (start && params_.sensorSearchTrials > 0 && !termination.shouldStop(0)) {
+  const auto searchSensors = [&](double share) {
+    if (!start || params_.sensorSearchTrials == 0 || termination.shouldStop(0)) return;
     Termination sensorStop = termination;
-    if (const auto left = termination.remainingSeconds())
-      sensorStop.timeLimit(termination.elapsed() + params_.sensorSearchShare * *left);
+    if (const auto left = termination.remainingSeconds()) sensorStop.timeLimit(termination.elapsed() + share * *left);
     SensorSearchParams search;
     search.caTrials = search.raTrials = params_.sensorSearchTrials;
-    search.seed = params_.seed;
-    search.start = start;
+    search.seed = params_.seed + sensorSets;
+    search.start = result.figures.assigned.empty() ? *start : result.solution;
     SolveResult found = SensorSearchSolver(search).solve(problem, sensorStop);
-    sensorSets = found.stats.iterations;
+    sensorSets += found.stats.iterations;
     if (!found.figures.assigned.empty() && offer(found.solution)) start = std::move(found.solution);
-  }
+  };
+  searchSensors(params_.sensorSearchShare);
 
   // ---- flows, within their share of the time ------------------------------------------
   Termination enumerationStop = termination;
@@ -178,6 +179,9 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   std::optional<double> charged;
   if (!termination.shouldStop(0))
     if (const double b = detail::chargedCostLowerBound(problem, &termination).cost; std::isfinite(b)) charged = b;
+  // Without every flow nothing can be proven, and the model of the starts' flows is solved
+  // at once: the rest of the time goes to the sensor search (B from 10 robots).
+  if (!fs.complete) searchSensors(0.9);
   std::vector<TeamSolution> starts;
   if (start) starts.push_back(*start);
   if (incumbent_)
