@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set everything up, then run the whole learning loop on an embedded example.
 #   1. EL learns chunks on one team of application A (15 robots) into a local SQLite repository;
-#   2. a different, larger team (25 robots, never seen) is solved online with ECA, ECA v.2, CA,
-#      the exact solver and the hybrid portfolio (the default, best available);
+#   2. a different, larger team (25 robots, never seen) is solved online with ECA, ECA v.2, CA, RA,
+#      the sensor-set local search, the exact solver and the hybrid portfolio (the default);
 #   3. a table compares them (time to first solution, cost, assigned robots, valid per the
 #      validator), and the best solution is written as JSON and drawn as SVG.
 # Everything goes to out/main/.   scripts/main.sh [SECONDS_PER_SOLVER (default 5)]
@@ -34,7 +34,7 @@ echo
 echo "== 2. Reuse: a team EL never saw (application A, 25 robots, seed 8), ${limit} s per solver =="
 team="$out/solve-A25/team.yaml" task="$out/solve-A25/task.yaml"
 "$sb" generate --app A --robots 25 --seed 8 --out "$out/solve-A25" >/dev/null
-algos=(eca eca2 ca ra exact hybrid)
+algos=(eca eca2 ca ra sensors exact hybrid)
 for algo in "${algos[@]}"; do
   repo=()
   case "$algo" in eca|eca2|hybrid) repo=(--repo "$out/scs.db") ;; esac
