@@ -118,6 +118,16 @@ std::vector<std::vector<char>> neighbours(const SensorSets& sets, const std::vec
   return all;
 }
 
+/// Two to four random sensors switched on or off.
+std::vector<char> kick(const SensorSets&, std::vector<char> on, Rng& rng) {
+  const std::size_t flips = 2 + rng.below(3);
+  for (std::size_t i = 0; i < flips && !on.empty(); ++i) {
+    const std::size_t u = rng.below(on.size());
+    on[u] = static_cast<char>(!on[u]);
+  }
+  return on;
+}
+
 }  // namespace
 
 SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination& termination,
@@ -218,12 +228,7 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
     if (fruitless >= params_.patience) break;
     improvementsAtKick = best.stats.improvements;
     ++kicks;
-    std::vector<char> kicked = sets.usedBy(best.solution);
-    const std::size_t flips = 2 + rng.below(3);
-    for (std::size_t i = 0; i < flips && kicked.size() > 0; ++i) {
-      const std::size_t u = rng.below(kicked.size());
-      kicked[u] = static_cast<char>(!kicked[u]);
-    }
+    const std::vector<char> kicked = kick(sets, sets.usedBy(best.solution), rng);
     if (!tried.insert(kicked).second) continue;
     if (auto found = judge(&kicked)) current = std::move(*found);
   }
