@@ -119,7 +119,7 @@ std::vector<std::vector<char>> neighbours(const SensorSets& sets, const std::vec
 }
 
 /// Two to four random sensors switched on or off.
-std::vector<char> kick(const SensorSets&, std::vector<char> on, Rng& rng) {
+std::vector<char> kick(std::vector<char> on, Rng& rng) {
   const std::size_t flips = 2 + rng.below(3);
   for (std::size_t i = 0; i < flips && !on.empty(); ++i) {
     const std::size_t u = rng.below(on.size());
@@ -228,7 +228,7 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
     if (fruitless >= params_.patience) break;
     improvementsAtKick = best.stats.improvements;
     ++kicks;
-    const std::vector<char> kicked = kick(sets, sets.usedBy(best.solution), rng);
+    const std::vector<char> kicked = kick(sets.usedBy(best.solution), rng);
     if (!tried.insert(kicked).second) continue;
     if (auto found = judge(&kicked)) current = std::move(*found);
   }
