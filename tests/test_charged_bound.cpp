@@ -21,11 +21,7 @@ namespace {
 TEST(ChargedBound, NeverAboveTheCheapestCompleteSolution) {
   int compared = 0, infeasible = 0;
   for (int seed = 1; seed <= 60; ++seed) {
-    Rng rng(static_cast<std::uint64_t>(seed) * 7919);
-    test::RandomProblemOptions o;
-    o.minRobots = 2;
-    o.maxRobots = 4;
-    const Problem p = test::randomProblem(rng, o);
+    const Problem p = test::randomProblem(static_cast<std::uint64_t>(seed) * 7919, 2, 4);
     const auto brute = test::bruteForceOptimum(p, true, 2'000'000);
     if (!brute.exhausted) continue;
     const detail::ChargedBound b = detail::chargedCostLowerBound(p);

@@ -119,11 +119,7 @@ TEST(Exact, NoFlowExceedsMssOrDerivesAnItemFromItself) {
 TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
   int compared = 0, withFlowsFixed = 0;
   for (int seed = 1; seed <= 40; ++seed) {
-    Rng rng(static_cast<std::uint64_t>(seed) * 7919);
-    test::RandomProblemOptions o;
-    o.minRobots = 2;
-    o.maxRobots = 4;
-    const Problem p = test::randomProblem(rng, o);
+    const Problem p = test::randomProblem(static_cast<std::uint64_t>(seed) * 7919, 2, 4);
     const auto brute = test::bruteForceOptimum(p, false, 2'000'000);
     if (!brute.exhausted) continue;  // too big for the reference: no verdict
     // Some random problems have many thousands of flows (seed 27 had 24,658), where CBC
@@ -167,11 +163,7 @@ TEST(Exact, SameAnswerEveryTime) {
 TEST(Exact, NoHeuristicIsBetterThanTheOptimum) {
   std::vector<Problem> problems;
   for (int seed = 1; seed <= 12; ++seed) {
-    Rng rng(static_cast<std::uint64_t>(seed) * 15485863);
-    test::RandomProblemOptions o;
-    o.minRobots = 3;
-    o.maxRobots = 5;
-    problems.push_back(test::randomProblem(rng, o));
+    problems.push_back(test::randomProblem(static_cast<std::uint64_t>(seed) * 15485863, 3, 5));
   }
   for (int n : {4, 6, 8}) {
     problems.push_back(generateApplication(Application::C, n, 1));

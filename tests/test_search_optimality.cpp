@@ -70,11 +70,7 @@ void compare(const Problem& p, Tally& tally, bool mustBeOptimal, int seed) {
 TEST(SearchOptimality, NeverInvalidNeverBetterThanTheOptimum) {
   Tally tally;
   for (int seed = 1; seed <= 40; ++seed) {
-    Rng rng(static_cast<std::uint64_t>(seed) * 104729);
-    test::RandomProblemOptions o;
-    o.minRobots = 3;
-    o.maxRobots = 4;
-    const Problem p = test::randomProblem(rng, o);
+    const Problem p = test::randomProblem(static_cast<std::uint64_t>(seed) * 104729, 3, 4);
     compare(p, tally, false, seed);
   }
   std::printf("compared %d: CA optimal %d, no complete solution %d, CA found none where one exists %d\n",
@@ -87,11 +83,7 @@ TEST(SearchOptimality, WithoutHelpCaIsOptimal) {
   // optimum, whatever the ordering (docs/search.md).
   Tally tally;
   for (int seed = 1; seed <= 30; ++seed) {
-    Rng rng(static_cast<std::uint64_t>(seed) * 7727);
-    test::RandomProblemOptions o;
-    o.minRobots = 3;
-    o.maxRobots = 4;
-    const Problem p = selfSufficient(test::randomProblem(rng, o));
+    const Problem p = selfSufficient(test::randomProblem(static_cast<std::uint64_t>(seed) * 7727, 3, 4));
     compare(p, tally, true, seed);
   }
   std::printf("compared %d without communication: CA optimal %d, infeasible %d\n", tally.compared, tally.optimal,

@@ -103,11 +103,7 @@ TEST(SensorSearch, SameSeedSameResult) {
 TEST(SensorSearch, NeverInvalidNeverBetterThanTheOptimum) {
   int compared = 0, feasible = 0, optimal = 0, beatsCa = 0;
   for (int seed = 1; seed <= 40; ++seed) {
-    Rng rng(static_cast<std::uint64_t>(seed) * 104729);
-    test::RandomProblemOptions o;
-    o.minRobots = 3;
-    o.maxRobots = 4;
-    const Problem p = test::randomProblem(rng, o);
+    const Problem p = test::randomProblem(static_cast<std::uint64_t>(seed) * 104729, 3, 4);
     const auto exact = test::bruteForceOptimum(p, /*requireComplete=*/true, 1'000'000);
     if (!exact.exhausted) continue;
     SensorSearchParams params;

@@ -256,4 +256,12 @@ TeamSolution randomValidSolution(const Problem& problem, Rng& rng, int maxDepth)
   return Constructor(problem, rng, maxDepth).build();
 }
 
+Problem randomProblem(std::uint64_t stream, int minRobots, int maxRobots) {
+  Rng rng(stream);
+  RandomProblemOptions options;
+  options.minRobots = minRobots;
+  options.maxRobots = maxRobots;
+  return randomProblem(rng, options);
+}
+
 }  // namespace sbcorla::test

@@ -3,6 +3,8 @@
 // construction (every rule of spec section 3 is respected as the graph is grown), for
 // property tests of the validator and, later, of the solvers.
 
+#include <cstdint>
+
 #include "sbcorla/model/task.hpp"
 #include "sbcorla/model/team_solution.hpp"
 #include "sbcorla/util/random.hpp"
@@ -17,6 +19,10 @@ struct RandomProblemOptions {
 /// A random team (sensors, self/other types, producers, relational schemas, communication
 /// schemas, robots with random sensors) and a task of 1-2 types.
 Problem randomProblem(Rng& rng, const RandomProblemOptions& options = {});
+
+/// The same from a fresh generator seeded with `stream`, with `minRobots`-`maxRobots`
+/// robots and the other options at their defaults (the solver tests' loops).
+Problem randomProblem(std::uint64_t stream, int minRobots, int maxRobots);
 
 /// A random valid solution: robots are served in random order, each within a random
 /// sub-team of at most MSS robots, sharing earlier nodes where that keeps every rule.
