@@ -53,13 +53,20 @@ SensorSearchSolver::SensorSearchSolver(SensorSearchParams params) : params_(std:
 namespace {
 
 /// The search's state: which (robot, sensor) pairs with a cost are on. Free sensors are
-/// always on: leaving one out can only lose solutions.
+/// always on: leaving one out can only lose solutions. With `privateOn`, so are private
+/// sensors, those whose schemas are all about their own robot (no partner, no link:
+/// application A's gps), which serve only their owner's own items.
 class SensorSets {
  public:
-  explicit SensorSets(const Team& team) : team_(team) {
+  SensorSets(const Team& team, bool privateOn) : team_(team), alwaysOn_(team.sensors().size(), 0) {
+    for (SensorId s = 0; s < team.sensors().size(); ++s) alwaysOn_[s] = team.sensor(s).cost <= 0 || privateOn;
+    if (privateOn)
+      for (SchemaId s = 0; s < team.schemas().size(); ++s)
+        if (team.schema(s).isCommunication() || team.isRelational(s, Role::None))
+          for (SensorId sensor : team.schema(s).sensors) alwaysOn_[sensor] = team.sensor(sensor).cost <= 0;
     for (RobotId r = 0; r < team.robotCount(); ++r)
       for (SensorId s : team.robot(r).sensors)
-        if (team.sensor(s).cost > 0) {
+        if (!alwaysOn_[s]) {
           index_.emplace(std::make_pair(r, s), keys_.size());
           keys_.emplace_back(r, s);
         }
@@ -79,7 +86,7 @@ class SensorSets {
     std::vector<std::vector<SensorId>> out(team_.robotCount());
     for (RobotId r = 0; r < team_.robotCount(); ++r)
       for (SensorId s : team_.robot(r).sensors)
-        if (team_.sensor(s).cost <= 0) out[r].push_back(s);
+        if (alwaysOn_[s]) out[r].push_back(s);
     for (std::size_t i = 0; i < keys_.size(); ++i)
       if (on[i]) out[keys_[i].first].push_back(keys_[i].second);
     return out;
@@ -87,6 +94,7 @@ class SensorSets {
 
  private:
   const Team& team_;
+  std::vector<char> alwaysOn_;  // by sensor kind
   std::vector<std::pair<RobotId, SensorId>> keys_;
   std::map<std::pair<RobotId, SensorId>, std::size_t> index_;
 };
@@ -132,7 +140,6 @@ std::vector<char> kick(std::vector<char> on, Rng& rng) {
 
 SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination& termination,
                                       const ProgressFn& progress) {
-  const SensorSets sets(problem.team);
   Rng rng(params_.seed);
   SolveResult best;
   best.figures = computeFigures(problem, best.solution);
@@ -160,9 +167,10 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
       progress(e);
     }
   };
-  // CA's and RA's best on the team with only the sensors `on` (every sensor when null).
-  const auto judge = [&](const std::vector<char>* on) {
-    const Problem sub = on ? withSensors(problem, sets.robotsSensors(*on)) : problem;
+  // CA's and RA's best on the team with only the sensors `on` of `sets` (every sensor
+  // when null).
+  const auto judge = [&](const SensorSets* sets, const std::vector<char>* on) {
+    const Problem sub = on ? withSensors(problem, sets->robotsSensors(*on)) : problem;
     ++evaluations;
     std::optional<SolveResult> found;
     const auto take = [&](SolveResult r) {
@@ -199,45 +207,58 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
     current.solution = *start;
     current.figures = computeFigures(problem, current.solution);
     keepIfBest(current);
-  } else if (auto found = judge(nullptr)) {
+  } else if (auto found = judge(nullptr, nullptr)) {
     current = std::move(*found);
   }
 
-  std::set<std::vector<char>> tried;
-  std::uint64_t kicks = 0, fruitless = 0, improvementsAtKick = best.stats.improvements;
-  while (!current.figures.assigned.empty() && !(stop = termination.check(evaluations))) {
-    // Local search: the first better neighbour of the current solution's sensors, until none.
-    for (bool moved = true; moved && !stop;) {
-      moved = false;
-      const std::vector<char> on = sets.usedBy(current.solution);
-      tried.insert(on);
-      for (const auto& next : neighbours(sets, on, rng)) {
-        if ((stop = termination.check(evaluations))) break;
-        if (!tried.insert(next).second) continue;
-        if (auto found = judge(&next); found && isBetter(found->figures, current.figures)) {
-          current = std::move(*found);
-          moved = true;
-          break;
+  // Two phases: first with the private sensors always on (the search moves only sensors
+  // that serve others, so a hub moves from a robot with gps to another in one swap:
+  // application A at 25 robots, 105 for four seeds of five instead of 107-108.5), then
+  // over every sensor with a cost from the best found (a robot without its private
+  // sensors must take help, which CA would otherwise not give it: application D).
+  std::uint64_t kicks = 0;
+  const SensorSets movable(problem.team, true), all(problem.team, false);
+  for (const SensorSets* sets : {&movable, &all}) {
+    if (sets == &movable && movable.size() == all.size()) continue;  // no private sensor
+    if (sets == &all) current = best;
+    std::set<std::vector<char>> tried;
+    std::uint64_t fruitless = 0, phaseKicks = 0, improvementsAtKick = best.stats.improvements;
+    while (!current.figures.assigned.empty() && !(stop = termination.check(evaluations))) {
+      // Local search: the first better neighbour of the current solution's sensors, until none.
+      for (bool moved = true; moved && !stop;) {
+        moved = false;
+        const std::vector<char> on = sets->usedBy(current.solution);
+        tried.insert(on);
+        for (const auto& next : neighbours(*sets, on, rng)) {
+          if ((stop = termination.check(evaluations))) break;
+          if (!tried.insert(next).second) continue;
+          if (auto found = judge(sets, &next); found && isBetter(found->figures, current.figures)) {
+            current = std::move(*found);
+            moved = true;
+            break;
+          }
         }
       }
+      if (stop) break;
+      // A local optimum: kick the best's sensors (a few random flips) and search from
+      // there, until `patience` kicks in a row found nothing better.
+      fruitless = best.stats.improvements > improvementsAtKick ? 0 : fruitless + (phaseKicks > 0 ? 1 : 0);
+      if (fruitless >= params_.patience) break;
+      improvementsAtKick = best.stats.improvements;
+      ++phaseKicks;
+      const std::vector<char> kicked = kick(sets->usedBy(best.solution), rng);
+      if (!tried.insert(kicked).second) continue;
+      if (auto found = judge(sets, &kicked)) current = std::move(*found);
     }
+    kicks += phaseKicks;
     if (stop) break;
-    // A local optimum: kick the best's sensors (a few random flips) and search from there,
-    // until `patience` kicks in a row found nothing better.
-    fruitless = best.stats.improvements > improvementsAtKick ? 0 : fruitless + (kicks > 0 ? 1 : 0);
-    if (fruitless >= params_.patience) break;
-    improvementsAtKick = best.stats.improvements;
-    ++kicks;
-    const std::vector<char> kicked = kick(sets.usedBy(best.solution), rng);
-    if (!tried.insert(kicked).second) continue;
-    if (auto found = judge(&kicked)) current = std::move(*found);
   }
   best.status = best.figures.assigned.empty() ? SolveStatus::Timeout : SolveStatus::Feasible;
   best.stats.iterations = evaluations;
   best.stats.elapsedSeconds = termination.elapsed();
   best.stats.stoppedBy = stop.value_or(StopReason::Completed);
   best.stats.extra["sensor_sets"] = evaluations;
-  best.stats.extra["sensors_with_cost"] = sets.size();
+  best.stats.extra["sensors_with_cost"] = all.size();
   best.stats.extra["kicks"] = kicks;
   best.stats.extra["seed"] = params_.seed;
   return best;

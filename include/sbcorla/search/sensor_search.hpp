@@ -15,9 +15,12 @@
 /// team); the first better one (spec's order of solutions) is taken, and the search goes
 /// on from the sensors it uses, until no neighbour is better. From such a local optimum a
 /// kick (two to four random sensors of the best solution's set switched on or off) starts
-/// the next descent; the search ends after `patience` kicks in a row without a better
-/// solution, or when the termination fires. Deterministic for a seed (nothing depends on
-/// time or threads, unless the termination cuts it short).
+/// the next descent, until `patience` kicks in a row found nothing better. This runs
+/// twice: first with the private sensors (whose schemas are all about their own robot,
+/// like A's gps) always on, so that only sensors serving others move, then over every
+/// sensor with a cost from the best found. It ends there or when the termination fires.
+/// Deterministic for a seed (nothing depends on time or threads, unless the termination
+/// cuts it short).
 
 #include <cstdint>
 #include <optional>
