@@ -107,12 +107,8 @@ SolveResult ExactSolver::solve(const Problem& problem, const Termination& termin
   };
   const double unit = detail::costUnit(problem.team);
   std::optional<TeamSolution> start = params_.start;
-  if (!params_.startFile.empty()) {
-    ResolvedSolution resolved = resolveSolution(problem, readSolutionFile(params_.startFile));
-    if (!resolved.problems.empty())
-      throw std::invalid_argument(params_.startFile + ": " + resolved.problems.front().message);
-    start = std::move(resolved.solution);
-  }
+  if (!params_.startFile.empty())
+    start = readStartSolution(problem, params_.startFile);
   Termination warmStop = termination;
   if (const auto left = termination.remainingSeconds())
     warmStop.timeLimit(termination.elapsed() + params_.warmStartShare * *left);

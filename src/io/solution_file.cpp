@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -252,6 +253,12 @@ nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution
 void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,
                        const std::string& algorithm, const nlohmann::json& stats) {
   writeFileAtomically(path, solutionToJson(problem, solution, algorithm, stats).dump(1) + "\n");
+}
+
+TeamSolution readStartSolution(const Problem& problem, const std::string& path) {
+  ResolvedSolution resolved = resolveSolution(problem, readSolutionFile(path));
+  if (!resolved.problems.empty()) throw std::invalid_argument(path + ": " + resolved.problems.front().message);
+  return std::move(resolved.solution);
 }
 
 }  // namespace sbcorla

@@ -195,12 +195,8 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
 
   SolveResult current;
   std::optional<TeamSolution> start = params_.start;
-  if (!start && !params_.startFile.empty()) {
-    ResolvedSolution resolved = resolveSolution(problem, readSolutionFile(params_.startFile));
-    if (!resolved.problems.empty())
-      throw std::invalid_argument(params_.startFile + ": " + resolved.problems.front().message);
-    start = std::move(resolved.solution);
-  }
+  if (!start && !params_.startFile.empty())
+    start = readStartSolution(problem, params_.startFile);
   if (start) {
     if (const auto report = validate(problem, *start); !report.valid())
       throw std::invalid_argument("the start solution is not valid: " + report.violations.front().message);

@@ -50,6 +50,11 @@ struct ResolvedSolution {
 };
 ResolvedSolution resolveSolution(const Problem& problem, const SolutionDocument& doc);
 
+/// @brief A solver's start read from `path`: its graph for `problem`. Throws InputError when
+/// the file cannot be read, std::invalid_argument ("path: message") for a name it cannot
+/// resolve. Its validity is the caller's to check.
+TeamSolution readStartSolution(const Problem& problem, const std::string& path);
+
 /// @brief Resolves, validates, and compares the reported figures with the computed ones.
 ValidationReport checkSolution(const Problem& problem, const SolutionDocument& doc);
 
