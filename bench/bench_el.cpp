@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 
 #include "bench_options.hpp"
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
 #include "sbcorla/model/validator.hpp"

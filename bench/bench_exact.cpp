@@ -17,12 +17,12 @@
 #include <fmt/format.h>
 
 #include "bench_options.hpp"
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 
 int main(int argc, char** argv) {
   using namespace sbcorla;

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/model/validator.hpp"

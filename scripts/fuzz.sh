@@ -16,7 +16,7 @@ run() {  # target seeds dict
   local corpus="build-fuzz/corpus/$1"
   mkdir -p "$corpus"
   local extra=()
-  [ "$1" = fuzz_solution_reader ] && [ -d ../shared/conformance/cases ] && extra+=(../shared/conformance/cases)
+  [ "$1" = fuzz_solution_reader ] && extra+=(tests/data/conformance/cases)
   echo "== $1: ${seconds}s =="
   if ! build-fuzz/bin/"$1" "$corpus" "$2" "${extra[@]}" -dict="$3" -max_total_time="$seconds" \
        -max_len=8192 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \

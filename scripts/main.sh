@@ -8,7 +8,7 @@
 # Everything goes to out/main/.   scripts/main.sh [SECONDS_PER_SOLVER (default 5)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+scripts/setup.sh sbcorla_cli   # the main job builds only what it runs
 sb=build/bin/sbcorla
 limit="${1:-5}"
 out=out/main

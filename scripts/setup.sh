@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages sbcorla needs (only those missing; apt-get as root, or
-# through sudo) and builds the library, the `sbcorla` command and the tests in build/.
-#   scripts/setup.sh            install + build (RelWithDebInfo)
-#   SBCORLA_NO_BUILD=1 ...      install only
+# through sudo) and builds in build/: everything (the library, the `sbcorla` command, the
+# tests and the benchmarks), or only the targets named.
+#   scripts/setup.sh                 install + build everything (RelWithDebInfo)
+#   scripts/setup.sh sbcorla_cli     install + build the library and the command only
+#   SBCORLA_NO_BUILD=1 ...           install only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,4 +33,6 @@ fi
 [ -n "${SBCORLA_NO_BUILD:-}" ] && exit 0
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j"$jobs"
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build build -j"$jobs" "${targets[@]}"

@@ -1,65 +1,91 @@
-add_library(sbcorla
-  model/team.cpp
-  model/team_solution.cpp
-  model/solution_figures.cpp
-  model/validator.cpp
-  io/input_error.cpp
-  io/yaml_fields.cpp
-  io/problem_reader.cpp
-  io/problem_writer.cpp
-  io/solution_file.cpp
-  io/dot_export.cpp
-  apps/application.cpp
-  apps/app_transport.cpp
-  apps/app_box_pushing.cpp
-  apps/app_formation.cpp
-  apps/app_limited_resource.cpp
-  search/termination.cpp
-  search/solver.cpp
-  search/potential_solution.cpp
-  search/team_assembler.cpp
-  search/asymtre.cpp
-  search/sensor_search.cpp
-  search/registry.cpp
-  search/hybrid.cpp
-  evolve/el_params.cpp
-  evolve/genome_space.cpp
-  evolve/genome.cpp
-  evolve/fitness.cpp
-  evolve/pruning.cpp
-  evolve/selection.cpp
-  evolve/el_solver.cpp
-  evolve/el_trace.cpp
-  chunks/harvest.cpp
-  chunks/chunk_json.cpp
-  chunks/chunk_text.cpp
-  chunks/repository.cpp
-  chunks/chunk_library.cpp
-  chunks/chunk_assembler.cpp
-  chunks/eca.cpp
-  chunks/eca_v2.cpp
-  exact/flow_enumeration.cpp
-  exact/exact_solver.cpp
-  exact/flow_model.cpp
-  exact/solution_flows.cpp
-  exact/milp.cpp
-  exact/lagrangian_bound.cpp
-  exact/flow_rounding.cpp
-  exact/restricted_flows.cpp
-  exact/cost_unit.cpp
-  exact/charged_bound.cpp
-  experiment/run_spec.cpp
-  experiment/study.cpp
-  experiment/csv_log.cpp
-  experiment/run_record.cpp
-  experiment/execute_run.cpp
-  experiment/runner.cpp
-  util/random.cpp
-  util/sqlite.cpp
-  util/atomic_file.cpp
-)
-add_library(sbcorla::sbcorla ALIAS sbcorla)
-target_include_directories(sbcorla PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sbcorla PUBLIC sbcorla_build_flags nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp fmt::fmt SQLite::SQLite3 PkgConfig::CBC Threads::Threads)
+# The library is a stack of layers, lowest first. Each layer is a static library that links
+# only the layers it names, and compiles against an include tree (in the build directory)
+# that holds only its own public headers and those of the layers below it: an include of a
+# higher layer's header does not compile, and a call into one does not link.
+#
+#   util       atomic files, SQLite wrapper, random streams
+#   model      team, task, solution graph, validator
+#   io         YAML problem files, solution files, DOT drawings
+#   generators the four applications of chapter 5
+#   search     the solver interface, termination, incumbent bookkeeping, CA, RA, sensor search
+#   evolve     EL (Algorithm 3)
+#   chunks     harvesting, the SCS repository, ECA/ERA, ECA v.2
+#   exact      the flow model and CBC
+#   portfolio  the registry of solvers, the hybrid portfolio, the exact solver's warm starts
+#   experiment studies of chapter 5
+function(sbcorla_layer name)
+  cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
+  set(tree ${CMAKE_BINARY_DIR}/layers/${name})
+  file(REMOVE_RECURSE ${tree})
+  file(MAKE_DIRECTORY ${tree}/sbcorla)
+  set(visible ${name})
+  set(deps)
+  foreach(dep IN LISTS LAYER_DEPENDS)
+    get_property(below GLOBAL PROPERTY SBCORLA_LAYER_VISIBLE_${dep})
+    if(NOT below)
+      message(FATAL_ERROR "layer ${name} depends on ${dep}, which is not defined below it")
+    endif()
+    list(APPEND visible ${below})
+    list(APPEND deps sbcorla_${dep})
+  endforeach()
+  list(REMOVE_DUPLICATES visible)
+  set_property(GLOBAL PROPERTY SBCORLA_LAYER_VISIBLE_${name} ${visible})
+  foreach(v IN LISTS visible)
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/sbcorla/${v} ${tree}/sbcorla/${v} SYMBOLIC)
+  endforeach()
+  add_library(sbcorla_${name} STATIC ${LAYER_SOURCES})
+  target_include_directories(sbcorla_${name} PUBLIC $<BUILD_INTERFACE:${tree}>
+                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  target_link_libraries(sbcorla_${name} PUBLIC sbcorla_build_flags nlohmann_json::nlohmann_json ${deps}
+                        PRIVATE fmt::fmt ${LAYER_PRIVATE_LIBS})
+endfunction()
 
+sbcorla_layer(util
+  SOURCES util/random.cpp util/sqlite.cpp util/atomic_file.cpp
+  PRIVATE_LIBS SQLite::SQLite3)
+sbcorla_layer(model
+  SOURCES model/team.cpp model/team_solution.cpp model/solution_figures.cpp model/validator.cpp
+  DEPENDS util)
+sbcorla_layer(io
+  SOURCES io/input_error.cpp io/yaml_fields.cpp io/problem_reader.cpp io/problem_writer.cpp io/solution_file.cpp
+          io/dot_export.cpp
+  DEPENDS model util
+  PRIVATE_LIBS yaml-cpp)
+sbcorla_layer(generators
+  SOURCES generators/application.cpp generators/app_transport.cpp generators/app_box_pushing.cpp
+          generators/app_formation.cpp generators/app_limited_resource.cpp
+  DEPENDS model util)
+sbcorla_layer(search
+  SOURCES search/termination.cpp search/solver.cpp search/incumbent.cpp search/potential_solution.cpp
+          search/team_assembler.cpp search/asymtre.cpp search/sensor_search.cpp
+  DEPENDS io model util)
+sbcorla_layer(evolve
+  SOURCES evolve/el_params.cpp evolve/genome_space.cpp evolve/genome.cpp evolve/fitness.cpp evolve/pruning.cpp
+          evolve/selection.cpp evolve/el_solver.cpp evolve/el_trace.cpp
+  DEPENDS search
+  PRIVATE_LIBS Threads::Threads)
+sbcorla_layer(chunks
+  SOURCES chunks/harvest.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp chunks/repository.cpp
+          chunks/chunk_library.cpp chunks/chunk_assembler.cpp chunks/eca.cpp chunks/eca_v2.cpp
+  DEPENDS search)
+sbcorla_layer(exact
+  SOURCES exact/flow_enumeration.cpp exact/exact_solver.cpp exact/flow_model.cpp exact/solution_flows.cpp
+          exact/milp.cpp exact/lagrangian_bound.cpp exact/flow_rounding.cpp exact/restricted_flows.cpp
+          exact/cost_unit.cpp exact/charged_bound.cpp
+  DEPENDS search
+  PRIVATE_LIBS PkgConfig::CBC)
+sbcorla_layer(portfolio
+  SOURCES portfolio/registry.cpp portfolio/hybrid.cpp portfolio/warm_started_exact.cpp
+  DEPENDS search evolve chunks exact
+  PRIVATE_LIBS Threads::Threads)
+sbcorla_layer(experiment
+  SOURCES experiment/run_spec.cpp experiment/study.cpp experiment/csv_log.cpp experiment/run_record.cpp
+          experiment/execute_run.cpp experiment/runner.cpp
+  DEPENDS portfolio generators
+  PRIVATE_LIBS yaml-cpp Threads::Threads)
+
+# What applications link: every layer, and the whole public include tree.
+add_library(sbcorla INTERFACE)
+add_library(sbcorla::sbcorla ALIAS sbcorla)
+target_include_directories(sbcorla INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(sbcorla INTERFACE sbcorla_experiment)

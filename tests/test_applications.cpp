@@ -11,8 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -300,7 +301,7 @@ TEST(ApplicationA, HubSolutionsOfTheBenchmarkTeams) {
     if (c.robots != 15) continue;
     // No bound the exact solver proves may exceed a known solution's cost (here its own
     // incumbent is worse: 66 after 60 s).
-    const SolveResult r = ExactSolver().solve(p, Termination{}.timeLimit(8));
+    const SolveResult r = WarmStartedExactSolver().solve(p, Termination{}.timeLimit(8));
     ASSERT_TRUE(validate(p, r.solution).valid());
     ASSERT_EQ(r.figures.assigned.size(), t.robotCount());
     EXPECT_LE(r.stats.extra.at("cost_lower_bound").get<double>(), c.cost);

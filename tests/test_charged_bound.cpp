@@ -9,8 +9,9 @@
 #include <cstdio>
 
 #include "charged_bound.hpp"
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/util/random.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_problem.hpp"
@@ -47,7 +48,7 @@ TEST(ChargedBound, HoldsOnTheApplicationsAndLiftsBsBound) {
   for (const Case c : {Case{Application::A, 3}, Case{Application::A, 4}, Case{Application::B, 3}, Case{Application::C, 6},
                        Case{Application::D, 6}, Case{Application::D, 10}}) {
     const Problem p = generateApplication(c.app, c.robots, 100 + static_cast<std::uint64_t>(c.robots));
-    const SolveResult optimum = ExactSolver().solve(p, Termination{}.timeLimit(120));
+    const SolveResult optimum = WarmStartedExactSolver().solve(p, Termination{}.timeLimit(120));
     ASSERT_EQ(optimum.status, SolveStatus::Optimal) << p.team.name();
     ASSERT_EQ(optimum.figures.assigned.size(), p.team.robotCount()) << p.team.name();
     const double bound = detail::chargedCostLowerBound(p).cost;
@@ -62,7 +63,7 @@ TEST(ChargedBound, HoldsOnTheApplicationsAndLiftsBsBound) {
   EXPECT_GT(bound, 0.85 * 80.3);
   EXPECT_LE(bound, 80.3);
   // The exact solver, whose enumeration stops there, reports it (rounded to the cost unit).
-  const SolveResult r = ExactSolver().solve(b10, Termination{}.timeLimit(10));
+  const SolveResult r = WarmStartedExactSolver().solve(b10, Termination{}.timeLimit(10));
   ASSERT_EQ(r.figures.assigned.size(), 10u);
   EXPECT_FALSE(r.stats.extra.at("enumeration_complete").get<bool>());
   EXPECT_NEAR(r.stats.extra.at("charged_cost_bound").get<double>(), bound, 1e-9);

@@ -1,5 +1,5 @@
-// Every case of ../shared/conformance/manifest.json: the verdict, cost and assigned robots
-// it lists, and for invalid cases the rule broken on purpose, named with the same nodes
+// Every case of the conformance manifest (tests/data/conformance, the repository's copy of
+// the specification's cases): the verdict, cost and assigned robots it lists, and for invalid cases the rule broken on purpose, named with the same nodes
 // and robots as the reference message.
 
 #include <gtest/gtest.h>
@@ -118,6 +118,21 @@ TEST(Conformance, ManifestIsNotEmptyAndCoversEveryRule) {
   for (const char* r : {"subject", "about", "feed", "idle", "sensor", "goal", "edge", "link", "instance", "cycle",
                         "figures", "mth", "mss"})
     EXPECT_TRUE(rules.count(r)) << r;
+}
+
+// Where the specification's folder is beside the checkout (developers and CI), the copy
+// must not have drifted from it: scripts/refresh_test_data.sh brings it up to date.
+TEST(Conformance, RepositoryCopyMatchesTheSpecification) {
+  const auto shared = test::sharedDir() / "conformance";
+  if (!std::filesystem::is_directory(shared)) GTEST_SKIP() << "no specification folder beside the checkout";
+  std::set<std::string> ours, theirs;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(test::conformanceDir()))
+    if (e.is_regular_file()) ours.insert(std::filesystem::relative(e.path(), test::conformanceDir()).string());
+  for (const auto& e : std::filesystem::recursive_directory_iterator(shared))
+    if (e.is_regular_file()) theirs.insert(std::filesystem::relative(e.path(), shared).string());
+  EXPECT_EQ(ours, theirs) << "run scripts/refresh_test_data.sh";
+  for (const auto& f : theirs)
+    if (ours.count(f)) EXPECT_EQ(test::readText(test::conformanceDir() / f), test::readText(shared / f)) << f;
 }
 
 }  // namespace

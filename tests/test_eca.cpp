@@ -6,7 +6,7 @@
 #include <future>
 #include <set>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/chunks/harvest.hpp"
@@ -16,7 +16,7 @@
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 

@@ -3,13 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/eca_v2.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "support/fixtures.hpp"
 
 namespace sbcorla {
@@ -99,7 +100,7 @@ TEST(EcaV2, CompletesTeamsWhoseTypesChunksDoNotTransfer) {
     const SolveResult r = ecaV2(target, chunks);
     expectValid(target, r);
     EXPECT_LE(compareSolutions(r.figures, eca.figures), 0) << "seed " << seed;
-    const SolveResult exact = ExactSolver().solve(target, Termination{}.timeLimit(30));
+    const SolveResult exact = WarmStartedExactSolver().solve(target, Termination{}.timeLimit(30));
     ASSERT_EQ(exact.status, SolveStatus::Optimal) << "seed " << seed;
     EXPECT_EQ(r.figures.assigned.size(), exact.figures.assigned.size()) << "seed " << seed;
     EXPECT_GE(compareSolutions(r.figures, exact.figures), 0) << "seed " << seed;

@@ -9,13 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "support/brute_force.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <map>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/fitness.hpp"
 #include "sbcorla/evolve/genome.hpp"

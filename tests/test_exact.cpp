@@ -11,13 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
-#include "sbcorla/search/hybrid.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/hybrid.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "support/brute_force.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
@@ -28,8 +29,9 @@ namespace {
 
 using test::dissertation;
 
-SolveResult solveExact(const Problem& p, ExactParams params = {}, Termination t = {}) {
-  return ExactSolver(std::move(params)).solve(p, t);
+// `--algo exact`: the exact solver with its warm starts.
+SolveResult solveExact(const Problem& p, WarmStartParams params = {}, Termination t = {}) {
+  return WarmStartedExactSolver(std::move(params)).solve(p, t);
 }
 
 void expectValid(const Problem& p, const SolveResult& r, const std::string& what) {
@@ -223,7 +225,7 @@ TEST(Exact, BoundsUnderAnyBudgetHoldForTheOptimum) {
     const SolveResult optimum = solveExact(p, {}, Termination{}.timeLimit(120));
     ASSERT_EQ(optimum.status, SolveStatus::Optimal) << p.team.name();
     for (double budget : {0.02, 0.1, 0.4}) {
-      ExactParams e;
+      WarmStartParams e;
       e.warmStartTrials = 0;  // bounds from the model alone
       const SolveResult r = solveExact(p, e, Termination{}.timeLimit(budget));
       expectValid(p, r, p.team.name());
@@ -255,12 +257,12 @@ TEST(Exact, StartsFromAnotherSolversSolution) {
 
 TEST(Exact, RandomWarmStartIsTheFirstIncumbentWithoutCa) {
   const Problem p = generateApplication(Application::D, 8, 2);
-  ExactParams e;
+  WarmStartParams e;
   e.warmStartTrials = 0;  // no CA: RA's orderings give the first incumbent
   e.warmStartRandomTrials = 300;
   e.seed = 4;
   std::optional<SolutionFigures> first;
-  const SolveResult r = ExactSolver(e).solve(p, Termination{}, [&](const ProgressEvent& ev) {
+  const SolveResult r = WarmStartedExactSolver(e).solve(p, Termination{}, [&](const ProgressEvent& ev) {
     if (ev.improved && ev.best && !first) first = *ev.best;
   });
   expectValid(p, r, "exact from RA's start");

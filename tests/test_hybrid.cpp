@@ -5,14 +5,14 @@
 
 #include <atomic>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/hybrid.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/hybrid.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 

@@ -13,8 +13,9 @@
 #include "flow_model.hpp"
 #include "flow_rounding.hpp"
 #include "lagrangian_bound.hpp"
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/util/random.hpp"
 #include "support/random_problem.hpp"
@@ -114,8 +115,8 @@ TEST(Lagrangian, BoundsTheExactSolversLp) {
   ExactParams withBound;
   withBound.gap = 0.5;
   const Termination budget = Termination{}.timeLimit(120);
-  const SolveResult lp = ExactSolver(lpOnly).solve(p, budget);
-  const SolveResult lagrangian = ExactSolver(withBound).solve(p, budget);
+  const SolveResult lp = WarmStartedExactSolver(lpOnly).solve(p, budget);
+  const SolveResult lagrangian = WarmStartedExactSolver(withBound).solve(p, budget);
   for (const SolveResult* r : {&lp, &lagrangian}) {
     ASSERT_EQ(r->figures.assigned.size(), 5u);
     EXPECT_TRUE(validate(p, r->solution).valid());
@@ -158,7 +159,7 @@ TEST(FlowRounding, AnyTrustGivesAValidSolutionAndTheOptimumsFlowsGiveTheOptimum)
       if (!report.figures.assigned.empty()) ++withRobots;
     }
     // Trusting exactly the flows of a proven optimum.
-    const SolveResult optimum = ExactSolver().solve(p, Termination{}.timeLimit(3));
+    const SolveResult optimum = WarmStartedExactSolver().solve(p, Termination{}.timeLimit(3));
     if (optimum.status != SolveStatus::Optimal) continue;
     ++optima;
     FlowSet withOptimum = fs;
@@ -204,9 +205,9 @@ TEST(CostUnit, IsTheLargestCommonDivisorOfTheCostsAndRoundsBoundsUp) {
 TEST(Lagrangian, BadParametersAreRejected) {
   ExactParams e;
   e.lagrangianShare = 1.5;
-  EXPECT_THROW(ExactSolver{e}, std::invalid_argument);
+  EXPECT_THROW(WarmStartedExactSolver{e}, std::invalid_argument);
   e.lagrangianShare = -0.1;
-  EXPECT_THROW(ExactSolver{e}, std::invalid_argument);
+  EXPECT_THROW(WarmStartedExactSolver{e}, std::invalid_argument);
 }
 
 }  // namespace

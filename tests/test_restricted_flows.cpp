@@ -11,10 +11,11 @@
 
 #include "flow_model.hpp"
 #include "restricted_flows.hpp"
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/random.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_problem.hpp"
@@ -137,7 +138,7 @@ TEST(RestrictedFlows, RunInTheExactSolverAndBadParametersAreRejected) {
   ExactParams off;
   off.restrictedShare = 0;
   for (const ExactParams& params : {ExactParams{}, off}) {
-    const SolveResult r = ExactSolver(params).solve(a5, Termination{}.timeLimit(5));
+    const SolveResult r = WarmStartedExactSolver(params).solve(a5, Termination{}.timeLimit(5));
     ASSERT_TRUE(validate(a5, r.solution).valid());
     EXPECT_LE(r.stats.extra.at("cost_lower_bound").get<double>(), r.figures.cost);
     if (params.restrictedShare > 0) {
@@ -148,8 +149,8 @@ TEST(RestrictedFlows, RunInTheExactSolverAndBadParametersAreRejected) {
   }
   // With or without them, D at 15 robots has the same proven optimum.
   const Problem d15 = generateApplication(Application::D, 15, 115);
-  const SolveResult with = ExactSolver().solve(d15, Termination{}.timeLimit(60));
-  const SolveResult without = ExactSolver(off).solve(d15, Termination{}.timeLimit(60));
+  const SolveResult with = WarmStartedExactSolver().solve(d15, Termination{}.timeLimit(60));
+  const SolveResult without = WarmStartedExactSolver(off).solve(d15, Termination{}.timeLimit(60));
   ASSERT_EQ(with.status, SolveStatus::Optimal);
   ASSERT_EQ(without.status, SolveStatus::Optimal);
   EXPECT_TRUE(validate(d15, with.solution).valid());

@@ -9,11 +9,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/search/sensor_search.hpp"
 #include "support/brute_force.hpp"
 #include "support/paths.hpp"
@@ -153,12 +154,12 @@ TEST(SensorSearch, ReachesApplicationAsBestKnownSolutions) {
 // The exact solver improves its start with it (stat sensor_sets), unless told not to.
 TEST(SensorSearch, ExactSolversWarmStartUsesIt) {
   const Problem p = generateApplication(Application::A, 5, 105);
-  const SolveResult with = ExactSolver().solve(p, Termination{}.timeLimit(3));
+  const SolveResult with = WarmStartedExactSolver().solve(p, Termination{}.timeLimit(3));
   ASSERT_TRUE(validate(p, with.solution).valid());
   EXPECT_GT(with.stats.extra.at("sensor_sets").get<std::uint64_t>(), 0u);
-  ExactParams off;
+  WarmStartParams off;
   off.sensorSearchTrials = 0;
-  const SolveResult without = ExactSolver(off).solve(p, Termination{}.timeLimit(3));
+  const SolveResult without = WarmStartedExactSolver(off).solve(p, Termination{}.timeLimit(3));
   ASSERT_TRUE(validate(p, without.solution).valid());
   EXPECT_EQ(without.stats.extra.at("sensor_sets").get<std::uint64_t>(), 0u);
 }

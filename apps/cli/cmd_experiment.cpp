@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/study.hpp"
 
@@ -21,8 +22,6 @@ namespace sbcorla::cli {
 
 namespace {
 
-std::atomic<bool> gCancel{false};
-extern "C" void onExperimentInterrupt(int) { gCancel.store(true); }
 
 struct ExperimentOptions {
   std::string study, variant = "quick", out;
@@ -97,14 +96,14 @@ int runExperiment(const ExperimentOptions& o) {
   std::fflush(stdout);
   RunnerOptions options;
   options.jobs = o.jobs;
-  options.cancel = &gCancel;
   ProgressDisplay display(::isatty(STDERR_FILENO) != 0);
   options.progress = [&](const StudyProgress& p) { display.update(p); };
-  std::signal(SIGINT, onExperimentInterrupt);
-  std::signal(SIGTERM, onExperimentInterrupt);
-  const StudySummary s = runStudy(study, *log, options);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  StudySummary s;
+  {
+    const StopOnSignal signals;
+    options.cancel = signals.flag();
+    s = runStudy(study, *log, options);
+  }
   display.finish();
   fmt::print("{} runs written to {} in {}{}\n", s.progress.done, out.string(), clock(s.progress.elapsedSeconds),
              s.cancelled ? "; interrupted: run the same command again to resume" : "");

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 
 namespace sbcorla::cli {

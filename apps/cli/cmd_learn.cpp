@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "el_options.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
@@ -20,15 +21,13 @@
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
 
 namespace sbcorla::cli {
 
 namespace {
 
-std::atomic<bool> gCancel{false};
-extern "C" void onLearnInterrupt(int) { gCancel.store(true); }
 
 struct LearnOptions {
   std::string team, task, repo = "scs.db", trace, out;
@@ -48,9 +47,9 @@ int runLearn(const LearnOptions& o) {
   const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   nlohmann::json params = toJson(o.el.params);
   if (o.seed) params["seed"] = *o.seed;
-  std::unique_ptr<Solver> solver;
+  std::optional<ElSolver> solver;
   try {
-    solver = makeSolver("el", params);
+    solver.emplace(elParamsFromJson(params));
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
@@ -58,18 +57,19 @@ int runLearn(const LearnOptions& o) {
   attachElReporting(*solver, p.team, o.progress || ::isatty(STDERR_FILENO));
   Termination termination;
   if (o.timeLimit) termination.timeLimit(*o.timeLimit);
-  termination.cancelOn(&gCancel);
-  std::signal(SIGINT, onLearnInterrupt);
-  const SolveResult result = solver->solve(p, termination);
-  std::signal(SIGINT, SIG_DFL);
+  SolveResult result;
+  {
+    const StopOnSignal signals;
+    termination.cancelOn(signals.flag());
+    result = solver->solve(p, termination);
+  }
 
   const ValidationReport check = validate(p, result.solution);
   if (!check.valid()) {
     fmt::print(stderr, "error: internal: EL produced an invalid solution ({})\n", check.violations.front().message);
     return kFailure;
   }
-  const auto& el = dynamic_cast<const ElSolver&>(*solver);
-  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(el.trace()));
+  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(solver->trace()));
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
   if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, "el", stats);

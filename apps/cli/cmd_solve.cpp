@@ -2,8 +2,7 @@
 
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -17,20 +16,18 @@
 
 #include "commands.hpp"
 #include "el_options.hpp"
+#include "interrupt.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/dot_export.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
 
 namespace sbcorla::cli {
 
 namespace {
-
-std::atomic<bool> gCancel{false};
-extern "C" void onInterrupt(int) { gCancel.store(true); }
 
 struct SolveOptionsCli {
   std::string team, task, algo = "hybrid", out, dot;
@@ -49,6 +46,25 @@ std::string figuresLine(const Team& team, const SolutionFigures& f) {
                      team.robotCount(), f.cost, f.successProbability);
 }
 
+/// "exact, hybrid and sensors": the algorithms that take parameter `key`, in alphabetical order.
+std::string algorithmsTaking(std::string_view key) {
+  std::vector<std::string> names;
+  for (const SolverEntry& e : solverRegistry())
+    if (e.accepts(key)) names.emplace_back(e.name);
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : (i + 1 == names.size() ? " and " : ", ")) + names[i];
+  return out;
+}
+
+/// The default of `key` in the entry's table (as JSON), or null.
+nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
+  for (const ParamInfo& p : entry.parameters)
+    if (p.key == key) return nlohmann::json::parse(p.defaultValue, nullptr, false);
+  return nullptr;
+}
+
 int runSolve(const SolveOptionsCli& o) {
   const Problem input = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
@@ -65,35 +81,23 @@ int runSolve(const SolveOptionsCli& o) {
     return kBadInput;
   }
   const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
-  nlohmann::json params = nlohmann::json::object();
-  const SolverEntry* entry = nullptr;
-  for (const auto& e : solverRegistry())
-    if (e.name == o.algo) entry = &e;
+  const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
-    std::string names;
-    for (const auto& e : solverRegistry()) names += (names.empty() ? "" : ", ") + std::string(e.name);
-    fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", names, o.algo);
+    fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
     return kBadInput;
   }
-  auto accepts = [&](std::string_view k) {
-    return std::find(entry->parameters.begin(), entry->parameters.end(), k) != entry->parameters.end();
-  };
   for (const auto& [flag, given, key] : {std::tuple{"--gap", o.gap.has_value(), "gap"},
                                          std::tuple{"--start", o.start.has_value(), "start"}})
-    if (given && !accepts(key)) {
-      fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag,
-                 std::string_view(key) == "gap" ? "exact and hybrid" : "exact, hybrid and sensors", o.algo);
+    if (given && !entry->accepts(key)) {
+      fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag, algorithmsTaking(key), o.algo);
       return kBadInput;
     }
+  nlohmann::json params = o.algo == "el" ? toJson(o.el.params) : nlohmann::json::object();
   if (o.gap) params["gap"] = *o.gap;
   if (o.start) params["start"] = *o.start;
-  if (o.trials && accepts("trials")) params["trials"] = *o.trials;
-  if (o.seed && accepts("seed")) params["seed"] = *o.seed;
-  if (o.maxLocalNodes && accepts("max_local_nodes")) params["max_local_nodes"] = *o.maxLocalNodes;
-  if (o.algo == "el") {
-    params = toJson(o.el.params);
-    if (o.seed) params["seed"] = *o.seed;
-  }
+  if (o.trials && entry->accepts("trials")) params["trials"] = *o.trials;
+  if (o.seed && entry->accepts("seed")) params["seed"] = *o.seed;
+  if (o.maxLocalNodes && entry->accepts("max_local_nodes")) params["max_local_nodes"] = *o.maxLocalNodes;
   for (const std::string& setting : o.settings) {
     const auto eq = setting.find('=');
     const std::string key = setting.substr(0, eq);
@@ -101,26 +105,26 @@ int runSolve(const SolveOptionsCli& o) {
       fmt::print(stderr, "error: --set expects KEY=VALUE, got '{}'\n", setting);
       return kBadInput;
     }
-    if (!accepts(key)) {
+    if (!entry->accepts(key)) {
       std::string keys;
-      for (const auto& k : entry->parameters) keys += (keys.empty() ? "" : ", ") + std::string(k);
+      for (const ParamInfo& k : entry->parameters) keys += (keys.empty() ? "" : ", ") + k.key;
       fmt::print(stderr, "error: --set {}: --algo {} has no parameter '{}' (it has: {})\n", setting, o.algo, key, keys);
       return kBadInput;
     }
-    const std::string value = setting.substr(eq + 1);
-    const nlohmann::json number = nlohmann::json::parse(value, nullptr, false);
-    params[key] = number.is_number() ? number : nlohmann::json(value);
+    params[key] = entry->valueFromText(key, std::string_view(setting).substr(eq + 1));
   }
-  if (accepts("repo") && (o.repo || o.algo != "hybrid")) {
-    const std::string repo = o.repo.value_or("scs.db");
-    if (!std::filesystem::exists(repo) && o.algo == "eca2") {
-      fmt::print(stderr, "warning: --repo {}: no such repository; ECA v.2 serves every robot from schemas\n", repo);
-    } else if (!std::filesystem::exists(repo)) {
-      fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n", repo,
-                 repo);
-      return kBadInput;
+  if (entry->accepts("repo")) {
+    const nlohmann::json fallback = defaultOf(*entry, "repo");
+    const std::string repo = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
+    if (!repo.empty() && !std::filesystem::exists(repo)) {
+      if (entry->needsRepository) {
+        fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n",
+                   repo, repo);
+        return kBadInput;
+      }
+      fmt::print(stderr, "warning: --repo {}: no such repository; {} runs without chunks\n", repo, o.algo);
     }
-    params["repo"] = repo;
+    if (!repo.empty()) params["repo"] = repo;
   }
   std::unique_ptr<Solver> solver;
   try {
@@ -129,9 +133,6 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
   }
-  Termination termination;
-  termination.timeLimit(o.timeLimit).cancelOn(&gCancel);
-  std::signal(SIGINT, onInterrupt);
   const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
   ProgressFn progress;
   attachElReporting(*solver, p.team, showProgress);
@@ -141,11 +142,16 @@ int runSolve(const SolveOptionsCli& o) {
         fmt::print(stderr, "[{:8.2f} s] {}: {}\n", e.elapsedSeconds, e.source,
                    e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
       else
-        fmt::print(stderr, "[{:8.2f} s] {} orderings, best: {}\n", e.elapsedSeconds, e.iterations,
+        fmt::print(stderr, "[{:8.2f} s] {} iterations, best: {}\n", e.elapsedSeconds, e.iterations,
                    e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
     };
-  SolveResult result = solver->solve(p, termination, progress);
-  std::signal(SIGINT, SIG_DFL);
+  SolveResult result;
+  {
+    const StopOnSignal signals;
+    Termination termination;
+    termination.timeLimit(o.timeLimit).cancelOn(signals.flag());
+    result = solver->solve(p, termination, progress);
+  }
 
   const ValidationReport check = validate(p, result.solution);
   if (!check.valid()) {
@@ -157,9 +163,6 @@ int runSolve(const SolveOptionsCli& o) {
   stats["status"] = std::string(statusName(result.status));
   writeSolutionFile(o.out, p, result.solution, o.algo, stats);
   fmt::print("{}: {}, {}\n", o.algo, statusName(result.status), figuresLine(p.team, result.figures));
-  const std::string first = result.stats.firstSolutionSeconds >= 0
-                                ? fmt::format("{:.4f} s", result.stats.firstSolutionSeconds)
-                                : std::string("none");
   for (const auto& gap : result.stats.extra.value("uncovered", nlohmann::json::array())) {
     std::string robots;
     for (const auto& r : gap["robots"]) robots += (robots.empty() ? "" : " ") + r.get<std::string>();
@@ -168,51 +171,7 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "warning: no chunk gives robot type {} ({}) {}: those robots are not assigned\n",
                gap["robot_type"].get<std::string>(), robots, types);
   }
-  if (o.algo == "hybrid") {
-    std::string members;
-    for (const auto& [name, m] : result.stats.extra["members"].items())
-      members += fmt::format("{}{} {} ({} assigned, cost {:.10g})", members.empty() ? "" : "; ", name,
-                             m["status"].get<std::string>(), m["assigned"].get<std::size_t>(), m["cost"].get<double>());
-    const auto& x = result.stats.extra;
-    const std::string bound = x.contains("cost_lower_bound")
-                                  ? fmt::format(", cost bound {:.10g}, gap {:.4g}%", x["cost_lower_bound"].get<double>(),
-                                                100 * x.value("gap", 1.0))
-                                  : std::string();
-    fmt::print("best from {} (first solution {}, {:.3f} s in all{}); members: {}\n",
-               x.value("best_from", std::string("none")), first, result.stats.elapsedSeconds, bound, members);
-  } else if (o.algo == "eca2")
-    fmt::print("first solution {}, {:.4f} s in all; best from {}: {} robots served by chunks, {} from schemas\n",
-               first, result.stats.elapsedSeconds, result.stats.extra.value("best_from", std::string("none")),
-               result.stats.extra.value("chunk_assigned", 0), result.stats.extra.value("schema_assigned", 0));
-  else if (o.algo == "eca" || o.algo == "era")
-    fmt::print("first solution {}, {} orderings in {:.4f} s ({}), {} relevant chunks of {} ({} with changed "
-               "definitions), {} second-level chunks\n",
-               first, result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),
-               result.stats.extra.value("chunks_relevant", 0), result.stats.extra.value("chunks_offered", 0),
-               result.stats.extra.value("chunks_rejected_definitions", 0),
-               result.stats.extra.value("second_level_chunks", 0));
-  else if (o.algo == "exact") {
-    const auto& x = result.stats.extra;
-    const auto& lower = x["cost_lower_bound"];
-    fmt::print("{}; first solution {}, best at {:.3f} s, {:.3f} s in all; cost bound {}, gap {:.4g}%; {} flows "
-               "({} enumeration, {:.3f} s), model {} columns x {} rows\n",
-               x.value("proven_optimal", false) ? "proven optimal" : "optimality not proven", first,
-               result.stats.bestSolutionSeconds, result.stats.elapsedSeconds,
-               lower.is_number() ? fmt::format("{:.10g}", lower.get<double>()) : std::string("unknown"),
-               100 * x.value("gap", 1.0), x.value("flows", 0), x.value("enumeration_complete", false) ? "complete" : "incomplete",
-               x.value("enumeration_s", 0.0), x.value("columns", 0), x.value("rows", 0));
-  } else if (o.algo == "sensors")
-    fmt::print("first solution {}, best at {:.3f} s, {} sensor sets and {} kicks in {:.3f} s ({})\n", first,
-               result.stats.bestSolutionSeconds, result.stats.iterations, result.stats.extra.value("kicks", 0),
-               result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>());
-  else if (o.algo == "el")
-    fmt::print("first solution {}, {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}\n", first,
-               result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
-               result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0));
-  else
-    fmt::print("first solution {}, {} orderings in {:.3f} s ({}), {} potential solutions\n", first,
-               result.stats.iterations, result.stats.elapsedSeconds, stats["stopped_by"].get<std::string>(),
-               result.stats.extra.value("potential_solutions", 0));
+  fmt::print("{}\n", solver->summary(result));
   std::fflush(stdout);
   if (!o.dot.empty()) {
     writeFileAtomically(o.dot, solutionToDot(p, result.solution));

@@ -7,16 +7,45 @@
 
 #include "sbcorla/chunks/chunk_assembler.hpp"
 #include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/search/incumbent.hpp"
 #include "sbcorla/util/random.hpp"
 
 namespace sbcorla {
 
-void EcaParams::validate() const {
-  if (repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
-  if (maxBindings < 1) throw std::invalid_argument(fmt::format("max bindings must be >= 1, got {}", maxBindings));
-  if (limits.perTypeAndOutput < 1 || limits.perRobotType < 1)
-    throw std::invalid_argument("chunk library limits must be >= 1");
+namespace {
+constexpr std::uint64_t kReportEveryOrderings = 1000;
 }
+
+namespace {
+ParamTable<EcaParams> chunkSearchTable(const char* owner, bool randomised) {
+  ParamTable<EcaParams> t(owner);
+  t.addText("repo", [](auto& p) -> auto& { return p.repository; }, "SQLite repository of first-level chunks");
+  t.add("trials", [](auto& p) -> auto& { return p.trials; }, anyValue<std::uint64_t>(),
+        randomised ? "random robot-type orderings (0: 10000)" : "robot-type orderings (0: all)");
+  if (randomised)
+    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(), "random seed");
+  t.add("max_bindings", [](auto& p) -> auto& { return p.maxBindings; }, atLeast<std::size_t>(1),
+        "helper bindings tried per chunk part", "max bindings");
+  t.rule([](const EcaParams& p) {
+    if (p.repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
+    if (p.limits.perTypeAndOutput < 1 || p.limits.perRobotType < 1)
+      throw std::invalid_argument("chunk library limits must be >= 1");
+  });
+  return t;
+}
+}  // namespace
+
+const ParamTable<EcaParams>& ecaParamTable() {
+  static const ParamTable<EcaParams> table = chunkSearchTable("eca", false);
+  return table;
+}
+
+const ParamTable<EcaParams>& eraParamTable() {
+  static const ParamTable<EcaParams> table = chunkSearchTable("era", true);
+  return table;
+}
+
+void EcaParams::validate() const { eraParamTable().check(*this); }
 
 ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised)
     : params_(std::move(params)), randomised_(randomised) {
@@ -26,6 +55,16 @@ ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised)
 ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks)
     : params_(std::move(params)), randomised_(randomised), chunks_(std::move(chunks)) {
   params_.validate();
+}
+
+std::string ChunkSearchSolver::summary(const SolveResult& r) const {
+  const auto& x = r.stats.extra;
+  return fmt::format(
+      "first solution {}, {} orderings in {:.4f} s ({}), {} relevant chunks of {} ({} with changed definitions), {} "
+      "second-level chunks",
+      firstSolutionText(r.stats), r.stats.iterations, r.stats.elapsedSeconds, stopReasonName(r.stats.stoppedBy),
+      x.value("chunks_relevant", 0), x.value("chunks_offered", 0), x.value("chunks_rejected_definitions", 0),
+      x.value("second_level_chunks", 0));
 }
 
 SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& termination,
@@ -64,13 +103,12 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
   std::vector<std::size_t> order;
   for (std::size_t t = 0; t < types.size(); ++t) order.insert(order.end(), robotsOf[t].size(), t);
 
-  SolveResult result;
-  result.figures = computeFigures(problem, result.solution);
+  Incumbent best(problem, termination, progress);
   ChunkAssembler assembler(problem, library);
   Rng rng(params_.seed);
   const std::uint64_t trials = params_.trials ? params_.trials : (randomised_ ? 10000 : 0);
-  std::uint64_t iterations = 0, improvements = 0;
-  bool exhausted = false, have = false;
+  std::uint64_t iterations = 0;
+  bool exhausted = false;
   StopReason stopped = StopReason::Completed;
   std::vector<std::size_t> next(types.size());
   std::vector<std::size_t> tryOrder;
@@ -95,21 +133,9 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
       for (std::size_t i : tryOrder)
         if (assembler.assign(robot, options[i], params_.maxBindings)) break;
     }
-    ++iterations;
-    const SolutionFigures figures = computeFigures(problem, assembler.solution());
-    bool improved = false;
-    if (!figures.assigned.empty() && (!have || isBetter(figures, result.figures))) {
-      result.solution = assembler.solution();
-      result.figures = figures;
-      result.stats.bestSolutionSeconds = termination.elapsed();
-      if (!have) result.stats.firstSolutionSeconds = result.stats.bestSolutionSeconds;
-      have = improved = true;
-      ++improvements;
-    }
-    if (progress && (improved || iterations % 1000 == 0))
-      progress({termination.elapsed(), iterations, improved, have ? &result.figures : nullptr, {},
-                have ? &result.solution : nullptr});
-    if (have && result.figures.assigned.size() == team.robotCount() && !randomised_ && types.size() <= 1) {
+    best.setIterations(++iterations);
+    if (!best.offer(assembler.solution()) && iterations % kReportEveryOrderings == 0) best.report(false);
+    if (best.figures().complete && !randomised_ && types.size() <= 1) {
       exhausted = true;  // one type: every ordering is the same
       break;
     }
@@ -119,11 +145,7 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
     }
   }
 
-  result.status = have ? SolveStatus::Feasible : (exhausted ? SolveStatus::Infeasible : SolveStatus::Timeout);
-  result.stats.elapsedSeconds = termination.elapsed();
-  result.stats.iterations = iterations;
-  result.stats.improvements = improvements;
-  result.stats.stoppedBy = stopped;
+  SolveResult result = best.result(exhausted ? SolveStatus::Infeasible : SolveStatus::Timeout, stopped);
   nlohmann::json uncovered = nlohmann::json::array();
   for (const CoverageGap& g : library.gaps()) {
     nlohmann::json robots = nlohmann::json::array();

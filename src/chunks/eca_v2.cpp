@@ -6,15 +6,28 @@
 
 #include <fmt/format.h>
 
+#include "sbcorla/search/incumbent.hpp"
+
 namespace sbcorla {
 
-void EcaV2Params::validate() const {
-  eca.validate();
-  ca.validate();
-  if (!(chunkShare > 0 && chunkShare <= 1))
-    throw std::invalid_argument(fmt::format("chunk share must be in (0, 1], got {}", chunkShare));
-  if (ca.base) throw std::invalid_argument("ECA v.2 builds CA's base solution itself");
+const ParamTable<EcaV2Params>& ecaV2ParamTable() {
+  static const ParamTable<EcaV2Params> table = [] {
+    ParamTable<EcaV2Params> t("eca2");
+    t.embed(ecaParamTable(), [](auto& p) -> auto& { return p.eca; });
+    t.add("ca_trials", [](auto& p) -> auto& { return p.ca.trials; }, anyValue<std::uint64_t>(),
+          "CA orderings for the robots the chunks leave (0: all)");
+    t.add("chunk_share", [](auto& p) -> auto& { return p.chunkShare; }, between(0.0, 1.0, true),
+          "of the time left, the most the chunk phase may take", "chunk share");
+    t.rule([](const EcaV2Params& p) {
+      p.ca.validate();
+      if (p.ca.base) throw std::invalid_argument("ECA v.2 builds CA's base solution itself");
+    });
+    return t;
+  }();
+  return table;
 }
+
+void EcaV2Params::validate() const { ecaV2ParamTable().check(*this); }
 
 EcaV2Solver::EcaV2Solver(EcaV2Params params) : params_(std::move(params)) { params_.validate(); }
 
@@ -23,30 +36,32 @@ EcaV2Solver::EcaV2Solver(EcaV2Params params, std::vector<FirstLevelChunk> chunks
   params_.validate();
 }
 
+std::string EcaV2Solver::summary(const SolveResult& r) const {
+  const auto& x = r.stats.extra;
+  return fmt::format("first solution {}, {:.4f} s in all; best from {}: {} robots served by chunks, {} from schemas",
+                     firstSolutionText(r.stats), r.stats.elapsedSeconds, x.value("best_from", std::string("none")),
+                     x.value("chunk_assigned", 0), x.value("schema_assigned", 0));
+}
+
 SolveResult EcaV2Solver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
   // Phase 1: the chunks, within their share of the time.
   SolveResult chunked;
   chunked.figures = computeFigures(problem, chunked.solution);
   const bool haveChunks = chunks_ || std::filesystem::exists(params_.eca.repository);
   if (haveChunks) {
-    Termination chunkStop = termination;
-    if (const auto left = termination.remainingSeconds())
-      chunkStop.timeLimit(termination.elapsed() + params_.chunkShare * *left);
+    const Termination chunkStop = termination.child(params_.chunkShare);
     const auto eca = chunks_ ? std::make_unique<ChunkSearchSolver>(params_.eca, false, *chunks_)
                              : std::make_unique<ChunkSearchSolver>(params_.eca, false);
     chunked = eca->solve(problem, chunkStop, progress);
   }
-  SolveResult best = chunked;
-  std::string from = chunked.figures.assigned.empty() ? "" : "chunks";
+  // The phases report their own progress; the incumbent keeps the best of them.
+  Incumbent best(problem, termination);
+  std::string from;
   const std::size_t chunkAssigned = chunked.figures.assigned.size();
-  const auto consider = [&](SolveResult r, const char* source) {
-    if (r.figures.assigned.empty() || !isBetter(r.figures, best.figures)) return;
-    best.solution = std::move(r.solution);
-    best.figures = r.figures;
-    best.stats.bestSolutionSeconds = r.stats.bestSolutionSeconds;
-    if (best.stats.firstSolutionSeconds < 0) best.stats.firstSolutionSeconds = r.stats.firstSolutionSeconds;
-    from = source;
+  const auto consider = [&](const SolveResult& r, const char* source) {
+    if (best.offer(r.solution, r.figures, r.stats.bestSolutionSeconds)) from = source;
   };
+  consider(chunked, "chunks");
   // Phase 2: schemas for the robots the chunks left, on top of what they built.
   std::uint64_t iterations = chunked.stats.iterations;
   if (!chunked.figures.complete && !termination.shouldStop(0)) {
@@ -55,27 +70,26 @@ SolveResult EcaV2Solver::solve(const Problem& problem, const Termination& termin
       ca.base = chunked.solution;
       SolveResult filled = CaSolver(ca).solve(problem, termination, progress);
       iterations += filled.stats.iterations;
-      consider(std::move(filled), "chunks+schemas");
+      consider(filled, "chunks+schemas");
     }
-    if (!best.figures.complete && !termination.shouldStop(0)) {
+    if (!best.figures().complete && !termination.shouldStop(0)) {
       SolveResult plain = CaSolver(params_.ca).solve(problem, termination, progress);
       iterations += plain.stats.iterations;
-      consider(std::move(plain), "schemas");
+      consider(plain, "schemas");
     }
   }
-  best.status = best.figures.assigned.empty() ? SolveStatus::Timeout : SolveStatus::Feasible;
-  best.stats.elapsedSeconds = termination.elapsed();
-  best.stats.iterations = iterations;
-  best.stats.stoppedBy = termination.check(0).value_or(StopReason::Completed);
-  const std::size_t assigned = best.figures.assigned.size();
+  best.setIterations(iterations);
+  SolveResult result = best.result(SolveStatus::Timeout, termination.check(0).value_or(StopReason::Completed));
+  const std::size_t assigned = result.figures.assigned.size();
   const bool chunksKept = from == "chunks" || from == "chunks+schemas";
-  best.stats.extra = {{"best_from", from},
+  result.stats.extra = {{"best_from", from},
                       {"chunk_assigned", chunksKept ? chunkAssigned : 0},
                       {"schema_assigned", chunksKept ? assigned - chunkAssigned : assigned},
                       {"repository_found", haveChunks},
                       {"eca", chunked.stats.extra}};
-  if (chunked.stats.extra.contains("uncovered")) best.stats.extra["uncovered_by_chunks"] = chunked.stats.extra["uncovered"];
-  return best;
+  if (chunked.stats.extra.contains("uncovered"))
+    result.stats.extra["uncovered_by_chunks"] = chunked.stats.extra["uncovered"];
+  return result;
 }
 
 }  // namespace sbcorla

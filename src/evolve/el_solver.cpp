@@ -13,6 +13,7 @@
 #include "sbcorla/evolve/genome_space.hpp"
 #include "sbcorla/evolve/pruning.hpp"
 #include "sbcorla/evolve/selection.hpp"
+#include "sbcorla/search/incumbent.hpp"
 #include "sbcorla/util/random.hpp"
 
 namespace sbcorla {
@@ -63,13 +64,10 @@ struct Evaluated {
 
 std::size_t schemaNodeCount(const Problem& problem) { return GenomeSpace(problem).schemaNodeCount(); }
 
-Problem withLimits(const Problem& problem, std::optional<int> maxSubteam, std::optional<int> maxHelp) {
-  Problem p = problem;
-  TeamLimits limits = p.team.limits();
-  if (maxSubteam) limits.maxSubteam = *maxSubteam;
-  if (maxHelp) limits.maxHelp = *maxHelp;
-  p.team.setLimits(limits);
-  return p;
+std::string ElSolver::summary(const SolveResult& r) const {
+  return fmt::format("first solution {}, {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}",
+                     firstSolutionText(r.stats), r.stats.extra.value("generations", 0), r.stats.elapsedSeconds,
+                     r.stats.extra.value("stop", std::string("?")), r.stats.extra.value("best_fitness", 0.0));
 }
 
 ElSolver::ElSolver(ElParams params) : params_(params) { params_.validate(); }
@@ -90,9 +88,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     if (s.cost > P.maxSensorCost)
       warn(fmt::format("sensor '{}' costs {}, more than MAX_SENSOR_COST (-e {})", s.name, s.cost, P.maxSensorCost));
 
-  SolveResult result;
-  result.solution = {};
-  result.figures = computeFigures(problem, result.solution);
+  Incumbent incumbent(problem, termination, progress);
   trace_.clear();
   const Rng seedRng(P.seed);
   Rng breed = seedRng.split(kBreedStream);
@@ -108,7 +104,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
   bool warnedCost = false, warnedComplexity = false, warnedTypes = false;
   double bestFitnessSoFar = -1;
   int sinceImprovement = 0;
-  bool haveSolution = false;
+  std::uint64_t fitterGenerations = 0;
   std::string stop = "generations";
   StopReason stoppedBy = StopReason::Completed;
   int generation = 0;
@@ -181,26 +177,15 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     if (improvedFitness) {
       bestFitnessSoFar = best.fitness.value;
       sinceImprovement = 0;
-      ++result.stats.improvements;
+      ++fitterGenerations;
     } else {
       ++sinceImprovement;
     }
     const Evaluated& candidate = evaluated[ordered];
-    bool improvedSolution = false;
-    if (!candidate.pruned.figures.assigned.empty() &&
-        (!haveSolution || isBetter(candidate.pruned.figures, result.figures))) {
-      result.solution = candidate.pruned.solution;
-      result.figures = candidate.pruned.figures;
-      result.stats.bestSolutionSeconds = elapsed;
-      if (!haveSolution) result.stats.firstSolutionSeconds = elapsed;
-      haveSolution = true;
-      improvedSolution = true;
-    }
-    if (progress)
-      progress({elapsed, static_cast<std::uint64_t>(generation), improvedSolution,
-                haveSolution ? &result.figures : nullptr, {}, haveSolution ? &result.solution : nullptr});
+    incumbent.setIterations(static_cast<std::uint64_t>(generation));
+    if (!incumbent.offer(candidate.pruned.solution, candidate.pruned.figures, elapsed)) incumbent.report(false);
 
-    if (P.stopWhenComplete && result.figures.complete) {
+    if (P.stopWhenComplete && incumbent.figures().complete) {
       stop = "all robots served";
       break;
     }
@@ -232,10 +217,10 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     population = std::move(next);
   }
 
-  result.status = haveSolution ? SolveStatus::Feasible : SolveStatus::Timeout;
-  result.stats.elapsedSeconds = termination.elapsed();
-  result.stats.iterations = static_cast<std::uint64_t>(trace_.size());
-  result.stats.stoppedBy = stoppedBy;
+  incumbent.setIterations(static_cast<std::uint64_t>(trace_.size()));
+  SolveResult result = incumbent.result(SolveStatus::Timeout, stoppedBy);
+  // EL counts an improvement when the fittest pruned individual got fitter.
+  result.stats.improvements = fitterGenerations;
   result.stats.extra = {{"generations", trace_.empty() ? 0 : trace_.back().generation},
                         {"stop", stop},
                         {"best_fitness", trace_.empty() ? 0.0 : bestFitnessSoFar},

@@ -1,7 +1,9 @@
 #include "sbcorla/exact/exact_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,26 +19,36 @@
 #include "restricted_flows.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/asymtre.hpp"
-#include "sbcorla/search/sensor_search.hpp"
+#include "sbcorla/search/incumbent.hpp"
 
 namespace sbcorla {
 
-void ExactParams::validate() const {
-  if (!(gap >= 0 && gap < 1)) throw std::invalid_argument(fmt::format("gap must be in [0, 1), got {}", gap));
-  if (!(warmStartShare >= 0 && warmStartShare <= 1))
-    throw std::invalid_argument(fmt::format("warm start share must be in [0, 1], got {}", warmStartShare));
-  if (!(enumerationShare > 0 && enumerationShare <= 1))
-    throw std::invalid_argument(fmt::format("enumeration share must be in (0, 1], got {}", enumerationShare));
-  if (limits.perDemand < 1 || limits.total < 1) throw std::invalid_argument("flow limits must be >= 1");
-  if (!(lagrangianShare >= 0 && lagrangianShare <= 1))
-    throw std::invalid_argument(fmt::format("lagrangian share must be in [0, 1], got {}", lagrangianShare));
-  if (!(restrictedShare >= 0 && restrictedShare <= 1))
-    throw std::invalid_argument(fmt::format("restricted share must be in [0, 1], got {}", restrictedShare));
-  if (restrictedFlows < 1) throw std::invalid_argument("restricted flows must be >= 1, got 0");
-  if (!(sensorSearchShare >= 0 && sensorSearchShare <= 1))
-    throw std::invalid_argument(fmt::format("sensor search share must be in [0, 1], got {}", sensorSearchShare));
+const ParamTable<ExactParams>& exactParamTable() {
+  static const ParamTable<ExactParams> table = [] {
+    ParamTable<ExactParams> t("exact");
+    t.add("gap", [](auto& p) -> auto& { return p.gap; }, between(0.0, 1.0, false, true),
+          "relative cost gap at which CBC may stop (0: prove optimality)");
+    t.add("max_flows", [](auto& p) -> auto& { return p.limits.perDemand; }, atLeast<std::size_t>(1),
+          "flows enumerated per (robot, required type) at most", "flow limits");
+    t.add("max_placed", [](auto& p) -> auto& { return p.limits.total; }, atLeast<std::size_t>(1),
+          "placed nodes enumerated in all at most", "flow limits");
+    t.add("enumeration_share", [](auto& p) -> auto& { return p.enumerationShare; }, between(0.0, 1.0, true),
+          "of the time left, the most the flow enumeration may take", "enumeration share");
+    t.addText("start", [](auto& p) -> auto& { return p.startFile; }, "a solution file to start from (empty: none)");
+    t.add("lagrangian_share", [](auto& p) -> auto& { return p.lagrangianShare; }, between(0.0, 1.0),
+          "of the time left, the most the Lagrangian bound may take (0: no bound)", "lagrangian share");
+    t.add("lagrangian_iterations", [](auto& p) -> auto& { return p.lagrangianIterations; },
+          anyValue<std::uint64_t>(), "iterations of the Lagrangian bound at most");
+    t.add("restricted_share", [](auto& p) -> auto& { return p.restrictedShare; }, between(0.0, 1.0),
+          "of the time left, the most the restricted models may take (0: none)", "restricted share");
+    t.add("restricted_flows", [](auto& p) -> auto& { return p.restrictedFlows; }, atLeast<std::uint64_t>(1),
+          "flows per demand of the first restricted model", "restricted flows");
+    return t;
+  }();
+  return table;
 }
+
+void ExactParams::validate() const { exactParamTable().check(*this); }
 
 ExactSolver::ExactSolver(ExactParams params) : params_(std::move(params)) { params_.validate(); }
 
@@ -57,17 +69,36 @@ double completeCostLowerBound(const Problem& problem) {
 
 namespace {
 
-/// What is known about the best solution once the search ends.
-struct Bounds {
-  std::size_t assignedUpper = 0;           ///< no solution serves more robots
-  std::optional<double> costLower;         ///< at the incumbent's number of robots
-};
+using detail::FlowModel;
+
+/// Flow nodes (nonzeros of the linking rows, roughly) above which an incomplete flow set
+/// is not modelled: CBC cannot search it within a budget, and it proves nothing.
+constexpr std::size_t kIncompleteModelNodes = 1000000;
+/// Model nonzeros above which Clp's root LP does not finish within a minute here
+/// (docs/exact.md): the Lagrangian bound and the restricted models then get the time.
+constexpr std::size_t kLpOutOfReach = 400000;
+/// Shares of the time left for the Lagrangian bound and the restricted models when the LP
+/// is out of reach (CBC would add nothing).
+constexpr double kLagrangianShareOutOfReach = 0.9;
+constexpr double kRestrictedShareOutOfReach = 0.95;
+/// Loading a model into CBC and starting its root cannot be interrupted: about this many
+/// seconds per nonzero (docs/exact.md), so a run without that much time left does not start it.
+constexpr double kCbcSecondsPerNonzero = 2e-6;
+/// Relative tolerances: a cutoff or a reduced-cost limit is moved by this much so that a
+/// solution at the incumbent's objective is not cut off by rounding.
+constexpr double kCutoffTolerance = 1e-7;
+/// Two objectives this close (relative) are equal.
+constexpr double kObjectiveTolerance = 1e-9;
+/// Seconds CBC may take when the run has no time limit.
+constexpr double kUnlimitedSeconds = 1e7;
+
+double relativeSlack(double value, double tolerance) { return tolerance * std::max(1.0, std::abs(value)); }
 
 /// Turns a lower bound on the stage-1 objective (cost - w * assigned) into bounds on
 /// robots and cost: a solution serving a robots has objective in [-w a, -w a + w).
-Bounds fromObjectiveBound(double objectiveBound, double w, std::size_t assigned, std::size_t robots) {
-  Bounds b;
-  const double upper = std::floor((w - objectiveBound) / w - 1e-9);
+SolutionBound fromObjectiveBound(double objectiveBound, double w, std::size_t assigned, std::size_t robots) {
+  SolutionBound b;
+  const double upper = std::floor((w - objectiveBound) / w - kObjectiveTolerance);
   b.assignedUpper = static_cast<std::size_t>(std::clamp(upper, 0.0, static_cast<double>(robots)));
   if (b.assignedUpper <= assigned) {
     b.assignedUpper = assigned;
@@ -76,296 +107,314 @@ Bounds fromObjectiveBound(double objectiveBound, double w, std::size_t assigned,
   return b;
 }
 
-/// Flow nodes (nonzeros of the linking rows, roughly) above which an incomplete flow set
-/// is not modelled.
-constexpr std::size_t kIncompleteModelNodes = 1000000;
+/// One run of the exact solver, in the order of its phases.
+class ExactRun {
+ public:
+  ExactRun(const ExactParams& params, const IncumbentSource& source, const Problem& problem,
+           const Termination& termination, const ProgressFn& progress)
+      : params_(params),
+        source_(source),
+        problem_(problem),
+        termination_(termination),
+        best_(problem, termination, progress),
+        n_(problem.team.robotCount()),
+        unit_(detail::costUnit(problem.team)) {}
 
-/// Model nonzeros above which Clp's root LP takes longer than a minute here (measured:
-/// application A at 10 robots, 150,000 nonzeros, 28-42 s; at 15 robots, 1.3 million,
-/// unfinished after 40 s).
-constexpr std::size_t kLpOutOfReach = 400000;
+  SolveResult run() {
+    offerGivenStart();
+    enumerate();
+    chargedBound();
+    collectStarts();
+    model_ = std::make_unique<const FlowModel>(problem_, flows_);
+    lagrangianPhase();
+    stageOne();
+    stageTwo();
+    return conclude();
+  }
+
+ private:
+  bool offer(const TeamSolution& s) {
+    best_.setIterations(step_);
+    return best_.offer(s);
+  }
+  [[nodiscard]] double objectiveOf(const SolutionFigures& f) const {
+    return f.cost - model_->weight() * static_cast<double>(f.assigned.size());
+  }
+  [[nodiscard]] double secondsLeft() const { return termination_.remainingSeconds().value_or(kUnlimitedSeconds); }
+  /// Whether there is time to load a model of `nonzeros` into CBC.
+  [[nodiscard]] bool timeToLoad(std::size_t nonzeros) const {
+    const auto left = termination_.remainingSeconds();
+    return !left || *left > kCbcSecondsPerNonzero * static_cast<double>(nonzeros);
+  }
+
+  /// The start of the parameters (validated), reported at once.
+  void offerGivenStart() {
+    std::optional<TeamSolution> start = params_.start;
+    if (!start && !params_.startFile.empty()) start = readStartSolution(problem_, params_.startFile);
+    if (!start) return;
+    if (const auto report = validate(problem_, *start); !report.valid())
+      throw std::invalid_argument("the start solution is not valid: " + report.violations.front().message);
+    offer(*start);
+    starts_.push_back(std::move(*start));
+  }
+
+  /// Every flow, within its share of the time. Without time for a model of them, or with an
+  /// incomplete set too large for CBC to search within a budget (B at 10 robots: a million
+  /// columns), only the starts' flows are modelled.
+  void enumerate() {
+    const Termination stop = termination_.child(params_.enumerationShare);
+    flows_ = enumerateFlows(problem_, params_.limits, &stop);
+    enumerationSeconds_ = termination_.elapsed();
+    std::size_t flowNodes = 0;
+    for (const auto& perRobot : flows_.flows)
+      for (const auto& perType : perRobot)
+        for (const Flow& f : perType) flowNodes += f.placed.size();
+    if (termination_.shouldStop(0) || (!flows_.complete && flowNodes > kIncompleteModelNodes)) {
+      for (auto& perRobot : flows_.flows)
+        for (auto& perType : perRobot) perType.clear();
+      flows_.complete = false;
+    }
+  }
+
+  /// The charged bound on complete solutions (charged_bound.hpp): where the flows are not
+  /// all enumerated the model bounds nothing, and where they are it comes before the model's.
+  void chargedBound() {
+    if (termination_.shouldStop(0)) return;
+    if (const double b = detail::chargedCostLowerBound(problem_, &termination_).cost; std::isfinite(b)) charged_ = b;
+  }
+
+  /// The caller's incumbent joins the starts; every start's flows join the flow set.
+  void collectStarts() {
+    if (source_)
+      if (auto s = source_(); s && validate(problem_, *s).valid()) {
+        offer(*s);
+        starts_.push_back(std::move(*s));
+      }
+    addStartFlows();
+  }
+
+  void addStartFlows() {
+    startFlows_.clear();
+    for (const TeamSolution& s : starts_) startFlows_.push_back(addSolutionFlows(flows_, problem_, s));
+  }
+
+  /// A Lagrangian bound, the solutions its averaged choices round to, restricted models
+  /// over the flows of least reduced cost, and the removal of the flows it proves useless.
+  /// Only for complete flows and a complete incumbent: then the optimum serves every robot
+  /// too, so the bound on complete solutions (the assigned columns fixed at 1) is a bound.
+  void lagrangianPhase() {
+    if (!flows_.complete || params_.lagrangianShare <= 0 || params_.lagrangianIterations == 0 ||
+        !best_.figures().complete || termination_.shouldStop(0))
+      return;
+    ++step_;
+    const bool outOfReach = model_->milp().nonzeros() > kLpOutOfReach;
+    const Termination stop =
+        termination_.child(outOfReach ? std::max(params_.lagrangianShare, kLagrangianShareOutOfReach)
+                                      : params_.lagrangianShare);
+    detail::LagrangianOptions options;
+    options.convexityRows = model_->demandRows();
+    options.fixedOne.assign(model_->milp().objective.size(), 0);
+    for (int c : model_->assignedColumns()) options.fixedOne[static_cast<std::size_t>(c)] = 1;
+    options.upperBound = objectiveOf(best_.figures());
+    options.maxIterations = static_cast<int>(std::min<std::uint64_t>(params_.lagrangianIterations, 1u << 30));
+    options.stop = &stop;
+    options.initial = model_->fairShares();
+    // Every cost is a multiple of the unit, so a bound above the incumbent's objective less
+    // a unit proves it.
+    if (unit_ > 0) options.stopAt = objectiveOf(best_.figures()) - unit_ + 1e-6 * unit_;
+    const detail::LagrangianResult lag = detail::lagrangianBound(model_->milp(), options);
+    lagrangianIterations_ = lag.iterations;
+    if (!lag.found) return;
+    const double complete = model_->weight() * static_cast<double>(n_);
+    lagrangianCost_ = lag.bound + complete;
+    lagrangian_ = detail::roundUpToUnit(*lagrangianCost_, unit_) - complete;
+    const std::size_t startsBefore = starts_.size();
+    offerRoundings(lag);
+    solveRestricted(lag, outOfReach);
+    // A smaller model is of use only to CBC, which needs time for it.
+    if (!timeToLoad(model_->milp().nonzeros())) return;
+    fixFlows(lag);
+    if (flowsFixed_ > 0 || starts_.size() > startsBefore) {
+      addStartFlows();
+      model_ = std::make_unique<const FlowModel>(problem_, flows_);
+    }
+  }
+
+  /// The averaged choices, rounded, may beat the incumbent (and sharpen the fixing).
+  void offerRoundings(const detail::LagrangianResult& lag) {
+    for (const auto mode : {detail::Rounding::MostTrusted, detail::Rounding::CheapestMargin})
+      if (const auto cols =
+              model_->columnsOf(detail::roundFlows(problem_, flows_, *model_, lag.primal, lag.penalty, mode))) {
+        TeamSolution rounded = model_->extract(cols->first);
+        if (validate(problem_, rounded).valid() && offer(rounded)) starts_.push_back(std::move(rounded));
+      }
+  }
+
+  /// So may the MILP over the flows of least reduced cost (restricted_flows.hpp).
+  void solveRestricted(const detail::LagrangianResult& lag, bool outOfReach) {
+    const double incumbent = objectiveOf(best_.figures());
+    if (params_.restrictedShare <= 0 || termination_.shouldStop(0) ||
+        *lagrangian_ >= incumbent - kObjectiveTolerance)
+      return;
+    ++step_;
+    const Termination stop = termination_.child(outOfReach ? kRestrictedShareOutOfReach : params_.restrictedShare);
+    restricted_ = detail::solveRestricted(problem_, flows_, *model_, lag.penalty, params_.restrictedFlows,
+                                          best_.solution(), stop, [&](const TeamSolution& s) { return offer(s); });
+    if (restricted_.improved) starts_.push_back(best_.solution());
+  }
+
+  /// A flow whose penalties (its own, its nodes', sensors', links'...) lift the bound above
+  /// the incumbent is in no solution as good: it leaves the model.
+  void fixFlows(const detail::LagrangianResult& lag) {
+    const double incumbent = objectiveOf(best_.figures());
+    const double limit = incumbent + relativeSlack(incumbent, kCutoffTolerance);
+    for (RobotId r = 0; r < n_; ++r)
+      for (std::size_t k = 0; k < flows_.flows[r].size(); ++k) {
+        std::vector<Flow> kept;
+        for (std::size_t f = 0; f < flows_.flows[r][k].size(); ++f) {
+          double penalty = 0;
+          for (int c : model_->forcedColumns(r, k, f)) penalty += lag.penalty[static_cast<std::size_t>(c)];
+          if (lag.bound + penalty <= limit) kept.push_back(std::move(flows_.flows[r][k][f]));
+        }
+        flowsFixed_ += flows_.flows[r][k].size() - kept.size();
+        flows_.flows[r][k] = std::move(kept);
+      }
+  }
+
+  /// Stage 1, robots and cost: CBC, unless the Lagrangian bound already meets the
+  /// incumbent (or comes within the gap asked for), or there is no time to load the model.
+  void stageOne() {
+    std::optional<double> cutoff;
+    for (const auto& chosen : startFlows_)
+      if (const auto cols = model_->columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
+    // The gap is relative to the cost; CBC's objective carries -w per robot, so it gets the
+    // gap as an absolute one on a cost it cannot beat (the start's, or a lower bound).
+    double referenceCost = best_.figures().complete ? best_.figures().cost : completeCostLowerBound(problem_);
+    if (!std::isfinite(referenceCost)) referenceCost = 0;
+    detail::MilpOptions options{secondsLeft(), params_.gap * referenceCost, {}, &termination_};
+    if (cutoff) options.cutoff = *cutoff - relativeSlack(*cutoff, kCutoffTolerance);
+    ++step_;
+    stageOne_.bound = -std::numeric_limits<double>::infinity();
+    const double startObjective = objectiveOf(best_.figures());
+    if (lagrangian_ && *lagrangian_ >= startObjective - relativeSlack(startObjective, kObjectiveTolerance)) {
+      stageOne_.proven = true;  // the bound meets the incumbent: nothing is better
+      stageOne_.bound = startObjective;
+    } else if (lagrangian_ && params_.gap > 0 && *lagrangian_ >= startObjective - options.absoluteGap) {
+      // within the gap asked for: CBC is not needed either
+    } else if (timeToLoad(model_->milp().nonzeros())) {
+      stageOne_ = solveMilp(model_->milp(), options);
+    }
+    if (lagrangian_) stageOne_.bound = std::max(stageOne_.bound, *lagrangian_);
+    if (stageOne_.found()) offer(model_->extract(stageOne_.values));
+    proven_ = stageOne_.proven && flows_.complete;
+  }
+
+  /// Stage 2, success probability at the proven robots and cost.
+  void stageTwo() {
+    if (!proven_ || !best_.has() || termination_.shouldStop(0)) return;
+    ++step_;
+    const detail::MilpResult likely =
+        solveMilp(model_->probabilityStage(best_.figures().assigned.size(), best_.figures().cost),
+                  {secondsLeft(), 0, {}, &termination_});
+    if (likely.found()) offer(model_->extract(likely.values));
+    probabilityProven_ = likely.proven;
+  }
+
+  /// What is proven, the status and the statistics.
+  SolveResult conclude() {
+    const std::size_t assigned = best_.figures().assigned.size();
+    SolutionBound bound;
+    bound.assignedUpper = n_;
+    if (flows_.complete) {
+      const double incumbent = objectiveOf(best_.figures());
+      const double objectiveBound = proven_ && params_.gap == 0 ? incumbent : std::min(stageOne_.bound, incumbent);
+      bound = fromObjectiveBound(objectiveBound, model_->weight(), assigned, n_);
+    }
+    if (assigned == n_ && bound.assignedUpper == n_) {  // every robot served: the structural bound holds too
+      bound.costLower = std::max(bound.costLower.value_or(0.0), completeCostLowerBound(problem_));
+      if (charged_) bound.costLower = std::max(*bound.costLower, *charged_);
+    }
+    if (bound.costLower) bound.costLower = detail::roundUpToUnit(*bound.costLower, unit_);
+    double gap = relativeGap(best_.figures(), bound).value_or(1.0);
+    const bool optimal = proven_ && (assigned == 0 || probabilityProven_) && gap <= kObjectiveTolerance;
+    if (optimal) gap = 0;
+
+    best_.setIterations(step_);
+    SolveResult result = best_.result(assigned == 0 && optimal ? SolveStatus::Infeasible : SolveStatus::Timeout,
+                                      termination_.check(0).value_or(StopReason::Completed));
+    if (optimal && assigned > 0) result.status = SolveStatus::Optimal;
+    result.bound = bound;
+    const auto& m = model_->milp();
+    result.stats.extra = {{"proven_optimal", optimal},
+                          {"enumeration_complete", flows_.complete},
+                          {"enumeration_s", enumerationSeconds_},
+                          {"instances", flows_.instances.size()},
+                          {"placed_nodes", flows_.placed.size()},
+                          {"flows", model_->flowCount()},
+                          {"columns", m.objective.size()},
+                          {"rows", m.rows.size()},
+                          {"nonzeros", m.nonzeros()},
+                          {"starts", starts_.size()},
+                          {"assigned_upper_bound", bound.assignedUpper},
+                          {"cost_lower_bound", bound.costLower ? nlohmann::json(*bound.costLower) : nlohmann::json()},
+                          {"gap", gap},
+                          {"lagrangian_iterations", lagrangianIterations_},
+                          {"flows_fixed", flowsFixed_},
+                          {"restricted_models", restricted_.models},
+                          {"restricted_flows_per_demand", restricted_.largestPerDemand}};
+    if (lagrangianCost_) result.stats.extra["lagrangian_cost_bound"] = *lagrangianCost_;
+    if (charged_) result.stats.extra["charged_cost_bound"] = *charged_;
+    // The root LP's bound on the cost of serving every robot (what the relaxation gives).
+    if (flows_.complete && std::isfinite(stageOne_.rootBound))
+      result.stats.extra["root_lp_cost_bound"] = stageOne_.rootBound + model_->weight() * static_cast<double>(n_);
+    return result;
+  }
+
+  const ExactParams& params_;
+  const IncumbentSource& source_;
+  const Problem& problem_;
+  const Termination& termination_;
+  Incumbent best_;
+  const std::size_t n_;
+  const double unit_;
+  std::uint64_t step_ = 0;
+
+  std::vector<TeamSolution> starts_;
+  std::vector<std::vector<std::vector<int>>> startFlows_;
+  FlowSet flows_;
+  double enumerationSeconds_ = 0;
+  std::optional<double> charged_;
+  std::unique_ptr<const FlowModel> model_;
+
+  std::optional<double> lagrangian_;      // on the stage-1 objective, rounded up to the cost unit
+  std::optional<double> lagrangianCost_;  // the bound itself, on the cost of complete solutions
+  int lagrangianIterations_ = 0;
+  std::size_t flowsFixed_ = 0;
+  detail::RestrictedRuns restricted_;
+
+  detail::MilpResult stageOne_;
+  bool proven_ = false;
+  bool probabilityProven_ = false;
+};
 
 }  // namespace
 
+std::string exactSummary(const SolveResult& r) {
+  const auto& x = r.stats.extra;
+  const std::string lower = r.bound && r.bound->costLower ? fmt::format("{:.10g}", *r.bound->costLower) : "unknown";
+  return fmt::format(
+      "{}; first solution {}, best at {:.3f} s, {:.3f} s in all; cost bound {}, gap {:.4g}%; {} flows ({} "
+      "enumeration, {:.3f} s), model {} columns x {} rows",
+      r.status == SolveStatus::Optimal ? "proven optimal" : "optimality not proven", firstSolutionText(r.stats),
+      r.stats.bestSolutionSeconds, r.stats.elapsedSeconds, lower, 100 * x.value("gap", 1.0), x.value("flows", 0),
+      x.value("enumeration_complete", false) ? "complete" : "incomplete", x.value("enumeration_s", 0.0),
+      x.value("columns", 0), x.value("rows", 0));
+}
+
+std::string ExactSolver::summary(const SolveResult& result) const { return exactSummary(result); }
+
 SolveResult ExactSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
-  using detail::FlowModel;
-  using detail::MilpOptions;
-  const std::size_t n = problem.team.robotCount();
-  SolveResult result;
-  result.figures = computeFigures(problem, result.solution);
-  std::uint64_t step = 0;
-  const auto offer = [&](TeamSolution candidate) {
-    const SolutionFigures f = computeFigures(problem, candidate);
-    if (!isBetter(f, result.figures)) return false;
-    result.solution = std::move(candidate);
-    result.figures = f;
-    result.stats.bestSolutionSeconds = termination.elapsed();
-    if (result.stats.firstSolutionSeconds < 0) result.stats.firstSolutionSeconds = result.stats.bestSolutionSeconds;
-    ++result.stats.improvements;
-    if (progress) progress({termination.elapsed(), step, true, &result.figures, {}, &result.solution});
-    return true;
-  };
-  const double unit = detail::costUnit(problem.team);
-  std::optional<TeamSolution> start = params_.start;
-  if (!params_.startFile.empty())
-    start = readStartSolution(problem, params_.startFile);
-  Termination warmStop = termination;
-  if (const auto left = termination.remainingSeconds())
-    warmStop.timeLimit(termination.elapsed() + params_.warmStartShare * *left);
-  if (!start && params_.warmStartTrials > 0) {
-    CaParams warm;
-    warm.trials = params_.warmStartTrials;
-    SolveResult ca = CaSolver(warm).solve(problem, warmStop);
-    if (!ca.figures.assigned.empty()) start = std::move(ca.solution);
-  }
-  const std::optional<SolutionFigures> startFigures =
-      start ? std::optional(computeFigures(problem, *start)) : std::nullopt;
-  if (!params_.start && params_.startFile.empty() && params_.warmStartRandomTrials > 0 &&
-      (!startFigures || startFigures->assigned.size() < n)) {
-    RaParams warm;
-    warm.trials = params_.warmStartRandomTrials;
-    warm.seed = params_.seed;
-    SolveResult ra = RaSolver(warm).solve(problem, warmStop);
-    if (!ra.figures.assigned.empty() && (!startFigures || isBetter(ra.figures, *startFigures)))
-      start = std::move(ra.solution);
-  }
-  if (start) {
-    if (const auto report = validate(problem, *start); !report.valid())
-      throw std::invalid_argument("the start solution is not valid: " + report.violations.front().message);
-    offer(*start);
-  }
-  // The sensor-set local search from there: on application A at 15 robots it finds 63.5 in
-  // under a second, where CA's orderings give 67 and the MILP had 66 after 60 s.
-  std::uint64_t sensorSets = 0;
-  const auto searchSensors = [&](double share) {
-    if (!start || params_.sensorSearchTrials == 0 || termination.shouldStop(0)) return;
-    Termination sensorStop = termination;
-    if (const auto left = termination.remainingSeconds()) sensorStop.timeLimit(termination.elapsed() + share * *left);
-    SensorSearchParams search;
-    search.caTrials = search.raTrials = params_.sensorSearchTrials;
-    search.seed = params_.seed + sensorSets;
-    search.start = result.figures.assigned.empty() ? *start : result.solution;
-    SolveResult found = SensorSearchSolver(search).solve(problem, sensorStop);
-    sensorSets += found.stats.iterations;
-    if (!found.figures.assigned.empty() && offer(found.solution)) start = std::move(found.solution);
-  };
-  searchSensors(params_.sensorSearchShare);
-
-  // ---- flows, within their share of the time ------------------------------------------
-  Termination enumerationStop = termination;
-  if (const auto left = termination.remainingSeconds())
-    enumerationStop.timeLimit(termination.elapsed() + params_.enumerationShare * *left);
-  FlowSet fs = enumerateFlows(problem, params_.limits, &enumerationStop);
-  const double enumerated = termination.elapsed();
-  // No time for a model of them, or an incomplete set (no proof) too large for CBC to
-  // search within a budget (B at 10 robots: a million columns): only the starts' flows.
-  std::size_t flowNodes = 0;
-  for (const auto& perRobot : fs.flows)
-    for (const auto& perType : perRobot)
-      for (const Flow& f : perType) flowNodes += f.placed.size();
-  if (termination.shouldStop(0) || (!fs.complete && flowNodes > kIncompleteModelNodes)) {
-    for (auto& perRobot : fs.flows)
-      for (auto& perType : perRobot) perType.clear();
-    fs.complete = false;
-  }
-  // The charged bound (charged_bound.hpp) on complete solutions: where the flows are not
-  // all enumerated the model bounds nothing (B at 10 robots: 70 where the structural bound
-  // is 15), and where they are it is there before the model's (B at 5 robots: 35, where
-  // the Lagrangian bound had 12 after 10 s). It takes 0.01-0.3 s (A at 25 robots: 1.3 s).
-  std::optional<double> charged;
-  if (!termination.shouldStop(0))
-    if (const double b = detail::chargedCostLowerBound(problem, &termination).cost; std::isfinite(b)) charged = b;
-  // Without every flow nothing can be proven, and the model of the starts' flows is solved
-  // at once: the rest of the time goes to the sensor search (B from 10 robots).
-  if (!fs.complete) searchSensors(0.9);
-  std::vector<TeamSolution> starts;
-  if (start) starts.push_back(*start);
-  if (incumbent_)
-    if (auto s = incumbent_(); s && validate(problem, *s).valid()) {
-      starts.push_back(*s);
-      offer(std::move(*s));
-    }
-  std::vector<std::vector<std::vector<int>>> startFlows;
-  for (const TeamSolution& s : starts) startFlows.push_back(addSolutionFlows(fs, problem, s));
-
-  auto model = std::make_unique<const FlowModel>(problem, fs);
-
-  // ---- a Lagrangian bound, and the flows it proves useless -----------------------------
-  // Only for complete flows and a complete incumbent: then the optimum serves every robot
-  // too, so the bound on complete solutions (the assigned columns fixed at 1) is a bound.
-  std::optional<double> lagrangian;      // on the stage-1 objective, rounded up to the cost unit
-  std::optional<double> lagrangianCost;  // the bound itself, on the cost of complete solutions
-  std::size_t flowsFixed = 0;
-  int lagrangianIterations = 0;
-  detail::RestrictedRuns restricted;
-  if (fs.complete && params_.lagrangianShare > 0 && params_.lagrangianIterations > 0 &&
-      result.figures.assigned.size() == n && !termination.shouldStop(0)) {
-    ++step;
-    const auto incumbentObjective = [&] { return result.figures.cost - model->weight() * static_cast<double>(n); };
-    // Above kLpOutOfReach nonzeros the root LP does not finish within a minute, so CBC
-    // would add nothing: the Lagrangian bound gets nearly all the time there, and the
-    // restricted models the rest.
-    const bool outOfReach = model->milp().nonzeros() > kLpOutOfReach;
-    Termination lagrangianStop = termination;
-    if (const auto left = termination.remainingSeconds())
-      lagrangianStop.timeLimit(termination.elapsed() +
-                               (outOfReach ? std::max(params_.lagrangianShare, 0.9) : params_.lagrangianShare) * *left);
-    detail::LagrangianOptions options;
-    options.convexityRows = model->demandRows();
-    options.fixedOne.assign(model->milp().objective.size(), 0);
-    for (int c : model->assignedColumns()) options.fixedOne[static_cast<std::size_t>(c)] = 1;
-    options.upperBound = incumbentObjective();
-    options.maxIterations = static_cast<int>(std::min<std::uint64_t>(params_.lagrangianIterations, 1u << 30));
-    options.stop = &lagrangianStop;
-    options.initial = model->fairShares();
-    // Every cost is a multiple of the unit, so a bound above the incumbent's objective less
-    // a unit proves it.
-    if (unit > 0) options.stopAt = incumbentObjective() - unit + 1e-6 * unit;
-    const detail::LagrangianResult lag = detail::lagrangianBound(model->milp(), options);
-    lagrangianIterations = lag.iterations;
-    if (lag.found) {
-      const double complete = model->weight() * static_cast<double>(n);
-      lagrangianCost = lag.bound + complete;
-      lagrangian = detail::roundUpToUnit(*lagrangianCost, unit) - complete;
-      // The averaged choices, rounded, may beat the incumbent (and sharpen the fixing below).
-      for (const auto mode : {detail::Rounding::MostTrusted, detail::Rounding::CheapestMargin})
-        if (const auto cols = model->columnsOf(detail::roundFlows(problem, fs, *model, lag.primal, lag.penalty, mode))) {
-          TeamSolution rounded = model->extract(cols->first);
-          if (validate(problem, rounded).valid() && offer(rounded)) starts.push_back(std::move(rounded));
-        }
-      // So may the MILP over the flows of least reduced cost (restricted_flows.hpp).
-      if (params_.restrictedShare > 0 && !termination.shouldStop(0) && *lagrangian < incumbentObjective() - 1e-9) {
-        ++step;
-        Termination restrictedStop = termination;
-        if (const auto left = termination.remainingSeconds())
-          restrictedStop.timeLimit(termination.elapsed() + (outOfReach ? 0.95 : params_.restrictedShare) * *left);
-        restricted = detail::solveRestricted(problem, fs, *model, lag.penalty, params_.restrictedFlows, result.solution,
-                                             restrictedStop, [&](const TeamSolution& s) { return offer(s); });
-        if (restricted.improved) starts.push_back(result.solution);
-      }
-    }
-    // A smaller model is of use only to CBC, which needs time for it (see below).
-    const auto left = termination.remainingSeconds();
-    if (lag.found && (!left || *left > 2e-6 * static_cast<double>(model->milp().nonzeros()))) {
-      const bool improved = starts.size() > startFlows.size();  // a start found above
-      // A flow whose penalties (its own, its nodes', sensors', links'...) lift the bound
-      // above the incumbent is in no solution as good: it leaves the model.
-      const double limit = incumbentObjective() + 1e-7 * std::max(1.0, std::abs(incumbentObjective()));
-      for (RobotId r = 0; r < n; ++r)
-        for (std::size_t k = 0; k < fs.flows[r].size(); ++k) {
-          std::vector<Flow> kept;
-          for (std::size_t f = 0; f < fs.flows[r][k].size(); ++f) {
-            double penalty = 0;
-            for (int c : model->forcedColumns(r, k, f)) penalty += lag.penalty[static_cast<std::size_t>(c)];
-            if (lag.bound + penalty <= limit) kept.push_back(std::move(fs.flows[r][k][f]));
-          }
-          flowsFixed += fs.flows[r][k].size() - kept.size();
-          fs.flows[r][k] = std::move(kept);
-        }
-      if (flowsFixed > 0 || improved) {
-        startFlows.clear();
-        for (const TeamSolution& s : starts) startFlows.push_back(addSolutionFlows(fs, problem, s));
-        model = std::make_unique<const FlowModel>(problem, fs);
-      }
-    }
-  }
-
-  // ---- stage 1: robots and cost --------------------------------------------------------
-  std::optional<double> cutoff;
-  for (const auto& chosen : startFlows)
-    if (const auto cols = model->columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
-  const auto secondsLeft = [&] { return termination.remainingSeconds().value_or(1e7); };
-  // The gap is relative to the cost; CBC's objective carries -w per robot, so it gets the
-  // gap as an absolute one on a cost it cannot beat (the start's, or a lower bound).
-  double referenceCost = result.figures.assigned.size() == n ? result.figures.cost : completeCostLowerBound(problem);
-  if (!std::isfinite(referenceCost)) referenceCost = 0;
-  MilpOptions stage1{secondsLeft(), params_.gap * referenceCost, {}, &termination};
-  if (cutoff) stage1.cutoff = *cutoff - 1e-7 * std::max(1.0, std::abs(*cutoff));
-  ++step;
-  // Loading a model into CBC and starting its root cannot be interrupted: about 2 µs per
-  // nonzero (measured: B-5's 6 million nonzeros took 11 s with 0.3 s left), so a run
-  // without that much time left does not start it.
-  const auto left = termination.remainingSeconds();
-  detail::MilpResult costly;
-  costly.bound = -std::numeric_limits<double>::infinity();
-  const double startObjective =
-      result.figures.cost - model->weight() * static_cast<double>(result.figures.assigned.size());
-  if (lagrangian && *lagrangian >= startObjective - 1e-9 * std::max(1.0, std::abs(startObjective))) {
-    costly.proven = true;  // the bound meets the incumbent: nothing is better, CBC is not needed
-    costly.bound = startObjective;
-  } else if (lagrangian && params_.gap > 0 && *lagrangian >= startObjective - stage1.absoluteGap) {
-    // within the gap asked for: CBC is not needed either
-  } else if (!left || *left > 2e-6 * static_cast<double>(model->milp().nonzeros())) {
-    costly = solveMilp(model->milp(), stage1);
-  }
-  if (lagrangian) costly.bound = std::max(costly.bound, *lagrangian);
-  if (costly.found()) offer(model->extract(costly.values));
-  const double incumbentObjective =
-      result.figures.cost - model->weight() * static_cast<double>(result.figures.assigned.size());
-  bool proven = costly.proven && fs.complete;
-
-  // ---- stage 2: success probability at that cost ---------------------------------------
-  bool probabilityProven = false;
-  if (proven && !result.figures.assigned.empty() && !termination.shouldStop(0)) {
-    ++step;
-    const detail::MilpResult likely = solveMilp(model->probabilityStage(result.figures.assigned.size(), result.figures.cost),
-                                                {secondsLeft(), 0, {}, &termination});
-    if (likely.found()) offer(model->extract(likely.values));
-    probabilityProven = likely.proven;
-  }
-
-  // ---- what is proven ------------------------------------------------------------------
-  const std::size_t assigned = result.figures.assigned.size();
-  Bounds bounds;
-  bounds.assignedUpper = n;
-  if (fs.complete) {
-    const double objectiveBound =
-        proven && params_.gap == 0 ? incumbentObjective : std::min(costly.bound, incumbentObjective);
-    bounds = fromObjectiveBound(objectiveBound, model->weight(), assigned, n);
-  }
-  if (assigned == n && bounds.assignedUpper == n) {  // every robot served: the structural bound holds too
-    bounds.costLower = std::max(bounds.costLower.value_or(0.0), completeCostLowerBound(problem));
-    if (charged) bounds.costLower = std::max(*bounds.costLower, *charged);
-  }
-  if (bounds.costLower) bounds.costLower = detail::roundUpToUnit(*bounds.costLower, unit);
-  double gap = 1;
-  if (bounds.costLower && bounds.assignedUpper == assigned)
-    gap = result.figures.cost > 0 ? std::max(0.0, (result.figures.cost - *bounds.costLower) / result.figures.cost) : 0.0;
-  const bool optimal = proven && (assigned == 0 || probabilityProven) && gap <= 1e-9;
-  if (optimal) gap = 0;
-
-  if (optimal)
-    result.status = assigned == 0 ? SolveStatus::Infeasible : SolveStatus::Optimal;
-  else
-    result.status = assigned > 0 ? SolveStatus::Feasible : SolveStatus::Timeout;
-  result.stats.elapsedSeconds = termination.elapsed();
-  result.stats.iterations = step;
-  result.stats.stoppedBy = termination.check(0).value_or(StopReason::Completed);
-  const auto& m = model->milp();
-  result.stats.extra = {{"proven_optimal", optimal},
-                        {"enumeration_complete", fs.complete},
-                        {"enumeration_s", enumerated},
-                        {"instances", fs.instances.size()},
-                        {"placed_nodes", fs.placed.size()},
-                        {"flows", model->flowCount()},
-                        {"columns", m.objective.size()},
-                        {"rows", m.rows.size()},
-                        {"nonzeros", m.nonzeros()},
-                        {"starts", starts.size()},
-                        {"assigned_upper_bound", bounds.assignedUpper},
-                        {"cost_lower_bound", bounds.costLower ? nlohmann::json(*bounds.costLower) : nlohmann::json()},
-                        {"gap", gap},
-                        {"lagrangian_iterations", lagrangianIterations},
-                        {"flows_fixed", flowsFixed},
-                        {"restricted_models", restricted.models},
-                        {"sensor_sets", sensorSets},
-                        {"restricted_flows_per_demand", restricted.largestPerDemand}};
-  if (lagrangianCost) result.stats.extra["lagrangian_cost_bound"] = *lagrangianCost;
-  if (charged) result.stats.extra["charged_cost_bound"] = *charged;
-  // The root LP's bound on the cost of serving every robot (what the relaxation gives).
-  if (fs.complete && std::isfinite(costly.rootBound))
-    result.stats.extra["root_lp_cost_bound"] = costly.rootBound + model->weight() * static_cast<double>(n);
-  return result;
+  return ExactRun(params_, incumbent_, problem, termination, progress).run();
 }
 
 }  // namespace sbcorla

@@ -20,7 +20,7 @@
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
 
 namespace sbcorla {
@@ -42,9 +42,15 @@ Problem readGenerated(Application app, int robots, std::uint64_t seed, double* p
 }
 
 bool accepts(std::string_view algo, std::string_view key) {
-  for (const auto& e : solverRegistry())
-    if (e.name == algo) return std::find(e.parameters.begin(), e.parameters.end(), key) != e.parameters.end();
-  return false;
+  const SolverEntry* e = findSolver(algo);
+  return e && e->accepts(key);
+}
+
+/// A run's termination: its time limit, its stop flag, and the study's cancellation.
+Termination runTermination(const RunContext& ctx, double seconds) {
+  Termination t = ctx.study ? ctx.study->child() : Termination{};
+  t.timeLimit(seconds).cancelOn(ctx.stop);
+  return t;
 }
 
 void appendNote(std::string& note, const std::string& text) { note += (note.empty() ? "" : "; ") + text; }
@@ -93,10 +99,8 @@ std::vector<FirstLevelChunk> learn(const RunSpec& spec, const RunContext& ctx, c
   nlohmann::json params = spec.params;
   if (!params.contains("seed")) params["seed"] = spec.seed;
   params["threads"] = 1;
-  std::unique_ptr<Solver> solver = makeSolver("el", params);
-  auto& el = dynamic_cast<ElSolver&>(*solver);
-  Termination termination;
-  termination.timeLimit(spec.timeLimit).cancelOn(ctx.stop);
+  ElSolver el(elParamsFromJson(params));
+  Termination termination = runTermination(ctx, spec.timeLimit);
   result = el.solve(p, termination);
   LearnFigures l;
   const auto& trace = el.trace();
@@ -163,8 +167,7 @@ void runSolve(const RunSpec& spec, const RunContext& ctx, RunRecord& rec) {
   nlohmann::json params = spec.params;
   if (accepts(spec.algorithm, "seed") && !params.contains("seed")) params["seed"] = spec.seed;
   std::unique_ptr<Solver> solver = makeSolver(spec.algorithm, params);
-  Termination termination;
-  termination.timeLimit(spec.timeLimit).cancelOn(ctx.stop);
+  Termination termination = runTermination(ctx, spec.timeLimit);
   const SolveResult r = solver->solve(p, termination, firstSolutionStop(spec, ctx.stop));
   SolutionFigures f;
   rec.valid = checkSolution(p, r, spec.algorithm, f, rec.note);
@@ -223,8 +226,7 @@ void runLearnThenEca(const RunSpec& spec, const RunContext& ctx, RunRecord& rec)
   nlohmann::json params = {{"repo", repo.file().string()}};
   if (spec.algorithm == "era") params["seed"] = spec.seed;
   std::unique_ptr<Solver> solver = makeSolver(spec.algorithm, params);
-  Termination termination;
-  termination.timeLimit(spec.onlineTimeLimit.value_or(spec.timeLimit)).cancelOn(ctx.stop);
+  Termination termination = runTermination(ctx, spec.onlineTimeLimit.value_or(spec.timeLimit));
   const SolveResult r = solver->solve(test, termination, firstSolutionStop(spec, ctx.stop));
   SolutionFigures f;
   rec.valid = checkSolution(test, r, spec.algorithm, f, rec.note) && elValid;

@@ -36,21 +36,14 @@ StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& opti
   base.scratchDir = options.scratchDir.empty() ? std::filesystem::temp_directory_path() : options.scratchDir;
 
   const auto cancelled = [&] { return options.cancel && options.cancel->load(); };
+  // Every run's termination is a child of the study's, so a cancellation reaches it at once.
+  Termination studyTermination;
+  studyTermination.cancelOn(options.cancel);
+  base.study = &studyTermination;
   std::vector<std::unique_ptr<std::atomic<bool>>> stops;
   for (unsigned i = 0; i < jobs; ++i) stops.push_back(std::make_unique<std::atomic<bool>>(false));
   std::atomic<std::size_t> next{0};
-  std::atomic<bool> finished{false};
   std::mutex mutex;
-
-  // Raises every worker's stop flag while the study is cancelled (a worker lowers its own
-  // flag before each run, and checks the cancellation right after).
-  std::jthread monitor([&] {
-    while (!finished.load()) {
-      if (cancelled())
-        for (auto& s : stops) s->store(true);
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  });
   {
     std::vector<std::jthread> workers;
     for (unsigned w = 0; w < jobs; ++w)
@@ -75,7 +68,6 @@ StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& opti
         }
       });
   }
-  finished.store(true);
   summary.progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   summary.cancelled = summary.progress.done + summary.progress.skipped < summary.progress.total;
   return summary;

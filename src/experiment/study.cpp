@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "io/yaml_fields.hpp"
+#include "sbcorla/io/yaml_fields.hpp"
 #include "sbcorla/io/input_error.hpp"
-#include "sbcorla/search/registry.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 
 namespace sbcorla {
 
@@ -19,23 +19,7 @@ namespace {
 
 using detail::YamlFields;
 
-bool registered(std::string_view algo) {
-  for (const auto& e : solverRegistry())
-    if (e.name == algo) return true;
-  return false;
-}
-
-const SolverEntry* entryOf(std::string_view algo) {
-  for (const auto& e : solverRegistry())
-    if (e.name == algo) return &e;
-  return nullptr;
-}
-
-std::string registryNames() {
-  std::string names;
-  for (const auto& e : solverRegistry()) names += (names.empty() ? "" : ", ") + std::string(e.name);
-  return names;
-}
+bool registered(std::string_view algo) { return findSolver(algo) != nullptr; }
 
 /// A YAML scalar as JSON: integer, then number, then true/false, else a string.
 nlohmann::json scalarJson(const YamlFields& y, const YAML::Node& node, const std::string& what) {
@@ -200,7 +184,7 @@ class Parser {
     if (named.empty() && b.kind == RunKind::Solve && !YamlFields::present(YamlFields::get(node, "optional_algorithms")))
       y_.fail(node, "a solve block needs 'algorithms'");
     for (const auto& [name, at] : named) {
-      if (!registered(name)) y_.fail(at, "unknown algorithm '" + name + "' (available: " + registryNames() + ")");
+      if (!registered(name)) y_.fail(at, "unknown algorithm '" + name + "' (available: " + solverNames() + ")");
       if (b.kind == RunKind::Solve && (name == "eca" || name == "era"))
         y_.fail(at, name + " needs learned chunks: use a learn_then_eca block");
       if (b.kind == RunKind::Learn && name != "el") y_.fail(at, "a learn block runs el only, got '" + name + "'");
@@ -283,9 +267,9 @@ class Parser {
       try {
         if (b.kind == RunKind::Solve) {
           for (const std::string& a : b.algorithms) {
-            const SolverEntry* e = entryOf(a);
+            const SolverEntry* e = findSolver(a);
             for (const auto& item : params.items())
-              if (std::find(e->parameters.begin(), e->parameters.end(), item.key()) == e->parameters.end())
+              if (!e->accepts(item.key()))
                 throw std::invalid_argument(a + ": unknown parameter '" + item.key() + "'");
             (void)makeSolver(a, params);
           }

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "yaml_fields.hpp"
+#include "sbcorla/io/yaml_fields.hpp"
 
 namespace sbcorla {
 

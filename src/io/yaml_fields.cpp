@@ -1,4 +1,4 @@
-#include "yaml_fields.hpp"
+#include "sbcorla/io/yaml_fields.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -247,4 +247,13 @@ void checkTask(const Team& team, const Task& task) {
     if (t >= team.infoTypes().size()) throw std::invalid_argument("task: unknown required type");
 }
 
+Problem withLimits(const Problem& problem, std::optional<int> maxSubteam, std::optional<int> maxHelp) {
+  Problem p = problem;
+  TeamLimits limits = p.team.limits();
+  if (maxSubteam) limits.maxSubteam = *maxSubteam;
+  if (maxHelp) limits.maxHelp = *maxHelp;
+  p.team.setLimits(limits);
+  return p;
+}
+
 }  // namespace sbcorla

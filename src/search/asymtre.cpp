@@ -5,32 +5,57 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "sbcorla/search/incumbent.hpp"
 #include "sbcorla/search/team_assembler.hpp"
 #include "sbcorla/util/random.hpp"
 
 namespace sbcorla {
 
-void CaParams::validate() const {
-  if (potential.maxLocalNodes < 1)
-    throw std::invalid_argument("potential-solution size bound must be >= 1, got " +
-                                std::to_string(potential.maxLocalNodes));
+namespace {
+template <class P>
+void addMaxLocalNodes(ParamTable<P>& t) {
+  t.add("max_local_nodes", [](auto& p) -> auto& { return p.potential.maxLocalNodes; }, atLeast(1),
+        "bound on a robot's own nodes per potential solution", "potential-solution size bound");
+}
+}  // namespace
+
+const ParamTable<CaParams>& caParamTable() {
+  static const ParamTable<CaParams> table = [] {
+    ParamTable<CaParams> t("ca");
+    t.add("trials", [](auto& p) -> auto& { return p.trials; }, anyValue<std::uint64_t>(),
+          "robot orderings to evaluate (0: all n!)");
+    addMaxLocalNodes(t);
+    return t;
+  }();
+  return table;
 }
 
-void RaParams::validate() const {
-  if (trials < 1) throw std::invalid_argument("RA trials must be >= 1, got 0");
-  if (potential.maxLocalNodes < 1)
-    throw std::invalid_argument("potential-solution size bound must be >= 1, got " +
-                                std::to_string(potential.maxLocalNodes));
+const ParamTable<RaParams>& raParamTable() {
+  static const ParamTable<RaParams> table = [] {
+    ParamTable<RaParams> t("ra");
+    t.add("trials", [](auto& p) -> auto& { return p.trials; }, atLeast<std::uint64_t>(1),
+          "random orderings to evaluate", "RA trials");
+    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(), "random seed");
+    addMaxLocalNodes(t);
+    return t;
+  }();
+  return table;
 }
+
+void CaParams::validate() const { caParamTable().check(*this); }
+
+void RaParams::validate() const { raParamTable().check(*this); }
 
 namespace {
 
-/// What CA and RA share: potential solutions per robot, helper preference, bookkeeping
-/// of the best complete solution.
+/// What CA and RA share: potential solutions per robot, helper preference, the incumbent
+/// (complete solutions only).
 class AsymtreRun {
  public:
   AsymtreRun(const Problem& p, const PotentialOptions& po, const Termination& t, const ProgressFn& progress)
-      : problem_(p), team_(p.team), termination_(t), progress_(progress), assembler_(p) {
+      : problem_(p), team_(p.team), termination_(t), incumbent_(p, t, progress), assembler_(p) {
     all_ = enumeratePotentialSolutions(p, po);
     perRobot_.resize(team_.robotCount());
     for (RobotId r = 0; r < team_.robotCount(); ++r) perRobot_[r] = potentialSolutionsFor(team_, r, all_);
@@ -75,72 +100,41 @@ class AsymtreRun {
     return false;
   }
 
-  void offerComplete() {
-    SolutionFigures f = computeFigures(problem_, assembler_.solution());
-    const bool improved = !best_ || isBetter(f, *bestFigures_);
-    if (improved) {
-      best_ = assembler_.solution();
-      bestFigures_ = f;
-      stats_.bestSolutionSeconds = termination_.elapsed();
-      if (stats_.firstSolutionSeconds < 0) stats_.firstSolutionSeconds = stats_.bestSolutionSeconds;
-      ++stats_.improvements;
-    }
-    if (improved && progress_) report(true);
-  }
-
-  void report(bool improved) {
-    if (!progress_) return;
-    ProgressEvent e;
-    e.elapsedSeconds = termination_.elapsed();
-    e.iterations = stats_.iterations;
-    e.improved = improved;
-    e.best = bestFigures_ ? &*bestFigures_ : nullptr;
-    e.solution = best_ ? &*best_ : nullptr;
-    progress_(e);
-  }
-
-  void tick() {
-    ++stats_.iterations;
-    if (progress_ && termination_.elapsed() >= nextReport_) {
-      nextReport_ = termination_.elapsed() + 0.5;
-      report(false);
-    }
-  }
+  void offerComplete() { incumbent_.offer(assembler_.solution()); }
 
   SolveResult finish(bool exhausted, std::optional<StopReason> stop) {
-    SolveResult r;
-    r.stats = stats_;
-    r.stats.elapsedSeconds = termination_.elapsed();
-    r.stats.stoppedBy = stop.value_or(StopReason::Completed);
+    SolveResult r = incumbent_.result(exhausted ? SolveStatus::Infeasible : SolveStatus::Timeout,
+                                      stop.value_or(StopReason::Completed));
     r.stats.extra["potential_solutions"] = all_.size();
     r.stats.extra["preprocess_s"] = preprocessSeconds_;
-    if (best_) {
-      r.solution = *best_;
-      r.figures = *bestFigures_;
-      r.status = SolveStatus::Feasible;
-    } else {
-      r.figures = computeFigures(problem_, r.solution);
-      r.status = exhausted ? SolveStatus::Infeasible : SolveStatus::Timeout;
-    }
     return r;
   }
+
+  [[nodiscard]] std::uint64_t iterations() const { return incumbent_.stats().iterations; }
 
   const Problem& problem_;
   const Team& team_;
   const Termination& termination_;
-  const ProgressFn& progress_;
+  Incumbent incumbent_;
   TeamAssembler assembler_;
   std::vector<PotentialSolution> all_;
   double preprocessSeconds_ = 0;  // steps 1-2: potential solutions listed and given to robots
   std::vector<std::vector<std::uint32_t>> perRobot_;
   std::vector<RobotId> order_;
-  std::optional<TeamSolution> best_;
-  std::optional<SolutionFigures> bestFigures_;
-  SolveStats stats_;
-  double nextReport_ = 0.5;
 };
 
 }  // namespace
+
+namespace {
+std::string orderingsSummary(const SolveResult& r) {
+  return fmt::format("first solution {}, {} orderings in {:.3f} s ({}), {} potential solutions",
+                     firstSolutionText(r.stats), r.stats.iterations, r.stats.elapsedSeconds,
+                     stopReasonName(r.stats.stoppedBy), r.stats.extra.value("potential_solutions", 0));
+}
+}  // namespace
+
+std::string CaSolver::summary(const SolveResult& result) const { return orderingsSummary(result); }
+std::string RaSolver::summary(const SolveResult& result) const { return orderingsSummary(result); }
 
 CaSolver::CaSolver(CaParams params) : params_(params) { params_.validate(); }
 
@@ -164,8 +158,8 @@ SolveResult CaSolver::solve(const Problem& problem, const Termination& terminati
   std::optional<StopReason> stop;
   bool exhausted = false;
   while (true) {
-    if ((stop = termination.check(run.stats_.iterations))) break;
-    if (trials && run.stats_.iterations >= trials) {
+    if ((stop = termination.check(run.iterations()))) break;
+    if (trials && run.iterations() >= trials) {
       stop = StopReason::IterationLimit;
       break;
     }
@@ -179,7 +173,7 @@ SolveResult CaSolver::solve(const Problem& problem, const Termination& terminati
       marks[i + 1] = run.assembler_.mark();
     }
     valid = failedAt;
-    run.tick();
+    run.incumbent_.tick();
     if (failedAt == n) {
       run.offerComplete();
       covered += 1;
@@ -210,8 +204,8 @@ SolveResult RaSolver::solve(const Problem& problem, const Termination& terminati
   Rng rng(params_.seed);
   const auto empty = run.assembler_.mark();
   std::optional<StopReason> stop;
-  while (run.stats_.iterations < params_.trials) {
-    if ((stop = termination.check(run.stats_.iterations))) break;
+  while (run.iterations() < params_.trials) {
+    if ((stop = termination.check(run.iterations()))) break;
     run.assembler_.rollback(empty);
     auto order = run.order_;
     rng.shuffle(order);
@@ -221,7 +215,7 @@ SolveResult RaSolver::solve(const Problem& problem, const Termination& terminati
         ok = false;
         break;
       }
-    run.tick();
+    run.incumbent_.tick();
     if (ok) run.offerComplete();
   }
   SolveResult r = run.finish(false, stop ? stop : std::optional<StopReason>(StopReason::IterationLimit));

@@ -6,20 +6,41 @@
 #include <set>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/search/incumbent.hpp"
 #include "sbcorla/util/random.hpp"
 
 namespace sbcorla {
 
-void SensorSearchParams::validate() const {
-  if (caTrials == 0 && raTrials == 0)
-    throw std::invalid_argument("sensor search needs CA or RA trials per sensor set, got 0 and 0");
-  if (potential.maxLocalNodes < 1)
-    throw std::invalid_argument("potential-solution size bound must be >= 1, got " +
-                                std::to_string(potential.maxLocalNodes));
+const ParamTable<SensorSearchParams>& sensorSearchParamTable() {
+  static const ParamTable<SensorSearchParams> table = [] {
+    ParamTable<SensorSearchParams> t("sensors");
+    t.add("trials", [](auto& p) -> auto& { return p.caTrials; }, anyValue<std::uint64_t>(),
+          "CA orderings per sensor set (0: none)");
+    t.add("random_trials", [](auto& p) -> auto& { return p.raTrials; }, anyValue<std::uint64_t>(),
+          "RA random orderings per sensor set (0: none)");
+    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(),
+          "seed of RA, of the order neighbours are tried in, and of the kicks");
+    t.add("patience", [](auto& p) -> auto& { return p.patience; }, anyValue<std::uint64_t>(),
+          "kicks in a row without a better solution before the search ends");
+    t.addText("start", [](auto& p) -> auto& { return p.startFile; },
+              "a solution file whose sensors the search starts from (empty: CA's solution)");
+    t.add("max_local_nodes", [](auto& p) -> auto& { return p.potential.maxLocalNodes; }, atLeast(1),
+          "bound on a robot's own nodes per potential solution", "potential-solution size bound");
+    t.rule([](const SensorSearchParams& p) {
+      if (p.caTrials == 0 && p.raTrials == 0)
+        throw std::invalid_argument("sensor search needs CA or RA trials per sensor set, got 0 and 0");
+    });
+    return t;
+  }();
+  return table;
 }
+
+void SensorSearchParams::validate() const { sensorSearchParamTable().check(*this); }
 
 Problem withSensors(const Problem& problem, const std::vector<std::vector<SensorId>>& sensors) {
   const Team& from = problem.team;
@@ -46,6 +67,12 @@ Problem withSensors(const Problem& problem, const std::vector<std::vector<Sensor
     team.addRobot(std::move(robot));
   }
   return Problem{std::move(team), problem.task};
+}
+
+std::string SensorSearchSolver::summary(const SolveResult& r) const {
+  return fmt::format("first solution {}, best at {:.3f} s, {} sensor sets and {} kicks in {:.3f} s ({})",
+                     firstSolutionText(r.stats), r.stats.bestSolutionSeconds, r.stats.iterations,
+                     r.stats.extra.value("kicks", 0), r.stats.elapsedSeconds, stopReasonName(r.stats.stoppedBy));
 }
 
 SensorSearchSolver::SensorSearchSolver(SensorSearchParams params) : params_(std::move(params)) { params_.validate(); }
@@ -141,31 +168,16 @@ std::vector<char> kick(std::vector<char> on, Rng& rng) {
 SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination& termination,
                                       const ProgressFn& progress) {
   Rng rng(params_.seed);
-  SolveResult best;
-  best.figures = computeFigures(problem, best.solution);
+  Incumbent best(problem, termination, progress);
   std::uint64_t evaluations = 0;
   std::optional<StopReason> stop;
   // The inner searches stop with the outer clock and cancellation, not with its budget,
   // which counts sensor sets.
-  Termination inner = termination;
-  inner.iterationLimit(std::numeric_limits<std::uint64_t>::max());
+  const Termination inner = termination.child();
 
   const auto keepIfBest = [&](const SolveResult& found) {
-    if (found.figures.assigned.empty() || !isBetter(found.figures, best.figures)) return;
-    best.solution = found.solution;
-    best.figures = found.figures;
-    best.stats.bestSolutionSeconds = termination.elapsed();
-    if (best.stats.firstSolutionSeconds < 0) best.stats.firstSolutionSeconds = best.stats.bestSolutionSeconds;
-    ++best.stats.improvements;
-    if (progress) {
-      ProgressEvent e;
-      e.elapsedSeconds = termination.elapsed();
-      e.iterations = evaluations;
-      e.improved = true;
-      e.best = &best.figures;
-      e.solution = &best.solution;
-      progress(e);
-    }
+    best.setIterations(evaluations);
+    best.offer(found.solution, found.figures);
   };
   // CA's and RA's best on the team with only the sensors `on` of `sets` (every sensor
   // when null).
@@ -216,9 +228,12 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
   const SensorSets movable(problem.team, true), all(problem.team, false);
   for (const SensorSets* sets : {&movable, &all}) {
     if (sets == &movable && movable.size() == all.size()) continue;  // no private sensor
-    if (sets == &all) current = best;
+    if (sets == &all) {
+      current.solution = best.solution();
+      current.figures = best.figures();
+    }
     std::set<std::vector<char>> tried;
-    std::uint64_t fruitless = 0, phaseKicks = 0, improvementsAtKick = best.stats.improvements;
+    std::uint64_t fruitless = 0, phaseKicks = 0, improvementsAtKick = best.stats().improvements;
     while (!current.figures.assigned.empty() && !(stop = termination.check(evaluations))) {
       // Local search: the first better neighbour of the current solution's sensors, until none.
       for (bool moved = true; moved && !stop;) {
@@ -238,26 +253,24 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
       if (stop) break;
       // A local optimum: kick the best's sensors (a few random flips) and search from
       // there, until `patience` kicks in a row found nothing better.
-      fruitless = best.stats.improvements > improvementsAtKick ? 0 : fruitless + (phaseKicks > 0 ? 1 : 0);
+      fruitless = best.stats().improvements > improvementsAtKick ? 0 : fruitless + (phaseKicks > 0 ? 1 : 0);
       if (fruitless >= params_.patience) break;
-      improvementsAtKick = best.stats.improvements;
+      improvementsAtKick = best.stats().improvements;
       ++phaseKicks;
-      const std::vector<char> kicked = kick(sets->usedBy(best.solution), rng);
+      const std::vector<char> kicked = kick(sets->usedBy(best.solution()), rng);
       if (!tried.insert(kicked).second) continue;
       if (auto found = judge(sets, &kicked)) current = std::move(*found);
     }
     kicks += phaseKicks;
     if (stop) break;
   }
-  best.status = best.figures.assigned.empty() ? SolveStatus::Timeout : SolveStatus::Feasible;
-  best.stats.iterations = evaluations;
-  best.stats.elapsedSeconds = termination.elapsed();
-  best.stats.stoppedBy = stop.value_or(StopReason::Completed);
-  best.stats.extra["sensor_sets"] = evaluations;
-  best.stats.extra["sensors_with_cost"] = all.size();
-  best.stats.extra["kicks"] = kicks;
-  best.stats.extra["seed"] = params_.seed;
-  return best;
+  best.setIterations(evaluations);
+  SolveResult result = best.result(SolveStatus::Timeout, stop.value_or(StopReason::Completed));
+  result.stats.extra["sensor_sets"] = evaluations;
+  result.stats.extra["sensors_with_cost"] = all.size();
+  result.stats.extra["kicks"] = kicks;
+  result.stats.extra["seed"] = params_.seed;
+  return result;
 }
 
 }  // namespace sbcorla

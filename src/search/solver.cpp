@@ -1,5 +1,9 @@
 #include "sbcorla/search/solver.hpp"
 
+#include <algorithm>
+
+#include <fmt/format.h>
+
 namespace sbcorla {
 
 std::string_view statusName(SolveStatus status) {
@@ -12,8 +16,7 @@ std::string_view statusName(SolveStatus status) {
   return "?";
 }
 
-namespace {
-std::string_view stopName(StopReason r) {
+std::string_view stopReasonName(StopReason r) {
   switch (r) {
     case StopReason::Completed: return "completed";
     case StopReason::TimeLimit: return "time_limit";
@@ -22,7 +25,21 @@ std::string_view stopName(StopReason r) {
   }
   return "?";
 }
-}  // namespace
+
+std::string firstSolutionText(const SolveStats& stats) {
+  return stats.firstSolutionSeconds >= 0 ? fmt::format("{:.4f} s", stats.firstSolutionSeconds) : std::string("none");
+}
+
+std::string Solver::summary(const SolveResult& result) const {
+  return fmt::format("first solution {}, {} iterations in {:.3f} s ({})", firstSolutionText(result.stats),
+                     result.stats.iterations, result.stats.elapsedSeconds, stopReasonName(result.stats.stoppedBy));
+}
+
+std::optional<double> relativeGap(const SolutionFigures& figures, const std::optional<SolutionBound>& bound) {
+  if (!bound || !bound->costLower || bound->assignedUpper != figures.assigned.size()) return std::nullopt;
+  if (figures.cost <= 0) return 0.0;
+  return std::max(0.0, (figures.cost - *bound->costLower) / figures.cost);
+}
 
 nlohmann::json SolveStats::toJson() const {
   nlohmann::json j = nlohmann::json::object();
@@ -31,7 +48,7 @@ nlohmann::json SolveStats::toJson() const {
   j["elapsed_s"] = elapsedSeconds;
   j["iterations"] = iterations;
   j["improvements"] = improvements;
-  j["stopped_by"] = std::string(stopName(stoppedBy));
+  j["stopped_by"] = std::string(stopReasonName(stoppedBy));
   for (const auto& [k, v] : extra.items()) j[k] = v;
   return j;
 }

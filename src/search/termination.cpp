@@ -1,17 +1,25 @@
 #include "sbcorla/search/termination.hpp"
 
 #include <algorithm>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 namespace sbcorla {
+
+namespace {
+Termination::Clock::duration toDuration(double seconds) {
+  return std::chrono::duration_cast<Termination::Clock::duration>(std::chrono::duration<double>(seconds));
+}
+}  // namespace
 
 Termination& Termination::timeLimit(double seconds) {
   if (!(seconds >= 0) || !std::isfinite(seconds))
-    throw std::invalid_argument("time limit must be a finite number of seconds >= 0, got " + std::to_string(seconds));
-  seconds_ = seconds;
+    throw std::invalid_argument(fmt::format("time limit must be a finite number of seconds >= 0, got {}", seconds));
+  // Beyond a century a limit is no limit (and would overflow the clock).
+  deadline_ = seconds > 3.0e9 ? std::nullopt : std::optional(start_ + toDuration(seconds));
   return *this;
 }
 
@@ -25,23 +33,43 @@ Termination& Termination::cancelOn(const std::atomic<bool>* flag) {
   return *this;
 }
 
-Termination& Termination::restart() {
-  start_ = Clock::now();
-  return *this;
+Termination Termination::child(double share) const {
+  if (!(share >= 0 && share <= 1))
+    throw std::invalid_argument(fmt::format("a child termination's share must be in [0, 1], got {}", share));
+  Termination c;
+  c.parent_ = this;
+  if (const auto left = remainingSeconds()) c.deadline_ = Clock::now() + toDuration(share * *left);
+  return c;
 }
 
 double Termination::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
-std::optional<StopReason> Termination::check(std::uint64_t iterations) const {
-  if (cancel_ && cancel_->load(std::memory_order_relaxed)) return StopReason::Cancelled;
-  if (iterations >= iterations_) return StopReason::IterationLimit;
-  if (seconds_ && elapsed() >= *seconds_) return StopReason::TimeLimit;
+bool Termination::cancelled() const {
+  for (const Termination* t = this; t; t = t->parent_)
+    if (t->cancel_ && t->cancel_->load(std::memory_order_relaxed)) return true;
+  return false;
+}
+
+std::optional<StopReason> Termination::checkInherited() const {
+  if (cancelled()) return StopReason::Cancelled;
+  const auto now = Clock::now();
+  for (const Termination* t = this; t; t = t->parent_)
+    if (t->deadline_ && now >= *t->deadline_) return StopReason::TimeLimit;
   return std::nullopt;
 }
 
+std::optional<StopReason> Termination::check(std::uint64_t iterations) const {
+  if (cancelled()) return StopReason::Cancelled;
+  if (iterations >= iterations_) return StopReason::IterationLimit;
+  return checkInherited();
+}
+
 std::optional<double> Termination::remainingSeconds() const {
-  if (!seconds_) return std::nullopt;
-  return std::max(0.0, *seconds_ - elapsed());
+  std::optional<Clock::time_point> nearest;
+  for (const Termination* t = this; t; t = t->parent_)
+    if (t->deadline_ && (!nearest || *t->deadline_ < *nearest)) nearest = t->deadline_;
+  if (!nearest) return std::nullopt;
+  return std::max(0.0, std::chrono::duration<double>(*nearest - Clock::now()).count());
 }
 
 }  // namespace sbcorla

@@ -7,7 +7,6 @@
 
 #include <fstream>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -77,13 +76,8 @@ CliResult runCli(const std::vector<std::string>& args) {
 }
 
 SpecExample specExample() {
-  const std::string spec = readText(sharedDir() / "spec" / "MODEL.md");
-  static const std::regex block("```(yaml|json)\\n([\\s\\S]*?)```");
-  std::vector<std::string> blocks;
-  for (auto it = std::sregex_iterator(spec.begin(), spec.end(), block); it != std::sregex_iterator(); ++it)
-    blocks.push_back((*it)[2]);
-  if (blocks.size() < 3) throw std::runtime_error("spec example blocks not found in MODEL.md");
-  return {blocks[0], blocks[1], blocks[2]};
+  const auto dir = sourceDir() / "tests" / "data" / "spec_example";
+  return {readText(dir / "team.yaml"), readText(dir / "task.yaml"), readText(dir / "solution.json")};
 }
 
 }  // namespace sbcorla::test

@@ -1,5 +1,5 @@
 #pragma once
-// Where tests find the repository, the shared contract files and the built CLI.
+// Where tests find the repository, its copy of the contract data and the built CLI.
 
 #include <filesystem>
 #include <string>
@@ -8,8 +8,10 @@
 namespace sbcorla::test {
 
 inline std::filesystem::path sourceDir() { return SBCORLA_SOURCE_DIR; }
+/// The project's shared specification folder beside the checkout; absent in a user's clone.
 inline std::filesystem::path sharedDir() { return SBCORLA_SHARED_DIR; }
-inline std::filesystem::path conformanceDir() { return sharedDir() / "conformance"; }
+/// The repository's copy of the conformance cases (scripts/refresh_test_data.sh).
+inline std::filesystem::path conformanceDir() { return sourceDir() / "tests" / "data" / "conformance"; }
 inline std::filesystem::path cliPath() { return SBCORLA_CLI; }
 
 /// A fresh directory under the system temp dir, removed by the destructor.
@@ -36,7 +38,7 @@ struct CliResult {
 /// Runs the built `sbcorla` with `args` (no shell interpretation of the arguments).
 CliResult runCli(const std::vector<std::string>& args);
 
-/// The team, task and solution blocks of spec section 2/4 (../shared/spec/MODEL.md).
+/// The specification's example team, task and solution (tests/data/spec_example, docs/model.md).
 struct SpecExample {
   std::string team, task, solution;
 };

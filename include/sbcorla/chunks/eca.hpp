@@ -17,6 +17,7 @@
 #include "sbcorla/chunks/chunk.hpp"
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/search/solver.hpp"
+#include "sbcorla/util/param_table.hpp"
 
 namespace sbcorla {
 
@@ -31,6 +32,10 @@ struct EcaParams {
   void validate() const;
 };
 
+/// @brief The parameter tables of ECA (`repo`, `trials`, `max_bindings`) and ERA (and `seed`).
+const ParamTable<EcaParams>& ecaParamTable();
+const ParamTable<EcaParams>& eraParamTable();
+
 /// @brief ECA (`randomised` false) or ERA (true).
 class ChunkSearchSolver final : public Solver {
  public:
@@ -39,6 +44,7 @@ class ChunkSearchSolver final : public Solver {
   ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks);
 
   [[nodiscard]] std::string_view name() const override { return randomised_ ? "era" : "eca"; }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
  private:

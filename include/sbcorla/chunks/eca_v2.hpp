@@ -25,12 +25,16 @@ struct EcaV2Params {
   void validate() const;
 };
 
+/// @brief The parameter table of ECA v.2 (ECA's keys, `ca_trials`, `chunk_share`).
+const ParamTable<EcaV2Params>& ecaV2ParamTable();
+
 class EcaV2Solver final : public Solver {
  public:
   explicit EcaV2Solver(EcaV2Params params);
   /// @brief Uses these chunks instead of reading the repository (tests, embedding).
   EcaV2Solver(EcaV2Params params, std::vector<FirstLevelChunk> chunks);
   [[nodiscard]] std::string_view name() const override { return "eca2"; }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
   /// @brief Stats: `chunk_assigned` (robots ECA served), `schema_assigned` (robots then
   /// served from schemas), `best_from` ("chunks", "chunks+schemas" or "schemas"), and
   /// ECA's own figures under `eca`. A missing repository means no chunks, not an error.

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/util/param_table.hpp"
+
 namespace sbcorla {
 
 /// @brief EL parameters. Defaults are Table A.3's (Table 4.1 for the number selected).
@@ -52,6 +54,8 @@ struct ElParams {
   [[nodiscard]] int selectedCount() const { return selected > 0 ? selected : std::max(2, population * 2 / 5); }
 };
 
+/// @brief The table of ElParams: keys, ranges, Table A.3's defaults and tags.
+const ParamTable<ElParams>& elParamTable();
 /// @brief The JSON keys of ElParams (`population`, `mutation_rate`, ...), in Table A.3 order.
 const std::vector<std::string_view>& elParamNames();
 /// @brief ElParams from a JSON object of those keys (others rejected); missing keys keep

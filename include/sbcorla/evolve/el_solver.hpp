@@ -44,6 +44,7 @@ class ElSolver final : public Solver {
   explicit ElSolver(ElParams params);
 
   [[nodiscard]] std::string_view name() const override { return "el"; }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
   [[nodiscard]] const ElParams& params() const { return params_; }
 
   /// @brief Called after every generation (including the initial population) with its
@@ -70,7 +71,5 @@ class ElSolver final : public Solver {
 /// one per robot and schema, two per communication schema (send and receive).
 std::size_t schemaNodeCount(const Problem& problem);
 
-/// @brief The problem with MSS and MTH replaced by the overrides that are set.
-Problem withLimits(const Problem& problem, std::optional<int> maxSubteam, std::optional<int> maxHelp);
 
 }  // namespace sbcorla

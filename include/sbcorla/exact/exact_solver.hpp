@@ -13,17 +13,21 @@
 /// and minimises cost at once (a weight above every possible cost); stage 2 maximises the
 /// success probability (sum of log-successes) at that cost.
 ///
-/// Anytime: a start solution (`ExactParams::start`, or the incumbent source a portfolio
-/// sets) is reported at once and becomes CBC's cutoff; the enumeration gets at most
-/// `enumerationShare` of the time left; the result carries the proven bound and gap.
+/// Anytime: a start solution (`ExactParams::start` or `startFile`) is reported at once;
+/// once the flows are enumerated, the incumbent source (IncumbentSource, set by whoever
+/// runs the solver: the portfolio, or `--algo exact`'s warm starts) is asked for the best
+/// solution known, which becomes a start too. The starts' flows join the model and the
+/// best start is CBC's cutoff. The enumeration gets at most `enumerationShare` of the
+/// time left; the result carries the proven bound (SolveResult::bound) and gap. The solver
+/// runs no other search itself.
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 
 #include "sbcorla/exact/flow_enumeration.hpp"
 #include "sbcorla/search/solver.hpp"
+#include "sbcorla/util/param_table.hpp"
 
 namespace sbcorla {
 
@@ -34,20 +38,6 @@ struct ExactParams {
   double enumerationShare = 0.5;       ///< of the time left, the most the enumeration may take
   std::optional<TeamSolution> start;   ///< a valid solution to start from (e.g. another solver's)
   std::string startFile;               ///< or a solution file (spec section 4) to start from
-  /// Without a start, CA with this many orderings gives the first incumbent, so that a
-  /// run the MILP cannot finish still answers (0: no warm start).
-  std::uint64_t warmStartTrials = 2000;
-  /// Of the time limit, the most the warm starts (CA, then RA) may take together.
-  double warmStartShare = 0.1;
-  /// When CA's orderings serve fewer than every robot (application D, where CA serves the
-  /// needy robots last), RA with this many random orderings (seeded) tries too (0: no).
-  std::uint64_t warmStartRandomTrials = 1000;
-  std::uint64_t seed = 1;              ///< RA's seed for that warm start (and the sensor search's)
-  /// Then the sensor-set local search (search/sensor_search.hpp) improves the start, with
-  /// this many CA orderings and as many RA ones per sensor set (0: no), for at most
-  /// `sensorSearchShare` of the time limit (it ends sooner at a settled local optimum).
-  std::uint64_t sensorSearchTrials = 50;
-  double sensorSearchShare = 0.1;
   /// When the flows are complete and the incumbent serves every robot, a Lagrangian bound
   /// (the volume algorithm) runs first, for at most this share of the time left (0: no);
   /// it bounds the cost where the LP is too slow, and removes the flows it proves useless.
@@ -61,16 +51,17 @@ struct ExactParams {
   void validate() const;
 };
 
-/// @brief The best solution found elsewhere so far (a portfolio's), asked for once the
-/// model is built; nullopt when there is none yet.
-using IncumbentSource = std::function<std::optional<TeamSolution>()>;
+/// @brief The parameter table of the exact solver.
+const ParamTable<ExactParams>& exactParamTable();
 
 class ExactSolver final : public Solver {
  public:
   explicit ExactSolver(ExactParams params = {});
   [[nodiscard]] std::string_view name() const override { return "exact"; }
-  /// @brief Extra start solutions (checked with the validator; invalid ones are ignored).
-  void setIncumbentSource(IncumbentSource source) { incumbent_ = std::move(source); }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
+  /// @brief The best solution known elsewhere, asked for once the flows are enumerated
+  /// (checked with the validator; an invalid one is ignored).
+  void setIncumbentSource(IncumbentSource source) override { incumbent_ = std::move(source); }
   /// @brief Throws std::invalid_argument when the start solution is not valid for `problem`,
   /// InputError when its file cannot be read.
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
@@ -79,6 +70,9 @@ class ExactSolver final : public Solver {
   ExactParams params_;
   IncumbentSource incumbent_;
 };
+
+/// @brief The exact solver's line on a result: proof, bound, gap, flows and model size.
+std::string exactSummary(const SolveResult& result);
 
 /// @brief A lower bound on the cost of any solution that serves every robot: each robot
 /// needs, for each required type, its own instance producing it (sensors not counted).

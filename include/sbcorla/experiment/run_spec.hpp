@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 
 namespace sbcorla {
 

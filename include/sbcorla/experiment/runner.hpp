@@ -16,6 +16,7 @@
 #include "sbcorla/experiment/csv_log.hpp"
 #include "sbcorla/experiment/run_record.hpp"
 #include "sbcorla/experiment/study.hpp"
+#include "sbcorla/search/termination.hpp"
 
 namespace sbcorla {
 
@@ -24,6 +25,9 @@ struct RunContext {
   /// @brief The run's stop flag: the runner raises it to cancel; the run raises it itself
   /// to stop a solver at its first solution. Never null.
   std::atomic<bool>* stop = nullptr;
+  /// @brief The study's termination (its cancellation), whose child every run's is; null:
+  /// runs stop only by their own limits and `stop`.
+  const Termination* study = nullptr;
   std::filesystem::path traceDir;    ///< EL traces (runs with `trace`); the CSV's directory + name
   std::filesystem::path scratchDir;  ///< temporary chunk repositories (learn_then_eca)
 };

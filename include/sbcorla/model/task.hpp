@@ -2,6 +2,7 @@
 /// @file task.hpp
 /// @brief A task (the types every robot must obtain) and a problem (team + task).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,8 @@ struct Problem {
   Team team;
   Task task;
 };
+
+/// @brief The problem with MSS and MTH replaced by the overrides that are set.
+Problem withLimits(const Problem& problem, std::optional<int> maxSubteam, std::optional<int> maxHelp);
 
 }  // namespace sbcorla

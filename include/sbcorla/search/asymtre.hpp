@@ -8,6 +8,7 @@
 
 #include "sbcorla/search/potential_solution.hpp"
 #include "sbcorla/search/solver.hpp"
+#include "sbcorla/util/param_table.hpp"
 
 namespace sbcorla {
 
@@ -30,6 +31,11 @@ struct RaParams {
   void validate() const;
 };
 
+/// @brief The parameter tables of CA (`trials`, `max_local_nodes`) and RA (`trials`,
+/// `seed`, `max_local_nodes`).
+const ParamTable<CaParams>& caParamTable();
+const ParamTable<RaParams>& raParamTable();
+
 /// @brief Centralized ASyMTRe. Robots start in ascending order of their number of
 /// schemas; each robot in turn takes, among its potential solutions that can be assigned
 /// now (helpers tried less capable first), the one that adds the least cost; the next
@@ -40,6 +46,7 @@ class CaSolver final : public Solver {
  public:
   explicit CaSolver(CaParams params = {});
   [[nodiscard]] std::string_view name() const override { return "ca"; }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
  private:
@@ -52,6 +59,7 @@ class RaSolver final : public Solver {
  public:
   explicit RaSolver(RaParams params = {});
   [[nodiscard]] std::string_view name() const override { return "ra"; }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
  private:

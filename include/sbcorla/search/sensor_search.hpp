@@ -29,6 +29,7 @@
 
 #include "sbcorla/search/potential_solution.hpp"
 #include "sbcorla/search/solver.hpp"
+#include "sbcorla/util/param_table.hpp"
 
 namespace sbcorla {
 
@@ -45,12 +46,16 @@ struct SensorSearchParams {
   void validate() const;
 };
 
+/// @brief The parameter table of the sensor search.
+const ParamTable<SensorSearchParams>& sensorSearchParamTable();
+
 /// @brief The sensor-set local search (`--algo sensors`); `iterations` counts the sensor
 /// sets judged.
 class SensorSearchSolver final : public Solver {
  public:
   explicit SensorSearchSolver(SensorSearchParams params = {});
   [[nodiscard]] std::string_view name() const override { return "sensors"; }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
  private:

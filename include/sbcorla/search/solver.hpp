@@ -3,8 +3,10 @@
 /// @brief The one interface every search implements: solve(problem, termination) returns
 /// the best solution found with a status and statistics.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -25,6 +27,8 @@ enum class SolveStatus : unsigned char {
   Timeout,     ///< stopped (time, budget or cancellation) before any solution
 };
 std::string_view statusName(SolveStatus status);
+/// @brief "completed", "time_limit", "iteration_limit" or "cancelled".
+std::string_view stopReasonName(StopReason reason);
 
 /// @brief What every solver reports; `extra` holds solver-specific figures.
 struct SolveStats {
@@ -40,13 +44,28 @@ struct SolveStats {
   [[nodiscard]] nlohmann::json toJson() const;
 };
 
-/// @brief The best solution found (the empty solution when none), its figures, status, stats.
+/// @brief What a search proved about every solution of the problem.
+struct SolutionBound {
+  std::size_t assignedUpper = 0;    ///< no solution serves more robots
+  std::optional<double> costLower;  ///< no solution serving `assignedUpper` robots costs less
+};
+
+/// @brief The best solution found (the empty solution when none), its figures, status,
+/// stats, and the bound the search proved (searches that prove none leave it empty).
 struct SolveResult {
   SolveStatus status = SolveStatus::Timeout;
   TeamSolution solution;
   SolutionFigures figures;
   SolveStats stats;
+  std::optional<SolutionBound> bound;
 };
+
+/// @brief "0.0123 s", or "none" when no solution was found.
+std::string firstSolutionText(const SolveStats& stats);
+
+/// @brief The relative gap between `figures` and `bound` when the bound is on the same
+/// number of robots and has a cost, else nullopt (0 for a cost of 0).
+std::optional<double> relativeGap(const SolutionFigures& figures, const std::optional<SolutionBound>& bound);
 
 /// @brief A progress report, sent on improvements and periodically during long runs.
 struct ProgressEvent {
@@ -59,6 +78,11 @@ struct ProgressEvent {
 };
 using ProgressFn = std::function<void(const ProgressEvent&)>;
 
+/// @brief The best solution known elsewhere (a portfolio's, or a caller's warm start),
+/// asked for by a search that can use it; nullopt when there is none yet. It may be called
+/// from the search's thread at any time during `solve`, so it must be thread-safe.
+using IncumbentSource = std::function<std::optional<TeamSolution>()>;
+
 /// @brief A search. Parameters are given (and validated) at construction.
 class Solver {
  public:
@@ -66,6 +90,13 @@ class Solver {
   [[nodiscard]] virtual std::string_view name() const = 0;
   /// @brief Runs until done or `termination` says stop; returns the best found (anytime).
   virtual SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) = 0;
+  /// @brief Tells the search that its caller provides incumbents: a search that can use
+  /// them (as a start, a cutoff) asks `source`, and need not find a first solution on its
+  /// own. Searches that cannot use them ignore it (the default).
+  virtual void setIncumbentSource(IncumbentSource source) { static_cast<void>(source); }
+  /// @brief One line for people on a result of this search: its own figures (orderings,
+  /// bound, members...). The default names the first solution, the work and the time.
+  [[nodiscard]] virtual std::string summary(const SolveResult& result) const;
 };
 
 }  // namespace sbcorla

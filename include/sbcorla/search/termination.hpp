@@ -1,7 +1,8 @@
 #pragma once
 /// @file termination.hpp
 /// @brief When a search must stop: a time limit, an iteration budget and a cancellation
-/// flag, any of which ends it (like OMPL's PlannerTerminationCondition).
+/// flag, any of which ends it (like OMPL's PlannerTerminationCondition), composed with a
+/// parent's: a child stops when its parent stops.
 
 #include <atomic>
 #include <chrono>
@@ -15,37 +16,47 @@ namespace sbcorla {
 enum class StopReason : unsigned char { Completed, TimeLimit, IterationLimit, Cancelled };
 
 /// @brief The composition of every stop criterion set; none set means "run to completion".
-/// The clock starts at construction or at `restart()`.
+/// The clock starts at construction (a child's too: its time limit counts from then).
 class Termination {
  public:
   using Clock = std::chrono::steady_clock;
 
   Termination() : start_(Clock::now()) {}
 
-  /// @brief Stop after `seconds` of wall-clock time (must be >= 0).
+  /// @brief Stop `seconds` of wall-clock time after the clock started (finite, >= 0).
   Termination& timeLimit(double seconds);
   /// @brief Stop after `iterations` units of work (orderings, generations, ...).
   Termination& iterationLimit(std::uint64_t iterations);
   /// @brief Stop as soon as `*flag` becomes true (e.g. set by a signal handler).
   Termination& cancelOn(const std::atomic<bool>* flag);
-  /// @brief Restarts the clock.
-  Termination& restart();
+
+  /// @brief A termination for a sub-search: it stops when this one stops (time limit or
+  /// cancellation, checked directly, with no thread in between), and, when this one has a
+  /// time limit, after `share` (in [0, 1]) of the time it has left now. Its clock starts
+  /// now; its iteration budget, cancellation flag and further time limit are its own (none
+  /// until set). This termination must outlive the child.
+  [[nodiscard]] Termination child(double share = 1.0) const;
 
   /// @brief The reason to stop now, given the work done, or nullopt to go on.
   [[nodiscard]] std::optional<StopReason> check(std::uint64_t iterations) const;
   [[nodiscard]] bool shouldStop(std::uint64_t iterations) const { return check(iterations).has_value(); }
   /// @brief Seconds since the clock started.
   [[nodiscard]] double elapsed() const;
-  /// @brief Seconds left before the time limit (never below 0), or nullopt without one.
+  /// @brief Seconds left before the nearest time limit of this one or its ancestors (never
+  /// below 0), or nullopt without one.
   [[nodiscard]] std::optional<double> remainingSeconds() const;
-  /// @brief Whether the cancellation flag is set.
-  [[nodiscard]] bool cancelled() const { return cancel_ && cancel_->load(); }
+  /// @brief Whether this one's or an ancestor's cancellation flag is set.
+  [[nodiscard]] bool cancelled() const;
 
  private:
+  /// Stopped by time or cancellation, whatever the iterations (what a child inherits).
+  [[nodiscard]] std::optional<StopReason> checkInherited() const;
+
   Clock::time_point start_;
-  std::optional<double> seconds_;
+  std::optional<Clock::time_point> deadline_;
   std::uint64_t iterations_ = std::numeric_limits<std::uint64_t>::max();
   const std::atomic<bool>* cancel_ = nullptr;
+  const Termination* parent_ = nullptr;
 };
 
 }  // namespace sbcorla

@@ -4,23 +4,27 @@
 /// run in parallel threads on the same problem under the same time limit and
 /// cancellation; every improvement of the best so far is reported with its source; the
 /// answer is the best of the members' answers in the order of solutions, so it is never
-/// worse than any member's. A member that proves optimality stops the others.
+/// worse than any member's. A member that proves optimality stops the others. Members are
+/// built from the registry and reached only through the Solver interface: each gets the
+/// portfolio's parameters that its table has (seed, repo, gap, start) and its entry's
+/// member parameters, and the portfolio's best solution as its incumbent source.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "sbcorla/search/solver.hpp"
+#include "sbcorla/util/param_table.hpp"
 
 namespace sbcorla {
 
 /// @brief Parameters of the portfolio.
 struct HybridParams {
-  /// Members by registry name; "eca" takes part only when `repository` names an existing
-  /// file. Default: CA, RA, the sensor-set local search, EL (one evaluation thread), the
-  /// exact solver (which takes the others' best solution as its start once its model is
-  /// built, and leaves the sensor search to that member), and ECA when a repository is
-  /// given.
+  /// Members by registry name; a member that needs a repository (ECA, ERA) takes part
+  /// only when `repository` names an existing file. Default: CA, RA, the sensor-set local
+  /// search, EL (one evaluation thread), ECA when a repository is given, and the exact
+  /// solver (which takes the others' best solution as its start once its flows are
+  /// enumerated).
   std::vector<std::string> members{"ca", "ra", "sensors", "el", "eca", "exact"};
   std::string repository;  ///< SQLite repository for ECA (empty: no ECA)
   std::uint64_t seed = 1;  ///< for the stochastic members
@@ -29,12 +33,17 @@ struct HybridParams {
   void validate() const;
 };
 
+/// @brief The parameter table of the portfolio.
+const ParamTable<HybridParams>& hybridParamTable();
+
 class HybridSolver final : public Solver {
  public:
   explicit HybridSolver(HybridParams params = {});
   [[nodiscard]] std::string_view name() const override { return "hybrid"; }
-  /// @brief Stats: `best_from` (member), `improvements` log (time, source, assigned,
-  /// cost) and `members` (each one's status, figures and first-solution time).
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
+  /// @brief Stats: `best_from` (member), `improvement_log` (time, source, assigned,
+  /// cost) and `members` (each one's status, figures and first-solution time); the bound
+  /// of the members' bounds that holds for the best (with `cost_lower_bound` and `gap`).
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
  private:

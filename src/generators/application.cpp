@@ -1,4 +1,4 @@
-#include "sbcorla/apps/application.hpp"
+#include "sbcorla/generators/application.hpp"
 
 #include <algorithm>
 #include <array>

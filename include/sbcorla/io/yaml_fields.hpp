@@ -1,6 +1,8 @@
 #pragma once
-// Typed, located access to yaml-cpp nodes: every failure becomes an InputError naming the
-// file, the line and the offending value.
+/// @file yaml_fields.hpp
+/// @brief Typed, located access to yaml-cpp nodes (for the readers of YAML files, here and in
+/// the experiment layer): every failure becomes an InputError naming the
+/// file, the line and the offending value.
 
 #include <initializer_list>
 #include <string>

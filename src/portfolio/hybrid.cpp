@@ -1,0 +1,190 @@
+#include "sbcorla/portfolio/hybrid.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "sbcorla/portfolio/registry.hpp"
+
+namespace sbcorla {
+
+const ParamTable<HybridParams>& hybridParamTable() {
+  static const ParamTable<HybridParams> table = [] {
+    ParamTable<HybridParams> t("hybrid");
+    t.addText("repo", [](auto& p) -> auto& { return p.repository; },
+              "SQLite chunk repository for the chunk searches (empty: they do not take part)");
+    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(),
+          "seed of the stochastic members");
+    t.addNames("members", [](auto& p) -> auto& { return p.members; }, "members by algorithm name");
+    t.add("gap", [](auto& p) -> auto& { return p.gap; }, between(0.0, 1.0, false, true),
+          "relative gap at which the exact member may stop", "hybrid: gap");
+    t.addText("start", [](auto& p) -> auto& { return p.startFile; },
+              "a solution file the members that take a start begin from (empty: none)");
+    t.rule([](const HybridParams& p) {
+      if (p.members.empty()) throw std::invalid_argument("hybrid: at least one member is needed");
+      for (const std::string& m : p.members) {
+        if (m == "hybrid") throw std::invalid_argument("hybrid: cannot be its own member");
+        if (!findSolver(m)) throw std::invalid_argument("hybrid: unknown member '" + m + "'");
+      }
+    });
+    return t;
+  }();
+  return table;
+}
+
+void HybridParams::validate() const { hybridParamTable().check(*this); }
+
+std::string HybridSolver::summary(const SolveResult& r) const {
+  std::string members;
+  for (const auto& [name, m] : r.stats.extra["members"].items())
+    members += fmt::format("{}{} {} ({} assigned, cost {:.10g})", members.empty() ? "" : "; ", name,
+                           m["status"].get<std::string>(), m["assigned"].get<std::size_t>(), m["cost"].get<double>());
+  const std::string bound = r.bound && r.bound->costLower
+                                ? fmt::format(", cost bound {:.10g}, gap {:.4g}%", *r.bound->costLower,
+                                              100 * r.stats.extra.value("gap", 1.0))
+                                : std::string();
+  return fmt::format("best from {} (first solution {}, {:.3f} s in all{}); members: {}",
+                     r.stats.extra.value("best_from", std::string("none")), firstSolutionText(r.stats),
+                     r.stats.elapsedSeconds, bound, members);
+}
+
+HybridSolver::HybridSolver(HybridParams params) : params_(std::move(params)) { params_.validate(); }
+
+namespace {
+
+struct Member {
+  std::string name;
+  std::unique_ptr<Solver> solver;
+  SolveResult result;
+  std::exception_ptr error;
+};
+
+/// The portfolio's shared best, the log of its improvements, and progress to the caller.
+class SharedBest {
+ public:
+  SharedBest(const Termination& termination, const ProgressFn& progress)
+      : termination_(termination), progress_(progress) {}
+
+  void offer(const std::string& source, const SolutionFigures& figures, const TeamSolution* solution) {
+    const std::lock_guard lock(mutex_);
+    if (have_ && !isBetter(figures, figures_)) return;
+    figures_ = figures;
+    if (solution) solution_ = *solution;
+    have_ = true;
+    const double t = termination_.elapsed();
+    log_.push_back({{"t", t}, {"source", source}, {"assigned", figures.assigned.size()}, {"cost", figures.cost}});
+    if (progress_) progress_({t, 0, true, &figures_, source, nullptr});
+  }
+
+  std::optional<TeamSolution> solution() const {
+    const std::lock_guard lock(mutex_);
+    if (!have_ || solution_.empty()) return std::nullopt;
+    return solution_;
+  }
+
+  [[nodiscard]] const nlohmann::json& log() const { return log_; }  // after the members have ended
+
+ private:
+  const Termination& termination_;
+  const ProgressFn& progress_;
+  mutable std::mutex mutex_;
+  SolutionFigures figures_;
+  TeamSolution solution_;
+  bool have_ = false;
+  nlohmann::json log_ = nlohmann::json::array();
+};
+
+}  // namespace
+
+SolveResult HybridSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
+  const bool haveRepository = !params_.repository.empty() && std::filesystem::exists(params_.repository);
+  std::vector<Member> members;
+  for (const std::string& name : params_.members) {
+    const SolverEntry& entry = *findSolver(name);
+    if (entry.needsRepository && !haveRepository) continue;
+    nlohmann::json p = entry.asMember;
+    if (entry.accepts("repo") && haveRepository) p["repo"] = params_.repository;
+    if (entry.accepts("seed")) p["seed"] = params_.seed;
+    if (entry.accepts("gap") && params_.gap > 0) p["gap"] = params_.gap;
+    if (entry.accepts("start") && !params_.startFile.empty()) p["start"] = params_.startFile;
+    members.push_back({name, entry.make(p), {}, nullptr});
+  }
+
+  SharedBest shared(termination, progress);
+  for (Member& m : members) m.solver->setIncumbentSource([&shared] { return shared.solution(); });
+  std::atomic<bool> stop{false};  // a member proved optimality, or failed
+  {
+    std::vector<std::jthread> threads;
+    for (Member& m : members) {
+      threads.emplace_back([&, mp = &m] {
+        Termination t = termination.child();
+        t.cancelOn(&stop);
+        try {
+          mp->result = mp->solver->solve(problem, t, [&](const ProgressEvent& e) {
+            if (e.improved && e.best) shared.offer(mp->name, *e.best, e.solution);
+          });
+          if (!mp->result.figures.assigned.empty())
+            shared.offer(mp->name, mp->result.figures, &mp->result.solution);
+          if (mp->result.status == SolveStatus::Optimal) stop.store(true);
+        } catch (...) {
+          mp->error = std::current_exception();
+          stop.store(true);
+        }
+      });
+    }
+  }
+  for (const Member& m : members)
+    if (m.error) std::rethrow_exception(m.error);
+
+  SolveResult best;
+  best.figures = computeFigures(problem, best.solution);
+  std::string from;
+  nlohmann::json summary = nlohmann::json::object();
+  bool anyOptimal = false, allInfeasible = !members.empty();
+  for (Member& m : members) {
+    const double first = m.result.stats.firstSolutionSeconds;
+    summary[m.name] = {{"status", std::string(statusName(m.result.status))},
+                       {"assigned", m.result.figures.assigned.size()},
+                       {"cost", m.result.figures.cost},
+                       {"first_solution_s", first >= 0 ? nlohmann::json(first) : nlohmann::json()}};
+    anyOptimal = anyOptimal || m.result.status == SolveStatus::Optimal;
+    allInfeasible = allInfeasible && m.result.status == SolveStatus::Infeasible;
+    if (!m.result.figures.assigned.empty() && (from.empty() || isBetter(m.result.figures, best.figures))) {
+      best.solution = m.result.solution;
+      best.figures = m.result.figures;
+      from = m.name;
+    }
+  }
+  best.status = anyOptimal ? SolveStatus::Optimal
+                           : (!from.empty() ? SolveStatus::Feasible
+                                            : (allInfeasible ? SolveStatus::Infeasible : SolveStatus::Timeout));
+  const nlohmann::json& log = shared.log();
+  best.stats.elapsedSeconds = termination.elapsed();
+  best.stats.iterations = members.size();
+  best.stats.improvements = log.size();
+  if (!log.empty()) {
+    best.stats.firstSolutionSeconds = log.front()["t"].get<double>();
+    best.stats.bestSolutionSeconds = log.back()["t"].get<double>();
+  }
+  best.stats.stoppedBy = termination.check(0).value_or(StopReason::Completed);
+  best.stats.extra = {{"best_from", from}, {"improvement_log", log}, {"members", summary}};
+  // A member's bound holds for every solution: the strongest on the best's robots gives the gap.
+  for (const Member& m : members) {
+    const auto& b = m.result.bound;
+    if (!b || !b->costLower || b->assignedUpper != best.figures.assigned.size()) continue;
+    if (!best.bound || *b->costLower > best.bound->costLower.value_or(0)) best.bound = b;
+  }
+  if (best.bound) {
+    best.stats.extra["cost_lower_bound"] = *best.bound->costLower;
+    best.stats.extra["gap"] = best.status == SolveStatus::Optimal ? 0.0 : relativeGap(best.figures, best.bound).value();
+  }
+  return best;
+}
+
+}  // namespace sbcorla
