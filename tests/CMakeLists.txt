@@ -18,6 +18,8 @@ function(sbcorla_test name)
 endfunction()
 
 sbcorla_test(test_model test_model.cpp)
+sbcorla_test(test_termination test_termination.cpp)
+sbcorla_test(test_param_table test_param_table.cpp)
 sbcorla_test(test_conformance test_conformance.cpp)
 sbcorla_test(test_problem_reader test_problem_reader.cpp)
 sbcorla_test(test_validator test_validator.cpp)
@@ -46,6 +48,18 @@ target_include_directories(test_charged_bound PRIVATE ${PROJECT_SOURCE_DIR}/src/
 sbcorla_test(test_eca_v2 test_eca_v2.cpp)
 sbcorla_test(test_sensor_search test_sensor_search.cpp)
 sbcorla_test(test_experiment test_experiment.cpp)
+
+# The layers are enforced by the build (src/CMakeLists.txt): a higher layer's headers are
+# not on a lower layer's include path. Two probes compile a file with the search layer's
+# include tree: one includes a lower layer's header and must build, one includes the exact
+# layer's and must not.
+foreach(probe search_includes_model search_includes_exact)
+  add_library(layer_probe_${probe} OBJECT EXCLUDE_FROM_ALL layers/${probe}.cpp)
+  target_link_libraries(layer_probe_${probe} PRIVATE sbcorla_search)
+  add_test(NAME Layers.${probe} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layer_probe_${probe})
+  set_tests_properties(Layers.${probe} PROPERTIES RESOURCE_LOCK layer_probes)
+endforeach()
+set_tests_properties(Layers.search_includes_exact PROPERTIES WILL_FAIL TRUE)
 
 # The experiment plots (Debian's python3 with python3-matplotlib; skipped without matplotlib).
 if(EXISTS /usr/bin/python3)

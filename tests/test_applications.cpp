@@ -65,10 +65,10 @@ class Builder {
   explicit Builder(const Problem& p) : p_(p) {}
   std::uint32_t node(RobotId r, const char* schema, Role role = Role::None, RobotId about = kNoId,
                      bool* fresh = nullptr) {
-    const auto before = sol_.nodes.size();
-    const auto i = sol_.findOrAdd({r, *p_.team.findSchema(schema), role, about});
-    if (fresh) *fresh = sol_.nodes.size() > before;
-    return i;
+    const SchemaInstance wanted{r, *p_.team.findSchema(schema), role, about};
+    const auto it = std::find(sol_.nodes.begin(), sol_.nodes.end(), wanted);
+    if (fresh) *fresh = it == sol_.nodes.end();
+    return it != sol_.nodes.end() ? static_cast<std::uint32_t>(it - sol_.nodes.begin()) : sol_.add(wanted);
   }
   void edge(std::uint32_t a, std::uint32_t b, const char* type) {
     sol_.connect(NodeRef::instance(a), NodeRef::instance(b), *p_.team.findInfoType(type));

@@ -131,8 +131,11 @@ TEST(Conformance, RepositoryCopyMatchesTheSpecification) {
   for (const auto& e : std::filesystem::recursive_directory_iterator(shared))
     if (e.is_regular_file()) theirs.insert(std::filesystem::relative(e.path(), shared).string());
   EXPECT_EQ(ours, theirs) << "run scripts/refresh_test_data.sh";
-  for (const auto& f : theirs)
-    if (ours.count(f)) EXPECT_EQ(test::readText(test::conformanceDir() / f), test::readText(shared / f)) << f;
+  for (const auto& f : theirs) {
+    if (ours.count(f)) {
+      EXPECT_EQ(test::readText(test::conformanceDir() / f), test::readText(shared / f)) << f;
+    }
+  }
 }
 
 }  // namespace

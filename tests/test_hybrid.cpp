@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <mutex>
+#include <optional>
 
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/harvest.hpp"
@@ -100,15 +102,30 @@ TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
   EXPECT_FALSE(w.stats.extra["members"].contains("eca"));
 }
 
-TEST(Hybrid, CancellationReturnsTheBestSoFar) {
-  const Problem p = generateApplication(Application::D, 15, 1);  // CA alone finds nothing quickly here
-  std::atomic<bool> cancel{true};
-  HybridSolver hybrid(HybridParams{{"ca", "ra"}, "", 1, 0, ""});
-  Termination t;
+// The caller cancels from another thread (a member's, in the progress callback) once a
+// first solution exists: the portfolio stops and returns a solution at least as good.
+TEST(Hybrid, CancellationFromAnotherThreadReturnsTheBestSoFar) {
+  const Problem p = generateApplication(Application::A, 8, 1);
+  std::atomic<bool> cancel{false};
+  HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, "", 1, 0, ""});
+  Termination t;  // no time limit: only the cancellation ends the members
   t.cancelOn(&cancel);
-  const SolveResult r = hybrid.solve(p, t);
-  EXPECT_TRUE(validate(p, r.solution).valid());
+  std::mutex mutex;
+  std::optional<SolutionFigures> first;
+  const SolveResult r = hybrid.solve(p, t, [&](const ProgressEvent& e) {
+    if (!e.best || e.best->assigned.empty()) return;
+    const std::lock_guard lock(mutex);
+    if (!first) first = *e.best;
+    cancel.store(true);
+  });
+  ASSERT_TRUE(first.has_value());
   EXPECT_EQ(r.stats.stoppedBy, StopReason::Cancelled);
+  const ValidationReport report = validate(p, r.solution);
+  ASSERT_TRUE(report.valid()) << test::dump(report);
+  EXPECT_EQ(report.figures.assigned, r.figures.assigned);
+  ASSERT_FALSE(r.figures.assigned.empty());
+  EXPECT_LE(compareSolutions(r.figures, *first), 0) << "worse than the first solution reported";
+  expectNoWorseThanEveryMember(r);
 }
 
 TEST(HybridCli, IsTheDefaultAlgorithm) {

@@ -212,7 +212,7 @@ Command addSolveCommand(CLI::App& root) {
       ->check(CLI::ExistingFile);
   app->add_option("--set", o->settings,
                   "KEY=VALUE: a parameter of the chosen --algo by its registry name (repeatable), e.g. "
-                  "--set max_placed=2000000 for exact");
+                  "--set max_placed=2000000 for exact; `sbcorla params --algo ALGO` lists them");
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);

@@ -23,5 +23,6 @@ Command addSolveCommand(CLI::App& root);
 Command addChunksCommand(CLI::App& root);
 Command addLearnCommand(CLI::App& root);
 Command addExperimentCommand(CLI::App& root);
+Command addParamsCommand(CLI::App& root);
 
 }  // namespace sbcorla::cli

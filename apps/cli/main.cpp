@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<Command> commands{addGenerateCommand(app), addCheckCommand(app), addPotentialCommand(app),
                                 addSolveCommand(app), addLearnCommand(app), addChunksCommand(app),
-                                addExperimentCommand(app)};
+                                addExperimentCommand(app), addParamsCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

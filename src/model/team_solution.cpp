@@ -12,12 +12,6 @@ std::uint32_t TeamSolution::add(const SchemaInstance& node) {
   return static_cast<std::uint32_t>(nodes.size() - 1);
 }
 
-std::uint32_t TeamSolution::findOrAdd(const SchemaInstance& node) {
-  auto it = std::find(nodes.begin(), nodes.end(), node);
-  if (it != nodes.end()) return static_cast<std::uint32_t>(it - nodes.begin());
-  return add(node);
-}
-
 std::string TeamSolution::name(const Team& team, NodeRef ref) const {
   if (ref.isGoal()) {
     if (ref.index < team.robotCount()) return "goal:" + team.robot(ref.index).id;

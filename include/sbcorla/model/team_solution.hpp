@@ -55,8 +55,6 @@ struct TeamSolution {
 
   /// @brief Appends an instance and returns its index.
   std::uint32_t add(const SchemaInstance& node);
-  /// @brief Index of an equal instance, appending it when absent (linear scan).
-  std::uint32_t findOrAdd(const SchemaInstance& node);
   void connect(NodeRef from, NodeRef to, TypeId info) { edges.push_back({from, to, info}); }
 
   [[nodiscard]] bool empty() const { return nodes.empty() && edges.empty(); }

@@ -1,0 +1,53 @@
+// sbcorla params: every solver's parameters (key, type, range, default, meaning), from the
+// parameter tables that also read them (`solve --set`, study files) and check them.
+
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "sbcorla/portfolio/registry.hpp"
+
+namespace sbcorla::cli {
+
+namespace {
+
+struct ParamsOptions {
+  std::string algo;
+  bool markdown = false;
+};
+
+int runParams(const ParamsOptions& o) {
+  if (o.markdown) {
+    fmt::print("{}", parametersMarkdown());
+    return kOk;
+  }
+  bool found = false;
+  for (const SolverEntry& e : solverRegistry()) {
+    if (!o.algo.empty() && e.name != o.algo) continue;
+    found = true;
+    fmt::print("{}: {}\n", e.name, e.summary);
+    for (const ParamInfo& p : e.parameters)
+      fmt::print("  {:<26} {}{}, default {}: {}\n", p.key, p.type, p.range.empty() ? "" : " " + p.range,
+                 p.defaultValue, p.help);
+  }
+  if (!found) {
+    fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
+    return kBadInput;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Command addParamsCommand(CLI::App& root) {
+  auto o = std::make_shared<ParamsOptions>();
+  CLI::App* app = root.add_subcommand(
+      "params", "List every solver's parameters: key, type, range, default, meaning (what `solve --set` takes).");
+  app->add_option("--algo", o->algo, "Only this algorithm's parameters");
+  app->add_flag("--markdown", o->markdown, "As Markdown tables (docs/parameters.md)");
+  return {app, [o] { return runParams(*o); }};
+}
+
+}  // namespace sbcorla::cli
