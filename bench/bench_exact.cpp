@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
     for (int robots : sizes) {
       const Problem p = generateApplication(*app, robots, 100 + static_cast<std::uint64_t>(robots));
       std::optional<SolutionFigures> exactBest;
-      const auto run = [&](const std::string& algo, nlohmann::json params, double budget) {
-        const SolveResult r = makeSolver(algo, params)->solve(p, Termination{}.timeLimit(budget));
+      const auto run = [&](const std::string& algo, const nlohmann::json& params, double budget) {
+        SolveResult r = makeSolver(algo, params)->solve(p, Termination{}.timeLimit(budget));
         if (!validate(p, r.solution).valid()) {
           std::cerr << "invalid " << algo << " solution on " << letter << robots << "\n";
           std::exit(1);

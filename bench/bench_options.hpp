@@ -16,7 +16,7 @@ namespace sbcorla::bench {
 class Options {
  public:
   /// Exits with status 2 on an unknown key or a key without a value.
-  Options(int argc, char** argv, std::set<std::string> known) {
+  Options(int argc, char** argv, const std::set<std::string>& known) {
     for (int i = 1; i < argc; i += 2) {
       const std::string key = argv[i];
       if (!known.count(key) || i + 1 >= argc) {
@@ -26,7 +26,7 @@ class Options {
       values_[key] = argv[i + 1];
     }
   }
-  [[nodiscard]] std::string text(const std::string& key, std::string fallback) const {
+  [[nodiscard]] std::string text(const std::string& key, const std::string& fallback) const {
     const auto it = values_.find(key);
     return it == values_.end() ? fallback : it->second;
   }

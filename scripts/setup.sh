@@ -15,6 +15,7 @@ packages=(
   coinor-libcbc-dev                         # CBC, the MILP solver behind --algo exact
   libgtest-dev libgmock-dev libbenchmark-dev                   # tests and benchmarks
   clang libclang-rt-14-dev                  # libFuzzer targets
+  clang-format clang-tidy                   # scripts/format.sh, scripts/tidy.sh
   graphviz                                  # SVG drawings of solutions
   python3-matplotlib                        # plots of benchmarks and EL traces (Debian python3)
 )

@@ -1,17 +1,29 @@
 #!/usr/bin/env bash
-# Sets everything up and runs every test: the normal build, then the same tests built with
-# AddressSanitizer and UndefinedBehaviorSanitizer, then a short smoke run of each fuzz target.
-#   SBCORLA_SKIP_SANITIZERS=1 scripts/test.sh   only the normal build (quick local runs)
+# Sets everything up and runs every test: the format check, the normal build's tests, then
+# a short smoke run of each fuzz target, clang-tidy, the threaded tests built with
+# ThreadSanitizer, and every test built with AddressSanitizer and UndefinedBehaviorSanitizer.
+#   SBCORLA_SKIP_SANITIZERS=1 scripts/test.sh   only the format check and the normal build (quick local runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 
 scripts/setup.sh
+scripts/format.sh --check
 (cd build && ctest --output-on-failure -j"$jobs")
 
 if [ -z "${SBCORLA_SKIP_SANITIZERS:-}" ]; then
   echo "== fuzz targets: smoke run on the seed corpus =="
   scripts/fuzz.sh 20
+  echo "== clang-tidy =="
+  scripts/tidy.sh build
+  echo "== threaded tests under ThreadSanitizer =="
+  threaded=(test_termination test_hybrid test_el test_experiment)
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSBCORLA_SANITIZE=thread \
+        -DSBCORLA_BUILD_BENCH=OFF >/dev/null
+  cmake --build build-tsan -j"$jobs" $(printf -- '--target %s ' "${threaded[@]}")
+  for t in "${threaded[@]}"; do
+    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/bin/"$t" --gtest_brief=1
+  done
   echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSBCORLA_SANITIZE=address,undefined \
         -DSBCORLA_BUILD_BENCH=OFF >/dev/null

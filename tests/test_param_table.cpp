@@ -34,7 +34,7 @@ struct Demo {
 
 ParamTable<Inner> innerTable() {
   ParamTable<Inner> t("inner");
-  t.add("depth", [](auto& p) -> auto& { return p.depth; }, atLeast(1), "how deep");
+  t.add("depth", SBCORLA_FIELD(depth), atLeast(1), "how deep");
   return t;
 }
 
@@ -42,13 +42,13 @@ const ParamTable<Demo>& demoTable() {
   static const ParamTable<Inner> inner = innerTable();
   static const ParamTable<Demo> table = [] {
     ParamTable<Demo> t("demo");
-    t.add("count", [](auto& p) -> auto& { return p.count; }, anyValue<std::uint64_t>(), "a count");
-    t.add("rate", [](auto& p) -> auto& { return p.rate; }, between(0.0, 1.0), "a rate", "the rate (-r)");
-    t.addFlag("flag", [](auto& p) -> auto& { return p.flag; }, "a flag");
-    t.addText("name", [](auto& p) -> auto& { return p.name; }, "a name");
-    t.addNames("names", [](auto& p) -> auto& { return p.names; }, "names");
-    t.addOptional("cap", [](auto& p) -> auto& { return p.cap; }, atLeast(2), "a cap");
-    t.embed(inner, [](auto& p) -> auto& { return p.inner; });
+    t.add("count", SBCORLA_FIELD(count), anyValue<std::uint64_t>(), "a count");
+    t.add("rate", SBCORLA_FIELD(rate), between(0.0, 1.0), "a rate", "the rate (-r)");
+    t.addFlag("flag", SBCORLA_FIELD(flag), "a flag");
+    t.addText("name", SBCORLA_FIELD(name), "a name");
+    t.addNames("names", SBCORLA_FIELD(names), "names");
+    t.addOptional("cap", SBCORLA_FIELD(cap), atLeast(2), "a cap");
+    t.embed(inner, SBCORLA_FIELD(inner));
     t.rule([](const Demo& d) {
       if (d.count == 7) throw std::invalid_argument("count must not be 7");
     });

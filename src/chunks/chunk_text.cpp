@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -24,7 +25,7 @@ std::vector<std::string> words(const std::string& line) {
 
 class Parser {
  public:
-  Parser(const std::string& source) : source_(source) {}
+  explicit Parser(const std::string& source) : source_(source) {}
 
   [[noreturn]] void fail(const std::string& message) const { throw InputError(source_, line_, 0, message); }
 
@@ -151,7 +152,7 @@ std::vector<FirstLevelChunk> chunksFromText(const std::string& text, const std::
       }
       p.setLine(number);
       if (!output) p.fail("the chunk has no output edge (-> out:TYPE)");
-      out.push_back(std::move(c));
+      out.push_back(std::exchange(c, {}));
       state = Outside;
       continue;
     }

@@ -19,12 +19,12 @@ constexpr std::uint64_t kReportEveryOrderings = 1000;
 namespace {
 ParamTable<EcaParams> chunkSearchTable(const char* owner, bool randomised) {
   ParamTable<EcaParams> t(owner);
-  t.addText("repo", [](auto& p) -> auto& { return p.repository; }, "SQLite repository of first-level chunks");
-  t.add("trials", [](auto& p) -> auto& { return p.trials; }, anyValue<std::uint64_t>(),
+  t.addText("repo", SBCORLA_FIELD(repository), "SQLite repository of first-level chunks");
+  t.add("trials", SBCORLA_FIELD(trials), anyValue<std::uint64_t>(),
         randomised ? "random robot-type orderings (0: 10000)" : "robot-type orderings (0: all)");
   if (randomised)
-    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(), "random seed");
-  t.add("max_bindings", [](auto& p) -> auto& { return p.maxBindings; }, atLeast<std::size_t>(1),
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
+  t.add("max_bindings", SBCORLA_FIELD(maxBindings), atLeast<std::size_t>(1),
         "helper bindings tried per chunk part", "max bindings");
   t.rule([](const EcaParams& p) {
     if (p.repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");

@@ -13,10 +13,10 @@ namespace sbcorla {
 const ParamTable<EcaV2Params>& ecaV2ParamTable() {
   static const ParamTable<EcaV2Params> table = [] {
     ParamTable<EcaV2Params> t("eca2");
-    t.embed(ecaParamTable(), [](auto& p) -> auto& { return p.eca; });
-    t.add("ca_trials", [](auto& p) -> auto& { return p.ca.trials; }, anyValue<std::uint64_t>(),
+    t.embed(ecaParamTable(), SBCORLA_FIELD(eca));
+    t.add("ca_trials", SBCORLA_FIELD(ca.trials), anyValue<std::uint64_t>(),
           "CA orderings for the robots the chunks leave (0: all)");
-    t.add("chunk_share", [](auto& p) -> auto& { return p.chunkShare; }, between(0.0, 1.0, true),
+    t.add("chunk_share", SBCORLA_FIELD(chunkShare), between(0.0, 1.0, true),
           "of the time left, the most the chunk phase may take", "chunk share");
     t.rule([](const EcaV2Params& p) {
       p.ca.validate();

@@ -367,7 +367,7 @@ struct Pruner::Impl {
     const GenomeNode& g = space.node(s.node);
     std::vector<std::pair<std::uint32_t, TypeId>> fed;  // (instance, type) per input
     bool ok = true;
-    const auto feedFrom = [&](std::vector<Candidate> candidates, TypeId type, bool link) {
+    const auto feedFrom = [&](const std::vector<Candidate>& candidates, TypeId type, bool link) {
       for (const Candidate& c : candidates) {
         const Checkpoint cp = mark();
         const auto inst = build(c.state);

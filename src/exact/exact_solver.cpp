@@ -26,22 +26,22 @@ namespace sbcorla {
 const ParamTable<ExactParams>& exactParamTable() {
   static const ParamTable<ExactParams> table = [] {
     ParamTable<ExactParams> t("exact");
-    t.add("gap", [](auto& p) -> auto& { return p.gap; }, between(0.0, 1.0, false, true),
+    t.add("gap", SBCORLA_FIELD(gap), between(0.0, 1.0, false, true),
           "relative cost gap at which CBC may stop (0: prove optimality)");
-    t.add("max_flows", [](auto& p) -> auto& { return p.limits.perDemand; }, atLeast<std::size_t>(1),
+    t.add("max_flows", SBCORLA_FIELD(limits.perDemand), atLeast<std::size_t>(1),
           "flows enumerated per (robot, required type) at most", "flow limits");
-    t.add("max_placed", [](auto& p) -> auto& { return p.limits.total; }, atLeast<std::size_t>(1),
+    t.add("max_placed", SBCORLA_FIELD(limits.total), atLeast<std::size_t>(1),
           "placed nodes enumerated in all at most", "flow limits");
-    t.add("enumeration_share", [](auto& p) -> auto& { return p.enumerationShare; }, between(0.0, 1.0, true),
+    t.add("enumeration_share", SBCORLA_FIELD(enumerationShare), between(0.0, 1.0, true),
           "of the time left, the most the flow enumeration may take", "enumeration share");
-    t.addText("start", [](auto& p) -> auto& { return p.startFile; }, "a solution file to start from (empty: none)");
-    t.add("lagrangian_share", [](auto& p) -> auto& { return p.lagrangianShare; }, between(0.0, 1.0),
+    t.addText("start", SBCORLA_FIELD(startFile), "a solution file to start from (empty: none)");
+    t.add("lagrangian_share", SBCORLA_FIELD(lagrangianShare), between(0.0, 1.0),
           "of the time left, the most the Lagrangian bound may take (0: no bound)", "lagrangian share");
-    t.add("lagrangian_iterations", [](auto& p) -> auto& { return p.lagrangianIterations; },
+    t.add("lagrangian_iterations", SBCORLA_FIELD(lagrangianIterations),
           anyValue<std::uint64_t>(), "iterations of the Lagrangian bound at most");
-    t.add("restricted_share", [](auto& p) -> auto& { return p.restrictedShare; }, between(0.0, 1.0),
+    t.add("restricted_share", SBCORLA_FIELD(restrictedShare), between(0.0, 1.0),
           "of the time left, the most the restricted models may take (0: none)", "restricted share");
-    t.add("restricted_flows", [](auto& p) -> auto& { return p.restrictedFlows; }, atLeast<std::uint64_t>(1),
+    t.add("restricted_flows", SBCORLA_FIELD(restrictedFlows), atLeast<std::uint64_t>(1),
           "flows per demand of the first restricted model", "restricted flows");
     return t;
   }();

@@ -157,7 +157,7 @@ class Parser {
   std::vector<YAML::Node> required(const YAML::Node& node, const char* key) {
     const YAML::Node v = YamlFields::get(node, key);
     if (!YamlFields::present(v)) y_.fail(node, std::string("block: '") + key + "' is required");
-    const auto list = y_.sequence(v, key);
+    auto list = y_.sequence(v, key);
     if (list.empty()) y_.fail(v, std::string(key) + " must list at least one value");
     return list;
   }

@@ -17,14 +17,14 @@ namespace sbcorla {
 const ParamTable<HybridParams>& hybridParamTable() {
   static const ParamTable<HybridParams> table = [] {
     ParamTable<HybridParams> t("hybrid");
-    t.addText("repo", [](auto& p) -> auto& { return p.repository; },
+    t.addText("repo", SBCORLA_FIELD(repository),
               "SQLite chunk repository for the chunk searches (empty: they do not take part)");
-    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(),
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(),
           "seed of the stochastic members");
-    t.addNames("members", [](auto& p) -> auto& { return p.members; }, "members by algorithm name");
-    t.add("gap", [](auto& p) -> auto& { return p.gap; }, between(0.0, 1.0, false, true),
+    t.addNames("members", SBCORLA_FIELD(members), "members by algorithm name");
+    t.add("gap", SBCORLA_FIELD(gap), between(0.0, 1.0, false, true),
           "relative gap at which the exact member may stop", "hybrid: gap");
-    t.addText("start", [](auto& p) -> auto& { return p.startFile; },
+    t.addText("start", SBCORLA_FIELD(startFile),
               "a solution file the members that take a start begin from (empty: none)");
     t.rule([](const HybridParams& p) {
       if (p.members.empty()) throw std::invalid_argument("hybrid: at least one member is needed");

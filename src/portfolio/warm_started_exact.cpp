@@ -20,18 +20,18 @@ constexpr double kLeftoverShare = 0.9;
 const ParamTable<WarmStartParams>& warmStartParamTable() {
   static const ParamTable<WarmStartParams> table = [] {
     ParamTable<WarmStartParams> t("exact");
-    t.embed(exactParamTable(), [](auto& p) -> auto& { return p.exact; });
-    t.add("warm_start_trials", [](auto& p) -> auto& { return p.warmStartTrials; }, anyValue<std::uint64_t>(),
+    t.embed(exactParamTable(), SBCORLA_FIELD(exact));
+    t.add("warm_start_trials", SBCORLA_FIELD(warmStartTrials), anyValue<std::uint64_t>(),
           "CA orderings for the first incumbent when no start is given (0: no CA)");
-    t.add("warm_start_random_trials", [](auto& p) -> auto& { return p.warmStartRandomTrials; },
+    t.add("warm_start_random_trials", SBCORLA_FIELD(warmStartRandomTrials),
           anyValue<std::uint64_t>(), "RA orderings when CA serves fewer than every robot (0: no RA)");
-    t.add("warm_start_share", [](auto& p) -> auto& { return p.warmStartShare; }, between(0.0, 1.0),
+    t.add("warm_start_share", SBCORLA_FIELD(warmStartShare), between(0.0, 1.0),
           "of the time left, the most CA and RA may take together", "warm start share");
-    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(),
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(),
           "seed of RA and of the sensor search");
-    t.add("sensor_search_trials", [](auto& p) -> auto& { return p.sensorSearchTrials; }, anyValue<std::uint64_t>(),
+    t.add("sensor_search_trials", SBCORLA_FIELD(sensorSearchTrials), anyValue<std::uint64_t>(),
           "CA and RA orderings per sensor set of the sensor search that improves the start (0: no sensor search)");
-    t.add("sensor_search_share", [](auto& p) -> auto& { return p.sensorSearchShare; }, between(0.0, 1.0),
+    t.add("sensor_search_share", SBCORLA_FIELD(sensorSearchShare), between(0.0, 1.0),
           "of the time left, the most the sensor search may take before the exact solver", "sensor search share");
     return t;
   }();

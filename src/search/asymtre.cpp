@@ -16,7 +16,7 @@ namespace sbcorla {
 namespace {
 template <class P>
 void addMaxLocalNodes(ParamTable<P>& t) {
-  t.add("max_local_nodes", [](auto& p) -> auto& { return p.potential.maxLocalNodes; }, atLeast(1),
+  t.add("max_local_nodes", SBCORLA_FIELD(potential.maxLocalNodes), between(1, kMaxLocalNodes),
         "bound on a robot's own nodes per potential solution", "potential-solution size bound");
 }
 }  // namespace
@@ -24,7 +24,7 @@ void addMaxLocalNodes(ParamTable<P>& t) {
 const ParamTable<CaParams>& caParamTable() {
   static const ParamTable<CaParams> table = [] {
     ParamTable<CaParams> t("ca");
-    t.add("trials", [](auto& p) -> auto& { return p.trials; }, anyValue<std::uint64_t>(),
+    t.add("trials", SBCORLA_FIELD(trials), anyValue<std::uint64_t>(),
           "robot orderings to evaluate (0: all n!)");
     addMaxLocalNodes(t);
     return t;
@@ -35,9 +35,9 @@ const ParamTable<CaParams>& caParamTable() {
 const ParamTable<RaParams>& raParamTable() {
   static const ParamTable<RaParams> table = [] {
     ParamTable<RaParams> t("ra");
-    t.add("trials", [](auto& p) -> auto& { return p.trials; }, atLeast<std::uint64_t>(1),
+    t.add("trials", SBCORLA_FIELD(trials), atLeast<std::uint64_t>(1),
           "random orderings to evaluate", "RA trials");
-    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(), "random seed");
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
     addMaxLocalNodes(t);
     return t;
   }();
@@ -136,7 +136,7 @@ std::string orderingsSummary(const SolveResult& r) {
 std::string CaSolver::summary(const SolveResult& result) const { return orderingsSummary(result); }
 std::string RaSolver::summary(const SolveResult& result) const { return orderingsSummary(result); }
 
-CaSolver::CaSolver(CaParams params) : params_(params) { params_.validate(); }
+CaSolver::CaSolver(CaParams params) : params_(std::move(params)) { params_.validate(); }
 
 SolveResult CaSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
   AsymtreRun run(problem, params_.potential, termination, progress);

@@ -124,7 +124,8 @@ class Enumerator {
   void branch(const Partial& p, const Need& need) {
     const auto& s = p.sol;
     // (a) an existing node already produces it
-    for (std::uint16_t k = 0; k < s.nodes.size(); ++k) {
+    const auto count = static_cast<std::uint16_t>(s.nodes.size());  // at most max_local_nodes (<= 1000)
+    for (std::uint16_t k = 0; k < count; ++k) {
       if (s.nodes[k].role == Role::Send) continue;
       if (team_.outputOf(s.nodes[k].schema, s.nodes[k].role) != need.type || subjectOf(s, k) != need.subject) continue;
       if (need.consumer != kGoal && reaches(s, need.consumer, k)) continue;
@@ -203,7 +204,8 @@ class Enumerator {
   /// A node whose ancestors already produce its own output (same type, same subject) is a
   /// detour: feeding its consumers from that ancestor is valid and never dearer.
   bool redundant(const PotentialSolution& s) const {
-    for (std::uint16_t k = 0; k < s.nodes.size(); ++k) {
+    const auto count = static_cast<std::uint16_t>(s.nodes.size());  // at most max_local_nodes (<= 1000)
+    for (std::uint16_t k = 0; k < count; ++k) {
       if (s.nodes[k].role == Role::Send) continue;
       const TypeId t = team_.outputOf(s.nodes[k].schema, s.nodes[k].role);
       const RoleIndex subject = subjectOf(s, k);

@@ -19,17 +19,17 @@ namespace sbcorla {
 const ParamTable<SensorSearchParams>& sensorSearchParamTable() {
   static const ParamTable<SensorSearchParams> table = [] {
     ParamTable<SensorSearchParams> t("sensors");
-    t.add("trials", [](auto& p) -> auto& { return p.caTrials; }, anyValue<std::uint64_t>(),
+    t.add("trials", SBCORLA_FIELD(caTrials), anyValue<std::uint64_t>(),
           "CA orderings per sensor set (0: none)");
-    t.add("random_trials", [](auto& p) -> auto& { return p.raTrials; }, anyValue<std::uint64_t>(),
+    t.add("random_trials", SBCORLA_FIELD(raTrials), anyValue<std::uint64_t>(),
           "RA random orderings per sensor set (0: none)");
-    t.add("seed", [](auto& p) -> auto& { return p.seed; }, anyValue<std::uint64_t>(),
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(),
           "seed of RA, of the order neighbours are tried in, and of the kicks");
-    t.add("patience", [](auto& p) -> auto& { return p.patience; }, anyValue<std::uint64_t>(),
+    t.add("patience", SBCORLA_FIELD(patience), anyValue<std::uint64_t>(),
           "kicks in a row without a better solution before the search ends");
-    t.addText("start", [](auto& p) -> auto& { return p.startFile; },
+    t.addText("start", SBCORLA_FIELD(startFile),
               "a solution file whose sensors the search starts from (empty: CA's solution)");
-    t.add("max_local_nodes", [](auto& p) -> auto& { return p.potential.maxLocalNodes; }, atLeast(1),
+    t.add("max_local_nodes", SBCORLA_FIELD(potential.maxLocalNodes), between(1, kMaxLocalNodes),
           "bound on a robot's own nodes per potential solution", "potential-solution size bound");
     t.rule([](const SensorSearchParams& p) {
       if (p.caTrials == 0 && p.raTrials == 0)

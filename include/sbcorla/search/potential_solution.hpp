@@ -51,6 +51,10 @@ struct PotentialSolution {
   [[nodiscard]] std::string describe(const Team& team) const;
 };
 
+/// @brief The largest bound on a robot's own nodes per potential solution (node indexes
+/// within one are 16-bit).
+inline constexpr int kMaxLocalNodes = 1000;
+
 struct PotentialOptions {
   int maxLocalNodes = 8;  ///< bound on the served robot's nodes per potential solution
   std::size_t maxSolutions = 100000;

@@ -93,7 +93,9 @@ class Solver {
   /// @brief Tells the search that its caller provides incumbents: a search that can use
   /// them (as a start, a cutoff) asks `source`, and need not find a first solution on its
   /// own. Searches that cannot use them ignore it (the default).
-  virtual void setIncumbentSource(IncumbentSource source) { static_cast<void>(source); }
+  virtual void setIncumbentSource(IncumbentSource source) {  // NOLINT(performance-unnecessary-value-param)
+    static_cast<void>(source);
+  }
   /// @brief One line for people on a result of this search: its own figures (orderings,
   /// bound, members...). The default names the first solution, the work and the time.
   [[nodiscard]] virtual std::string summary(const SolveResult& result) const;

@@ -21,6 +21,10 @@
 
 #include <nlohmann/json.hpp>
 
+/// @brief The accessor of a field of a parameter struct, for ParamTable::add and friends:
+/// `SBCORLA_FIELD(limits.perDemand)` reads and writes `p.limits.perDemand` of any `p`.
+#define SBCORLA_FIELD(member) [](auto& p_) -> auto& { return p_.member; }  // NOLINT(bugprone-macro-parentheses)
+
 namespace sbcorla {
 
 /// @brief What the documentation says of one parameter.
