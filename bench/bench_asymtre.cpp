@@ -36,12 +36,12 @@ int main(int argc, char** argv) {
           auto solver = makeSolver(algo, params);
           const auto r = solver->solve(p, Termination().timeLimit(timeLimit));
           const bool valid = validate(p, r.solution).valid();
-          const std::string row = fmt::format(
-              "{},{},{},{},{},{},{},{:.6f},{},{},{},{},{:.10g},{}", info.letter, n, seed, algo, timeLimit,
-              statusName(r.status),
-              r.stats.firstSolutionSeconds >= 0 ? fmt::format("{:.6f}", r.stats.firstSolutionSeconds) : "",
-              r.stats.elapsedSeconds, r.stats.iterations, r.stats.extra.value("potential_solutions", 0),
-              r.figures.assigned.size(), r.figures.complete ? 1 : 0, r.figures.cost, valid ? 1 : 0);
+          const std::string row =
+              fmt::format("{},{},{},{},{},{},{},{:.6f},{},{},{},{},{:.10g},{}", info.letter, n, seed, algo, timeLimit,
+                          statusName(r.status),
+                          r.stats.firstSolutionSeconds >= 0 ? fmt::format("{:.6f}", r.stats.firstSolutionSeconds) : "",
+                          r.stats.elapsedSeconds, r.stats.iterations, r.stats.extra.value("potential_solutions", 0),
+                          r.figures.assigned.size(), r.figures.complete ? 1 : 0, r.figures.cost, valid ? 1 : 0);
           csv << row << "\n" << std::flush;
           std::cerr << row << "\n";
           if (!valid) return 1;

@@ -18,10 +18,10 @@
 #include <fmt/format.h>
 
 #include "bench_options.hpp"
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 
@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
         const double first = r.stats.firstSolutionSeconds;
         const double load = r.stats.extra.value("load_s", 0.0);
         row(fmt::format("{},{},solve,{},{:.4f},{},{},{},{},{:.10g},{}", letter, robots, algo, r.stats.elapsedSeconds,
-                        first >= 0 ? fmt::format("{:.6f}", first) : "", first >= 0 ? fmt::format("{:.6f}", first - load) : "",
-                        r.figures.assigned.size(), r.figures.complete, r.figures.cost,
-                        r.stats.extra.value("chunks_relevant", 0)));
+                        first >= 0 ? fmt::format("{:.6f}", first) : "",
+                        first >= 0 ? fmt::format("{:.6f}", first - load) : "", r.figures.assigned.size(),
+                        r.figures.complete, r.figures.cost, r.stats.extra.value("chunks_relevant", 0)));
       }
     }
   }

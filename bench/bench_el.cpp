@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 
 #include "bench_options.hpp"
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
 
 int main(int argc, char** argv) {
@@ -58,9 +58,9 @@ int main(int argc, char** argv) {
         const GenomeSpace space(p);
         const std::string row =
             fmt::format("{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{:.10g},{:.4f}", letter, robots, seed,
-                        r.stats.extra.value("threads", 0), space.nodeCount(), space.connectionCount(), params.population,
-                        trace.size() - 1, init, perGeneration, r.figures.assigned.size(), r.figures.cost,
-                        r.stats.extra.value("best_fitness", 0.0));
+                        r.stats.extra.value("threads", 0), space.nodeCount(), space.connectionCount(),
+                        params.population, trace.size() - 1, init, perGeneration, r.figures.assigned.size(),
+                        r.figures.cost, r.stats.extra.value("best_fitness", 0.0));
         csv << row << "\n" << std::flush;
         std::cerr << row << "\n";
       }

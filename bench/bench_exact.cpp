@@ -17,16 +17,17 @@
 #include <fmt/format.h>
 
 #include "bench_options.hpp"
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 
 int main(int argc, char** argv) {
   using namespace sbcorla;
-  const bench::Options o(argc, argv, {"--apps", "--sizes", "--large", "--large-apps", "--short", "--long", "--heuristic", "--out"});
+  const bench::Options o(argc, argv,
+                         {"--apps", "--sizes", "--large", "--large-apps", "--short", "--long", "--heuristic", "--out"});
   const std::string apps = o.text("--apps", "ABCD"), largeApps = o.text("--large-apps", "CD");
   const std::vector<int> baseSizes = o.list("--sizes", {5, 10, 15, 20, 25}), largeSizes = o.list("--large", {50});
   const double shortLimit = o.number("--short", 10), longLimit = o.number("--long", 60);
@@ -71,7 +72,8 @@ int main(int argc, char** argv) {
         return r;
       };
       const SolveResult quick = run("exact", nlohmann::json::object(), shortLimit);
-      if (quick.status != SolveStatus::Optimal && longLimit > shortLimit) run("exact", nlohmann::json::object(), longLimit);
+      if (quick.status != SolveStatus::Optimal && longLimit > shortLimit)
+        run("exact", nlohmann::json::object(), longLimit);
       run("ca", nlohmann::json::object(), heuristicLimit);
       run("ra", {{"seed", 1}}, heuristicLimit);
       run("sensors", {{"seed", 1}}, heuristicLimit);

@@ -36,8 +36,7 @@ void BM_WriteTeam(benchmark::State& state) {
 }
 
 void BM_Generate(benchmark::State& state) {
-  for (auto _ : state)
-    benchmark::DoNotOptimize(generateApplication(appOf(state), static_cast<int>(state.range(1)), 1));
+  for (auto _ : state) benchmark::DoNotOptimize(generateApplication(appOf(state), static_cast<int>(state.range(1)), 1));
   label(state);
 }
 

@@ -3,8 +3,8 @@
 // Any other exception or a crash is a bug.
 
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "sbcorla/io/input_error.hpp"

@@ -3,8 +3,8 @@
 // crashing; a valid solution written back must read back valid with the same figures.
 
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "sbcorla/io/input_error.hpp"

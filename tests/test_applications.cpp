@@ -11,12 +11,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
-#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/model/validator.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 
 namespace sbcorla {
 namespace {
@@ -210,9 +210,9 @@ TEST(ApplicationA, TheThreeIntendedFlowsValidate) {
   EXPECT_FALSE(solvesAlone(p, watcher));
   EXPECT_TRUE(solvesAlone(p, g));
   TransportBuilder b(p);
-  b.drive(g, b.ownF1(g));                    // by gps
-  b.drive(l, b.ownF1(l));                    // by laser on a map
-  b.drive(blind, b.computedFor(l, blind));   // l measures blind by laser, sends its f1
+  b.drive(g, b.ownF1(g));                       // by gps
+  b.drive(l, b.ownF1(l));                       // by laser on a map
+  b.drive(blind, b.computedFor(l, blind));      // l measures blind by laser, sends its f1
   b.drive(watcher, b.derivedFrom(g, watcher));  // g sends its own f1, watcher derives its own
   const auto rep = b.check();
   ASSERT_TRUE(rep.valid()) << violations(rep);
@@ -516,9 +516,9 @@ void helped(Builder& b, RobotId h, RobotId r) {
 }
 
 TEST(ApplicationD, ShapeHelpersTimesMaxHelpIsTheNeedyCount) {
-  const std::array<std::array<int, 3>, 8> expected{// n, h, m
-                                                   {{3, 1, 1}, {4, 1, 2}, {5, 1, 2}, {14, 1, 2}, {15, 2, 4},
-                                                    {25, 3, 6}, {100, 10, 20}, {1000, 100, 200}}};
+  const std::array<std::array<int, 3>, 8> expected{
+      // n, h, m
+      {{3, 1, 1}, {4, 1, 2}, {5, 1, 2}, {14, 1, 2}, {15, 2, 4}, {25, 3, 6}, {100, 10, 20}, {1000, 100, 200}}};
   for (auto [n, h, m] : expected) {
     const Problem p = generateApplication(Application::D, n, 2);
     const Shape s = shapeOf(p);
@@ -569,7 +569,8 @@ TEST(ApplicationD, HelpIsEnoughForTheNeedyButNotForEveryone) {
   Builder more(p);
   for (RobotId r : s.helpers) solo(more, r);
   for (std::size_t k = 1; k < s.middle.size(); ++k) solo(more, s.middle[k]);
-  for (std::size_t k = 0; k < s.needy.size(); ++k) helped(more, s.helpers[k / static_cast<std::size_t>(mth)], s.needy[k]);
+  for (std::size_t k = 0; k < s.needy.size(); ++k)
+    helped(more, s.helpers[k / static_cast<std::size_t>(mth)], s.needy[k]);
   helped(more, s.helpers[0], s.middle[0]);
   EXPECT_TRUE(more.check().has(Rule::Mth));
 }

@@ -106,7 +106,8 @@ TEST(BruteForce, Team4TightHasNoCompleteSolution) {
   ASSERT_EQ(r.figures.assigned.size(), 3u);
   EXPECT_NEAR(r.figures.cost, 12.5, 1e-9) << dump(p, *r.best);
   const auto who = names(p, r.figures.assigned);
-  EXPECT_TRUE(who == (std::vector<std::string>{"r1", "r3", "r5"}) || who == (std::vector<std::string>{"r2", "r3", "r5"}));
+  EXPECT_TRUE(who == (std::vector<std::string>{"r1", "r3", "r5"}) ||
+              who == (std::vector<std::string>{"r2", "r3", "r5"}));
   // laser 0.97, gps 0.99, ps5 0.95, ps3 0.99, two communication ends 0.98.
   EXPECT_NEAR(r.figures.successProbability, 0.97 * 0.99 * 0.95 * 0.99 * 0.98 * 0.98, 1e-9);
 }
@@ -166,9 +167,10 @@ TEST(BruteForce, NoRandomValidSolutionBeatsIt) {
       }
     }
   }
-  std::printf("brute force: %d/%d seeds exhausted, %d with a complete optimum, %d serving someone, "
-              "%d complete random solutions\n",
-              exhausted, kSeeds, withComplete, servedSome, randomComplete);
+  std::printf(
+      "brute force: %d/%d seeds exhausted, %d with a complete optimum, %d serving someone, "
+      "%d complete random solutions\n",
+      exhausted, kSeeds, withComplete, servedSome, randomComplete);
   EXPECT_GE(exhausted, kSeeds * 3 / 4);
   EXPECT_GT(withComplete, 0);  // the property is not vacuous
   EXPECT_GT(randomComplete, 0);

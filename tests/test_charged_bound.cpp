@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "charged_bound.hpp"
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/util/random.hpp"
 #include "support/brute_force.hpp"
@@ -45,8 +45,8 @@ TEST(ChargedBound, HoldsOnTheApplicationsAndLiftsBsBound) {
     Application app;
     int robots;
   };
-  for (const Case c : {Case{Application::A, 3}, Case{Application::A, 4}, Case{Application::B, 3}, Case{Application::C, 6},
-                       Case{Application::D, 6}, Case{Application::D, 10}}) {
+  for (const Case c : {Case{Application::A, 3}, Case{Application::A, 4}, Case{Application::B, 3},
+                       Case{Application::C, 6}, Case{Application::D, 6}, Case{Application::D, 10}}) {
     const Problem p = generateApplication(c.app, c.robots, 100 + static_cast<std::uint64_t>(c.robots));
     const SolveResult optimum = WarmStartedExactSolver().solve(p, Termination{}.timeLimit(120));
     ASSERT_EQ(optimum.status, SolveStatus::Optimal) << p.team.name();

@@ -52,8 +52,8 @@ TEST(Harvest, DissertationSolutionGivesTheHandWorkedChunks) {
 
   const auto& viaTeammate = chunks[1];  // r5 (type 4) derives its position from r3's
   EXPECT_EQ(viaTeammate.robotTypes, (std::vector<std::string>{"4", "5"}));
-  EXPECT_EQ(describe(viaTeammate), (std::vector<std::string>{"ps4@0~1", "cs_own.receive@0~1", "cs_own.send@1",
-                                                             "ps1_gps@1", "ps5@0~1"}));
+  EXPECT_EQ(describe(viaTeammate),
+            (std::vector<std::string>{"ps4@0~1", "cs_own.receive@0~1", "cs_own.send@1", "ps1_gps@1", "ps5@0~1"}));
   ASSERT_EQ(viaTeammate.edges.size(), 5u);
   EXPECT_EQ(viaTeammate.edges.back().to, kChunkOutput);
   EXPECT_NEAR(viaTeammate.cost, 8.0, 1e-9);  // 1 + 0.5 + 0.5 + 1 + 1, gps 2, camera 2
@@ -119,15 +119,23 @@ TEST(Harvest, FingerprintFollowsTheDefinitionsUsed) {
   };
   struct SchemaCost {
     void sensor(Sensor&) {}
-    void schema(Schema& s) { if (s.name == "ps1_gps") s.cost = 1.25; }
+    void schema(Schema& s) {
+      if (s.name == "ps1_gps") s.cost = 1.25;
+    }
   };
   struct GpsCost {
-    void sensor(Sensor& s) { if (s.name == "gps") s.cost = 2.5; }
+    void sensor(Sensor& s) {
+      if (s.name == "gps") s.cost = 2.5;
+    }
     void schema(Schema&) {}
   };
   struct Unrelated {
-    void sensor(Sensor& s) { if (s.name == "laser") s.cost = 9; }
-    void schema(Schema& s) { if (s.name == "ms") s.cost = 9; }
+    void sensor(Sensor& s) {
+      if (s.name == "laser") s.cost = 9;
+    }
+    void schema(Schema& s) {
+      if (s.name == "ms") s.cost = 9;
+    }
   };
   EXPECT_NE(base, changed(SchemaCost{}));
   EXPECT_NE(base, changed(GpsCost{}));

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/dot_export.hpp"
+#include "sbcorla/io/problem_reader.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
@@ -25,8 +25,8 @@ struct SpecFiles {
 
 TEST(Cli, CheckSpecExamplePrintsValidAssignedAndCost) {
   SpecFiles f;
-  const auto r = test::runCli({"check", "--team", f.team.string(), "--task", f.task.string(), "--solution",
-                               f.solution.string()});
+  const auto r =
+      test::runCli({"check", "--team", f.team.string(), "--task", f.task.string(), "--solution", f.solution.string()});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("valid\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("assigned: r1 r5 (2 of 3 robots)"), std::string::npos) << r.out;
@@ -37,8 +37,8 @@ TEST(Cli, CheckSpecExamplePrintsValidAssignedAndCost) {
 
 TEST(Cli, CheckJsonOutput) {
   SpecFiles f;
-  const auto r = test::runCli({"check", "--team", f.team.string(), "--task", f.task.string(), "--solution",
-                               f.solution.string(), "--json"});
+  const auto r = test::runCli(
+      {"check", "--team", f.team.string(), "--task", f.task.string(), "--solution", f.solution.string(), "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("valid"), true);
@@ -102,16 +102,16 @@ TEST_P(GenerateApp, WritesFilesThatParseWithTheRightSize) {
   const auto& [app, robots] = GetParam();
   test::TempDir dir;
   const auto out = dir.path() / "gen";
-  const auto r = test::runCli({"generate", "--app", app, "--robots", std::to_string(robots), "--seed", "3", "--out",
-                               out.string()});
+  const auto r = test::runCli(
+      {"generate", "--app", app, "--robots", std::to_string(robots), "--seed", "3", "--out", out.string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Problem p = readProblem(out / "team.yaml", out / "task.yaml");
   EXPECT_EQ(p.team.robotCount(), static_cast<std::size_t>(robots));
   EXPECT_FALSE(p.task.required.empty());
   // Same command, same files.
   const auto out2 = dir.path() / "gen2";
-  ASSERT_EQ(test::runCli({"generate", "--app", app, "--robots", std::to_string(robots), "--seed", "3", "--out",
-                          out2.string()})
+  ASSERT_EQ(test::runCli(
+                {"generate", "--app", app, "--robots", std::to_string(robots), "--seed", "3", "--out", out2.string()})
                 .exitCode,
             0);
   EXPECT_EQ(test::readText(out / "team.yaml"), test::readText(out2 / "team.yaml"));
@@ -120,9 +120,7 @@ TEST_P(GenerateApp, WritesFilesThatParseWithTheRightSize) {
 
 INSTANTIATE_TEST_SUITE_P(AllApps, GenerateApp,
                          ::testing::Combine(::testing::Values("A", "B", "C", "D"), ::testing::Values(5, 25, 100)),
-                         [](const auto& p) {
-                           return std::get<0>(p.param) + std::to_string(std::get<1>(p.param));
-                         });
+                         [](const auto& p) { return std::get<0>(p.param) + std::to_string(std::get<1>(p.param)); });
 
 }  // namespace
 }  // namespace sbcorla

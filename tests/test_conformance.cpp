@@ -1,6 +1,6 @@
 // Every case of the conformance manifest (tests/data/conformance, the repository's copy of
-// the specification's cases): the verdict, cost and assigned robots it lists, and for invalid cases the rule broken on purpose, named with the same nodes
-// and robots as the reference message.
+// the specification's cases): the verdict, cost and assigned robots it lists, and for invalid cases the rule broken on
+// purpose, named with the same nodes and robots as the reference message.
 
 #include <gtest/gtest.h>
 
@@ -89,7 +89,8 @@ TEST_P(Conformance, ValidatorReproducesTheVerdict) {
     found = found || std::includes(got.begin(), got.end(), wanted.begin(), wanted.end());
   }
   EXPECT_TRUE(found) << "expected a [" << c.rule << "] violation naming the same things as: " << c.reference
-                     << "\ngot:\n" << all;
+                     << "\ngot:\n"
+                     << all;
 }
 
 TEST_P(Conformance, CheckCommandExitStatus) {
@@ -103,7 +104,8 @@ TEST_P(Conformance, CheckCommandExitStatus) {
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
   std::string n = std::filesystem::path(info.param.file).stem().string();
-  std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+  std::replace_if(
+      n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
   return n;
 }
 

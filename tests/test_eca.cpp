@@ -6,12 +6,12 @@
 #include <future>
 #include <set>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -169,7 +169,8 @@ TEST(Eca, EveryApplicationEverySolutionValid) {
         const SolveResult r = eca(target, chunks, randomised, 300, seed);
         const ValidationReport report = validate(target, r.solution);
         ASSERT_TRUE(report.valid()) << applicationInfo(app).letter << " seed " << seed << (randomised ? " era" : " eca")
-                                    << "\n" << dump(report);
+                                    << "\n"
+                                    << dump(report);
         EXPECT_EQ(r.figures.assigned, report.figures.assigned);
       }
     }
@@ -192,8 +193,8 @@ TEST(LearnCli, TwoLearnersIntoOneRepositoryAtOnceLoseNothing) {
   for (std::uint64_t seed : {1, 2}) {
     const auto sub = dir.path() / ("B" + std::to_string(seed));
     std::filesystem::create_directories(sub);
-    ASSERT_EQ(test::runCli({"generate", "--app", "B", "--robots", "12", "--seed", std::to_string(seed), "--out",
-                            sub.string()})
+    ASSERT_EQ(test::runCli(
+                  {"generate", "--app", "B", "--robots", "12", "--seed", std::to_string(seed), "--out", sub.string()})
                   .exitCode,
               0);
     problems.push_back({"--team", (sub / "team.yaml").string(), "--task", (sub / "task.yaml").string()});
@@ -237,8 +238,8 @@ TEST(EcaCli, SolveReadsTheRepository) {
   EXPECT_NE(r.out.find("5 of 5 robots assigned, cost 17"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("3 second-level chunks"), std::string::npos) << r.out;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
-  r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "era", "--repo", repo, "--seed", "4",
-                    "--trials", "20", "--out", out});
+  r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "era", "--repo", repo, "--seed", "4", "--trials",
+                    "20", "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
 }

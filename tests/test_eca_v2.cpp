@@ -3,14 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/eca_v2.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
-#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "support/fixtures.hpp"
 
 namespace sbcorla {

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/problem_writer.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -101,7 +101,7 @@ TEST(ElSolver, SameSeedSameTraceWithOneAndTwoThreads) {
       one.deleteAlternateWays = del;
       one.fitnessProportionate = app != Application::B;  // tournament too
       one.noImprovement = 100;
-      one.mutationRate = 0.2;  // exercise mutation
+      one.mutationRate = 0.2;                     // exercise mutation
       one.connectRate = one.csConnectRate = 0.4;  // sparse enough not to serve everyone at once
       ElParams two = one;
       two.threads = 2;
@@ -139,7 +139,8 @@ TEST(ElSolver, EveryGenerationsPrunedBestIsValidAndMatchesItsTraceRow) {
         el.onGeneration([&](const ElGeneration& g, const TeamSolution& best) {
           const ValidationReport report = validate(p, best);
           ASSERT_TRUE(report.valid()) << applicationInfo(app).letter << robots << " seed " << seed << " generation "
-                                      << g.generation << "\n" << dump(report);
+                                      << g.generation << "\n"
+                                      << dump(report);
           EXPECT_NEAR(report.figures.cost, g.cost, 1e-9);
           EXPECT_EQ(report.figures.assigned.size(), g.assigned);
           EXPECT_EQ(best.edges.size(), g.complexity);
@@ -255,8 +256,8 @@ TEST(ElCli, SolveWritesAValidSolutionAndLearnStoresChunks) {
   const auto ex = test::sourceDir() / "examples" / "dissertation";
   const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
   const auto out = (dir.path() / "el.json").string();
-  auto r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "el", "--out", out, "-p", "80", "--seed",
-                         "3"});
+  auto r =
+      test::runCli({"solve", "--team", team, "--task", task, "--algo", "el", "--out", out, "-p", "80", "--seed", "3"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("el: feasible"), std::string::npos) << r.out;
   auto c = test::runCli({"check", "--team", team, "--task", task, "--solution", out});
@@ -302,8 +303,8 @@ TEST(ElCli, OptionsAreCheckedAndFPrintsTheSchemaCount) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("--out is required"), std::string::npos);
   r = test::runCli({"learn", "--help"});
-  for (const char* tag : {"-p,", "-g,", "-j,", "-k,", "-o,", "-r,", "-m,", "-v,", "-w,", "-c,", "-x,", "-q,", "-u,",
-                          "-d,", "-y,", "-t,", "-e,", "-a,", "-b,", "-f,"})
+  for (const char* tag : {"-p,", "-g,", "-j,", "-k,", "-o,", "-r,", "-m,", "-v,", "-w,", "-c,",
+                          "-x,", "-q,", "-u,", "-d,", "-y,", "-t,", "-e,", "-a,", "-b,", "-f,"})
     EXPECT_NE(r.out.find(tag), std::string::npos) << tag;
 }
 

@@ -59,13 +59,18 @@ TEST_P(ElParamsRejects, NamesTheParameterAndTheValue) {
 INSTANTIATE_TEST_SUITE_P(
     Values, ElParamsRejects,
     ::testing::Values(
-        Bad{"MutationAboveOne", [](ElParams& p) { p.mutationRate = 1.3; }, "mutation rate (-m) must be in [0, 1], got 1.3"},
+        Bad{"MutationAboveOne", [](ElParams& p) { p.mutationRate = 1.3; },
+            "mutation rate (-m) must be in [0, 1], got 1.3"},
         Bad{"NegativeCrossover", [](ElParams& p) { p.crossoverRate = -0.1; },
             "crossover rate (-r) must be in [0, 1], got -0.1"},
         Bad{"NaNConnectRate", [](ElParams& p) { p.connectRate = std::nan(""); },
             "intra-robot connection rate (-k) must be in [0, 1], got nan"},
         Bad{"TinyPopulation", [](ElParams& p) { p.population = 1; }, "population (-p) must be >= 2, got 1"},
-        Bad{"SelectedAbovePopulation", [](ElParams& p) { p.population = 50; p.selected = 200; },
+        Bad{"SelectedAbovePopulation",
+            [](ElParams& p) {
+              p.population = 50;
+              p.selected = 200;
+            },
             "individuals selected for reproduction (200) must not exceed the population (-p 50)"},
         Bad{"ZeroGenerations", [](ElParams& p) { p.generations = 0; }, "generations (-g) must be >= 1, got 0"},
         Bad{"NegativeWeight", [](ElParams& p) { p.weightCost = -1; }, "cost weight (-c) must be >= 0, got -1"},

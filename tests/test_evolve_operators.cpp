@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <map>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/fitness.hpp"
 #include "sbcorla/evolve/genome.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
 #include "sbcorla/evolve/pruning.hpp"
 #include "sbcorla/evolve/selection.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "support/fixtures.hpp"
@@ -26,11 +26,12 @@ using test::dissertation;
 using test::dump;
 
 /// The connection (robot a, schema a, role a) -> (robot b, schema b, role b), or a goal.
-std::uint32_t conn(const GenomeSpace& space, const char* ra, const char* sa, Role roleA, const char* rb,
-                   const char* sb, Role roleB = Role::None) {
+std::uint32_t conn(const GenomeSpace& space, const char* ra, const char* sa, Role roleA, const char* rb, const char* sb,
+                   Role roleB = Role::None) {
   const Team& t = space.problem().team;
   const auto from = space.find(*t.findRobot(ra), *t.findSchema(sa), roleA);
-  const auto to = sb == nullptr ? space.goalNode(*t.findRobot(rb)) : space.find(*t.findRobot(rb), *t.findSchema(sb), roleB);
+  const auto to =
+      sb == nullptr ? space.goalNode(*t.findRobot(rb)) : space.find(*t.findRobot(rb), *t.findSchema(sb), roleB);
   EXPECT_NE(from, kNoId) << ra << " " << sa;
   EXPECT_NE(to, kNoId) << rb << " " << (sb ? sb : "goal");
   const auto c = space.findConnection(from, to);
@@ -111,7 +112,7 @@ TEST(Crossover, ReproducesFigure41) {
              s6s7 = conn(space, "r1", "S6", "r1", "S7"), s6s3 = conn(space, "r1", "S6", "r1", "S3"),
              s3s4 = conn(space, "r1", "S3", "r1", "S4");
   Genome first(space.connectionCount()), second(space.connectionCount());
-  for (auto c : {s1s5, s5s6, s6s7}) first.set(c);  // Solution 1 (solid arrows)
+  for (auto c : {s1s5, s5s6, s6s7}) first.set(c);   // Solution 1 (solid arrows)
   for (auto c : {s1s5, s6s3, s3s4}) second.set(c);  // Solution 2 (dashed arrows)
   const auto [child1, child2] = crossover(space, first, second, s1s5);
   // Solution 1' gets S1->S5 and S6->S3 from Solution 2; Solution 2' gets S5->S6 and
@@ -368,7 +369,8 @@ TEST(Pruning, EveryPrunedIndividualIsValid) {
         for (double rate : {0.2, 0.8}) {
           const PrunedSolution out = pruner.prune(randomGenome(space, rate, rate, rng));
           const ValidationReport report = validate(p, out.solution);
-          ASSERT_TRUE(report.valid()) << applicationInfo(app).letter << robots << " seed " << seed << "\n" << dump(report);
+          ASSERT_TRUE(report.valid()) << applicationInfo(app).letter << robots << " seed " << seed << "\n"
+                                      << dump(report);
         }
       }
     }

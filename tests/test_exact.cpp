@@ -11,14 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
-#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/portfolio/hybrid.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/search/asymtre.hpp"
 #include "support/brute_force.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
@@ -112,7 +112,8 @@ TEST(Exact, NoFlowExceedsMssOrDerivesAnItemFromItself) {
             onPath.pop_back();
           };
           walk(walk, f.root);
-          EXPECT_FALSE(repeated) << p.team.name() << ": a flow of robot " << f.robots.front() << " derives an item from itself";
+          EXPECT_FALSE(repeated) << p.team.name() << ": a flow of robot " << f.robots.front()
+                                 << " derives an item from itself";
         }
     EXPECT_GT(flows, 0u);
   }
@@ -145,9 +146,10 @@ TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
     EXPECT_NEAR(r.figures.successProbability, brute.figures.successProbability, 1e-9) << "seed " << seed;
     ++compared;
   }
-  std::printf("exact = exhaustive optimum on %d of 40 random problems (the others unproven in 5 s or too big for "
-              "the reference); the Lagrangian bound removed flows in %d\n",
-              compared, withFlowsFixed);
+  std::printf(
+      "exact = exhaustive optimum on %d of 40 random problems (the others unproven in 5 s or too big for "
+      "the reference); the Lagrangian bound removed flows in %d\n",
+      compared, withFlowsFixed);
   EXPECT_GE(compared, 20);
   EXPECT_GE(withFlowsFixed, 5);  // the removal is exercised
 }
@@ -272,7 +274,7 @@ TEST(Exact, RandomWarmStartIsTheFirstIncumbentWithoutCa) {
   const SolveResult alone = RaSolver(ra).solve(p, Termination{});
   ASSERT_FALSE(alone.figures.assigned.empty());
   ASSERT_TRUE(first.has_value());
-  EXPECT_EQ(compareSolutions(*first, alone.figures), 0);  // the same seed, the same orderings
+  EXPECT_EQ(compareSolutions(*first, alone.figures), 0);     // the same seed, the same orderings
   EXPECT_LE(compareSolutions(r.figures, alone.figures), 0);  // and never worse than it
 }
 
@@ -300,7 +302,8 @@ TEST(ExactCli, SolvesWithAStartAndRejectsMisplacedOptions) {
   EXPECT_NE(r.out.find("exact: optimal, 5 of 5 robots assigned, cost 17,"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("proven optimal"), std::string::npos) << r.out;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
-  const auto misplaced = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--gap", "0.1", "--out", out});
+  const auto misplaced =
+      test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--gap", "0.1", "--out", out});
   EXPECT_EQ(misplaced.exitCode, 2);
   EXPECT_NE(misplaced.err.find("--gap applies to --algo exact and hybrid only"), std::string::npos) << misplaced.err;
 }
@@ -310,7 +313,8 @@ TEST(ExactCli, SetPassesRegistryParametersAndRejectsUnknownOnes) {
   const auto ex = test::sourceDir() / "examples" / "dissertation";
   const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
   const auto out = (dir.path() / "out.json").string();
-  const auto one = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--set", "trials=1", "--out", out});
+  const auto one =
+      test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--set", "trials=1", "--out", out});
   ASSERT_EQ(one.exitCode, 0) << one.err;
   const auto stats = nlohmann::json::parse(test::readText(out))["stats"];
   EXPECT_EQ(stats["orderings_evaluated"], 1);  // the parameter reached the solver
@@ -319,11 +323,13 @@ TEST(ExactCli, SetPassesRegistryParametersAndRejectsUnknownOnes) {
   for (const auto& [setting, message] :
        {std::pair{"nosuch=1", "--algo ca has no parameter 'nosuch' (it has: trials, max_local_nodes)"},
         std::pair{"trials", "--set expects KEY=VALUE, got 'trials'"}}) {
-    const auto r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--set", setting, "--out", out});
+    const auto r =
+        test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--set", setting, "--out", out});
     EXPECT_EQ(r.exitCode, 2) << setting;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
   }
-  const auto bad = test::runCli({"solve", "--team", team, "--task", task, "--algo", "exact", "--set", "max_flows=0", "--out", out});
+  const auto bad =
+      test::runCli({"solve", "--team", team, "--task", task, "--algo", "exact", "--set", "max_flows=0", "--out", out});
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("flow limits must be >= 1"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(out));  // nothing half-written

@@ -8,10 +8,10 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <thread>
 #include <map>
 #include <set>
 #include <string>
+#include <thread>
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -78,8 +78,7 @@ std::string errorOf(const std::string& text, const std::string& variant = "quick
 std::multiset<std::string> keysOf(const std::filesystem::path& csv) {
   const CsvTable t = readCsv(csv);
   std::multiset<std::string> keys;
-  for (const auto& row : t.rows)
-    keys.insert(joinKey(std::vector<std::string>(row.begin(), row.begin() + 9)));
+  for (const auto& row : t.rows) keys.insert(joinKey(std::vector<std::string>(row.begin(), row.begin() + 9)));
   return keys;
 }
 
@@ -106,7 +105,8 @@ TEST(Study, ExpandsBlocksGridsAndZips) {
     seeds: [1]
     grid: {population: [10, 20]}
     zip: {weight_complexity: [0, 0.4], weight_robots: [0.8, 0.4]}
-)", "zip.yaml", "quick");
+)",
+                             "zip.yaml", "quick");
   ASSERT_EQ(z.runs.size(), 4U);
   EXPECT_EQ(z.name, "zip");
   EXPECT_EQ(z.runs[1].paramsText(), R"({"population":10,"weight_complexity":0.4,"weight_robots":0.4})");
@@ -118,25 +118,30 @@ TEST(Study, BadFilesNameTheLineAndTheKey) {
               HasSubstr("bad.yaml:7:5: block: unknown key 'robotz'"));
   EXPECT_THAT(errorOf(head + "    robots: [3]\n    algorithms: [ca, cx]\n"),
               HasSubstr("bad.yaml:6:22: unknown algorithm 'cx' (available: ca, ra, sensors, el, eca, era,"));
-  EXPECT_THAT(errorOf("quick:\n  - kind: solve\n    apps: [A, E]\n    robots: [3]\n    seeds: [1]\n    algorithms: [ca]\n"),
-              HasSubstr("bad.yaml:3:15: apps: 'E' is not an application"));
+  EXPECT_THAT(
+      errorOf("quick:\n  - kind: solve\n    apps: [A, E]\n    robots: [3]\n    seeds: [1]\n    algorithms: [ca]\n"),
+      HasSubstr("bad.yaml:3:15: apps: 'E' is not an application"));
   EXPECT_THAT(errorOf(head + "    robots: [3, -4]\n    algorithms: [ca]\n"),
               HasSubstr("bad.yaml:5:17: robots must be between 1 and 100000, got -4"));
-  EXPECT_THAT(errorOf("quick:\n  - kind: solve\n    apps: [D]\n    seeds: [1]\n    robots: [2]\n    algorithms: [ca]\n"),
-              HasSubstr("bad.yaml:5:14: application D:"));
+  EXPECT_THAT(
+      errorOf("quick:\n  - kind: solve\n    apps: [D]\n    seeds: [1]\n    robots: [2]\n    algorithms: [ca]\n"),
+      HasSubstr("bad.yaml:5:14: application D:"));
   EXPECT_THAT(errorOf(head + "    robots: [3]\n    algorithms: [ra]\n    params: {trails: 3}\n"),
               HasSubstr("bad.yaml:7:13: bad parameters: ra: unknown parameter 'trails'"));
-  EXPECT_THAT(errorOf("quick:\n  - kind: learn\n    apps: [A]\n    robots: [3]\n    seeds: [1]\n    grid: {mutation_rate: [0.1, 2]}\n"),
+  EXPECT_THAT(errorOf("quick:\n  - kind: learn\n    apps: [A]\n    robots: [3]\n    seeds: [1]\n    grid: "
+                      "{mutation_rate: [0.1, 2]}\n"),
               HasSubstr("bad.yaml:6:11: bad parameters: mutation rate (-m) must be in [0, 1], got 2"));
   EXPECT_THAT(errorOf(head + "    robots: [3]\n    algorithms: [eca]\n"), HasSubstr("use a learn_then_eca block"));
   EXPECT_THAT(errorOf(head + "    robots: [3]\n    algorithms: [ca]\n    time_limit: 0\n"),
               HasSubstr("bad.yaml:7:17: time_limit must be > 0"));
-  EXPECT_THAT(errorOf("quick:\n  - kind: sovle\n"), HasSubstr("bad.yaml:2:11: kind must be solve, learn or learn_then_eca"));
+  EXPECT_THAT(errorOf("quick:\n  - kind: sovle\n"),
+              HasSubstr("bad.yaml:2:11: kind must be solve, learn or learn_then_eca"));
   EXPECT_THAT(errorOf(kTinyStudy, "huge"), HasSubstr("variant must be quick or full"));
   EXPECT_THAT(errorOf("full:\n  - kind: learn\n    apps: [A]\n    robots: [3]\n    seeds: [1]\n"),
               HasSubstr("bad.yaml:1:1: the study has no 'quick' variant"));
   EXPECT_THAT(errorOf("quick: []\nquik: []\n"), HasSubstr("bad.yaml:2:1: study: unknown key 'quik'"));
-  EXPECT_THAT(errorOf(head + "    robots: [3, 3]\n    algorithms: [ca]\n"), HasSubstr("is already listed by the block at line 2"));
+  EXPECT_THAT(errorOf(head + "    robots: [3, 3]\n    algorithms: [ca]\n"),
+              HasSubstr("is already listed by the block at line 2"));
 }
 
 TEST(Study, OptionalAlgorithmsMissingFromTheBuildAreLeftOutWithAWarning) {
@@ -290,13 +295,14 @@ TEST(ExperimentCli, RunsResumesAndReportsBadStudies) {
   EXPECT_THAT(r.out, HasSubstr("22 runs, 22 already in"));
   EXPECT_EQ(keysOf(csv).size(), kTinyRuns);
 
-  r = test::runCli({"experiment", "--study", studyFile.string(), "--out", csv.string(), "--variant", "full",
-                    "--dry-run"});
+  r = test::runCli(
+      {"experiment", "--study", studyFile.string(), "--out", csv.string(), "--variant", "full", "--dry-run"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("pending solve ca A5 s1"));
 
-  const auto bad = dir.write("bad.yaml", "quick:\n  - kind: solve\n    apps: [A]\n    robots: [3]\n    seeds: [1]\n"
-                                         "    algorithms: [exact_typo]\n");
+  const auto bad = dir.write("bad.yaml",
+                             "quick:\n  - kind: solve\n    apps: [A]\n    robots: [3]\n    seeds: [1]\n"
+                             "    algorithms: [exact_typo]\n");
   r = test::runCli({"experiment", "--study", bad.string(), "--out", (dir.path() / "bad.csv").string()});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:6:18: unknown algorithm 'exact_typo'"));

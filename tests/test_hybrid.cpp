@@ -7,9 +7,9 @@
 #include <mutex>
 #include <optional>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -133,7 +133,8 @@ TEST(HybridCli, IsTheDefaultAlgorithm) {
   const auto ex = test::sourceDir() / "examples" / "dissertation";
   const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
   const auto out = (dir.path() / "h.json").string();
-  const auto r = test::runCli({"solve", "--team", team, "--task", task, "--time-limit", "1", "--out", out, "--progress"});
+  const auto r =
+      test::runCli({"solve", "--team", team, "--task", task, "--time-limit", "1", "--out", out, "--progress"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("hybrid: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("best from "), std::string::npos) << r.out;

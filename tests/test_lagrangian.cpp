@@ -13,10 +13,10 @@
 #include "flow_model.hpp"
 #include "flow_rounding.hpp"
 #include "lagrangian_bound.hpp"
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
-#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/util/random.hpp"
 #include "support/random_problem.hpp"
 
@@ -168,7 +168,8 @@ TEST(FlowRounding, AnyTrustGivesAValidSolutionAndTheOptimumsFlowsGiveTheOptimum)
     std::vector<double> trust(m2.milp().objective.size(), 0.0), tie(trust.size(), 0.0);
     for (RobotId r = 0; r < optimal.size(); ++r)
       for (std::size_t k = 0; k < optimal[r].size(); ++k)
-        if (optimal[r][k] >= 0) trust[static_cast<std::size_t>(m2.flowColumn(r, k, static_cast<std::size_t>(optimal[r][k])))] = 1;
+        if (optimal[r][k] >= 0)
+          trust[static_cast<std::size_t>(m2.flowColumn(r, k, static_cast<std::size_t>(optimal[r][k])))] = 1;
     const auto cols = m2.columnsOf(detail::roundFlows(p, withOptimum, m2, trust, tie));
     ASSERT_TRUE(cols);
     const ValidationReport report = validate(p, m2.extract(cols->first));

@@ -2,8 +2,8 @@
 // types and ranges rejected with the parameter named, round trips, text values, embedding,
 // and docs/parameters.md generated from the tables.
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <optional>
 #include <string>

@@ -11,12 +11,12 @@
 
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
-#include "sbcorla/io/input_error.hpp"
-#include "sbcorla/util/sqlite.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/util/sqlite.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
@@ -83,7 +83,7 @@ TEST(ChunkText, MalformedInputNamesTheLine) {
     }
     return -1;
   };
-  EXPECT_EQ(lineOf("robot 1 5 self\n"), 1);                         // no header
+  EXPECT_EQ(lineOf("robot 1 5 self\n"), 1);  // no header
   std::string noEnd = good.substr(0, good.rfind("$$"));
   EXPECT_EQ(lineOf(noEnd), static_cast<int>(std::count(noEnd.begin(), noEnd.end(), '\n')));  // not closed
   std::string badRole = good;
@@ -107,9 +107,10 @@ TEST(Repository, MigratesVersion1Keys) {
     // stored twice under two keys.
     SqliteDatabase db(file);
     db.exec("UPDATE chunks SET key = 'v1-' || id");
-    db.exec("INSERT INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body) "
-            "SELECT 'v1-copy', output_type, robot_type, cost, schemas, robots, fingerprint, body FROM chunks "
-            "WHERE id = 1");
+    db.exec(
+        "INSERT INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body) "
+        "SELECT 'v1-copy', output_type, robot_type, cost, schemas, robots, fingerprint, body FROM chunks "
+        "WHERE id = 1");
     db.exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
   }
   ChunkRepository repo(file);
@@ -207,7 +208,7 @@ TEST(Repository, WriterKilledMidwayLeavesEveryCommittedChunk) {
   EXPECT_TRUE(WIFSIGNALED(status));
   ChunkRepository repo(file);
   EXPECT_TRUE(repo.integrityOk());
-  EXPECT_GE(repo.size(), static_cast<std::size_t>(last));  // every reported commit is there
+  EXPECT_GE(repo.size(), static_cast<std::size_t>(last));      // every reported commit is there
   EXPECT_LE(repo.size(), static_cast<std::size_t>(last) + 1);  // at most the one in flight
 }
 
@@ -243,10 +244,11 @@ TEST(ChunksCommand, HarvestListExportImport) {
   EXPECT_NE(r.out.find("imported 3 chunks: 3 new"), std::string::npos) << r.out << r.err;
   expectSameChunks(ChunkRepository(third).query(), ca);
   // An invalid solution is refused, and nothing is stored.
-  std::vector<std::string> bad{"chunks", "harvest", "--repo", other, "--team",
-                               (test::conformanceDir() / "team.yaml").string(), "--task",
-                               (test::conformanceDir() / "task.yaml").string(), "--solution",
-                               (test::conformanceDir() / "cases/invalid_cycle.json").string()};
+  std::vector<std::string> bad{"chunks",     "harvest",
+                               "--repo",     other,
+                               "--team",     (test::conformanceDir() / "team.yaml").string(),
+                               "--task",     (test::conformanceDir() / "task.yaml").string(),
+                               "--solution", (test::conformanceDir() / "cases/invalid_cycle.json").string()};
   EXPECT_EQ(run(bad).exitCode, 3);
   EXPECT_EQ(b.size(), 3u);
 }

@@ -11,11 +11,11 @@
 
 #include "flow_model.hpp"
 #include "restricted_flows.hpp"
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
-#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/util/random.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_problem.hpp"

@@ -9,8 +9,8 @@
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/search/asymtre.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
@@ -228,7 +228,8 @@ TEST(SolveCommand, WritesASolutionCheckAccepts) {
   const auto bad = test::runCli({"solve", "--team", (ex / "team.yaml").string(), "--task", (ex / "task.yaml").string(),
                                  "--algo", "zz", "--out", out.string()});
   EXPECT_EQ(bad.exitCode, 2);
-  const auto pot = test::runCli({"potential", "--team", (ex / "team.yaml").string(), "--task", (ex / "task.yaml").string()});
+  const auto pot =
+      test::runCli({"potential", "--team", (ex / "team.yaml").string(), "--task", (ex / "task.yaml").string()});
   EXPECT_EQ(pot.exitCode, 0);
   EXPECT_NE(pot.out.find("solutions: 4"), std::string::npos) << pot.out;
 }

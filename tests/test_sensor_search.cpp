@@ -9,12 +9,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sbcorla/generators/application.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
-#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/sensor_search.hpp"
 #include "support/brute_force.hpp"
 #include "support/paths.hpp"
@@ -125,9 +125,10 @@ TEST(SensorSearch, NeverInvalidNeverBetterThanTheOptimum) {
     const SolveResult c = CaSolver(ca).solve(p, Termination{});
     beatsCa += !c.solution.empty() && s.figures.cost < c.figures.cost - 1e-9 ? 1 : 0;
   }
-  std::printf("sensor search on %d random problems (%d with a complete solution): optimal on %d, cheaper than CA "
-              "with 50 orderings on %d\n",
-              compared, feasible, optimal, beatsCa);
+  std::printf(
+      "sensor search on %d random problems (%d with a complete solution): optimal on %d, cheaper than CA "
+      "with 50 orderings on %d\n",
+      compared, feasible, optimal, beatsCa);
   EXPECT_GE(compared, 25);
 }
 
@@ -170,13 +171,14 @@ TEST(SensorSearchCli, SolvesFromAStartFile) {
   const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
   const auto ca = (dir.path() / "ca.json").string(), out = (dir.path() / "sensors.json").string();
   ASSERT_EQ(test::runCli({"solve", "--team", team, "--task", task, "--algo", "ca", "--out", ca}).exitCode, 0);
-  const auto r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "sensors", "--start", ca, "--seed",
-                               "2", "--out", out});
+  const auto r = test::runCli(
+      {"solve", "--team", team, "--task", task, "--algo", "sensors", "--start", ca, "--seed", "2", "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   // CA's 18.5 (docs/search.md) improved to the hand-computed optimum 17.
   EXPECT_NE(r.out.find("sensors: feasible, 5 of 5 robots assigned, cost 17,"), std::string::npos) << r.out;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
-  const auto misplaced = test::runCli({"solve", "--team", team, "--task", task, "--algo", "ra", "--start", ca, "--out", out});
+  const auto misplaced =
+      test::runCli({"solve", "--team", team, "--task", task, "--algo", "ra", "--start", ca, "--out", out});
   EXPECT_EQ(misplaced.exitCode, 2);
   EXPECT_NE(misplaced.err.find("--start applies to --algo exact, hybrid and sensors only"), std::string::npos)
       << misplaced.err;

@@ -115,20 +115,26 @@ INSTANTIATE_TEST_SUITE_P(
         BadSolution{"NodeWithoutSchema",
                     R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1"}], "edges": []})",
                     "missing 'schema'"},
-        BadSolution{"NodeUnknownKey",
-                    R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1", "schema": "ps3", "abut": "r3"}], "edges": []})",
-                    "unknown key 'abut'"},
-        BadSolution{"BadRole",
-                    R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1", "schema": "cs_own", "role": "transmit"}], "edges": []})",
-                    "role must be 'send' or 'receive'"},
-        BadSolution{"EdgeWithoutInfo", R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [{"from": "a", "to": "b"}]})",
+        BadSolution{
+            "NodeUnknownKey",
+            R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1", "schema": "ps3", "abut": "r3"}], "edges": []})",
+            "unknown key 'abut'"},
+        BadSolution{
+            "BadRole",
+            R"({"format": "sbcorla-solution/1", "nodes": [{"id": "a", "robot": "r1", "schema": "cs_own", "role": "transmit"}], "edges": []})",
+            "role must be 'send' or 'receive'"},
+        BadSolution{"EdgeWithoutInfo",
+                    R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [{"from": "a", "to": "b"}]})",
                     "missing 'info'"},
         BadSolution{"CostNotANumber", R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "cost": "9.5"})",
                     "'cost' must be a number"},
-        BadSolution{"AssignedNotStrings", R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "assigned": [1]})",
+        BadSolution{"AssignedNotStrings",
+                    R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "assigned": [1]})",
                     "robot ids as strings"},
-        BadSolution{"EmptyId", R"({"format": "sbcorla-solution/1", "nodes": [{"id": "", "robot": "r1", "schema": "ps3"}], "edges": []})",
-                    "'id' must not be empty"}),
+        BadSolution{
+            "EmptyId",
+            R"({"format": "sbcorla-solution/1", "nodes": [{"id": "", "robot": "r1", "schema": "ps3"}], "edges": []})",
+            "'id' must not be empty"}),
     [](const auto& p) { return p.param.name; });
 
 TEST(SolutionFile, JsonSyntaxErrorNamesTheLine) {
@@ -142,10 +148,12 @@ TEST(SolutionFile, JsonSyntaxErrorNamesTheLine) {
 
 TEST(SolutionFile, NumberOverflowIsAnInputError) {
   // Found by fuzz/fuzz_solution_reader: nlohmann throws out_of_range, not parse_error.
-  EXPECT_THROW(parseSolutionText("66666666666666646666666000000000000000000E00000000000000000000000000066660000", "s.json"),
-               InputError);
-  EXPECT_THROW(parseSolutionText(R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "cost": 1e999})", "s.json"),
-               InputError);
+  EXPECT_THROW(
+      parseSolutionText("66666666666666646666666000000000000000000E00000000000000000000000000066660000", "s.json"),
+      InputError);
+  EXPECT_THROW(
+      parseSolutionText(R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "cost": 1e999})", "s.json"),
+      InputError);
 }
 
 TEST(SolutionFile, UnknownNamesAreReferenceViolations) {
@@ -162,9 +170,13 @@ TEST(SolutionFile, UnknownNamesAreReferenceViolations) {
   std::vector<std::string> refs;
   for (const auto& v : report.violations)
     if (v.rule == Rule::Reference) refs.push_back(v.message);
-  const std::vector<std::string> expected = {"unknown robot 'r9'", "unknown schema 'ps77'", "'c' is used twice",
-                                             "unknown robot 'r42'", "'goal:r8': no such robot",
-                                             "'zz': no node has this id", "unknown information type 'f99'"};
+  const std::vector<std::string> expected = {"unknown robot 'r9'",
+                                             "unknown schema 'ps77'",
+                                             "'c' is used twice",
+                                             "unknown robot 'r42'",
+                                             "'goal:r8': no such robot",
+                                             "'zz': no node has this id",
+                                             "unknown information type 'f99'"};
   for (const auto& e : expected) {
     bool found = false;
     for (const auto& m : refs) found = found || m.find(e) != std::string::npos;

@@ -440,7 +440,7 @@ TEST_F(ValidatorTest, ReportsEveryBrokenRuleNotOnlyTheFirst) {
   SolutionBuilder b(problem_);
   const auto h = helpR1(b);
   b.solution().nodes[h.p3].about = *problem_.team.findRobot("r1");  // about
-  const auto x = b.node("r2", "cs_own", "send");                     // idle, and unfed
+  const auto x = b.node("r2", "cs_own", "send");                    // idle, and unfed
   (void)x;
   const auto p1 = b.node("r1", "ps1_gps");  // sensor (and idle)
   (void)p1;

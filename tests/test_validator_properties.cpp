@@ -21,8 +21,19 @@ std::string dump(const Problem& p, const TeamSolution& s, const ValidationReport
   return out;
 }
 
-enum class Corruption { DropEdge, DoubleEdge, DoubleGoalEdge, Retype, GoalToOtherRobot, AboutOnPlain, DropAbout,
-                        AboutSelf, CopyNode, IdleProducer, ChangePartner };
+enum class Corruption {
+  DropEdge,
+  DoubleEdge,
+  DoubleGoalEdge,
+  Retype,
+  GoalToOtherRobot,
+  AboutOnPlain,
+  DropAbout,
+  AboutSelf,
+  CopyNode,
+  IdleProducer,
+  ChangePartner
+};
 
 struct Outcome {
   bool applied = false;
@@ -75,7 +86,8 @@ Outcome corrupt(const Problem& p, TeamSolution& s, Corruption c, Rng& rng) {
     case Corruption::GoalToOtherRobot:
       if (auto e = pickEdge([](const SolutionEdge& x) { return x.to.isGoal(); })) {
         auto& edge = s.edges[*e];
-        edge.to.index = static_cast<RobotId>((edge.to.index + 1 + rng.below(team.robotCount() - 1)) % team.robotCount());
+        edge.to.index =
+            static_cast<RobotId>((edge.to.index + 1 + rng.below(team.robotCount() - 1)) % team.robotCount());
         return {true, Rule::Goal};
       }
       return {};
@@ -178,8 +190,8 @@ TEST(ValidatorProperties, RandomSolutionsValidateAndEveryCorruptionIsCaught) {
   EXPECT_GT(withRelational, kSeeds / 5);
   for (int c = 0; c <= static_cast<int>(Corruption::ChangePartner); ++c)
     EXPECT_GT(applied[static_cast<Corruption>(c)], kSeeds / 20) << "corruption " << c << " rarely applicable";
-  std::printf("served %d, with links %d, with partners %d of %d random solutions\n", served, withLinks,
-              withRelational, kSeeds);
+  std::printf("served %d, with links %d, with partners %d of %d random solutions\n", served, withLinks, withRelational,
+              kSeeds);
 }
 
 TEST(ValidatorProperties, FiguresMatchAnIndependentRecount) {

@@ -85,8 +85,11 @@ Command addCheckCommand(CLI::App& root) {
       ->check(CLI::ExistingFile);
   app->add_option("--task", o->task, "Task YAML file (omit when the team file holds the task)")
       ->check(CLI::ExistingFile);
-  app->add_option("--solution", o->solution, "Solution JSON file (spec section 4)")->required()->check(CLI::ExistingFile);
-  app->add_option("--dot", o->dot, "Also draw the solution as Graphviz DOT (and SVG beside it when 'dot' is installed)");
+  app->add_option("--solution", o->solution, "Solution JSON file (spec section 4)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app->add_option("--dot", o->dot,
+                  "Also draw the solution as Graphviz DOT (and SVG beside it when 'dot' is installed)");
   app->add_flag("--json", o->json, "Print the verdict as JSON");
   app->footer("Exit status: 0 valid, 1 invalid (every broken rule listed), 2 unreadable or malformed input.");
   return {app, [o] { return runCheck(*o); }};

@@ -110,16 +110,17 @@ int runImport(const ChunksOptions& o) {
   const auto first = content.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
     chunks = chunksFromText(content, o.file);  // InputError names the line
-  } else try {
-    const auto j = nlohmann::json::parse(content);
-    if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
-      throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
-    for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(o.file, 0, 0, std::string("not valid chunk JSON: ") + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw InputError(o.file, 0, 0, e.what());
-  }
+  } else
+    try {
+      const auto j = nlohmann::json::parse(content);
+      if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
+        throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
+      for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(o.file, 0, 0, std::string("not valid chunk JSON: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.file, 0, 0, e.what());
+    }
   ChunkRepository repo(o.repo);
   const auto r = repo.store(chunks);
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,

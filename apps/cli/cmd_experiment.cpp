@@ -22,7 +22,6 @@ namespace sbcorla::cli {
 
 namespace {
 
-
 struct ExperimentOptions {
   std::string study, variant = "quick", out;
   unsigned jobs = 0;
@@ -31,7 +30,8 @@ struct ExperimentOptions {
 
 std::string clock(double seconds) {
   const long s = std::lround(seconds);
-  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60) : fmt::format("{}:{:02}", s / 60, s % 60);
+  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
+                   : fmt::format("{}:{:02}", s / 60, s % 60);
 }
 
 /// A bar redrawn in place on a terminal; otherwise a line at most every 10 s and at the end.
@@ -47,8 +47,9 @@ class ProgressDisplay {
       constexpr int width = 30;
       const int filled = todo ? static_cast<int>(width * p.done / todo) : width;
       fmt::print(stderr, "\r\033[K[{}{}] {}/{} runs{} {} elapsed, ~{} left  {}", std::string(filled, '#'),
-                 std::string(width - filled, '.'), p.done, todo, p.invalid ? fmt::format(" ({} INVALID)", p.invalid) : "",
-                 clock(p.elapsedSeconds), clock(eta), last.substr(0, 60));
+                 std::string(width - filled, '.'), p.done, todo,
+                 p.invalid ? fmt::format(" ({} INVALID)", p.invalid) : "", clock(p.elapsedSeconds), clock(eta),
+                 last.substr(0, 60));
       std::fflush(stderr);
     } else if (p.done == todo || p.elapsedSeconds >= nextLine_) {
       nextLine_ = p.elapsedSeconds + 10;
@@ -108,8 +109,10 @@ int runExperiment(const ExperimentOptions& o) {
   fmt::print("{} runs written to {} in {}{}\n", s.progress.done, out.string(), clock(s.progress.elapsedSeconds),
              s.cancelled ? "; interrupted: run the same command again to resume" : "");
   if (s.progress.invalid) {
-    fmt::print(stderr, "error: {} runs have valid=false (a solution the validator rejects, or an error): see the "
-                       "note column of {}\n", s.progress.invalid, out.string());
+    fmt::print(stderr,
+               "error: {} runs have valid=false (a solution the validator rejects, or an error): see the "
+               "note column of {}\n",
+               s.progress.invalid, out.string());
     return kFailure;
   }
   return s.cancelled ? kFailure : kOk;
@@ -119,8 +122,8 @@ int runExperiment(const ExperimentOptions& o) {
 
 Command addExperimentCommand(CLI::App& root) {
   auto o = std::make_shared<ExperimentOptions>();
-  CLI::App* app = root.add_subcommand(
-      "experiment", "Run a study (experiments/*.yaml): one CSV row per run, in parallel, resumable.");
+  CLI::App* app = root.add_subcommand("experiment",
+                                      "Run a study (experiments/*.yaml): one CSV row per run, in parallel, resumable.");
   app->add_option("--study", o->study, "Study YAML file (docs/experiments.md)")->required()->check(CLI::ExistingFile);
   app->add_option("--variant", o->variant, "Which variant of the study to run")
       ->check(CLI::IsMember({"quick", "full"}))
@@ -129,9 +132,10 @@ Command addExperimentCommand(CLI::App& root) {
   app->add_option("--jobs", o->jobs, "Runs at once (default: every core); each run is single-threaded")
       ->check(CLI::PositiveNumber);
   app->add_flag("--dry-run", o->dryRun, "List the runs (done or pending) and exit");
-  app->footer("A rerun skips the runs already in the CSV; Ctrl-C abandons the runs in flight (they are not "
-              "written) so that the same command resumes. EL traces of runs with `trace: true` go to "
-              "STUDY-VARIANT-traces/ beside the CSV. Exit status 4 when a run's solution fails validation.");
+  app->footer(
+      "A rerun skips the runs already in the CSV; Ctrl-C abandons the runs in flight (they are not "
+      "written) so that the same command resumes. EL traces of runs with `trace: true` go to "
+      "STUDY-VARIANT-traces/ beside the CSV. Exit status 4 when a run's solution fails validation.");
   return {app, [o] { return runExperiment(*o); }};
 }
 

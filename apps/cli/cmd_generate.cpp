@@ -40,9 +40,10 @@ int runGenerate(const GenerateOptions& o) {
   writeProblemFiles(o.out, problem, header);
   std::size_t instances = 0;
   for (RobotId r = 0; r < problem.team.robotCount(); ++r) instances += problem.team.schemasOf(r).size();
-  fmt::print("wrote {0}/team.yaml and {0}/task.yaml: application {1}, {2} robots of {3} types, {4} schemas "
-             "available in the team\n",
-             o.out, info.letter, problem.team.robotCount(), problem.team.robotTypes().size(), instances);
+  fmt::print(
+      "wrote {0}/team.yaml and {0}/task.yaml: application {1}, {2} robots of {3} types, {4} schemas "
+      "available in the team\n",
+      o.out, info.letter, problem.team.robotCount(), problem.team.robotTypes().size(), instances);
   return kOk;
 }
 
@@ -50,7 +51,8 @@ int runGenerate(const GenerateOptions& o) {
 
 Command addGenerateCommand(CLI::App& root) {
   auto o = std::make_shared<GenerateOptions>();
-  CLI::App* app = root.add_subcommand("generate", "Write DIR/team.yaml and DIR/task.yaml for application A, B, C or D.");
+  CLI::App* app =
+      root.add_subcommand("generate", "Write DIR/team.yaml and DIR/task.yaml for application A, B, C or D.");
   app->add_option("--app", o->app, "A transportation, B box pushing, C formation, D limited resource")->required();
   app->add_option("--robots", o->robots, "Number of robots")->check(CLI::Range(1, 1000000))->capture_default_str();
   app->add_option("--seed", o->seed, "Random seed (same seed, same team)")->capture_default_str();

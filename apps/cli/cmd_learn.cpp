@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "interrupt.hpp"
 #include "el_options.hpp"
+#include "interrupt.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
@@ -28,7 +28,6 @@ namespace sbcorla::cli {
 
 namespace {
 
-
 struct LearnOptions {
   std::string team, task, repo = "scs.db", trace, out;
   std::optional<double> timeLimit;
@@ -38,7 +37,8 @@ struct LearnOptions {
 };
 
 int runLearn(const LearnOptions& o) {
-  const Problem input = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
+  const Problem input =
+      readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
     fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
                input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
@@ -73,11 +73,12 @@ int runLearn(const LearnOptions& o) {
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
   if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, "el", stats);
-  fmt::print("el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution: {} of {} robots "
-             "assigned, cost {:.10g}\n",
-             result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
-             result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
-             result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
+  fmt::print(
+      "el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution: {} of {} robots "
+      "assigned, cost {:.10g}\n",
+      result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
+      result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
+      result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
 
   const auto chunks = harvestChunks(p, result.solution);
   ChunkRepository repo(o.repo);
@@ -92,7 +93,8 @@ int runLearn(const LearnOptions& o) {
 Command addLearnCommand(CLI::App& root) {
   auto o = std::make_shared<LearnOptions>();
   CLI::App* app = root.add_subcommand(
-      "learn", "Offline learning: run EL, then harvest the first-level chunks of its best solution into the repository.");
+      "learn",
+      "Offline learning: run EL, then harvest the first-level chunks of its best solution into the repository.");
   app->add_option("--team", o->team, "Team YAML file (or team + task)")->required()->check(CLI::ExistingFile);
   app->add_option("--task", o->task, "Task YAML file")->check(CLI::ExistingFile);
   app->add_option("--repo", o->repo, "SCS repository (SQLite file, created when missing)")->capture_default_str();

@@ -29,8 +29,8 @@ int runParams(const ParamsOptions& o) {
     found = true;
     fmt::print("{}: {}\n", e.name, e.summary);
     for (const ParamInfo& p : e.parameters)
-      fmt::print("  {:<26} {}{}, default {}: {}\n", p.key, p.type, p.range.empty() ? "" : " " + p.range,
-                 p.defaultValue, p.help);
+      fmt::print("  {:<26} {}{}, default {}: {}\n", p.key, p.type, p.range.empty() ? "" : " " + p.range, p.defaultValue,
+                 p.help);
   }
   if (!found) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);

@@ -73,8 +73,9 @@ Command addPotentialCommand(CLI::App& root) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   app->add_flag("--json", o->json, "Print JSON");
-  app->footer("Notation: schema(about hN) runs with helper N as partner; cs<-[hN sends f about X] is a receive "
-              "node fed by helper N. See docs/search.md for how this list maps to the dissertation's Figure 3.3.");
+  app->footer(
+      "Notation: schema(about hN) runs with helper N as partner; cs<-[hN sends f about X] is a receive "
+      "node fed by helper N. See docs/search.md for how this list maps to the dissertation's Figure 3.3.");
   return {app, [o] { return runPotential(*o); }};
 }
 

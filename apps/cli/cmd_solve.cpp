@@ -66,7 +66,8 @@ nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
 }
 
 int runSolve(const SolveOptionsCli& o) {
-  const Problem input = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
+  const Problem input =
+      readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
     fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
                input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
@@ -86,8 +87,8 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
     return kBadInput;
   }
-  for (const auto& [flag, given, key] : {std::tuple{"--gap", o.gap.has_value(), "gap"},
-                                         std::tuple{"--start", o.start.has_value(), "start"}})
+  for (const auto& [flag, given, key] :
+       {std::tuple{"--gap", o.gap.has_value(), "gap"}, std::tuple{"--start", o.start.has_value(), "start"}})
     if (given && !entry->accepts(key)) {
       fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag, algorithmsTaking(key), o.algo);
       return kBadInput;
@@ -118,8 +119,8 @@ int runSolve(const SolveOptionsCli& o) {
     const std::string repo = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
     if (!repo.empty() && !std::filesystem::exists(repo)) {
       if (entry->needsRepository) {
-        fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n",
-                   repo, repo);
+        fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n", repo,
+                   repo);
         return kBadInput;
       }
       fmt::print(stderr, "warning: --repo {}: no such repository; {} runs without chunks\n", repo, o.algo);
@@ -216,8 +217,9 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);
-  app->footer("Ctrl-C stops the search and writes the best solution found so far. A search that finds none "
-              "writes the empty solution and exits 0.");
+  app->footer(
+      "Ctrl-C stops the search and writes the best solution found so far. A search that finds none "
+      "writes the empty solution and exits 0.");
   return {app, [o] { return runSolve(*o); }};
 }
 

@@ -17,7 +17,8 @@ void addElOptions(CLI::App* app, ElOptions& o) {
   add("-p,--population", p.population, "POPULATION: individuals per generation");
   add("--selected", p.selected, "xi: individuals selected for reproduction (0: 2/5 of -p, Table 4.1's 200 of 500)");
   add("-g,--generations", p.generations, "MAX_GENERATION: generations to evolve at most");
-  add("-j,--no-improvement", p.noImprovement, "MAX_NO_IMPROVEMENT: stop after this many generations without a fitter best");
+  add("-j,--no-improvement", p.noImprovement,
+      "MAX_NO_IMPROVEMENT: stop after this many generations without a fitter best");
   add("-k,--connect-rate", p.connectRate, "CONNECT_RATE (kappa): intra-robot connection rate at initialisation");
   add("-o,--cs-connect-rate", p.csConnectRate, "CS_CONNECT_RATE (rho): inter-robot connection rate at initialisation");
   add("-r,--crossover-rate", p.crossoverRate, "CROSSOVER_RATE (gamma)");
@@ -26,8 +27,10 @@ void addElOptions(CLI::App* app, ElOptions& o) {
                           "-v,--fp-not-tm",
                           [&p](int value) {
                             if (value != 0 && value != 1)
-                              throw CLI::ValidationError("-v,--fp-not-tm", "must be 1 (fitness-proportionate) or 0 "
-                                                                             "(tournament), got " + std::to_string(value));
+                              throw CLI::ValidationError("-v,--fp-not-tm",
+                                                         "must be 1 (fitness-proportionate) or 0 "
+                                                         "(tournament), got " +
+                                                             std::to_string(value));
                             p.fitnessProportionate = value == 1;
                           },
                           "FP_NOT_TM: 1 fitness-proportionate selection, 0 tournament")
@@ -54,10 +57,11 @@ void addElOptions(CLI::App* app, ElOptions& o) {
                           ->group(g);
   o.elOnly.push_back(keep);
   add("--threads", p.threads, "evaluation threads (0: all cores); results do not depend on it");
-  CLI::Option* f = app->add_flag("-f,--need-sum-schema", o.needSumSchema,
-                                 "NEED_SUM_SCHEMA: print the number of schema instances of the EL graph "
-                                 "(SUM_SCHEMA) and exit; -n NUM_R and -s SUM_SCHEMA are computed from the team, not given")
-                       ->group(g);
+  CLI::Option* f =
+      app->add_flag("-f,--need-sum-schema", o.needSumSchema,
+                    "NEED_SUM_SCHEMA: print the number of schema instances of the EL graph "
+                    "(SUM_SCHEMA) and exit; -n NUM_R and -s SUM_SCHEMA are computed from the team, not given")
+          ->group(g);
   o.elOnly.push_back(f);
   app->add_option("-a,--mss", o.maxSubteam, "MSS: max sub-team size (default: the team's limits)")
       ->check(CLI::PositiveNumber)

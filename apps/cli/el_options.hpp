@@ -16,9 +16,9 @@ namespace sbcorla::cli {
 
 struct ElOptions {
   ElParams params;
-  bool needSumSchema = false;          // -f: print the number of schema instances and exit
+  bool needSumSchema = false;              // -f: print the number of schema instances and exit
   std::optional<int> maxSubteam, maxHelp;  // -a, -b: override the team's limits (every solver)
-  std::vector<CLI::Option*> elOnly;    // options that only EL reads
+  std::vector<CLI::Option*> elOnly;        // options that only EL reads
 };
 
 /// Adds -p -g -j -k -o -r -m -v -w -c -x -q -u -d -y -t -e -a -b -f and

@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
       "command line, 3 input a solver cannot take, 4 other failure.\n"
       "Run 'sbcorla COMMAND --help' for the options of a command.");
   app.require_subcommand(1);
-  std::vector<Command> commands{addGenerateCommand(app), addCheckCommand(app), addPotentialCommand(app),
-                                addSolveCommand(app), addLearnCommand(app), addChunksCommand(app),
+  std::vector<Command> commands{addGenerateCommand(app),   addCheckCommand(app), addPotentialCommand(app),
+                                addSolveCommand(app),      addLearnCommand(app), addChunksCommand(app),
                                 addExperimentCommand(app), addParamsCommand(app)};
   try {
     app.parse(argc, argv);

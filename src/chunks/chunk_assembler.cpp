@@ -50,8 +50,6 @@ struct ChunkAssembler::Impl {
   Checkpoint mark() const { return grown.mark(); }
   void rollback(const Checkpoint& cp) { grown.rollback(cp); }
 
-
-
   /// Instantiates the chunk's output node (and what it needs) with roles bound to robots.
   std::optional<std::uint32_t> instantiate(std::size_t ci, const std::vector<RobotId>& binding) {
     const FirstLevelChunk& c = library.relevant()[ci];
@@ -59,8 +57,10 @@ struct ChunkAssembler::Impl {
     std::vector<std::vector<const ChunkEdge*>> feeders(c.nodes.size());
     std::uint16_t output = kChunkOutput;
     for (const ChunkEdge& e : c.edges) {
-      if (e.to == kChunkOutput) output = e.from;
-      else feeders[e.to].push_back(&e);
+      if (e.to == kChunkOutput)
+        output = e.from;
+      else
+        feeders[e.to].push_back(&e);
     }
     if (output == kChunkOutput) return std::nullopt;
     std::vector<std::uint32_t> made(c.nodes.size(), kNoId);
@@ -80,7 +80,8 @@ struct ChunkAssembler::Impl {
         if (!from || !type) return std::nullopt;
         fed.emplace_back(*from, *type);
       }
-      if (node.role == Role::Receive && (fed.size() != 1 || !grown.links().allow(solution().nodes[fed[0].first].robot, key.robot)))
+      if (node.role == Role::Receive &&
+          (fed.size() != 1 || !grown.links().allow(solution().nodes[fed[0].first].robot, key.robot)))
         return std::nullopt;
       return made[n] = grown.add(key, {key.robot, key.schema, key.role, key.about}, fed);
     };
@@ -109,10 +110,9 @@ struct ChunkAssembler::Impl {
   void countSensors(std::size_t from, int delta) {
     const auto& nodes = solution().nodes;
     for (std::size_t i = from; i < nodes.size(); ++i)
-      for (SensorId x : team.schema(nodes[i].schema).sensors) sensorUsers[(std::uint64_t{nodes[i].robot} << 32) | x] += delta;
+      for (SensorId x : team.schema(nodes[i].schema).sensors)
+        sensorUsers[(std::uint64_t{nodes[i].robot} << 32) | x] += delta;
   }
-
-
 
   /// Binds the chunk's helper roles (depth-first over candidates: helpers this robot
   /// already uses, then robots already in the solution, then the rest, each group by
@@ -132,7 +132,8 @@ struct ChunkAssembler::Impl {
         const Checkpoint cp = mark();
         if (const auto out = instantiate(ci, binding)) {
           const double cost = costSince(cp);
-          const bool fits = robotUnion(subteam, grown.upstream(*out)).size() <= static_cast<std::size_t>(team.limits().maxSubteam);
+          const bool fits =
+              robotUnion(subteam, grown.upstream(*out)).size() <= static_cast<std::size_t>(team.limits().maxSubteam);
           if (fits && (best.empty() || cost < bestCost)) {
             best = binding;
             bestCost = cost;

@@ -70,7 +70,8 @@ std::string chunksToText(const std::vector<FirstLevelChunk>& chunks) {
     out += "\n";
     std::vector<std::string> links(c.nodes.size());
     for (const ChunkEdge& e : c.edges)
-      links[e.from] += e.to == kChunkOutput ? fmt::format(" -> out:{}", e.info) : fmt::format(" -> n{}:{}", e.to, e.info);
+      links[e.from] +=
+          e.to == kChunkOutput ? fmt::format(" -> out:{}", e.info) : fmt::format(" -> n{}:{}", e.to, e.info);
     for (std::size_t n = 0; n < c.nodes.size(); ++n) {
       const ChunkNode& node = c.nodes[n];
       out += fmt::format("n{} {} {} {} {} {}", n, node.schema, roleTag(node.role), c.robotTypes[node.robot],
@@ -125,7 +126,8 @@ std::vector<FirstLevelChunk> chunksFromText(const std::string& text, const std::
       if (count < 1 || w.size() != 2 + 2 * count) p.fail(fmt::format("expected {} (type, role) pairs", count));
       std::vector<std::string> types(count);
       for (std::size_t r = 0; r < count; ++r) {
-        if (p.role(w[3 + 2 * r]) != r) p.fail(fmt::format("robot {} must have role {}", r, roleName(static_cast<ChunkRole>(r))));
+        if (p.role(w[3 + 2 * r]) != r)
+          p.fail(fmt::format("robot {} must have role {}", r, roleName(static_cast<ChunkRole>(r))));
         types[r] = w[2 + 2 * r];
       }
       if (types[0] != c.robotTypes[0]) p.fail("the first robot must be the header's robot type");
@@ -157,12 +159,16 @@ std::vector<FirstLevelChunk> chunksFromText(const std::string& text, const std::
       continue;
     }
     if (w.size() < 6) p.fail("expected: nK SCHEMA -|send|receive ROBOT_TYPE ROLE HELPER [about=ROLE] [-> nJ:TYPE]...");
-    if (w[0] != fmt::format("n{}", c.nodes.size())) p.fail(fmt::format("expected node n{}, got '{}'", c.nodes.size(), w[0]));
+    if (w[0] != fmt::format("n{}", c.nodes.size()))
+      p.fail(fmt::format("expected node n{}, got '{}'", c.nodes.size(), w[0]));
     ChunkNode node;
     node.schema = w[1];
-    if (w[2] == "send") node.role = Role::Send;
-    else if (w[2] == "receive") node.role = Role::Receive;
-    else if (w[2] != "-") p.fail("role must be -, send or receive, got '" + w[2] + "'");
+    if (w[2] == "send")
+      node.role = Role::Send;
+    else if (w[2] == "receive")
+      node.role = Role::Receive;
+    else if (w[2] != "-")
+      p.fail("role must be -, send or receive, got '" + w[2] + "'");
     node.robot = p.role(w[4]);
     if (node.robot >= c.robotTypes.size()) p.fail("role " + w[4] + " is not in the robot line");
     if (w[3] != c.robotTypes[node.robot]) p.fail("robot type " + w[3] + " does not match role " + w[4]);

@@ -22,10 +22,9 @@ ParamTable<EcaParams> chunkSearchTable(const char* owner, bool randomised) {
   t.addText("repo", SBCORLA_FIELD(repository), "SQLite repository of first-level chunks");
   t.add("trials", SBCORLA_FIELD(trials), anyValue<std::uint64_t>(),
         randomised ? "random robot-type orderings (0: 10000)" : "robot-type orderings (0: all)");
-  if (randomised)
-    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
-  t.add("max_bindings", SBCORLA_FIELD(maxBindings), atLeast<std::size_t>(1),
-        "helper bindings tried per chunk part", "max bindings");
+  if (randomised) t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
+  t.add("max_bindings", SBCORLA_FIELD(maxBindings), atLeast<std::size_t>(1), "helper bindings tried per chunk part",
+        "max bindings");
   t.rule([](const EcaParams& p) {
     if (p.repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
     if (p.limits.perTypeAndOutput < 1 || p.limits.perRobotType < 1)

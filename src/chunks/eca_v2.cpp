@@ -83,10 +83,10 @@ SolveResult EcaV2Solver::solve(const Problem& problem, const Termination& termin
   const std::size_t assigned = result.figures.assigned.size();
   const bool chunksKept = from == "chunks" || from == "chunks+schemas";
   result.stats.extra = {{"best_from", from},
-                      {"chunk_assigned", chunksKept ? chunkAssigned : 0},
-                      {"schema_assigned", chunksKept ? assigned - chunkAssigned : assigned},
-                      {"repository_found", haveChunks},
-                      {"eca", chunked.stats.extra}};
+                        {"chunk_assigned", chunksKept ? chunkAssigned : 0},
+                        {"schema_assigned", chunksKept ? assigned - chunkAssigned : assigned},
+                        {"repository_found", haveChunks},
+                        {"eca", chunked.stats.extra}};
   if (chunked.stats.extra.contains("uncovered"))
     result.stats.extra["uncovered_by_chunks"] = chunked.stats.extra["uncovered"];
   return result;

@@ -7,8 +7,7 @@
 
 namespace sbcorla {
 
-ChunkRepository::ChunkRepository(const std::filesystem::path& file)
-    : db_(std::make_unique<SqliteDatabase>(file)) {
+ChunkRepository::ChunkRepository(const std::filesystem::path& file) : db_(std::make_unique<SqliteDatabase>(file)) {
   SqliteTransaction t(*db_);
   db_->exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   db_->exec(
@@ -56,8 +55,10 @@ void ChunkRepository::migrateKeysFromVersion1() {
     const bool duplicate = find.step();
     find.reset();
     SqliteStatement& st = duplicate ? drop : rekey;
-    if (!duplicate) st.bind(1, key).bind(2, id);
-    else st.bind(1, id);
+    if (!duplicate)
+      st.bind(1, key).bind(2, id);
+    else
+      st.bind(1, id);
     st.step();
     st.reset();
   }

@@ -9,49 +9,43 @@ namespace sbcorla {
 const ParamTable<ElParams>& elParamTable() {
   static const ParamTable<ElParams> table = [] {
     ParamTable<ElParams> t("el");
-    t.add("population", SBCORLA_FIELD(population), atLeast(2), "POPULATION: individuals",
-          "population (-p)");
+    t.add("population", SBCORLA_FIELD(population), atLeast(2), "POPULATION: individuals", "population (-p)");
     t.add("selected", SBCORLA_FIELD(selected), atLeast(0),
           "individuals selected for reproduction (0: 2/5 of the population, Table 4.1's 200 of 500)");
-    t.add("generations", SBCORLA_FIELD(generations), atLeast(1),
-          "MAX_GENERATION: generations to evolve at most", "generations (-g)");
+    t.add("generations", SBCORLA_FIELD(generations), atLeast(1), "MAX_GENERATION: generations to evolve at most",
+          "generations (-g)");
     t.add("no_improvement", SBCORLA_FIELD(noImprovement), atLeast(1),
           "MAX_NO_IMPROVEMENT: generations without a fitter best before stopping",
           "generations without improvement (-j)");
-    t.add("connect_rate", SBCORLA_FIELD(connectRate), between(0.0, 1.0),
-          "CONNECT_RATE: intra-robot connection rate", "intra-robot connection rate (-k)");
+    t.add("connect_rate", SBCORLA_FIELD(connectRate), between(0.0, 1.0), "CONNECT_RATE: intra-robot connection rate",
+          "intra-robot connection rate (-k)");
     t.add("cs_connect_rate", SBCORLA_FIELD(csConnectRate), between(0.0, 1.0),
           "CS_CONNECT_RATE: inter-robot connection rate", "inter-robot connection rate (-o)");
-    t.add("crossover_rate", SBCORLA_FIELD(crossoverRate), between(0.0, 1.0),
-          "CROSSOVER_RATE", "crossover rate (-r)");
-    t.add("mutation_rate", SBCORLA_FIELD(mutationRate), between(0.0, 1.0), "MUTATION_RATE",
-          "mutation rate (-m)");
+    t.add("crossover_rate", SBCORLA_FIELD(crossoverRate), between(0.0, 1.0), "CROSSOVER_RATE", "crossover rate (-r)");
+    t.add("mutation_rate", SBCORLA_FIELD(mutationRate), between(0.0, 1.0), "MUTATION_RATE", "mutation rate (-m)");
     t.addFlag("fitness_proportionate", SBCORLA_FIELD(fitnessProportionate),
               "FP_NOT_TM: fitness-proportionate selection (false: tournament)");
     t.add("tournament_rate", SBCORLA_FIELD(tournamentRate), between(0.0, 1.0),
           "TM_SELECTION_RATE: chance the fitter of two wins a tournament", "tournament selection rate (-w)");
-    t.add("weight_cost", SBCORLA_FIELD(weightCost), atLeast(0.0), "WEIGHT_COST",
-          "cost weight (-c)");
-    t.add("weight_complexity", SBCORLA_FIELD(weightComplexity), atLeast(0.0),
-          "WEIGHT_COMPLEXITY", "complexity weight (-x)");
-    t.add("weight_types", SBCORLA_FIELD(weightTypes), atLeast(0.0),
-          "WEIGHT_UTILITY: fulfilled required types", "fulfilled-types weight (-q)");
-    t.add("weight_robots", SBCORLA_FIELD(weightRobots), atLeast(0.0),
-          "WEIGHT_UTILITY2: robots reaching their goal", "assigned-robots weight (-u)");
-    t.add("max_cost", SBCORLA_FIELD(maxCost), above(0.0), "MAX_COST: normalises the cost term",
-          "maximum cost (-d)");
-    t.add("max_complexity", SBCORLA_FIELD(maxComplexity), above(0.0),
-          "MAX_COMPLEXITY: normalises the complexity term", "maximum complexity (-y)");
-    t.add("max_types", SBCORLA_FIELD(maxTypes), above(0.0),
-          "MAX_UTILITY: normalises the fulfilled-types term", "maximum fulfilled types (-t)");
+    t.add("weight_cost", SBCORLA_FIELD(weightCost), atLeast(0.0), "WEIGHT_COST", "cost weight (-c)");
+    t.add("weight_complexity", SBCORLA_FIELD(weightComplexity), atLeast(0.0), "WEIGHT_COMPLEXITY",
+          "complexity weight (-x)");
+    t.add("weight_types", SBCORLA_FIELD(weightTypes), atLeast(0.0), "WEIGHT_UTILITY: fulfilled required types",
+          "fulfilled-types weight (-q)");
+    t.add("weight_robots", SBCORLA_FIELD(weightRobots), atLeast(0.0), "WEIGHT_UTILITY2: robots reaching their goal",
+          "assigned-robots weight (-u)");
+    t.add("max_cost", SBCORLA_FIELD(maxCost), above(0.0), "MAX_COST: normalises the cost term", "maximum cost (-d)");
+    t.add("max_complexity", SBCORLA_FIELD(maxComplexity), above(0.0), "MAX_COMPLEXITY: normalises the complexity term",
+          "maximum complexity (-y)");
+    t.add("max_types", SBCORLA_FIELD(maxTypes), above(0.0), "MAX_UTILITY: normalises the fulfilled-types term",
+          "maximum fulfilled types (-t)");
     t.add("max_sensor_cost", SBCORLA_FIELD(maxSensorCost), above(0.0),
           "MAX_SENSOR_COST: a sensor dearer than this is warned of", "maximum sensor cost (-e)");
-    t.addOptional("max_subteam", SBCORLA_FIELD(maxSubteam), atLeast(1),
-                  "MSS (unset: the team's limits)", "maximum sub-team size (-a)");
-    t.addOptional("max_help", SBCORLA_FIELD(maxHelp), atLeast(1),
-                  "MTH (unset: the team's limits)", "maximum robots helped (-b)");
-    t.addFlag("delete_alternate_ways", SBCORLA_FIELD(deleteAlternateWays),
-              "delete_alternate_ways of Appendix A.3");
+    t.addOptional("max_subteam", SBCORLA_FIELD(maxSubteam), atLeast(1), "MSS (unset: the team's limits)",
+                  "maximum sub-team size (-a)");
+    t.addOptional("max_help", SBCORLA_FIELD(maxHelp), atLeast(1), "MTH (unset: the team's limits)",
+                  "maximum robots helped (-b)");
+    t.addFlag("delete_alternate_ways", SBCORLA_FIELD(deleteAlternateWays), "delete_alternate_ways of Appendix A.3");
     t.addFlag("stop_when_complete", SBCORLA_FIELD(stopWhenComplete),
               "stop as soon as a pruned individual serves every robot (Algorithm 3)");
     t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
@@ -63,8 +57,8 @@ const ParamTable<ElParams>& elParamTable() {
             "individuals selected for reproduction (--selected, 0 for 2/5 of -p) must be >= 2, got {}", p.selected));
       if (p.selected > p.population)
         throw std::invalid_argument(
-            fmt::format("individuals selected for reproduction ({}) must not exceed the population (-p {})",
-                        p.selected, p.population));
+            fmt::format("individuals selected for reproduction ({}) must not exceed the population (-p {})", p.selected,
+                        p.population));
     });
     return t;
   }();

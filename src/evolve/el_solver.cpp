@@ -155,22 +155,24 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     }
     if (!warnedComplexity && static_cast<double>(maxComplexity) > P.maxComplexity) {
       warnedComplexity = true;
-      warn(fmt::format("generation {}: a pruned individual has {} edges, more than MAX_COMPLEXITY (-y {}); its "
-                       "complexity term is 0",
-                       generation, maxComplexity, P.maxComplexity));
+      warn(
+          fmt::format("generation {}: a pruned individual has {} edges, more than MAX_COMPLEXITY (-y {}); its "
+                      "complexity term is 0",
+                      generation, maxComplexity, P.maxComplexity));
     }
     if (!warnedTypes && static_cast<double>(maxTypes) > P.maxTypes) {
       warnedTypes = true;
-      warn(fmt::format("generation {}: a pruned individual delivers {} required types, more than MAX_UTILITY (-t {}); "
-                       "its fulfilled-types term is 1",
-                       generation, maxTypes, P.maxTypes));
+      warn(
+          fmt::format("generation {}: a pruned individual delivers {} required types, more than MAX_UTILITY (-t {}); "
+                      "its fulfilled-types term is 1",
+                      generation, maxTypes, P.maxTypes));
     }
 
     const double elapsed = termination.elapsed();
     const Evaluated& best = evaluated[fittest];
     trace_.push_back({generation, best.fitness.value, best.pruned.figures.cost, best.pruned.complexity(),
-                      best.pruned.figures.assigned.size(), best.pruned.fulfilledTypes,
-                      sum / static_cast<double>(pop), elapsed});
+                      best.pruned.figures.assigned.size(), best.pruned.fulfilledTypes, sum / static_cast<double>(pop),
+                      elapsed});
     if (onGeneration_) onGeneration_(trace_.back(), best.pruned.solution);
 
     const bool improvedFitness = best.fitness.value > bestFitnessSoFar + 1e-12;

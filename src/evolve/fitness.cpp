@@ -16,8 +16,9 @@ FitnessValue fitness(const ElParams& p, const FitnessInputs& in) {
   f.complexityExceeded = x > p.maxComplexity;
   f.typesExceeded = q > p.maxTypes;
   const double robots = in.robots == 0 ? 0.0 : static_cast<double>(in.assigned) / static_cast<double>(in.robots);
-  f.value = p.weightCost * (1 - clamp01(in.cost / p.maxCost)) + p.weightComplexity * (1 - clamp01(x / p.maxComplexity)) +
-            p.weightTypes * clamp01(q / p.maxTypes) + p.weightRobots * clamp01(robots);
+  f.value = p.weightCost * (1 - clamp01(in.cost / p.maxCost)) +
+            p.weightComplexity * (1 - clamp01(x / p.maxComplexity)) + p.weightTypes * clamp01(q / p.maxTypes) +
+            p.weightRobots * clamp01(robots);
   return f;
 }
 

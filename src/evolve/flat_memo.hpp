@@ -70,5 +70,4 @@ class FlatMemo {
   std::uint32_t stamp_ = 1;
 };
 
-
 }  // namespace sbcorla::detail

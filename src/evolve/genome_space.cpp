@@ -67,7 +67,8 @@ GenomeSpace::GenomeSpace(const Problem& problem) : problem_(&problem) {
       for (std::uint32_t b = first; b < last; ++b) {
         if (a == b || nodes_[b].role == Role::Receive) continue;
         const auto in = inputsOf(b);
-        if (std::find(in.begin(), in.end(), out) != in.end()) connections_.push_back({a, b, out, ConnectionKind::Local});
+        if (std::find(in.begin(), in.end(), out) != in.end())
+          connections_.push_back({a, b, out, ConnectionKind::Local});
       }
       if (std::find(required.begin(), required.end(), out) != required.end())
         connections_.push_back({a, goalNode(r), out, ConnectionKind::Goal});
@@ -92,10 +93,12 @@ GenomeSpace::GenomeSpace(const Problem& problem) : problem_(&problem) {
     const Connection& b = connections_[y];
     return a.type != b.type ? a.type < b.type : a.from < b.from;
   };
-  groupBy(nodes_.size(), connections_.size(), [this](std::uint32_t c) { return connections_[c].to; }, byTypeThenFrom,
-          inBegin_, inIds_);
-  groupBy(nodes_.size(), connections_.size(), [this](std::uint32_t c) { return connections_[c].from; },
-          std::less<std::uint32_t>{}, outBegin_, outIds_);
+  groupBy(
+      nodes_.size(), connections_.size(), [this](std::uint32_t c) { return connections_[c].to; }, byTypeThenFrom,
+      inBegin_, inIds_);
+  groupBy(
+      nodes_.size(), connections_.size(), [this](std::uint32_t c) { return connections_[c].from; },
+      std::less<std::uint32_t>{}, outBegin_, outIds_);
 }
 
 std::uint32_t GenomeSpace::find(RobotId robot, SchemaId schema, Role role) const {

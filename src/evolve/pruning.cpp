@@ -18,7 +18,7 @@ namespace sbcorla {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr RobotId kAny = kNoId - 1;                // a goal's `other` input: any robot but its own
+constexpr RobotId kAny = kNoId - 1;                   // a goal's `other` input: any robot but its own
 constexpr std::uint64_t kMaxEvaluations = 4'000'000;  // per individual; beyond it, nothing new is derivable
 constexpr std::uint32_t kMaxBuildSteps = 4'000;       // per goal type, bounds backtracking in build()
 
@@ -48,8 +48,10 @@ struct Deps {
   void add(std::uint64_t item) {
     for (std::uint8_t i = 0; i < count; ++i)
       if (items[i] == item) return;
-    if (count == kMaxDeps) overflow = true;
-    else items[count++] = item;
+    if (count == kMaxDeps)
+      overflow = true;
+    else
+      items[count++] = item;
   }
   void merge(const Deps& o) {
     overflow = overflow || o.overflow;
@@ -93,14 +95,14 @@ struct Pruner::Impl {
 
   // The solution under construction and what rollback needs.
   GrowingSolution<std::uint64_t> grown;
-  std::unordered_set<std::uint64_t> building;        // instances on the build stack
-  std::vector<std::vector<RobotId>> subteam;         // MSS: robots feeding each goal
-  RobotId current = kNoId;                           // robot whose goal is being served
+  std::unordered_set<std::uint64_t> building;  // instances on the build stack
+  std::vector<std::vector<RobotId>> subteam;   // MSS: robots feeding each goal
+  RobotId current = kNoId;                     // robot whose goal is being served
   std::uint32_t buildSteps = 0;
 
   // Cheapest derivation of each node with every connection present and subjects ignored,
   // per link budget: a lower bound for any individual, used to skip feeds that cannot win.
-  std::vector<std::vector<double>> bound;  // [budget][node]
+  std::vector<std::vector<double>> bound;         // [budget][node]
   std::vector<std::pair<double, State>> scratch;  // candidate stack shared by nested calls
 
   Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l) { computeBounds(); }
@@ -334,8 +336,6 @@ struct Pruner::Impl {
     return true;
   }
 
-
-
   /// Ranks feeds: existing instances first (they cost nothing more), then by derivation
   /// cost, then in connection order.
   template <class ForEach>
@@ -380,8 +380,7 @@ struct Pruner::Impl {
       return false;
     };
     if (g.role == Role::Receive) {
-      ok = s.budget > 0 &&
-           feedFrom(rank([&](auto&& f) { forEachLinkFeed(s, f); }), team.schema(g.schema).send, true);
+      ok = s.budget > 0 && feedFrom(rank([&](auto&& f) { forEachLinkFeed(s, f); }), team.schema(g.schema).send, true);
     } else {
       const auto inputs = space.inputsOf(s.node);
       for (std::size_t slot = 0; slot < inputs.size() && ok; ++slot) {

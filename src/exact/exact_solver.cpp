@@ -30,15 +30,15 @@ const ParamTable<ExactParams>& exactParamTable() {
           "relative cost gap at which CBC may stop (0: prove optimality)");
     t.add("max_flows", SBCORLA_FIELD(limits.perDemand), atLeast<std::size_t>(1),
           "flows enumerated per (robot, required type) at most", "flow limits");
-    t.add("max_placed", SBCORLA_FIELD(limits.total), atLeast<std::size_t>(1),
-          "placed nodes enumerated in all at most", "flow limits");
+    t.add("max_placed", SBCORLA_FIELD(limits.total), atLeast<std::size_t>(1), "placed nodes enumerated in all at most",
+          "flow limits");
     t.add("enumeration_share", SBCORLA_FIELD(enumerationShare), between(0.0, 1.0, true),
           "of the time left, the most the flow enumeration may take", "enumeration share");
     t.addText("start", SBCORLA_FIELD(startFile), "a solution file to start from (empty: none)");
     t.add("lagrangian_share", SBCORLA_FIELD(lagrangianShare), between(0.0, 1.0),
           "of the time left, the most the Lagrangian bound may take (0: no bound)", "lagrangian share");
-    t.add("lagrangian_iterations", SBCORLA_FIELD(lagrangianIterations),
-          anyValue<std::uint64_t>(), "iterations of the Lagrangian bound at most");
+    t.add("lagrangian_iterations", SBCORLA_FIELD(lagrangianIterations), anyValue<std::uint64_t>(),
+          "iterations of the Lagrangian bound at most");
     t.add("restricted_share", SBCORLA_FIELD(restrictedShare), between(0.0, 1.0),
           "of the time left, the most the restricted models may take (0: none)", "restricted share");
     t.add("restricted_flows", SBCORLA_FIELD(restrictedFlows), atLeast<std::uint64_t>(1),
@@ -60,7 +60,8 @@ double completeCostLowerBound(const Problem& problem) {
       double cheapest = std::numeric_limits<double>::infinity();
       for (SchemaId s : team.schemasOf(r)) {
         const Schema& schema = team.schema(s);
-        if (schema.isCommunication() ? schema.receive == k : schema.output == k) cheapest = std::min(cheapest, schema.cost);
+        if (schema.isCommunication() ? schema.receive == k : schema.output == k)
+          cheapest = std::min(cheapest, schema.cost);
       }
       bound += cheapest;
     }
@@ -208,9 +209,8 @@ class ExactRun {
       return;
     ++step_;
     const bool outOfReach = model_->milp().nonzeros() > kLpOutOfReach;
-    const Termination stop =
-        termination_.child(outOfReach ? std::max(params_.lagrangianShare, kLagrangianShareOutOfReach)
-                                      : params_.lagrangianShare);
+    const Termination stop = termination_.child(
+        outOfReach ? std::max(params_.lagrangianShare, kLagrangianShareOutOfReach) : params_.lagrangianShare);
     detail::LagrangianOptions options;
     options.convexityRows = model_->demandRows();
     options.fixedOne.assign(model_->milp().objective.size(), 0);
@@ -253,8 +253,7 @@ class ExactRun {
   /// So may the MILP over the flows of least reduced cost (restricted_flows.hpp).
   void solveRestricted(const detail::LagrangianResult& lag, bool outOfReach) {
     const double incumbent = objectiveOf(best_.figures());
-    if (params_.restrictedShare <= 0 || termination_.shouldStop(0) ||
-        *lagrangian_ >= incumbent - kObjectiveTolerance)
+    if (params_.restrictedShare <= 0 || termination_.shouldStop(0) || *lagrangian_ >= incumbent - kObjectiveTolerance)
       return;
     ++step_;
     const Termination stop = termination_.child(outOfReach ? kRestrictedShareOutOfReach : params_.restrictedShare);

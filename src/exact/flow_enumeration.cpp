@@ -127,9 +127,8 @@ class Enumerator {
   }
 
   void keepBest(std::vector<Flow>& flows) {
-    std::sort(flows.begin(), flows.end(), [](const Flow& a, const Flow& b) {
-      return std::tie(a.cost, a.placed) < std::tie(b.cost, b.placed);
-    });
+    std::sort(flows.begin(), flows.end(),
+              [](const Flow& a, const Flow& b) { return std::tie(a.cost, a.placed) < std::tie(b.cost, b.placed); });
     flows.erase(std::unique(flows.begin(), flows.end(),
                             [](const Flow& a, const Flow& b) { return a.root == b.root && a.placed == b.placed; }),
                 flows.end());

@@ -53,7 +53,7 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
         milp_.row(one, -kInf, 1);
       }
       coverRows_.push_back(static_cast<int>(milp_.rows.size()));
-      milp_.row(covers, -kInf, 0);                  // assigned only when every type has a flow
+      milp_.row(covers, -kInf, 0);  // assigned only when every type has a flow
       // Aggregated linking: the flows of one demand that use a placed node need it.
       for (auto& [p, terms] : uses) {
         const int payer = placedColumn(p);
@@ -176,8 +176,7 @@ std::vector<int> FlowModel::forcedColumns(RobotId r, std::size_t k, std::size_t 
     cols.insert(placedCol_.at(p));
     const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
     for (SensorId s : team.schema(inst.schema).sensors) cols.insert(sensorCol_.at({inst.robot, s}));
-    if (inst.role == Role::Receive)
-      cols.insert(mthCol_.at({senderOf(fs_, p), inst.robot}));
+    if (inst.role == Role::Receive) cols.insert(mthCol_.at({senderOf(fs_, p), inst.robot}));
   }
   for (RobotId j : flow.robots) cols.insert(mssCol_.at({r, j}));
   for (const auto& key : helperKeys(flow)) cols.insert(helperCol_.at(key));

@@ -42,8 +42,7 @@ class Chosen {
       const PlacedNode& pn = fs_.placed[pid];
       node_.emplace(pn.instance, pid);
       const SchemaInstance& inst = fs_.instances[pn.instance];
-      if (inst.role == Role::Receive)
-        receivers_[senderOf(fs_, pid)].insert(inst.robot);
+      if (inst.role == Role::Receive) receivers_[senderOf(fs_, pid)].insert(inst.robot);
     }
     subteam_[r].insert(f.robots.begin(), f.robots.end());
     for (std::uint32_t pid : f.placed) {
@@ -89,7 +88,9 @@ std::vector<std::vector<int>> roundFlows(const Problem& problem, const FlowSet& 
     std::size_t type;
     std::vector<std::size_t> order;  // its flows, most trusted first
   };
-  const auto column = [&](RobotId r, std::size_t k, std::size_t f) { return static_cast<std::size_t>(model.flowColumn(r, k, f)); };
+  const auto column = [&](RobotId r, std::size_t k, std::size_t f) {
+    return static_cast<std::size_t>(model.flowColumn(r, k, f));
+  };
   std::vector<Demand> demands;
   for (RobotId r = 0; r < n; ++r)
     for (std::size_t k = 0; k < types; ++k) {
@@ -103,7 +104,9 @@ std::vector<std::vector<int>> roundFlows(const Problem& problem, const FlowSet& 
       demands.push_back(std::move(d));
     }
   // The demands whose best flow is trusted most choose first.
-  const auto top = [&](const Demand& d) { return d.order.empty() ? -1.0 : trust[column(d.robot, d.type, d.order.front())]; };
+  const auto top = [&](const Demand& d) {
+    return d.order.empty() ? -1.0 : trust[column(d.robot, d.type, d.order.front())];
+  };
   std::stable_sort(demands.begin(), demands.end(), [&](const Demand& a, const Demand& b) { return top(a) > top(b); });
   std::vector<std::vector<int>> chosen(n, std::vector<int>(types, -1));
   Chosen state(problem, fs);

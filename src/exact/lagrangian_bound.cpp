@@ -132,7 +132,8 @@ LagrangianResult lagrangianBound(const Milp& m, const LagrangianOptions& o) {
   for (int it = 1; it < o.maxIterations; ++it) {
     if (o.stop && o.stop->shouldStop(0)) break;
     const double target = o.upperBound - best;
-    if (target <= 1e-9 * std::max(1.0, std::abs(o.upperBound)) || best >= o.stopAt) break;  // the known solution is optimal
+    if (target <= 1e-9 * std::max(1.0, std::abs(o.upperBound)) || best >= o.stopAt)
+      break;  // the known solution is optimal
     double norm = 0;
     for (std::size_t i = 0; i < nRows; ++i) {  // (kept rows have no violation: 0)
       v[i] = center[i] <= 0 && va[i] < 0 ? 0.0 : va[i];

@@ -30,8 +30,8 @@ struct LagrangianOptions {
 };
 
 struct LagrangianResult {
-  double bound = 0;                   ///< best bound met (the objective with the fixed columns at 1)
-  bool found = false;                 ///< false when no iteration ran
+  double bound = 0;    ///< best bound met (the objective with the fixed columns at 1)
+  bool found = false;  ///< false when no iteration ran
   int iterations = 0;
   /// At the best multipliers: for each column, how much setting it to 1 (instead of the
   /// subproblem's choice) raises the bound at least (0 for columns the subproblem takes).

@@ -96,8 +96,15 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
     model.findIntegers(true);
     model.passInPriorities(m.priority.data(), false);
   }
-  std::vector<std::string> args{"sbcorla", "-log", log ? "1" : "0", "-timeMode", "elapsed", "-sec", fmt::format("{:.3f}", seconds),
-                                "-allow", fmt::format("{:.9g}", options.absoluteGap)};
+  std::vector<std::string> args{"sbcorla",
+                                "-log",
+                                log ? "1" : "0",
+                                "-timeMode",
+                                "elapsed",
+                                "-sec",
+                                fmt::format("{:.3f}", seconds),
+                                "-allow",
+                                fmt::format("{:.9g}", options.absoluteGap)};
   if (options.cutoff) {
     args.emplace_back("-cutoff");
     args.push_back(fmt::format("{:.12g}", *options.cutoff));
@@ -112,7 +119,8 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   args.emplace_back("-quit");
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
-  CbcMain1(static_cast<int>(argv.size()), argv.data(), model, [](CbcModel*, int) { return 0; }, data);
+  CbcMain1(
+      static_cast<int>(argv.size()), argv.data(), model, [](CbcModel*, int) { return 0; }, data);
 
   MilpResult r;
   r.rootBound = rootBound;
@@ -122,7 +130,8 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // which bounds nothing (measured: above the LP optimum); once Clp has finished the root
   // (its solver is left optimal) CBC's bound holds.
   const bool rootUnfinished = stopped && model.getNodeCount() == 0 && !model.solver()->isProvenOptimal();
-  r.bound = std::max(rootBound, rootUnfinished ? -std::numeric_limits<double>::infinity() : model.getBestPossibleObjValue());
+  r.bound =
+      std::max(rootBound, rootUnfinished ? -std::numeric_limits<double>::infinity() : model.getBestPossibleObjValue());
   if (model.bestSolution() && (!options.cutoff || model.getObjValue() < *options.cutoff)) {
     r.values.assign(model.bestSolution(), model.bestSolution() + n);
     r.objective = model.getObjValue();

@@ -34,17 +34,17 @@ struct Milp {
 
 struct MilpOptions {
   double seconds = 1e7;
-  double absoluteGap = 0;         ///< objective gap at which CBC may stop
-  std::optional<double> cutoff;   ///< only solutions with objective below it are wanted
+  double absoluteGap = 0;        ///< objective gap at which CBC may stop
+  std::optional<double> cutoff;  ///< only solutions with objective below it are wanted
   const Termination* stop = nullptr;
 };
 
 struct MilpResult {
-  std::vector<double> values;     ///< the best solution (empty when none)
+  std::vector<double> values;  ///< the best solution (empty when none)
   double objective = 0;
-  double bound = 0;               ///< proven lower bound on the objective (with the cutoff)
+  double bound = 0;  ///< proven lower bound on the objective (with the cutoff)
   double rootBound = -std::numeric_limits<double>::infinity();  ///< the root LP's optimum (-inf: unfinished)
-  bool proven = false;            ///< optimal, or no solution below the cutoff exists
+  bool proven = false;                                          ///< optimal, or no solution below the cutoff exists
   [[nodiscard]] bool found() const { return !values.empty(); }
 };
 

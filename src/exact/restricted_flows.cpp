@@ -54,8 +54,10 @@ FlowSet restrictFlows(const FlowSet& flows, const FlowModel& model, const std::v
   for (RobotId r = 0; r < flows.flows.size(); ++r)
     for (std::size_t k = 0; k < flows.flows[r].size(); ++k)
       for (std::size_t f = 0; f < flows.flows[r][k].size(); ++f)
-        if (keep[r][k][f]) kept.flows[r][k].push_back(flows.flows[r][k][f]);
-        else kept.complete = false;
+        if (keep[r][k][f])
+          kept.flows[r][k].push_back(flows.flows[r][k][f]);
+        else
+          kept.complete = false;
   return kept;
 }
 

@@ -19,10 +19,10 @@ FlowSet restrictFlows(const FlowSet& flows, const FlowModel& model, const std::v
                       std::size_t perDemand);
 
 struct RestrictedRuns {
-  bool improved = false;        ///< some restricted model beat the incumbent
-  int models = 0;               ///< restricted models solved or started
+  bool improved = false;             ///< some restricted model beat the incumbent
+  int models = 0;                    ///< restricted models solved or started
   std::size_t largestPerDemand = 0;  ///< flows per demand in the last one
-  bool wholeSolved = false;     ///< the last held every flow and was solved to optimality
+  bool wholeSolved = false;          ///< the last held every flow and was solved to optimality
 };
 
 /// Solves restricted models with `perDemand`, then twice, four times... as many flows per

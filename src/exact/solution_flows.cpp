@@ -15,7 +15,8 @@ std::vector<std::vector<int>> addSolutionFlows(FlowSet& fs, const Problem& probl
   const Team& team = problem.team;
   const auto& required = problem.task.required;
   std::vector<std::vector<int>> chosen(team.robotCount(), std::vector<int>(required.size(), -1));
-  if (fs.flows.size() != team.robotCount()) fs.flows.assign(team.robotCount(), std::vector<std::vector<Flow>>(required.size()));
+  if (fs.flows.size() != team.robotCount())
+    fs.flows.assign(team.robotCount(), std::vector<std::vector<Flow>>(required.size()));
 
   std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::uint32_t> instanceIds;
   for (std::uint32_t i = 0; i < fs.instances.size(); ++i) {
@@ -54,8 +55,9 @@ std::vector<std::vector<int>> addSolutionFlows(FlowSet& fs, const Problem& probl
       feeds.push_back(*feed);
       *e = nullptr;
     }
-    const auto [ii, addedInstance] = instanceIds.try_emplace(std::make_tuple(inst.robot, inst.schema, inst.role, inst.about),
-                                                             static_cast<std::uint32_t>(fs.instances.size()));
+    const auto [ii, addedInstance] =
+        instanceIds.try_emplace(std::make_tuple(inst.robot, inst.schema, inst.role, inst.about),
+                                static_cast<std::uint32_t>(fs.instances.size()));
     if (addedInstance) fs.instances.push_back(inst);
     std::vector<std::uint32_t> key{ii->second};
     key.insert(key.end(), feeds.begin(), feeds.end());

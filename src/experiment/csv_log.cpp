@@ -45,7 +45,8 @@ void writeAll(int fd, const std::string& text, const std::filesystem::path& file
     if (n < 0) throw std::runtime_error(fmt::format("{}: write failed: {}", file.string(), std::strerror(errno)));
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) throw std::runtime_error(fmt::format("{}: fsync failed: {}", file.string(), std::strerror(errno)));
+  if (::fsync(fd) != 0)
+    throw std::runtime_error(fmt::format("{}: fsync failed: {}", file.string(), std::strerror(errno)));
 }
 
 /// The complete lines of a text (the part after the last newline is not a line).
@@ -70,8 +71,8 @@ CsvTable parseTable(const std::string& text, const std::filesystem::path& file) 
       continue;
     }
     if (cells.size() != t.header.size())
-      throw std::runtime_error(fmt::format("{}:{}: {} cells where the header has {}", file.string(), line,
-                                           cells.size(), t.header.size()));
+      throw std::runtime_error(
+          fmt::format("{}:{}: {} cells where the header has {}", file.string(), line, cells.size(), t.header.size()));
     t.rows.push_back(std::move(cells));
   }
   return t;
@@ -96,9 +97,12 @@ std::vector<std::string> parseCsvLine(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cell += '"', ++i;
-      else if (c == '"') quoted = false;
-      else cell += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        cell += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        cell += c;
     } else if (c == '"' && cell.empty() && !wasQuoted) {
       quoted = wasQuoted = true;
     } else if (c == ',') {

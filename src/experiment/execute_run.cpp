@@ -114,8 +114,10 @@ std::vector<FirstLevelChunk> learn(const RunSpec& spec, const RunContext& ctx, c
     double best = trace.front().bestFitness;
     int streak = 0;
     for (std::size_t g = 1; g < trace.size(); ++g) {
-      if (trace[g].bestFitness > best + 1e-12) best = trace[g].bestFitness, streak = 0;
-      else l.maxNoImprovement = std::max(l.maxNoImprovement, ++streak);
+      if (trace[g].bestFitness > best + 1e-12)
+        best = trace[g].bestFitness, streak = 0;
+      else
+        l.maxNoImprovement = std::max(l.maxNoImprovement, ++streak);
     }
   }
   SolutionFigures figures;
@@ -158,8 +160,10 @@ void record(const RunSpec& spec, const SolveResult& r, const SolutionFigures& f,
   rec.complete = f.complete;
   rec.iterations = r.stats.iterations;
   const nlohmann::json& x = r.stats.extra;
-  if (x.contains("preprocess_s")) rec.preprocessSeconds = x["preprocess_s"].get<double>();
-  else if (x.contains("load_s")) rec.preprocessSeconds = x.value("load_s", 0.0) + x.value("second_level_s", 0.0);
+  if (x.contains("preprocess_s"))
+    rec.preprocessSeconds = x["preprocess_s"].get<double>();
+  else if (x.contains("load_s"))
+    rec.preprocessSeconds = x.value("load_s", 0.0) + x.value("second_level_s", 0.0);
 }
 
 void runSolve(const RunSpec& spec, const RunContext& ctx, RunRecord& rec) {
@@ -205,8 +209,7 @@ class ScratchRepository {
  private:
   void remove() const {
     std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
-      std::filesystem::remove(file_.string() + suffix, ec);
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::filesystem::remove(file_.string() + suffix, ec);
   }
   std::filesystem::path file_;
 };
@@ -222,7 +225,8 @@ void runLearnThenEca(const RunSpec& spec, const RunContext& ctx, RunRecord& rec)
     ChunkRepository store(repo.file());
     store.store(chunks);
   }
-  const Problem test = spec.ecaTeam == EcaTeam::Same ? train : readGenerated(spec.app, spec.robots, spec.testSeed(), nullptr);
+  const Problem test =
+      spec.ecaTeam == EcaTeam::Same ? train : readGenerated(spec.app, spec.robots, spec.testSeed(), nullptr);
   nlohmann::json params = {{"repo", repo.file().string()}};
   if (spec.algorithm == "era") params["seed"] = spec.seed;
   std::unique_ptr<Solver> solver = makeSolver(spec.algorithm, params);

@@ -37,12 +37,19 @@ std::string RunSpec::optionsText() const {
 }
 
 std::vector<std::string> RunSpec::identityCells() const {
-  return {std::string(runKindName(kind)), series, std::string(applicationInfo(app).letter), std::to_string(robots),
-          std::to_string(seed), algorithm, paramsText(), formatSeconds(timeLimit), optionsText()};
+  return {std::string(runKindName(kind)),
+          series,
+          std::string(applicationInfo(app).letter),
+          std::to_string(robots),
+          std::to_string(seed),
+          algorithm,
+          paramsText(),
+          formatSeconds(timeLimit),
+          optionsText()};
 }
 
 const std::vector<std::string>& identityColumns() {
-  static const std::vector<std::string> names{"kind", "series", "app", "robots", "seed",
+  static const std::vector<std::string> names{"kind",      "series", "app",        "robots", "seed",
                                               "algorithm", "params", "time_limit", "options"};
   return names;
 }
@@ -59,7 +66,8 @@ std::string joinKey(const std::vector<std::string>& cells) {
 std::string RunSpec::key() const { return joinKey(identityCells()); }
 
 std::string RunSpec::label() const {
-  std::string s = fmt::format("{} {} {}{} s{}", runKindName(kind), algorithm, applicationInfo(app).letter, robots, seed);
+  std::string s =
+      fmt::format("{} {} {}{} s{}", runKindName(kind), algorithm, applicationInfo(app).letter, robots, seed);
   if (!series.empty()) s += fmt::format(" [{}]", series);
   if (!params.empty()) s += fmt::format(" {}", paramsText());
   return s;

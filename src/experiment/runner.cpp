@@ -12,7 +12,8 @@ std::vector<const RunSpec*> pendingRuns(const Study& study, const std::vector<st
   const std::size_t n = identityColumns().size();
   std::set<std::string> done;
   for (const auto& row : rows)
-    if (row.size() >= n) done.insert(joinKey(std::vector<std::string>(row.begin(), row.begin() + static_cast<long>(n))));
+    if (row.size() >= n)
+      done.insert(joinKey(std::vector<std::string>(row.begin(), row.begin() + static_cast<long>(n))));
   std::vector<const RunSpec*> pending;
   for (const RunSpec& r : study.runs)
     if (!done.contains(r.key())) pending.push_back(&r);
@@ -30,9 +31,8 @@ StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& opti
   unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size())));
   RunContext base;
-  base.traceDir = options.traceDir.empty()
-                      ? log.file().parent_path() / (log.file().stem().string() + "-traces")
-                      : options.traceDir;
+  base.traceDir =
+      options.traceDir.empty() ? log.file().parent_path() / (log.file().stem().string() + "-traces") : options.traceDir;
   base.scratchDir = options.scratchDir.empty() ? std::filesystem::temp_directory_path() : options.scratchDir;
 
   const auto cancelled = [&] { return options.cancel && options.cancel->load(); };

@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "sbcorla/io/yaml_fields.hpp"
 #include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/yaml_fields.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 
 namespace sbcorla {
@@ -93,9 +93,9 @@ class Parser {
 
  private:
   Block readBlock(const YAML::Node& node, std::vector<std::string>& warnings) {
-    y_.checkMap(node, "block", {"kind", "series", "apps", "robots", "seeds", "algorithms", "optional_algorithms",
-                                "time_limit", "online_time_limit", "params", "grid", "zip", "stop_at_first", "trace",
-                                "eca_team"});
+    y_.checkMap(node, "block",
+                {"kind", "series", "apps", "robots", "seeds", "algorithms", "optional_algorithms", "time_limit",
+                 "online_time_limit", "params", "grid", "zip", "stop_at_first", "trace", "eca_team"});
     Block b;
     b.node = node;
     const YAML::Node kind = YamlFields::get(node, "kind");
@@ -176,7 +176,8 @@ class Parser {
     for (const YAML::Node& a : y_.sequence(list, "algorithms")) named.emplace_back(y_.name(a, "algorithms"), a);
     for (const YAML::Node& a : y_.sequence(YamlFields::get(node, "optional_algorithms"), "optional_algorithms")) {
       const std::string name = y_.name(a, "optional_algorithms");
-      if (registered(name)) named.emplace_back(name, a);
+      if (registered(name))
+        named.emplace_back(name, a);
       else
         warnings.push_back(fmt::format("{}:{}: optional algorithm '{}' is not in this build; its runs are left out",
                                        y_.source(), a.Mark().line + 1, name));
@@ -269,8 +270,7 @@ class Parser {
           for (const std::string& a : b.algorithms) {
             const SolverEntry* e = findSolver(a);
             for (const auto& item : params.items())
-              if (!e->accepts(item.key()))
-                throw std::invalid_argument(a + ": unknown parameter '" + item.key() + "'");
+              if (!e->accepts(item.key())) throw std::invalid_argument(a + ": unknown parameter '" + item.key() + "'");
             (void)makeSolver(a, params);
           }
         } else {
@@ -278,7 +278,7 @@ class Parser {
           (void)makeSolver("el", params);
         }
       } catch (const std::invalid_argument& e) {
-        const YAML::Node at = YamlFields::present(YamlFields::get(b.node, "grid"))   ? YamlFields::get(b.node, "grid")
+        const YAML::Node at = YamlFields::present(YamlFields::get(b.node, "grid"))  ? YamlFields::get(b.node, "grid")
                               : YamlFields::present(YamlFields::get(b.node, "zip")) ? YamlFields::get(b.node, "zip")
                               : YamlFields::present(YamlFields::get(b.node, "params"))
                                   ? YamlFields::get(b.node, "params")

@@ -60,16 +60,30 @@ Problem generateFormation(int robots, Rng& rng) {
   }};
   addSchemas(team, local);
   for (int i = 2; i <= robots; ++i)
-    addSchemaRow(team, {"ms_follow_" + robotName(i), K::Motor, {"follow_" + robotName(i)}, {"pos", aheadType(i - 1)},
-                        "setpoint", "", 0.5, 0.99});
+    addSchemaRow(team, {"ms_follow_" + robotName(i),
+                        K::Motor,
+                        {"follow_" + robotName(i)},
+                        {"pos", aheadType(i - 1)},
+                        "setpoint",
+                        "",
+                        0.5,
+                        0.99});
   for (int i = 1; i < robots; ++i)
-    addSchemaRow(team, {"cs_" + robotName(i) + "_" + robotName(i + 1), K::Communication, {"comm", linkName(i)}, {},
-                        "pos", aheadType(i), 0.5, 0.98});
+    addSchemaRow(team, {"cs_" + robotName(i) + "_" + robotName(i + 1),
+                        K::Communication,
+                        {"comm", linkName(i)},
+                        {},
+                        "pos",
+                        aheadType(i),
+                        0.5,
+                        0.98});
 
   for (int i = 1; i <= robots; ++i) {
     std::vector<std::string> sensors{"comm"};
-    if (i == 1) sensors.emplace_back("leader");
-    else sensors.push_back("follow_" + robotName(i));
+    if (i == 1)
+      sensors.emplace_back("leader");
+    else
+      sensors.push_back("follow_" + robotName(i));
     if (i > 1) sensors.push_back(linkName(i - 1));
     if (i < robots) sensors.push_back(linkName(i));
     if (gps[static_cast<std::size_t>(i - 1)]) sensors.emplace_back("gps");

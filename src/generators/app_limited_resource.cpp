@@ -67,8 +67,10 @@ struct Shape {
 
 Shape shapeFor(int robots) {
   if (robots < 3)
-    throw std::invalid_argument("application D (limited resource) needs at least 3 robots (one helper, one "
-                                "middle robot, one needy robot), got " + std::to_string(robots));
+    throw std::invalid_argument(
+        "application D (limited resource) needs at least 3 robots (one helper, one "
+        "middle robot, one needy robot), got " +
+        std::to_string(robots));
   Shape s;
   s.maxHelp = robots == 3 ? 1 : 2;
   s.helpers = std::max(1, (robots + 5) / 10);

@@ -12,15 +12,19 @@ namespace sbcorla {
 
 namespace {
 constexpr std::array<ApplicationInfo, 4> kApps{{
-    {Application::A, "A", "transportation", "robots localise themselves by GPS, laser on a map, or with teammates' help"},
-    {Application::B, "B", "box-pushing", "robots push a box to a goal; each needs direction, box contact and teammates' status"},
-    {Application::C, "C", "formation", "robot i needs the position of robot i-1, which only it can provide; robot 1 leads"},
+    {Application::A, "A", "transportation",
+     "robots localise themselves by GPS, laser on a map, or with teammates' help"},
+    {Application::B, "B", "box-pushing",
+     "robots push a box to a goal; each needs direction, box contact and teammates' status"},
+    {Application::C, "C", "formation",
+     "robot i needs the position of robot i-1, which only it can provide; robot 1 leads"},
     {Application::D, "D", "limited-resource", "only the first h robots can help; the last m robots must be helped"},
 }};
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
 }  // namespace

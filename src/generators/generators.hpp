@@ -7,9 +7,9 @@
 
 namespace sbcorla::detail {
 
-Problem generateTransport(int robots, Rng& rng);       // application A
-Problem generateBoxPushing(int robots, Rng& rng);      // application B
-Problem generateFormation(int robots, Rng& rng);       // application C
-Problem generateLimitedResource(int robots, Rng& rng); // application D
+Problem generateTransport(int robots, Rng& rng);        // application A
+Problem generateBoxPushing(int robots, Rng& rng);       // application B
+Problem generateFormation(int robots, Rng& rng);        // application C
+Problem generateLimitedResource(int robots, Rng& rng);  // application D
 
 }  // namespace sbcorla::detail

@@ -109,8 +109,8 @@ inline Task makeTask(const Team& team, std::string name, const std::vector<std::
 /// Throws std::invalid_argument naming the application and its minimum team size.
 inline void requireRobots(int robots, int minimum, const std::string& app) {
   if (robots < minimum)
-    throw std::invalid_argument("application " + app + " needs at least " + std::to_string(minimum) +
-                                " robots, got " + std::to_string(robots));
+    throw std::invalid_argument("application " + app + " needs at least " + std::to_string(minimum) + " robots, got " +
+                                std::to_string(robots));
 }
 
 }  // namespace sbcorla::detail

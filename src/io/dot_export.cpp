@@ -4,9 +4,9 @@
 #include <set>
 #include <vector>
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include "sbcorla/model/solution_figures.hpp"
@@ -56,9 +56,11 @@ std::string solutionToDot(const Problem& problem, const TeamSolution& solution) 
   std::string out = "digraph team_solution {\n  rankdir=LR;\n  compound=true;\n";
   out += "  node [shape=box, style=rounded, fontname=\"Helvetica\", fontsize=10];\n";
   out += "  edge [fontname=\"Helvetica\", fontsize=9];\n";
-  out += "  label=" + dotQuoted(f.complete ? "complete solution" :
-                             std::to_string(f.assigned.size()) + " of " + std::to_string(team.robotCount()) +
-                                 " robots assigned") + ";\n";
+  out += "  label=" +
+         dotQuoted(f.complete ? "complete solution"
+                              : std::to_string(f.assigned.size()) + " of " + std::to_string(team.robotCount()) +
+                                    " robots assigned") +
+         ";\n";
   std::vector<std::vector<std::uint32_t>> byRobot(team.robotCount());
   for (std::uint32_t i = 0; i < solution.nodes.size(); ++i) byRobot[solution.nodes[i].robot].push_back(i);
   const std::set<RobotId> assigned(f.assigned.begin(), f.assigned.end());
@@ -81,8 +83,8 @@ std::string solutionToDot(const Problem& problem, const TeamSolution& solution) 
     out += "  }\n";
   }
   for (const SolutionEdge& e : solution.edges) {
-    const bool link = !e.from.isGoal() && !e.to.isGoal() && solution.nodes[e.from.index].robot !=
-                                                                solution.nodes[e.to.index].robot;
+    const bool link =
+        !e.from.isGoal() && !e.to.isGoal() && solution.nodes[e.from.index].robot != solution.nodes[e.to.index].robot;
     out += "  " + dotQuoted(solution.name(team, e.from)) + " -> " + dotQuoted(solution.name(team, e.to)) +
            " [label=" + dotQuoted(team.infoType(e.info).name) + (link ? ", style=dashed, color=blue" : "") + "];\n";
   }

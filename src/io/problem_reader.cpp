@@ -201,7 +201,8 @@ class TeamParser {
       const auto v = YamlFields::get(node, key);
       if (!YamlFields::present(v)) return;
       const long long x = y_.integer(v, std::string("limits ") + key);
-      if (x < 1 || x > 1'000'000) y_.fail(v, std::string("limits: ") + key + " must be an integer >= 1, got " + v.Scalar());
+      if (x < 1 || x > 1'000'000)
+        y_.fail(v, std::string("limits: ") + key + " must be an integer >= 1, got " + v.Scalar());
       into = static_cast<int>(x);
     };
     read("max_subteam", limits.maxSubteam);

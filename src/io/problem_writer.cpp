@@ -13,11 +13,10 @@ namespace {
 
 // Plain names are written bare unless YAML would read them as something else.
 std::string scalar(std::string_view s) {
-  static constexpr std::array<std::string_view, 12> special = {"null", "Null", "NULL", "~",   "true", "True",
-                                                              "TRUE", "false", "False", "FALSE", "yes", "no"};
+  static constexpr std::array<std::string_view, 12> special = {"null", "Null",  "NULL",  "~",     "true", "True",
+                                                               "TRUE", "false", "False", "FALSE", "yes",  "no"};
   bool bare = !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_');
-  for (char c : s)
-    bare = bare && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
+  for (char c : s) bare = bare && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
   for (auto w : special) bare = bare && s != w;
   if (bare) return std::string(s);
   std::string out = "\"";

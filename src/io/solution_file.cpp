@@ -79,8 +79,8 @@ SolutionDocument parseSolutionText(const std::string& text, const std::string& s
     throw InputError(source, 0, 0, "not valid JSON: " + msg);
   }
   DocReader r(source);
-  r.keys(j, "solution", {"format", "algorithm", "nodes", "edges", "assigned", "complete", "cost", "success_probability",
-                         "stats"});
+  r.keys(j, "solution",
+         {"format", "algorithm", "nodes", "edges", "assigned", "complete", "cost", "success_probability", "stats"});
   const std::string format = r.str(j, "format", "solution", true);
   if (format != kSolutionFormat) r.fail(fmt::format("format must be '{}', got '{}'", kSolutionFormat, format));
   SolutionDocument doc;
@@ -218,8 +218,8 @@ ValidationReport checkSolution(const Problem& problem, const SolutionDocument& d
   return report;
 }
 
-nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution, const std::string& algorithm,
-                                      const nlohmann::json& stats) {
+nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution,
+                                      const std::string& algorithm, const nlohmann::json& stats) {
   const Team& team = problem.team;
   const SolutionFigures f = computeFigures(problem, solution);
   nlohmann::ordered_json j;

@@ -32,8 +32,7 @@ YAML::Node YamlFields::load(const std::string& text) const {
     const bool finish = l.substr(0, 3) == "..." && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
     const auto first = l.find_first_not_of(" \t\r");
     const bool blank = first == std::string_view::npos || l[first] == '#' || (first == 0 && l[0] == '%');
-    if ((marker && content) || (!blank && !finish && ended && !marker))
-    {
+    if ((marker && content) || (!blank && !finish && ended && !marker)) {
       YAML::Mark at;
       at.line = static_cast<int>(line);
       fail(at, "a second YAML document starts here; a file holds one document");

@@ -113,8 +113,8 @@ class Validator {
       }
       auto [it, inserted] = seen.emplace(std::make_tuple(v.robot, v.schema, v.role, v.about), i);
       if (!inserted)
-        fail(Rule::Instance, "node {}: duplicate of node {} (same robot, schema, role and about)", sol_.describe(team_, i),
-             node(it->second));
+        fail(Rule::Instance, "node {}: duplicate of node {} (same robot, schema, role and about)",
+             sol_.describe(team_, i), node(it->second));
     }
   }
 
@@ -162,7 +162,8 @@ class Validator {
       return;
     }
     const TypeId out = team_.outputOf(v.schema, v.role);
-    if (info != out) fail(Rule::Edge, "goal edge {} carries {}, but {} outputs {}", label, type(info), node(a), type(out));
+    if (info != out)
+      fail(Rule::Edge, "goal edge {} carries {}, but {} outputs {}", label, type(info), node(a), type(out));
     if (std::find(task_.required.begin(), task_.required.end(), info) == task_.required.end()) {
       fail(Rule::Goal, "goal edge {} carries {}, which the task does not require", label, type(info));
       return;
@@ -183,8 +184,8 @@ class Validator {
           fail(Rule::Link, "edge {}: a send node may only link to the receive node of the same schema on another robot",
                label);
         else
-          fail(Rule::Link, "edge {}: a receive node is fed only by a link from a send node of its schema on another robot",
-               label);
+          fail(Rule::Link,
+               "edge {}: a receive node is fed only by a link from a send node of its schema on another robot", label);
         return;
       }
       const Schema& c = team_.schema(va.schema);
@@ -230,7 +231,8 @@ class Validator {
       const SchemaInstance& v = at(b);
       const auto& in = inCount_[b];
       if (v.role == Role::Receive) {
-        if (in.size() != 1) fail(Rule::Feed, "node {}: receive node fed by {} links", sol_.describe(team_, b), in.size());
+        if (in.size() != 1)
+          fail(Rule::Feed, "node {}: receive node fed by {} links", sol_.describe(team_, b), in.size());
         continue;
       }
       for (TypeId t : team_.inputsOf(v.schema, v.role)) {
@@ -317,7 +319,8 @@ class Validator {
     for (std::size_t i = 0; i < links_.size();) {
       std::size_t j = i;
       std::string to;
-      for (; j < links_.size() && links_[j].first == links_[i].first; ++j) to += (j > i ? ", " : "") + robot(links_[j].second);
+      for (; j < links_.size() && links_[j].first == links_[i].first; ++j)
+        to += (j > i ? ", " : "") + robot(links_[j].second);
       if (static_cast<long>(j - i) > team_.limits().maxHelp)
         fail(Rule::Mth, "robot {} links to {} robots ({}) > max_help {}", robot(links_[i].first), j - i, to,
              team_.limits().maxHelp);

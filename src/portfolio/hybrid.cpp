@@ -19,11 +19,10 @@ const ParamTable<HybridParams>& hybridParamTable() {
     ParamTable<HybridParams> t("hybrid");
     t.addText("repo", SBCORLA_FIELD(repository),
               "SQLite chunk repository for the chunk searches (empty: they do not take part)");
-    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(),
-          "seed of the stochastic members");
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "seed of the stochastic members");
     t.addNames("members", SBCORLA_FIELD(members), "members by algorithm name");
-    t.add("gap", SBCORLA_FIELD(gap), between(0.0, 1.0, false, true),
-          "relative gap at which the exact member may stop", "hybrid: gap");
+    t.add("gap", SBCORLA_FIELD(gap), between(0.0, 1.0, false, true), "relative gap at which the exact member may stop",
+          "hybrid: gap");
     t.addText("start", SBCORLA_FIELD(startFile),
               "a solution file the members that take a start begin from (empty: none)");
     t.rule([](const HybridParams& p) {
@@ -45,10 +44,10 @@ std::string HybridSolver::summary(const SolveResult& r) const {
   for (const auto& [name, m] : r.stats.extra["members"].items())
     members += fmt::format("{}{} {} ({} assigned, cost {:.10g})", members.empty() ? "" : "; ", name,
                            m["status"].get<std::string>(), m["assigned"].get<std::size_t>(), m["cost"].get<double>());
-  const std::string bound = r.bound && r.bound->costLower
-                                ? fmt::format(", cost bound {:.10g}, gap {:.4g}%", *r.bound->costLower,
-                                              100 * r.stats.extra.value("gap", 1.0))
-                                : std::string();
+  const std::string bound =
+      r.bound && r.bound->costLower
+          ? fmt::format(", cost bound {:.10g}, gap {:.4g}%", *r.bound->costLower, 100 * r.stats.extra.value("gap", 1.0))
+          : std::string();
   return fmt::format("best from {} (first solution {}, {:.3f} s in all{}); members: {}",
                      r.stats.extra.value("best_from", std::string("none")), firstSolutionText(r.stats),
                      r.stats.elapsedSeconds, bound, members);
@@ -129,8 +128,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
           mp->result = mp->solver->solve(problem, t, [&](const ProgressEvent& e) {
             if (e.improved && e.best) shared.offer(mp->name, *e.best, e.solution);
           });
-          if (!mp->result.figures.assigned.empty())
-            shared.offer(mp->name, mp->result.figures, &mp->result.solution);
+          if (!mp->result.figures.assigned.empty()) shared.offer(mp->name, mp->result.figures, &mp->result.solution);
           if (mp->result.status == SolveStatus::Optimal) stop.store(true);
         } catch (...) {
           mp->error = std::current_exception();

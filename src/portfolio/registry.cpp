@@ -29,9 +29,7 @@ SolverEntry entry(std::string_view name, std::string summary, const ParamTable<P
   e.make = [&table, build](const nlohmann::json& params) -> std::unique_ptr<Solver> {
     return build(table.fromJson(params));
   };
-  e.valueFromText = [&table](const std::string& key, std::string_view text) {
-    return table.valueFromText(key, text);
-  };
+  e.valueFromText = [&table](const std::string& key, std::string_view text) { return table.valueFromText(key, text); };
   return e;
 }
 
@@ -44,9 +42,8 @@ std::vector<SolverEntry> buildRegistry() {
   all.push_back(entry("sensors",
                       "Sensor-set local search: drops, swaps or adds one sensor at a time; CA and RA serve the team "
                       "with only those sensors; seeded",
-                      sensorSearchParamTable(), [](const SensorSearchParams& p) {
-                        return std::make_unique<SensorSearchSolver>(p);
-                      }));
+                      sensorSearchParamTable(),
+                      [](const SensorSearchParams& p) { return std::make_unique<SensorSearchSolver>(p); }));
   all.push_back(entry("el",
                       "Evolutionary learning (Algorithm 3): genetic algorithm over schema connections, seeded; may be "
                       "partial",
@@ -57,10 +54,12 @@ std::vector<SolverEntry> buildRegistry() {
   all.push_back(entry("eca",
                       "Chunk-based online search (Algorithm 5): second-level chunks from the repository, robot-type "
                       "orderings",
-                      ecaParamTable(), [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, false); }));
+                      ecaParamTable(),
+                      [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, false); }));
   all.back().needsRepository = true;
   all.push_back(entry("era", "Randomised chunk-based search: random robot-type orderings and chunk choices, seeded",
-                      eraParamTable(), [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, true); }));
+                      eraParamTable(),
+                      [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, true); }));
   all.back().needsRepository = true;
   all.push_back(entry("eca2",
                       "ECA v.2 (Appendix A.4): chunks serve whom they can, CA's schemas serve the rest; solves teams "

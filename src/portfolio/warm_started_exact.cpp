@@ -23,12 +23,11 @@ const ParamTable<WarmStartParams>& warmStartParamTable() {
     t.embed(exactParamTable(), SBCORLA_FIELD(exact));
     t.add("warm_start_trials", SBCORLA_FIELD(warmStartTrials), anyValue<std::uint64_t>(),
           "CA orderings for the first incumbent when no start is given (0: no CA)");
-    t.add("warm_start_random_trials", SBCORLA_FIELD(warmStartRandomTrials),
-          anyValue<std::uint64_t>(), "RA orderings when CA serves fewer than every robot (0: no RA)");
+    t.add("warm_start_random_trials", SBCORLA_FIELD(warmStartRandomTrials), anyValue<std::uint64_t>(),
+          "RA orderings when CA serves fewer than every robot (0: no RA)");
     t.add("warm_start_share", SBCORLA_FIELD(warmStartShare), between(0.0, 1.0),
           "of the time left, the most CA and RA may take together", "warm start share");
-    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(),
-          "seed of RA and of the sensor search");
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "seed of RA and of the sensor search");
     t.add("sensor_search_trials", SBCORLA_FIELD(sensorSearchTrials), anyValue<std::uint64_t>(),
           "CA and RA orderings per sensor set of the sensor search that improves the start (0: no sensor search)");
     t.add("sensor_search_share", SBCORLA_FIELD(sensorSearchShare), between(0.0, 1.0),

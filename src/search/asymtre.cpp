@@ -24,8 +24,7 @@ void addMaxLocalNodes(ParamTable<P>& t) {
 const ParamTable<CaParams>& caParamTable() {
   static const ParamTable<CaParams> table = [] {
     ParamTable<CaParams> t("ca");
-    t.add("trials", SBCORLA_FIELD(trials), anyValue<std::uint64_t>(),
-          "robot orderings to evaluate (0: all n!)");
+    t.add("trials", SBCORLA_FIELD(trials), anyValue<std::uint64_t>(), "robot orderings to evaluate (0: all n!)");
     addMaxLocalNodes(t);
     return t;
   }();
@@ -35,8 +34,7 @@ const ParamTable<CaParams>& caParamTable() {
 const ParamTable<RaParams>& raParamTable() {
   static const ParamTable<RaParams> table = [] {
     ParamTable<RaParams> t("ra");
-    t.add("trials", SBCORLA_FIELD(trials), atLeast<std::uint64_t>(1),
-          "random orderings to evaluate", "RA trials");
+    t.add("trials", SBCORLA_FIELD(trials), atLeast<std::uint64_t>(1), "random orderings to evaluate", "RA trials");
     t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
     addMaxLocalNodes(t);
     return t;
@@ -63,9 +61,8 @@ class AsymtreRun {
     // out); the same order is the helper preference.
     order_.resize(team_.robotCount());
     std::iota(order_.begin(), order_.end(), 0);
-    std::stable_sort(order_.begin(), order_.end(), [&](RobotId a, RobotId b) {
-      return team_.schemasOf(a).size() < team_.schemasOf(b).size();
-    });
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](RobotId a, RobotId b) { return team_.schemasOf(a).size() < team_.schemasOf(b).size(); });
     preprocessSeconds_ = termination_.elapsed();
   }
 

@@ -36,8 +36,10 @@ std::vector<double> cheapestProduction(const Team& team) {
 class Enumerator {
  public:
   Enumerator(const Problem& p, const PotentialOptions& o)
-      : team_(p.team), task_(p.task), options_(o), maxRoles_(static_cast<RoleIndex>(std::min(
-                                                       p.team.limits().maxSubteam, 200))),
+      : team_(p.team),
+        task_(p.task),
+        options_(o),
+        maxRoles_(static_cast<RoleIndex>(std::min(p.team.limits().maxSubteam, 200))),
         bound_(cheapestProduction(p.team)) {}
 
   std::vector<PotentialSolution> run() {
@@ -95,9 +97,8 @@ class Enumerator {
   }
 
   bool exists(const PotentialSolution& s, SchemaId schema, Role role, RoleIndex about) const {
-    return std::any_of(s.nodes.begin(), s.nodes.end(), [&](const auto& n) {
-      return n.schema == schema && n.role == role && n.about == about;
-    });
+    return std::any_of(s.nodes.begin(), s.nodes.end(),
+                       [&](const auto& n) { return n.schema == schema && n.role == role && n.about == about; });
   }
 
   /// Subjects a need may take: a concrete role, or for an `other` goal any helper role.
@@ -234,7 +235,8 @@ class Enumerator {
     for (const auto& n : s.nodes) nodes.emplace_back(n.schema, n.role, n.about);
     auto sortedNodes = nodes;
     std::sort(sortedNodes.begin(), sortedNodes.end());
-    for (const auto& [sc, role, about] : sortedNodes) key += fmt::format("{}/{}/{};", sc, static_cast<int>(role), about);
+    for (const auto& [sc, role, about] : sortedNodes)
+      key += fmt::format("{}/{}/{};", sc, static_cast<int>(role), about);
     for (const auto& d : s.demands) {
       const auto& n = s.nodes[d.receiveNode];
       key += fmt::format("d{}/{}/{}/{};", n.schema, n.about, d.sender, d.subject);
@@ -246,7 +248,8 @@ class Enumerator {
       edges.push_back(fmt::format("{}/{}/{}>{}/{}/{}:{}", a.schema, static_cast<int>(a.role), a.about, b.schema,
                                   static_cast<int>(b.role), b.about, e.info));
     }
-    for (const auto& g : s.goals) edges.push_back(fmt::format("g{}/{}:{}", s.nodes[g.node].schema, s.nodes[g.node].about, g.info));
+    for (const auto& g : s.goals)
+      edges.push_back(fmt::format("g{}/{}:{}", s.nodes[g.node].schema, s.nodes[g.node].about, g.info));
     std::sort(edges.begin(), edges.end());
     for (const auto& e : edges) key += e + ";";
     if (!seen_.insert(key).second) return;

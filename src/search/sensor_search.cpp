@@ -19,8 +19,7 @@ namespace sbcorla {
 const ParamTable<SensorSearchParams>& sensorSearchParamTable() {
   static const ParamTable<SensorSearchParams> table = [] {
     ParamTable<SensorSearchParams> t("sensors");
-    t.add("trials", SBCORLA_FIELD(caTrials), anyValue<std::uint64_t>(),
-          "CA orderings per sensor set (0: none)");
+    t.add("trials", SBCORLA_FIELD(caTrials), anyValue<std::uint64_t>(), "CA orderings per sensor set (0: none)");
     t.add("random_trials", SBCORLA_FIELD(raTrials), anyValue<std::uint64_t>(),
           "RA random orderings per sensor set (0: none)");
     t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(),
@@ -207,8 +206,7 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
 
   SolveResult current;
   std::optional<TeamSolution> start = params_.start;
-  if (!start && !params_.startFile.empty())
-    start = readStartSolution(problem, params_.startFile);
+  if (!start && !params_.startFile.empty()) start = readStartSolution(problem, params_.startFile);
   if (start) {
     if (const auto report = validate(problem, *start); !report.valid())
       throw std::invalid_argument("the start solution is not valid: " + report.violations.front().message);

@@ -87,8 +87,8 @@ void TeamAssembler::rollback(Mark m) {
 
 double TeamAssembler::sendCost(RobotId sender, SchemaId channel, RobotId subject) const {
   if (sendCostVersion_ != version_) sendCost_.clear(), sendCostVersion_ = version_;
-  const std::uint64_t key = (static_cast<std::uint64_t>(sender) * team_.schemas().size() + channel) *
-                                (team_.robotCount() + 1) + subject;
+  const std::uint64_t key =
+      (static_cast<std::uint64_t>(sender) * team_.schemas().size() + channel) * (team_.robotCount() + 1) + subject;
   if (auto it = sendCost_.find(key); it != sendCost_.end()) return it->second;
   const Schema& c = team_.schema(channel);
   const RobotId about = team_.isOther(c.send) ? subject : kNoId;
@@ -185,7 +185,8 @@ std::optional<std::uint32_t> TeamAssembler::build(RobotId robot, TypeId type, Ro
   }
   if (find({robot, choice, Role::None, about})) return std::nullopt;  // built meanwhile: inconsistent
   const auto id = addNode({robot, choice, Role::None, about});
-  for (std::size_t i = 0; i < feeds.size(); ++i) addEdge(NodeRef::instance(feeds[i]), NodeRef::instance(id), s.inputs[i]);
+  for (std::size_t i = 0; i < feeds.size(); ++i)
+    addEdge(NodeRef::instance(feeds[i]), NodeRef::instance(id), s.inputs[i]);
   return id;
 }
 

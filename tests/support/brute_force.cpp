@@ -23,7 +23,10 @@ constexpr RobotId kAnyOther = kNoId - 1;
 class Search {
  public:
   Search(const Problem& problem, std::uint64_t budget, BruteForceResult& result)
-      : p_(problem), team_(problem.team), n_(static_cast<RobotId>(problem.team.robotCount())), budget_(budget),
+      : p_(problem),
+        team_(problem.team),
+        n_(static_cast<RobotId>(problem.team.robotCount())),
+        budget_(budget),
         res_(result) {
     if (team_.robotCount() > 63) throw std::invalid_argument("bruteForceOptimum: tiny teams only");
     sensorCount_.assign(n_, std::vector<int>(team_.sensors().size(), 0));
@@ -57,12 +60,12 @@ class Search {
   /// One way to feed a demand.
   struct Option {
     Kind kind;
-    std::uint32_t node = kNoId;      ///< Reuse: the node; Receive: an existing send node or kNoId
-    SchemaId schema = kNoId;         ///< Plain / Receive
-    RobotId about = kNoId;           ///< Plain: partner; Receive: the receive node's about
-    RobotId sender = kNoId;          ///< Receive
-    RobotId transmitted = kNoId;     ///< Receive: subject of what the link carries
-    double estimate = 0.0;           ///< cost it adds at once (for trying cheap options first)
+    std::uint32_t node = kNoId;   ///< Reuse: the node; Receive: an existing send node or kNoId
+    SchemaId schema = kNoId;      ///< Plain / Receive
+    RobotId about = kNoId;        ///< Plain: partner; Receive: the receive node's about
+    RobotId sender = kNoId;       ///< Receive
+    RobotId transmitted = kNoId;  ///< Receive: subject of what the link carries
+    double estimate = 0.0;        ///< cost it adds at once (for trying cheap options first)
   };
   using Key = std::tuple<RobotId, SchemaId, Role, RobotId>;
   struct Mark {
@@ -272,9 +275,7 @@ class Search {
 
   void apply(const Demand& d, const Option& o) {
     switch (o.kind) {
-      case Kind::Reuse:
-        addEdge(o.node, d.consumer, d.type);
-        return;
+      case Kind::Reuse: addEdge(o.node, d.consumer, d.type); return;
       case Kind::Plain: {
         const auto id = addNode({d.robot, o.schema, Role::None, o.about});
         addEdge(id, d.consumer, d.type);

@@ -18,8 +18,8 @@ namespace sbcorla::test {
 TempDir::TempDir() {
   std::random_device rd;
   for (int attempt = 0; attempt < 100; ++attempt) {
-    auto p = std::filesystem::temp_directory_path() / ("sbcorla-test-" + std::to_string(::getpid()) + "-" +
-                                                       std::to_string(rd()));
+    auto p = std::filesystem::temp_directory_path() /
+             ("sbcorla-test-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
     if (std::filesystem::create_directory(p)) {
       path_ = p;
       return;

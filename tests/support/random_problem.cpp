@@ -31,13 +31,27 @@ Problem randomProblem(Rng& rng, const RandomProblemOptions& o) {
   for (TypeId t : types) {
     const int producers = static_cast<int>(rng.between(1, 2));
     for (int j = 0; j < producers; ++j)
-      team.addSchema({fmt::format("p{}", k++), SchemaKind::Perceptual, {sensors[pick(sensors.size())]}, {}, t, kNoId,
-                      kNoId, cost(), success()});
+      team.addSchema({fmt::format("p{}", k++),
+                      SchemaKind::Perceptual,
+                      {sensors[pick(sensors.size())]},
+                      {},
+                      t,
+                      kNoId,
+                      kNoId,
+                      cost(),
+                      success()});
   }
   // Computations with 1-2 inputs.
   const int computations = static_cast<int>(rng.between(2, 5));
   for (int j = 0; j < computations; ++j) {
-    Schema s{fmt::format("c{}", k++), SchemaKind::Perceptual, {}, {}, types[pick(types.size())], kNoId, kNoId, cost(),
+    Schema s{fmt::format("c{}", k++),
+             SchemaKind::Perceptual,
+             {},
+             {},
+             types[pick(types.size())],
+             kNoId,
+             kNoId,
+             cost(),
              success()};
     const int inputs = static_cast<int>(rng.between(1, 2));
     for (int i = 0; i < inputs; ++i) {
@@ -51,8 +65,15 @@ Problem randomProblem(Rng& rng, const RandomProblemOptions& o) {
   team.addSchema({"cs_own", SchemaKind::Communication, {comm}, {}, kNoId, types[0], types[1], 0.5, success()});
   team.addSchema({"cs_other", SchemaKind::Communication, {comm}, {}, kNoId, types[1], types[0], 0.5, success()});
   if (rng.chance(0.5))
-    team.addSchema({"cs_x", SchemaKind::Communication, {comm}, {}, kNoId, types[pick(types.size())],
-                    types[pick(types.size())], 0.5, success()});
+    team.addSchema({"cs_x",
+                    SchemaKind::Communication,
+                    {comm},
+                    {},
+                    kNoId,
+                    types[pick(types.size())],
+                    types[pick(types.size())],
+                    0.5,
+                    success()});
   const int nRobots = static_cast<int>(rng.between(o.minRobots, o.maxRobots));
   for (int r = 0; r < nRobots; ++r) {
     std::vector<SensorId> has;

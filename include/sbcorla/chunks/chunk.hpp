@@ -19,8 +19,8 @@ inline constexpr ChunkRole kChunkSelf = kSelfRole;
 inline constexpr ChunkRole kChunkNoRole = kNoRole;
 
 struct ChunkNode {
-  std::string schema;       ///< schema name (definitions are pinned by the fingerprint)
-  Role role = Role::None;   ///< send/receive for communication schemas
+  std::string schema;      ///< schema name (definitions are pinned by the fingerprint)
+  Role role = Role::None;  ///< send/receive for communication schemas
   ChunkRole robot = kChunkSelf;
   ChunkRole about = kChunkNoRole;  ///< partner role of a relational instance
 };
@@ -40,7 +40,7 @@ struct FirstLevelChunk {
   std::vector<std::string> robotTypes;  ///< robot type of each role; [0] receives the output
   std::vector<ChunkNode> nodes;
   std::vector<ChunkEdge> edges;
-  double cost = 0;  ///< node costs plus each (role, sensor) once
+  double cost = 0;          ///< node costs plus each (role, sensor) once
   std::string fingerprint;  ///< of the definitions of the schemas, sensors and types it uses
 
   [[nodiscard]] const std::string& receiverType() const { return robotTypes.front(); }

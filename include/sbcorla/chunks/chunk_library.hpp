@@ -27,8 +27,8 @@ struct SecondLevelChunk {
 /// @brief A robot type of the team that no chunk serves completely.
 struct CoverageGap {
   std::string robotType;
-  std::vector<RobotId> robots;           ///< the team's robots of that type
-  std::vector<std::string> missingTypes; ///< required types without an applicable chunk
+  std::vector<RobotId> robots;            ///< the team's robots of that type
+  std::vector<std::string> missingTypes;  ///< required types without an applicable chunk
 };
 
 /// @brief Limits on how many combinations step 1 builds.
@@ -61,7 +61,7 @@ class ChunkLibrary {
  private:
   std::vector<FirstLevelChunk> relevant_;
   std::vector<std::vector<SchemaId>> schemaIds_;
-  std::vector<std::string> types_;                 // robot types of the team, first appearance
+  std::vector<std::string> types_;  // robot types of the team, first appearance
   std::vector<std::vector<SecondLevelChunk>> byType_;
   std::vector<CoverageGap> gaps_;
   std::size_t rejected_ = 0, rejectedDefinitions_ = 0;

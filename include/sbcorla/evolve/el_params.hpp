@@ -17,28 +17,28 @@ namespace sbcorla {
 
 /// @brief EL parameters. Defaults are Table A.3's (Table 4.1 for the number selected).
 struct ElParams {
-  int population = 500;           ///< -p POPULATION
+  int population = 500;  ///< -p POPULATION
   /// ξ: individuals selected for reproduction. 0 (the default) means 2/5 of the population,
   /// Table 4.1's 200 of 500, so that -p alone keeps the table's proportion.
   int selected = 0;
-  int generations = 100;          ///< -g MAX_GENERATION
-  int noImprovement = 20;         ///< -j MAX_NO_IMPROVEMENT
-  double connectRate = 0.8;       ///< -k CONNECT_RATE, κ: intra-robot connection rate
-  double csConnectRate = 0.8;     ///< -o CS_CONNECT_RATE, ρ: inter-robot connection rate
-  double crossoverRate = 0.6;     ///< -r CROSSOVER_RATE, γ
-  double mutationRate = 0.005;    ///< -m MUTATION_RATE, δ
+  int generations = 100;             ///< -g MAX_GENERATION
+  int noImprovement = 20;            ///< -j MAX_NO_IMPROVEMENT
+  double connectRate = 0.8;          ///< -k CONNECT_RATE, κ: intra-robot connection rate
+  double csConnectRate = 0.8;        ///< -o CS_CONNECT_RATE, ρ: inter-robot connection rate
+  double crossoverRate = 0.6;        ///< -r CROSSOVER_RATE, γ
+  double mutationRate = 0.005;       ///< -m MUTATION_RATE, δ
   bool fitnessProportionate = true;  ///< -v FP_NOT_TM: 1 fitness-proportionate, 0 tournament
-  double tournamentRate = 0.8;    ///< -w TM_SELECTION_RATE: chance the fitter of two wins
-  double weightCost = 0.2;        ///< -c WEIGHT_COST
-  double weightComplexity = 0.4;  ///< -x WEIGHT_COMPLEXITY
-  double weightTypes = 0.0;       ///< -q WEIGHT_UTILITY: fulfilled required types
-  double weightRobots = 0.4;      ///< -u WEIGHT_UTILITY2: robots reaching their goal
-  double maxCost = 30;            ///< -d MAX_COST
-  double maxComplexity = 200;     ///< -y MAX_COMPLEXITY
-  double maxTypes = 50;           ///< -t MAX_UTILITY
-  double maxSensorCost = 30;      ///< -e MAX_SENSOR_COST
-  std::optional<int> maxSubteam;  ///< -a MSS (default: the team's limits)
-  std::optional<int> maxHelp;     ///< -b MTH (default: the team's limits)
+  double tournamentRate = 0.8;       ///< -w TM_SELECTION_RATE: chance the fitter of two wins
+  double weightCost = 0.2;           ///< -c WEIGHT_COST
+  double weightComplexity = 0.4;     ///< -x WEIGHT_COMPLEXITY
+  double weightTypes = 0.0;          ///< -q WEIGHT_UTILITY: fulfilled required types
+  double weightRobots = 0.4;         ///< -u WEIGHT_UTILITY2: robots reaching their goal
+  double maxCost = 30;               ///< -d MAX_COST
+  double maxComplexity = 200;        ///< -y MAX_COMPLEXITY
+  double maxTypes = 50;              ///< -t MAX_UTILITY
+  double maxSensorCost = 30;         ///< -e MAX_SENSOR_COST
+  std::optional<int> maxSubteam;     ///< -a MSS (default: the team's limits)
+  std::optional<int> maxHelp;        ///< -b MTH (default: the team's limits)
   bool deleteAlternateWays = false;  ///< delete_alternate_ways (Appendix A.3)
   /// Stop as soon as a pruned individual serves every robot (Algorithm 3). False keeps
   /// evolving to -g/-j/time limit, for cheaper complete solutions or benchmarking.

@@ -28,13 +28,13 @@ namespace sbcorla {
 
 /// @brief One row of the trace: the fittest pruned individual of a generation.
 struct ElGeneration {
-  int generation = 0;       ///< 0 is the initial population
-  double bestFitness = 0;   ///< fitness of the generation's fittest pruned individual
-  double cost = 0;          ///< its cost
+  int generation = 0;              ///< 0 is the initial population
+  double bestFitness = 0;          ///< fitness of the generation's fittest pruned individual
+  double cost = 0;                 ///< its cost
   std::size_t complexity = 0;      ///< its number of edges
   std::size_t assigned = 0;        ///< its assigned robots
   std::size_t fulfilledTypes = 0;  ///< its goal edges
-  double meanFitness = 0;   ///< mean over the population
+  double meanFitness = 0;          ///< mean over the population
   double elapsedSeconds = 0;
 };
 
@@ -70,6 +70,5 @@ class ElSolver final : public Solver {
 /// @brief The number of schema nodes of the EL graph for a problem (`-f`, NEED_SUM_SCHEMA):
 /// one per robot and schema, two per communication schema (send and receive).
 std::size_t schemaNodeCount(const Problem& problem);
-
 
 }  // namespace sbcorla

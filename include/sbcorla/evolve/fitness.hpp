@@ -11,11 +11,11 @@ namespace sbcorla {
 
 /// @brief What the fitness of a (pruned) team solution is computed from.
 struct FitnessInputs {
-  double cost = 0;                ///< c: cost of the solution
-  std::size_t complexity = 0;     ///< x: number of edges
-  std::size_t fulfilledTypes = 0; ///< q: goal edges (required types delivered)
-  std::size_t assigned = 0;       ///< u: robots with every required type
-  std::size_t robots = 0;         ///< n
+  double cost = 0;                 ///< c: cost of the solution
+  std::size_t complexity = 0;      ///< x: number of edges
+  std::size_t fulfilledTypes = 0;  ///< q: goal edges (required types delivered)
+  std::size_t assigned = 0;        ///< u: robots with every required type
+  std::size_t robots = 0;          ///< n
 };
 
 /// @brief The fitness and which normalising maxima the inputs exceeded.

@@ -34,10 +34,10 @@ namespace sbcorla {
 /// @brief Parameters of the exact solver.
 struct ExactParams {
   FlowLimits limits;
-  double gap = 0;                      ///< relative cost gap at which CBC may stop (0: prove optimality)
-  double enumerationShare = 0.5;       ///< of the time left, the most the enumeration may take
-  std::optional<TeamSolution> start;   ///< a valid solution to start from (e.g. another solver's)
-  std::string startFile;               ///< or a solution file (spec section 4) to start from
+  double gap = 0;                     ///< relative cost gap at which CBC may stop (0: prove optimality)
+  double enumerationShare = 0.5;      ///< of the time left, the most the enumeration may take
+  std::optional<TeamSolution> start;  ///< a valid solution to start from (e.g. another solver's)
+  std::string startFile;              ///< or a solution file (spec section 4) to start from
   /// When the flows are complete and the incumbent serves every robot, a Lagrangian bound
   /// (the volume algorithm) runs first, for at most this share of the time left (0: no);
   /// it bounds the cost where the LP is too slow, and removes the flows it proves useless.

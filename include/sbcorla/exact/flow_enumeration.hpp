@@ -22,17 +22,17 @@ namespace sbcorla {
 /// @brief An instance with the placed nodes feeding its inputs (in input order; a receive
 /// node's single feed is the send node its link comes from).
 struct PlacedNode {
-  std::uint32_t instance = 0;          ///< index into FlowSet::instances
-  std::vector<std::uint32_t> feeds;    ///< placed node ids
+  std::uint32_t instance = 0;        ///< index into FlowSet::instances
+  std::vector<std::uint32_t> feeds;  ///< placed node ids
 };
 
 /// @brief A flow: placed nodes (sorted by instance, one per instance), its root (the node
 /// feeding the goal), the robots owning its nodes, and its standalone cost.
 struct Flow {
-  std::vector<std::uint32_t> placed;   ///< placed node ids, sorted by their instance
+  std::vector<std::uint32_t> placed;  ///< placed node ids, sorted by their instance
   std::uint32_t root = 0;
-  std::vector<RobotId> robots;         ///< sorted
-  double cost = 0;                     ///< its nodes and each (robot, sensor) once
+  std::vector<RobotId> robots;  ///< sorted
+  double cost = 0;              ///< its nodes and each (robot, sensor) once
 };
 
 /// @brief Bounds on the enumeration; hitting one makes it incomplete (no proof of optimality).
@@ -47,7 +47,7 @@ struct FlowSet {
   std::vector<PlacedNode> placed;
   /// flows[r][k]: the flows delivering required type k (task order) to robot r.
   std::vector<std::vector<std::vector<Flow>>> flows;
-  bool complete = true;  ///< false when a limit cut the enumeration
+  bool complete = true;            ///< false when a limit cut the enumeration
   std::uint64_t combinations = 0;  ///< sub-flow combinations examined
 };
 

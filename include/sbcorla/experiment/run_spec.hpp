@@ -44,11 +44,11 @@ struct RunSpec {
   /// @brief Parameters as given in the study (the solver's for solve, EL's otherwise);
   /// an object, keys sorted.
   nlohmann::json params = nlohmann::json::object();
-  double timeLimit = 10;      ///< seconds, per solver call (learn_then_eca: EL's)
+  double timeLimit = 10;  ///< seconds, per solver call (learn_then_eca: EL's)
   /// @brief learn_then_eca: seconds for ECA/ERA (nullopt: timeLimit).
   std::optional<double> onlineTimeLimit;
-  bool stopAtFirst = false;   ///< stop the solver at its first solution (time figures)
-  bool trace = false;         ///< learn kinds: write EL's per-generation trace
+  bool stopAtFirst = false;  ///< stop the solver at its first solution (time figures)
+  bool trace = false;        ///< learn kinds: write EL's per-generation trace
   EcaTeam ecaTeam = EcaTeam::Same;
 
   /// @brief The canonical compact JSON of `params` ("{}" when empty).

@@ -48,11 +48,11 @@ struct StudyProgress {
 };
 
 struct RunnerOptions {
-  unsigned jobs = 0;  ///< worker threads; 0: the hardware's concurrency
-  const std::atomic<bool>* cancel = nullptr;  ///< raised (e.g. by Ctrl-C): abandon and return
+  unsigned jobs = 0;                                   ///< worker threads; 0: the hardware's concurrency
+  const std::atomic<bool>* cancel = nullptr;           ///< raised (e.g. by Ctrl-C): abandon and return
   std::function<void(const StudyProgress&)> progress;  ///< called under a lock
-  std::filesystem::path traceDir;    ///< default: <csv stem>-traces beside the CSV
-  std::filesystem::path scratchDir;  ///< default: the system's temporary directory
+  std::filesystem::path traceDir;                      ///< default: <csv stem>-traces beside the CSV
+  std::filesystem::path scratchDir;                    ///< default: the system's temporary directory
 };
 
 struct StudySummary {

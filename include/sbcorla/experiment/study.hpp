@@ -15,12 +15,12 @@ namespace sbcorla {
 
 /// @brief One variant of a study, expanded.
 struct Study {
-  std::string name;         ///< `study:` (default: the file's stem)
-  std::string description;  ///< `description:`
-  std::vector<std::string> figures;  ///< `figures:` (dissertation figure numbers, for reports)
-  std::string variant;      ///< the variant expanded
-  std::vector<RunSpec> runs;         ///< in the order the study lists them
-  std::vector<std::string> warnings; ///< e.g. optional algorithms this build lacks
+  std::string name;                   ///< `study:` (default: the file's stem)
+  std::string description;            ///< `description:`
+  std::vector<std::string> figures;   ///< `figures:` (dissertation figure numbers, for reports)
+  std::string variant;                ///< the variant expanded
+  std::vector<RunSpec> runs;          ///< in the order the study lists them
+  std::vector<std::string> warnings;  ///< e.g. optional algorithms this build lacks
 };
 
 /// @brief Parses a study's text and expands `variant`. `source` names it in errors.

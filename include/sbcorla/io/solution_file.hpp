@@ -59,7 +59,8 @@ TeamSolution readStartSolution(const Problem& problem, const std::string& path);
 ValidationReport checkSolution(const Problem& problem, const SolutionDocument& doc);
 
 /// @brief Serialises a solution with its figures (computed, never trusted from callers).
-nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution, const std::string& algorithm,
+nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution,
+                                      const std::string& algorithm,
                                       const nlohmann::json& stats = nlohmann::json::object());
 /// @brief Writes solutionToJson(...) to `path` atomically.
 void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,

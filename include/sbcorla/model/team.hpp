@@ -94,7 +94,7 @@ class Team {
   std::vector<Robot> robots_;
   std::vector<std::uint32_t> robotClass_;
   std::vector<SensorClass> classes_;
-  std::vector<SchemaId> sensorless_;                ///< schemas every robot has
+  std::vector<SchemaId> sensorless_;                 ///< schemas every robot has
   std::vector<std::vector<SchemaId>> byRareSensor_;  ///< schemas by their least used sensor
   std::map<std::vector<SensorId>, std::uint32_t> classIndex_;
   std::unordered_map<std::string, SensorId> sensorIndex_;

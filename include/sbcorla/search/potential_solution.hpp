@@ -41,9 +41,9 @@ struct PotentialSolution {
   std::vector<Edge> edges;
   std::vector<Goal> goals;
   std::vector<Demand> demands;
-  RoleIndex roles = 1;              ///< self plus helper roles used
-  double localCost = 0;             ///< the served robot's nodes and their sensors
-  double estimatedCost = 0;         ///< localCost plus a lower bound of what helpers spend
+  RoleIndex roles = 1;                 ///< self plus helper roles used
+  double localCost = 0;                ///< the served robot's nodes and their sensors
+  double estimatedCost = 0;            ///< localCost plus a lower bound of what helpers spend
   std::vector<SchemaId> localSchemas;  ///< sorted, distinct: what the served robot must have
 
   /// @brief One line in the notation of the dissertation's Figure 3.3, with roles:
@@ -62,7 +62,8 @@ struct PotentialOptions {
 
 /// @brief All potential solutions over the team's schemas (as if one robot had them all),
 /// within MSS (at most max_subteam - 1 helper roles), sorted by estimated cost.
-std::vector<PotentialSolution> enumeratePotentialSolutions(const Problem& problem, const PotentialOptions& options = {});
+std::vector<PotentialSolution> enumeratePotentialSolutions(const Problem& problem,
+                                                           const PotentialOptions& options = {});
 
 /// @brief Indices of the potential solutions a robot can run (its schemas cover the local
 /// part), in the order of `all` (Algorithm 1, step 2).

@@ -35,10 +35,10 @@ namespace sbcorla {
 
 /// @brief Parameters of the sensor-set local search.
 struct SensorSearchParams {
-  std::uint64_t caTrials = 50;      ///< CA orderings per sensor set (0: none)
-  std::uint64_t raTrials = 50;      ///< RA random orderings per sensor set (0: none)
-  std::uint64_t seed = 1;           ///< RA's seeds, the order neighbours are tried in, the kicks
-  std::uint64_t patience = 20;      ///< kicks in a row without a better solution before it ends
+  std::uint64_t caTrials = 50;        ///< CA orderings per sensor set (0: none)
+  std::uint64_t raTrials = 50;        ///< RA random orderings per sensor set (0: none)
+  std::uint64_t seed = 1;             ///< RA's seeds, the order neighbours are tried in, the kicks
+  std::uint64_t patience = 20;        ///< kicks in a row without a better solution before it ends
   std::optional<TeamSolution> start;  ///< a valid solution whose sensors the search starts from
   std::string startFile;              ///< or a solution file to read it from (when `start` is empty)
   PotentialOptions potential;

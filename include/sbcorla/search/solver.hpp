@@ -72,8 +72,8 @@ struct ProgressEvent {
   double elapsedSeconds = 0;
   std::uint64_t iterations = 0;
   bool improved = false;
-  const SolutionFigures* best = nullptr;  ///< null until a solution exists
-  std::string_view source;  ///< the member that found it (portfolio solvers), else empty
+  const SolutionFigures* best = nullptr;   ///< null until a solution exists
+  std::string_view source;                 ///< the member that found it (portfolio solvers), else empty
   const TeamSolution* solution = nullptr;  ///< the best solution (set on improvements), else null
 };
 using ProgressFn = std::function<void(const ProgressEvent&)>;
@@ -89,7 +89,8 @@ class Solver {
   virtual ~Solver() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
   /// @brief Runs until done or `termination` says stop; returns the best found (anytime).
-  virtual SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) = 0;
+  virtual SolveResult solve(const Problem& problem, const Termination& termination,
+                            const ProgressFn& progress = {}) = 0;
   /// @brief Tells the search that its caller provides incumbents: a search that can use
   /// them (as a start, a cutoff) asks `source`, and need not find a first solution on its
   /// own. Searches that cannot use them ignore it (the default).

@@ -23,7 +23,8 @@
 
 /// @brief The accessor of a field of a parameter struct, for ParamTable::add and friends:
 /// `SBCORLA_FIELD(limits.perDemand)` reads and writes `p.limits.perDemand` of any `p`.
-#define SBCORLA_FIELD(member) [](auto& p_) -> auto& { return p_.member; }  // NOLINT(bugprone-macro-parentheses)
+#define SBCORLA_FIELD(member) \
+  [](auto& p_) -> auto& { return p_.member; }  // NOLINT(bugprone-macro-parentheses)
 
 namespace sbcorla {
 
@@ -63,8 +64,7 @@ struct Range {
   /// "[0, 1]", "(0, 1]", ">= 1", "> 0", "<= 5", or "" for none.
   [[nodiscard]] std::string text() const {
     const auto num = [](T v) { return numberText(v); };
-    if (low && high)
-      return std::string(lowOpen ? "(" : "[") + num(*low) + ", " + num(*high) + (highOpen ? ")" : "]");
+    if (low && high) return std::string(lowOpen ? "(" : "[") + num(*low) + ", " + num(*high) + (highOpen ? ")" : "]");
     if (low) return std::string(lowOpen ? "> " : ">= ") + num(*low);
     if (high) return std::string(highOpen ? "< " : "<= ") + num(*high);
     return "";
@@ -99,8 +99,9 @@ class ParamTable {
   /// @brief A numeric field. `label` names it in range messages ("mutation rate (-m) must
   /// be in [0, 1], got 1.3"); empty: the key.
   template <class T, class Access>
-    requires std::is_arithmetic_v<T> && (!std::is_same_v<T, bool>)
-  ParamTable& add(std::string key, Access access, Range<T> range, std::string help, std::string label = {}) {
+  requires std::is_arithmetic_v<T> &&
+      (!std::is_same_v<T, bool>)ParamTable& add(std::string key, Access access, Range<T> range, std::string help,
+                                                std::string label = {}) {
     Entry e;
     e.label = label.empty() ? key : std::move(label);
     e.info = {key, std::is_integral_v<T> ? "integer" : "number", range.text(), numberText(access(defaults_)),
