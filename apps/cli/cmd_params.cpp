@@ -13,6 +13,20 @@ namespace sbcorla::cli {
 
 namespace {
 
+constexpr const char* kMarkdownHeader =
+    "# Parameters of every solver\n"
+    "\n"
+    "Generated from the parameter tables (`include/sbcorla/util/param_table.hpp`) by\n"
+    "`sbcorla params --markdown`; the tables also read the parameters (`sbcorla solve --set\n"
+    "KEY=VALUE`, the `params` of a study file) and check them, so this page, the command line\n"
+    "and the validation cannot disagree. A test fails when this page is out of date.\n"
+    "\n"
+    "Types: an *integer* or *number* must lie in its range (\"any\": any value of the type; counts\n"
+    "are never negative); a *boolean* is true/false or 1/0; a *list of names* is written\n"
+    "`a,b,c` after `--set`. EL's parameters also have the one-letter tags of the\n"
+    "dissertation's Table A.3 (`sbcorla learn --help`).\n"
+    "\n";
+
 struct ParamsOptions {
   std::string algo;
   bool markdown = false;
@@ -20,7 +34,7 @@ struct ParamsOptions {
 
 int runParams(const ParamsOptions& o) {
   if (o.markdown) {
-    fmt::print("{}", parametersMarkdown());
+    fmt::print("{}{}", kMarkdownHeader, parametersMarkdown());
     return kOk;
   }
   bool found = false;
@@ -46,7 +60,7 @@ Command addParamsCommand(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "params", "List every solver's parameters: key, type, range, default, meaning (what `solve --set` takes).");
   app->add_option("--algo", o->algo, "Only this algorithm's parameters");
-  app->add_flag("--markdown", o->markdown, "As Markdown tables (docs/parameters.md)");
+  app->add_flag("--markdown", o->markdown, "As Markdown: the page docs/parameters.md");
   return {app, [o] { return runParams(*o); }};
 }
 

@@ -9,7 +9,8 @@ namespace sbcorla {
 const ParamTable<ElParams>& elParamTable() {
   static const ParamTable<ElParams> table = [] {
     ParamTable<ElParams> t("el");
-    t.add("population", SBCORLA_FIELD(population), atLeast(2), "POPULATION: individuals", "population (-p)");
+    t.add("population", SBCORLA_FIELD(population), atLeast(2), "POPULATION: individuals per generation",
+          "population (-p)");
     t.add("selected", SBCORLA_FIELD(selected), atLeast(0),
           "individuals selected for reproduction (0: 2/5 of the population, Table 4.1's 200 of 500)");
     t.add("generations", SBCORLA_FIELD(generations), atLeast(1), "MAX_GENERATION: generations to evolve at most",
@@ -17,19 +18,24 @@ const ParamTable<ElParams>& elParamTable() {
     t.add("no_improvement", SBCORLA_FIELD(noImprovement), atLeast(1),
           "MAX_NO_IMPROVEMENT: generations without a fitter best before stopping",
           "generations without improvement (-j)");
-    t.add("connect_rate", SBCORLA_FIELD(connectRate), between(0.0, 1.0), "CONNECT_RATE: intra-robot connection rate",
+    t.add("connect_rate", SBCORLA_FIELD(connectRate), between(0.0, 1.0),
+          "CONNECT_RATE, kappa: chance of each connection within a robot in a random genome",
           "intra-robot connection rate (-k)");
     t.add("cs_connect_rate", SBCORLA_FIELD(csConnectRate), between(0.0, 1.0),
-          "CS_CONNECT_RATE: inter-robot connection rate", "inter-robot connection rate (-o)");
-    t.add("crossover_rate", SBCORLA_FIELD(crossoverRate), between(0.0, 1.0), "CROSSOVER_RATE", "crossover rate (-r)");
-    t.add("mutation_rate", SBCORLA_FIELD(mutationRate), between(0.0, 1.0), "MUTATION_RATE", "mutation rate (-m)");
+          "CS_CONNECT_RATE, rho: chance of each connection between robots in a random genome",
+          "inter-robot connection rate (-o)");
+    t.add("crossover_rate", SBCORLA_FIELD(crossoverRate), between(0.0, 1.0),
+          "CROSSOVER_RATE, gamma: chance that two parents are crossed (Figure 4.1)", "crossover rate (-r)");
+    t.add("mutation_rate", SBCORLA_FIELD(mutationRate), between(0.0, 1.0),
+          "MUTATION_RATE, delta: chance that a child has one connection changed", "mutation rate (-m)");
     t.addFlag("fitness_proportionate", SBCORLA_FIELD(fitnessProportionate),
               "FP_NOT_TM: fitness-proportionate selection (false: tournament)");
     t.add("tournament_rate", SBCORLA_FIELD(tournamentRate), between(0.0, 1.0),
           "TM_SELECTION_RATE: chance the fitter of two wins a tournament", "tournament selection rate (-w)");
-    t.add("weight_cost", SBCORLA_FIELD(weightCost), atLeast(0.0), "WEIGHT_COST", "cost weight (-c)");
-    t.add("weight_complexity", SBCORLA_FIELD(weightComplexity), atLeast(0.0), "WEIGHT_COMPLEXITY",
-          "complexity weight (-x)");
+    t.add("weight_cost", SBCORLA_FIELD(weightCost), atLeast(0.0), "WEIGHT_COST: weight of the cost term of the fitness",
+          "cost weight (-c)");
+    t.add("weight_complexity", SBCORLA_FIELD(weightComplexity), atLeast(0.0),
+          "WEIGHT_COMPLEXITY: weight of the complexity (edges) term", "complexity weight (-x)");
     t.add("weight_types", SBCORLA_FIELD(weightTypes), atLeast(0.0), "WEIGHT_UTILITY: fulfilled required types",
           "fulfilled-types weight (-q)");
     t.add("weight_robots", SBCORLA_FIELD(weightRobots), atLeast(0.0), "WEIGHT_UTILITY2: robots reaching their goal",
