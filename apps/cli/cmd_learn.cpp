@@ -14,7 +14,7 @@
 #include "commands.hpp"
 #include "el_options.hpp"
 #include "interrupt.hpp"
-#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/learning.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/el_trace.hpp"
@@ -57,18 +57,18 @@ int runLearn(const LearnOptions& o) {
   attachElReporting(*solver, p.team, o.progress || ::isatty(STDERR_FILENO));
   Termination termination;
   if (o.timeLimit) termination.timeLimit(*o.timeLimit);
-  SolveResult result;
+  LearnedPlan plan;
   {
     const StopOnSignal signals;
     termination.cancelOn(signals.flag());
-    result = solver->solve(p, termination);
+    plan = learnFrom(*solver, p, termination);
   }
-
-  const ValidationReport check = validate(p, result.solution);
-  if (!check.valid()) {
-    fmt::print(stderr, "error: internal: EL produced an invalid solution ({})\n", check.violations.front().message);
+  if (!plan.check.valid()) {
+    fmt::print(stderr, "error: internal: EL produced an invalid solution ({})\n",
+               plan.check.violations.front().message);
     return kFailure;
   }
+  const SolveResult& result = plan.result;
   if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(solver->trace()));
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
@@ -80,7 +80,7 @@ int runLearn(const LearnOptions& o) {
       result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
       result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
 
-  const auto chunks = harvestChunks(p, result.solution);
+  const auto& chunks = plan.chunks;
   ChunkRepository repo(o.repo);
   const auto stored = repo.store(chunks);
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), stored.added,

@@ -13,6 +13,7 @@
 
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/learning.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/el_trace.hpp"
@@ -101,7 +102,8 @@ std::vector<FirstLevelChunk> learn(const RunSpec& spec, const RunContext& ctx, c
   params["threads"] = 1;
   ElSolver el(elParamsFromJson(params));
   Termination termination = runTermination(ctx, spec.timeLimit);
-  result = el.solve(p, termination);
+  LearnedPlan plan = learnFrom(el, p, termination);
+  result = plan.result;
   LearnFigures l;
   const auto& trace = el.trace();
   l.totalSeconds = result.stats.elapsedSeconds;
@@ -128,10 +130,9 @@ std::vector<FirstLevelChunk> learn(const RunSpec& spec, const RunContext& ctx, c
   l.complete = figures.complete;
   std::vector<FirstLevelChunk> chunks;
   if (rec.valid) {
-    auto t0 = Clock::now();
-    chunks = harvestChunks(p, result.solution);
-    l.harvestSeconds = since(t0);
-    t0 = Clock::now();
+    chunks = std::move(plan.chunks);
+    l.harvestSeconds = plan.harvestSeconds;
+    const auto t0 = Clock::now();
     const ChunkLibrary library(p, chunks);
     l.secondLevelSeconds = since(t0);
     l.chunks = chunks.size();
