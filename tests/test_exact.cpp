@@ -7,7 +7,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <tuple>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -255,6 +257,60 @@ TEST(Exact, StartsFromAnotherSolversSolution) {
   const SolveResult fromCa = solveExact(p, e);
   EXPECT_EQ(fromCa.status, SolveStatus::Optimal);
   EXPECT_NEAR(fromCa.figures.cost, 17.0, 1e-9);
+}
+
+// The exact solver runs no other search: its incumbents come from its caller, asked for
+// once its flows are enumerated; an invalid one is ignored.
+TEST(Exact, TakesItsCallersIncumbentAndRunsNoSearchOfItsOwn) {
+  const Problem p = dissertation();
+  ExactSolver exact;
+  int asked = 0;
+  exact.setIncumbentSource([&]() -> std::optional<TeamSolution> {
+    ++asked;
+    return test::dissertationSolution(p);
+  });
+  std::vector<double> reported;
+  const SolveResult r = exact.solve(p, Termination{}, [&](const ProgressEvent& e) {
+    if (e.improved) reported.push_back(e.best->cost);
+  });
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);
+  EXPECT_EQ(r.stats.extra["starts"].get<int>(), 1);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_NEAR(reported.front(), 17.0, 1e-9) << "its first solution is the caller's, not CA's 18.5";
+  ASSERT_TRUE(r.bound.has_value());
+  EXPECT_EQ(r.bound->assignedUpper, 5u);
+  EXPECT_NEAR(r.bound->costLower.value_or(-1), 17.0, 1e-6);
+
+  TeamSolution broken = test::dissertationSolution(p);
+  broken.edges.pop_back();
+  ExactSolver ignoring;
+  ignoring.setIncumbentSource([&]() -> std::optional<TeamSolution> { return broken; });
+  const SolveResult alone = ignoring.solve(p, Termination{});
+  EXPECT_EQ(alone.stats.extra["starts"].get<int>(), 0);
+  EXPECT_EQ(alone.status, SolveStatus::Optimal);  // CBC alone still proves 17
+  EXPECT_NEAR(alone.figures.cost, 17.0, 1e-9);
+}
+
+// `--algo exact` as a portfolio member (an incumbent source set) runs no warm start.
+TEST(Exact, AsAPortfolioMemberItLeavesTheStartsToTheOthers) {
+  const Problem p = dissertation();
+  WarmStartedExactSolver standalone;
+  const SolveResult own = standalone.solve(p, Termination{});
+  EXPECT_GT(own.stats.extra.at("sensor_sets").get<std::uint64_t>(), 0u);
+  WarmStartedExactSolver member;
+  int asked = 0;
+  member.setIncumbentSource([&]() -> std::optional<TeamSolution> {
+    ++asked;
+    return std::nullopt;
+  });
+  const SolveResult r = member.solve(p, Termination{});
+  EXPECT_EQ(asked, 1);
+  EXPECT_FALSE(r.stats.extra.contains("sensor_sets"));
+  EXPECT_EQ(r.stats.extra["starts"].get<int>(), 0);
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(compareSolutions(r.figures, own.figures), 0);
 }
 
 TEST(Exact, RandomWarmStartIsTheFirstIncumbentWithoutCa) {
