@@ -1,6 +1,6 @@
 # The dissertation's illustrative example (Tang 2008, section 3.3): Table 3.1 (five robots,
 # their sensors and robot types 6, 5, 4) and Table 3.2 (the schemas' inputs and outputs).
-# The dissertation gives no costs; these are the spec's (../../../shared/spec/MODEL.md).
+# The dissertation gives no costs; these are the spec's (docs/model.md, section 2).
 # ps1 exists once per sensor that can provide it (GPS, laser); cs once per direction.
 name: dissertation-example
 sensors:
