@@ -41,7 +41,7 @@ function(sbcorla_layer name)
 endfunction()
 
 sbcorla_layer(util
-  SOURCES util/random.cpp util/sqlite.cpp util/atomic_file.cpp
+  SOURCES util/random.cpp util/sqlite.cpp util/atomic_file.cpp util/memory.cpp
   PRIVATE_LIBS SQLite::SQLite3)
 sbcorla_layer(model
   SOURCES model/team.cpp model/team_solution.cpp model/solution_figures.cpp model/validator.cpp

@@ -21,6 +21,7 @@
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/util/memory.hpp"
 #include "support/brute_force.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
@@ -389,6 +390,29 @@ TEST(ExactCli, SetPassesRegistryParametersAndRejectsUnknownOnes) {
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("flow limits must be >= 1"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(out));  // nothing half-written
+}
+
+// A memory budget the charged bound's candidates would pass: the bound gives up at once
+// (memory already past the pressure share), says so, and the search still returns a
+// valid best solution; a budget already passed stops a search at once, validly.
+TEST(Exact, AMemoryBudgetTooSmallForTheBoundStillYieldsTheBestSolution) {
+  const Problem p = generateApplication(Application::B, 10, 1);
+  const std::uint64_t resident = residentMemoryBytes();
+  ASSERT_GT(resident, 0u) << "no /proc/self/statm";
+  // The pressure share (a thousandth of the limit) is passed now; the limit is far.
+  const std::uint64_t limit = resident + (std::uint64_t{4} << 30);
+  const SolveResult r = solveExact(p, {}, Termination().memoryLimit(limit, 1e-3).timeLimit(60));
+  expectValid(p, r, "B10 under a memory budget");
+  std::printf("under a budget of %.0f MB: stopped by %s, charged bound %s\n", static_cast<double>(limit) / 1048576.0,
+              std::string(stopReasonName(r.stats.stoppedBy)).c_str(),
+              r.stats.extra.value("charged_cost_bound", nlohmann::json()).dump().c_str());
+  EXPECT_NE(r.stats.stoppedBy, StopReason::MemoryLimit);
+  ASSERT_TRUE(r.stats.extra.contains("charged_cost_bound"));
+  EXPECT_TRUE(r.stats.extra["charged_cost_bound"].is_string()) << r.stats.extra["charged_cost_bound"].dump();
+  EXPECT_FALSE(r.figures.assigned.empty());
+  const SolveResult byLimit = CaSolver().solve(p, Termination().memoryLimit(1));
+  EXPECT_EQ(byLimit.stats.stoppedBy, StopReason::MemoryLimit);
+  EXPECT_TRUE(validate(p, byLimit.solution).valid());
 }
 
 }  // namespace

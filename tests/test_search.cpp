@@ -11,8 +11,10 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/search/asymtre.hpp"
+#include "support/brute_force.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
+#include "support/stop_at_poll.hpp"
 
 namespace sbcorla {
 namespace {
@@ -127,11 +129,9 @@ TEST_P(EveryApplication, CaAndRaSolutionsAreValidAndComplete) {
       const auto report = validate(p, r.solution);
       ASSERT_TRUE(report.valid()) << algo << " seed " << seed << "\n" << dump(report);
       EXPECT_EQ(compareSolutions(report.figures, r.figures), 0);
-      // CA and RA return complete solutions or none.
-      if (r.status == SolveStatus::Feasible)
-        EXPECT_TRUE(report.figures.complete) << algo;
-      else
-        EXPECT_TRUE(r.solution.empty()) << algo;
+      // CA and RA return the best solution they met, partial ones included: a solution
+      // when some robot was served, none otherwise.
+      EXPECT_EQ(r.status == SolveStatus::Feasible, !report.figures.assigned.empty()) << algo;
     }
   }
 }
@@ -161,17 +161,23 @@ TEST(Ca, SelfSufficientTeamIsSolvedOptimally) {
   EXPECT_NEAR(r.figures.cost, 12.0, 1e-9);
 }
 
-TEST(Ca, NoCompleteSolutionGivesTheEmptySolution) {
+TEST(Ca, NoCompleteSolutionGivesTheBestPartialOne) {
   // max_subteam 2 and max_help 1 with two comm-only robots: r5 can help only one of them.
   const Problem p = readProblem(test::conformanceDir() / "team4_tight.yaml", test::conformanceDir() / "task.yaml");
+  const auto best = test::bruteForceOptimum(p, /*requireComplete=*/false);
+  ASSERT_TRUE(best.exhausted);
+  ASSERT_LT(best.figures.assigned.size(), p.team.robotCount());
+  ASSERT_FALSE(best.figures.assigned.empty());
   const auto r = CaSolver().solve(p, Termination());
-  EXPECT_EQ(r.status, SolveStatus::Infeasible);
-  EXPECT_TRUE(r.solution.empty());
+  EXPECT_EQ(r.status, SolveStatus::Feasible);
   EXPECT_TRUE(validate(p, r.solution).valid());
+  EXPECT_EQ(r.figures.assigned.size(), best.figures.assigned.size());
+  EXPECT_GE(r.figures.cost, best.figures.cost - 1e-9);
   RaParams params;
   params.trials = 50;
   const auto ra = RaSolver(params).solve(p, Termination());
-  EXPECT_TRUE(ra.solution.empty());
+  EXPECT_TRUE(validate(p, ra.solution).valid());
+  EXPECT_EQ(ra.figures.assigned.size(), best.figures.assigned.size());
 }
 
 TEST(Ca, AnytimeStopsOnTheIterationBudgetWithTheBestSoFar) {
@@ -201,7 +207,9 @@ TEST(Ca, ApplicationDNeedsManyOrderings) {
   // robots that could work alone, so the first ordering fails (the blow-up of chapter 5).
   const Problem p = generateApplication(Application::D, 8, 2);
   const auto first = CaSolver().solve(p, Termination().iterationLimit(1));
-  EXPECT_TRUE(first.solution.empty());
+  EXPECT_FALSE(first.figures.complete);
+  EXPECT_FALSE(first.figures.assigned.empty());  // it goes on past the robot it cannot serve
+  EXPECT_TRUE(validate(p, first.solution).valid());
   const auto all = CaSolver().solve(p, Termination());
   ASSERT_EQ(all.status, SolveStatus::Feasible);
   EXPECT_TRUE(validate(p, all.solution).valid());
@@ -232,6 +240,29 @@ TEST(SolveCommand, WritesASolutionCheckAccepts) {
       test::runCli({"potential", "--team", (ex / "team.yaml").string(), "--task", (ex / "task.yaml").string()});
   EXPECT_EQ(pot.exitCode, 0);
   EXPECT_NE(pot.out.find("solutions: 4"), std::string::npos) << pot.out;
+}
+
+// Cancelled at every k-th point where CA or RA polls its termination (between robots and
+// inside one robot's helper search), on a team where one ordering takes many polls: the
+// answer is valid, says it was cancelled and keeps what the cut ordering served.
+TEST(Asymtre, CancelledInsideAnOrderingReturnsAValidPartialSolution) {
+  const Problem p = generateApplication(Application::B, 25, 2);
+  for (const char* algo : {"ca", "ra"}) {
+    test::PollCounter count;
+    const auto whole = makeSolver(algo, {{"trials", 1}})->solve(p, Termination().stopWhen(count.predicate()));
+    ASSERT_GT(count.polls(), 20u) << algo;
+    std::size_t servedBefore = 0;
+    for (std::uint64_t k = 1; k < count.polls(); k += std::max<std::uint64_t>(1, count.polls() / 12)) {
+      test::PollCounter stopAt(k);
+      const auto r = makeSolver(algo, {{"trials", 1}})->solve(p, Termination().stopWhen(stopAt.predicate()));
+      ASSERT_TRUE(validate(p, r.solution).valid()) << algo << " stopped at poll " << k;
+      EXPECT_EQ(r.stats.stoppedBy, StopReason::Cancelled) << algo << " stopped at poll " << k;
+      // The same ordering cut later has served at least as many robots.
+      EXPECT_GE(r.figures.assigned.size(), servedBefore) << algo << " stopped at poll " << k;
+      servedBefore = r.figures.assigned.size();
+    }
+    EXPECT_LE(servedBefore, whole.figures.assigned.size()) << algo;
+  }
 }
 
 }  // namespace

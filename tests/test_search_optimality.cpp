@@ -30,6 +30,7 @@ Problem selfSufficient(const Problem& p) {
 
 struct Tally {
   int compared = 0, optimal = 0, bothNone = 0, caMissed = 0;
+  int partial = 0, partialAsMany = 0;  // no complete solution, some robot servable; CA serves as many as the optimum
 };
 
 void compare(const Problem& p, Tally& tally, bool mustBeOptimal, int seed) {
@@ -45,24 +46,38 @@ void compare(const Problem& p, Tally& tally, bool mustBeOptimal, int seed) {
   ASSERT_TRUE(validate(p, ra.solution).valid()) << "seed " << seed;
   ++tally.compared;
   if (!exact.best) {
-    // No complete solution exists: neither heuristic may claim one.
-    EXPECT_TRUE(ca.solution.empty()) << "seed " << seed;
-    EXPECT_TRUE(ra.solution.empty()) << "seed " << seed;
+    // No complete solution exists: neither heuristic may claim one, and what they serve
+    // instead (the best partial solution they met) is never better than the partial optimum.
+    const auto partial = test::bruteForceOptimum(p, /*requireComplete=*/false, 1'000'000);
+    for (const auto* r : {&ca, &ra}) {
+      EXPECT_FALSE(r->figures.complete) << "seed " << seed;
+      if (partial.exhausted) {
+        EXPECT_GE(compareSolutions(r->figures, partial.figures), 0) << "seed " << seed;
+      }
+    }
+    // CA tries every ordering and goes on past a robot it cannot serve: whenever some robot
+    // can be served, it serves one.
+    if (partial.exhausted && !partial.figures.assigned.empty()) {
+      EXPECT_FALSE(ca.figures.assigned.empty()) << "seed " << seed;
+      if (ca.figures.assigned.size() == partial.figures.assigned.size()) ++tally.partialAsMany;
+      ++tally.partial;
+    }
     ++tally.bothNone;
     return;
   }
   for (const auto* r : {&ca, &ra}) {
-    if (r->solution.empty()) continue;
-    EXPECT_TRUE(r->figures.complete);
+    // Short of a complete solution, a partial one (fewer robots served) is never better.
+    EXPECT_GE(compareSolutions(r->figures, exact.figures), 0) << "seed " << seed;
+    if (!r->figures.complete) continue;
     EXPECT_GE(r->figures.cost, exact.figures.cost - 1e-9) << "seed " << seed << ": better than the optimum";
   }
-  if (ca.solution.empty()) {
+  if (!ca.figures.complete) {
     ++tally.caMissed;
   } else if (std::abs(ca.figures.cost - exact.figures.cost) < 1e-9) {
     ++tally.optimal;
   }
   if (mustBeOptimal) {
-    ASSERT_FALSE(ca.solution.empty()) << "seed " << seed;
+    ASSERT_TRUE(ca.figures.complete) << "seed " << seed;
     EXPECT_NEAR(ca.figures.cost, exact.figures.cost, 1e-9) << "seed " << seed;
   }
 }
@@ -73,8 +88,10 @@ TEST(SearchOptimality, NeverInvalidNeverBetterThanTheOptimum) {
     const Problem p = test::randomProblem(static_cast<std::uint64_t>(seed) * 104729, 3, 4);
     compare(p, tally, false, seed);
   }
-  std::printf("compared %d: CA optimal %d, no complete solution %d, CA found none where one exists %d\n",
-              tally.compared, tally.optimal, tally.bothNone, tally.caMissed);
+  std::printf(
+      "compared %d: CA optimal %d, no complete solution %d (CA serves as many robots as the partial optimum in %d "
+      "of %d), CA found none where one exists %d\n",
+      tally.compared, tally.optimal, tally.bothNone, tally.partialAsMany, tally.partial, tally.caMissed);
   EXPECT_GE(tally.compared, 25);
 }
 

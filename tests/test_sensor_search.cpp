@@ -117,13 +117,15 @@ TEST(SensorSearch, NeverInvalidNeverBetterThanTheOptimum) {
       continue;
     }
     ++feasible;
-    if (s.solution.empty()) continue;
+    // Short of a complete solution, a partial one (fewer robots served) is never better.
+    EXPECT_GE(compareSolutions(s.figures, exact.figures), 0) << "seed " << seed;
+    if (!s.figures.complete) continue;
     EXPECT_GE(s.figures.cost, exact.figures.cost - 1e-9) << "seed " << seed << ": better than the optimum";
     optimal += std::abs(s.figures.cost - exact.figures.cost) < 1e-9 ? 1 : 0;
     CaParams ca;
     ca.trials = 50;
     const SolveResult c = CaSolver(ca).solve(p, Termination{});
-    beatsCa += !c.solution.empty() && s.figures.cost < c.figures.cost - 1e-9 ? 1 : 0;
+    beatsCa += c.figures.complete && s.figures.cost < c.figures.cost - 1e-9 ? 1 : 0;
   }
   std::printf(
       "sensor search on %d random problems (%d with a complete solution): optimal on %d, cheaper than CA "

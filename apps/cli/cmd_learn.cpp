@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "el_options.hpp"
 #include "interrupt.hpp"
+#include "run_guard.hpp"
 #include "sbcorla/chunks/learning.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
@@ -31,6 +32,7 @@ namespace {
 struct LearnOptions {
   std::string team, task, repo = "scs.db", trace, out;
   std::optional<double> timeLimit;
+  std::optional<double> memoryLimitMb;
   std::optional<std::uint64_t> seed;
   bool progress = false;
   ElOptions el;
@@ -57,6 +59,7 @@ int runLearn(const LearnOptions& o) {
   attachElReporting(*solver, p.team, o.progress || ::isatty(STDERR_FILENO));
   Termination termination;
   if (o.timeLimit) termination.timeLimit(*o.timeLimit);
+  termination.memoryLimit(memoryLimitBytes(o.memoryLimitMb));
   LearnedPlan plan;
   {
     const StopOnSignal signals;
@@ -105,6 +108,7 @@ Command addLearnCommand(CLI::App& root) {
   app->add_option("--time-limit", o->timeLimit, "Seconds (default: none); the best so far is used when it runs out")
       ->check(CLI::NonNegativeNumber);
   app->add_option("--seed", o->seed, "Random seed (default 1)");
+  addMemoryLimitOption(app, o->memoryLimitMb);
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);
   app->footer("Ctrl-C stops EL and harvests the best solution found so far.");

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "el_options.hpp"
 #include "interrupt.hpp"
+#include "run_guard.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/dot_export.hpp"
 #include "sbcorla/io/problem_reader.hpp"
@@ -34,6 +35,7 @@ struct SolveOptionsCli {
   std::optional<std::string> repo, start;
   std::optional<double> gap;
   double timeLimit = 10;
+  std::optional<double> memoryLimitMb;
   std::optional<std::uint64_t> trials, seed;
   std::optional<int> maxLocalNodes;
   std::vector<std::string> settings;  // --set key=value
@@ -135,10 +137,10 @@ int runSolve(const SolveOptionsCli& o) {
     return kBadInput;
   }
   const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
-  ProgressFn progress;
+  ProgressFn show;
   attachElReporting(*solver, p.team, showProgress);
   if (showProgress && o.algo != "el")
-    progress = [&](const ProgressEvent& e) {
+    show = [&](const ProgressEvent& e) {
       if (!e.source.empty())
         fmt::print(stderr, "[{:8.2f} s] {}: {}\n", e.elapsedSeconds, e.source,
                    e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
@@ -146,12 +148,26 @@ int runSolve(const SolveOptionsCli& o) {
         fmt::print(stderr, "[{:8.2f} s] {} iterations, best: {}\n", e.elapsedSeconds, e.iterations,
                    e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
     };
+  // The last improvement reported, kept for the case where memory runs out.
+  BestSoFar lastBest;
+  const ProgressFn progress = [&](const ProgressEvent& e) {
+    lastBest.record(e);
+    if (show) show(e);
+  };
   SolveResult result;
   {
     const StopOnSignal signals;
     Termination termination;
-    termination.timeLimit(o.timeLimit).cancelOn(signals.flag());
-    result = solver->solve(p, termination, progress);
+    termination.timeLimit(o.timeLimit).cancelOn(signals.flag()).memoryLimit(memoryLimitBytes(o.memoryLimitMb));
+    try {
+      result = solver->solve(p, termination, progress);
+    } catch (const std::bad_alloc&) {
+      result = lastBest.result(p, termination);
+      fmt::print(stderr,
+                 "error: out of memory during --algo {} after {:.2f} s; writing the best solution found before it "
+                 "(set a lower --memory-limit to stop in time)\n",
+                 o.algo, termination.elapsed());
+    }
   }
 
   const ValidationReport check = validate(p, result.solution);
@@ -215,6 +231,7 @@ Command addSolveCommand(CLI::App& root) {
                   "KEY=VALUE: a parameter of the chosen --algo by its registry name (repeatable), e.g. "
                   "--set max_placed=2000000 for exact; `sbcorla params --algo ALGO` lists them");
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
+  addMemoryLimitOption(app, o->memoryLimitMb);
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);
   app->footer(

@@ -1,7 +1,8 @@
 #pragma once
 // Ctrl-C (SIGINT) and SIGTERM, the signals `timeout`, systemd and batch schedulers send,
 // ask a long command to stop and write what it has: while a StopOnSignal lives, either
-// signal sets its flag; the previous handlers come back when it ends.
+// signal sets its flag, and a second one ends the process at once (exit 128 + signal);
+// the previous handlers come back when it ends.
 
 #include <atomic>
 #include <csignal>

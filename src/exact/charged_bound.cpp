@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "milp.hpp"
 #include "sbcorla/model/team_solution.hpp"
+#include "sbcorla/util/memory.hpp"
 
 namespace sbcorla::detail {
 
@@ -20,11 +22,17 @@ constexpr RobotId kAny = kNoId - 1;  // a goal's `other` input: about any robot 
 /// following the derivation rules of the flow enumeration (flow_enumeration.cpp).
 class Candidates {
  public:
-  explicit Candidates(const Problem& p) : team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())) {
+  /// Stops early (complete() false) when `stop` says stop or memory is short.
+  Candidates(const Problem& p, const Termination* stop) : team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())) {
+    constexpr std::size_t kCheckEvery = 1024;  // instances expanded between checks
     goals_.resize(n_);
     for (RobotId r = 0; r < n_; ++r)
       for (TypeId t : p.task.required) goals_[r].push_back(producers(r, t, team_.isOther(t) ? kAny : r));
-    while (!pending_.empty()) {
+    for (std::size_t expanded = 0; !pending_.empty(); ++expanded) {
+      if (stop && expanded % kCheckEvery == 0 && (stop->checkInherited() || stop->memoryPressure())) {
+        stoppedBy_ = stop->memoryPressure() ? StopReason::MemoryLimit : StopReason::Cancelled;
+        return;
+      }
       const std::size_t v = pending_.back();
       pending_.pop_back();
       const SchemaInstance inst = instances_[v];
@@ -39,6 +47,8 @@ class Candidates {
     }
   }
 
+  [[nodiscard]] bool complete() const { return !stoppedBy_; }
+  [[nodiscard]] std::optional<StopReason> stoppedBy() const { return stoppedBy_; }
   [[nodiscard]] std::size_t size() const { return instances_.size(); }
   [[nodiscard]] const SchemaInstance& instance(std::size_t v) const { return instances_[v]; }
   [[nodiscard]] const std::vector<std::vector<std::size_t>>& needs(std::size_t v) const { return needs_[v]; }
@@ -114,6 +124,7 @@ class Candidates {
   std::vector<std::vector<std::vector<std::size_t>>> needs_;
   std::vector<std::vector<std::vector<std::size_t>>> goals_;
   std::vector<std::size_t> pending_;
+  std::optional<StopReason> stoppedBy_;
   std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::size_t> ids_;
   std::map<std::tuple<RobotId, TypeId, RobotId>, std::vector<std::size_t>> producers_;
 };
@@ -137,6 +148,7 @@ double robotBound(const Problem& p, const Candidates& c, RobotId j, const Termin
   };
   for (bool changed = true; changed;) {
     changed = false;
+    if (stop && stop->checkInherited()) return 0;  // a bound still, if a weak one
     for (std::size_t v = 0; v < c.size(); ++v) {
       if (freeOk[v] || charged(v) > 0) continue;
       const auto& needs = c.needs(v);
@@ -191,11 +203,29 @@ double robotBound(const Problem& p, const Candidates& c, RobotId j, const Termin
   return std::max(0.0, r.bound);
 }
 
+class Candidates;
+void fillBound(const Problem& problem, const Candidates& candidates, const Termination* stop, ChargedBound& b);
+
 }  // namespace
 
 ChargedBound chargedCostLowerBound(const Problem& problem, const Termination* stop) {
-  const Candidates candidates(problem);
   ChargedBound b;
+  {
+    const Candidates candidates(problem, stop);
+    if (!candidates.complete()) {
+      b.complete = false;
+      b.stoppedBy = candidates.stoppedBy();
+      b.perRobot.assign(problem.team.robotCount(), 0.0);
+      return b;
+    }
+    fillBound(problem, candidates, stop, b);
+  }
+  releaseFreedMemory();  // the candidates' maps: many small nodes the allocator would keep
+  return b;
+}
+
+namespace {
+void fillBound(const Problem& problem, const Candidates& candidates, const Termination* stop, ChargedBound& b) {
   for (RobotId j = 0; j < problem.team.robotCount(); ++j) {
     if (stop && stop->shouldStop(0)) {
       b.complete = false;
@@ -205,7 +235,7 @@ ChargedBound chargedCostLowerBound(const Problem& problem, const Termination* st
     b.perRobot.push_back(robotBound(problem, candidates, j, stop));
     b.cost += b.perRobot.back();
   }
-  return b;
 }
+}  // namespace
 
 }  // namespace sbcorla::detail

@@ -10,6 +10,7 @@
 // Charges are disjoint, so these minima add up to a bound. The minimum is relaxed (no
 // acyclicity, MSS or MTH) and found by CBC, one small model per robot.
 
+#include <optional>
 #include <vector>
 
 #include "sbcorla/model/task.hpp"
@@ -21,6 +22,9 @@ struct ChargedBound {
   double cost = 0;               ///< the sum over robots (a bound on complete solutions)
   std::vector<double> perRobot;  ///< each robot's minimum, or CBC's bound on it
   bool complete = true;          ///< false when `stop` fired before every robot's model
+  /// Why the candidates were not all listed (the bound is then 0): cancelled or time, or
+  /// memory pressure (the structure gave up before the search had to stop).
+  std::optional<StopReason> stoppedBy;
 };
 
 /// Infinite (per robot and in all) when some robot cannot be served at all.

@@ -181,7 +181,12 @@ class ExactRun {
   /// all enumerated the model bounds nothing, and where they are it comes before the model's.
   void chargedBound() {
     if (termination_.shouldStop(0)) return;
-    if (const double b = detail::chargedCostLowerBound(problem_, &termination_).cost; std::isfinite(b)) charged_ = b;
+    const detail::ChargedBound b = detail::chargedCostLowerBound(problem_, &termination_);
+    if (b.stoppedBy == StopReason::MemoryLimit) {
+      chargedSkipped_ = "skipped: its candidates passed the memory budget";
+      return;
+    }
+    if (std::isfinite(b.cost)) charged_ = b.cost;
   }
 
   /// The caller's incumbent joins the starts; every start's flows join the flow set.
@@ -363,6 +368,7 @@ class ExactRun {
                           {"restricted_flows_per_demand", restricted_.largestPerDemand}};
     if (lagrangianCost_) result.stats.extra["lagrangian_cost_bound"] = *lagrangianCost_;
     if (charged_) result.stats.extra["charged_cost_bound"] = *charged_;
+    if (!chargedSkipped_.empty()) result.stats.extra["charged_cost_bound"] = chargedSkipped_;
     // The root LP's bound on the cost of serving every robot (what the relaxation gives).
     if (flows_.complete && std::isfinite(stageOne_.rootBound))
       result.stats.extra["root_lp_cost_bound"] = stageOne_.rootBound + model_->weight() * static_cast<double>(n_);
@@ -383,6 +389,7 @@ class ExactRun {
   FlowSet flows_;
   double enumerationSeconds_ = 0;
   std::optional<double> charged_;
+  std::string chargedSkipped_;  // why the charged bound was given up, if it was
   std::unique_ptr<const FlowModel> model_;
 
   std::optional<double> lagrangian_;      // on the stage-1 objective, rounded up to the cost unit

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <stdexcept>
 #include <thread>
 
@@ -62,6 +63,7 @@ struct Member {
   std::unique_ptr<Solver> solver;
   SolveResult result;
   std::exception_ptr error;
+  bool outOfMemory = false;  // its best so far is what it offered to the shared best
 };
 
 /// The portfolio's shared best, the log of its improvements, and progress to the caller.
@@ -74,11 +76,16 @@ class SharedBest {
     const std::lock_guard lock(mutex_);
     if (have_ && !isBetter(figures, figures_)) return;
     figures_ = figures;
-    if (solution) solution_ = *solution;
+    if (solution) solution_ = *solution, source_ = source;
     have_ = true;
     const double t = termination_.elapsed();
     log_.push_back({{"t", t}, {"source", source}, {"assigned", figures.assigned.size()}, {"cost", figures.cost}});
-    if (progress_) progress_({t, 0, true, &figures_, source, nullptr});
+    if (progress_) progress_({t, 0, true, &figures_, source, solution ? &solution_ : nullptr});
+  }
+
+  [[nodiscard]] std::string source() const {
+    const std::lock_guard lock(mutex_);
+    return source_;
   }
 
   std::optional<TeamSolution> solution() const {
@@ -95,6 +102,7 @@ class SharedBest {
   mutable std::mutex mutex_;
   SolutionFigures figures_;
   TeamSolution solution_;
+  std::string source_;  // who offered solution_
   bool have_ = false;
   nlohmann::json log_ = nlohmann::json::array();
 };
@@ -130,6 +138,10 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
           });
           if (!mp->result.figures.assigned.empty()) shared.offer(mp->name, mp->result.figures, &mp->result.solution);
           if (mp->result.status == SolveStatus::Optimal) stop.store(true);
+        } catch (const std::bad_alloc&) {
+          // Memory ran out: every member stops, and the portfolio returns what they found.
+          mp->outOfMemory = true;
+          stop.store(true);
         } catch (...) {
           mp->error = std::current_exception();
           stop.store(true);
@@ -151,12 +163,22 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
                        {"assigned", m.result.figures.assigned.size()},
                        {"cost", m.result.figures.cost},
                        {"first_solution_s", first >= 0 ? nlohmann::json(first) : nlohmann::json()}};
+    if (m.outOfMemory) summary[m.name]["stopped_by"] = std::string(stopReasonName(StopReason::MemoryLimit));
     anyOptimal = anyOptimal || m.result.status == SolveStatus::Optimal;
     allInfeasible = allInfeasible && m.result.status == SolveStatus::Infeasible;
     if (!m.result.figures.assigned.empty() && (from.empty() || isBetter(m.result.figures, best.figures))) {
       best.solution = m.result.solution;
       best.figures = m.result.figures;
       from = m.name;
+    }
+  }
+  // A member that ran out of memory has no result of its own: its best is the shared one.
+  if (const auto sharedBest = shared.solution()) {
+    const SolutionFigures f = computeFigures(problem, *sharedBest);
+    if (!f.assigned.empty() && (from.empty() || isBetter(f, best.figures))) {
+      best.solution = *sharedBest;
+      best.figures = f;
+      from = shared.source();
     }
   }
   best.status = anyOptimal ? SolveStatus::Optimal
@@ -171,6 +193,8 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     best.stats.bestSolutionSeconds = log.back()["t"].get<double>();
   }
   best.stats.stoppedBy = termination.check(0).value_or(StopReason::Completed);
+  if (std::any_of(members.begin(), members.end(), [](const Member& m) { return m.outOfMemory; }))
+    best.stats.stoppedBy = StopReason::MemoryLimit;
   best.stats.extra = {{"best_from", from}, {"improvement_log", log}, {"members", summary}};
   // A member's bound holds for every solution: the strongest on the best's robots gives the gap.
   for (const Member& m : members) {

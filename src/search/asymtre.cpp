@@ -64,6 +64,7 @@ class AsymtreRun {
     std::stable_sort(order_.begin(), order_.end(),
                      [&](RobotId a, RobotId b) { return team_.schemasOf(a).size() < team_.schemasOf(b).size(); });
     preprocessSeconds_ = termination_.elapsed();
+    assembler_.watch(&termination_);
   }
 
   /// CA's choice for one robot: the assignable potential solution adding the least cost.
@@ -97,7 +98,45 @@ class AsymtreRun {
     return false;
   }
 
-  void offerComplete() { incumbent_.offer(assembler_.solution()); }
+  /// Offers what the assembler holds, `served` robots served; a partial solution only when
+  /// it could precede the best (most robots served, then cost).
+  void offer(std::size_t served) {
+    if (incumbent_.has()) {
+      const auto& best = incumbent_.figures();
+      if (served < best.assigned.size() || (served == best.assigned.size() && !(assembler_.cost() < best.cost))) return;
+    }
+    incumbent_.offer(assembler_.solution());
+  }
+  [[nodiscard]] bool complete() const {
+    return incumbent_.has() && incumbent_.figures().assigned.size() == team_.robotCount();
+  }
+  /// Serves what it can of `robots` in this order with `assign(robot)`, from position
+  /// `from` on. Stops at the first failure once a complete solution is known (a partial one
+  /// cannot precede it), otherwise goes on past failures. Returns the first failed position
+  /// (robots.size() when none), after calling `reached(i)` for every position i before it.
+  template <class Assign, class Reached>
+  std::size_t serve(const std::vector<RobotId>& robots, std::size_t from, std::size_t& served, Assign&& assign,
+                    Reached&& reached) {
+    std::size_t failedAt = robots.size();
+    const bool partial = !complete();
+    for (std::size_t i = from; i < robots.size(); ++i) {
+      if (termination_.checkInherited()) break;
+      if (assign(robots[i])) {
+        ++served;
+        if (failedAt == robots.size()) reached(i);
+        continue;
+      }
+      if (assembler_.interrupted()) break;
+      if (failedAt == robots.size()) failedAt = i;
+      if (!partial) break;
+    }
+    return failedAt;
+  }
+  /// Why the last ordering was cut short, if it was.
+  [[nodiscard]] std::optional<StopReason> interruption() const {
+    return assembler_.interrupted() ? termination_.checkInherited().value_or(StopReason::Cancelled)
+                                    : termination_.checkInherited();
+  }
 
   SolveResult finish(bool exhausted, std::optional<StopReason> stop) {
     SolveResult r = incumbent_.result(exhausted ? SolveStatus::Infeasible : SolveStatus::Timeout,
@@ -145,6 +184,7 @@ SolveResult CaSolver::solve(const Problem& problem, const Termination& terminati
     std::erase_if(pending, [&](RobotId r) { return run.assembler_.served(r); });
   }
   const std::size_t n = pending.size();
+  const std::size_t baseServed = problem.team.robotCount() - n;  // by the base solution
   std::vector<std::size_t> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
   std::vector<TeamAssembler::Mark> marks(n + 1);
@@ -154,6 +194,7 @@ SolveResult CaSolver::solve(const Problem& problem, const Termination& terminati
   const std::uint64_t trials = params_.trials;
   std::optional<StopReason> stop;
   bool exhausted = false;
+  std::vector<RobotId> ordering(n);
   while (true) {
     if ((stop = termination.check(run.iterations()))) break;
     if (trials && run.iterations() >= trials) {
@@ -161,18 +202,16 @@ SolveResult CaSolver::solve(const Problem& problem, const Termination& terminati
       break;
     }
     run.assembler_.rollback(marks[valid]);
-    std::size_t failedAt = n;
-    for (std::size_t i = valid; i < n; ++i) {
-      if (!run.assignGreedy(pending[perm[i]])) {
-        failedAt = i;
-        break;
-      }
-      marks[i + 1] = run.assembler_.mark();
-    }
+    for (std::size_t i = 0; i < n; ++i) ordering[i] = pending[perm[i]];
+    std::size_t served = baseServed + valid;
+    const std::size_t failedAt = run.serve(
+        ordering, valid, served, [&](RobotId r) { return run.assignGreedy(r); },
+        [&](std::size_t i) { marks[i + 1] = run.assembler_.mark(); });
+    run.offer(served);
+    if ((stop = run.interruption())) break;  // the ordering was cut short: what it served is offered
     valid = failedAt;
     run.incumbent_.tick();
     if (failedAt == n) {
-      run.offerComplete();
       covered += 1;
     } else {
       // Every ordering with this prefix fails at the same robot: skip them all.
@@ -206,14 +245,23 @@ SolveResult RaSolver::solve(const Problem& problem, const Termination& terminati
     run.assembler_.rollback(empty);
     auto order = run.order_;
     rng.shuffle(order);
-    bool ok = true;
-    for (RobotId r : order)
-      if (!run.assignRandom(r, rng)) {
-        ok = false;
-        break;
-      }
+    std::size_t served = 0;
+    // Past a failure (a partial solution, while none is complete) the choices come from a
+    // stream of their own, so that the main stream, and every complete solution, stay as
+    // they are without partial solutions.
+    std::optional<Rng> past;
+    run.serve(
+        order, 0, served,
+        [&](RobotId r) {
+          if (past) return run.assignRandom(r, *past);
+          if (run.assignRandom(r, rng)) return true;
+          past = rng.split(run.iterations());
+          return false;
+        },
+        [](std::size_t) {});
+    run.offer(served);
+    if ((stop = run.interruption())) break;
     run.incumbent_.tick();
-    if (ok) run.offerComplete();
   }
   SolveResult r = run.finish(false, stop ? stop : std::optional<StopReason>(StopReason::IterationLimit));
   if (!stop) r.stats.stoppedBy = StopReason::IterationLimit;

@@ -22,6 +22,7 @@ std::string_view stopReasonName(StopReason r) {
     case StopReason::TimeLimit: return "time_limit";
     case StopReason::IterationLimit: return "iteration_limit";
     case StopReason::Cancelled: return "cancelled";
+    case StopReason::MemoryLimit: return "memory_limit";
   }
   return "?";
 }

@@ -54,6 +54,11 @@ bool TeamAssembler::addTarget(RobotId sender, RobotId receiver) {
   return true;
 }
 
+bool TeamAssembler::canTarget(RobotId sender, RobotId receiver) const {
+  const auto& t = targets_[sender];
+  return static_cast<int>(t.size()) < team_.limits().maxHelp || t.count(receiver) > 0;
+}
+
 void TeamAssembler::rollback(Mark m) {
   while (log_.size() > m.log) {
     const LogEntry e = log_.back();
@@ -256,28 +261,112 @@ double TeamAssembler::lowerBound(RobotId robot, const PotentialSolution& ps) con
 }
 
 bool TeamAssembler::withinSubteam(RobotId robot, const std::vector<std::uint32_t>& goalFeeders) const {
-  std::vector<RobotId> robots{robot};
+  auto robots = closureOwners(goalFeeders);
+  if (std::find(robots.begin(), robots.end(), robot) == robots.end()) robots.push_back(robot);
+  return static_cast<int>(robots.size()) <= team_.limits().maxSubteam;
+}
+
+const std::vector<RobotId>* TeamAssembler::sendOwners(RobotId sender, const std::vector<std::uint16_t>& demands) {
+  if (sendOwnersVersion_ != version_) sendOwners_.clear(), sendOwnersVersion_ = version_;
+  std::vector<std::uint32_t>& key = ownersKey_;
+  key.assign(1, sender);
+  for (auto k : demands) {
+    const auto& d = ps_->demands[k];
+    key.push_back(ps_->nodes[d.receiveNode].schema);
+    key.push_back(binding_[d.subject]);
+  }
+  auto it = sendOwners_.find(key);
+  if (it == sendOwners_.end()) {
+    // A trial: build the sends in the order assigning builds them, see whom they draw on, undo.
+    const Mark m = mark();
+    std::vector<std::uint32_t> sends;
+    for (std::size_t i = 1; i < key.size(); i += 2) {
+      const auto node = ensureSend(sender, key[i], key[i + 1]);
+      if (!node) break;
+      sends.push_back(*node);
+    }
+    std::optional<std::vector<RobotId>> owners;
+    if (sends.size() == demands.size()) owners = closureOwners(sends);
+    rollback(m);
+    it = sendOwners_.emplace(key, std::move(owners)).first;
+  }
+  return it->second ? &*it->second : nullptr;
+}
+
+void TeamAssembler::orderDemands() {
+  // The order in which materialize() reaches the receive nodes (post-order from the goals)
+  // and so builds each helper's sends.
+  demandOrder_.assign(ps_->roles, {});
+  demandsReady_.assign(ps_->roles, 0);
+  std::vector<bool> seen(ps_->nodes.size(), false);
+  const auto visit = [&](auto&& self, std::uint16_t k) -> void {
+    if (seen[k]) return;
+    seen[k] = true;
+    for (const auto& e : ps_->edges)
+      if (e.to == k) self(self, e.from);
+    for (std::size_t i = 0; i < ps_->demands.size(); ++i) {
+      const auto& d = ps_->demands[i];
+      if (d.receiveNode != k) continue;
+      demandOrder_[d.sender].push_back(static_cast<std::uint16_t>(i));
+      demandsReady_[d.sender] = std::max({demandsReady_[d.sender], d.sender, d.subject});
+    }
+  };
+  for (const auto& g : ps_->goals) visit(visit, g.node);
+  // A receive instance the served robot already has is reused without its demands: the
+  // order above would then claim sends that are never built.
+  trialsExact_ = std::none_of(byRobot_[self_].begin(), byRobot_[self_].end(),
+                              [&](std::uint32_t id) { return solution_.nodes[id].role == Role::Receive; });
+}
+
+std::vector<RobotId> TeamAssembler::closureOwners(const std::vector<std::uint32_t>& from) const {
+  std::vector<RobotId> robots;
   std::vector<bool> seen(solution_.nodes.size(), false);
   std::vector<std::uint32_t> stack;
-  for (auto v : goalFeeders)
+  for (auto v : from)
     if (!seen[v]) seen[v] = true, stack.push_back(v);
   while (!stack.empty()) {
     const auto v = stack.back();
     stack.pop_back();
     const RobotId owner = solution_.nodes[v].robot;
-    if (std::find(robots.begin(), robots.end(), owner) == robots.end()) {
-      robots.push_back(owner);
-      if (static_cast<int>(robots.size()) > team_.limits().maxSubteam) return false;
-    }
+    if (std::find(robots.begin(), robots.end(), owner) == robots.end()) robots.push_back(owner);
     for (auto e = inHead_[v]; e != kNoId; e = inNext_[e]) {
       const auto u = solution_.edges[e].from.index;
       if (!seen[u]) seen[u] = true, stack.push_back(u);
     }
   }
-  return true;
+  return robots;
+}
+
+bool TeamAssembler::subteamStaysWithin(std::size_t role) {
+  // Robots certainly in the served robot's subteam once `role` is bound: the senders of the
+  // demands now bound and the owners of what each helper's sends draw on, once all of them
+  // are bound. A helper builds its sends from the state this search started from and its
+  // own earlier sends (the served robot's nodes do not change what it derives), so a
+  // trial in that state and in the same order is exact.
+  const auto add = [&](RobotId r) {
+    if (std::find(subteam_.begin(), subteam_.end(), r) == subteam_.end()) subteam_.push_back(r);
+  };
+  for (const auto& d : ps_->demands)
+    if (d.sender == role) add(binding_[d.sender]);
+  if (trialsExact_) {
+    for (RoleIndex sender = 1; sender < ps_->roles; ++sender) {
+      if (demandsReady_[sender] != role || demandOrder_[sender].empty()) continue;
+      const auto* owners = sendOwners(binding_[sender], demandOrder_[sender]);
+      if (!owners) return false;
+      for (RobotId r : *owners) add(r);
+    }
+  }
+  return static_cast<int>(subteam_.size()) <= team_.limits().maxSubteam;
+}
+
+bool TeamAssembler::poll() {
+  constexpr std::uint32_t kPollEvery = 256;  // a clock read per this many bindings tried
+  if (!interrupted_ && watch_ && ++polls_ % kPollEvery == 0 && watch_->checkInherited()) interrupted_ = true;
+  return interrupted_;
 }
 
 bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder) {
+  if (poll()) return false;
   if (role == binding_.size()) {
     const Mark m = mark();
     memo_.assign(ps_->nodes.size(), std::nullopt);
@@ -300,6 +389,7 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
     if (r == self_ || std::find(binding_.begin(), binding_.begin() + static_cast<std::ptrdiff_t>(role), r) !=
                           binding_.begin() + static_cast<std::ptrdiff_t>(role))
       continue;
+    if (poll()) return false;
     binding_[role] = r;
     // A sender must have the channel and be able to produce what it sends (checked as
     // soon as the subject is bound).
@@ -308,12 +398,15 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
       if (d.sender != role && !(d.subject == role && d.sender < role)) continue;
       const RobotId sender = binding_[d.sender];
       const SchemaId channel = ps_->nodes[d.receiveNode].schema;
-      if (!team_.hasSchema(sender, channel)) fits = false;
+      if (!team_.hasSchema(sender, channel) || !canTarget(sender, self_)) fits = false;
       if (!fits || d.subject > role) continue;
       if (sendCost(sender, channel, binding_[d.subject]) == kInf) fits = false;
     }
     if (!fits) continue;
-    if (bindRoles(role + 1, helperOrder)) return true;
+    const std::size_t subteamSize = subteam_.size();
+    const bool within = subteamStaysWithin(role);
+    if (within && bindRoles(role + 1, helperOrder)) return true;
+    subteam_.resize(subteamSize);
   }
   return false;
 }
@@ -338,11 +431,13 @@ void TeamAssembler::adopt(const TeamSolution& base, const std::vector<RobotId>& 
 }
 
 bool TeamAssembler::assign(RobotId robot, const PotentialSolution& ps, const std::vector<RobotId>& helperOrder) {
-  if (served_[robot]) return false;
+  if (served_[robot] || interrupted_) return false;
   self_ = robot;
   ps_ = &ps;
   binding_.assign(ps.roles, kNoId);
   binding_[kSelfRole] = robot;
+  subteam_.assign(1, robot);
+  orderDemands();
   if (!bindRoles(1, helperOrder)) return false;
   served_[robot] = true;
   log_.push_back({Op::Served, robot, 0});

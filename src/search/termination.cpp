@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "sbcorla/util/memory.hpp"
+
 namespace sbcorla {
 
 namespace {
@@ -33,6 +35,30 @@ Termination& Termination::cancelOn(const std::atomic<bool>* flag) {
   return *this;
 }
 
+Termination& Termination::memoryLimit(std::uint64_t bytes, double pressureShare) {
+  if (!(pressureShare > 0 && pressureShare <= 1))
+    throw std::invalid_argument(fmt::format("memory pressure share must be in (0, 1], got {}", pressureShare));
+  memoryLimit_ = bytes;
+  pressureShare_ = pressureShare;
+  return *this;
+}
+
+bool Termination::memoryPast(const double* share) const {
+  const Termination* nearest = nullptr;
+  for (const Termination* t = this; t; t = t->parent_)
+    if (t->memoryLimit_ && (!nearest || t->memoryLimit_ < nearest->memoryLimit_)) nearest = t;
+  if (!nearest) return false;
+  const double fraction = share ? *share : nearest->pressureShare_;
+  return static_cast<double>(residentMemoryBytes()) > fraction * static_cast<double>(nearest->memoryLimit_);
+}
+
+bool Termination::memoryPressure() const { return memoryPast(nullptr); }
+
+Termination& Termination::stopWhen(std::function<bool()> predicate) {
+  predicate_ = std::move(predicate);
+  return *this;
+}
+
 Termination Termination::child(double share) const {
   if (!(share >= 0 && share <= 1))
     throw std::invalid_argument(fmt::format("a child termination's share must be in [0, 1], got {}", share));
@@ -46,12 +72,14 @@ double Termination::elapsed() const { return std::chrono::duration<double>(Clock
 
 bool Termination::cancelled() const {
   for (const Termination* t = this; t; t = t->parent_)
-    if (t->cancel_ && t->cancel_->load(std::memory_order_relaxed)) return true;
+    if ((t->cancel_ && t->cancel_->load(std::memory_order_relaxed)) || (t->predicate_ && t->predicate_())) return true;
   return false;
 }
 
 std::optional<StopReason> Termination::checkInherited() const {
   if (cancelled()) return StopReason::Cancelled;
+  constexpr double kWhole = 1.0;
+  if (memoryPast(&kWhole)) return StopReason::MemoryLimit;
   const auto now = Clock::now();
   for (const Termination* t = this; t; t = t->parent_)
     if (t->deadline_ && now >= *t->deadline_) return StopReason::TimeLimit;

@@ -27,7 +27,7 @@ enum class SolveStatus : unsigned char {
   Timeout,     ///< stopped (time, budget or cancellation) before any solution
 };
 std::string_view statusName(SolveStatus status);
-/// @brief "completed", "time_limit", "iteration_limit" or "cancelled".
+/// @brief "completed", "time_limit", "iteration_limit", "cancelled" or "memory_limit".
 std::string_view stopReasonName(StopReason reason);
 
 /// @brief What every solver reports; `extra` holds solver-specific figures.

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <unordered_map>
@@ -16,6 +17,7 @@
 #include "sbcorla/model/task.hpp"
 #include "sbcorla/model/team_solution.hpp"
 #include "sbcorla/search/potential_solution.hpp"
+#include "sbcorla/search/termination.hpp"
 
 namespace sbcorla {
 
@@ -30,6 +32,11 @@ class TeamAssembler {
   };
   [[nodiscard]] Mark mark() const { return {log_.size(), version_}; }
   void rollback(Mark m);
+
+  /// @brief Polls `termination` (time and cancellation) while assigning: once it says
+  /// stop, assign() fails at once and interrupted() is true. Null: never interrupted.
+  void watch(const Termination* termination) { watch_ = termination; }
+  [[nodiscard]] bool interrupted() const { return interrupted_; }
 
   /// @brief Serves `robot` with `ps`, trying helpers in `helperOrder` (earlier first).
   /// On success the graph holds the new nodes and edges and true is returned; on failure
@@ -60,7 +67,8 @@ class TeamAssembler {
 
   std::uint32_t addNode(const SchemaInstance& n);
   void addEdge(NodeRef from, NodeRef to, TypeId info);
-  bool addTarget(RobotId sender, RobotId receiver);  ///< false when MTH would break
+  bool addTarget(RobotId sender, RobotId receiver);                      ///< false when MTH would break
+  [[nodiscard]] bool canTarget(RobotId sender, RobotId receiver) const;  ///< addTarget would succeed
   std::optional<std::uint32_t> find(const SchemaInstance& n) const;
   [[nodiscard]] bool sensorActive(RobotId robot, SensorId sensor) const {
     return sensorUse_[robot * team_.sensors().size() + sensor] > 0;
@@ -81,6 +89,15 @@ class TeamAssembler {
   std::optional<std::uint32_t> existingProducer(RobotId robot, TypeId type, RobotId subject) const;
   bool withinSubteam(RobotId robot, const std::vector<std::uint32_t>& goalFeeders) const;
   bool bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder);
+  /// Adds the robots the demands completed by binding `role` certainly bring into the
+  /// subteam; false when it would pass MSS (no binding of the later roles can succeed).
+  bool subteamStaysWithin(std::size_t role);
+  /// Owners of the nodes that `from` draw on, themselves included.
+  [[nodiscard]] std::vector<RobotId> closureOwners(const std::vector<std::uint32_t>& from) const;
+  /// Owners of what `sender`'s sends for `demands` (indices into the potential solution's,
+  /// in this order) draw on, from the current state, or nullptr when it cannot send them.
+  const std::vector<RobotId>* sendOwners(RobotId sender, const std::vector<std::uint16_t>& demands);
+  void orderDemands();
 
   const Team& team_;
   TeamSolution solution_;
@@ -104,11 +121,30 @@ class TeamAssembler {
   mutable std::unordered_map<std::uint64_t, double> sendCost_;
   mutable std::uint64_t sendCostVersion_ = ~std::uint64_t{0};
   double sendCost(RobotId sender, SchemaId channel, RobotId subject) const;
+  struct KeyHash {
+    std::size_t operator()(const std::vector<std::uint32_t>& k) const noexcept {
+      std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a over the words
+      for (auto w : k) h = (h ^ w) * 0x100000001b3ULL;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  std::unordered_map<std::vector<std::uint32_t>, std::optional<std::vector<RobotId>>, KeyHash> sendOwners_;
+  std::vector<std::uint32_t> ownersKey_;
+  std::uint64_t sendOwnersVersion_ = ~std::uint64_t{0};
+
+  const Termination* watch_ = nullptr;
+  std::uint32_t polls_ = 0;
+  bool interrupted_ = false;
+  bool poll();  ///< true when the watched termination says stop (checked every few calls)
 
   // State of the assign() in progress.
   RobotId self_ = kNoId;
   const PotentialSolution* ps_ = nullptr;
   std::vector<RobotId> binding_;
+  std::vector<std::vector<std::uint16_t>> demandOrder_;  ///< per helper role: its demands, in build order
+  std::vector<RoleIndex> demandsReady_;  ///< per helper role: the role after which its demands are bound
+  bool trialsExact_ = false;
+  std::vector<RobotId> subteam_;  ///< robots certainly in the subteam of the binding so far
   std::vector<std::optional<std::uint32_t>> memo_;
 };
 

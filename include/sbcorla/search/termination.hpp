@@ -7,13 +7,14 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 
 namespace sbcorla {
 
 /// @brief Why a search stopped.
-enum class StopReason : unsigned char { Completed, TimeLimit, IterationLimit, Cancelled };
+enum class StopReason : unsigned char { Completed, TimeLimit, IterationLimit, Cancelled, MemoryLimit };
 
 /// @brief The composition of every stop criterion set; none set means "run to completion".
 /// The clock starts at construction (a child's too: its time limit counts from then).
@@ -29,6 +30,20 @@ class Termination {
   Termination& iterationLimit(std::uint64_t iterations);
   /// @brief Stop as soon as `*flag` becomes true (e.g. set by a signal handler).
   Termination& cancelOn(const std::atomic<bool>* flag);
+  /// @brief Stop (StopReason::MemoryLimit) once this process's resident memory passes
+  /// `bytes` (0: no limit). Large structures also ask memoryPressure() before they grow:
+  /// past `pressureShare` (in (0, 1]) of the limit they give up.
+  Termination& memoryLimit(std::uint64_t bytes, double pressureShare = kPressureShare);
+  /// @brief Whether resident memory passed the pressure share of the nearest memory limit
+  /// of this one or its ancestors (false without one): where a phase gives up its
+  /// structure before the whole search must stop.
+  [[nodiscard]] bool memoryPressure() const;
+  /// @brief The default share of the memory limit at which memoryPressure() says yes.
+  static constexpr double kPressureShare = 0.75;
+  /// @brief Stop (as cancelled) as soon as `predicate` returns true. It is polled wherever
+  /// the flag is, from every thread a search uses, so it must be cheap and thread-safe
+  /// (e.g. a memory check, or a test's deterministic "stop at the k-th poll").
+  Termination& stopWhen(std::function<bool()> predicate);
 
   /// @brief A termination for a sub-search: it stops when this one stops (time limit or
   /// cancellation, checked directly, with no thread in between), and, when this one has a
@@ -40,6 +55,9 @@ class Termination {
   /// @brief The reason to stop now, given the work done, or nullopt to go on.
   [[nodiscard]] std::optional<StopReason> check(std::uint64_t iterations) const;
   [[nodiscard]] bool shouldStop(std::uint64_t iterations) const { return check(iterations).has_value(); }
+  /// @brief Stopped by time or cancellation, whatever the iterations (what a child
+  /// inherits; what a long step polls inside one unit of work).
+  [[nodiscard]] std::optional<StopReason> checkInherited() const;
   /// @brief Seconds since the clock started.
   [[nodiscard]] double elapsed() const;
   /// @brief Seconds left before the nearest time limit of this one or its ancestors (never
@@ -49,13 +67,15 @@ class Termination {
   [[nodiscard]] bool cancelled() const;
 
  private:
-  /// Stopped by time or cancellation, whatever the iterations (what a child inherits).
-  [[nodiscard]] std::optional<StopReason> checkInherited() const;
-
   Clock::time_point start_;
   std::optional<Clock::time_point> deadline_;
   std::uint64_t iterations_ = std::numeric_limits<std::uint64_t>::max();
   const std::atomic<bool>* cancel_ = nullptr;
+  std::function<bool()> predicate_;
+  std::uint64_t memoryLimit_ = 0;
+  double pressureShare_ = kPressureShare;
+  /// Resident memory past `share` (or, when null, the pressure share) of the nearest limit.
+  [[nodiscard]] bool memoryPast(const double* share) const;
   const Termination* parent_ = nullptr;
 };
 
