@@ -9,7 +9,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "flat_memo.hpp"
+#include "eval_memo.hpp"
 #include "sbcorla/model/growing_solution.hpp"
 #include "sbcorla/model/task.hpp"
 
@@ -37,39 +37,8 @@ std::uint64_t demandKey(std::uint32_t consumer, std::size_t slot, std::uint8_t b
   return (std::uint64_t{consumer} << 16) | (std::uint64_t{static_cast<std::uint8_t>(slot)} << 8) | budget;
 }
 
-/// Items in progress that a derivation ran into (it was cut there to avoid deriving an
-/// item from itself). A result is valid wherever those items are in progress too, and
-/// everywhere when there are none. More than kMaxDeps makes it uncacheable.
-constexpr std::size_t kMaxDeps = 4;
-struct Deps {
-  std::array<std::uint64_t, kMaxDeps> items{};
-  std::uint8_t count = 0;
-  bool overflow = false;
-  void add(std::uint64_t item) {
-    for (std::uint8_t i = 0; i < count; ++i)
-      if (items[i] == item) return;
-    if (count == kMaxDeps)
-      overflow = true;
-    else
-      items[count++] = item;
-  }
-  void merge(const Deps& o) {
-    overflow = overflow || o.overflow;
-    for (std::uint8_t i = 0; i < o.count; ++i) add(o.items[i]);
-  }
-  void remove(std::uint64_t item) {
-    for (std::uint8_t i = 0; i < count; ++i)
-      if (items[i] == item) {
-        items[i] = items[--count];
-        return;
-      }
-  }
-};
-
-struct Eval {
-  double cost = 0;
-  Deps deps;
-};
+using detail::Deps;
+using detail::Eval;
 
 struct Candidate {
   std::uint32_t connection;
@@ -88,8 +57,12 @@ struct Pruner::Impl {
   const Genome* genome = nullptr;
 
   // Derivation costs, memoised; an item (robot, type, subject) is never derived from itself.
-  detail::FlatMemo<Eval> stateMemo, demandMemo;
-  std::vector<std::uint64_t> inProgress;  // items being derived (a short stack)
+  detail::EvalMemo stateMemo, demandMemo;
+  std::size_t budgets = 1;                  // dense memo indices: link budgets per key
+  std::vector<std::size_t> stateBase;       // per node: its first state index
+  std::vector<std::uint32_t> partnerCodes;  // per node: partner codes it has (1 + robots if relational)
+  std::vector<std::size_t> demandBase;      // per node: its first demand index
+  std::vector<std::uint64_t> inProgress;    // items being derived (a short stack)
   std::uint64_t evaluations = 0;
   std::vector<std::vector<RobotId>> senders;  // robots with a present link into each robot
 
@@ -105,7 +78,42 @@ struct Pruner::Impl {
   std::vector<std::vector<double>> bound;         // [budget][node]
   std::vector<std::pair<double, State>> scratch;  // candidate stack shared by nested calls
 
-  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l) { computeBounds(); }
+  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l) {
+    computeBounds();
+    indexMemos();
+  }
+
+  /// Dense memo indices: per node, (budget, partner code) for states and (input, budget)
+  /// for demands; a node's partners are visited in turn, so they are adjacent. Budgets never exceed MSS - 1 (<
+  /// bound.size()); a team too large for the dense state table keeps every state in the hash map.
+  void indexMemos() {
+    constexpr std::size_t kMaxDenseStates = std::size_t{1} << 21;
+    budgets = bound.size();
+    const std::size_t nodes = space.nodeCount();
+    stateBase.assign(nodes + 1, 0);
+    partnerCodes.assign(nodes, 1);
+    demandBase.assign(nodes + 1, 0);
+    for (std::uint32_t node = 0; node < nodes; ++node) {
+      if (space.isRelational(node)) partnerCodes[node] = static_cast<std::uint32_t>(team.robotCount() + 1);
+      stateBase[node + 1] = stateBase[node] + partnerCodes[node] * budgets;
+      demandBase[node + 1] = demandBase[node] + space.inputsOf(node).size() * budgets;
+    }
+    if (stateBase[nodes] > kMaxDenseStates) partnerCodes.assign(nodes, 0);  // all hashed
+    stateMemo.resize(stateBase[nodes] > kMaxDenseStates ? 0 : stateBase[nodes]);
+    demandMemo.resize(demandBase[nodes]);
+  }
+
+  [[nodiscard]] std::size_t stateIndex(const State& s) const {
+    const std::size_t code = s.partner == kNoId ? 0 : std::size_t{s.partner} + 1;
+    if (code >= partnerCodes[s.node] || s.budget >= budgets) return detail::EvalMemo::kNoIndex;
+    return stateBase[s.node] + std::size_t{s.budget} * partnerCodes[s.node] + code;
+  }
+
+  [[nodiscard]] std::size_t demandIndex(std::uint32_t consumer, std::size_t slot, std::uint8_t budget) const {
+    // demandKey keeps 8 bits of the slot; beyond them the keyed map answers as it did.
+    if (slot > 0xFF || budget >= budgets) return detail::EvalMemo::kNoIndex;
+    return demandBase[consumer] + slot * budgets + budget;
+  }
 
   void computeBounds() {
     const int budgets = std::clamp(limits.maxSubteam, 1, 256);
@@ -252,15 +260,15 @@ struct Pruner::Impl {
   }
 
   template <class Compute>
-  Eval memoised(detail::FlatMemo<Eval>& memo, std::uint64_t key, Compute&& compute) {
-    if (const Eval* e = memo.find(key); e && valid(*e)) return *e;
+  Eval memoised(detail::EvalMemo& memo, std::size_t index, std::uint64_t key, Compute&& compute) {
+    if (const auto e = memo.find(index, key); e && valid(*e)) return *e;
     if (++evaluations > kMaxEvaluations) {
       Eval none{kInf, {}};
       none.deps.overflow = true;
       return none;
     }
     Eval result = compute();
-    if (!result.deps.overflow) memo.put(key, result);
+    if (!result.deps.overflow) memo.put(index, key, result);
     return result;
   }
 
@@ -276,7 +284,7 @@ struct Pruner::Impl {
   /// Inputs about the consumer's own robot (and goal inputs) do not depend on the
   /// consumer's partner: memoised per (consumer, input, budget).
   Eval demand(std::uint32_t consumer, std::size_t slot, std::uint8_t budget) {
-    return memoised(demandMemo, demandKey(consumer, slot, budget), [&] {
+    return memoised(demandMemo, demandIndex(consumer, slot, budget), demandKey(consumer, slot, budget), [&] {
       const TypeId type = space.inputsOf(consumer)[slot];
       const RobotId subject = team.isOther(type) ? kAny : robotOf(consumer);
       return feeds(consumer, type, subject, budget);
@@ -290,7 +298,7 @@ struct Pruner::Impl {
       cut.deps.add(item);
       return cut;
     }
-    return memoised(stateMemo, stateKey(s), [&] {
+    return memoised(stateMemo, stateIndex(s), stateKey(s), [&] {
       inProgress.push_back(item);
       Eval total{space.standaloneCost(s.node), {}};
       const auto add = [&](const Eval& e) {
