@@ -61,7 +61,7 @@ sbcorla_layer(search
   DEPENDS io model util)
 sbcorla_layer(evolve
   SOURCES evolve/el_params.cpp evolve/genome_space.cpp evolve/genome.cpp evolve/fitness.cpp evolve/pruning.cpp
-          evolve/selection.cpp evolve/el_solver.cpp evolve/el_trace.cpp
+          evolve/selection.cpp evolve/duplicate_genomes.cpp evolve/el_solver.cpp evolve/el_trace.cpp
   DEPENDS search
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(chunks

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "duplicate_genomes.hpp"
 #include "sbcorla/evolve/fitness.hpp"
 #include "sbcorla/evolve/genome.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
@@ -100,6 +101,10 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
   }
 
   std::vector<Evaluated> evaluated(pop);
+  // The last generation, whose evaluations identical genomes (the elite, parents copied
+  // without crossover or mutation) reuse.
+  std::vector<Genome> previous;
+  std::vector<Evaluated> previousEvaluated(pop);
   std::vector<double> fitnessValues(pop);
   bool warnedCost = false, warnedComplexity = false, warnedTypes = false;
   double bestFitnessSoFar = -1;
@@ -115,19 +120,34 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
       stop = "termination";
       break;
     }
-    const bool complete = parallelFor(
-        pop, workers,
-        [&](std::size_t i, std::size_t worker) {
-          if (P.deleteAlternateWays) {
+    const auto stopNow = [&] { return termination.shouldStop(static_cast<std::uint64_t>(generation)); };
+    bool complete = true;
+    if (P.deleteAlternateWays)
+      complete = parallelFor(
+          pop, workers,
+          [&](std::size_t i, std::size_t) {
             Rng r = seedRng.split(kPruneStream + static_cast<std::uint64_t>(generation) * pop + i);
             deleteAlternateWays(space, population[i], r);
-          }
-          Evaluated& e = evaluated[i];
-          e.pruned = pruners[worker].prune(population[i]);
-          e.fitness = fitness(P, {e.pruned.figures.cost, e.pruned.complexity(), e.pruned.fulfilledTypes,
-                                  e.pruned.figures.assigned.size(), n});
-        },
-        [&] { return termination.shouldStop(static_cast<std::uint64_t>(generation)); });
+          },
+          stopNow);
+    const std::vector<detail::EvaluationSource> sources = detail::findEvaluated(population, previous);
+    std::vector<std::size_t> fresh;
+    for (std::size_t i = 0; i < pop; ++i)
+      if (sources[i].kind == detail::EvaluationSource::Kind::Fresh) fresh.push_back(i);
+    complete = complete && parallelFor(
+                               fresh.size(), workers,
+                               [&](std::size_t k, std::size_t worker) {
+                                 Evaluated& e = evaluated[fresh[k]];
+                                 e.pruned = pruners[worker].prune(population[fresh[k]]);
+                                 e.fitness = fitness(P, {e.pruned.figures.cost, e.pruned.complexity(),
+                                                         e.pruned.fulfilledTypes, e.pruned.figures.assigned.size(), n});
+                               },
+                               stopNow);
+    for (std::size_t i = 0; complete && i < pop; ++i) {
+      if (sources[i].kind == detail::EvaluationSource::Kind::Current) evaluated[i] = evaluated[sources[i].index];
+      if (sources[i].kind == detail::EvaluationSource::Kind::Previous)
+        evaluated[i] = previousEvaluated[sources[i].index];
+    }
     if (!complete) {
       stoppedBy = termination.check(static_cast<std::uint64_t>(generation)).value_or(StopReason::Cancelled);
       stop = "termination";
@@ -216,6 +236,8 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
         next.push_back(std::move(*child));
       }
     }
+    previous = std::move(population);
+    previousEvaluated.swap(evaluated);
     population = std::move(next);
   }
 

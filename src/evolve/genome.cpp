@@ -25,6 +25,15 @@ std::uint32_t Genome::nth(std::size_t k) const {
   throw std::out_of_range("Genome::nth: index beyond the present connections");
 }
 
+std::uint64_t Genome::hash() const {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull ^ size_;
+  for (std::uint64_t w : words_) {
+    h = (h ^ w) * 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
+  }
+  return h;
+}
+
 std::vector<std::uint32_t> Genome::ids() const {
   std::vector<std::uint32_t> out;
   forEach([&](std::uint32_t c) { out.push_back(c); });

@@ -38,6 +38,8 @@ class Genome {
       for (std::uint64_t bits = words_[w]; bits; bits &= bits - 1)
         f(static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(__builtin_ctzll(bits))));
   }
+  /// @brief A hash of the present connections: equal genomes hash equal.
+  [[nodiscard]] std::uint64_t hash() const;
   friend bool operator==(const Genome&, const Genome&) = default;
 
  private:
