@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <vector>
 
 #include "derivation_cost.hpp"
@@ -37,16 +36,21 @@ class EvalMemo {
       stamp_ = 1;
     }
   }
-  [[nodiscard]] std::optional<Eval> find(std::size_t index, std::uint64_t key) const {
+  /// @brief A result found: its cost and its cuts (null: none), valid until the next put.
+  struct Hit {
+    bool found = false;
+    double cost = 0;
+    const Deps* deps = nullptr;
+    [[nodiscard]] Eval eval() const { return deps ? Eval{cost, *deps} : Eval{cost, {}}; }
+  };
+  [[nodiscard]] Hit find(std::size_t index, std::uint64_t key) const {
     if (index == kNoIndex) {
       const Eval* e = fallback_.find(key);
-      return e ? std::optional<Eval>(*e) : std::nullopt;
+      return e ? Hit{true, e->cost, &e->deps} : Hit{};
     }
     const Entry& e = entries_[index];
-    if (e.stamp != stamp_) return std::nullopt;
-    Eval out{e.cost, {}};
-    if (e.deps != 0) out.deps = pool_[e.deps - 1];
-    return out;
+    if (e.stamp != stamp_) return Hit{};
+    return {true, e.cost, e.deps != 0 ? &pool_[e.deps - 1] : nullptr};
   }
   void put(std::size_t index, std::uint64_t key, const Eval& value) {
     if (index == kNoIndex) {

@@ -5,11 +5,14 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <span>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
 #include "eval_memo.hpp"
+#include "pruning_state.hpp"
+#include "pruning_tables.hpp"
 #include "sbcorla/model/growing_solution.hpp"
 #include "sbcorla/model/task.hpp"
 
@@ -17,25 +20,16 @@ namespace sbcorla {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr RobotId kAny = kNoId - 1;                   // a goal's `other` input: any robot but its own
 constexpr std::uint64_t kMaxEvaluations = 4'000'000;  // per individual; beyond it, nothing new is derivable
 constexpr std::uint32_t kMaxBuildSteps = 4'000;       // per goal type, bounds backtracking in build()
 
-/// An instance to derive: genome node, partner (kNoId when not relational), links allowed
-/// on any path below it.
-struct State {
-  std::uint32_t node;
-  RobotId partner;
-  std::uint8_t budget;
-};
-
-std::uint64_t partnerCode(RobotId p) { return p == kNoId ? 0xFFFFFFu : p; }
-std::uint64_t instanceKey(const State& s) { return (std::uint64_t{s.node} << 24) | partnerCode(s.partner); }
-std::uint64_t stateKey(const State& s) { return (instanceKey(s) << 8) | s.budget; }
-std::uint64_t demandKey(std::uint32_t consumer, std::size_t slot, std::uint8_t budget) {
-  return (std::uint64_t{consumer} << 16) | (std::uint64_t{static_cast<std::uint8_t>(slot)} << 8) | budget;
-}
+using detail::demandKey;
+using detail::instanceKey;
+using detail::kInf;
+using detail::Partners;
+using detail::State;
+using detail::stateKey;
 
 using detail::Deps;
 using detail::Eval;
@@ -58,11 +52,8 @@ struct Pruner::Impl {
 
   // Derivation costs, memoised; an item (robot, type, subject) is never derived from itself.
   detail::EvalMemo stateMemo, demandMemo;
-  std::size_t budgets = 1;                  // dense memo indices: link budgets per key
-  std::vector<std::size_t> stateBase;       // per node: its first state index
-  std::vector<std::uint32_t> partnerCodes;  // per node: partner codes it has (1 + robots if relational)
-  std::vector<std::size_t> demandBase;      // per node: its first demand index
-  std::vector<std::uint64_t> inProgress;    // items being derived (a short stack)
+  const detail::PruningTables tables;
+  std::vector<std::uint64_t> inProgress;  // items being derived (a short stack)
   std::uint64_t evaluations = 0;
   std::vector<std::vector<RobotId>> senders;  // robots with a present link into each robot
 
@@ -73,136 +64,95 @@ struct Pruner::Impl {
   RobotId current = kNoId;                     // robot whose goal is being served
   std::uint32_t buildSteps = 0;
 
-  // Cheapest derivation of each node with every connection present and subjects ignored,
-  // per link budget: a lower bound for any individual, used to skip feeds that cannot win.
-  std::vector<std::vector<double>> bound;         // [budget][node]
-  std::vector<std::pair<double, State>> scratch;  // candidate stack shared by nested calls
+  struct Run {  // candidates of one feed: a node and budget, several partners
+    double bound;
+    std::uint32_t node;
+    std::uint8_t budget;
+    Partners partners;
+  };
+  std::vector<Run> runs;  // candidate stack shared by nested calls
 
-  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l) {
-    computeBounds();
-    indexMemos();
+  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l) {
+    stateMemo.resize(tables.stateSlots());
+    demandMemo.resize(tables.demandSlots());
   }
 
-  /// Dense memo indices: per node, (budget, partner code) for states and (input, budget)
-  /// for demands; a node's partners are visited in turn, so they are adjacent. Budgets never exceed MSS - 1 (<
-  /// bound.size()); a team too large for the dense state table keeps every state in the hash map.
-  void indexMemos() {
-    constexpr std::size_t kMaxDenseStates = std::size_t{1} << 21;
-    budgets = bound.size();
-    const std::size_t nodes = space.nodeCount();
-    stateBase.assign(nodes + 1, 0);
-    partnerCodes.assign(nodes, 1);
-    demandBase.assign(nodes + 1, 0);
-    for (std::uint32_t node = 0; node < nodes; ++node) {
-      if (space.isRelational(node)) partnerCodes[node] = static_cast<std::uint32_t>(team.robotCount() + 1);
-      stateBase[node + 1] = stateBase[node] + partnerCodes[node] * budgets;
-      demandBase[node + 1] = demandBase[node] + space.inputsOf(node).size() * budgets;
-    }
-    if (stateBase[nodes] > kMaxDenseStates) partnerCodes.assign(nodes, 0);  // all hashed
-    stateMemo.resize(stateBase[nodes] > kMaxDenseStates ? 0 : stateBase[nodes]);
-    demandMemo.resize(demandBase[nodes]);
-  }
-
-  [[nodiscard]] std::size_t stateIndex(const State& s) const {
-    const std::size_t code = s.partner == kNoId ? 0 : std::size_t{s.partner} + 1;
-    if (code >= partnerCodes[s.node] || s.budget >= budgets) return detail::EvalMemo::kNoIndex;
-    return stateBase[s.node] + std::size_t{s.budget} * partnerCodes[s.node] + code;
-  }
-
-  [[nodiscard]] std::size_t demandIndex(std::uint32_t consumer, std::size_t slot, std::uint8_t budget) const {
-    // demandKey keeps 8 bits of the slot; beyond them the keyed map answers as it did.
-    if (slot > 0xFF || budget >= budgets) return detail::EvalMemo::kNoIndex;
-    return demandBase[consumer] + slot * budgets + budget;
-  }
-
-  void computeBounds() {
-    const int budgets = std::clamp(limits.maxSubteam, 1, 256);
-    bound.assign(static_cast<std::size_t>(budgets), std::vector<double>(space.nodeCount(), kInf));
-    for (int b = 0; b < budgets; ++b) {
-      auto& lb = bound[static_cast<std::size_t>(b)];
-      for (bool changed = true; changed;) {  // costs are >= 0: converges
-        changed = false;
-        for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
-          double total = space.standaloneCost(node);
-          if (space.node(node).role == Role::Receive) {
-            double best = kInf;
-            if (b > 0)
-              for (std::uint32_t c : space.incoming(node))
-                best = std::min(best, bound[static_cast<std::size_t>(b - 1)][space.connection(c).from]);
-            total += best;
-          } else {
-            const auto in = space.incoming(node);
-            for (TypeId type : space.inputsOf(node)) {
-              double best = kInf;
-              for (std::uint32_t c : in)
-                if (space.connection(c).type == type) best = std::min(best, lb[space.connection(c).from]);
-              total += best;
-            }
-          }
-          if (total < lb[node]) {
-            lb[node] = total;
-            changed = true;
-          }
-        }
-      }
-    }
-  }
-
-  [[nodiscard]] double lowerBound(const State& s) const {
-    return bound[std::min<std::size_t>(s.budget, bound.size() - 1)][s.node];
-  }
-
-  /// The cheapest of the candidates `forEach` offers, visited by ascending lower bound and
-  /// stopping at the first whose bound cannot beat the best found.
-  template <class ForEach>
-  Eval cheapest(ForEach&& forEach) {
-    const std::size_t base = scratch.size();
-    forEach([&](std::uint32_t, const State& st) {
-      const double lb = lowerBound(st);
-      if (lb < kInf) scratch.emplace_back(lb, st);
+  /// The cheapest of the candidates `forEachGroup` offers, visited by ascending lower
+  /// bound and stopping at the first whose bound cannot beat the best found.
+  template <class ForEachGroup>
+  Eval cheapest(ForEachGroup&& forEachGroup) {
+    const std::size_t base = runs.size();
+    forEachGroup([&](std::uint32_t, std::uint32_t node, std::uint8_t budget, const Partners& partners) {
+      const double lb = tables.lowerBound(node, budget);
+      if (lb < kInf && !partners.empty()) runs.push_back({lb, node, budget, partners});
     });
-    std::stable_sort(scratch.begin() + static_cast<std::ptrdiff_t>(base), scratch.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    Eval best{kInf, {}};
-    for (std::size_t i = base; i < scratch.size(); ++i) {
-      if (scratch[i].first >= best.cost) break;
-      const State st = scratch[i].second;  // evalState may grow (reallocate) the stack
-      takeMin(best, evalState(st));
+    // The bound depends on the node and budget only, so a group's candidates share it:
+    // ordering the groups stably orders the candidates as a stable sort of them would,
+    // without expanding groups that are never reached.
+    if (runs.size() - base <= 16) {
+      for (std::size_t i = base + 1; i < runs.size(); ++i)
+        for (std::size_t j = i; j > base && runs[j].bound < runs[j - 1].bound; --j) std::swap(runs[j], runs[j - 1]);
+    } else {
+      std::stable_sort(runs.begin() + static_cast<std::ptrdiff_t>(base), runs.end(),
+                       [](const Run& a, const Run& b) { return a.bound < b.bound; });
     }
-    scratch.resize(base);
+    Eval best{kInf, {}};
+    for (std::size_t r = base; r < runs.size(); ++r) {
+      const Run run = runs[r];  // evalState may grow (reallocate) the stack
+      if (run.bound >= best.cost) break;
+      run.partners.forEach([&](RobotId p) {
+        if (!(run.bound < best.cost)) return false;
+        takeMin(best, evalState(State{run.node, p, run.budget}));
+        return true;
+      });
+    }
+    runs.resize(base);
     return best;
   }
 
   [[nodiscard]] RobotId robotOf(std::uint32_t node) const { return space.node(node).robot; }
+  [[nodiscard]] bool isOther(TypeId type) const { return tables.isOther(type); }
+  [[nodiscard]] std::span<const TypeId> inputsOf(std::uint32_t node) const { return tables.inputsOf(node); }
 
   // ---- candidates ------------------------------------------------------------------
 
   /// Feeds of input `type` of `consumer` whose output is about `subject` (kAny: any robot
-  /// but the consumer's).
-  template <class F>
-  void forEachLocalFeed(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget, F&& f) const {
+  /// but the consumer's), as g(connection, node, budget, partners) per connection.
+  template <class G>
+  void forEachLocalFeedGroup(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget, G&& g) const {
     const RobotId r = robotOf(consumer);
-    const bool other = team.isOther(type);
+    const bool other = isOther(type);
     for (std::uint32_t c : space.incoming(consumer)) {
       const Connection& conn = space.connection(c);
       if (conn.type != type || !genome->has(c)) continue;
       if (!space.isRelational(conn.from)) {
-        f(c, State{conn.from, kNoId, budget});
+        g(c, conn.from, budget, Partners::one(kNoId));
       } else if (other && subject != kAny) {
-        f(c, State{conn.from, subject, budget});
+        g(c, conn.from, budget, Partners::one(subject));
       } else {
         // The partner is free: a node whose output is its own robot's takes a robot that
         // links to it; a goal asking for information about "another robot" likewise, or
         // any robot when none links to it.
         const auto& from = senders[r];
         if (!from.empty() || !space.node(consumer).isGoal()) {
-          for (RobotId p : from) f(c, State{conn.from, p, budget});
+          g(c, conn.from, budget, Partners::list(from));
         } else {
-          for (RobotId p = 0; p < team.robotCount(); ++p)
-            if (p != r) f(c, State{conn.from, p, budget});
+          g(c, conn.from, budget, Partners::allBut(r, static_cast<RobotId>(team.robotCount())));
         }
       }
     }
+  }
+
+  /// The same feeds one by one, as f(connection, state).
+  template <class F>
+  void forEachLocalFeed(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget, F&& f) const {
+    forEachLocalFeedGroup(consumer, type, subject, budget,
+                          [&](std::uint32_t c, std::uint32_t node, std::uint8_t b, const Partners& partners) {
+                            partners.forEach([&](RobotId p) {
+                              f(c, State{node, p, b});
+                              return true;
+                            });
+                          });
   }
 
   /// Links into the receive instance `s` that deliver the right subject (spec section 3,
@@ -213,9 +163,9 @@ struct Pruner::Impl {
     const RobotId r = robotOf(s.node);
     const SchemaId c = space.node(s.node).schema;
     const Schema& schema = team.schema(c);
-    const bool sendOther = team.isOther(schema.send);
+    const bool sendOther = isOther(schema.send);
     const auto below = static_cast<std::uint8_t>(s.budget - 1);
-    if (!team.isOther(schema.receive)) {
+    if (!isOther(schema.receive)) {
       if (!sendOther) return;  // the sender's own information can never be the receiver's
       for (std::uint32_t conn : space.incoming(s.node))
         if (genome->has(conn)) f(conn, State{space.connection(conn).from, r, below});
@@ -236,32 +186,21 @@ struct Pruner::Impl {
 
   // ---- derivation costs ------------------------------------------------------------
 
-  /// The information a state produces: its robot, output type and subject; what a send
-  /// node transmits is a separate item from what its robot holds.
-  [[nodiscard]] std::uint64_t itemOf(const State& s) const {
-    const GenomeNode& g = space.node(s.node);
-    const Schema& schema = team.schema(g.schema);
-    const TypeId type = g.role == Role::Send ? schema.send : space.outputOf(s.node);
-    const RobotId subject = team.isOther(type) ? s.partner : g.robot;
-    const std::uint64_t n = team.robotCount();
-    const std::uint64_t types = team.infoTypes().size();
-    return (((std::uint64_t{g.robot} * types + type) * n + subject) << 1) | (g.role == Role::Send ? 1u : 0u);
-  }
-
   [[nodiscard]] bool deriving(std::uint64_t item) const {
     return std::find(inProgress.begin(), inProgress.end(), item) != inProgress.end();
   }
 
-  [[nodiscard]] bool valid(const Eval& e) const {
-    if (e.deps.overflow) return false;
-    for (std::uint8_t i = 0; i < e.deps.count; ++i)
-      if (!deriving(e.deps.items[i])) return false;
+  [[nodiscard]] bool valid(const Deps* deps) const {
+    if (!deps) return true;
+    if (deps->overflow) return false;
+    for (std::uint8_t i = 0; i < deps->count; ++i)
+      if (!deriving(deps->items[i])) return false;
     return true;
   }
 
   template <class Compute>
   Eval memoised(detail::EvalMemo& memo, std::size_t index, std::uint64_t key, Compute&& compute) {
-    if (const auto e = memo.find(index, key); e && valid(*e)) return *e;
+    if (const auto hit = memo.find(index, key); hit.found && valid(hit.deps)) return hit.eval();
     if (++evaluations > kMaxEvaluations) {
       Eval none{kInf, {}};
       none.deps.overflow = true;
@@ -278,27 +217,27 @@ struct Pruner::Impl {
   }
 
   Eval feeds(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget) {
-    return cheapest([&](auto&& f) { forEachLocalFeed(consumer, type, subject, budget, f); });
+    return cheapest([&](auto&& g) { forEachLocalFeedGroup(consumer, type, subject, budget, g); });
   }
 
   /// Inputs about the consumer's own robot (and goal inputs) do not depend on the
   /// consumer's partner: memoised per (consumer, input, budget).
   Eval demand(std::uint32_t consumer, std::size_t slot, std::uint8_t budget) {
-    return memoised(demandMemo, demandIndex(consumer, slot, budget), demandKey(consumer, slot, budget), [&] {
-      const TypeId type = space.inputsOf(consumer)[slot];
-      const RobotId subject = team.isOther(type) ? kAny : robotOf(consumer);
+    return memoised(demandMemo, tables.demandIndex(consumer, slot, budget), demandKey(consumer, slot, budget), [&] {
+      const TypeId type = inputsOf(consumer)[slot];
+      const RobotId subject = isOther(type) ? kAny : robotOf(consumer);
       return feeds(consumer, type, subject, budget);
     });
   }
 
   Eval evalState(const State& s) {
-    const std::uint64_t item = itemOf(s);
+    const std::uint64_t item = tables.itemOf(s);
     if (deriving(item)) {
       Eval cut{kInf, {}};
       cut.deps.add(item);
       return cut;
     }
-    return memoised(stateMemo, stateIndex(s), stateKey(s), [&] {
+    return memoised(stateMemo, tables.stateIndex(s), stateKey(s), [&] {
       inProgress.push_back(item);
       Eval total{space.standaloneCost(s.node), {}};
       const auto add = [&](const Eval& e) {
@@ -309,13 +248,16 @@ struct Pruner::Impl {
         if (s.budget == 0) {
           total.cost = kInf;
         } else {
-          add(cheapest([&](auto&& f) { forEachLinkFeed(s, f); }));
+          add(cheapest([&](auto&& g) {
+            forEachLinkFeed(
+                s, [&](std::uint32_t c, const State& st) { g(c, st.node, st.budget, Partners::one(st.partner)); });
+          }));
         }
       } else {
-        const auto inputs = space.inputsOf(s.node);
+        const auto inputs = inputsOf(s.node);
         for (std::size_t slot = 0; slot < inputs.size() && total.cost < kInf; ++slot)
-          add(team.isOther(inputs[slot]) ? feeds(s.node, inputs[slot], s.partner, s.budget)
-                                         : demand(s.node, slot, s.budget));
+          add(isOther(inputs[slot]) ? feeds(s.node, inputs[slot], s.partner, s.budget)
+                                    : demand(s.node, slot, s.budget));
       }
       inProgress.pop_back();
       total.deps.remove(item);
@@ -390,10 +332,10 @@ struct Pruner::Impl {
     if (g.role == Role::Receive) {
       ok = s.budget > 0 && feedFrom(rank([&](auto&& f) { forEachLinkFeed(s, f); }), team.schema(g.schema).send, true);
     } else {
-      const auto inputs = space.inputsOf(s.node);
+      const auto inputs = inputsOf(s.node);
       for (std::size_t slot = 0; slot < inputs.size() && ok; ++slot) {
         const TypeId type = inputs[slot];
-        const RobotId subject = team.isOther(type) ? s.partner : g.robot;
+        const RobotId subject = isOther(type) ? s.partner : g.robot;
         ok = feedFrom(rank([&](auto&& f) { forEachLocalFeed(s.node, type, subject, s.budget, f); }), type, false);
       }
     }
@@ -412,7 +354,7 @@ struct Pruner::Impl {
     demandMemo.clear();
     evaluations = 0;
     inProgress.clear();
-    scratch.clear();
+    runs.clear();
     senders.assign(n, {});
     for (std::uint32_t c = space.linkBegin(); c < space.connectionCount(); ++c)
       if (g.has(c)) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
@@ -434,7 +376,7 @@ struct Pruner::Impl {
         for (std::size_t slot = 0; slot < required.size(); ++slot) {
           if (served[r * required.size() + slot]) continue;
           const TypeId type = required[slot];
-          const RobotId subject = team.isOther(type) ? kAny : r;
+          const RobotId subject = isOther(type) ? kAny : r;
           for (const Candidate& c : rank([&](auto&& f) { forEachLocalFeed(goal, type, subject, budget, f); })) {
             const Checkpoint cp = mark();
             buildSteps = 0;

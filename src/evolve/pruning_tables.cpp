@@ -1,0 +1,84 @@
+#include "pruning_tables.hpp"
+
+#include <algorithm>
+
+namespace sbcorla::detail {
+
+namespace {
+// Dense state entries per pruner (16 bytes each); larger teams use the keyed map.
+constexpr std::size_t kMaxDenseStates = std::size_t{1} << 21;
+}  // namespace
+
+PruningTables::PruningTables(const GenomeSpace& space, TeamLimits limits) {
+  const Team& team = space.problem().team;
+  const std::size_t nodes = space.nodeCount();
+  for (std::uint32_t node = 0; node < nodes; ++node) inputs_.push_back(space.inputsOf(node));
+  for (TypeId t = 0; t < team.infoTypes().size(); ++t) otherType_.push_back(team.isOther(t) ? 1 : 0);
+  computeBounds(space, limits);
+
+  // An item is (robot, type, subject, sent?), numbered ((robot * types + type) * n + subject) * 2 + sent.
+  const std::uint64_t n = team.robotCount();
+  const std::uint64_t types = team.infoTypes().size();
+  robot_.assign(nodes, kNoId);
+  itemBase_.assign(nodes, 0);
+  itemSend_.assign(nodes, 0);
+  itemAboutPartner_.assign(nodes, 0);
+  for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
+    const GenomeNode& g = space.node(node);
+    const TypeId type = g.role == Role::Send ? team.schema(g.schema).send : space.outputOf(node);
+    robot_[node] = g.robot;
+    itemBase_[node] = (std::uint64_t{g.robot} * types + type) * n;
+    itemSend_[node] = g.role == Role::Send ? 1 : 0;
+    itemAboutPartner_[node] = isOther(type) ? 1 : 0;
+  }
+
+  budgets_ = bound_.size();  // budgets never exceed MSS - 1 < bound_.size()
+  stateBase_.assign(nodes + 1, 0);
+  partnerCodes_.assign(nodes, 1);
+  demandBase_.assign(nodes + 1, 0);
+  for (std::uint32_t node = 0; node < nodes; ++node) {
+    if (space.isRelational(node)) partnerCodes_[node] = static_cast<std::uint32_t>(n + 1);
+    stateBase_[node + 1] = stateBase_[node] + partnerCodes_[node] * budgets_;
+    demandBase_[node + 1] = demandBase_[node] + inputs_[node].size() * budgets_;
+  }
+  stateSlots_ = stateBase_[nodes];
+  if (stateSlots_ > kMaxDenseStates) {
+    partnerCodes_.assign(nodes, 0);  // no state has a dense index
+    stateSlots_ = 0;
+  }
+}
+
+void PruningTables::computeBounds(const GenomeSpace& space, TeamLimits limits) {
+  const int budgets = std::clamp(limits.maxSubteam, 1, 256);
+  bound_.assign(static_cast<std::size_t>(budgets), std::vector<double>(space.nodeCount(), kInf));
+  for (int b = 0; b < budgets; ++b) {
+    auto& lb = bound_[static_cast<std::size_t>(b)];
+    for (bool changed = true; changed;) {  // costs are >= 0: converges
+      changed = false;
+      for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
+        double total = space.standaloneCost(node);
+        if (space.node(node).role == Role::Receive) {
+          double best = kInf;
+          if (b > 0)
+            for (std::uint32_t c : space.incoming(node))
+              best = std::min(best, bound_[static_cast<std::size_t>(b - 1)][space.connection(c).from]);
+          total += best;
+        } else {
+          const auto in = space.incoming(node);
+          for (TypeId type : space.inputsOf(node)) {
+            double best = kInf;
+            for (std::uint32_t c : in)
+              if (space.connection(c).type == type) best = std::min(best, lb[space.connection(c).from]);
+            total += best;
+          }
+        }
+        if (total < lb[node]) {
+          lb[node] = total;
+          changed = true;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace sbcorla::detail
