@@ -1,0 +1,211 @@
+// What EL's speed-ups rely on, checked against the straightforward computation: the dense
+// memo answers as the keyed map does, duplicate genomes are found as a pairwise search
+// finds them, pruning is a function of the genome alone (so copying an evaluation equals
+// pruning again), and whole runs still give the traces of the implementation before them.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "duplicate_genomes.hpp"
+#include "eval_memo.hpp"
+#include "sbcorla/evolve/el_solver.hpp"
+#include "sbcorla/evolve/genome.hpp"
+#include "sbcorla/evolve/genome_space.hpp"
+#include "sbcorla/evolve/pruning.hpp"
+#include "sbcorla/generators/application.hpp"
+#include "support/random_problem.hpp"
+
+namespace sbcorla {
+namespace {
+
+using detail::Eval;
+using detail::EvalMemo;
+
+Eval randomEval(Rng& rng) {
+  Eval e{static_cast<double>(rng.below(100)) / 4, {}};
+  for (std::size_t k = rng.below(4); k > 0; --k) e.deps.add(rng.below(8));
+  return e;
+}
+
+bool sameEval(const Eval& a, const Eval& b) {
+  if (a.cost != b.cost || a.deps.count != b.deps.count) return false;
+  return std::equal(a.deps.items.begin(), a.deps.items.begin() + a.deps.count, b.deps.items.begin());
+}
+
+TEST(EvalMemo, DenseIndicesAndKeysAnswerAsAPlainMap) {
+  Rng rng(7);
+  EvalMemo memo;
+  memo.resize(64);
+  for (int round = 0; round < 50; ++round) {
+    memo.clear();
+    std::map<std::uint64_t, Eval> reference;  // key -> last put
+    for (int op = 0; op < 400; ++op) {
+      // Keys below 64 have a dense index (the key itself); the others go by key only.
+      const std::uint64_t key = rng.below(2) ? rng.below(64) : 1000 + rng.below(64);
+      const std::size_t index = key < 64 ? static_cast<std::size_t>(key) : EvalMemo::kNoIndex;
+      if (rng.below(2)) {
+        const Eval e = randomEval(rng);
+        memo.put(index, key, e);
+        reference[key] = e;
+      } else {
+        const auto hit = memo.find(index, key);
+        const auto it = reference.find(key);
+        ASSERT_EQ(hit.found, it != reference.end()) << "round " << round << " key " << key;
+        if (hit.found) {
+          EXPECT_TRUE(sameEval(hit.eval(), it->second)) << "round " << round << " key " << key;
+        }
+      }
+    }
+  }
+}
+
+TEST(FindEvaluated, PointsAtAnIdenticalGenomeExactlyWhenAPairwiseSearchFindsOne) {
+  Rng rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    // Few connections, so that duplicates within and across populations are common.
+    const std::size_t size = 3 + rng.below(70);
+    const auto randomPopulation = [&](std::size_t count) {
+      std::vector<Genome> out(count, Genome(size));
+      for (Genome& g : out)
+        for (std::uint32_t c = 0; c < size; ++c)
+          if (rng.below(size > 8 ? 12 : 2) == 0) g.set(c);
+      return out;
+    };
+    const std::vector<Genome> previous = randomPopulation(rng.below(30));
+    const std::vector<Genome> current = randomPopulation(1 + rng.below(30));
+    const auto sources = detail::findEvaluated(current, previous);
+    ASSERT_EQ(sources.size(), current.size());
+    for (std::size_t i = 0; i < current.size(); ++i) {
+      const bool earlier = std::find(current.begin(), current.begin() + static_cast<std::ptrdiff_t>(i), current[i]) !=
+                           current.begin() + static_cast<std::ptrdiff_t>(i);
+      const bool before = std::find(previous.begin(), previous.end(), current[i]) != previous.end();
+      using Kind = detail::EvaluationSource::Kind;
+      switch (sources[i].kind) {
+        case Kind::Fresh: EXPECT_FALSE(earlier || before) << "trial " << trial << " individual " << i; break;
+        case Kind::Current:
+          ASSERT_LT(sources[i].index, i);
+          EXPECT_EQ(current[sources[i].index], current[i]);
+          break;
+        case Kind::Previous:
+          ASSERT_LT(sources[i].index, previous.size());
+          EXPECT_EQ(previous[sources[i].index], current[i]);
+          break;
+      }
+      if (earlier || before) {
+        EXPECT_NE(sources[i].kind, Kind::Fresh) << "trial " << trial << " individual " << i;
+      }
+    }
+  }
+}
+
+void expectSamePruned(const PrunedSolution& a, const PrunedSolution& b, const std::string& what) {
+  EXPECT_EQ(a.solution.nodes, b.solution.nodes) << what;
+  EXPECT_EQ(a.solution.edges, b.solution.edges) << what;
+  EXPECT_EQ(a.fulfilledTypes, b.fulfilledTypes) << what;
+  EXPECT_EQ(a.figures.assigned, b.figures.assigned) << what;
+  EXPECT_EQ(a.figures.cost, b.figures.cost) << what;
+}
+
+TEST(Pruning, IsAFunctionOfTheGenomeAloneWhateverWasPrunedBefore) {
+  std::vector<Problem> problems;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) problems.push_back(test::randomProblem(seed, 3, 7));
+  for (Application app : {Application::A, Application::B, Application::C, Application::D})
+    problems.push_back(generateApplication(app, 12, 3));
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const Problem& p = problems[k];
+    const GenomeSpace space(p);
+    Rng rng(100 + k);
+    std::vector<Genome> genomes;
+    for (double rate : {0.3, 0.6, 0.9, 1.0}) genomes.push_back(randomGenome(space, rate, rate, rng));
+    genomes.push_back(genomes[1]);  // a duplicate, as the elite or an uncrossed parent
+    // One pruner in order, one fresh pruner per genome, one in reverse order: the memo
+    // and scratch a pruner keeps between calls must never show in a result.
+    Pruner inOrder(space, p.team.limits());
+    std::vector<PrunedSolution> first;
+    for (const Genome& g : genomes) first.push_back(inOrder.prune(g));
+    Pruner reversed(space, p.team.limits());
+    for (std::size_t i = genomes.size(); i-- > 0;) {
+      Pruner fresh(space, p.team.limits());
+      const std::string what = "problem " + std::to_string(k) + " genome " + std::to_string(i);
+      expectSamePruned(fresh.prune(genomes[i]), first[i], what);
+      expectSamePruned(reversed.prune(genomes[i]), first[i], what + " (reversed)");
+    }
+  }
+}
+
+/// One generation of a trace as the implementation before the speed-ups wrote it
+/// (`sbcorla learn -g 6 --keep-going`): fitness and mean fitness to 6 decimals.
+struct Row {
+  double fitness, cost;
+  std::size_t complexity, assigned, fulfilled;
+  double mean;
+};
+
+void expectTrace(Application app, int robots, std::uint64_t seed, const std::vector<Row>& expected) {
+  const Problem p = generateApplication(app, robots, seed);
+  for (int threads : {1, 2}) {
+    ElParams params;
+    params.seed = seed;
+    params.generations = 6;
+    params.stopWhenComplete = false;
+    params.threads = threads;
+    ElSolver el(params);
+    el.solve(p, Termination{});
+    const auto& trace = el.trace();
+    ASSERT_EQ(trace.size(), expected.size());
+    for (std::size_t g = 0; g < trace.size(); ++g) {
+      const std::string what = std::string(applicationInfo(app).letter) + std::to_string(robots) + " seed " +
+                               std::to_string(seed) + " generation " + std::to_string(g) + " threads " +
+                               std::to_string(threads);
+      EXPECT_NEAR(trace[g].bestFitness, expected[g].fitness, 5e-7) << what;
+      EXPECT_DOUBLE_EQ(trace[g].cost, expected[g].cost) << what;
+      EXPECT_EQ(trace[g].complexity, expected[g].complexity) << what;
+      EXPECT_EQ(trace[g].assigned, expected[g].assigned) << what;
+      EXPECT_EQ(trace[g].fulfilledTypes, expected[g].fulfilled) << what;
+      EXPECT_NEAR(trace[g].meanFitness, expected[g].mean, 5e-7) << what;
+    }
+  }
+}
+
+TEST(ElSolver, GivesTheTracesOfTheImplementationBeforeTheSpeedUps) {
+  expectTrace(Application::A, 10, 1,
+              {{0.726, 49.5, 37, 10, 10, 0.614828},
+               {0.726, 49.5, 37, 10, 10, 0.616163},
+               {0.726, 49.5, 37, 10, 10, 0.623988},
+               {0.732, 48, 34, 10, 10, 0.628188},
+               {0.732, 48, 34, 10, 10, 0.629572},
+               {0.732, 48, 34, 10, 10, 0.635348},
+               {0.732, 48, 34, 10, 10, 0.640879}});
+  expectTrace(Application::B, 10, 2,
+              {{0.526, 94, 117, 9, 29, 0.380260},
+               {0.526, 94, 117, 9, 29, 0.395356},
+               {0.526, 94, 117, 9, 29, 0.411708},
+               {0.526, 94, 117, 9, 29, 0.424880},
+               {0.530, 94, 115, 9, 29, 0.434192},
+               {0.552, 98, 124, 10, 30, 0.441096},
+               {0.552, 98, 124, 10, 30, 0.443072}});
+  expectTrace(Application::C, 10, 3,
+              {{0.676, 41, 42, 9, 9, 0.594699},
+               {0.676, 41, 42, 9, 9, 0.596957},
+               {0.676, 41, 42, 9, 9, 0.595593},
+               {0.676, 41, 42, 9, 9, 0.596593},
+               {0.676, 41, 42, 9, 9, 0.596205},
+               {0.676, 41, 42, 9, 9, 0.596931},
+               {0.676, 41, 42, 9, 9, 0.598115}});
+  expectTrace(Application::D, 10, 1,
+              {{0.740, 57.8, 30, 10, 10, 0.662657},
+               {0.740, 57.8, 30, 10, 10, 0.666711},
+               {0.740, 57.8, 30, 10, 10, 0.671053},
+               {0.740, 57.8, 30, 10, 10, 0.673168},
+               {0.740, 57.8, 30, 10, 10, 0.675816},
+               {0.740, 57.8, 30, 10, 10, 0.685221},
+               {0.740, 57.8, 30, 10, 10, 0.688048}});
+}
+
+}  // namespace
+}  // namespace sbcorla
