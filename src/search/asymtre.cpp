@@ -49,7 +49,7 @@ void RaParams::validate() const { raParamTable().check(*this); }
 namespace {
 
 /// What CA and RA share: potential solutions per robot, helper preference, the incumbent
-/// (complete solutions only).
+/// (partial solutions too, in the order of solutions).
 class AsymtreRun {
  public:
   AsymtreRun(const Problem& p, const PotentialOptions& po, const Termination& t, const ProgressFn& progress)
