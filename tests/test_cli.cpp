@@ -3,6 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <thread>
+
 #include <nlohmann/json.hpp>
 
 #include "sbcorla/io/dot_export.hpp"
@@ -121,6 +130,90 @@ TEST_P(GenerateApp, WritesFilesThatParseWithTheRightSize) {
 INSTANTIATE_TEST_SUITE_P(AllApps, GenerateApp,
                          ::testing::Combine(::testing::Values("A", "B", "C", "D"), ::testing::Values(5, 25, 100)),
                          [](const auto& p) { return std::get<0>(p.param) + std::to_string(std::get<1>(p.param)); });
+
+// The command under signals: a long search started in a child process, then signalled once
+// it runs (the wait is for the run to start, nothing is asserted about time).
+struct Running {
+  pid_t pid = -1;
+  explicit Running(const std::vector<std::string>& args) {
+    pid = ::fork();
+    if (pid == 0) {
+      std::vector<char*> argv;
+      std::string cli = test::cliPath().string();
+      argv.push_back(cli.data());
+      std::vector<std::string> copy = args;
+      for (auto& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      const int devnull = ::open("/dev/null", O_WRONLY);
+      ::dup2(devnull, STDOUT_FILENO);
+      ::dup2(devnull, STDERR_FILENO);
+      ::execv(cli.c_str(), argv.data());
+      ::_exit(127);
+    }
+  }
+  int waitExit() const {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+};
+
+/// RA with no end but the signal on a generated team of `robots`: its final validation
+/// and file take long enough at 1,000 robots for a second signal to arrive before them.
+std::vector<std::string> longSolve(const test::TempDir& dir, int robots) {
+  const auto team = dir.path() / "team";
+  EXPECT_EQ(test::runCli(
+                {"generate", "--app", "A", "--robots", std::to_string(robots), "--seed", "1", "--out", team.string()})
+                .exitCode,
+            0);
+  return {"solve",
+          "--team",
+          (team / "team.yaml").string(),
+          "--task",
+          (team / "task.yaml").string(),
+          "--algo",
+          "ra",
+          "--trials",
+          "1000000000",
+          "--time-limit",
+          "600",
+          "--out",
+          (dir.path() / "s.json").string()};
+}
+
+TEST(Cli, SigtermWritesTheBestSolutionLikeSigint) {
+  for (const int signal : {SIGTERM, SIGINT}) {
+    test::TempDir dir;
+    const Running run(longSolve(dir, 20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    ::kill(run.pid, signal);
+    EXPECT_EQ(run.waitExit(), 0) << "signal " << signal;
+    const auto out = dir.path() / "s.json";
+    ASSERT_TRUE(std::filesystem::exists(out)) << "signal " << signal;
+    const auto stats = nlohmann::json::parse(std::ifstream(out))["stats"];
+    EXPECT_EQ(stats["stopped_by"], "cancelled") << "signal " << signal;
+    const auto team = dir.path() / "team";
+    EXPECT_EQ(test::runCli({"check", "--team", (team / "team.yaml").string(), "--task", (team / "task.yaml").string(),
+                            "--solution", out.string()})
+                  .exitCode,
+              0);
+  }
+}
+
+TEST(Cli, ASecondSignalExitsAtOnceWithoutWriting) {
+  test::TempDir dir;
+  const Running run(longSolve(dir, 1000));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // The first asks the search to stop; the second, while it validates and writes its best,
+  // ends the process (apart, so that they are not merged into one pending signal).
+  ::kill(run.pid, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(run.pid, SIGINT);
+  const int code = run.waitExit();
+  if (code == 0) GTEST_SKIP() << "the run wrote its solution between the two signals";
+  EXPECT_EQ(code, 128 + SIGINT);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "s.json"));
+}
 
 }  // namespace
 }  // namespace sbcorla

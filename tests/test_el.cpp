@@ -20,6 +20,7 @@
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/random_problem.hpp"
+#include "support/stop_at_poll.hpp"
 
 namespace sbcorla {
 namespace {
@@ -306,6 +307,33 @@ TEST(ElCli, OptionsAreCheckedAndFPrintsTheSchemaCount) {
   for (const char* tag : {"-p,", "-g,", "-j,", "-k,", "-o,", "-r,", "-m,", "-v,", "-w,", "-c,",
                           "-x,", "-q,", "-u,", "-d,", "-y,", "-t,", "-e,", "-a,", "-b,", "-f,"})
     EXPECT_NE(r.out.find(tag), std::string::npos) << tag;
+}
+
+// Cut inside the initial population (poll k < population: nothing evaluated yet) and
+// inside the first generation's evaluation (k past it): valid either way, cancelled, and
+// the cut generation's evaluated individuals count.
+TEST(ElSolver, CancelledInsideAGenerationKeepsWhatItEvaluated) {
+  const Problem p = generateApplication(Application::A, 10, 4);
+  ElParams params;
+  params.population = 60;
+  params.threads = 1;
+  // The polls of the initial population and generation 0, which ends with the evaluation
+  // of its individuals (one poll each).
+  test::PollCounter count;
+  const SolveResult whole = ElSolver(params).solve(p, Termination().iterationLimit(1).stopWhen(count.predicate()));
+  ASSERT_FALSE(whole.figures.assigned.empty());
+  ASSERT_GT(count.polls(), 2u * 60u);
+  for (const std::uint64_t k : {std::uint64_t{10}, count.polls() - 30, count.polls() - 5}) {
+    test::PollCounter stopAt(k);
+    const SolveResult r = ElSolver(params).solve(p, Termination().stopWhen(stopAt.predicate()));
+    ASSERT_TRUE(validate(p, r.solution).valid()) << "stopped at poll " << k;
+    EXPECT_EQ(r.stats.stoppedBy, StopReason::Cancelled) << "stopped at poll " << k;
+    if (k < 60) {
+      EXPECT_TRUE(r.solution.empty()) << "no individual was evaluated";
+    } else {
+      EXPECT_FALSE(r.figures.assigned.empty()) << "stopped at poll " << k;
+    }
+  }
 }
 
 }  // namespace

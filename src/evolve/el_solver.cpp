@@ -95,10 +95,16 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
   Rng breed = seedRng.split(kBreedStream);
   const auto pop = static_cast<std::size_t>(P.population);
   std::vector<Genome> population(pop);
-  for (std::size_t i = 0; i < pop; ++i) {
-    Rng r = seedRng.split(i);
-    population[i] = randomGenome(space, P.connectRate, P.csConnectRate, r);
-  }
+  // Each genome from a stream of its own: the same population whatever the threads. At a
+  // thousand robots this takes seconds (n(n-1) links per channel), so it polls the
+  // termination between genomes.
+  const bool populated = parallelFor(
+      pop, workers,
+      [&](std::size_t i, std::size_t) {
+        Rng r = seedRng.split(i);
+        population[i] = randomGenome(space, P.connectRate, P.csConnectRate, r);
+      },
+      [&] { return termination.shouldStop(0); });
 
   std::vector<Evaluated> evaluated(pop);
   // The last generation, whose evaluations identical genomes (the elite, parents copied
@@ -110,11 +116,11 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
   double bestFitnessSoFar = -1;
   int sinceImprovement = 0;
   std::uint64_t fitterGenerations = 0;
-  std::string stop = "generations";
-  StopReason stoppedBy = StopReason::Completed;
+  std::string stop = populated ? "generations" : "termination";
+  StopReason stoppedBy = populated ? StopReason::Completed : termination.check(0).value_or(StopReason::Cancelled);
   int generation = 0;
 
-  for (;; ++generation) {
+  for (; populated; ++generation) {
     if (const auto reason = termination.check(static_cast<std::uint64_t>(generation))) {
       stoppedBy = *reason;
       stop = "termination";
@@ -134,6 +140,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     std::vector<std::size_t> fresh;
     for (std::size_t i = 0; i < pop; ++i)
       if (sources[i].kind == detail::EvaluationSource::Kind::Fresh) fresh.push_back(i);
+    std::vector<char> evaluatedNow(pop, 0);  // fresh individuals whose evaluation finished
     complete = complete && parallelFor(
                                fresh.size(), workers,
                                [&](std::size_t k, std::size_t worker) {
@@ -141,6 +148,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
                                  e.pruned = pruners[worker].prune(population[fresh[k]]);
                                  e.fitness = fitness(P, {e.pruned.figures.cost, e.pruned.complexity(),
                                                          e.pruned.fulfilledTypes, e.pruned.figures.assigned.size(), n});
+                                 evaluatedNow[fresh[k]] = 1;
                                },
                                stopNow);
     for (std::size_t i = 0; complete && i < pop; ++i) {
@@ -149,6 +157,10 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
         evaluated[i] = previousEvaluated[sources[i].index];
     }
     if (!complete) {
+      // A generation cut short still counts what it evaluated (anytime): at a thousand
+      // robots the first one can take longer than the whole time limit.
+      for (std::size_t i = 0; i < pop; ++i)
+        if (evaluatedNow[i]) incumbent.offer(evaluated[i].pruned.solution, evaluated[i].pruned.figures);
       stoppedBy = termination.check(static_cast<std::uint64_t>(generation)).value_or(StopReason::Cancelled);
       stop = "termination";
       break;

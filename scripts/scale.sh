@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The scale benchmark: every solver on applications A-D at 25 to 1,000 robots under one time
+# limit, through the command a user runs. One CSV row per (application, robots, solver): wall
+# time against the limit, time to the first solution, peak resident memory, robots served,
+# cost and why it stopped. Timings are measurements of this machine, not test verdicts.
+#   scripts/scale.sh [--sizes 25,100,250,500,1000] [--apps ABCD] [--algos ca,ra,...]
+#                    [--time-limit 10] [--out out/bench/scale.csv] [--sbcorla build/bin/sbcorla]
+# A plot beside the CSV (scale.png) shows served robots and the overrun per solver.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+sizes=25,100,250,500,1000 apps=ABCD algos=ca,ra,sensors,el,eca,exact,hybrid limit=10
+out=out/bench/scale.csv sb=build/bin/sbcorla
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --sizes) sizes=$2 ;; --apps) apps=$2 ;; --algos) algos=$2 ;; --time-limit) limit=$2 ;;
+    --out) out=$2 ;; --sbcorla) sb=$2 ;;
+    *) echo "error: unknown option $1 (see the comment at the top of $0)" >&2; exit 2 ;;
+  esac
+  shift 2
+done
+[ -x "$sb" ] || { echo "error: $sb: no sbcorla binary (build it: scripts/setup.sh sbcorla_cli)" >&2; exit 2; }
+work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+mkdir -p "$(dirname "$out")"
+tmp="$out.part"
+echo "app,robots,algo,time_limit_s,wall_s,overrun_s,first_solution_s,peak_rss_mb,assigned,robots_total,cost,stopped_by,exit" > "$tmp"
+for app in $(echo "$apps" | grep -o .); do
+  # A repository for ECA, learned from a 15-robot team of the same application.
+  "$sb" generate --app "$app" --robots 15 --seed 3 --out "$work/learn$app" >/dev/null
+  "$sb" learn --team "$work/learn$app/team.yaml" --task "$work/learn$app/task.yaml" --repo "$work/$app.db" \
+    --out "$work/learn$app/el.json" --seed 1 --time-limit 60 >/dev/null 2>&1 || true
+  for n in ${sizes//,/ }; do
+    d="$work/$app$n"; "$sb" generate --app "$app" --robots "$n" --seed 1 --out "$d" >/dev/null
+    for algo in ${algos//,/ }; do
+      extra=(); [ "$algo" = eca ] || [ "$algo" = hybrid ] && extra=(--repo "$work/$app.db")
+      sol="$d/$algo.json"; rm -f "$sol"
+      set +e
+      /usr/bin/time -f "%e %M" -o "$d/time" "$sb" solve --team "$d/team.yaml" --task "$d/task.yaml" --algo "$algo" \
+        --time-limit "$limit" --out "$sol" "${extra[@]}" >/dev/null 2>"$d/err"
+      code=$?
+      set -e
+      read -r wall rss < <(tail -1 "$d/time")
+      /usr/bin/python3 - "$sol" "$app" "$n" "$algo" "$limit" "$wall" "$rss" "$code" >> "$tmp" <<'PY'
+import json, sys
+sol, app, n, algo, limit, wall, rss, code = sys.argv[1:]
+try:
+    d = json.load(open(sol)); st = d.get("stats", {})
+    first = st.get("first_solution_s"); first = "" if first is None else f"{first:.4f}"
+    row = [first, f"{int(rss) / 1024:.1f}", str(len(d.get("assigned", []))), n, f"{d.get('cost', 0):.6g}",
+           st.get("stopped_by", "")]
+except (OSError, ValueError):
+    row = ["", f"{int(rss) / 1024:.1f}", "", n, "", "no_file"]
+print(",".join([app, n, algo, limit, wall, f"{float(wall) - float(limit):.3f}"] + row + [code]))
+PY
+      echo "$app$n $algo: $(tail -1 "$tmp")" >&2
+    done
+  done
+done
+mv "$tmp" "$out"
+/usr/bin/python3 scripts/plot_scale.py "$out" "${out%.csv}.png" || echo "warning: no plot (python3-matplotlib missing?)" >&2
+echo "wrote $out"
