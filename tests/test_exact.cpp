@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/random_problem.hpp"
+#include "support/stop_at_poll.hpp"
 
 namespace sbcorla {
 namespace {
@@ -123,7 +125,7 @@ TEST(Exact, NoFlowExceedsMssOrDerivesAnItemFromItself) {
 }
 
 TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
-  int compared = 0, withFlowsFixed = 0;
+  int compared = 0, partial = 0, withFlowsFixed = 0;  // partial: the optimum leaves some robot unserved
   for (int seed = 1; seed <= 40; ++seed) {
     const Problem p = test::randomProblem(static_cast<std::uint64_t>(seed) * 7919, 2, 4);
     const auto brute = test::bruteForceOptimum(p, false, 2'000'000);
@@ -148,12 +150,14 @@ TEST(Exact, EqualsTheExhaustiveOptimumOnSmallRandomProblems) {
     EXPECT_NEAR(r.figures.cost, brute.figures.cost, 1e-9) << "seed " << seed;
     EXPECT_NEAR(r.figures.successProbability, brute.figures.successProbability, 1e-9) << "seed " << seed;
     ++compared;
+    if (brute.figures.assigned.size() < p.team.robotCount()) ++partial;
   }
   std::printf(
-      "exact = exhaustive optimum on %d of 40 random problems (the others unproven in 5 s or too big for "
-      "the reference); the Lagrangian bound removed flows in %d\n",
-      compared, withFlowsFixed);
+      "exact = exhaustive optimum on %d of 40 random problems (%d where not every robot can be served; the others "
+      "unproven in 5 s or too big for the reference); the Lagrangian bound removed flows in %d\n",
+      compared, partial, withFlowsFixed);
   EXPECT_GE(compared, 20);
+  EXPECT_GE(partial, 5);         // partial optima are proven, not only complete ones
   EXPECT_GE(withFlowsFixed, 5);  // the removal is exercised
 }
 
@@ -413,6 +417,37 @@ TEST(Exact, AMemoryBudgetTooSmallForTheBoundStillYieldsTheBestSolution) {
   const SolveResult byLimit = CaSolver().solve(p, Termination().memoryLimit(1));
   EXPECT_EQ(byLimit.stats.stoppedBy, StopReason::MemoryLimit);
   EXPECT_TRUE(validate(p, byLimit.solution).valid());
+}
+
+// Stopped at the k-th poll for every k of a whole run (a point in its work, not in time):
+// inside the warm starts, the enumeration, the bounds, the model's construction and CBC.
+// Every answer is valid, cancelled unless the run had ended, and never better than the
+// whole run's proven optimum. Stops before the model is finished leave it cut (and
+// unsolved); the later ones fall inside CBC.
+TEST(Exact, CancelledAtAnyPollReturnsAValidSolution) {
+  const Problem p = dissertation();
+  test::PollCounter count;
+  const SolveResult whole = solveExact(p, {}, Termination().stopWhen(count.predicate()));
+  ASSERT_EQ(whole.status, SolveStatus::Optimal);
+  const std::uint64_t polls = count.polls();
+  ASSERT_GT(polls, 10u);
+  int modelCut = 0, runs = 0;
+  const std::uint64_t stride = std::max<std::uint64_t>(1, polls / 150);
+  for (std::uint64_t k = 1; k <= polls; k += (k < 50 ? 1 : stride)) {
+    test::PollCounter stopAt(k);
+    const SolveResult r = solveExact(p, {}, Termination().stopWhen(stopAt.predicate()));
+    expectValid(p, r, "stopped at poll " + std::to_string(k) + " of " + std::to_string(polls));
+    EXPECT_GE(compareSolutions(r.figures, whole.figures), 0) << "poll " << k;
+    if (r.status != SolveStatus::Optimal) {
+      EXPECT_EQ(r.stats.stoppedBy, StopReason::Cancelled) << "poll " << k;
+    }
+    if (r.stats.extra.value("model_cut", false)) ++modelCut;
+    ++runs;
+  }
+  std::printf("%d stops over %llu polls; %d before the model was finished\n", runs,
+              static_cast<unsigned long long>(polls), modelCut);
+  EXPECT_GT(modelCut, 0);
+  EXPECT_LT(modelCut, runs);
 }
 
 }  // namespace

@@ -67,7 +67,18 @@ nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
   return nullptr;
 }
 
+/// Seconds kept from the search for validating and writing the solution: about 0.15 ms per
+/// robot (B at 1,000 robots: 0.16 s), at most 2% of the time limit.
+double writeReserve(const Problem& p, double timeLimit) {
+  constexpr double kSecondsPerRobot = 1.5e-4;
+  constexpr double kMostOfTheLimit = 0.02;
+  return std::min(kSecondsPerRobot * static_cast<double>(p.team.robotCount()), kMostOfTheLimit * timeLimit);
+}
+
 int runSolve(const SolveOptionsCli& o) {
+  // --time-limit bounds the whole command: reading a thousand robots of YAML takes a third
+  // of a second, which the search then does not get.
+  const Termination sinceStart;
   const Problem input =
       readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
@@ -158,7 +169,9 @@ int runSolve(const SolveOptionsCli& o) {
   {
     const StopOnSignal signals;
     Termination termination;
-    termination.timeLimit(o.timeLimit).cancelOn(signals.flag()).memoryLimit(memoryLimitBytes(o.memoryLimitMb));
+    termination.timeLimit(std::max(0.0, o.timeLimit - sinceStart.elapsed() - writeReserve(p, o.timeLimit)))
+        .cancelOn(signals.flag())
+        .memoryLimit(memoryLimitBytes(o.memoryLimitMb));
     try {
       result = solver->solve(p, termination, progress);
     } catch (const std::bad_alloc&) {

@@ -140,17 +140,20 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     std::vector<std::size_t> fresh;
     for (std::size_t i = 0; i < pop; ++i)
       if (sources[i].kind == detail::EvaluationSource::Kind::Fresh) fresh.push_back(i);
-    std::vector<char> evaluatedNow(pop, 0);  // fresh individuals whose evaluation finished
+    std::vector<char> evaluatedNow(pop, 0);  // fresh individuals whose evaluation finished (or was cut)
+    std::atomic<bool> cut{false};            // a pruning the termination cut short: the generation is over
     complete = complete && parallelFor(
                                fresh.size(), workers,
                                [&](std::size_t k, std::size_t worker) {
                                  Evaluated& e = evaluated[fresh[k]];
-                                 e.pruned = pruners[worker].prune(population[fresh[k]]);
+                                 e.pruned = pruners[worker].prune(population[fresh[k]], stopNow);
                                  e.fitness = fitness(P, {e.pruned.figures.cost, e.pruned.complexity(),
                                                          e.pruned.fulfilledTypes, e.pruned.figures.assigned.size(), n});
                                  evaluatedNow[fresh[k]] = 1;
+                                 if (e.pruned.cut) cut.store(true);
                                },
                                stopNow);
+    complete = complete && !cut.load();
     for (std::size_t i = 0; complete && i < pop; ++i) {
       if (sources[i].kind == detail::EvaluationSource::Kind::Current) evaluated[i] = evaluated[sources[i].index];
       if (sources[i].kind == detail::EvaluationSource::Kind::Previous)

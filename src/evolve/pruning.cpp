@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -347,7 +348,7 @@ struct Pruner::Impl {
     return index;
   }
 
-  PrunedSolution run(const Genome& g) {
+  PrunedSolution run(const Genome& g, const std::function<bool()>& stop) {
     genome = &g;
     const std::size_t n = team.robotCount();
     stateMemo.clear();
@@ -368,9 +369,14 @@ struct Pruner::Impl {
     std::vector<char> served(n * required.size(), 0);
     PrunedSolution out;
     const int passes = limits.maxSubteam > 1 ? 2 : 1;
-    for (int pass = 0; pass < passes; ++pass) {
+    for (int pass = 0; pass < passes && !out.cut; ++pass) {
       const auto budget = static_cast<std::uint8_t>(pass == 0 ? 0 : std::min(limits.maxSubteam - 1, 255));
       for (RobotId r = 0; r < n; ++r) {
+        // Between robots the solution is valid: a cut keeps the robots served so far.
+        if (stop && stop()) {
+          out.cut = true;
+          break;
+        }
         current = r;
         const std::uint32_t goal = space.goalNode(r);
         for (std::size_t slot = 0; slot < required.size(); ++slot) {
@@ -402,6 +408,8 @@ Pruner::~Pruner() = default;
 Pruner::Pruner(Pruner&&) noexcept = default;
 Pruner& Pruner::operator=(Pruner&&) noexcept = default;
 
-PrunedSolution Pruner::prune(const Genome& genome) { return impl_->run(genome); }
+PrunedSolution Pruner::prune(const Genome& genome, const std::function<bool()>& stop) {
+  return impl_->run(genome, stop);
+}
 
 }  // namespace sbcorla

@@ -126,7 +126,7 @@ class ExactRun {
     enumerate();
     chargedBound();
     collectStarts();
-    model_ = std::make_unique<const FlowModel>(problem_, flows_);
+    buildModel();
     lagrangianPhase();
     stageOne();
     stageTwo();
@@ -189,6 +189,19 @@ class ExactRun {
     if (std::isfinite(b.cost)) charged_ = b.cost;
   }
 
+  /// The model of the flows, unless the run stops first: then the model of no flow, which
+  /// proves nothing (the flows count as incomplete) and which conclude() can still report on.
+  void buildModel() {
+    model_ = std::make_unique<const FlowModel>(problem_, flows_, &termination_);
+    if (!model_->cut()) return;
+    for (auto& perRobot : flows_.flows)
+      for (auto& perType : perRobot) perType.clear();
+    flows_.complete = false;
+    startFlows_.clear();  // their indexes named the flows just dropped
+    model_ = std::make_unique<const FlowModel>(problem_, flows_);
+    modelCut_ = true;
+  }
+
   /// The caller's incumbent joins the starts; every start's flows join the flow set.
   void collectStarts() {
     if (source_)
@@ -196,13 +209,10 @@ class ExactRun {
         offer(*s);
         starts_.push_back(std::move(*s));
       }
-    addStartFlows();
+    if (!termination_.shouldStop(0)) addStartFlows();  // columns for a model that will not be solved
   }
 
-  void addStartFlows() {
-    startFlows_.clear();
-    for (const TeamSolution& s : starts_) startFlows_.push_back(addSolutionFlows(flows_, problem_, s));
-  }
+  void addStartFlows() { startFlows_ = addSolutionFlows(flows_, problem_, starts_); }
 
   /// A Lagrangian bound, the solutions its averaged choices round to, restricted models
   /// over the flows of least reduced cost, and the removal of the flows it proves useless.
@@ -241,7 +251,7 @@ class ExactRun {
     fixFlows(lag);
     if (flowsFixed_ > 0 || starts_.size() > startsBefore) {
       addStartFlows();
-      model_ = std::make_unique<const FlowModel>(problem_, flows_);
+      buildModel();
     }
   }
 
@@ -305,7 +315,7 @@ class ExactRun {
       stageOne_.bound = startObjective;
     } else if (lagrangian_ && params_.gap > 0 && *lagrangian_ >= startObjective - options.absoluteGap) {
       // within the gap asked for: CBC is not needed either
-    } else if (timeToLoad(model_->milp().nonzeros())) {
+    } else if (!termination_.shouldStop(0) && timeToLoad(model_->milp().nonzeros())) {
       stageOne_ = solveMilp(model_->milp(), options);
     }
     if (lagrangian_) stageOne_.bound = std::max(stageOne_.bound, *lagrangian_);
@@ -351,6 +361,7 @@ class ExactRun {
     const auto& m = model_->milp();
     result.stats.extra = {{"proven_optimal", optimal},
                           {"enumeration_complete", flows_.complete},
+                          {"model_cut", modelCut_},
                           {"enumeration_s", enumerationSeconds_},
                           {"instances", flows_.instances.size()},
                           {"placed_nodes", flows_.placed.size()},
@@ -391,6 +402,7 @@ class ExactRun {
   std::optional<double> charged_;
   std::string chargedSkipped_;  // why the charged bound was given up, if it was
   std::unique_ptr<const FlowModel> model_;
+  bool modelCut_ = false;  // the run stopped while the model was built
 
   std::optional<double> lagrangian_;      // on the stage-1 objective, rounded up to the cost unit
   std::optional<double> lagrangianCost_;  // the bound itself, on the cost of complete solutions

@@ -11,7 +11,7 @@ namespace {
 constexpr double kInf = 1e30;
 }
 
-FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(problem), fs_(fs) {
+FlowModel::FlowModel(const Problem& problem, const FlowSet& fs, const Termination* stop) : problem_(problem), fs_(fs) {
   const Team& team = problem.team;
   const std::size_t n = team.robotCount();
   const auto& required = problem.task.required;
@@ -23,6 +23,10 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs) : problem_(probl
   assignedCol_.resize(n);
   for (RobotId r = 0; r < n; ++r) assignedCol_[r] = milp_.column(-weight_);
   for (RobotId r = 0; r < n; ++r) {
+    if (stop && stop->checkInherited()) {
+      cut_ = true;
+      return;
+    }
     for (std::size_t k = 0; k < required.size(); ++k) {
       std::vector<std::pair<int, double>> one, covers{{assignedCol_[r], 1}};
       std::map<std::uint32_t, std::vector<std::pair<int, double>>> uses;

@@ -11,12 +11,17 @@
 #include "sbcorla/exact/flow_enumeration.hpp"
 #include "sbcorla/model/task.hpp"
 #include "sbcorla/model/team_solution.hpp"
+#include "sbcorla/search/termination.hpp"
 
 namespace sbcorla::detail {
 
 class FlowModel {
  public:
-  FlowModel(const Problem& problem, const FlowSet& flows);
+  /// `stop`, when given, is polled between robots: once it stops, the model is left
+  /// unfinished and cut() says so (a large flow set takes seconds to model).
+  FlowModel(const Problem& problem, const FlowSet& flows, const Termination* stop = nullptr);
+  /// Whether the stop left this model unfinished: it must not be solved.
+  [[nodiscard]] bool cut() const { return cut_; }
 
   /// Stage 1: cost - weight * assigned, with `weight` above every possible cost.
   [[nodiscard]] const Milp& milp() const { return milp_; }
@@ -57,6 +62,7 @@ class FlowModel {
   const FlowSet& fs_;
   Milp milp_;
   double weight_ = 1;
+  bool cut_ = false;
   std::size_t flowCount_ = 0;
   std::vector<std::vector<std::vector<int>>> flowCol_;  // [r][k][flow]
   std::vector<int> assignedCol_;

@@ -12,6 +12,7 @@
 #include "CbcEventHandler.hpp"
 #include "CbcModel.hpp"
 #include "CbcSolver.hpp"
+#include "ClpEventHandler.hpp"
 #include "CoinPackedMatrix.hpp"
 #include "OsiClpSolverInterface.hpp"
 
@@ -28,6 +29,18 @@ class StopHandler final : public CbcEventHandler {
   explicit StopHandler(const Termination* termination) : stop_(termination) {}
   CbcAction event(CbcEvent) override { return stop_ && stop_->shouldStop(0) ? stop : noAction; }
   [[nodiscard]] CbcEventHandler* clone() const override { return new StopHandler(*this); }
+
+ private:
+  const Termination* stop_;
+};
+
+/// The same for Clp's simplex (the root LP of a large model takes seconds): asked at the end
+/// of every iteration, it stops the LP (status 5) when the termination fires.
+class LpStopHandler final : public ClpEventHandler {
+ public:
+  explicit LpStopHandler(const Termination* termination) : stop_(termination) {}
+  int event(Event which) override { return which == endOfIteration && stop_ && stop_->shouldStop(0) ? 0 : -1; }
+  [[nodiscard]] ClpEventHandler* clone() const override { return new LpStopHandler(*this); }
 
  private:
   const Termination* stop_;
@@ -66,6 +79,8 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // The root LP of a large model can take longer than the whole budget (degenerate
   // linking rows); CBC's -sec is only checked after it, Clp's own limit inside it.
   solver.getModelPtr()->setMaximumWallSeconds(std::max(0.01, options.seconds));
+  const LpStopHandler lpHandler(options.stop);
+  solver.getModelPtr()->passInEventHandler(&lpHandler);
   // The root LP solved here first: its optimum bounds the objective whatever CBC does
   // next (CBC's own bound is unknown when its preprocessing or heuristics use up the time
   // before its search starts), and its basis starts CBC's root.

@@ -12,6 +12,7 @@
 /// always passes the validator (spec section 3); it may be partial.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 
 #include "sbcorla/evolve/genome.hpp"
@@ -27,6 +28,7 @@ struct PrunedSolution {
   TeamSolution solution;
   SolutionFigures figures;
   std::size_t fulfilledTypes = 0;  ///< goal edges: required types delivered, over all robots
+  bool cut = false;                ///< the stop cut the pruning short: robots after the cut were not tried
   [[nodiscard]] std::size_t complexity() const { return solution.edges.size(); }
 };
 
@@ -42,8 +44,10 @@ class Pruner {
 
   /// @brief The valid team solution `genome` stands for. Robots are served in two passes,
   /// each in id order: first every required type a robot can obtain without any link,
-  /// then, with up to MSS-1 links along a flow, the types still missing.
-  PrunedSolution prune(const Genome& genome);
+  /// then, with up to MSS-1 links along a flow, the types still missing. `stop`, when given,
+  /// is asked between robots (a thousand robots take seconds); once it says yes the pruning
+  /// returns what it served so far, marked `cut`.
+  PrunedSolution prune(const Genome& genome, const std::function<bool()>& stop = {});
 
  private:
   struct Impl;

@@ -11,6 +11,7 @@
 /// consumer of the outer one at lower cost), so the enumeration stays finite and exact.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sbcorla/model/task.hpp"
@@ -67,5 +68,9 @@ double flowCost(const FlowSet& flows, const Team& team, const Flow& flow);
 /// of it with their feeds) to `flows`, reusing equal ones. Returns, per robot and required
 /// type, the index of the solution's flow in `flows.flows[r][k]`, or -1 when it has none.
 std::vector<std::vector<int>> addSolutionFlows(FlowSet& flows, const Problem& problem, const TeamSolution& solution);
+/// @brief The same for several solutions at once (the flow set's indexes built once): the
+/// chosen flows of each, in order.
+std::vector<std::vector<std::vector<int>>> addSolutionFlows(FlowSet& flows, const Problem& problem,
+                                                            std::span<const TeamSolution> solutions);
 
 }  // namespace sbcorla
