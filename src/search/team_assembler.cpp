@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace sbcorla {
@@ -16,7 +17,13 @@ TeamAssembler::TeamAssembler(const Problem& problem)
       byRobot_(problem.team.robotCount()),
       targets_(problem.team.robotCount()),
       sensorUse_(problem.team.robotCount() * problem.team.sensors().size(), 0),
-      served_(problem.team.robotCount(), false) {}
+      served_(problem.team.robotCount(), false),
+      sensorClass_(problem.team.robotCount()) {
+  std::map<std::vector<SensorId>, std::uint32_t> classes;
+  for (RobotId r = 0; r < team_.robotCount(); ++r)
+    sensorClass_[r] =
+        classes.try_emplace(team_.robot(r).sensors, static_cast<std::uint32_t>(classes.size())).first->second;
+}
 
 std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
   const auto id = solution_.add(n);
@@ -385,9 +392,17 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
     rollback(m);
     return false;
   }
+  // Robots that take no part in the plan yet and have the same sensors are interchangeable
+  // here (swapping them maps every completion to one of the same cost and validity): once
+  // one has failed in this role, the others of its class would too. At a thousand robots
+  // of application B this spares millions of failing bindings, with the same answer.
+  std::vector<std::uint32_t> failedClasses;
   for (RobotId r : helperOrder) {
     if (r == self_ || std::find(binding_.begin(), binding_.begin() + static_cast<std::ptrdiff_t>(role), r) !=
                           binding_.begin() + static_cast<std::ptrdiff_t>(role))
+      continue;
+    const bool fresh = byRobot_[r].empty() && targets_[r].empty();
+    if (fresh && std::find(failedClasses.begin(), failedClasses.end(), sensorClass_[r]) != failedClasses.end())
       continue;
     if (poll()) return false;
     binding_[role] = r;
@@ -402,11 +417,14 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
       if (!fits || d.subject > role) continue;
       if (sendCost(sender, channel, binding_[d.subject]) == kInf) fits = false;
     }
-    if (!fits) continue;
-    const std::size_t subteamSize = subteam_.size();
-    const bool within = subteamStaysWithin(role);
-    if (within && bindRoles(role + 1, helperOrder)) return true;
-    subteam_.resize(subteamSize);
+    if (fits) {
+      const std::size_t subteamSize = subteam_.size();
+      const bool within = subteamStaysWithin(role);
+      if (within && bindRoles(role + 1, helperOrder)) return true;
+      subteam_.resize(subteamSize);
+    }
+    if (interrupted_) return false;
+    if (fresh) failedClasses.push_back(sensorClass_[r]);
   }
   return false;
 }

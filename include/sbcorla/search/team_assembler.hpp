@@ -108,6 +108,7 @@ class TeamAssembler {
   std::vector<std::set<RobotId>> targets_;
   std::vector<int> sensorUse_;  ///< nodes using each (robot, sensor), robot * sensors + sensor
   std::vector<bool> served_;
+  std::vector<std::uint32_t> sensorClass_;  ///< robots with the same sensors share a class
   std::vector<LogEntry> log_;
   double cost_ = 0;
   // Memo of planCost within one planning step, reset by bumping the generation.
