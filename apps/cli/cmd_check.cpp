@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "file_plan.hpp"
+#include "rounded.hpp"
 #include "sbcorla/io/dot_export.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -25,6 +27,9 @@ struct CheckOptions {
 };
 
 int runCheck(const CheckOptions& o) {
+  FilePlan files;
+  files.input("--team", o.team).input("--task", o.task).input("--solution", o.solution);
+  if (!o.dot.empty()) files.output("--dot", o.dot).output("--dot's SVG", svgBeside(o.dot));
   const Problem problem =
       readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   const SolutionDocument doc = readSolutionFile(o.solution);
@@ -42,7 +47,7 @@ int runCheck(const CheckOptions& o) {
       j["violations"].push_back({{"rule", std::string(ruleName(v.rule))}, {"message", v.message}});
     j["assigned"] = nlohmann::ordered_json::array();
     for (RobotId r : f.assigned) j["assigned"].push_back(team.robot(r).id);
-    j["complete"] = f.complete;
+    j["complete"] = report.valid() && f.complete;  // an invalid solution completes nothing
     j["cost"] = f.cost;
     j["success_probability"] = f.successProbability;
     fmt::print("{}\n", j.dump(1));
@@ -53,11 +58,11 @@ int runCheck(const CheckOptions& o) {
       fmt::print("invalid: {} problem{}\n", report.violations.size(), report.violations.size() == 1 ? "" : "s");
       for (const auto& v : report.violations) fmt::print("  [{}] {}\n", ruleName(v.rule), v.message);
     }
-    if (!report.has(Rule::Reference)) {
+    if (report.valid()) {  // the figures of an invalid solution describe no plan
       fmt::print("assigned: {} ({} of {} robots)\n", assigned.empty() ? "none" : assigned, f.assigned.size(),
                  team.robotCount());
       fmt::print("complete: {}\n", f.complete ? "yes" : "no");
-      fmt::print("cost: {}\n", f.cost);
+      fmt::print("cost: {}\n", roundedCost(f.cost));
       fmt::print("success probability: {:.6g}\n", f.successProbability);
     }
   }
@@ -65,10 +70,9 @@ int runCheck(const CheckOptions& o) {
   if (!o.dot.empty() && !report.has(Rule::Reference)) {
     const auto resolved = resolveSolution(problem, doc);
     writeFileAtomically(o.dot, solutionToDot(problem, resolved.solution));
-    std::filesystem::path svg(o.dot);
-    svg.replace_extension(".svg");
+    const std::string svg = svgBeside(o.dot);
     if (renderDot(o.dot, svg))
-      fmt::print(stderr, "wrote {} and {}\n", o.dot, svg.string());
+      fmt::print(stderr, "wrote {} and {}\n", o.dot, svg);
     else
       fmt::print(stderr, "wrote {} (graphviz 'dot' not available: no SVG)\n", o.dot);
   }

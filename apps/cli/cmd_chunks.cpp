@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "file_plan.hpp"
+#include "open_repository.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
@@ -45,6 +47,12 @@ std::string summary(const FirstLevelChunk& c) {
 }
 
 int runHarvest(const ChunksOptions& o) {
+  FilePlan files;
+  files.input("--team", o.team)
+      .input("--task", o.task)
+      .input("--solution", o.solution)
+      .repository("--repo", o.repo, true);
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const Problem p = readProblem(o.team, opt(o.task) ? std::optional<std::filesystem::path>(o.task) : std::nullopt);
   const auto doc = readSolutionFile(o.solution);
   const auto report = checkSolution(p, doc);
@@ -54,24 +62,29 @@ int runHarvest(const ChunksOptions& o) {
     return kSolverInput;
   }
   const auto chunks = harvestChunks(p, resolveSolution(p, doc).solution);
-  ChunkRepository repo(o.repo);
-  const auto r = repo.store(chunks);
+  const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
-             o.repo, repo.size());
+             o.repo, repo->size());
   return kOk;
 }
 
+/// The chunks a read command shows: the repository must exist, and is never written.
+std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
+  FilePlan files;
+  files.repository("--repo", o.repo, false);
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, false);
+  return onRepository(o.repo, [&] { return repo->query(opt(o.output), opt(o.robotType)); });
+}
+
 int runList(const ChunksOptions& o) {
-  ChunkRepository repo(o.repo);
-  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  const auto chunks = queried(o);
   for (std::size_t i = 0; i < chunks.size(); ++i) fmt::print("{:>4}  {}\n", i, summary(chunks[i]));
   fmt::print("{} chunks\n", chunks.size());
   return kOk;
 }
 
 int runShow(const ChunksOptions& o) {
-  ChunkRepository repo(o.repo);
-  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  const auto chunks = queried(o);
   if (o.index >= chunks.size()) {
     fmt::print(stderr, "error: no chunk {} (the query has {})\n", o.index, chunks.size());
     return kBadInput;
@@ -81,8 +94,11 @@ int runShow(const ChunksOptions& o) {
 }
 
 int runExport(const ChunksOptions& o) {
-  ChunkRepository repo(o.repo);
-  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  if (!o.file.empty() && o.file != "-") {
+    FilePlan files;
+    files.repository("--repo", o.repo, false).output("--out", o.file);
+  }
+  const auto chunks = queried(o);
   std::string text;
   if (o.format == "text") {
     text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks);
@@ -101,6 +117,9 @@ int runExport(const ChunksOptions& o) {
 }
 
 int runImport(const ChunksOptions& o) {
+  FilePlan files;
+  files.input("FILE", o.file).repository("--repo", o.repo, true);
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   std::ifstream in(o.file);
   if (!in) throw InputError(o.file, 0, 0, "cannot read file");
   std::stringstream ss;
@@ -121,10 +140,9 @@ int runImport(const ChunksOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw InputError(o.file, 0, 0, e.what());
     }
-  ChunkRepository repo(o.repo);
-  const auto r = repo.store(chunks);
+  const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
-             repo.size(), o.repo);
+             repo->size(), o.repo);
   return kOk;
 }
 

@@ -14,9 +14,11 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "file_plan.hpp"
 #include "interrupt.hpp"
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/study.hpp"
+#include "validators.hpp"
 
 namespace sbcorla::cli {
 
@@ -67,6 +69,11 @@ class ProgressDisplay {
 };
 
 int runExperiment(const ExperimentOptions& o) {
+  FilePlan files;
+  files.input("--study", o.study);
+  // The log's directory is created when missing; in an existing one it is checked like any output.
+  const std::filesystem::path logDir = std::filesystem::path(o.out).parent_path();
+  if (!o.out.empty() && (logDir.empty() || std::filesystem::is_directory(logDir))) files.output("--out", o.out);
   const Study study = loadStudy(o.study, o.variant);  // InputError: exit 2 (main)
   for (const auto& w : study.warnings) fmt::print(stderr, "warning: {}\n", w);
   const std::filesystem::path out =
@@ -130,7 +137,7 @@ Command addExperimentCommand(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--out", o->out, "CSV to write or resume (default: out/experiments/STUDY-VARIANT.csv)");
   app->add_option("--jobs", o->jobs, "Runs at once (default: every core); each run is single-threaded")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveFinite());
   app->add_flag("--dry-run", o->dryRun, "List the runs (done or pending) and exit");
   app->footer(
       "A rerun skips the runs already in the CSV; Ctrl-C abandons the runs in flight (they are not "

@@ -13,7 +13,10 @@
 
 #include "commands.hpp"
 #include "el_options.hpp"
+#include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "open_repository.hpp"
+#include "rounded.hpp"
 #include "run_guard.hpp"
 #include "sbcorla/chunks/learning.hpp"
 #include "sbcorla/chunks/repository.hpp"
@@ -24,6 +27,7 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
+#include "validators.hpp"
 
 namespace sbcorla::cli {
 
@@ -39,6 +43,8 @@ struct LearnOptions {
 };
 
 int runLearn(const LearnOptions& o) {
+  FilePlan files;
+  files.input("--team", o.team).input("--task", o.task);
   const Problem input =
       readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
@@ -46,6 +52,9 @@ int runLearn(const LearnOptions& o) {
                input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
     return kOk;
   }
+  files.repository("--repo", o.repo, true).output("--out", o.out).output("--trace", o.trace);
+  // Opened now, so that a repository that cannot take the chunks is known before EL runs.
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   nlohmann::json params = toJson(o.el.params);
   if (o.seed) params["seed"] = *o.seed;
@@ -56,7 +65,8 @@ int runLearn(const LearnOptions& o) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
   }
-  attachElReporting(*solver, p.team, o.progress || ::isatty(STDERR_FILENO));
+  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
+  attachElReporting(*solver, p.team, showProgress);
   Termination termination;
   if (o.timeLimit) termination.timeLimit(*o.timeLimit);
   termination.memoryLimit(memoryLimitBytes(o.memoryLimitMb));
@@ -76,18 +86,23 @@ int runLearn(const LearnOptions& o) {
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
   if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, "el", stats);
+  // The fittest of a generation need not be the best solution (the order of solutions puts
+  // more assigned robots first): the last progress line names the one that is kept.
+  if (showProgress)
+    fmt::print(stderr, "[{:8.2f} s] best solution over all generations: assigned {}/{}, cost {}\n",
+               result.stats.elapsedSeconds, result.figures.assigned.size(), p.team.robotCount(),
+               roundedCost(result.figures.cost));
   fmt::print(
-      "el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution: {} of {} robots "
-      "assigned, cost {:.10g}\n",
+      "el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution over all generations: {} of "
+      "{} robots assigned, cost {:.10g}\n",
       result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
       result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
       result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
 
   const auto& chunks = plan.chunks;
-  ChunkRepository repo(o.repo);
-  const auto stored = repo.store(chunks);
+  const auto stored = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), stored.added,
-             stored.present, o.repo, repo.size());
+             stored.present, o.repo, repo->size());
   return kOk;
 }
 
@@ -106,8 +121,8 @@ Command addLearnCommand(CLI::App& root) {
                   "robots, fulfilled types, elapsed seconds, mean fitness");
   app->add_option("--out", o->out, "Also write the best solution (JSON, spec section 4)");
   app->add_option("--time-limit", o->timeLimit, "Seconds (default: none); the best so far is used when it runs out")
-      ->check(CLI::NonNegativeNumber);
-  app->add_option("--seed", o->seed, "Random seed (default 1)");
+      ->check(nonNegativeFinite());
+  app->add_option("--seed", o->seed, "Random seed (default 1)")->check(nonNegativeInteger());
   addMemoryLimitOption(app, o->memoryLimitMb);
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);

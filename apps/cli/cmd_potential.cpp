@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "file_plan.hpp"
+#include "rounded.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/search/potential_solution.hpp"
 
@@ -22,6 +24,8 @@ struct PotentialOptionsCli {
 };
 
 int runPotential(const PotentialOptionsCli& o) {
+  FilePlan files;
+  files.input("--team", o.team).input("--task", o.task);
   const Problem p = readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   PotentialOptions po;
   po.maxLocalNodes = o.maxLocalNodes;
@@ -50,7 +54,7 @@ int runPotential(const PotentialOptionsCli& o) {
   fmt::print("solutions: {}\n", all.size());
   for (std::size_t i = 0; i < all.size(); ++i)
     fmt::print("{}, {}   (helpers {}, local cost {}, estimated {})\n", i, all[i].describe(t), all[i].roles - 1,
-               all[i].localCost, all[i].estimatedCost);
+               roundedCost(all[i].localCost), roundedCost(all[i].estimatedCost));
   fmt::print("\nper robot (Algorithm 1, step 2):\n");
   for (RobotId r = 0; r < t.robotCount(); ++r) {
     std::string list;

@@ -16,15 +16,19 @@
 
 #include "commands.hpp"
 #include "el_options.hpp"
+#include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "open_repository.hpp"
 #include "run_guard.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/dot_export.hpp"
+#include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
+#include "validators.hpp"
 
 namespace sbcorla::cli {
 
@@ -68,6 +72,8 @@ nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
 }
 
 int runSolve(const SolveOptionsCli& o) {
+  FilePlan files;
+  files.input("--team", o.team).input("--task", o.task).input("--start", o.start.value_or(""));
   const Problem input =
       readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
@@ -83,6 +89,8 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "error: --out is required\n");
     return kBadInput;
   }
+  files.output("--out", o.out);
+  if (!o.dot.empty()) files.output("--dot", o.dot).output("--dot's SVG", svgBeside(o.dot));
   const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
@@ -90,7 +98,10 @@ int runSolve(const SolveOptionsCli& o) {
     return kBadInput;
   }
   for (const auto& [flag, given, key] :
-       {std::tuple{"--gap", o.gap.has_value(), "gap"}, std::tuple{"--start", o.start.has_value(), "start"}})
+       {std::tuple{"--gap", o.gap.has_value(), "gap"}, std::tuple{"--start", o.start.has_value(), "start"},
+        std::tuple{"--trials", o.trials.has_value(), "trials"}, std::tuple{"--seed", o.seed.has_value(), "seed"},
+        std::tuple{"--max-local-nodes", o.maxLocalNodes.has_value(), "max_local_nodes"},
+        std::tuple{"--repo", o.repo.has_value(), "repo"}})
     if (given && !entry->accepts(key)) {
       fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag, algorithmsTaking(key), o.algo);
       return kBadInput;
@@ -98,9 +109,9 @@ int runSolve(const SolveOptionsCli& o) {
   nlohmann::json params = o.algo == "el" ? toJson(o.el.params) : nlohmann::json::object();
   if (o.gap) params["gap"] = *o.gap;
   if (o.start) params["start"] = *o.start;
-  if (o.trials && entry->accepts("trials")) params["trials"] = *o.trials;
-  if (o.seed && entry->accepts("seed")) params["seed"] = *o.seed;
-  if (o.maxLocalNodes && entry->accepts("max_local_nodes")) params["max_local_nodes"] = *o.maxLocalNodes;
+  if (o.trials) params["trials"] = *o.trials;
+  if (o.seed) params["seed"] = *o.seed;
+  if (o.maxLocalNodes) params["max_local_nodes"] = *o.maxLocalNodes;
   for (const std::string& setting : o.settings) {
     const auto eq = setting.find('=');
     const std::string key = setting.substr(0, eq);
@@ -127,7 +138,22 @@ int runSolve(const SolveOptionsCli& o) {
       }
       fmt::print(stderr, "warning: --repo {}: no such repository; {} runs without chunks\n", repo, o.algo);
     }
+    if (!repo.empty() && std::filesystem::exists(repo)) {
+      files.repository("--repo", repo, false);
+      [[maybe_unused]] const auto opened = openRepository(repo, false);  // schema checked before the search
+    }
     if (!repo.empty()) params["repo"] = repo;
+  }
+  if (o.start) {
+    try {
+      const TeamSolution start = readStartSolution(p, *o.start);
+      if (const ValidationReport r = validate(p, start); !r.valid())
+        throw InputError(*o.start, 0, 0, "--start must be a valid solution, got: " + r.violations.front().message);
+    } catch (const std::invalid_argument& e) {
+      std::string why = e.what();
+      if (why.starts_with(*o.start + ": ")) why.erase(0, o.start->size() + 2);
+      throw InputError(*o.start, 0, 0, "--start must be a solution of this problem, got: " + why);
+    }
   }
   std::unique_ptr<Solver> solver;
   try {
@@ -192,9 +218,7 @@ int runSolve(const SolveOptionsCli& o) {
   std::fflush(stdout);
   if (!o.dot.empty()) {
     writeFileAtomically(o.dot, solutionToDot(p, result.solution));
-    std::filesystem::path svg(o.dot);
-    svg.replace_extension(".svg");
-    if (!renderDot(o.dot, svg)) fmt::print(stderr, "graphviz 'dot' not available: wrote {} only\n", o.dot);
+    if (!renderDot(o.dot, svgBeside(o.dot))) fmt::print(stderr, "graphviz 'dot' not available: wrote {} only\n", o.dot);
   }
   return kOk;
 }
@@ -213,12 +237,13 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--out", o->out, "Solution JSON to write");
   app->add_option("--dot", o->dot, "Also draw the solution (DOT, and SVG beside it when graphviz is installed)");
   app->add_option("--time-limit", o->timeLimit, "Seconds; the best solution so far is returned when it runs out")
-      ->check(CLI::NonNegativeNumber)
+      ->check(nonNegativeFinite())
       ->capture_default_str();
   app->add_option("--trials", o->trials,
                   "Orderings to evaluate (CA: default all n!; RA, ERA: default 10000; ECA: default all robot-type "
-                  "orderings; sensors: CA's orderings per sensor set, default 50)");
-  app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA, sensors; default 1)");
+                  "orderings; sensors: CA's orderings per sensor set, default 50)")
+      ->check(nonNegativeInteger());
+  app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA, sensors; default 1)")->check(nonNegativeInteger());
   app->add_option("--repo", o->repo,
                   "SCS repository the chunk searches read (ECA, ERA: default scs.db; hybrid: ECA joins when given)");
   app->add_option("--gap", o->gap, "Exact (and hybrid): stop within this relative cost gap of the bound (default 0)")

@@ -1,4 +1,5 @@
 #include "el_options.hpp"
+#include "validators.hpp"
 
 #include <fmt/format.h>
 
@@ -64,10 +65,10 @@ void addElOptions(CLI::App* app, ElOptions& o) {
           ->group(g);
   o.elOnly.push_back(f);
   app->add_option("-a,--mss", o.maxSubteam, "MSS: max sub-team size (default: the team's limits)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveFinite())
       ->group("Limits (every algorithm)");
   app->add_option("-b,--mth", o.maxHelp, "MTH: robots one robot may help at most (default: the team's limits)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveFinite())
       ->group("Limits (every algorithm)");
 }
 
@@ -77,7 +78,9 @@ void attachElReporting(Solver& solver, const Team& team, bool showProgress) {
   el->onWarning([](const std::string& m) { fmt::print(stderr, "warning: {}\n", m); });
   if (showProgress)
     el->onGeneration([n = team.robotCount()](const ElGeneration& g, const TeamSolution&) {
-      fmt::print(stderr, "[{:8.2f} s] generation {:>4}: best fitness {:.4f}, assigned {}/{}, cost {:.10g}, {} edges\n",
+      fmt::print(stderr,
+                 "[{:8.2f} s] generation {:>4}: best fitness {:.4f} (the fittest: assigned {}/{}, cost {:.10g}, {} "
+                 "edges)\n",
                  g.elapsedSeconds, g.generation, g.bestFitness, g.assigned, n, g.cost, g.complexity);
     });
 }

@@ -1,4 +1,5 @@
 #include "run_guard.hpp"
+#include "validators.hpp"
 
 #include <fmt/format.h>
 
@@ -13,7 +14,7 @@ void addMemoryLimitOption(CLI::App* app, std::optional<double>& megabytes) {
                               "it the search stops and writes its best (stopped_by: memory_limit), and large "
                               "bounds give up earlier",
                               kDefaultMemoryShare * machine))
-      ->check(CLI::PositiveNumber);
+      ->check(positiveFinite());
 }
 
 std::uint64_t memoryLimitBytes(const std::optional<double>& megabytes) {

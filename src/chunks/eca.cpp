@@ -1,6 +1,7 @@
 #include "sbcorla/chunks/eca.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -72,8 +73,8 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
   std::vector<FirstLevelChunk> chunks;
   if (chunks_) {
     chunks = *chunks_;
-  } else {
-    ChunkRepository repo(params_.repository);
+  } else if (std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
+    const ChunkRepository repo(params_.repository, ChunkRepository::Access::ReadOnly);
     for (TypeId t : problem.task.required) {
       auto some = repo.query(team.infoType(t).name);
       std::move(some.begin(), some.end(), std::back_inserter(chunks));

@@ -7,7 +7,32 @@
 
 namespace sbcorla {
 
-ChunkRepository::ChunkRepository(const std::filesystem::path& file) : db_(std::make_unique<SqliteDatabase>(file)) {
+namespace {
+
+int schemaVersionOf(SqliteDatabase& db) {
+  SqliteStatement version(db.handle(), "SELECT value FROM meta WHERE key = 'schema_version'");
+  return version.step() ? std::stoi(version.text(0)) : 0;
+}
+
+void refuseNewer(const std::filesystem::path& file, int v) {
+  if (v > ChunkRepository::kSchemaVersion)
+    throw std::runtime_error(file.string() + ": repository schema version " + std::to_string(v) +
+                             " is newer than this sbcorla's (" + std::to_string(ChunkRepository::kSchemaVersion) + ")");
+}
+
+}  // namespace
+
+ChunkRepository::ChunkRepository(const std::filesystem::path& file, Access access)
+    : db_(std::make_unique<SqliteDatabase>(file, 30000, access == Access::ReadOnly)) {
+  if (access == Access::ReadOnly) {
+    SqliteStatement tables(db_->handle(),
+                           "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('meta', 'chunks')");
+    tables.step();
+    if (tables.integer(0) != 2) throw std::runtime_error(file.string() + ": not an sbcorla chunk repository");
+    refuseNewer(file, schemaVersionOf(*db_));
+    return;
+  }
+  if (db_->readOnly()) throw std::runtime_error(file.string() + ": the repository is read-only");
   SqliteTransaction t(*db_);
   db_->exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   db_->exec(
@@ -19,9 +44,7 @@ ChunkRepository::ChunkRepository(const std::filesystem::path& file) : db_(std::m
   if (version.step()) {
     const int v = std::stoi(version.text(0));
     version.reset();
-    if (v > kSchemaVersion)
-      throw std::runtime_error(file.string() + ": repository schema version " + std::to_string(v) +
-                               " is newer than this sbcorla's (" + std::to_string(kSchemaVersion) + ")");
+    refuseNewer(file, v);
     if (v == 1) migrateKeysFromVersion1();
   } else {
     SqliteStatement set(db_->handle(), "INSERT INTO meta (key, value) VALUES ('schema_version', ?)");
@@ -66,6 +89,7 @@ void ChunkRepository::migrateKeysFromVersion1() {
 }
 
 ChunkRepository::StoreResult ChunkRepository::store(const std::vector<FirstLevelChunk>& chunks) {
+  if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
   StoreResult r;
   SqliteTransaction t(*db_);
   for (const auto& c : chunks) {

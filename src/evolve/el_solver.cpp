@@ -116,14 +116,16 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
   double bestFitnessSoFar = -1;
   int sinceImprovement = 0;
   std::uint64_t fitterGenerations = 0;
-  std::string stop = populated ? "generations" : "termination";
+  // "stop" refines stopped_by for a run that ended by itself; a termination spells it as
+  // stopped_by does (time_limit, cancelled, ...).
   StopReason stoppedBy = populated ? StopReason::Completed : termination.check(0).value_or(StopReason::Cancelled);
+  std::string stop = populated ? "generations" : std::string(stopReasonName(stoppedBy));
   int generation = 0;
 
   for (; populated; ++generation) {
     if (const auto reason = termination.check(static_cast<std::uint64_t>(generation))) {
       stoppedBy = *reason;
-      stop = "termination";
+      stop = stopReasonName(stoppedBy);
       break;
     }
     const auto stopNow = [&] { return termination.shouldStop(static_cast<std::uint64_t>(generation)); };
@@ -162,7 +164,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
       for (std::size_t i = 0; i < pop; ++i)
         if (evaluatedNow[i]) incumbent.offer(evaluated[i].pruned.solution, evaluated[i].pruned.figures);
       stoppedBy = termination.check(static_cast<std::uint64_t>(generation)).value_or(StopReason::Cancelled);
-      stop = "termination";
+      stop = stopReasonName(stoppedBy);
       break;
     }
 

@@ -212,9 +212,10 @@ ValidationReport checkSolution(const Problem& problem, const SolutionDocument& d
   }
   if (doc.complete && *doc.complete != f.complete)
     fig(fmt::format("reported complete {} != {}", *doc.complete, f.complete));
-  if (doc.cost && !nearlyEqual(*doc.cost, f.cost, 1e-6)) fig(fmt::format("reported cost {} != {}", *doc.cost, f.cost));
+  if (doc.cost && !nearlyEqual(*doc.cost, f.cost, 1e-6))
+    fig(fmt::format("reported cost {} != {:.10g}", *doc.cost, f.cost));
   if (doc.successProbability && !nearlyEqual(*doc.successProbability, f.successProbability, 1e-6))
-    fig(fmt::format("reported success_probability {} != {}", *doc.successProbability, f.successProbability));
+    fig(fmt::format("reported success_probability {} != {:.10g}", *doc.successProbability, f.successProbability));
   return report;
 }
 

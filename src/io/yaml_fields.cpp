@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_set>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "sbcorla/model/team.hpp"
 
 namespace sbcorla::detail {
@@ -22,6 +24,11 @@ YAML::Node YamlFields::load(const std::string& text) const {
   // yaml-cpp 0.7's LoadAll loops forever, allocating, on some malformed input such as "!a,"
   // (upstream issue jbeder/yaml-cpp#1040, found by our fuzzer), so one document is loaded
   // with Load and further documents are detected here.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    YAML::Mark at;
+    at.line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+    fail(at, "a NUL byte: a YAML file is text, got binary data");
+  }
   bool content = false, ended = false;
   std::size_t line = 0;
   for (std::size_t pos = 0; pos <= text.size(); ++line) {
@@ -45,6 +52,8 @@ YAML::Node YamlFields::load(const std::string& text) const {
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // its message says only "bad file"
+    fail(e.mark, "YAML nested too deeply (more than " + std::to_string(e.depth() - 1) + " levels)");
   } catch (const YAML::ParserException& e) {
     fail(e.mark, "YAML syntax error: " + e.msg);
   }

@@ -57,17 +57,21 @@ std::string SqliteStatement::text(int column) const {
 double SqliteStatement::real(int column) const { return sqlite3_column_double(stmt_, column); }
 std::int64_t SqliteStatement::integer(int column) const { return sqlite3_column_int64(stmt_, column); }
 
-SqliteDatabase::SqliteDatabase(const std::filesystem::path& file, int busyTimeoutMs) {
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
-                      nullptr) != SQLITE_OK) {
+SqliteDatabase::SqliteDatabase(const std::filesystem::path& file, int busyTimeoutMs, bool readOnly) {
+  const int mode = readOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(file.c_str(), &db_, mode | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     throw std::runtime_error("sqlite: cannot open " + file.string() + ": " + msg);
   }
   sqlite3_busy_timeout(db_, busyTimeoutMs);
   try {
-    exec("PRAGMA journal_mode=WAL");  // fails here for a file that is not a database
-    exec("PRAGMA synchronous=NORMAL");
+    if (readOnly)
+      exec("SELECT COUNT(*) FROM sqlite_master");  // fails here for a file that is not a database
+    else {
+      exec("PRAGMA journal_mode=WAL");  // fails here for a file that is not a database
+      exec("PRAGMA synchronous=NORMAL");
+    }
   } catch (...) {
     sqlite3_close(db_);  // the destructor does not run for a constructor that throws
     throw;
@@ -86,6 +90,8 @@ void SqliteDatabase::exec(std::string_view sql) {
 }
 
 int SqliteDatabase::changes() const { return sqlite3_changes(db_); }
+
+bool SqliteDatabase::readOnly() const { return sqlite3_db_readonly(db_, "main") == 1; }
 
 SqliteTransaction::SqliteTransaction(SqliteDatabase& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
 

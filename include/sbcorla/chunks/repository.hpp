@@ -21,9 +21,13 @@ class ChunkRepository {
  public:
   static constexpr int kSchemaVersion = 2;  ///< 2: keys with edges in canonical order
 
+  enum class Access { ReadWrite, ReadOnly };
+
   /// @brief Opens or creates the repository; throws std::runtime_error for a file that is
-  /// not one, or that a newer sbcorla wrote.
-  explicit ChunkRepository(const std::filesystem::path& file);
+  /// not one, or that a newer sbcorla wrote. ReadOnly opens an existing repository only, and
+  /// never writes it (a version 1 repository is read as it is); ReadWrite also refuses a
+  /// file that cannot be written.
+  explicit ChunkRepository(const std::filesystem::path& file, Access access = Access::ReadWrite);
   ~ChunkRepository();
   ChunkRepository(const ChunkRepository&) = delete;
   ChunkRepository& operator=(const ChunkRepository&) = delete;

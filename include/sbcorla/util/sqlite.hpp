@@ -41,7 +41,8 @@ class SqliteDatabase {
  public:
   /// @brief Opens (creating if needed) `file` in WAL mode with a busy timeout, so several
   /// processes may read and write it at once.
-  explicit SqliteDatabase(const std::filesystem::path& file, int busyTimeoutMs = 30000);
+  /// `readOnly` opens an existing file only, and never writes it.
+  explicit SqliteDatabase(const std::filesystem::path& file, int busyTimeoutMs = 30000, bool readOnly = false);
   ~SqliteDatabase();
   SqliteDatabase(const SqliteDatabase&) = delete;
   SqliteDatabase& operator=(const SqliteDatabase&) = delete;
@@ -50,6 +51,8 @@ class SqliteDatabase {
   [[nodiscard]] sqlite3* handle() const { return db_; }
   /// @brief Rows changed by the last statement.
   [[nodiscard]] int changes() const;
+  /// @brief True when the file cannot be written (opened read-only, or its permissions).
+  [[nodiscard]] bool readOnly() const;
 
  private:
   sqlite3* db_ = nullptr;

@@ -1,0 +1,198 @@
+// What the sbcorla command does to the user's files: outputs written atomically into
+// regular files, through links and with their mode; special files written directly; any
+// output that names an input (or another output) refused before the work, leaving every
+// file byte-identical; inputs and repositories checked before the work.
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <string>
+#include <vector>
+
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Files {
+  test::TempDir dir;
+  fs::path team, task, solution;
+  Files() {
+    const auto ex = test::specExample();
+    team = dir.write("team.yaml", ex.team);
+    task = dir.write("task.yaml", ex.task);
+    solution = dir.write("sol.json", ex.solution);
+  }
+  [[nodiscard]] fs::path at(const std::string& name) const { return dir.path() / name; }
+  [[nodiscard]] std::vector<std::string> solve(const fs::path& out, std::vector<std::string> more = {}) const {
+    std::vector<std::string> args{"solve",  "--team", team.string(), "--task",    task.string(),
+                                  "--algo", "ca",     "--out",       out.string()};
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  }
+  /// A repository with the spec example's chunks in it.
+  [[nodiscard]] fs::path repository() const {
+    const fs::path repo = at("r.db");
+    const auto r = test::runCli({"chunks", "harvest", "--repo", repo.string(), "--team", team.string(), "--task",
+                                 task.string(), "--solution", solution.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return repo;
+  }
+};
+
+std::string bytes(const fs::path& p) { return test::readText(p); }
+
+bool isSolution(const std::string& text) { return text.find("\"format\"") != std::string::npos; }
+
+TEST(CliFiles, OutThroughASymlinkWritesItsTargetAndKeepsTheLink) {
+  Files f;
+  const fs::path target = f.dir.write("target.json", "old\n"), link = f.at("link.json");
+  fs::create_symlink(target, link);
+  const auto r = test::runCli(f.solve(link));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_TRUE(isSolution(bytes(target))) << bytes(target);
+}
+
+TEST(CliFiles, OutKeepsTheModeOfTheFileItReplaces) {
+  Files f;
+  const fs::path out = f.dir.write("out.json", "old\n");
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_write);
+  ASSERT_EQ(test::runCli(f.solve(out)).exitCode, 0);
+  EXPECT_EQ(fs::status(out).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_TRUE(isSolution(bytes(out)));
+}
+
+TEST(CliFiles, OutWithAHardLinkWritesInPlaceSoBothNamesShowIt) {
+  Files f;
+  const fs::path out = f.dir.write("out.json", "old\n"), other = f.at("other.json");
+  fs::create_hard_link(out, other);
+  ASSERT_EQ(test::runCli(f.solve(out)).exitCode, 0);
+  EXPECT_EQ(fs::hard_link_count(out), 2U);
+  EXPECT_TRUE(fs::equivalent(out, other));
+  EXPECT_TRUE(isSolution(bytes(other)));
+}
+
+TEST(CliFiles, OutToAFifoFeedsItsReader) {
+  Files f;
+  const fs::path fifo = f.at("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto reader = std::async(std::launch::async, [&] { return bytes(fifo); });
+  ASSERT_EQ(test::runCli(f.solve(fifo)).exitCode, 0);
+  EXPECT_TRUE(isSolution(reader.get()));
+  EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+TEST(CliFiles, OutToDevStdoutPrintsTheSolution) {
+  Files f;
+  const auto r = test::runCli(f.solve("/dev/stdout"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(isSolution(r.out)) << r.out;
+}
+
+TEST(CliFiles, OutNamingAnInputIsRefusedBeforeTheSearch) {
+  Files f;
+  const std::string team = bytes(f.team);
+  const fs::path link = f.at("team-link.yaml");
+  fs::create_symlink(f.team, link);
+  for (const fs::path& out : {f.team, f.dir.path() / "." / "team.yaml", link}) {
+    const auto r = test::runCli(f.solve(out));
+    EXPECT_EQ(r.exitCode, 2) << out;
+    EXPECT_NE(r.err.find("error: "), std::string::npos);
+    EXPECT_NE(r.err.find("--out is the --team file"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(bytes(f.team), team);
+  }
+}
+
+TEST(CliFiles, TwoOutputsToOneFileAreRefused) {
+  Files f;
+  const auto r = test::runCli(f.solve(f.at("x.json"), {"--dot", f.at("x.json").string()}));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out and --dot name the same file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(f.at("x.json")));
+}
+
+TEST(CliFiles, LearnOutOverItsRepositoryIsRefusedAndTheRepositoryKept) {
+  Files f;
+  const fs::path repo = f.repository();
+  const std::string before = bytes(repo);
+  const auto r = test::runCli({"learn", "--team", f.team.string(), "--task", f.task.string(), "--repo", repo.string(),
+                               "--out", repo.string(), "-g", "2"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--repo and --out name the same file"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("el:"), std::string::npos) << r.out;
+  EXPECT_EQ(bytes(repo), before);
+}
+
+TEST(CliFiles, ChunksExportOverItsRepositoryIsRefusedAndTheRepositoryKept) {
+  Files f;
+  const fs::path repo = f.repository();
+  const std::string before = bytes(repo);
+  const auto r = test::runCli({"chunks", "export", "--repo", repo.string(), "--out", repo.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out is the --repo file"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes(repo), before);
+}
+
+TEST(CliFiles, ReadCommandsNeverCreateARepository) {
+  Files f;
+  const fs::path typo = f.at("typo.db");
+  for (const char* cmd : {"list", "export"}) {
+    const auto r = test::runCli({"chunks", cmd, "--repo", typo.string()});
+    EXPECT_EQ(r.exitCode, 2) << cmd;
+    EXPECT_NE(r.err.find(typo.string() + ": --repo: no such repository"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(typo));
+  }
+}
+
+TEST(CliFiles, ABadRepositoryIsNamedBeforeEvolutionRuns) {
+  Files f;
+  const fs::path text = f.dir.write("notes.db", "not a database\n");
+  const fs::path folder = f.at("folder.db");
+  fs::create_directory(folder);
+  const fs::path missing = f.at("missing") / "r.db";
+  for (const fs::path& repo : {text, folder, missing}) {
+    const auto r = test::runCli(
+        {"learn", "--team", f.team.string(), "--task", f.task.string(), "--repo", repo.string(), "-g", "2"});
+    EXPECT_EQ(r.exitCode, 2) << repo;
+    EXPECT_NE(r.err.find("error: " + repo.string() + ":"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("el:"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(bytes(text), "not a database\n");
+}
+
+TEST(CliFiles, AReadOnlyRepositoryIsRefusedBeforeEvolutionRuns) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes read-only files";
+  Files f;
+  const fs::path repo = f.repository();
+  fs::permissions(repo, fs::perms::owner_read);
+  const auto r = test::runCli({"learn", "--team", f.team.string(), "--task", f.task.string(), "--repo", repo.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("read-only"), std::string::npos) << r.err;
+}
+
+TEST(CliFiles, InputsThatAreNotRegularFilesOrTooLargeAreRefused) {
+  Files f;
+  auto r = test::runCli({"check", "--team", "/dev/zero", "--task", f.task.string(), "--solution", f.solution.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("error: /dev/zero: --team must be a regular file, got a character device"), std::string::npos)
+      << r.err;
+  r = test::runCli(
+      {"check", "--team", f.dir.path().string(), "--task", f.task.string(), "--solution", f.solution.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  r = test::runCli({"check", "--max-input-mb", "0.0001", "--team", f.team.string(), "--task", f.task.string(),
+                    "--solution", f.solution.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--team is larger than --max-input-mb 0.0001"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace sbcorla
