@@ -194,5 +194,14 @@ TEST(CliFiles, InputsThatAreNotRegularFilesOrTooLargeAreRefused) {
   EXPECT_NE(r.err.find("--team is larger than --max-input-mb 0.0001"), std::string::npos) << r.err;
 }
 
+TEST(CliFiles, GenerateIntoAFileIsRefusedAndTheFileKept) {
+  Files f;
+  const fs::path file = f.dir.write("not-a-dir", "keep\n");
+  const auto r = test::runCli({"generate", "--app", "A", "--out", file.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out must be a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes(file), "keep\n");
+}
+
 }  // namespace
 }  // namespace sbcorla

@@ -108,5 +108,34 @@ TEST(CliMessages, CheckNeverCallsAnInvalidSolutionComplete) {
   EXPECT_FALSE(has(r.out, "assigned: ")) << r.out;
 }
 
+TEST(CliMessages, DeepYamlAndNulBytesAreNamedWithTheirLine) {
+  Files f;
+  const fs::path deep = f.dir.write("deep.yaml", "a: " + std::string(10000, '[') + std::string(10000, ']') + "\n");
+  auto r =
+      test::runCli({"check", "--team", deep.string(), "--task", f.task.string(), "--solution", f.solution.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "error: " + deep.string() + ":1:")) << r.err;
+  EXPECT_TRUE(has(r.err, "YAML nested too deeply")) << r.err;
+  const fs::path nul = f.dir.write("nul.yaml", std::string("robots:\n  - \"a\\") + '\0' + "p\"\n");
+  r = test::runCli({"check", "--team", nul.string(), "--task", f.task.string(), "--solution", f.solution.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "error: " + nul.string() + ":2:")) << r.err;
+  EXPECT_TRUE(has(r.err, "a NUL byte")) << r.err;
+}
+
+TEST(CliMessages, LearnProgressEndsWithTheSolutionTheFinalLineReports) {
+  Files f;
+  const auto r = test::runCli({"learn", "--team", f.team.string(), "--task", f.task.string(), "--repo",
+                               (f.dir.path() / "r.db").string(), "-p", "20", "-g", "3", "--progress"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string last = r.err.substr(r.err.rfind('[', r.err.size() - 2));
+  const auto assigned = last.find("assigned "), slash = last.find('/'), cost = last.find("cost ");
+  ASSERT_NE(cost, std::string::npos) << r.err;
+  const std::string n = last.substr(assigned + 9, slash - assigned - 9);
+  const std::string c = last.substr(cost + 5, last.find('\n', cost) - cost - 5);
+  EXPECT_TRUE(has(r.out, "best solution over all generations: " + n + " of 3 robots assigned, cost " + c + "\n"))
+      << r.err << r.out;
+}
+
 }  // namespace
 }  // namespace sbcorla
