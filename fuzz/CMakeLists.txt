@@ -8,3 +8,7 @@ foreach(target fuzz_problem_reader fuzz_solution_reader)
   target_link_libraries(${target} PRIVATE sbcorla)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The command line itself, run in-process.
+add_executable(fuzz_cli fuzz_cli.cpp)
+target_link_libraries(fuzz_cli PRIVATE sbcorla_cli_lib)
+target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer)

@@ -9,7 +9,7 @@ seconds=${1:-60}
 jobs=$(nproc 2>/dev/null || echo 2)
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSBCORLA_BUILD_FUZZ=ON \
   -DSBCORLA_SANITIZE=address,undefined -DSBCORLA_BUILD_TESTS=OFF -DSBCORLA_BUILD_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$jobs" --target fuzz_problem_reader fuzz_solution_reader
+cmake --build build-fuzz -j"$jobs" --target fuzz_problem_reader fuzz_solution_reader fuzz_cli
 mkdir -p build-fuzz/artifacts
 status=0
 run() {  # target seeds dict
@@ -17,6 +17,8 @@ run() {  # target seeds dict
   mkdir -p "$corpus"
   local extra=()
   [ "$1" = fuzz_solution_reader ] && extra+=(tests/data/conformance/cases)
+  # The command prints its answers on stdout: keep them out of the log.
+  [ "$1" = fuzz_cli ] && extra+=(-close_fd_mask=1)
   echo "== $1: ${seconds}s =="
   if ! build-fuzz/bin/"$1" "$corpus" "$2" "${extra[@]}" -dict="$3" -max_total_time="$seconds" \
        -max_len=8192 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
@@ -29,4 +31,5 @@ run() {  # target seeds dict
 }
 run fuzz_problem_reader fuzz/seeds/team fuzz/problem.dict
 run fuzz_solution_reader fuzz/seeds/solution fuzz/solution.dict
+run fuzz_cli fuzz/seeds/cli fuzz/cli.dict
 exit $status
