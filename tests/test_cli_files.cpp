@@ -203,5 +203,15 @@ TEST(CliFiles, GenerateIntoAFileIsRefusedAndTheFileKept) {
   EXPECT_EQ(bytes(file), "keep\n");
 }
 
+TEST(CliFiles, ABadImportLeavesNoRepositoryAndNamesItsLine) {
+  Files f;
+  const fs::path bad = f.dir.write("bad.json", "{\n \"format\": \"sbcorla-chunks/1\",\n \"chunks\": [,]\n}\n");
+  const fs::path repo = f.at("new.db");
+  const auto r = test::runCli({"chunks", "import", bad.string(), "--repo", repo.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("error: " + bad.string() + ":3: not valid chunk JSON"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(repo));
+}
+
 }  // namespace
 }  // namespace sbcorla

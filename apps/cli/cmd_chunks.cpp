@@ -1,5 +1,6 @@
 // sbcorla chunks: the SCS repository from the command line (harvest, list, show, export, import).
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -52,7 +53,6 @@ int runHarvest(const ChunksOptions& o) {
       .input("--task", o.task)
       .input("--solution", o.solution)
       .repository("--repo", o.repo, true);
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const Problem p = readProblem(o.team, opt(o.task) ? std::optional<std::filesystem::path>(o.task) : std::nullopt);
   const auto doc = readSolutionFile(o.solution);
   const auto report = checkSolution(p, doc);
@@ -61,6 +61,8 @@ int runHarvest(const ChunksOptions& o) {
                report.violations.front().message);
     return kSolverInput;
   }
+  // Opened once the inputs are known good: a bad input leaves no new repository behind.
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const auto chunks = harvestChunks(p, resolveSolution(p, doc).solution);
   const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
@@ -119,7 +121,6 @@ int runExport(const ChunksOptions& o) {
 int runImport(const ChunksOptions& o) {
   FilePlan files;
   files.input("FILE", o.file).repository("--repo", o.repo, true);
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   std::ifstream in(o.file);
   if (!in) throw InputError(o.file, 0, 0, "cannot read file");
   std::stringstream ss;
@@ -135,11 +136,16 @@ int runImport(const ChunksOptions& o) {
       if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
         throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
       for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
+    } catch (const nlohmann::json::parse_error& e) {
+      const auto upTo = content.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte, content.size()));
+      throw InputError(o.file, 1 + static_cast<int>(std::count(content.begin(), upTo, '\n')), 0,
+                       std::string("not valid chunk JSON: ") + e.what());
     } catch (const nlohmann::json::exception& e) {
       throw InputError(o.file, 0, 0, std::string("not valid chunk JSON: ") + e.what());
     } catch (const std::invalid_argument& e) {
       throw InputError(o.file, 0, 0, e.what());
     }
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
              repo->size(), o.repo);
