@@ -213,5 +213,16 @@ TEST(CliFiles, ABadImportLeavesNoRepositoryAndNamesItsLine) {
   EXPECT_FALSE(fs::exists(repo));
 }
 
+TEST(CliFiles, AnOutputInAMissingDirectoryOrOnADirectoryIsRefusedBeforeTheSearch) {
+  Files f;
+  auto r = test::runCli(f.solve(f.at("missing") / "o.json"));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out: directory " + f.at("missing").string() + " does not exist"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  r = test::runCli(f.solve(f.dir.path()));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out must name a file, got a directory"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace sbcorla
