@@ -132,11 +132,11 @@ int runSolve(const SolveOptionsCli& o) {
     const std::string repo = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
     if (!repo.empty() && !std::filesystem::exists(repo)) {
       if (entry->needsRepository) {
-        fmt::print(stderr, "error: --repo {}: no such repository (learn chunks first: sbcorla learn --repo {})\n", repo,
-                   repo);
+        fmt::print(stderr, "error: {}: --repo: no such repository (learn chunks first: sbcorla learn --repo {})\n",
+                   repo, repo);
         return kBadInput;
       }
-      fmt::print(stderr, "warning: --repo {}: no such repository; {} runs without chunks\n", repo, o.algo);
+      fmt::print(stderr, "warning: {}: --repo: no such repository; {} runs without chunks\n", repo, o.algo);
     }
     if (!repo.empty() && std::filesystem::exists(repo)) {
       files.repository("--repo", repo, false);
