@@ -1,5 +1,6 @@
 // sbcorla chunks: the SCS repository from the command line (harvest, list, show, export, import).
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "file_plan.hpp"
+#include "open_repository.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
@@ -45,6 +48,11 @@ std::string summary(const FirstLevelChunk& c) {
 }
 
 int runHarvest(const ChunksOptions& o) {
+  FilePlan files;
+  files.input("--team", o.team)
+      .input("--task", o.task)
+      .input("--solution", o.solution)
+      .repository("--repo", o.repo, true);
   const Problem p = readProblem(o.team, opt(o.task) ? std::optional<std::filesystem::path>(o.task) : std::nullopt);
   const auto doc = readSolutionFile(o.solution);
   const auto report = checkSolution(p, doc);
@@ -53,25 +61,32 @@ int runHarvest(const ChunksOptions& o) {
                report.violations.front().message);
     return kSolverInput;
   }
+  // Opened once the inputs are known good: a bad input leaves no new repository behind.
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const auto chunks = harvestChunks(p, resolveSolution(p, doc).solution);
-  ChunkRepository repo(o.repo);
-  const auto r = repo.store(chunks);
+  const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
-             o.repo, repo.size());
+             o.repo, repo->size());
   return kOk;
 }
 
+/// The chunks a read command shows: the repository must exist, and is never written.
+std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
+  FilePlan files;
+  files.repository("--repo", o.repo, false);
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, false);
+  return onRepository(o.repo, [&] { return repo->query(opt(o.output), opt(o.robotType)); });
+}
+
 int runList(const ChunksOptions& o) {
-  ChunkRepository repo(o.repo);
-  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  const auto chunks = queried(o);
   for (std::size_t i = 0; i < chunks.size(); ++i) fmt::print("{:>4}  {}\n", i, summary(chunks[i]));
   fmt::print("{} chunks\n", chunks.size());
   return kOk;
 }
 
 int runShow(const ChunksOptions& o) {
-  ChunkRepository repo(o.repo);
-  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  const auto chunks = queried(o);
   if (o.index >= chunks.size()) {
     fmt::print(stderr, "error: no chunk {} (the query has {})\n", o.index, chunks.size());
     return kBadInput;
@@ -81,8 +96,11 @@ int runShow(const ChunksOptions& o) {
 }
 
 int runExport(const ChunksOptions& o) {
-  ChunkRepository repo(o.repo);
-  const auto chunks = repo.query(opt(o.output), opt(o.robotType));
+  if (!o.file.empty() && o.file != "-") {
+    FilePlan files;
+    files.repository("--repo", o.repo, false).output("--out", o.file);
+  }
+  const auto chunks = queried(o);
   std::string text;
   if (o.format == "text") {
     text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks);
@@ -101,6 +119,8 @@ int runExport(const ChunksOptions& o) {
 }
 
 int runImport(const ChunksOptions& o) {
+  FilePlan files;
+  files.input("FILE", o.file).repository("--repo", o.repo, true);
   std::ifstream in(o.file);
   if (!in) throw InputError(o.file, 0, 0, "cannot read file");
   std::stringstream ss;
@@ -116,15 +136,19 @@ int runImport(const ChunksOptions& o) {
       if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
         throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
       for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
+    } catch (const nlohmann::json::parse_error& e) {
+      const auto upTo = content.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte, content.size()));
+      throw InputError(o.file, 1 + static_cast<int>(std::count(content.begin(), upTo, '\n')), 0,
+                       std::string("not valid chunk JSON: ") + e.what());
     } catch (const nlohmann::json::exception& e) {
       throw InputError(o.file, 0, 0, std::string("not valid chunk JSON: ") + e.what());
     } catch (const std::invalid_argument& e) {
       throw InputError(o.file, 0, 0, e.what());
     }
-  ChunkRepository repo(o.repo);
-  const auto r = repo.store(chunks);
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
+  const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
-             repo.size(), o.repo);
+             repo->size(), o.repo);
   return kOk;
 }
 
