@@ -107,6 +107,13 @@ class AsymtreRun {
     }
     incumbent_.offer(assembler_.solution());
   }
+  void offerWhileFirst(std::size_t served) {
+    constexpr double kEvery = 0.5;  // seconds
+    const double now = termination_.elapsed();
+    if (now < nextOffer_) return;
+    nextOffer_ = now + kEvery;
+    if (now >= kEvery) offer(served);
+  }
   [[nodiscard]] bool complete() const {
     return incumbent_.has() && incumbent_.figures().assigned.size() == team_.robotCount();
   }
@@ -124,12 +131,17 @@ class AsymtreRun {
       if (assign(robots[i])) {
         ++served;
         if (failedAt == robots.size()) reached(i);
+        // Until a first ordering ends, what it has served so far is the best plan known:
+        // offered every half second, so that progress shows it (one ordering at a thousand
+        // robots of B takes minutes). A later offer of the same ordering serves more.
+        if (firstOrdering_) offerWhileFirst(served);
         continue;
       }
       if (assembler_.interrupted()) break;
       if (failedAt == robots.size()) failedAt = i;
       if (!partial) break;
     }
+    firstOrdering_ = false;
     return failedAt;
   }
   /// Why the last ordering was cut short, if it was.
@@ -155,6 +167,8 @@ class AsymtreRun {
   TeamAssembler assembler_;
   std::vector<PotentialSolution> all_;
   double preprocessSeconds_ = 0;  // steps 1-2: potential solutions listed and given to robots
+  double nextOffer_ = 0;          // when the first ordering offers what it served next
+  bool firstOrdering_ = true;     // serve() has not returned yet
   std::vector<std::vector<std::uint32_t>> perRobot_;
   std::vector<RobotId> order_;
 };
