@@ -79,6 +79,28 @@ double writeReserve(const Problem& p, double timeLimit) {
   return std::min(kSecondsPerRobot * static_cast<double>(p.team.robotCount()), kMostOfTheLimit * timeLimit);
 }
 
+/// Which robots the solution leaves unserved, and what limited the search.
+void reportUnserved(const Problem& p, const SolveResult& result) {
+  const std::size_t n = p.team.robotCount(), served = result.figures.assigned.size();
+  if (served == n) return;
+  std::vector<bool> assigned(n, false);
+  for (RobotId r : result.figures.assigned) assigned[r] = true;
+  constexpr std::size_t kNamed = 8;
+  std::string names;
+  std::size_t named = 0;
+  for (RobotId r = 0; r < n && named < kNamed; ++r)
+    if (!assigned[r]) names += (named++ ? " " : "") + p.team.robot(r).id;
+  if (n - served > kNamed) names += " ...";
+  const StopReason why = result.stats.stoppedBy;
+  const std::string limit =
+      why == StopReason::Completed || why == StopReason::IterationLimit
+          ? fmt::format("no plan the search tried serves them within the team's limits (MSS {}, MTH {})",
+                        p.team.limits().maxSubteam, p.team.limits().maxHelp)
+          : fmt::format("the search stopped ({}) before serving them; more time, or --algo hybrid, may serve more",
+                        stopReasonName(why));
+  fmt::print(stderr, "note: {} of {} robots not served ({}): {}\n", n - served, n, names, limit);
+}
+
 int runSolve(const SolveOptionsCli& o) {
   // --time-limit bounds the whole command: reading a thousand robots of YAML takes a third
   // of a second, which the search then does not get.
@@ -228,6 +250,7 @@ int runSolve(const SolveOptionsCli& o) {
                gap["robot_type"].get<std::string>(), robots, types);
   }
   fmt::print("{}\n", solver->summary(result));
+  reportUnserved(p, result);
   std::fflush(stdout);
   if (!o.dot.empty()) {
     writeFileAtomically(o.dot, solutionToDot(p, result.solution));
