@@ -15,27 +15,17 @@
 #include <vector>
 
 #include "support/paths.hpp"
+#include "support/spec_example_files.hpp"
 
 namespace sbcorla {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Files {
-  test::TempDir dir;
-  fs::path team, task, solution;
-  Files() {
-    const auto ex = test::specExample();
-    team = dir.write("team.yaml", ex.team);
-    task = dir.write("task.yaml", ex.task);
-    solution = dir.write("sol.json", ex.solution);
-  }
-  [[nodiscard]] fs::path at(const std::string& name) const { return dir.path() / name; }
+struct Files : test::SpecExampleFiles {
   [[nodiscard]] std::vector<std::string> solve(const fs::path& out, std::vector<std::string> more = {}) const {
-    std::vector<std::string> args{"solve",  "--team", team.string(), "--task",    task.string(),
-                                  "--algo", "ca",     "--out",       out.string()};
-    args.insert(args.end(), more.begin(), more.end());
-    return args;
+    more.insert(more.begin(), {"--algo", "ca"});
+    return solveArgs(out, more);
   }
   /// A repository with the spec example's chunks in it.
   [[nodiscard]] fs::path repository() const {

@@ -8,26 +8,16 @@
 #include <vector>
 
 #include "support/paths.hpp"
+#include "support/spec_example_files.hpp"
 
 namespace sbcorla {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Files {
-  test::TempDir dir;
-  fs::path team, task, solution;
-  Files() {
-    const auto ex = test::specExample();
-    team = dir.write("team.yaml", ex.team);
-    task = dir.write("task.yaml", ex.task);
-    solution = dir.write("sol.json", ex.solution);
-  }
-  [[nodiscard]] std::vector<std::string> solve(std::vector<std::string> more) const {
-    std::vector<std::string> args{
-        "solve", "--team", team.string(), "--task", task.string(), "--out", (dir.path() / "out.json").string()};
-    args.insert(args.end(), more.begin(), more.end());
-    return args;
+struct Files : test::SpecExampleFiles {
+  [[nodiscard]] std::vector<std::string> solve(const std::vector<std::string>& more) const {
+    return solveArgs(dir.path() / "out.json", more);
   }
 };
 
