@@ -1,0 +1,27 @@
+#pragma once
+/// @file capability.hpp
+/// @brief What a chunk's role needs of a robot: the schemas the role runs (the chunk's
+/// fingerprint pins their definitions). Any robot that has them can play the role, whatever
+/// its type name; type names stay a fast index, not the test.
+
+#include <string>
+#include <vector>
+
+#include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/model/team.hpp"
+
+namespace sbcorla {
+
+/// @brief The distinct schema names the role's nodes run, sorted. Empty for a partner role
+/// that owns no node (any robot can be it).
+[[nodiscard]] std::vector<std::string> roleNeeds(const FirstLevelChunk& chunk, ChunkRole role);
+
+/// @brief A canonical text of roleNeeds ("cs_own,ps4,ps5"; "" when it needs nothing):
+/// equal signatures, equal needs.
+[[nodiscard]] std::string capabilitySignature(const FirstLevelChunk& chunk, ChunkRole role);
+
+/// @brief Whether `robot` has every schema the role runs (by name; the caller checks the
+/// fingerprint against the team's definitions).
+[[nodiscard]] bool canPlay(const Team& team, RobotId robot, const FirstLevelChunk& chunk, ChunkRole role);
+
+}  // namespace sbcorla
