@@ -62,7 +62,12 @@ TEST(Eca, RebuildsTheDissertationOptimumFromItsOwnChunks) {
   const auto chunks = harvestChunks(p, test::dissertationSolution(p));  // three chunks (test_chunks)
   const ChunkLibrary library(p, chunks);
   EXPECT_EQ(library.relevant().size(), 3u);
-  EXPECT_EQ(library.secondLevelCount(), 3u);  // one per robot type: the task has one type
+  // By capability (capability.hpp): type 5 plays the GPS chunk's receiver and the relay
+  // chunk's (it needs only comm), type 4 its own chunk and the relay's, type 6 the relay's.
+  EXPECT_EQ(library.forType("5").size(), 2u);
+  EXPECT_EQ(library.forType("4").size(), 2u);
+  EXPECT_EQ(library.forType("6").size(), 1u);
+  EXPECT_EQ(library.secondLevelCount(), 5u);
   EXPECT_TRUE(library.gaps().empty());
   const SolveResult r = eca(p, chunks);
   const ValidationReport report = validate(p, r.solution);
@@ -99,13 +104,21 @@ TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
   EXPECT_GT(r.stats.extra["second_level_chunks"].get<int>(), 0);
   EXPECT_TRUE(r.stats.extra["uncovered"].empty());
   // A team with a robot type the learned team lacks (A, 12 robots, seed 5 has two
-  // comm-only robots): those robots are reported and left out, the rest is served.
+  // comm-only robots): a learned role that only receives over comm is theirs to play, so
+  // they are served although no chunk was harvested for their type's name.
   const Problem unseen = generateApplication(Application::A, 12, 5);
+  std::vector<RobotId> commOnly;
+  for (RobotId id = 0; id < unseen.team.robotCount(); ++id)
+    if (unseen.team.robot(id).type == "comm") commOnly.push_back(id);
+  ASSERT_EQ(commOnly.size(), 2u);
+  ASSERT_FALSE(known.count("comm"));
   const SolveResult partial = solver.solve(unseen, Termination{});
-  EXPECT_TRUE(validate(unseen, partial.solution).valid());
-  ASSERT_EQ(partial.stats.extra["uncovered"].size(), 1u);
-  EXPECT_EQ(partial.stats.extra["uncovered"][0]["robot_type"], "comm");
-  EXPECT_EQ(partial.figures.assigned.size(), 12u - partial.stats.extra["uncovered"][0]["robots"].size());
+  ASSERT_TRUE(validate(unseen, partial.solution).valid());
+  EXPECT_TRUE(partial.stats.extra["uncovered"].empty()) << partial.stats.extra.dump();
+  for (RobotId id : commOnly)
+    EXPECT_TRUE(std::find(partial.figures.assigned.begin(), partial.figures.assigned.end(), id) !=
+                partial.figures.assigned.end())
+        << unseen.team.robot(id).id;
 }
 
 TEST(Eca, ChunksWithChangedDefinitionsAreNotReused) {
@@ -236,7 +249,7 @@ TEST(EcaCli, SolveReadsTheRepository) {
   r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "eca", "--repo", repo, "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("5 of 5 robots assigned, cost 17"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("3 second-level chunks"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5 second-level chunks"), std::string::npos) << r.out;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
   r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "era", "--repo", repo, "--seed", "4", "--trials",
                     "20", "--out", out});

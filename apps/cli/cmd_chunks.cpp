@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "file_plan.hpp"
 #include "open_repository.hpp"
+#include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
@@ -32,6 +33,7 @@ namespace {
 struct ChunksOptions {
   std::string repo = "scs.db";
   std::string output, robotType;  // filters
+  std::string robot;              // list: chunks this robot of --team can play
   std::string team, task, solution;
   std::string file;  // export/import
   std::string format = "json";
@@ -78,10 +80,43 @@ std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
   return onRepository(o.repo, [&] { return repo->query(opt(o.output), opt(o.robotType)); });
 }
 
+std::string roleName(ChunkRole role) { return role == kChunkSelf ? "self" : fmt::format("helper{}", role); }
+
 int runList(const ChunksOptions& o) {
+  if (o.robot.empty() != o.team.empty()) {
+    fmt::print(stderr, "error: --robot and --team go together (the chunks a robot of a team can play)\n");
+    return kBadInput;
+  }
+  std::optional<ParsedTeamFile> p;
+  std::optional<RobotId> robot;
+  if (!o.team.empty()) {
+    FilePlan files;
+    files.input("--team", o.team);
+    p = readTeamFile(o.team);
+    robot = p->team.findRobot(o.robot);
+    if (!robot) {
+      fmt::print(stderr, "error: --robot: no robot '{}' in {}\n", o.robot, o.team);
+      return kBadInput;
+    }
+  }
   const auto chunks = queried(o);
-  for (std::size_t i = 0; i < chunks.size(); ++i) fmt::print("{:>4}  {}\n", i, summary(chunks[i]));
-  fmt::print("{} chunks\n", chunks.size());
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    std::string roles;
+    if (robot) {
+      for (ChunkRole role : playableRoles(p->team, *robot, chunks[i]))
+        roles += (roles.empty() ? "" : ",") + roleName(role);
+      if (roles.empty()) continue;
+      roles = "  plays: " + roles;
+    }
+    ++shown;
+    fmt::print("{:>4}  {}{}\n", i, summary(chunks[i]), roles);
+  }
+  if (robot)
+    fmt::print("{} of {} chunks can use robot {} (type {})\n", shown, chunks.size(), o.robot,
+               p->team.robot(*robot).type);
+  else
+    fmt::print("{} chunks\n", chunks.size());
   return kOk;
 }
 
@@ -170,6 +205,10 @@ Command addChunksCommand(CLI::App& root) {
   harvest->add_option("--solution", o->solution, "Solution JSON")->required()->check(CLI::ExistingFile);
   auto* list = app->add_subcommand("list", "One line per chunk");
   filters(list);
+  list->add_option("--robot", o->robot,
+                   "Only chunks this robot of --team can play, by capability: a role whose schemas the robot has, "
+                   "whatever its type name (needs --team)");
+  list->add_option("--team", o->team, "Team YAML of --robot")->check(CLI::ExistingFile);
   auto* show = app->add_subcommand("show", "One chunk as JSON");
   filters(show);
   show->add_option("index", o->index, "Position in the (filtered) list")->required();

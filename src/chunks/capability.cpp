@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sbcorla/chunks/harvest.hpp"
+
 namespace sbcorla {
 
 std::vector<std::string> roleNeeds(const FirstLevelChunk& chunk, ChunkRole role) {
@@ -29,6 +31,26 @@ bool canPlay(const Team& team, RobotId robot, const FirstLevelChunk& chunk, Chun
     if (!id || !team.hasSchema(robot, *id)) return false;
   }
   return true;
+}
+
+bool definitionsMatch(const Team& team, const FirstLevelChunk& chunk) {
+  std::vector<SchemaId> ids;
+  for (const ChunkNode& n : chunk.nodes) {
+    const auto id = team.findSchema(n.schema);
+    if (!id) return false;
+    ids.push_back(*id);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return definitionFingerprint(team, ids) == chunk.fingerprint;
+}
+
+std::vector<ChunkRole> playableRoles(const Team& team, RobotId robot, const FirstLevelChunk& chunk) {
+  std::vector<ChunkRole> roles;
+  if (!definitionsMatch(team, chunk)) return roles;
+  for (std::size_t role = 0; role < chunk.robotCount(); ++role)
+    if (canPlay(team, robot, chunk, static_cast<ChunkRole>(role))) roles.push_back(static_cast<ChunkRole>(role));
+  return roles;
 }
 
 }  // namespace sbcorla

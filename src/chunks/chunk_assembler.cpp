@@ -35,13 +35,17 @@ struct ChunkAssembler::Impl {
   const Problem& problem;
   const Team& team;
   const ChunkLibrary& library;
-  std::map<std::string, std::vector<RobotId>> robotsOfType;
+  std::vector<std::vector<RobotId>> robotsOfType;  // by index into library.types()
 
   GrowingSolution<InstanceKey, KeyHash> grown;
   std::unordered_map<std::uint64_t, std::uint32_t> sensorUsers;  // (robot, sensor) -> nodes using it
 
   Impl(const Problem& p, const ChunkLibrary& l) : problem(p), team(p.team), library(l) {
-    for (RobotId r = 0; r < team.robotCount(); ++r) robotsOfType[team.robot(r).type].push_back(r);
+    robotsOfType.resize(library.types().size());
+    const auto& types = library.types();
+    for (RobotId r = 0; r < team.robotCount(); ++r)
+      robotsOfType[static_cast<std::size_t>(std::find(types.begin(), types.end(), team.robot(r).type) - types.begin())]
+          .push_back(r);
     grown.reset(team.robotCount(), team.limits().maxHelp);
   }
 
@@ -142,9 +146,10 @@ struct ChunkAssembler::Impl {
         rollback(cp);
         return ++tried >= maxBindings || (!best.empty() && bestCost == 0);
       }
-      const auto it = robotsOfType.find(c.robotTypes[role]);
-      if (it == robotsOfType.end()) return false;
-      std::vector<RobotId> candidates = it->second;
+      // Every robot that can play the role, the chunk's own type first (capability.hpp).
+      std::vector<RobotId> candidates;
+      for (std::uint32_t ti : library.playedBy(ci, static_cast<ChunkRole>(role)))
+        candidates.insert(candidates.end(), robotsOfType[ti].begin(), robotsOfType[ti].end());
       const auto group = [&](RobotId h) {
         if (std::find(helpers.begin(), helpers.end(), h) != helpers.end()) return 0;
         return present[h] ? 1 : 2;

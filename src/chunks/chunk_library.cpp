@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 
+#include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 
 namespace sbcorla {
@@ -20,23 +21,39 @@ bool ranksBefore(double ca, std::size_t sa, std::size_t ra, double cb, std::size
 
 ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits) {
   const Team& team = problem.team;
-  for (const Robot& r : team.robots())
-    if (std::find(types_.begin(), types_.end(), r.type) == types_.end()) types_.push_back(r.type);
+  std::vector<RobotId> representative;  // one robot per type: robots of a type have the same schemas
+  for (RobotId r = 0; r < team.robotCount(); ++r)
+    if (std::find(types_.begin(), types_.end(), team.robot(r).type) == types_.end()) {
+      types_.push_back(team.robot(r).type);
+      representative.push_back(r);
+    }
   std::set<std::string> required;
   for (TypeId t : problem.task.required) required.insert(team.infoType(t).name);
 
   for (FirstLevelChunk& c : candidates) {
     bool ok = required.count(c.outputType) != 0;
-    for (const std::string& type : c.robotTypes)
-      ok = ok && std::find(types_.begin(), types_.end(), type) != types_.end();
     std::vector<SchemaId> ids;
     for (const ChunkNode& n : c.nodes) {
-      const auto id = team.findSchema(n.schema);
+      const auto id = ok ? team.findSchema(n.schema) : std::nullopt;
       if (!id) {
         ok = false;
         break;
       }
       ids.push_back(*id);
+    }
+    std::vector<std::vector<std::uint32_t>> roles(c.robotCount());
+    bool substitutes = false;
+    for (std::size_t role = 0; ok && role < roles.size(); ++role) {
+      for (std::uint32_t ti = 0; ti < types_.size(); ++ti)
+        if (canPlay(team, representative[ti], c, static_cast<ChunkRole>(role))) roles[role].push_back(ti);
+      // The chunk's own type first: the binding the chunk was harvested with is tried first.
+      const auto own = std::find_if(roles[role].begin(), roles[role].end(),
+                                    [&](std::uint32_t ti) { return types_[ti] == c.robotTypes[role]; });
+      if (own != roles[role].end())
+        std::rotate(roles[role].begin(), own, own + 1);
+      else
+        substitutes = true;
+      ok = !roles[role].empty();
     }
     if (!ok) {
       ++rejected_;
@@ -50,8 +67,10 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
       ++rejectedDefinitions_;
       continue;
     }
+    if (substitutes) ++substituted_;
     relevant_.push_back(std::move(c));
     schemaIds_.push_back(std::move(ids));
+    playedBy_.push_back(std::move(roles));
   }
 
   const auto chunkLess = [&](std::size_t a, std::size_t b) {
@@ -70,7 +89,10 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
     for (TypeId t : problem.task.required) {
       std::vector<std::size_t> list;
       for (std::size_t i = 0; i < relevant_.size(); ++i)
-        if (relevant_[i].receiverType() == type && relevant_[i].outputType == team.infoType(t).name) list.push_back(i);
+        if (relevant_[i].outputType == team.infoType(t).name &&
+            std::find(playedBy_[i][kChunkSelf].begin(), playedBy_[i][kChunkSelf].end(), ti) !=
+                playedBy_[i][kChunkSelf].end())
+          list.push_back(i);
       std::sort(list.begin(), list.end(), chunkLess);
       if (list.size() > limits.perTypeAndOutput) list.resize(limits.perTypeAndOutput);
       if (list.empty()) gap.missingTypes.push_back(team.infoType(t).name);

@@ -24,4 +24,12 @@ namespace sbcorla {
 /// fingerprint against the team's definitions).
 [[nodiscard]] bool canPlay(const Team& team, RobotId robot, const FirstLevelChunk& chunk, ChunkRole role);
 
+/// @brief Whether the team defines every schema of the chunk exactly as when it was
+/// harvested (the fingerprint matches).
+[[nodiscard]] bool definitionsMatch(const Team& team, const FirstLevelChunk& chunk);
+
+/// @brief The roles of the chunk that `robot` can play, in role order; empty when the
+/// team's definitions differ from the chunk's.
+[[nodiscard]] std::vector<ChunkRole> playableRoles(const Team& team, RobotId robot, const FirstLevelChunk& chunk);
+
 }  // namespace sbcorla

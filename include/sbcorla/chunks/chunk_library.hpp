@@ -5,6 +5,7 @@
 /// and what no chunk covers.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -37,11 +38,13 @@ struct ChunkLibraryLimits {
   std::size_t perRobotType = 256;     ///< second-level chunks per robot type, cheapest parts first
 };
 
-/// @brief Relevant chunks for a problem: output type required by the task, every role's
-/// robot type present in the team, every schema known to the team with the same
-/// definitions (the fingerprint matches). Second-level chunks combine one relevant chunk
-/// per required type for a robot type (the combinations with the cheapest parts, up to
-/// the limit; each combination once), sorted by merged cost, then schemas, then robots.
+/// @brief Relevant chunks for a problem: output type required by the task, every schema
+/// known to the team with the same definitions (the fingerprint matches), and every role
+/// playable by some robot type of the team: a type plays a role when its robots have every
+/// schema the role runs (capability.hpp), whatever the type's name. Second-level chunks
+/// combine one relevant chunk per required type for a robot type that plays the receiving
+/// role (the combinations with the cheapest parts, up to the limit; each combination once),
+/// sorted by merged cost, then schemas, then robots.
 class ChunkLibrary {
  public:
   ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits = {});
@@ -57,14 +60,25 @@ class ChunkLibrary {
   [[nodiscard]] const std::vector<CoverageGap>& gaps() const { return gaps_; }
   /// @brief Schema ids of each relevant chunk's nodes, resolved against the team.
   [[nodiscard]] const std::vector<SchemaId>& schemaIds(std::size_t chunk) const { return schemaIds_[chunk]; }
+  /// @brief The team's robot types, in order of first appearance.
+  [[nodiscard]] const std::vector<std::string>& types() const { return types_; }
+  /// @brief Indexes into types() of the robot types that can play `role` of a relevant chunk;
+  /// the chunk's own type for the role, when the team has it, comes first.
+  [[nodiscard]] const std::vector<std::uint32_t>& playedBy(std::size_t chunk, ChunkRole role) const {
+    return playedBy_[chunk][role];
+  }
+  /// @brief Relevant chunks whose recorded type differs from the type that plays a role in
+  /// the team (the "substitution" of a known type by a capable one).
+  [[nodiscard]] std::size_t substituted() const { return substituted_; }
 
  private:
   std::vector<FirstLevelChunk> relevant_;
   std::vector<std::vector<SchemaId>> schemaIds_;
-  std::vector<std::string> types_;  // robot types of the team, first appearance
+  std::vector<std::vector<std::vector<std::uint32_t>>> playedBy_;  // [chunk][role] -> type indexes
+  std::vector<std::string> types_;                                 // robot types of the team, first appearance
   std::vector<std::vector<SecondLevelChunk>> byType_;
   std::vector<CoverageGap> gaps_;
-  std::size_t rejected_ = 0, rejectedDefinitions_ = 0;
+  std::size_t rejected_ = 0, rejectedDefinitions_ = 0, substituted_ = 0;
 };
 
 }  // namespace sbcorla
