@@ -27,14 +27,18 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
+#include "solver_options.hpp"
 #include "validators.hpp"
 
 namespace sbcorla::cli {
 
 namespace {
 
+constexpr double kDefaultTeacherSeconds = 10;  // solve's default
+
 struct LearnOptions {
-  std::string team, task, repo = "scs.db", trace, out;
+  std::string team, task, repo = "scs.db", trace, out, algo = "el";
+  std::vector<std::string> settings;  // --set key=value
   std::optional<double> timeLimit;
   std::optional<double> memoryLimitMb;
   std::optional<std::uint64_t> seed;
@@ -56,48 +60,80 @@ int runLearn(const LearnOptions& o) {
   // Opened now, so that a repository that cannot take the chunks is known before EL runs.
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
-  nlohmann::json params = toJson(o.el.params);
-  if (o.seed) params["seed"] = *o.seed;
-  std::optional<ElSolver> solver;
+  const SolverEntry* entry = findSolver(o.algo);
+  if (!entry) {
+    fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
+    return kBadInput;
+  }
+  const bool el = o.algo == "el";
+  if (CLI::Option* given = firstElOptionGiven(o.el); given && !el) {
+    fmt::print(stderr, "error: {} applies to --algo el only (got --algo {})\n", given->get_name(), o.algo);
+    return kBadInput;
+  }
+  if (!el && !o.trace.empty()) {
+    fmt::print(stderr, "error: --trace applies to --algo el only (got --algo {})\n", o.algo);
+    return kBadInput;
+  }
+  nlohmann::json params = el ? toJson(o.el.params) : nlohmann::json::object();
+  if (o.seed) {
+    if (!entry->accepts("seed")) {
+      fmt::print(stderr, "error: --seed: --algo {} takes no seed\n", o.algo);
+      return kBadInput;
+    }
+    params["seed"] = *o.seed;
+  }
+  // A teacher that reads chunks (ECA, the portfolio's ECA member) reads this repository.
+  if (entry->accepts("repo")) params["repo"] = o.repo;
+  if (const auto error = applySettings(*entry, o.settings, params)) {
+    fmt::print(stderr, "error: {}\n", *error);
+    return kBadInput;
+  }
+  std::unique_ptr<Solver> solver;
   try {
-    solver.emplace(elParamsFromJson(params));
+    solver = makeSolver(o.algo, params);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
   }
   const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
   attachElReporting(*solver, p.team, showProgress);
+  const ProgressFn progress = showProgress && !el ? progressLines(p.team) : ProgressFn{};
   Termination termination;
-  if (o.timeLimit) termination.timeLimit(*o.timeLimit);
+  if (const auto limit = el ? o.timeLimit : o.timeLimit.value_or(kDefaultTeacherSeconds)) termination.timeLimit(*limit);
   termination.memoryLimit(memoryLimitBytes(o.memoryLimitMb));
   LearnedPlan plan;
   {
     const StopOnSignal signals;
     termination.cancelOn(signals.flag());
-    plan = learnFrom(*solver, p, termination);
+    plan = learnFrom(*solver, p, termination, progress);
   }
   if (!plan.check.valid()) {
-    fmt::print(stderr, "error: internal: EL produced an invalid solution ({})\n",
+    fmt::print(stderr, "error: internal: {} produced an invalid solution ({})\n", o.algo,
                plan.check.violations.front().message);
     return kFailure;
   }
   const SolveResult& result = plan.result;
-  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(solver->trace()));
+  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(dynamic_cast<ElSolver&>(*solver).trace()));
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
-  if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, "el", stats);
+  if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, o.algo, stats);
   // The fittest of a generation need not be the best solution (the order of solutions puts
   // more assigned robots first): the last progress line names the one that is kept.
-  if (showProgress)
-    fmt::print(stderr, "[{:8.2f} s] best solution over all generations: assigned {}/{}, cost {}\n",
-               result.stats.elapsedSeconds, result.figures.assigned.size(), p.team.robotCount(),
-               roundedCost(result.figures.cost));
-  fmt::print(
-      "el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution over all generations: {} of "
-      "{} robots assigned, cost {:.10g}\n",
-      result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
-      result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
-      result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
+  if (el) {
+    if (showProgress)
+      fmt::print(stderr, "[{:8.2f} s] best solution over all generations: assigned {}/{}, cost {}\n",
+                 result.stats.elapsedSeconds, result.figures.assigned.size(), p.team.robotCount(),
+                 roundedCost(result.figures.cost));
+    fmt::print(
+        "el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution over all generations: {} of "
+        "{} robots assigned, cost {:.10g}\n",
+        result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
+        result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
+        result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
+  } else {
+    fmt::print("{}: {} in {:.3f} s (stopped: {}), {}\n", o.algo, statusName(result.status), result.stats.elapsedSeconds,
+               stopReasonName(result.stats.stoppedBy), figuresLine(p.team, result.figures));
+  }
 
   const auto& chunks = plan.chunks;
   const auto stored = onRepository(o.repo, [&] { return repo->store(chunks); });
@@ -112,7 +148,13 @@ Command addLearnCommand(CLI::App& root) {
   auto o = std::make_shared<LearnOptions>();
   CLI::App* app = root.add_subcommand(
       "learn",
-      "Offline learning: run EL, then harvest the first-level chunks of its best solution into the repository.");
+      "Offline learning: run a teacher search (EL by default, Algorithm 3), then harvest the chunks of its best "
+      "solution into the repository. Repeated runs on other teams accumulate in one repository.");
+  app->add_option("--algo", o->algo,
+                  "The teacher: any solver (" + solverNames() +
+                      "); el (default) is Algorithm 3 with Table A.3, hybrid learns from the portfolio's best")
+      ->capture_default_str();
+  app->add_option("--set", o->settings, "KEY=VALUE: a parameter of --algo (see sbcorla params)");
   app->add_option("--team", o->team, "Team YAML file (or team + task)")->required()->check(CLI::ExistingFile);
   app->add_option("--task", o->task, "Task YAML file")->check(CLI::ExistingFile);
   app->add_option("--repo", o->repo, "SCS repository (SQLite file, created when missing)")->capture_default_str();
@@ -120,13 +162,14 @@ Command addLearnCommand(CLI::App& root) {
                   "Write one CSV row per generation: generation, best fitness, its cost, complexity, assigned "
                   "robots, fulfilled types, elapsed seconds, mean fitness");
   app->add_option("--out", o->out, "Also write the best solution (JSON, spec section 4)");
-  app->add_option("--time-limit", o->timeLimit, "Seconds (default: none); the best so far is used when it runs out")
+  app->add_option("--time-limit", o->timeLimit,
+                  "Seconds (default: none for el, 10 for the others); the best so far is used when it runs out")
       ->check(nonNegativeFinite());
   app->add_option("--seed", o->seed, "Random seed (default 1)")->check(nonNegativeInteger());
   addMemoryLimitOption(app, o->memoryLimitMb);
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
   addElOptions(app, o->el);
-  app->footer("Ctrl-C stops EL and harvests the best solution found so far.");
+  app->footer("Ctrl-C stops the teacher and harvests the best solution found so far.");
   return {app, [o] { return runLearn(*o); }};
 }
 

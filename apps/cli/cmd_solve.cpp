@@ -28,6 +28,7 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
+#include "solver_options.hpp"
 #include "validators.hpp"
 
 namespace sbcorla::cli {
@@ -46,11 +47,6 @@ struct SolveOptionsCli {
   bool progress = false;
   ElOptions el;
 };
-
-std::string figuresLine(const Team& team, const SolutionFigures& f) {
-  return fmt::format("{} of {} robots assigned, cost {:.10g}, success probability {:.6g}", f.assigned.size(),
-                     team.robotCount(), f.cost, f.successProbability);
-}
 
 /// "exact, hybrid and sensors": the algorithms that take parameter `key`, in alphabetical order.
 std::string algorithmsTaking(std::string_view key) {
@@ -145,20 +141,9 @@ int runSolve(const SolveOptionsCli& o) {
   if (o.trials) params["trials"] = *o.trials;
   if (o.seed) params["seed"] = *o.seed;
   if (o.maxLocalNodes) params["max_local_nodes"] = *o.maxLocalNodes;
-  for (const std::string& setting : o.settings) {
-    const auto eq = setting.find('=');
-    const std::string key = setting.substr(0, eq);
-    if (eq == std::string::npos || key.empty()) {
-      fmt::print(stderr, "error: --set expects KEY=VALUE, got '{}'\n", setting);
-      return kBadInput;
-    }
-    if (!entry->accepts(key)) {
-      std::string keys;
-      for (const ParamInfo& k : entry->parameters) keys += (keys.empty() ? "" : ", ") + k.key;
-      fmt::print(stderr, "error: --set {}: --algo {} has no parameter '{}' (it has: {})\n", setting, o.algo, key, keys);
-      return kBadInput;
-    }
-    params[key] = entry->valueFromText(key, std::string_view(setting).substr(eq + 1));
+  if (const auto error = applySettings(*entry, o.settings, params)) {
+    fmt::print(stderr, "error: {}\n", *error);
+    return kBadInput;
   }
   if (entry->accepts("repo")) {
     const nlohmann::json fallback = defaultOf(*entry, "repo");
@@ -198,15 +183,7 @@ int runSolve(const SolveOptionsCli& o) {
   const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
   ProgressFn show;
   attachElReporting(*solver, p.team, showProgress);
-  if (showProgress && o.algo != "el")
-    show = [&](const ProgressEvent& e) {
-      if (!e.source.empty())
-        fmt::print(stderr, "[{:8.2f} s] {}: {}\n", e.elapsedSeconds, e.source,
-                   e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
-      else
-        fmt::print(stderr, "[{:8.2f} s] {} iterations, best: {}\n", e.elapsedSeconds, e.iterations,
-                   e.best ? figuresLine(p.team, *e.best) : std::string("none yet"));
-    };
+  if (showProgress && o.algo != "el") show = progressLines(p.team);
   // The last improvement reported, kept for the case where memory runs out.
   BestSoFar lastBest;
   const ProgressFn progress = [&](const ProgressEvent& e) {
