@@ -18,6 +18,7 @@
 #include "open_repository.hpp"
 #include "rounded.hpp"
 #include "run_guard.hpp"
+#include "sbcorla/chunks/coalition_store.hpp"
 #include "sbcorla/chunks/learning.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
@@ -139,6 +140,10 @@ int runLearn(const LearnOptions& o) {
   const auto stored = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), stored.added,
              stored.present, o.repo, repo->size());
+  CoalitionStore coalitions(o.repo);
+  const auto kept = onRepository(o.repo, [&] { return coalitions.store(plan.coalitions); });
+  fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", plan.coalitions.size(),
+             kept.added, kept.present, o.repo, coalitions.size());
   return kOk;
 }
 

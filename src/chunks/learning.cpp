@@ -14,6 +14,7 @@ LearnedPlan learnFrom(Solver& teacher, const Problem& problem, const Termination
   if (!plan.check.valid()) return plan;
   const auto start = std::chrono::steady_clock::now();
   plan.chunks = harvestChunks(problem, plan.result.solution);
+  plan.coalitions = harvestCoalitions(problem, plan.result.solution);
   plan.harvestSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
 }

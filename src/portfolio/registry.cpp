@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "sbcorla/chunks/coalition_search.hpp"
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/chunks/eca_v2.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
@@ -65,6 +66,12 @@ std::vector<SolverEntry> buildRegistry() {
                       "ECA v.2 (Appendix A.4): chunks serve whom they can, CA's schemas serve the rest; solves teams "
                       "no chunk covers",
                       ecaV2ParamTable(), [](const EcaV2Params& p) { return std::make_unique<EcaV2Solver>(p); }));
+  all.push_back(entry("eca3",
+                      "Coalition chunks (the third level): learned coalitions laid onto robots that can play their "
+                      "roles, CA's schemas serve the rest; anytime over template orders, seeded",
+                      eca3ParamTable(),
+                      [](const Eca3Params& p) { return std::make_unique<CoalitionSearchSolver>(p); }));
+  all.back().needsRepository = true;
   std::string members;
   const std::vector<std::string> defaults = HybridParams{}.members;
   for (std::size_t i = 0; i < defaults.size(); ++i)

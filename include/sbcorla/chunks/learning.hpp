@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/chunks/coalition.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/solver.hpp"
 
@@ -15,14 +16,15 @@ namespace sbcorla {
 
 /// @brief What learning from one team gives.
 struct LearnedPlan {
-  SolveResult result;                   ///< the teacher's
-  ValidationReport check;               ///< the validator's verdict on its solution
-  std::vector<FirstLevelChunk> chunks;  ///< harvested from it; none when it is invalid
+  SolveResult result;                         ///< the teacher's
+  ValidationReport check;                     ///< the validator's verdict on its solution
+  std::vector<FirstLevelChunk> chunks;        ///< harvested from it; none when it is invalid
+  std::vector<CoalitionTemplate> coalitions;  ///< its coalitions (the third level), likewise
   double harvestSeconds = 0;
 };
 
 /// @brief Runs `teacher` on `problem` under `termination`, validates its best solution and,
-/// when it is valid, harvests its first-level chunks.
+/// when it is valid, harvests its first-level chunks and its coalition templates.
 LearnedPlan learnFrom(Solver& teacher, const Problem& problem, const Termination& termination,
                       const ProgressFn& progress = {});
 

@@ -1,0 +1,59 @@
+#pragma once
+/// @file coalition.hpp
+/// @brief Coalition chunks (the third level): a coalition of a solution is a set of robots
+/// joined by links, by relational instances (`about`) or by goal edges, with every schema
+/// instance and link among them. Harvested as a robot-independent template (roles, what each
+/// role needs of a robot, the links between roles, which roles get which outputs, cost), it
+/// can be laid onto any robots that can play its roles: a coalition touches nothing outside
+/// itself, so templates on disjoint robots never interfere.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/model/task.hpp"
+#include "sbcorla/model/team_solution.hpp"
+
+namespace sbcorla {
+
+/// @brief A goal edge of a template: node `node` gives role `robot` its `info`.
+struct CoalitionGoal {
+  std::uint16_t node = 0;
+  ChunkRole robot = kChunkSelf;
+  std::string info;
+  friend bool operator==(const CoalitionGoal&, const CoalitionGoal&) = default;
+};
+
+/// @brief A coalition template. `graph` holds the roles' robot types, the nodes and the
+/// edges between nodes (no output edge), the cost (node costs plus each (role, sensor) once)
+/// and the fingerprint of the definitions, as a first-level chunk does (so capability.hpp
+/// applies to it); its `outputType` is empty. Roles and nodes are numbered by a fixed
+/// traversal from the role that minimises the key, so equal coalitions have equal keys.
+struct CoalitionTemplate {
+  FirstLevelChunk graph;
+  std::vector<CoalitionGoal> goals;  ///< sorted by (robot, info)
+
+  [[nodiscard]] std::size_t robotCount() const { return graph.robotCount(); }
+  /// @brief Roles that get at least one output.
+  [[nodiscard]] std::size_t servedCount() const;
+  [[nodiscard]] double cost() const { return graph.cost; }
+  /// @brief A canonical text of everything but the cost.
+  [[nodiscard]] std::string key() const;
+};
+
+/// @brief The distinct coalition templates of a valid solution (throws
+/// std::invalid_argument for an invalid one), largest first, then by key: every coalition
+/// and its parts (the goals of a subset of its served robots with everything they need;
+/// every subset up to 6 served robots, else the whole and every subset of up to 3). Instances that
+/// feed no goal are left out.
+std::vector<CoalitionTemplate> harvestCoalitions(const Problem& problem, const TeamSolution& solution);
+
+/// @brief JSON of a template (`sbcorla-chunks/1`'s `coalitions` section) and back; throws
+/// std::invalid_argument naming the bad field.
+nlohmann::ordered_json coalitionToJson(const CoalitionTemplate& c);
+CoalitionTemplate coalitionFromJson(const nlohmann::json& j);
+
+}  // namespace sbcorla

@@ -1,0 +1,52 @@
+#pragma once
+/// @file coalition_search.hpp
+/// @brief ECA3: a new team covered with coalition templates first (coalition.hpp), then
+/// the robots they leave served from schemas by CA, reusing what the templates put in
+/// place. A packing lays templates onto robots that can play their roles (capability.hpp),
+/// each robot in one template at most, in an order of the templates: the first order is by
+/// cost per robot served, the others are seeded perturbations of it. Every packing, with
+/// and without CA's fill, is offered to the incumbent: anytime, best in the order of
+/// solutions.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sbcorla/chunks/coalition.hpp"
+#include "sbcorla/search/solver.hpp"
+#include "sbcorla/util/param_table.hpp"
+
+namespace sbcorla {
+
+/// @brief Parameters of ECA3.
+struct Eca3Params {
+  std::string repository = "scs.db";  ///< SQLite file holding coalition templates
+  std::uint64_t orderings = 64;       ///< template orders packed (>= 1)
+  std::uint64_t seed = 1;             ///< for the perturbed orders
+  std::uint64_t caTrials = 1;         ///< CA orderings for the robots a packing leaves (>= 1)
+  /// @brief Throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+/// @brief The parameter table of ECA3 (`repo`, `orderings`, `seed`, `ca_trials`).
+const ParamTable<Eca3Params>& eca3ParamTable();
+
+class CoalitionSearchSolver final : public Solver {
+ public:
+  explicit CoalitionSearchSolver(Eca3Params params);
+  /// @brief Uses these templates instead of reading the repository (tests, embedding).
+  CoalitionSearchSolver(Eca3Params params, std::vector<CoalitionTemplate> templates);
+  [[nodiscard]] std::string_view name() const override { return "eca3"; }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override;
+  /// @brief Stats: `templates_offered`, `templates_relevant`, `packings`,
+  /// `template_assigned` (robots the best packing's templates serve), `best_from`
+  /// ("templates" or "templates+schemas").
+  SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+
+ private:
+  Eca3Params params_;
+  std::optional<std::vector<CoalitionTemplate>> templates_;
+};
+
+}  // namespace sbcorla

@@ -1,0 +1,276 @@
+#include "sbcorla/chunks/coalition.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/model/validator.hpp"
+
+namespace sbcorla {
+
+std::size_t CoalitionTemplate::servedCount() const {
+  std::set<ChunkRole> served;
+  for (const CoalitionGoal& g : goals) served.insert(g.robot);
+  return served.size();
+}
+
+std::string CoalitionTemplate::key() const {
+  std::string k = "coalition|" + graph.key() + "|";
+  for (const CoalitionGoal& g : goals) k += fmt::format("{}>{}:{};", g.node, static_cast<int>(g.robot), g.info);
+  return k;
+}
+
+namespace {
+
+/// Robots joined by links, relational instances and goal edges (union-find).
+class RobotSets {
+ public:
+  explicit RobotSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+/// Builds one coalition's template from a chosen first role: roles are numbered by first
+/// appearance, processing roles in order; for each, its goals in task order, each traced
+/// backwards (a node's feeders in its schema's input order), as first-level chunks are.
+class CoalitionBuilder {
+ public:
+  CoalitionBuilder(const Problem& p, const TeamSolution& s,
+                   const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& feeders,
+                   const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& goalsOf)
+      : problem_(p), team_(p.team), sol_(s), feeders_(feeders), goalsOf_(goalsOf) {}
+
+  /// `served`: the coalition's robots whose goals the template keeps (sorted), `first` one of them.
+  CoalitionTemplate build(RobotId first, const std::vector<RobotId>& served) {
+    t_ = CoalitionTemplate{};
+    roleOf_.clear();
+    robotOf_.clear();
+    index_.clear();
+    roleFor(first);
+    for (std::size_t done = 0;; ++done) {
+      if (done == robotOf_.size()) {
+        // Served robots not reached from the roles so far (they only take from them): the
+        // one with the smallest id next, so that every one gets a role.
+        const auto missing = std::find_if(served.begin(), served.end(), [&](RobotId r) { return !roleOf_.count(r); });
+        if (missing == served.end()) break;
+        roleFor(*missing);
+      }
+      const RobotId robot = robotOf_[done];
+      if (!std::binary_search(served.begin(), served.end(), robot)) continue;  // a helper only here
+      for (TypeId type : problem_.task.required)
+        for (const auto& [from, info] : goalsOf_[robot])
+          if (info == type) t_.goals.push_back({visit(from), static_cast<ChunkRole>(done), team_.infoType(type).name});
+    }
+    std::sort(t_.goals.begin(), t_.goals.end(), [](const CoalitionGoal& a, const CoalitionGoal& b) {
+      return std::tie(a.robot, a.info, a.node) < std::tie(b.robot, b.info, b.node);
+    });
+    std::set<std::pair<ChunkRole, SensorId>> sensors;
+    std::set<SchemaId> used;
+    for (const auto& [node, idx] : index_) {
+      const Schema& s = team_.schema(sol_.nodes[node].schema);
+      t_.graph.cost += s.cost;
+      used.insert(sol_.nodes[node].schema);
+      for (SensorId x : s.sensors) sensors.insert({t_.graph.nodes[idx].robot, x});
+    }
+    for (const auto& [role, x] : sensors) t_.graph.cost += team_.sensor(x).cost;
+    t_.graph.fingerprint = definitionFingerprint(team_, std::vector<SchemaId>(used.begin(), used.end()));
+    return std::move(t_);
+  }
+
+ private:
+  ChunkRole roleFor(RobotId r) {
+    if (auto it = roleOf_.find(r); it != roleOf_.end()) return it->second;
+    if (roleOf_.size() >= kChunkNoRole) throw std::invalid_argument("coalition involves too many robots");
+    const auto role = static_cast<ChunkRole>(roleOf_.size());
+    roleOf_.emplace(r, role);
+    robotOf_.push_back(r);
+    t_.graph.robotTypes.push_back(team_.robot(r).type);
+    return role;
+  }
+
+  std::uint16_t visit(std::uint32_t v) {
+    if (auto it = index_.find(v); it != index_.end()) return it->second;
+    const SchemaInstance& n = sol_.nodes[v];
+    ChunkNode c;
+    c.schema = team_.schema(n.schema).name;
+    c.role = n.role;
+    c.robot = roleFor(n.robot);
+    if (n.about != kNoId) c.about = roleFor(n.about);
+    const auto idx = static_cast<std::uint16_t>(t_.graph.nodes.size());
+    t_.graph.nodes.push_back(c);
+    index_.emplace(v, idx);
+    const auto& feeds = feeders_[v];
+    if (n.role == Role::Receive) {
+      const auto& [from, info] = feeds.front();  // exactly one link (valid solution)
+      t_.graph.edges.push_back({visit(from), idx, team_.infoType(info).name});
+      return idx;
+    }
+    for (TypeId in : team_.inputsOf(n.schema, n.role)) {
+      const auto f = std::find_if(feeds.begin(), feeds.end(), [&](const auto& e) { return e.second == in; });
+      t_.graph.edges.push_back({visit(f->first), idx, team_.infoType(in).name});
+    }
+    return idx;
+  }
+
+  const Problem& problem_;
+  const Team& team_;
+  const TeamSolution& sol_;
+  const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& feeders_;
+  const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& goalsOf_;
+  CoalitionTemplate t_;
+  std::map<RobotId, ChunkRole> roleOf_;
+  std::vector<RobotId> robotOf_;
+  std::map<std::uint32_t, std::uint16_t> index_;
+};
+
+/// Coalitions with more robots than this are built from their first member only (the
+/// search for the smallest key is quadratic in the members).
+constexpr std::size_t kCanonicalMembers = 64;
+/// Coalitions serving up to this many robots give a template for every subset of them;
+/// larger ones give the whole and every subset of up to kPartSize robots.
+constexpr std::size_t kAllPartsUpTo = 6;
+constexpr std::size_t kPartSize = 3;
+
+}  // namespace
+
+std::vector<CoalitionTemplate> harvestCoalitions(const Problem& problem, const TeamSolution& solution) {
+  const auto report = validate(problem, solution);
+  if (!report.valid())
+    throw std::invalid_argument("cannot harvest an invalid solution: " + report.violations.front().message);
+  const Team& team = problem.team;
+  std::vector<std::vector<std::pair<std::uint32_t, TypeId>>> feeders(solution.nodes.size()), goalsOf(team.robotCount());
+  for (const SolutionEdge& e : solution.edges) {
+    if (e.to.isGoal())
+      goalsOf[e.to.index].push_back({e.from.index, e.info});
+    else
+      feeders[e.to.index].push_back({e.from.index, e.info});
+  }
+  // The instances that feed some goal, and the robots they join.
+  std::vector<char> feedsGoal(solution.nodes.size(), 0);
+  std::vector<std::uint32_t> stack;
+  for (RobotId r = 0; r < team.robotCount(); ++r)
+    for (const auto& [from, info] : goalsOf[r]) stack.push_back(from);
+  while (!stack.empty()) {
+    const std::uint32_t v = stack.back();
+    stack.pop_back();
+    if (feedsGoal[v]) continue;
+    feedsGoal[v] = 1;
+    for (const auto& [from, info] : feeders[v]) stack.push_back(from);
+  }
+  RobotSets sets(team.robotCount());
+  std::vector<char> member(team.robotCount(), 0);
+  for (std::uint32_t v = 0; v < solution.nodes.size(); ++v) {
+    if (!feedsGoal[v]) continue;
+    const SchemaInstance& n = solution.nodes[v];
+    member[n.robot] = 1;
+    if (n.about != kNoId) sets.unite(n.robot, n.about);
+    for (const auto& [from, info] : feeders[v]) sets.unite(solution.nodes[from].robot, n.robot);
+  }
+  for (RobotId r = 0; r < team.robotCount(); ++r)
+    for (const auto& [from, info] : goalsOf[r]) {
+      member[r] = 1;
+      sets.unite(solution.nodes[from].robot, r);
+    }
+  for (std::uint32_t v = 0; v < solution.nodes.size(); ++v)
+    if (feedsGoal[v] && solution.nodes[v].about != kNoId) member[solution.nodes[v].about] = 1;
+  std::map<std::uint32_t, std::vector<RobotId>> coalitions;
+  for (RobotId r = 0; r < team.robotCount(); ++r)
+    if (member[r]) coalitions[sets.find(r)].push_back(r);
+
+  // Every coalition, and every part of it that keeps the goals of some of its served robots
+  // (with what those goals need): a part of a valid coalition is valid on its own, and
+  // parts let a new team with other numbers of each type reuse what fits.
+  CoalitionBuilder builder(problem, solution, feeders, goalsOf);
+  std::map<std::string, CoalitionTemplate> distinct;
+  const auto keep = [&](const std::vector<RobotId>& served) {
+    std::optional<CoalitionTemplate> best;
+    std::string bestKey;
+    try {
+      for (RobotId first : served) {
+        CoalitionTemplate t = builder.build(first, served);
+        std::string k = t.key();
+        if (!best || k < bestKey) {
+          best = std::move(t);
+          bestKey = std::move(k);
+        }
+        if (served.size() > kCanonicalMembers) break;
+      }
+    } catch (const std::invalid_argument&) {
+      return;  // more robots than roles can number: not a reusable template
+    }
+    if (best) distinct.emplace(std::move(bestKey), std::move(*best));
+  };
+  for (const auto& [root, members] : coalitions) {
+    std::vector<RobotId> served;
+    for (RobotId r : members)
+      if (!goalsOf[r].empty()) served.push_back(r);
+    if (served.empty()) continue;
+    // Every subset of the served robots, of at most kPartSize robots in large coalitions.
+    const std::size_t largest = served.size() <= kAllPartsUpTo ? served.size() : kPartSize;
+    if (served.size() > largest) keep(served);
+    std::vector<std::size_t> pick;  // indexes into served, ascending
+    const auto parts = [&](const auto& self, std::size_t next) -> void {
+      if (!pick.empty()) {
+        std::vector<RobotId> part;
+        for (std::size_t i : pick) part.push_back(served[i]);
+        keep(part);
+      }
+      if (pick.size() == largest) return;
+      for (std::size_t i = next; i < served.size(); ++i) {
+        pick.push_back(i);
+        self(self, i + 1);
+        pick.pop_back();
+      }
+    };
+    parts(parts, 0);
+  }
+  std::vector<CoalitionTemplate> out;
+  for (auto& [k, t] : distinct) out.push_back(std::move(t));
+  std::stable_sort(out.begin(), out.end(), [](const CoalitionTemplate& a, const CoalitionTemplate& b) {
+    return a.robotCount() > b.robotCount();
+  });
+  return out;
+}
+
+nlohmann::ordered_json coalitionToJson(const CoalitionTemplate& c) {
+  nlohmann::ordered_json j = chunkToJson(c.graph);
+  j.erase("output");
+  j["goals"] = nlohmann::ordered_json::array();
+  for (const CoalitionGoal& g : c.goals) j["goals"].push_back({{"node", g.node}, {"robot", g.robot}, {"info", g.info}});
+  return j;
+}
+
+CoalitionTemplate coalitionFromJson(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("goals") || !j.at("goals").is_array())
+    throw std::invalid_argument("coalition: missing 'goals'");
+  nlohmann::json graph = j;
+  graph.erase("goals");
+  graph["output"] = "";
+  CoalitionTemplate c;
+  c.graph = chunkFromJson(graph);
+  for (const auto& g : j.at("goals")) {
+    if (!g.is_object() || !g.contains("node") || !g.contains("robot") || !g.contains("info") ||
+        !g.at("node").is_number_unsigned() || !g.at("robot").is_number_unsigned() || !g.at("info").is_string())
+      throw std::invalid_argument("coalition goal: needs node, robot (numbers) and info (a type name): " + g.dump());
+    const auto node = g.at("node").get<unsigned>(), robot = g.at("robot").get<unsigned>();
+    if (node >= c.graph.nodes.size()) throw std::invalid_argument("coalition goal: 'node' out of range");
+    if (robot >= c.graph.robotCount()) throw std::invalid_argument("coalition goal: 'robot' out of range");
+    c.goals.push_back(
+        {static_cast<std::uint16_t>(node), static_cast<ChunkRole>(robot), g.at("info").get<std::string>()});
+  }
+  return c;
+}
+
+}  // namespace sbcorla

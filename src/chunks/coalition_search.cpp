@@ -1,0 +1,290 @@
+#include "sbcorla/chunks/coalition_search.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sbcorla/chunks/capability.hpp"
+#include "sbcorla/chunks/coalition_store.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/search/incumbent.hpp"
+#include "sbcorla/util/random.hpp"
+
+namespace sbcorla {
+
+const ParamTable<Eca3Params>& eca3ParamTable() {
+  static const ParamTable<Eca3Params> table = [] {
+    ParamTable<Eca3Params> t("eca3");
+    t.addText("repo", SBCORLA_FIELD(repository), "SQLite repository holding coalition templates");
+    t.add("orderings", SBCORLA_FIELD(orderings), atLeast<std::uint64_t>(1), "template orders packed");
+    t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed of the perturbed orders");
+    t.add("ca_trials", SBCORLA_FIELD(caTrials), atLeast<std::uint64_t>(1),
+          "CA orderings for the robots a packing leaves", "ca trials");
+    t.rule([](const Eca3Params& p) {
+      if (p.repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
+    });
+    return t;
+  }();
+  return table;
+}
+
+void Eca3Params::validate() const { eca3ParamTable().check(*this); }
+
+CoalitionSearchSolver::CoalitionSearchSolver(Eca3Params params) : params_(std::move(params)) { params_.validate(); }
+
+CoalitionSearchSolver::CoalitionSearchSolver(Eca3Params params, std::vector<CoalitionTemplate> templates)
+    : params_(std::move(params)), templates_(std::move(templates)) {
+  params_.validate();
+}
+
+std::string CoalitionSearchSolver::summary(const SolveResult& r) const {
+  const auto& x = r.stats.extra;
+  return fmt::format(
+      "first solution {}, {} packings in {:.4f} s ({}); {} relevant templates of {}; best from {}: {} robots served "
+      "by templates",
+      firstSolutionText(r.stats), x.value("packings", 0), r.stats.elapsedSeconds, stopReasonName(r.stats.stoppedBy),
+      x.value("templates_relevant", 0), x.value("templates_offered", 0), x.value("best_from", std::string("none")),
+      x.value("template_assigned", 0));
+}
+
+namespace {
+
+/// A template as this team can use it: schema and type ids resolved, the team's robot
+/// types that can play each role (the template's own type first).
+struct Usable {
+  const CoalitionTemplate* t = nullptr;
+  std::vector<SchemaId> schemas;  // per node
+  std::vector<TypeId> edgeInfo, goalInfo;
+  std::vector<std::vector<std::size_t>> playedBy;  // per role: indexes into the team's types
+  double perServed = 0;
+  bool checked = false;  // instantiated once and found valid on this team (limits included)
+  bool dropped = false;  // found invalid on this team
+};
+
+std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t,
+                             const std::vector<RobotId>& representative) {
+  const Team& team = problem.team;
+  if (t.servedCount() == 0 || !definitionsMatch(team, t.graph)) return std::nullopt;
+  std::set<std::string> required;
+  for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
+  std::vector<std::set<std::string>> got(t.robotCount());
+  for (const CoalitionGoal& g : t.goals) got[g.robot].insert(g.info);
+  for (const auto& types : got)
+    if (!types.empty() && types != required) return std::nullopt;  // serves another task
+  Usable u;
+  u.t = &t;
+  for (const ChunkNode& n : t.graph.nodes) u.schemas.push_back(*team.findSchema(n.schema));
+  for (const ChunkEdge& e : t.graph.edges) {
+    const auto type = team.findInfoType(e.info);
+    if (!type) return std::nullopt;
+    u.edgeInfo.push_back(*type);
+  }
+  for (const CoalitionGoal& g : t.goals) u.goalInfo.push_back(*team.findInfoType(g.info));
+  const auto& types = team.robotTypes();
+  u.playedBy.resize(t.robotCount());
+  for (std::size_t role = 0; role < t.robotCount(); ++role) {
+    for (std::size_t ti = 0; ti < types.size(); ++ti)
+      if (canPlay(team, representative[ti], t.graph, static_cast<ChunkRole>(role))) u.playedBy[role].push_back(ti);
+    const auto own = std::find(
+        u.playedBy[role].begin(), u.playedBy[role].end(),
+        static_cast<std::size_t>(std::find(types.begin(), types.end(), t.graph.robotTypes[role]) - types.begin()));
+    if (own != u.playedBy[role].end()) std::rotate(u.playedBy[role].begin(), own, own + 1);
+    if (u.playedBy[role].empty()) return std::nullopt;
+  }
+  u.perServed = t.cost() / static_cast<double>(t.servedCount());
+  return u;
+}
+
+/// Appends the template's instances, edges and goals with roles bound to `robots`.
+void layOnto(TeamSolution& s, const Usable& u, const std::vector<RobotId>& robots) {
+  const auto base = static_cast<std::uint32_t>(s.nodes.size());
+  for (std::size_t n = 0; n < u.schemas.size(); ++n) {
+    const ChunkNode& node = u.t->graph.nodes[n];
+    s.add({robots[node.robot], u.schemas[n], node.role, node.about == kChunkNoRole ? kNoId : robots[node.about]});
+  }
+  for (std::size_t e = 0; e < u.edgeInfo.size(); ++e) {
+    const ChunkEdge& edge = u.t->graph.edges[e];
+    s.connect(NodeRef::instance(base + edge.from), NodeRef::instance(base + edge.to), u.edgeInfo[e]);
+  }
+  for (std::size_t g = 0; g < u.goalInfo.size(); ++g) {
+    const CoalitionGoal& goal = u.t->goals[g];
+    s.connect(NodeRef::instance(base + goal.node), NodeRef::goal(robots[goal.robot]), u.goalInfo[g]);
+  }
+}
+
+/// Robots not yet in a template, by robot type (each list descending, taken from the back).
+class FreeRobots {
+ public:
+  FreeRobots(const Team& team, const std::vector<std::size_t>& typeOf) : byType_(team.robotTypes().size()) {
+    for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;) byType_[typeOf[r]].push_back(r);
+  }
+  /// Distinct free robots for the roles, `robot` (free, of type `type`) in role `role`, the
+  /// others of the role's own type when one is free, else of the capable type with the most
+  /// free robots; nullopt, with nothing taken, when some role finds none.
+  std::optional<std::vector<RobotId>> take(const Usable& u, std::size_t role, RobotId robot, std::size_t type) {
+    auto& mine = byType_[type];
+    mine.erase(std::find(mine.begin(), mine.end(), robot));
+    std::vector<RobotId> robots(u.playedBy.size(), kNoId);
+    std::vector<std::size_t> from(u.playedBy.size(), type);
+    robots[role] = robot;
+    for (std::size_t k = 0; k < u.playedBy.size(); ++k) {
+      if (k == role) continue;
+      const auto& types = u.playedBy[k];
+      std::optional<std::size_t> pick;
+      if (!byType_[types.front()].empty())
+        pick = types.front();
+      else
+        for (std::size_t ti : types)
+          if (!byType_[ti].empty() && (!pick || byType_[ti].size() > byType_[*pick].size())) pick = ti;
+      if (!pick) {
+        giveBack(robots, from);
+        return std::nullopt;
+      }
+      robots[k] = byType_[*pick].back();
+      byType_[*pick].pop_back();
+      from[k] = *pick;
+    }
+    from_ = std::move(from);
+    return robots;
+  }
+  /// Frees the robots of the last successful take() again.
+  void untake(const std::vector<RobotId>& robots) { giveBack(robots, from_); }
+
+ private:
+  void giveBack(const std::vector<RobotId>& robots, const std::vector<std::size_t>& from) {
+    for (std::size_t k = 0; k < robots.size(); ++k)
+      if (robots[k] != kNoId) {
+        auto& list = byType_[from[k]];
+        list.insert(std::upper_bound(list.begin(), list.end(), robots[k], std::greater<>()), robots[k]);
+      }
+  }
+  std::vector<std::vector<RobotId>> byType_;
+  std::vector<std::size_t> from_;
+};
+
+}  // namespace
+
+SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Termination& termination,
+                                         const ProgressFn& progress) {
+  const Team& team = problem.team;
+  std::vector<CoalitionTemplate> templates;
+  if (templates_)
+    templates = *templates_;
+  else if (std::filesystem::exists(params_.repository))  // a search only reads: never create one
+    templates = CoalitionStore(params_.repository, ChunkRepository::Access::ReadOnly).all();
+  std::vector<RobotId> representative(team.robotTypes().size(), kNoId);
+  for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;)
+    representative[static_cast<std::size_t>(
+        std::find(team.robotTypes().begin(), team.robotTypes().end(), team.robot(r).type) -
+        team.robotTypes().begin())] = r;
+  std::vector<Usable> usables;
+  for (const CoalitionTemplate& t : templates)
+    if (auto u = usable(problem, t, representative)) usables.push_back(std::move(*u));
+  std::stable_sort(usables.begin(), usables.end(), [](const Usable& a, const Usable& b) {
+    if (a.perServed != b.perServed) return a.perServed < b.perServed;
+    return a.t->servedCount() > b.t->servedCount();
+  });
+
+  // What each robot type can be served by: (template, served role it can play), the
+  // cheapest per robot served first.
+  const auto& types = team.robotTypes();
+  std::vector<std::size_t> typeOf(team.robotCount());
+  for (RobotId r = 0; r < team.robotCount(); ++r)
+    typeOf[r] = static_cast<std::size_t>(std::find(types.begin(), types.end(), team.robot(r).type) - types.begin());
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> options(types.size());
+  for (std::size_t i = 0; i < usables.size(); ++i)
+    for (const CoalitionGoal& g : usables[i].t->goals)
+      for (std::size_t ti : usables[i].playedBy[g.robot])
+        if (options[ti].empty() || options[ti].back() != std::pair{i, std::size_t{g.robot}})
+          options[ti].emplace_back(i, g.robot);
+
+  Incumbent best(problem, termination, progress);
+  Rng rng(params_.seed);
+  std::string from;
+  std::size_t templateAssigned = 0;
+  std::uint64_t packings = 0;
+  StopReason stopped = StopReason::Completed;
+  std::vector<double> priority(usables.size()), urgency(team.robotCount());
+  std::vector<RobotId> robots(team.robotCount());
+  for (; packings < params_.orderings; ++packings) {
+    if (const auto reason = termination.check(packings)) {
+      stopped = *reason;
+      break;
+    }
+    // Robots with the fewest ways to be served go first, each taking the template cheapest
+    // per robot served that still fits; later packings perturb both orders, seeded.
+    const double noise = packings == 0 ? 0.0 : 0.5;
+    for (std::size_t i = 0; i < usables.size(); ++i) priority[i] = usables[i].perServed * (1.0 + noise * rng.uniform());
+    for (RobotId r = 0; r < team.robotCount(); ++r) {
+      urgency[r] = static_cast<double>(options[typeOf[r]].size()) * (1.0 + noise * rng.uniform());
+      robots[r] = r;
+    }
+    std::stable_sort(robots.begin(), robots.end(), [&](RobotId a, RobotId b) { return urgency[a] < urgency[b]; });
+    TeamSolution packed;
+    FreeRobots free(team, typeOf);
+    std::vector<char> taken(team.robotCount(), 0);
+    std::size_t served = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> mine;
+    for (RobotId r : robots) {
+      if (taken[r]) continue;
+      mine = options[typeOf[r]];
+      std::stable_sort(mine.begin(), mine.end(),
+                       [&](const auto& a, const auto& b) { return priority[a.first] < priority[b.first]; });
+      for (const auto& [i, role] : mine) {
+        Usable& u = usables[i];
+        if (u.dropped) continue;
+        const auto bound = free.take(u, role, r, typeOf[r]);
+        if (!bound) continue;
+        if (!u.checked) {  // the team's limits may be tighter than the learned team's
+          TeamSolution alone;
+          layOnto(alone, u, *bound);
+          if (!validate(problem, alone).valid()) {
+            free.untake(*bound);
+            u.dropped = true;
+            continue;
+          }
+          u.checked = true;
+        }
+        layOnto(packed, u, *bound);
+        for (RobotId b : *bound) taken[b] = 1;
+        served += u.t->servedCount();
+        break;
+      }
+    }
+    if (best.offer(packed)) {
+      from = "templates";
+      templateAssigned = served;
+    }
+    if (served < team.robotCount()) {
+      CaParams ca;
+      ca.trials = params_.caTrials;
+      ca.base = packed;
+      const SolveResult filled = CaSolver(ca).solve(problem, termination);
+      if (best.offer(filled.solution, filled.figures, filled.stats.bestSolutionSeconds)) {
+        from = "templates+schemas";
+        templateAssigned = served;
+      }
+    }
+    best.setIterations(packings + 1);
+    if (usables.empty()) {
+      ++packings;
+      break;  // every order is the same
+    }
+  }
+  if (packings == params_.orderings) stopped = StopReason::IterationLimit;
+  SolveResult result = best.result(SolveStatus::Timeout, stopped);
+  result.stats.extra = {{"templates_offered", templates.size()},
+                        {"templates_relevant", usables.size()},
+                        {"packings", packings},
+                        {"template_assigned", templateAssigned},
+                        {"best_from", from}};
+  result.stats.extra["seed"] = params_.seed;
+  return result;
+}
+
+}  // namespace sbcorla

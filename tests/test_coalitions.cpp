@@ -1,0 +1,147 @@
+// Coalition chunks (issue 18, item 2): harvesting coalitions and their parts as templates,
+// storing them once, and ECA3 laying them onto a new team; every answer valid.
+
+#include <gtest/gtest.h>
+
+#include "sbcorla/chunks/coalition.hpp"
+#include "sbcorla/chunks/coalition_search.hpp"
+#include "sbcorla/chunks/coalition_store.hpp"
+#include "sbcorla/generators/application.hpp"
+#include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/search/asymtre.hpp"
+#include "support/fixtures.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+std::vector<CoalitionTemplate> dissertationTemplates() {
+  const Problem p = test::dissertation();
+  return harvestCoalitions(p, test::dissertationSolution(p));
+}
+
+TEST(Coalitions, DissertationSolutionGivesTheHandWorkedTemplates) {
+  // The hand-built solution has two coalitions: r4 alone (GPS), and r3 -> r5 -> {r1, r2}
+  // (r3's GPS position feeds r5's derivation, r5 relays to r1 and r2). Parts of the second:
+  // r1 and r2 are alike, so a part is fixed by how many of them (0-2), r3 or not, r5 or
+  // not: 3 * 2 * 2 - 1 = 11 templates; r4's is the part {r3}.
+  const auto templates = dissertationTemplates();
+  ASSERT_EQ(templates.size(), 11u);
+  const CoalitionTemplate& whole = templates.front();  // largest first
+  EXPECT_EQ(whole.robotCount(), 4u);
+  EXPECT_EQ(whole.servedCount(), 4u);
+  EXPECT_NEAR(whole.cost(), 17.0 - 3.0, 1e-9);  // the solution less r4's ps1_gps and GPS
+  std::size_t singles = 0;
+  for (const auto& t : templates) {
+    if (t.servedCount() != 1) continue;
+    ++singles;
+    if (t.robotCount() == 1) {
+      EXPECT_EQ(t.graph.robotTypes, std::vector<std::string>{"5"});
+      EXPECT_NEAR(t.cost(), 3.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(singles, 3u);  // r3 (or r4) alone, r5 with its GPS helper, r1 (or r2) with both
+}
+
+TEST(Coalitions, KeysDoNotDependOnRobotIdsOrNodeOrder) {
+  const Problem p = test::dissertation();
+  TeamSolution s = test::dissertationSolution(p);
+  std::reverse(s.edges.begin(), s.edges.end());
+  const auto a = dissertationTemplates(), b = harvestCoalitions(p, s);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].key(), b[i].key());
+}
+
+TEST(Coalitions, JsonRoundTripAndStoredOnce) {
+  const auto templates = dissertationTemplates();
+  for (const auto& t : templates) EXPECT_EQ(coalitionFromJson(coalitionToJson(t)).key(), t.key());
+  EXPECT_THROW(coalitionFromJson(nlohmann::json::object()), std::invalid_argument);
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db";
+  CoalitionStore store(file);
+  EXPECT_EQ(store.store(templates).added, templates.size());
+  const auto again = store.store(templates);
+  EXPECT_EQ(again.added, 0u);
+  EXPECT_EQ(again.present, templates.size());
+  const auto back = CoalitionStore(file, ChunkRepository::Access::ReadOnly).all();
+  ASSERT_EQ(back.size(), templates.size());
+  for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i].key(), templates[i].key());
+}
+
+SolveResult eca3(const Problem& p, std::vector<CoalitionTemplate> templates, std::uint64_t seed = 1) {
+  Eca3Params params;
+  params.seed = seed;
+  CoalitionSearchSolver solver(params, std::move(templates));
+  return solver.solve(p, Termination{});
+}
+
+TEST(Eca3, BadParametersAreRejected) {
+  Eca3Params p;
+  p.orderings = 0;
+  EXPECT_THROW(CoalitionSearchSolver{p}, std::invalid_argument);
+  p = {};
+  p.caTrials = 0;
+  EXPECT_THROW(CoalitionSearchSolver{p}, std::invalid_argument);
+  p = {};
+  p.repository.clear();
+  EXPECT_THROW(CoalitionSearchSolver{p}, std::invalid_argument);
+}
+
+TEST(Eca3, RebuildsTheDissertationOptimumFromItsOwnTemplates) {
+  const Problem p = test::dissertation();
+  const SolveResult r = eca3(p, dissertationTemplates());
+  ASSERT_TRUE(validate(p, r.solution).valid()) << test::dump(validate(p, r.solution));
+  EXPECT_TRUE(r.figures.complete);
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);
+  EXPECT_EQ(r.stats.extra["best_from"], "templates");
+}
+
+TEST(Eca3, WithoutTemplatesItIsCa) {
+  const Problem p = generateApplication(Application::B, 10, 2);
+  const SolveResult r = eca3(p, {});
+  CaParams ca;
+  ca.trials = 1;
+  const SolveResult plain = CaSolver(ca).solve(p, Termination{});
+  ASSERT_TRUE(validate(p, r.solution).valid());
+  EXPECT_EQ(compareSolutions(r.figures, plain.figures), 0);
+  EXPECT_EQ(r.stats.extra["packings"], 1);
+}
+
+TEST(Eca3, LearnedOnOneTeamValidOnOthersNeverBetterThanTheOptimumSameSeedSameAnswer) {
+  for (Application app : {Application::A, Application::B, Application::C, Application::D}) {
+    const Problem learnedOn = generateApplication(app, 8, 1);
+    CaParams ca;
+    ca.trials = 50;
+    const SolveResult teacher = CaSolver(ca).solve(learnedOn, Termination{});
+    const auto templates = harvestCoalitions(learnedOn, teacher.solution);
+    for (std::uint64_t seed : {2, 3}) {
+      const Problem target = generateApplication(app, 6, seed);
+      const SolveResult r = eca3(target, templates, seed);
+      ASSERT_TRUE(validate(target, r.solution).valid()) << test::dump(validate(target, r.solution));
+      const SolveResult again = eca3(target, templates, seed);
+      EXPECT_EQ(r.solution.nodes, again.solution.nodes);
+      EXPECT_EQ(r.figures.cost, again.figures.cost);
+      const SolveResult exact = WarmStartedExactSolver().solve(target, Termination{}.timeLimit(10));
+      if (exact.status != SolveStatus::Optimal) continue;
+      EXPECT_GE(compareSolutions(r.figures, exact.figures), 0) << "app " << static_cast<int>(app) << " seed " << seed;
+    }
+  }
+}
+
+TEST(Eca3Cli, LearnStoresCoalitionsAndSolveUsesThem) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
+  const auto repo = (dir.path() / "scs.db").string(), out = (dir.path() / "eca3.json").string();
+  auto r =
+      test::runCli({"learn", "--team", team, "--task", task, "--repo", repo, "--algo", "exact", "--time-limit", "20"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("coalition templates"), std::string::npos) << r.out;
+  r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "eca3", "--repo", repo, "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("5 of 5 robots assigned, cost 17"), std::string::npos) << r.out;
+  EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
+}
+
+}  // namespace
+}  // namespace sbcorla
