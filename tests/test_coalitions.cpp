@@ -141,6 +141,20 @@ TEST(Eca3Cli, LearnStoresCoalitionsAndSolveUsesThem) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("5 of 5 robots assigned, cost 17"), std::string::npos) << r.out;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
+  // Exported as JSON and imported into another repository, the templates are kept.
+  const auto exported = (dir.path() / "chunks.json").string(), other = (dir.path() / "other.db").string();
+  ASSERT_EQ(test::runCli({"chunks", "export", "--repo", repo, "--out", exported}).exitCode, 0);
+  r = test::runCli({"chunks", "import", "--repo", other, exported});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(CoalitionStore(other, ChunkRepository::Access::ReadOnly).size(),
+            CoalitionStore(repo, ChunkRepository::Access::ReadOnly).size());
+  EXPECT_GT(CoalitionStore(other, ChunkRepository::Access::ReadOnly).size(), 0u);
+  // Harvesting a solution stores its templates too.
+  const auto third = (dir.path() / "third.db").string();
+  r = test::runCli({"chunks", "harvest", "--repo", third, "--team", team, "--task", task, "--solution",
+                    (ex / "solution.json").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("harvested 11 coalition templates: 11 new"), std::string::npos) << r.out;
 }
 
 }  // namespace

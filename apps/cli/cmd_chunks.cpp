@@ -18,6 +18,7 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
+#include "sbcorla/chunks/coalition_store.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -65,10 +66,16 @@ int runHarvest(const ChunksOptions& o) {
   }
   // Opened once the inputs are known good: a bad input leaves no new repository behind.
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
-  const auto chunks = harvestChunks(p, resolveSolution(p, doc).solution);
+  const TeamSolution solution = resolveSolution(p, doc).solution;
+  const auto chunks = harvestChunks(p, solution);
+  const auto templates = harvestCoalitions(p, solution);
   const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
              o.repo, repo->size());
+  CoalitionStore coalitions(o.repo);
+  const auto c = onRepository(o.repo, [&] { return coalitions.store(templates); });
+  fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", templates.size(), c.added,
+             c.present, o.repo, coalitions.size());
   return kOk;
 }
 
@@ -144,6 +151,10 @@ int runExport(const ChunksOptions& o) {
     j["format"] = "sbcorla-chunks/1";
     j["chunks"] = nlohmann::ordered_json::array();
     for (const auto& c : chunks) j["chunks"].push_back(chunkToJson(c));
+    // The third level, unfiltered (a template has no single output or receiving type).
+    const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
+    j["coalitions"] = nlohmann::ordered_json::array();
+    for (const auto& c : store.all()) j["coalitions"].push_back(coalitionToJson(c));
     text = j.dump(1) + "\n";
   }
   if (o.file.empty() || o.file == "-")
@@ -161,6 +172,7 @@ int runImport(const ChunksOptions& o) {
   std::stringstream ss;
   ss << in.rdbuf();
   std::vector<FirstLevelChunk> chunks;
+  std::vector<CoalitionTemplate> templates;
   const std::string content = ss.str();
   const auto first = content.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
@@ -171,6 +183,8 @@ int runImport(const ChunksOptions& o) {
       if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
         throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
       for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
+      if (j.contains("coalitions"))
+        for (const auto& c : j.at("coalitions")) templates.push_back(coalitionFromJson(c));
     } catch (const nlohmann::json::parse_error& e) {
       const auto upTo = content.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte, content.size()));
       throw InputError(o.file, 1 + static_cast<int>(std::count(content.begin(), upTo, '\n')), 0,
@@ -184,6 +198,12 @@ int runImport(const ChunksOptions& o) {
   const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
              repo->size(), o.repo);
+  if (!templates.empty()) {
+    CoalitionStore coalitions(o.repo);
+    const auto c = onRepository(o.repo, [&] { return coalitions.store(templates); });
+    fmt::print("imported {} coalition templates: {} new, {} already present ({} in {})\n", templates.size(), c.added,
+               c.present, coalitions.size(), o.repo);
+  }
   return kOk;
 }
 
