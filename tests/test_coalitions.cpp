@@ -54,7 +54,14 @@ TEST(Coalitions, KeysDoNotDependOnRobotIdsOrNodeOrder) {
 
 TEST(Coalitions, JsonRoundTripAndStoredOnce) {
   const auto templates = dissertationTemplates();
-  for (const auto& t : templates) EXPECT_EQ(coalitionFromJson(coalitionToJson(t)).key(), t.key());
+  for (const auto& t : templates) {
+    EXPECT_EQ(coalitionFromJson(coalitionToJson(t)).key(), t.key());
+    const CoalitionTemplate back = coalitionFromText(coalitionToText(t));
+    EXPECT_EQ(back.key(), t.key());
+    EXPECT_EQ(back.cost(), t.cost());
+  }
+  EXPECT_THROW(coalitionFromText("a|b"), std::invalid_argument);
+  EXPECT_THROW(coalitionFromText("5|ps1_gps:-:3:-||0:0:f1|3|x"), std::invalid_argument);  // role 3 of 1
   EXPECT_THROW(coalitionFromJson(nlohmann::json::object()), std::invalid_argument);
   test::TempDir dir;
   const auto file = dir.path() / "scs.db";

@@ -1,6 +1,7 @@
 #include "sbcorla/chunks/coalition.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <map>
 #include <numeric>
 #include <set>
@@ -270,6 +271,90 @@ CoalitionTemplate coalitionFromJson(const nlohmann::json& j) {
     c.goals.push_back(
         {static_cast<std::uint16_t>(node), static_cast<ChunkRole>(robot), g.at("info").get<std::string>()});
   }
+  return c;
+}
+
+// Sections split by '|', items by ' ', fields by ':' (names never hold those characters):
+//   types|schema:role:robot:about ...|from:to:info ...|node:robot:info ...|cost|fingerprint
+std::string coalitionToText(const CoalitionTemplate& c) {
+  std::string t;
+  for (const auto& type : c.graph.robotTypes) t += (t.empty() ? "" : " ") + type;
+  t += '|';
+  for (std::size_t i = 0; i < c.graph.nodes.size(); ++i) {
+    const ChunkNode& n = c.graph.nodes[i];
+    const char role = n.role == Role::Send ? 's' : n.role == Role::Receive ? 'r' : '-';
+    t += fmt::format("{}{}:{}:{}:{}", i ? " " : "", n.schema, role, static_cast<int>(n.robot),
+                     n.about == kChunkNoRole ? std::string("-") : std::to_string(n.about));
+  }
+  t += '|';
+  for (std::size_t i = 0; i < c.graph.edges.size(); ++i)
+    t += fmt::format("{}{}:{}:{}", i ? " " : "", c.graph.edges[i].from, c.graph.edges[i].to, c.graph.edges[i].info);
+  t += '|';
+  for (std::size_t i = 0; i < c.goals.size(); ++i)
+    t += fmt::format("{}{}:{}:{}", i ? " " : "", c.goals[i].node, static_cast<int>(c.goals[i].robot), c.goals[i].info);
+  return t + fmt::format("|{:.17g}|{}", c.graph.cost, c.graph.fingerprint);
+}
+
+namespace {
+
+std::vector<std::string_view> split(std::string_view text, char by) {
+  std::vector<std::string_view> out;
+  if (text.empty()) return out;
+  for (std::size_t at = 0;;) {
+    const std::size_t next = text.find(by, at);
+    out.push_back(text.substr(at, next == std::string_view::npos ? std::string_view::npos : next - at));
+    if (next == std::string_view::npos) return out;
+    at = next + 1;
+  }
+}
+
+unsigned number(std::string_view w, unsigned limit) {
+  unsigned v = 0;
+  const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+  if (ec != std::errc() || p != w.data() + w.size() || v >= limit)
+    throw std::invalid_argument("coalition text: bad number '" + std::string(w) + "'");
+  return v;
+}
+
+}  // namespace
+
+CoalitionTemplate coalitionFromText(std::string_view text) {
+  const auto sections = split(text, '|');
+  if (sections.size() != 6) throw std::invalid_argument("coalition text: expected 6 sections");
+  CoalitionTemplate c;
+  for (std::string_view type : split(sections[0], ' ')) c.graph.robotTypes.emplace_back(type);
+  const auto roles = static_cast<unsigned>(c.graph.robotTypes.size());
+  if (roles == 0) throw std::invalid_argument("coalition text: no roles");
+  for (std::string_view item : split(sections[1], ' ')) {
+    const auto f = split(item, ':');
+    if (f.size() != 4 || f[1].size() != 1)
+      throw std::invalid_argument("coalition text: bad node '" + std::string(item) + "'");
+    ChunkNode n;
+    n.schema = std::string(f[0]);
+    n.role = f[1][0] == 's' ? Role::Send : f[1][0] == 'r' ? Role::Receive : Role::None;
+    n.robot = static_cast<ChunkRole>(number(f[2], roles));
+    if (f[3] != "-") n.about = static_cast<ChunkRole>(number(f[3], roles));
+    c.graph.nodes.push_back(std::move(n));
+  }
+  const auto nodes = static_cast<unsigned>(c.graph.nodes.size());
+  for (std::string_view item : split(sections[2], ' ')) {
+    const auto f = split(item, ':');
+    if (f.size() != 3) throw std::invalid_argument("coalition text: bad edge '" + std::string(item) + "'");
+    c.graph.edges.push_back({static_cast<std::uint16_t>(number(f[0], nodes)),
+                             static_cast<std::uint16_t>(number(f[1], nodes)), std::string(f[2])});
+  }
+  for (std::string_view item : split(sections[3], ' ')) {
+    const auto f = split(item, ':');
+    if (f.size() != 3) throw std::invalid_argument("coalition text: bad goal '" + std::string(item) + "'");
+    c.goals.push_back({static_cast<std::uint16_t>(number(f[0], nodes)), static_cast<ChunkRole>(number(f[1], roles)),
+                       std::string(f[2])});
+  }
+  double cost = 0;
+  const auto [p, ec] = std::from_chars(sections[4].data(), sections[4].data() + sections[4].size(), cost);
+  if (ec != std::errc() || p != sections[4].data() + sections[4].size())
+    throw std::invalid_argument("coalition text: bad cost '" + std::string(sections[4]) + "'");
+  c.graph.cost = cost;
+  c.graph.fingerprint = std::string(sections[5]);
   return c;
 }
 

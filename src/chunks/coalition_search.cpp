@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/coalition_store.hpp"
+#include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/incumbent.hpp"
@@ -175,20 +177,45 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   std::vector<CoalitionTemplate> templates;
   if (templates_)
     templates = *templates_;
-  else if (std::filesystem::exists(params_.repository))  // a search only reads: never create one
-    templates = CoalitionStore(params_.repository, ChunkRepository::Access::ReadOnly).all();
+  else if (std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
+    std::vector<std::string> required;
+    for (TypeId t : problem.task.required) required.push_back(team.infoType(t).name);
+    std::map<std::string, std::optional<std::string>> teamFingerprint;  // by schema set
+    const auto definitionsOk = [&](const std::string& schemas, const std::string& fingerprint) {
+      auto [it, fresh] = teamFingerprint.try_emplace(schemas);
+      if (fresh) {
+        std::vector<SchemaId> ids;
+        for (std::size_t at = 0; at <= schemas.size();) {
+          const std::size_t comma = std::min(schemas.find(',', at), schemas.size());
+          const auto id = team.findSchema(std::string_view(schemas).substr(at, comma - at));
+          if (!id) break;
+          ids.push_back(*id);
+          at = comma + 1;
+        }
+        std::sort(ids.begin(), ids.end());
+        if (!schemas.empty() &&
+            ids.size() == static_cast<std::size_t>(std::count(schemas.begin(), schemas.end(), ',') + 1))
+          it->second = definitionFingerprint(team, ids);
+      }
+      return it->second == fingerprint;
+    };
+    templates = CoalitionStore(params_.repository, ChunkRepository::Access::ReadOnly).serving(required, definitionsOk);
+  }
+  const double loaded = termination.elapsed();
   std::vector<RobotId> representative(team.robotTypes().size(), kNoId);
   for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;)
     representative[static_cast<std::size_t>(
         std::find(team.robotTypes().begin(), team.robotTypes().end(), team.robot(r).type) -
         team.robotTypes().begin())] = r;
   std::vector<Usable> usables;
+  usables.reserve(templates.size());
   for (const CoalitionTemplate& t : templates)
     if (auto u = usable(problem, t, representative)) usables.push_back(std::move(*u));
   std::stable_sort(usables.begin(), usables.end(), [](const Usable& a, const Usable& b) {
     if (a.perServed != b.perServed) return a.perServed < b.perServed;
     return a.t->servedCount() > b.t->servedCount();
   });
+  const double prepared = termination.elapsed();
 
   // What each robot type can be served by: (template, served role it can play), the
   // cheapest per robot served first.
@@ -229,13 +256,13 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     FreeRobots free(team, typeOf);
     std::vector<char> taken(team.robotCount(), 0);
     std::size_t served = 0;
-    std::vector<std::pair<std::size_t, std::size_t>> mine;
+    auto ranked = options;
+    for (auto& list : ranked)
+      std::stable_sort(list.begin(), list.end(),
+                       [&](const auto& a, const auto& b) { return priority[a.first] < priority[b.first]; });
     for (RobotId r : robots) {
       if (taken[r]) continue;
-      mine = options[typeOf[r]];
-      std::stable_sort(mine.begin(), mine.end(),
-                       [&](const auto& a, const auto& b) { return priority[a.first] < priority[b.first]; });
-      for (const auto& [i, role] : mine) {
+      for (const auto& [i, role] : ranked[typeOf[r]]) {
         Usable& u = usables[i];
         if (u.dropped) continue;
         const auto bound = free.take(u, role, r, typeOf[r]);
@@ -282,7 +309,9 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
                         {"templates_relevant", usables.size()},
                         {"packings", packings},
                         {"template_assigned", templateAssigned},
-                        {"best_from", from}};
+                        {"best_from", from},
+                        {"load_s", loaded},
+                        {"prepare_s", prepared - loaded}};
   result.stats.extra["seed"] = params_.seed;
   return result;
 }

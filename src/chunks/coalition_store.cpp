@@ -1,5 +1,7 @@
 #include "sbcorla/chunks/coalition_store.hpp"
 
+#include <algorithm>
+#include <set>
 #include <stdexcept>
 
 #include "sbcorla/util/sqlite.hpp"
@@ -7,6 +9,24 @@
 namespace sbcorla {
 
 namespace {
+/// The distinct types the template's goals give, sorted, joined by ','.
+std::string outputsText(const CoalitionTemplate& c) {
+  std::set<std::string> types;
+  for (const CoalitionGoal& g : c.goals) types.insert(g.info);
+  std::string text;
+  for (const auto& t : types) text += (text.empty() ? "" : ",") + t;
+  return text;
+}
+
+/// The distinct schema names of its nodes, sorted, joined by ','.
+std::string schemasText(const CoalitionTemplate& c) {
+  std::set<std::string> names;
+  for (const ChunkNode& n : c.graph.nodes) names.insert(n.schema);
+  std::string text;
+  for (const auto& t : names) text += (text.empty() ? "" : ",") + t;
+  return text;
+}
+
 bool hasTable(SqliteDatabase& db) {
   SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'coalitions'");
   q.step();
@@ -20,8 +40,10 @@ CoalitionStore::CoalitionStore(const std::filesystem::path& file, ChunkRepositor
     if (db_->readOnly()) throw std::runtime_error(file.string() + ": the repository is read-only");
     db_->exec(
         "CREATE TABLE IF NOT EXISTS coalitions (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, robots INTEGER NOT "
-        "NULL, served INTEGER NOT NULL, cost REAL NOT NULL, fingerprint TEXT NOT NULL, harvested INTEGER NOT NULL "
-        "DEFAULT 1, body TEXT NOT NULL)");
+        "NULL, served INTEGER NOT NULL, cost REAL NOT NULL, fingerprint TEXT NOT NULL, outputs TEXT NOT NULL, schemas "
+        "TEXT NOT NULL, "
+        "harvested INTEGER NOT NULL DEFAULT 1, body TEXT NOT NULL)");
+    db_->exec("CREATE INDEX IF NOT EXISTS coalitions_by_outputs ON coalitions (outputs, fingerprint)");
   }
   table_ = hasTable(*db_);
 }
@@ -32,9 +54,10 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
   if (!table_) throw std::logic_error("the coalition store was opened read-only");
   ChunkRepository::StoreResult r;
   SqliteTransaction t(*db_);
-  SqliteStatement insert(db_->handle(),
-                         "INSERT INTO coalitions (key, robots, served, cost, fingerprint, body) VALUES (?, ?, ?, ?, ?, "
-                         "?) ON CONFLICT(key) DO UPDATE SET harvested = harvested + 1");
+  SqliteStatement insert(
+      db_->handle(),
+      "INSERT INTO coalitions (key, robots, served, cost, fingerprint, outputs, schemas, body) VALUES "
+      "(?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT(key) DO UPDATE SET harvested = harvested + 1");
   SqliteStatement known(db_->handle(), "SELECT 1 FROM coalitions WHERE key = ?");
   for (const CoalitionTemplate& c : templates) {
     const std::string key = c.key();
@@ -46,7 +69,9 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
         .bind(3, static_cast<std::int64_t>(c.servedCount()))
         .bind(4, c.cost())
         .bind(5, c.graph.fingerprint)
-        .bind(6, coalitionToJson(c).dump());
+        .bind(6, outputsText(c))
+        .bind(7, schemasText(c))
+        .bind(8, coalitionToText(c));
     insert.step();
     insert.reset();
     (present ? r.present : r.added)++;
@@ -59,7 +84,22 @@ std::vector<CoalitionTemplate> CoalitionStore::all() const {
   std::vector<CoalitionTemplate> out;
   if (!table_) return out;
   SqliteStatement q(db_->handle(), "SELECT body FROM coalitions ORDER BY id");
-  while (q.step()) out.push_back(coalitionFromJson(nlohmann::json::parse(q.text(0))));
+  while (q.step()) out.push_back(coalitionFromText(q.text(0)));
+  return out;
+}
+
+std::vector<CoalitionTemplate> CoalitionStore::serving(const std::vector<std::string>& required,
+                                                       const DefinitionsCheck& definitionsOk) const {
+  std::vector<CoalitionTemplate> out;
+  if (!table_) return out;
+  std::vector<std::string> sorted = required;
+  std::sort(sorted.begin(), sorted.end());
+  std::string outputs;
+  for (const auto& t : sorted) outputs += (outputs.empty() ? "" : ",") + t;
+  SqliteStatement q(db_->handle(), "SELECT schemas, fingerprint, body FROM coalitions WHERE outputs = ? ORDER BY id");
+  q.bind(1, outputs);
+  while (q.step())
+    if (definitionsOk(q.text(0), q.text(1))) out.push_back(coalitionFromText(q.text(2)));
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -55,5 +56,10 @@ std::vector<CoalitionTemplate> harvestCoalitions(const Problem& problem, const T
 /// std::invalid_argument naming the bad field.
 nlohmann::ordered_json coalitionToJson(const CoalitionTemplate& c);
 CoalitionTemplate coalitionFromJson(const nlohmann::json& j);
+
+/// @brief A compact one-line text of a template (the repository's storage: parsed ten times
+/// faster than JSON), and back; throws std::invalid_argument for a malformed text.
+std::string coalitionToText(const CoalitionTemplate& c);
+CoalitionTemplate coalitionFromText(std::string_view text);
 
 }  // namespace sbcorla

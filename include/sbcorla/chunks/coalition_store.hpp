@@ -5,7 +5,9 @@
 /// times it was harvested. A repository without the table simply has no coalitions.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sbcorla/chunks/coalition.hpp"
@@ -28,6 +30,14 @@ class CoalitionStore {
   ChunkRepository::StoreResult store(const std::vector<CoalitionTemplate>& templates);
   /// @brief Every template, in the order first stored.
   [[nodiscard]] std::vector<CoalitionTemplate> all() const;
+  /// @brief Whether a template's schemas (distinct names, sorted, joined by ',') and
+  /// fingerprint fit the team.
+  using DefinitionsCheck = std::function<bool(const std::string& schemas, const std::string& fingerprint)>;
+  /// @brief The templates whose goals give exactly the `required` types and whose
+  /// definitions `definitionsOk` accepts, found through an index on the types given: the
+  /// others are never parsed.
+  [[nodiscard]] std::vector<CoalitionTemplate> serving(const std::vector<std::string>& required,
+                                                       const DefinitionsCheck& definitionsOk) const;
   [[nodiscard]] std::size_t size() const;
 
  private:
