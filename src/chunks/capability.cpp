@@ -45,6 +45,40 @@ bool definitionsMatch(const Team& team, const FirstLevelChunk& chunk) {
   return definitionFingerprint(team, ids) == chunk.fingerprint;
 }
 
+std::string schemaSetText(const FirstLevelChunk& chunk) {
+  std::vector<std::string> names;
+  for (const ChunkNode& n : chunk.nodes) names.push_back(n.schema);
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ",") + name;
+  return text;
+}
+
+bool DefinitionCheck::matches(const std::string& schemas, const std::string& fingerprint) {
+  auto it = fingerprints_.find(schemas);
+  if (it == fingerprints_.end()) {
+    std::optional<std::string> value;
+    std::vector<SchemaId> ids;
+    bool known = !schemas.empty();
+    for (std::size_t at = 0; known && at <= schemas.size();) {
+      const std::size_t comma = std::min(schemas.find(',', at), schemas.size());
+      const auto id = team_.findSchema(std::string_view(schemas).substr(at, comma - at));
+      known = id.has_value();
+      if (known) ids.push_back(*id);
+      at = comma + 1;
+    }
+    if (known) {
+      std::sort(ids.begin(), ids.end());
+      value = definitionFingerprint(team_, ids);
+    }
+    it = fingerprints_.emplace(schemas, std::move(value)).first;
+  }
+  return it->second == fingerprint;
+}
+
+bool DefinitionCheck::matches(const FirstLevelChunk& chunk) { return matches(schemaSetText(chunk), chunk.fingerprint); }
+
 std::vector<ChunkRole> playableRoles(const Team& team, RobotId robot, const FirstLevelChunk& chunk) {
   std::vector<ChunkRole> roles;
   if (!definitionsMatch(team, chunk)) return roles;

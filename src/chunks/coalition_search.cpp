@@ -11,7 +11,6 @@
 
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/coalition_store.hpp"
-#include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/incumbent.hpp"
@@ -69,9 +68,9 @@ struct Usable {
 };
 
 std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t,
-                             const std::vector<RobotId>& representative) {
+                             const std::vector<RobotId>& representative, DefinitionCheck& definitions) {
   const Team& team = problem.team;
-  if (t.servedCount() == 0 || !definitionsMatch(team, t.graph)) return std::nullopt;
+  if (t.servedCount() == 0 || !definitions.matches(t.graph)) return std::nullopt;
   std::set<std::string> required;
   for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
   std::vector<std::set<std::string>> got(t.robotCount());
@@ -175,29 +174,14 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
                                          const ProgressFn& progress) {
   const Team& team = problem.team;
   std::vector<CoalitionTemplate> templates;
+  DefinitionCheck definitions(team);
   if (templates_)
     templates = *templates_;
   else if (std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
     std::vector<std::string> required;
     for (TypeId t : problem.task.required) required.push_back(team.infoType(t).name);
-    std::map<std::string, std::optional<std::string>> teamFingerprint;  // by schema set
     const auto definitionsOk = [&](const std::string& schemas, const std::string& fingerprint) {
-      auto [it, fresh] = teamFingerprint.try_emplace(schemas);
-      if (fresh) {
-        std::vector<SchemaId> ids;
-        for (std::size_t at = 0; at <= schemas.size();) {
-          const std::size_t comma = std::min(schemas.find(',', at), schemas.size());
-          const auto id = team.findSchema(std::string_view(schemas).substr(at, comma - at));
-          if (!id) break;
-          ids.push_back(*id);
-          at = comma + 1;
-        }
-        std::sort(ids.begin(), ids.end());
-        if (!schemas.empty() &&
-            ids.size() == static_cast<std::size_t>(std::count(schemas.begin(), schemas.end(), ',') + 1))
-          it->second = definitionFingerprint(team, ids);
-      }
-      return it->second == fingerprint;
+      return definitions.matches(schemas, fingerprint);
     };
     templates = CoalitionStore(params_.repository, ChunkRepository::Access::ReadOnly).serving(required, definitionsOk);
   }
@@ -210,7 +194,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   std::vector<Usable> usables;
   usables.reserve(templates.size());
   for (const CoalitionTemplate& t : templates)
-    if (auto u = usable(problem, t, representative)) usables.push_back(std::move(*u));
+    if (auto u = usable(problem, t, representative, definitions)) usables.push_back(std::move(*u));
   std::stable_sort(usables.begin(), usables.end(), [](const Usable& a, const Usable& b) {
     if (a.perServed != b.perServed) return a.perServed < b.perServed;
     return a.t->servedCount() > b.t->servedCount();

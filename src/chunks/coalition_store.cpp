@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/util/sqlite.hpp"
 
 namespace sbcorla {
@@ -15,15 +16,6 @@ std::string outputsText(const CoalitionTemplate& c) {
   for (const CoalitionGoal& g : c.goals) types.insert(g.info);
   std::string text;
   for (const auto& t : types) text += (text.empty() ? "" : ",") + t;
-  return text;
-}
-
-/// The distinct schema names of its nodes, sorted, joined by ','.
-std::string schemasText(const CoalitionTemplate& c) {
-  std::set<std::string> names;
-  for (const ChunkNode& n : c.graph.nodes) names.insert(n.schema);
-  std::string text;
-  for (const auto& t : names) text += (text.empty() ? "" : ",") + t;
   return text;
 }
 
@@ -70,7 +62,7 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
         .bind(4, c.cost())
         .bind(5, c.graph.fingerprint)
         .bind(6, outputsText(c))
-        .bind(7, schemasText(c))
+        .bind(7, schemaSetText(c.graph))
         .bind(8, coalitionToText(c));
     insert.step();
     insert.reset();

@@ -4,6 +4,9 @@
 /// fingerprint pins their definitions). Any robot that has them can play the role, whatever
 /// its type name; type names stay a fast index, not the test.
 
+#include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,23 @@ namespace sbcorla {
 /// @brief Whether the team defines every schema of the chunk exactly as when it was
 /// harvested (the fingerprint matches).
 [[nodiscard]] bool definitionsMatch(const Team& team, const FirstLevelChunk& chunk);
+
+/// @brief definitionsMatch with the team's fingerprint of each distinct schema set computed
+/// once (a repository holds thousands of chunks over a few dozen schema sets).
+class DefinitionCheck {
+ public:
+  explicit DefinitionCheck(const Team& team) : team_(team) {}
+  /// @brief `schemas`: the distinct schema names, sorted, joined by ','.
+  [[nodiscard]] bool matches(const std::string& schemas, const std::string& fingerprint);
+  [[nodiscard]] bool matches(const FirstLevelChunk& chunk);
+
+ private:
+  const Team& team_;
+  std::map<std::string, std::optional<std::string>, std::less<>> fingerprints_;
+};
+
+/// @brief The distinct schema names of the chunk's nodes, sorted, joined by ','.
+[[nodiscard]] std::string schemaSetText(const FirstLevelChunk& chunk);
 
 /// @brief The roles of the chunk that `robot` can play, in role order; empty when the
 /// team's definitions differ from the chunk's.
