@@ -66,7 +66,7 @@ sbcorla_layer(evolve
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(chunks
   SOURCES chunks/harvest.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp chunks/repository.cpp
-          chunks/capability.cpp chunks/coalition.cpp chunks/coalition_store.cpp chunks/coalition_search.cpp chunks/chunk_library.cpp chunks/chunk_assembler.cpp chunks/eca.cpp chunks/eca_v2.cpp chunks/learning.cpp
+          chunks/capability.cpp chunks/coalition.cpp chunks/coalition_text.cpp chunks/coalition_store.cpp chunks/coalition_search.cpp chunks/chunk_library.cpp chunks/chunk_assembler.cpp chunks/eca.cpp chunks/eca_v2.cpp chunks/learning.cpp
   DEPENDS search)
 sbcorla_layer(exact
   SOURCES exact/flow_enumeration.cpp exact/exact_solver.cpp exact/flow_model.cpp exact/solution_flows.cpp

@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/coalition.hpp"
 #include "sbcorla/chunks/coalition_search.hpp"
 #include "sbcorla/chunks/coalition_store.hpp"
+#include "sbcorla/chunks/coalition_text.hpp"
+#include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/generators/application.hpp"
+#include "sbcorla/io/input_error.hpp"
 #include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "support/fixtures.hpp"
@@ -50,6 +54,32 @@ TEST(Coalitions, KeysDoNotDependOnRobotIdsOrNodeOrder) {
   const auto a = dissertationTemplates(), b = harvestCoalitions(p, s);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].key(), b[i].key());
+}
+
+TEST(Coalitions, Figure42TextRoundTripAndErrorsWithTheirLine) {
+  const auto templates = dissertationTemplates();
+  const std::string text = coalitionsToText(templates);
+  const auto back = coalitionsFromText("# comment\n" + text, "c.txt");
+  ASSERT_EQ(back.size(), templates.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].key(), templates[i].key());
+    EXPECT_EQ(back[i].cost(), templates[i].cost());
+  }
+  EXPECT_EQ(coalitionsToText(back), text);
+  // First-level chunks' blocks and coalition blocks share a file; each reader skips the other's.
+  const Problem p = test::dissertation();
+  const std::string both = chunksToText(harvestChunks(p, test::dissertationSolution(p))) + text;
+  EXPECT_EQ(coalitionsFromText(both, "both.txt").size(), templates.size());
+  EXPECT_EQ(chunksFromText(both, "both.txt").size(), 3u);
+  std::string bad = text;
+  bad.replace(bad.find("-> goal:r"), 9, "-> goal:x");
+  try {
+    coalitionsFromText(bad, "bad.txt");
+    FAIL() << "a goal to no role was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.txt:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(coalitionsFromText("$coalition 0 1 1 1 1 fingerprint x\nrobot 1 5 r0\n", "open.txt"), InputError);
 }
 
 TEST(Coalitions, JsonRoundTripAndStoredOnce) {
@@ -156,6 +186,13 @@ TEST(Eca3Cli, LearnStoresCoalitionsAndSolveUsesThem) {
   EXPECT_EQ(CoalitionStore(other, ChunkRepository::Access::ReadOnly).size(),
             CoalitionStore(repo, ChunkRepository::Access::ReadOnly).size());
   EXPECT_GT(CoalitionStore(other, ChunkRepository::Access::ReadOnly).size(), 0u);
+  // The text format (Figure 4.2 with a coalition section) keeps them as well.
+  const auto txt = (dir.path() / "chunks.txt").string(), fromText = (dir.path() / "text.db").string();
+  ASSERT_EQ(test::runCli({"chunks", "export", "--repo", repo, "--format", "text", "--out", txt}).exitCode, 0);
+  r = test::runCli({"chunks", "import", "--repo", fromText, txt});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(CoalitionStore(fromText, ChunkRepository::Access::ReadOnly).size(),
+            CoalitionStore(repo, ChunkRepository::Access::ReadOnly).size());
   // Harvesting a solution stores its templates too.
   const auto third = (dir.path() / "third.db").string();
   r = test::runCli({"chunks", "harvest", "--repo", third, "--team", team, "--task", task, "--solution",

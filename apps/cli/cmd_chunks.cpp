@@ -19,6 +19,7 @@
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/coalition_store.hpp"
+#include "sbcorla/chunks/coalition_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -145,7 +146,9 @@ int runExport(const ChunksOptions& o) {
   const auto chunks = queried(o);
   std::string text;
   if (o.format == "text") {
-    text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks);
+    const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
+    text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks) +
+           coalitionsToText(store.all());
   } else {
     nlohmann::ordered_json j;
     j["format"] = "sbcorla-chunks/1";
@@ -177,6 +180,7 @@ int runImport(const ChunksOptions& o) {
   const auto first = content.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
     chunks = chunksFromText(content, o.file);  // InputError names the line
+    templates = coalitionsFromText(content, o.file);
   } else
     try {
       const auto j = nlohmann::json::parse(content);

@@ -90,7 +90,7 @@ std::vector<FirstLevelChunk> chunksFromText(const std::string& text, const std::
   std::istringstream in(text);
   std::string line;
   int number = 0;
-  enum { Outside, Robots, Nodes } state = Outside;
+  enum { Outside, Robots, Nodes, Coalition } state = Outside;
   FirstLevelChunk c;
   std::size_t expectedNodes = 0;
   // Edges are read before the nodes they point to: resolved when the chunk ends.
@@ -103,8 +103,16 @@ std::vector<FirstLevelChunk> chunksFromText(const std::string& text, const std::
   while (std::getline(in, line)) {
     p.setLine(++number);
     const auto w = words(line);
+    if (state == Coalition) {  // a third-level block: coalition_text.hpp reads it
+      if (w.size() == 1 && w[0] == "$$") state = Outside;
+      continue;
+    }
     if (state == Outside) {
       if (w.empty() || w[0][0] == '#') continue;
+      if (w[0] == "$coalition") {
+        state = Coalition;
+        continue;
+      }
       if (w[0] != "$" || w.size() != 10 || w[8] != "fingerprint")
         p.fail("expected a chunk header: $ NUMBER COST SCHEMAS 1 OUTPUT ROBOT_TYPE self fingerprint HEX");
       c = {};
@@ -188,7 +196,8 @@ std::vector<FirstLevelChunk> chunksFromText(const std::string& text, const std::
     }
     c.nodes.push_back(node);
   }
-  if (state != Outside) p.fail("the last chunk is not closed by $$");
+  if (state != Outside)
+    p.fail(state == Coalition ? "the last coalition is not closed by $$" : "the last chunk is not closed by $$");
   return out;
 }
 
