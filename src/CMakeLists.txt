@@ -66,6 +66,7 @@ sbcorla_layer(evolve
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(chunks
   SOURCES chunks/harvest.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp chunks/repository.cpp
+          chunks/repository_schema.cpp chunks/repository_relevant.cpp chunks/repository_prune.cpp
           chunks/capability.cpp chunks/chunk_library.cpp chunks/chunk_assembler.cpp chunks/eca.cpp chunks/eca_v2.cpp chunks/learning.cpp
   DEPENDS search)
 sbcorla_layer(exact

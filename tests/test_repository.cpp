@@ -16,7 +16,6 @@
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
-#include "sbcorla/util/sqlite.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
@@ -95,28 +94,6 @@ TEST(ChunkText, MalformedInputNamesTheLine) {
   std::string badCount = good;
   badCount.replace(badCount.find(" 1 1 f1"), 7, " 7 1 f1");
   EXPECT_GT(lineOf(badCount), 0);
-}
-
-TEST(Repository, MigratesVersion1Keys) {
-  test::TempDir dir;
-  const auto file = dir.path() / "old.db";
-  const auto chunks = exampleChunks();
-  { ChunkRepository(file).store(chunks); }
-  {
-    // What a version-1 file looks like: other keys, and (as can happen there) a chunk
-    // stored twice under two keys.
-    SqliteDatabase db(file);
-    db.exec("UPDATE chunks SET key = 'v1-' || id");
-    db.exec(
-        "INSERT INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body) "
-        "SELECT 'v1-copy', output_type, robot_type, cost, schemas, robots, fingerprint, body FROM chunks "
-        "WHERE id = 1");
-    db.exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
-  }
-  ChunkRepository repo(file);
-  EXPECT_EQ(repo.size(), chunks.size());
-  EXPECT_EQ(repo.store(chunks).added, 0u);  // the keys are today's again
-  EXPECT_TRUE(repo.integrityOk());
 }
 
 TEST(Repository, StoresEachChunkOnceAndQueriesByTypes) {

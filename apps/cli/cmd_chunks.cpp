@@ -1,7 +1,9 @@
-// sbcorla chunks: the SCS repository from the command line (harvest, list, show, export, import).
+// sbcorla chunks: the SCS repository from the command line (harvest, list, show, export, import,
+// prune).
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -36,6 +38,8 @@ struct ChunksOptions {
   std::string file;  // export/import
   std::string format = "json";
   std::size_t index = 0;
+  std::optional<std::size_t> capacity;  // prune
+  bool dryRun = false;
 };
 
 std::optional<std::string> opt(const std::string& s) { return s.empty() ? std::nullopt : std::optional(s); }
@@ -45,6 +49,17 @@ std::string summary(const FirstLevelChunk& c) {
   for (std::size_t i = 1; i < c.robotTypes.size(); ++i) types += (i > 1 ? "," : "") + c.robotTypes[i];
   return fmt::format("{:<6} for type {:<16} cost {:<7} schemas {:<3} robots {}{}", c.outputType, c.receiverType(),
                      c.cost, c.schemaCount(), c.robotCount(), types.empty() ? "" : " (helpers: " + types + ")");
+}
+
+/// "2026-12-17T23:48:54Z", or "never" for 0.
+std::string isoTime(std::int64_t unixSeconds) {
+  if (unixSeconds == 0) return "never";
+  const std::time_t t = static_cast<std::time_t>(unixSeconds);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
 }
 
 int runHarvest(const ChunksOptions& o) {
@@ -79,9 +94,37 @@ std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
 }
 
 int runList(const ChunksOptions& o) {
-  const auto chunks = queried(o);
-  for (std::size_t i = 0; i < chunks.size(); ++i) fmt::print("{:>4}  {}\n", i, summary(chunks[i]));
+  FilePlan files;
+  files.repository("--repo", o.repo, false);
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, false);
+  const auto chunks = onRepository(o.repo, [&] { return repo->queryStored(opt(o.output), opt(o.robotType)); });
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    const ChunkUsage& u = chunks[i].usage;
+    fmt::print("{:>4}  {}; harvested {}, used {}, last used {}\n", i, summary(chunks[i].chunk), u.harvested, u.used,
+               isoTime(u.lastUsed));
+  }
   fmt::print("{} chunks\n", chunks.size());
+  if (repo->fileVersion() < ChunkRepository::kSchemaVersion)
+    fmt::print(
+        "note: {} has schema version {}, without usage figures (shown as 0); any command that writes it "
+        "upgrades it to version {}\n",
+        o.repo, repo->fileVersion(), ChunkRepository::kSchemaVersion);
+  return kOk;
+}
+
+int runPrune(const ChunksOptions& o) {
+  FilePlan files;
+  files.repository("--repo", o.repo, !o.dryRun);
+  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, !o.dryRun);  // a dry run never writes
+  const PruneResult r = onRepository(o.repo, [&] { return repo->prune(o.capacity, o.dryRun); });
+  const std::string capacity =
+      o.capacity ? fmt::format(" beyond the capacity of {}", *o.capacity) : " beyond no capacity";
+  fmt::print("{} {} dominated and {}{}, {} {}{}\n", o.dryRun ? "would remove" : "removed", r.dominated.size(),
+             r.overflow.size(), capacity, o.dryRun ? "keeping" : "kept", r.kept,
+             r.protectedKept ? fmt::format(" ({} over the capacity: each the only chunk left for its output and "
+                                           "receiver's signature)",
+                                           r.protectedKept)
+                             : std::string());
   return kOk;
 }
 
@@ -183,7 +226,21 @@ Command addChunksCommand(CLI::App& root) {
   imp->add_option("file", o->file, "An exported file: JSON (sbcorla-chunks/1) or text (Figure 4.2), detected")
       ->required()
       ->check(CLI::ExistingFile);
-  return {app, [o, harvest, list, show, exp, imp] {
+  auto* prune = app->add_subcommand("prune", "Remove dominated chunks, and the least useful beyond a capacity");
+  prune->add_option("--capacity", o->capacity, "Keep at most this many chunks (but see below)")
+      ->check(CLI::NonNegativeNumber);
+  prune->add_flag("--dry-run", o->dryRun, "Report what would be removed; change nothing (the file is only read)");
+  prune->footer(
+      "In one transaction:\n"
+      "1. a chunk is dominated, and removed, when another has the same output type, the same fingerprint (schema "
+      "definitions) and the same capability signature role by role (the schemas each role runs), and a cost lower "
+      "by more than 1e-9 (relative); chunks of equal cost are all kept;\n"
+      "2. with --capacity N, while more than N chunks are left, the least useful goes first: fewer uses in returned "
+      "plans, then fewer harvests, then an older last use, then a higher cost, then the newer one. A chunk that is "
+      "the only chunk left for its (output type, receiver's capability signature) pair is never removed, so more "
+      "than N may be kept.");
+  return {app, [o, harvest, list, show, exp, imp, prune] {
+            if (prune->parsed()) return runPrune(*o);
             if (harvest->parsed()) return runHarvest(*o);
             if (list->parsed()) return runList(*o);
             if (show->parsed()) return runShow(*o);

@@ -160,6 +160,7 @@ int runSolve(const SolveOptionsCli& o) {
     }
     params[key] = entry->valueFromText(key, std::string_view(setting).substr(eq + 1));
   }
+  std::string chunkRepo;  // the repository a chunk search reads, whose uses are counted after it
   if (entry->accepts("repo")) {
     const nlohmann::json fallback = defaultOf(*entry, "repo");
     const std::string repo = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
@@ -174,6 +175,7 @@ int runSolve(const SolveOptionsCli& o) {
     if (!repo.empty() && std::filesystem::exists(repo)) {
       files.repository("--repo", repo, false);
       [[maybe_unused]] const auto opened = openRepository(repo, false);  // schema checked before the search
+      if (o.algo == "eca" || o.algo == "era" || o.algo == "eca2") chunkRepo = repo;
     }
     if (!repo.empty()) params["repo"] = repo;
   }
@@ -239,6 +241,7 @@ int runSolve(const SolveOptionsCli& o) {
   }
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
+  if (!chunkRepo.empty()) stats["chunk_use"] = recordChunkUse(chunkRepo, p, result.solution);
   writeSolutionFile(o.out, p, result.solution, o.algo, stats);
   fmt::print("{}: {}, {}\n", o.algo, statusName(result.status), figuresLine(p.team, result.figures));
   for (const auto& gap : result.stats.extra.value("uncovered", nlohmann::json::array())) {

@@ -6,8 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/input_error.hpp"
+#include "sbcorla/model/task.hpp"
+#include "sbcorla/model/team_solution.hpp"
 
 namespace sbcorla::cli {
 
@@ -26,5 +30,12 @@ auto onRepository(const std::string& path, F&& f) -> decltype(f()) {
 /// Opens `path` read-only, or for writing when `written`. Throws InputError naming the file
 /// for one that is not a repository, of a newer schema, read-only when written, or locked.
 [[nodiscard]] std::unique_ptr<ChunkRepository> openRepository(const std::string& path, bool written);
+
+/// After a chunk search returned `solution` (valid): counts one use of each stored chunk the
+/// plan is made of (the plan's harvested chunks whose keys are in the repository). Never
+/// throws: a repository that cannot be written is left alone and the answer says why. The
+/// answer goes into the solution's stats ("chunk_use").
+[[nodiscard]] nlohmann::json recordChunkUse(const std::string& path, const Problem& problem,
+                                            const TeamSolution& solution);
 
 }  // namespace sbcorla::cli

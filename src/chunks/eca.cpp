@@ -75,10 +75,7 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
     chunks = *chunks_;
   } else if (std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
     const ChunkRepository repo(params_.repository, ChunkRepository::Access::ReadOnly);
-    for (TypeId t : problem.task.required) {
-      auto some = repo.query(team.infoType(t).name);
-      std::move(some.begin(), some.end(), std::back_inserter(chunks));
-    }
+    chunks = repo.relevantTo(problem);  // through the indexes: required outputs, roles the team can play
   }
   const double loaded = termination.elapsed();
   const std::size_t offered = chunks.size();

@@ -1,26 +1,16 @@
 #include "sbcorla/chunks/repository.hpp"
 
+#include <chrono>
+#include <set>
 #include <stdexcept>
 
+#include "repository_schema.hpp"
+#include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
-#include "sbcorla/util/sqlite.hpp"
 
 namespace sbcorla {
 
-namespace {
-
-int schemaVersionOf(SqliteDatabase& db) {
-  SqliteStatement version(db.handle(), "SELECT value FROM meta WHERE key = 'schema_version'");
-  return version.step() ? std::stoi(version.text(0)) : 0;
-}
-
-void refuseNewer(const std::filesystem::path& file, int v) {
-  if (v > ChunkRepository::kSchemaVersion)
-    throw std::runtime_error(file.string() + ": repository schema version " + std::to_string(v) +
-                             " is newer than this sbcorla's (" + std::to_string(ChunkRepository::kSchemaVersion) + ")");
-}
-
-}  // namespace
+using repository_detail::needsText;
 
 ChunkRepository::ChunkRepository(const std::filesystem::path& file, Access access)
     : db_(std::make_unique<SqliteDatabase>(file, 30000, access == Access::ReadOnly)) {
@@ -29,71 +19,32 @@ ChunkRepository::ChunkRepository(const std::filesystem::path& file, Access acces
                            "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('meta', 'chunks')");
     tables.step();
     if (tables.integer(0) != 2) throw std::runtime_error(file.string() + ": not an sbcorla chunk repository");
-    refuseNewer(file, schemaVersionOf(*db_));
+    version_ = repository_detail::schemaVersionOf(*db_);
+    repository_detail::refuseNewer(file, version_);
     return;
   }
   if (db_->readOnly()) throw std::runtime_error(file.string() + ": the repository is read-only");
   SqliteTransaction t(*db_);
-  db_->exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
-  db_->exec(
-      "CREATE TABLE IF NOT EXISTS chunks (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, output_type TEXT NOT "
-      "NULL, robot_type TEXT NOT NULL, cost REAL NOT NULL, schemas INTEGER NOT NULL, robots INTEGER NOT NULL, "
-      "fingerprint TEXT NOT NULL, body TEXT NOT NULL)");
-  db_->exec("CREATE INDEX IF NOT EXISTS chunks_by_output_and_type ON chunks (output_type, robot_type)");
-  SqliteStatement version(db_->handle(), "SELECT value FROM meta WHERE key = 'schema_version'");
-  if (version.step()) {
-    const int v = std::stoi(version.text(0));
-    version.reset();
-    refuseNewer(file, v);
-    if (v == 1) migrateKeysFromVersion1();
-  } else {
-    SqliteStatement set(db_->handle(), "INSERT INTO meta (key, value) VALUES ('schema_version', ?)");
-    set.bind(1, std::to_string(kSchemaVersion));
-    set.step();
-  }
+  repository_detail::createOrUpgrade(*db_, file);
   t.commit();
   insert_ = std::make_unique<SqliteStatement>(
       db_->handle(),
-      "INSERT OR IGNORE INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+      "INSERT OR IGNORE INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body, "
+      "harvested) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 1)");
+  harvested_ =
+      std::make_unique<SqliteStatement>(db_->handle(), "UPDATE chunks SET harvested = harvested + 1 WHERE key = ?");
 }
 
 ChunkRepository::~ChunkRepository() = default;
-
-// Version 1 keyed chunks with their edges in harvest order; version 2 sorts them, so that a
-// chunk read back from the text format has the same key. Rekey every row (dropping rows
-// that turn out to be the same chunk) inside the opening transaction.
-void ChunkRepository::migrateKeysFromVersion1() {
-  std::vector<std::pair<std::int64_t, std::string>> rows;
-  {
-    SqliteStatement all(db_->handle(), "SELECT id, body FROM chunks ORDER BY id");
-    while (all.step()) rows.emplace_back(all.integer(0), all.text(1));
-  }
-  SqliteStatement find(db_->handle(), "SELECT id FROM chunks WHERE key = ? AND id <> ?");
-  SqliteStatement rekey(db_->handle(), "UPDATE chunks SET key = ? WHERE id = ?");
-  SqliteStatement drop(db_->handle(), "DELETE FROM chunks WHERE id = ?");
-  for (const auto& [id, body] : rows) {
-    const std::string key = chunkFromJson(nlohmann::json::parse(body)).key();
-    find.bind(1, key).bind(2, id);
-    const bool duplicate = find.step();
-    find.reset();
-    SqliteStatement& st = duplicate ? drop : rekey;
-    if (!duplicate)
-      st.bind(1, key).bind(2, id);
-    else
-      st.bind(1, id);
-    st.step();
-    st.reset();
-  }
-  db_->exec("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
-}
 
 ChunkRepository::StoreResult ChunkRepository::store(const std::vector<FirstLevelChunk>& chunks) {
   if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
   StoreResult r;
   SqliteTransaction t(*db_);
+  repository_detail::RoleIndexer roles(*db_);
   for (const auto& c : chunks) {
-    insert_->bind(1, c.key())
+    const std::string key = c.key();
+    insert_->bind(1, key)
         .bind(2, c.outputType)
         .bind(3, c.receiverType())
         .bind(4, c.cost)
@@ -103,15 +54,23 @@ ChunkRepository::StoreResult ChunkRepository::store(const std::vector<FirstLevel
         .bind(8, chunkToJson(c).dump());
     insert_->step();
     insert_->reset();
-    (db_->changes() > 0 ? r.added : r.present)++;
+    if (db_->changes() > 0) {
+      roles.index(db_->lastInsertRowid(), c);
+      ++r.added;
+    } else {
+      harvested_->bind(1, key).step();
+      harvested_->reset();
+      ++r.present;
+    }
   }
   t.commit();
   return r;
 }
 
-std::vector<FirstLevelChunk> ChunkRepository::query(const std::optional<std::string>& outputType,
-                                                    const std::optional<std::string>& robotType) const {
-  std::string sql = "SELECT body FROM chunks";
+std::vector<StoredChunk> ChunkRepository::queryStored(const std::optional<std::string>& outputType,
+                                                      const std::optional<std::string>& robotType) const {
+  std::string sql =
+      indexed() ? "SELECT id, body, harvested, used, last_used FROM chunks" : "SELECT id, body FROM chunks";
   if (outputType || robotType) sql += " WHERE ";
   if (outputType) sql += "output_type = ?1";
   if (outputType && robotType) sql += " AND ";
@@ -120,9 +79,72 @@ std::vector<FirstLevelChunk> ChunkRepository::query(const std::optional<std::str
   SqliteStatement q(db_->handle(), sql);
   if (outputType) q.bind(1, *outputType);
   if (robotType) q.bind(2, *robotType);
-  std::vector<FirstLevelChunk> out;
-  while (q.step()) out.push_back(chunkFromJson(nlohmann::json::parse(q.text(0))));
+  std::vector<StoredChunk> out;
+  while (q.step()) {
+    StoredChunk s{q.integer(0), chunkFromJson(nlohmann::json::parse(q.text(1))), {}};
+    if (indexed()) s.usage = {q.integer(2), q.integer(3), q.integer(4)};
+    out.push_back(std::move(s));
+  }
   return out;
+}
+
+std::vector<FirstLevelChunk> ChunkRepository::query(const std::optional<std::string>& outputType,
+                                                    const std::optional<std::string>& robotType) const {
+  std::vector<FirstLevelChunk> out;
+  for (StoredChunk& s : queryStored(outputType, robotType)) out.push_back(std::move(s.chunk));
+  return out;
+}
+
+std::vector<ChunkRepository::Row> ChunkRepository::rows() const {
+  std::vector<Row> out;
+  if (!indexed()) {  // an older file opened read-only: the roles come from the bodies
+    for (const StoredChunk& s : queryStored()) {
+      Row r{s.id, s.chunk.key(), s.chunk.outputType, s.chunk.fingerprint, s.chunk.cost, {}, s.usage};
+      for (std::size_t role = 0; role < s.chunk.robotCount(); ++role)
+        r.signatures.push_back(needsText(roleNeeds(s.chunk, static_cast<ChunkRole>(role))));
+      out.push_back(std::move(r));
+    }
+    return out;
+  }
+  SqliteStatement q(
+      db_->handle(),
+      "SELECT id, key, output_type, fingerprint, cost, harvested, used, last_used FROM chunks ORDER BY id");
+  while (q.step())
+    out.push_back(
+        {q.integer(0), q.text(1), q.text(2), q.text(3), q.real(4), {}, {q.integer(5), q.integer(6), q.integer(7)}});
+  SqliteStatement roles(db_->handle(),
+                        "SELECT r.chunk_id, s.needs FROM chunk_roles r JOIN signatures s ON s.id = r.signature_id "
+                        "ORDER BY r.chunk_id, r.role");
+  std::size_t at = 0;
+  while (roles.step()) {
+    const std::int64_t id = roles.integer(0);
+    while (at < out.size() && out[at].id < id) ++at;
+    if (at == out.size() || out[at].id != id)
+      throw std::runtime_error("chunk repository: roles indexed for chunk " + std::to_string(id) +
+                               ", which is missing");
+    out[at].signatures.push_back(roles.text(1));
+  }
+  return out;
+}
+
+std::size_t ChunkRepository::recordUse(const std::vector<std::string>& keys) {
+  const auto now =
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch());
+  return recordUse(keys, now.count());
+}
+
+std::size_t ChunkRepository::recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds) {
+  if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
+  SqliteTransaction t(*db_);
+  SqliteStatement use(db_->handle(), "UPDATE chunks SET used = used + 1, last_used = ? WHERE key = ?");
+  std::size_t counted = 0;
+  for (const std::string& key : std::set<std::string>(keys.begin(), keys.end())) {
+    use.bind(1, unixSeconds).bind(2, key).step();
+    use.reset();
+    counted += static_cast<std::size_t>(db_->changes());
+  }
+  t.commit();
+  return counted;
 }
 
 std::size_t ChunkRepository::size() const {

@@ -91,6 +91,8 @@ void SqliteDatabase::exec(std::string_view sql) {
 
 int SqliteDatabase::changes() const { return sqlite3_changes(db_); }
 
+std::int64_t SqliteDatabase::lastInsertRowid() const { return sqlite3_last_insert_rowid(db_); }
+
 bool SqliteDatabase::readOnly() const { return sqlite3_db_readonly(db_, "main") == 1; }
 
 SqliteTransaction::SqliteTransaction(SqliteDatabase& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }

@@ -51,6 +51,8 @@ class SqliteDatabase {
   [[nodiscard]] sqlite3* handle() const { return db_; }
   /// @brief Rows changed by the last statement.
   [[nodiscard]] int changes() const;
+  /// @brief The rowid of the last row inserted on this connection.
+  [[nodiscard]] std::int64_t lastInsertRowid() const;
   /// @brief True when the file cannot be written (opened read-only, or its permissions).
   [[nodiscard]] bool readOnly() const;
 

@@ -1,0 +1,50 @@
+#pragma once
+// The repository's tables and their upgrades (repository_schema.cpp), shared by the parts of
+// ChunkRepository (repository.cpp, repository_relevant.cpp, repository_prune.cpp).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/util/sqlite.hpp"
+
+namespace sbcorla {
+
+/// One stored chunk without its body: what pruning and the scans of old files need.
+struct ChunkRepository::Row {
+  std::int64_t id = 0;
+  std::string key, outputType, fingerprint;
+  double cost = 0;
+  std::vector<std::string> signatures;  ///< needsText of each role, in role order
+  ChunkUsage usage;
+};
+
+namespace repository_detail {
+
+/// The schema version in `meta` (0 when there is none).
+int schemaVersionOf(SqliteDatabase& db);
+/// Throws std::runtime_error naming the file when `version` is newer than this sbcorla's.
+void refuseNewer(const std::filesystem::path& file, int version);
+/// Creates the tables of a new repository, or brings an older one to kSchemaVersion; the
+/// caller holds the transaction.
+void createOrUpgrade(SqliteDatabase& db, const std::filesystem::path& file);
+
+/// The canonical text of a role's needs in the signatures table: a JSON array of the sorted
+/// distinct schema names (exact for any name, unlike the comma-joined capabilitySignature).
+std::string needsText(const std::vector<std::string>& needs);
+std::vector<std::string> needsFromText(const std::string& text);
+
+/// Writes the chunk_roles rows of a stored chunk (and the signatures they name).
+class RoleIndexer {
+ public:
+  explicit RoleIndexer(SqliteDatabase& db);
+  void index(std::int64_t chunkId, const FirstLevelChunk& chunk);
+
+ private:
+  SqliteStatement addSignature_, findSignature_, addRole_;
+};
+
+}  // namespace repository_detail
+}  // namespace sbcorla
