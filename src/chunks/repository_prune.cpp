@@ -90,6 +90,7 @@ PruneResult ChunkRepository::prune(std::optional<std::size_t> capacity, bool dry
       dropChunk.reset();
     }
     db_->exec("DELETE FROM signatures WHERE id NOT IN (SELECT signature_id FROM chunk_roles)");
+    db_->exec("DELETE FROM signature_schemas WHERE signature_id NOT IN (SELECT id FROM signatures)");
     t->commit();
   }
   return r;  // a dry run's transaction rolls back: nothing changed

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "repository_schema.hpp"
 #include "sbcorla/chunks/capability.hpp"
@@ -19,6 +20,24 @@ bool satisfiable(const std::vector<std::string>& needs, const std::vector<std::v
   });
 }
 
+/// A read transaction: one snapshot for every statement of a lookup (and one lock, not one
+/// per statement). Works on a read-only connection.
+class ReadSnapshot {
+ public:
+  explicit ReadSnapshot(SqliteDatabase& db) : db_(db) { db_.exec("BEGIN DEFERRED"); }
+  ~ReadSnapshot() {
+    try {
+      db_.exec("COMMIT");
+    } catch (...) {  // nothing was written: ending the transaction cannot lose anything
+    }
+  }
+  ReadSnapshot(const ReadSnapshot&) = delete;
+  ReadSnapshot& operator=(const ReadSnapshot&) = delete;
+
+ private:
+  SqliteDatabase& db_;
+};
+
 }  // namespace
 
 std::vector<FirstLevelChunk> ChunkRepository::relevantTo(
@@ -32,6 +51,7 @@ std::vector<FirstLevelChunk> ChunkRepository::relevantTo(
   const std::vector<std::vector<std::string>> robots(distinct.begin(), distinct.end());
   const std::set<std::string> outputs(outputTypes.begin(), outputTypes.end());
   std::vector<FirstLevelChunk> out;
+  const ReadSnapshot snapshot(*db_);
   if (!indexed()) {  // an older file opened read-only: every chunk's roles read from its body
     for (StoredChunk& s : queryStored()) {
       if (!outputs.contains(s.chunk.outputType)) continue;
@@ -42,15 +62,28 @@ std::vector<FirstLevelChunk> ChunkRepository::relevantTo(
     }
     return out;
   }
-  // Each distinct signature tested once; then the roles of the signatures a robot satisfies
-  // are counted per chunk: a chunk all of whose roles are counted is playable.
-  std::vector<std::int64_t> usable;
-  {
-    SqliteStatement signatures(db_->handle(), "SELECT id, needs FROM signatures");
-    while (signatures.step())
-      if (satisfiable(repository_detail::needsFromText(signatures.text(1)), robots))
-        usable.push_back(signatures.integer(0));
+  // The signatures some robot satisfies, through the index of signatures by schema name: a
+  // signature of k names is satisfied by a robot that has all k, i.e. hits it k times. Only
+  // the signatures sharing a name with some robot are read; none is parsed.
+  std::unordered_set<std::int64_t> usable;
+  if (!robots.empty()) {
+    SqliteStatement none(db_->handle(), "SELECT id FROM signatures WHERE needs = ?");  // a role needing nothing
+    if (none.bind(1, repository_detail::needsText({})).step()) usable.insert(none.integer(0));
   }
+  {
+    SqliteStatement bySchema(db_->handle(), "SELECT signature_id, size FROM signature_schemas WHERE schema = ?");
+    for (const std::vector<std::string>& has : robots) {
+      std::unordered_map<std::int64_t, std::int64_t> hits;
+      for (const std::string& name : has) {
+        bySchema.bind(1, name);
+        while (bySchema.step())
+          if (++hits[bySchema.integer(0)] == bySchema.integer(1)) usable.insert(bySchema.integer(0));
+        bySchema.reset();
+      }
+    }
+  }
+  // Then the roles of those signatures, counted per chunk: a chunk all of whose roles are
+  // counted is playable.
   std::unordered_map<std::int64_t, std::int64_t> playableRoles;
   {
     SqliteStatement roles(db_->handle(), "SELECT chunk_id FROM chunk_roles WHERE signature_id = ?");
@@ -60,15 +93,26 @@ std::vector<FirstLevelChunk> ChunkRepository::relevantTo(
       roles.reset();
     }
   }
-  std::vector<std::pair<std::int64_t, std::int64_t>> candidates(playableRoles.begin(), playableRoles.end());
-  std::sort(candidates.begin(), candidates.end());  // storage order
-  SqliteStatement chunk(db_->handle(), "SELECT output_type, robots, body FROM chunks WHERE id = ?");
-  for (const auto& [id, count] : candidates) {
-    chunk.bind(1, id);
-    // The body (column 2) is read only for a chunk that is returned.
-    if (chunk.step() && chunk.integer(1) == count && outputs.contains(chunk.text(0)))
-      out.push_back(chunkFromJson(nlohmann::json::parse(chunk.text(2))));
-    chunk.reset();
+  // The chunks of the required outputs (a covering index: no row of the chunks table is read)
+  // all of whose roles were counted; then their bodies, in storage order.
+  std::vector<std::int64_t> relevant;
+  {
+    SqliteStatement byOutput(db_->handle(), "SELECT id, robots FROM chunks WHERE output_type = ?");
+    for (const std::string& output : outputs) {
+      byOutput.bind(1, output);
+      while (byOutput.step()) {
+        const auto it = playableRoles.find(byOutput.integer(0));
+        if (it != playableRoles.end() && it->second == byOutput.integer(1)) relevant.push_back(it->first);
+      }
+      byOutput.reset();
+    }
+  }
+  std::sort(relevant.begin(), relevant.end());
+  SqliteStatement body(db_->handle(), "SELECT body FROM chunks WHERE id = ?");
+  for (const std::int64_t id : relevant) {
+    body.bind(1, id);
+    if (body.step()) out.push_back(chunkFromJson(nlohmann::json::parse(body.text(0))));
+    body.reset();
   }
   return out;
 }

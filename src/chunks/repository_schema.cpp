@@ -44,6 +44,9 @@ void createIndexTables(SqliteDatabase& db) {
       "CREATE TABLE IF NOT EXISTS chunk_roles (chunk_id INTEGER NOT NULL, role INTEGER NOT NULL, signature_id "
       "INTEGER NOT NULL, PRIMARY KEY (chunk_id, role)) WITHOUT ROWID");
   db.exec("CREATE INDEX IF NOT EXISTS chunk_roles_by_signature ON chunk_roles (signature_id, chunk_id)");
+  db.exec(
+      "CREATE TABLE IF NOT EXISTS signature_schemas (schema TEXT NOT NULL, signature_id INTEGER NOT NULL, size "
+      "INTEGER NOT NULL, PRIMARY KEY (schema, signature_id)) WITHOUT ROWID");
 }
 
 // Version 3 adds the usage figures (a chunk of an older file counts as harvested once, never
@@ -92,6 +95,7 @@ void createOrUpgrade(SqliteDatabase& db, const std::filesystem::path& file) {
   if (version == 1) rekeyFromVersion1(db);
   if (version == 1 || version == 2) upgradeFromVersion2(db);
   db.exec("CREATE INDEX IF NOT EXISTS chunks_by_output_and_type ON chunks (output_type, robot_type)");
+  db.exec("CREATE INDEX IF NOT EXISTS chunks_by_output_and_robots ON chunks (output_type, robots)");
   if (version != ChunkRepository::kSchemaVersion) setVersion(db, ChunkRepository::kSchemaVersion);
 }
 
@@ -104,17 +108,26 @@ std::vector<std::string> needsFromText(const std::string& text) {
 RoleIndexer::RoleIndexer(SqliteDatabase& db)
     : addSignature_(db.handle(), "INSERT OR IGNORE INTO signatures (needs) VALUES (?)"),
       findSignature_(db.handle(), "SELECT id FROM signatures WHERE needs = ?"),
-      addRole_(db.handle(), "INSERT INTO chunk_roles (chunk_id, role, signature_id) VALUES (?, ?, ?)") {}
+      addRole_(db.handle(), "INSERT INTO chunk_roles (chunk_id, role, signature_id) VALUES (?, ?, ?)"),
+      addSchema_(db.handle(), "INSERT INTO signature_schemas (schema, signature_id, size) VALUES (?, ?, ?)"),
+      db_(db) {}
 
 void RoleIndexer::index(std::int64_t chunkId, const FirstLevelChunk& chunk) {
   for (std::size_t role = 0; role < chunk.robotCount(); ++role) {
-    const std::string needs = needsText(roleNeeds(chunk, static_cast<ChunkRole>(role)));
+    const std::vector<std::string> names = roleNeeds(chunk, static_cast<ChunkRole>(role));
+    const std::string needs = needsText(names);
     addSignature_.bind(1, needs).step();
     addSignature_.reset();
+    const bool added = db_.changes() > 0;
     findSignature_.bind(1, needs);
     if (!findSignature_.step()) throw std::logic_error("chunk repository: a signature just stored is missing");
     const std::int64_t signature = findSignature_.integer(0);
     findSignature_.reset();
+    if (added)  // a new signature: index it under each of its schema names
+      for (const std::string& name : names) {
+        addSchema_.bind(1, name).bind(2, signature).bind(3, static_cast<std::int64_t>(names.size())).step();
+        addSchema_.reset();
+      }
     addRole_.bind(1, chunkId).bind(2, static_cast<std::int64_t>(role)).bind(3, signature).step();
     addRole_.reset();
   }

@@ -43,7 +43,8 @@ class RoleIndexer {
   void index(std::int64_t chunkId, const FirstLevelChunk& chunk);
 
  private:
-  SqliteStatement addSignature_, findSignature_, addRole_;
+  SqliteStatement addSignature_, findSignature_, addRole_, addSchema_;
+  SqliteDatabase& db_;
 };
 
 }  // namespace repository_detail

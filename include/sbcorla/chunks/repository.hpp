@@ -78,8 +78,9 @@ class ChunkRepository {
   /// @brief The chunks, in storage order, whose output type is one of `outputTypes` and each
   /// of whose roles needs (capability.hpp: roleNeeds) a subset of the schema names of some
   /// entry of `robotSchemaSets` (one per distinct robot; sorted or not). Found through the
-  /// signature index: each distinct signature is tested once, and only the bodies of the
-  /// chunks returned are read. The fingerprint is not checked (ChunkLibrary does).
+  /// indexes: the signatures sharing a schema name with some robot (each counted once per
+  /// distinct schema set, never per chunk), the roles of those a robot satisfies, and only
+  /// the bodies of the chunks returned. The fingerprint is not checked (ChunkLibrary does).
   [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(
       const std::vector<std::string>& outputTypes, const std::vector<std::vector<std::string>>& robotSchemaSets) const;
   /// @brief relevantTo for the task's required types and the team's distinct schema sets.
