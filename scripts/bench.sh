@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs the benchmarks, writing CSV (and plots) to out/bench/:
 #   bench_io.csv         parsing/writing/generating/validating (Google Benchmark)
+#   repository.csv       the indexed chunk lookup against the full scan, 10^3-10^5 chunks (Google Benchmark)
 #   asymtre.csv          CA and RA on A-D at 5-25 robots under a time limit
 #   el.csv, el_generation.png   EL time per generation, A-D at 5-100 robots (Figs 5.13-5.14)
 #   el_trace_A25.csv/.png, el_trace_B25.csv/.png   EL traces at 25 robots (Figs 5.16-5.17)
@@ -13,6 +14,7 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh >/dev/null
 mkdir -p out/bench
 build/bin/bench_io --benchmark_out=out/bench/bench_io.csv --benchmark_out_format=csv
+build/bin/bench_repository --benchmark_out=out/bench/repository.csv --benchmark_out_format=csv
 build/bin/bench_asymtre --time-limit "${1:-5}" --out out/bench/asymtre.csv
 build/bin/bench_el --out out/bench/el.csv
 build/bin/bench_eca --time-limit "${1:-5}" --out out/bench/eca.csv
