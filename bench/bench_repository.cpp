@@ -58,7 +58,7 @@ struct World {
       for (const auto& n : names) c.nodes.push_back({n, Role::None, static_cast<ChunkRole>(role), kChunkNoRole});
     }
     c.edges.push_back({0, kChunkOutput, c.outputType});
-    for (std::uint16_t i = 1; i < c.nodes.size(); ++i) c.edges.push_back({i, 0, "x"});
+    for (std::size_t i = 1; i < c.nodes.size(); ++i) c.edges.push_back({static_cast<std::uint16_t>(i), 0, "x"});
     c.cost = 1 + static_cast<double>(draw(1000)) / 10;
     c.fingerprint = "fp" + std::to_string(serial);  // every chunk distinct
     return c;

@@ -26,7 +26,7 @@ FirstLevelChunk chunk(const std::string& output, std::vector<std::string> self, 
   for (const auto& s : self) c.nodes.push_back({s, Role::None, 0, kChunkNoRole});
   for (const auto& s : helper) c.nodes.push_back({s, Role::None, 1, kChunkNoRole});
   c.edges.push_back({0, kChunkOutput, output});
-  for (std::uint16_t i = 1; i < c.nodes.size(); ++i) c.edges.push_back({i, 0, "x"});
+  for (std::size_t i = 1; i < c.nodes.size(); ++i) c.edges.push_back({static_cast<std::uint16_t>(i), 0, "x"});
   c.cost = cost;
   c.fingerprint = "fp";
   return c;
@@ -137,6 +137,10 @@ TEST(ChunksCommand, PruneListAndSolveRecordUses) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("would remove 0 dominated and 0 beyond the capacity of 1, keeping 3"), std::string::npos)
       << r.out;
+  r = test::runCli({"chunks", "prune", "--repo", (dir.path() / "missing.db").string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("no such repository"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "missing.db"));  // never created
   r = test::runCli({"chunks", "prune", "--help"});
   EXPECT_NE(r.out.find("only chunk left"), std::string::npos) << r.out;
 }

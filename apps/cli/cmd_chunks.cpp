@@ -1,9 +1,12 @@
 // sbcorla chunks: the SCS repository from the command line (harvest, list, show, export, import,
 // prune).
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -114,7 +117,13 @@ int runList(const ChunksOptions& o) {
 
 int runPrune(const ChunksOptions& o) {
   FilePlan files;
-  files.repository("--repo", o.repo, !o.dryRun);
+  files.repository("--repo", o.repo, false);  // it must exist: prune never creates a repository
+  const std::filesystem::path file(o.repo);
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  // SQLite writes the file and its -wal and -shm files beside it.
+  if (!o.dryRun && (::access(o.repo.c_str(), W_OK) != 0 || ::access(dir.c_str(), W_OK | X_OK) != 0))
+    throw InputError(o.repo, 0, 0,
+                     "--repo: the repository is read-only (prune removes chunks from it; --dry-run only reads it)");
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, !o.dryRun);  // a dry run never writes
   const PruneResult r = onRepository(o.repo, [&] { return repo->prune(o.capacity, o.dryRun); });
   const std::string capacity =
