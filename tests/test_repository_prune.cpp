@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -111,6 +112,65 @@ TEST(RepositoryPrune, DryRunChangesNothing) {
   EXPECT_THROW(r.prune(1, false), std::logic_error);
   EXPECT_EQ(repo.prune(1, false).dominated, dry.dominated);  // and is what the real run does
   EXPECT_EQ(repo.size(), 2u);
+}
+
+/// (output, receiver's needs) of a hand-built chunk, and its domination group.
+std::pair<std::string, std::string> pairOf(const FirstLevelChunk& c) {
+  std::string self;
+  for (const auto& n : c.nodes)
+    if (n.robot == 0) self += n.schema + ' ';
+  return {c.outputType, self};
+}
+
+std::string groupOf(const FirstLevelChunk& c) {
+  std::string text = c.outputType + '|' + c.fingerprint;
+  for (const auto& n : c.nodes) text += '|' + std::to_string(n.robot) + n.schema;
+  return text;
+}
+
+TEST(RepositoryPrune, NeverLosesAPairOverRandomRepositories) {
+  std::size_t dominatedSeen = 0, overflowSeen = 0, protectedSeen = 0;
+  for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+    std::mt19937_64 rng(seed);
+    const auto draw = [&](std::uint64_t n) { return rng() % n; };
+    test::TempDir dir;
+    ChunkRepository repo(dir.path() / "scs.db");
+    std::vector<FirstLevelChunk> chunks;
+    const std::vector<std::string> names{"a", "b", "c", "d"};
+    for (int i = 0; i < 40; ++i) {
+      std::vector<std::string> helper;
+      if (draw(2)) helper.push_back(names[draw(4)]);
+      auto c = chunk("f" + std::to_string(draw(3)), {names[draw(4)]}, helper, static_cast<double>(draw(5)),
+                     std::to_string(i));
+      c.fingerprint = draw(4) ? "fp" : "fp2";
+      chunks.push_back(c);
+    }
+    repo.store(chunks);
+    for (int u = 0; u < 30; ++u)
+      repo.recordUse({chunks[draw(chunks.size())].key()}, static_cast<std::int64_t>(1000 + draw(50)));
+    const std::size_t capacity = draw(12);
+    const PruneResult r = repo.prune(capacity, false);
+    dominatedSeen += r.dominated.empty() ? 0 : 1;
+    overflowSeen += r.overflow.empty() ? 0 : 1;
+    protectedSeen += r.protectedKept > 0 ? 1 : 0;
+    const auto left = repo.query();
+    std::set<std::pair<std::string, std::string>> before, after;
+    for (const auto& c : chunks) before.insert(pairOf(c));
+    for (const auto& c : left) after.insert(pairOf(c));
+    EXPECT_EQ(after, before) << "seed " << seed;  // every pair still served
+    EXPECT_EQ(r.kept, left.size());
+    EXPECT_EQ(r.dominated.size() + r.overflow.size() + left.size(), chunks.size());
+    if (r.protectedKept > 0) EXPECT_EQ(left.size(), capacity + r.protectedKept);
+    if (r.protectedKept > 0) EXPECT_EQ(left.size(), after.size());  // protected: one chunk per pair
+    if (r.protectedKept == 0) EXPECT_LE(left.size(), capacity);
+    // No chunk left is dominated by another left.
+    for (const auto& x : left)
+      for (const auto& y : left)
+        if (groupOf(x) == groupOf(y)) EXPECT_EQ(x.cost, y.cost) << "seed " << seed;
+  }
+  EXPECT_GE(dominatedSeen, 20u);  // every step was exercised
+  EXPECT_GE(overflowSeen, 10u);
+  EXPECT_GE(protectedSeen, 10u);
 }
 
 TEST(ChunksCommand, PruneListAndSolveRecordUses) {
