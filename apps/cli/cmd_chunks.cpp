@@ -20,8 +20,10 @@
 #include "commands.hpp"
 #include "file_plan.hpp"
 #include "open_repository.hpp"
+#include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
+#include "sbcorla/chunks/coalition_store.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -37,6 +39,7 @@ namespace {
 struct ChunksOptions {
   std::string repo = "scs.db";
   std::string output, robotType;  // filters
+  std::string robot;              // list: chunks this robot of --team can play
   std::string team, task, solution;
   std::string file;  // export/import
   std::string format = "json";
@@ -81,10 +84,16 @@ int runHarvest(const ChunksOptions& o) {
   }
   // Opened once the inputs are known good: a bad input leaves no new repository behind.
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
-  const auto chunks = harvestChunks(p, resolveSolution(p, doc).solution);
+  const TeamSolution solution = resolveSolution(p, doc).solution;
+  const auto chunks = harvestChunks(p, solution);
+  const auto templates = harvestCoalitions(p, solution);
   const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
              o.repo, repo->size());
+  CoalitionStore coalitions(o.repo);
+  const auto c = onRepository(o.repo, [&] { return coalitions.store(templates); });
+  fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", templates.size(), c.added,
+             c.present, o.repo, coalitions.size());
   return kOk;
 }
 
@@ -96,17 +105,48 @@ std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
   return onRepository(o.repo, [&] { return repo->query(opt(o.output), opt(o.robotType)); });
 }
 
+std::string roleName(ChunkRole role) { return role == kChunkSelf ? "self" : fmt::format("helper{}", role); }
+
 int runList(const ChunksOptions& o) {
+  if (o.robot.empty() != o.team.empty()) {
+    fmt::print(stderr, "error: --robot and --team go together (the chunks a robot of a team can play)\n");
+    return kBadInput;
+  }
+  std::optional<ParsedTeamFile> p;
+  std::optional<RobotId> robot;
+  if (!o.team.empty()) {
+    FilePlan files;
+    files.input("--team", o.team);
+    p = readTeamFile(o.team);
+    robot = p->team.findRobot(o.robot);
+    if (!robot) {
+      fmt::print(stderr, "error: --robot: no robot '{}' in {}\n", o.robot, o.team);
+      return kBadInput;
+    }
+  }
   FilePlan files;
   files.repository("--repo", o.repo, false);
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, false);
   const auto chunks = onRepository(o.repo, [&] { return repo->queryStored(opt(o.output), opt(o.robotType)); });
+  std::size_t shown = 0;
   for (std::size_t i = 0; i < chunks.size(); ++i) {
+    std::string roles;
+    if (robot) {
+      for (ChunkRole role : playableRoles(p->team, *robot, chunks[i].chunk))
+        roles += (roles.empty() ? "" : ",") + roleName(role);
+      if (roles.empty()) continue;
+      roles = "  plays: " + roles;
+    }
+    ++shown;
     const ChunkUsage& u = chunks[i].usage;
-    fmt::print("{:>4}  {}; harvested {}, used {}, last used {}\n", i, summary(chunks[i].chunk), u.harvested, u.used,
-               isoTime(u.lastUsed));
+    fmt::print("{:>4}  {}; harvested {}, used {}, last used {}{}\n", i, summary(chunks[i].chunk), u.harvested, u.used,
+               isoTime(u.lastUsed), roles);
   }
-  fmt::print("{} chunks\n", chunks.size());
+  if (robot)
+    fmt::print("{} of {} chunks can use robot {} (type {})\n", shown, chunks.size(), o.robot,
+               p->team.robot(*robot).type);
+  else
+    fmt::print("{} chunks\n", chunks.size());
   if (repo->fileVersion() < ChunkRepository::kSchemaVersion)
     fmt::print(
         "note: {} has schema version {}, without usage figures (shown as 0); any command that writes it "
@@ -161,6 +201,10 @@ int runExport(const ChunksOptions& o) {
     j["format"] = "sbcorla-chunks/1";
     j["chunks"] = nlohmann::ordered_json::array();
     for (const auto& c : chunks) j["chunks"].push_back(chunkToJson(c));
+    // The third level, unfiltered (a template has no single output or receiving type).
+    const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
+    j["coalitions"] = nlohmann::ordered_json::array();
+    for (const auto& c : store.all()) j["coalitions"].push_back(coalitionToJson(c));
     text = j.dump(1) + "\n";
   }
   if (o.file.empty() || o.file == "-")
@@ -178,6 +222,7 @@ int runImport(const ChunksOptions& o) {
   std::stringstream ss;
   ss << in.rdbuf();
   std::vector<FirstLevelChunk> chunks;
+  std::vector<CoalitionTemplate> templates;
   const std::string content = ss.str();
   const auto first = content.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
@@ -188,6 +233,8 @@ int runImport(const ChunksOptions& o) {
       if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
         throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
       for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
+      if (j.contains("coalitions"))
+        for (const auto& c : j.at("coalitions")) templates.push_back(coalitionFromJson(c));
     } catch (const nlohmann::json::parse_error& e) {
       const auto upTo = content.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte, content.size()));
       throw InputError(o.file, 1 + static_cast<int>(std::count(content.begin(), upTo, '\n')), 0,
@@ -201,6 +248,12 @@ int runImport(const ChunksOptions& o) {
   const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
              repo->size(), o.repo);
+  if (!templates.empty()) {
+    CoalitionStore coalitions(o.repo);
+    const auto c = onRepository(o.repo, [&] { return coalitions.store(templates); });
+    fmt::print("imported {} coalition templates: {} new, {} already present ({} in {})\n", templates.size(), c.added,
+               c.present, coalitions.size(), o.repo);
+  }
   return kOk;
 }
 
@@ -222,6 +275,10 @@ Command addChunksCommand(CLI::App& root) {
   harvest->add_option("--solution", o->solution, "Solution JSON")->required()->check(CLI::ExistingFile);
   auto* list = app->add_subcommand("list", "One line per chunk");
   filters(list);
+  list->add_option("--robot", o->robot,
+                   "Only chunks this robot of --team can play, by capability: a role whose schemas the robot has, "
+                   "whatever its type name (needs --team)");
+  list->add_option("--team", o->team, "Team YAML of --robot")->check(CLI::ExistingFile);
   auto* show = app->add_subcommand("show", "One chunk as JSON");
   filters(show);
   show->add_option("index", o->index, "Position in the (filtered) list")->required();
