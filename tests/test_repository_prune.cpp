@@ -160,13 +160,18 @@ TEST(RepositoryPrune, NeverLosesAPairOverRandomRepositories) {
     EXPECT_EQ(after, before) << "seed " << seed;  // every pair still served
     EXPECT_EQ(r.kept, left.size());
     EXPECT_EQ(r.dominated.size() + r.overflow.size() + left.size(), chunks.size());
-    if (r.protectedKept > 0) EXPECT_EQ(left.size(), capacity + r.protectedKept);
-    if (r.protectedKept > 0) EXPECT_EQ(left.size(), after.size());  // protected: one chunk per pair
-    if (r.protectedKept == 0) EXPECT_LE(left.size(), capacity);
+    if (r.protectedKept > 0) {
+      EXPECT_EQ(left.size(), capacity + r.protectedKept);
+      EXPECT_EQ(left.size(), after.size());  // protected: one chunk per pair
+    } else {
+      EXPECT_LE(left.size(), capacity);
+    }
     // No chunk left is dominated by another left.
     for (const auto& x : left)
       for (const auto& y : left)
-        if (groupOf(x) == groupOf(y)) EXPECT_EQ(x.cost, y.cost) << "seed " << seed;
+        if (groupOf(x) == groupOf(y)) {
+          EXPECT_EQ(x.cost, y.cost) << "seed " << seed;
+        }
   }
   EXPECT_GE(dominatedSeen, 20u);  // every step was exercised
   EXPECT_GE(overflowSeen, 10u);
