@@ -101,6 +101,22 @@ std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t,
   return u;
 }
 
+/// Whether some robot of the team (one per robot type: they have the same schemas) has every
+/// schema of a signature ("a,b,c"; "" needs nothing).
+bool someRobotHas(const Team& team, const std::vector<RobotId>& representative, const std::string& signature) {
+  std::vector<SchemaId> needs;
+  for (std::size_t at = 0; !signature.empty() && at <= signature.size();) {
+    const std::size_t comma = std::min(signature.find(',', at), signature.size());
+    const auto id = team.findSchema(std::string_view(signature).substr(at, comma - at));
+    if (!id) return false;
+    needs.push_back(*id);
+    at = comma + 1;
+  }
+  return std::any_of(representative.begin(), representative.end(), [&](RobotId r) {
+    return std::all_of(needs.begin(), needs.end(), [&](SchemaId s) { return team.hasSchema(r, s); });
+  });
+}
+
 /// Appends the template's instances, edges and goals with roles bound to `robots`.
 void layOnto(TeamSolution& s, const Usable& u, const std::vector<RobotId>& robots) {
   const auto base = static_cast<std::uint32_t>(s.nodes.size());
@@ -175,22 +191,31 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   const Team& team = problem.team;
   std::vector<CoalitionTemplate> templates;
   DefinitionCheck definitions(team);
-  if (templates_)
-    templates = *templates_;
-  else if (std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
-    std::vector<std::string> required;
-    for (TypeId t : problem.task.required) required.push_back(team.infoType(t).name);
-    const auto definitionsOk = [&](const std::string& schemas, const std::string& fingerprint) {
-      return definitions.matches(schemas, fingerprint);
-    };
-    templates = CoalitionStore(params_.repository, ChunkRepository::Access::ReadOnly).serving(required, definitionsOk);
-  }
-  const double loaded = termination.elapsed();
+  if (templates_) templates = *templates_;
+  std::size_t read = 0, sameShape = 0;
   std::vector<RobotId> representative(team.robotTypes().size(), kNoId);
   for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;)
     representative[static_cast<std::size_t>(
         std::find(team.robotTypes().begin(), team.robotTypes().end(), team.robot(r).type) -
         team.robotTypes().begin())] = r;
+  if (!templates_ && std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
+    CoalitionStore::Filter filter;
+    for (TypeId t : problem.task.required) filter.required.push_back(team.infoType(t).name);
+    filter.definitionsOk = [&](const std::string& schemas, const std::string& fingerprint) {
+      return definitions.matches(schemas, fingerprint);
+    };
+    std::map<std::string, bool, std::less<>> playable;  // by signature
+    filter.playable = [&](const std::string& signature) {
+      auto [it, fresh] = playable.try_emplace(signature, false);
+      if (fresh) it->second = someRobotHas(team, representative, signature);
+      return it->second;
+    };
+    auto found = CoalitionStore(params_.repository, ChunkRepository::Access::ReadOnly).serving(filter);
+    templates = std::move(found.templates);
+    read = found.read;
+    sameShape = found.sameShape;
+  }
+  const double loaded = termination.elapsed();
   std::vector<Usable> usables;
   usables.reserve(templates.size());
   for (const CoalitionTemplate& t : templates)
@@ -289,7 +314,9 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   }
   if (packings == params_.orderings) stopped = StopReason::IterationLimit;
   SolveResult result = best.result(SolveStatus::Timeout, stopped);
-  result.stats.extra = {{"templates_offered", templates.size()},
+  result.stats.extra = {{"templates_read", templates_ ? templates.size() : read},
+                        {"templates_same_shape", sameShape},
+                        {"templates_offered", templates.size()},
                         {"templates_relevant", usables.size()},
                         {"packings", packings},
                         {"template_assigned", templateAssigned},

@@ -19,6 +19,33 @@ std::string outputsText(const CoalitionTemplate& c) {
   return text;
 }
 
+/// Each role's capability signature in role order, '*' before a served role's, joined by ';'.
+std::string rolesText(const CoalitionTemplate& c) {
+  std::vector<char> served(c.robotCount(), 0);
+  for (const CoalitionGoal& g : c.goals) served[g.robot] = 1;
+  std::string text;
+  for (std::size_t r = 0; r < c.robotCount(); ++r)
+    text +=
+        (r ? ";" : "") + std::string(served[r] ? "*" : "") + capabilitySignature(c.graph, static_cast<ChunkRole>(r));
+  return text;
+}
+
+/// The fingerprint and the roles' texts (rolesText) sorted: templates of one shape need the
+/// same robots and serve the same of them.
+std::string shapeText(const CoalitionTemplate& c) {
+  const std::string roles = rolesText(c);
+  std::vector<std::string> parts;
+  for (std::size_t at = 0; at <= roles.size();) {
+    const std::size_t end = std::min(roles.find(';', at), roles.size());
+    parts.push_back(roles.substr(at, end - at));
+    at = end + 1;
+  }
+  std::sort(parts.begin(), parts.end());
+  std::string text = c.graph.fingerprint;
+  for (const auto& p : parts) text += ";" + p;
+  return text;
+}
+
 bool hasTable(SqliteDatabase& db) {
   SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'coalitions'");
   q.step();
@@ -33,10 +60,12 @@ CoalitionStore::CoalitionStore(const std::filesystem::path& file, ChunkRepositor
     db_->exec(
         "CREATE TABLE IF NOT EXISTS coalitions (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, robots INTEGER NOT "
         "NULL, served INTEGER NOT NULL, cost REAL NOT NULL, fingerprint TEXT NOT NULL, outputs TEXT NOT NULL, schemas "
-        "TEXT NOT NULL, "
-        "harvested INTEGER NOT NULL DEFAULT 1, body TEXT NOT NULL)");
-    db_->exec("CREATE INDEX IF NOT EXISTS coalitions_by_outputs ON coalitions (outputs, fingerprint)");
+        "TEXT NOT NULL, roles TEXT NOT NULL, shape TEXT NOT NULL, harvested INTEGER NOT NULL DEFAULT 1, body TEXT NOT "
+        "NULL)");
+    db_->exec("CREATE INDEX IF NOT EXISTS coalitions_by_shape ON coalitions (outputs, shape, cost, id)");
   }
+  // Memory-mapped reads: a search reads hundreds of templates spread over the file.
+  db_->exec("PRAGMA mmap_size=268435456");
   table_ = hasTable(*db_);
 }
 
@@ -48,8 +77,8 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
   SqliteTransaction t(*db_);
   SqliteStatement insert(
       db_->handle(),
-      "INSERT INTO coalitions (key, robots, served, cost, fingerprint, outputs, schemas, body) VALUES "
-      "(?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT(key) DO UPDATE SET harvested = harvested + 1");
+      "INSERT INTO coalitions (key, robots, served, cost, fingerprint, outputs, schemas, roles, shape, body) VALUES "
+      "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT(key) DO UPDATE SET harvested = harvested + 1");
   SqliteStatement known(db_->handle(), "SELECT 1 FROM coalitions WHERE key = ?");
   for (const CoalitionTemplate& c : templates) {
     const std::string key = c.key();
@@ -63,7 +92,9 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
         .bind(5, c.graph.fingerprint)
         .bind(6, outputsText(c))
         .bind(7, schemaSetText(c.graph))
-        .bind(8, coalitionToText(c));
+        .bind(8, rolesText(c))
+        .bind(9, shapeText(c))
+        .bind(10, coalitionToText(c));
     insert.step();
     insert.reset();
     (present ? r.present : r.added)++;
@@ -80,19 +111,42 @@ std::vector<CoalitionTemplate> CoalitionStore::all() const {
   return out;
 }
 
-std::vector<CoalitionTemplate> CoalitionStore::serving(const std::vector<std::string>& required,
-                                                       const DefinitionsCheck& definitionsOk) const {
-  std::vector<CoalitionTemplate> out;
-  if (!table_) return out;
-  std::vector<std::string> sorted = required;
+CoalitionStore::Found CoalitionStore::serving(const Filter& filter) const {
+  Found found;
+  if (!table_) return found;
+  std::vector<std::string> sorted = filter.required;
   std::sort(sorted.begin(), sorted.end());
   std::string outputs;
   for (const auto& t : sorted) outputs += (outputs.empty() ? "" : ",") + t;
-  SqliteStatement q(db_->handle(), "SELECT schemas, fingerprint, body FROM coalitions WHERE outputs = ? ORDER BY id");
+  {
+    SqliteStatement count(db_->handle(), "SELECT COUNT(*) FROM coalitions WHERE outputs = ?");
+    count.bind(1, outputs);
+    count.step();
+    found.read = static_cast<std::size_t>(count.integer(0));
+  }
+  // The cheapest of each shape (then the oldest), through the (outputs, shape, cost, id) index.
+  SqliteStatement q(
+      db_->handle(),
+      "SELECT c.schemas, c.fingerprint, c.roles, c.body FROM coalitions c JOIN (SELECT id, ROW_NUMBER() "
+      "OVER (PARTITION BY shape ORDER BY cost, id) AS rank FROM coalitions WHERE outputs = ?) r ON c.id = "
+      "r.id WHERE r.rank = 1 ORDER BY c.cost, c.id");
   q.bind(1, outputs);
-  while (q.step())
-    if (definitionsOk(q.text(0), q.text(1))) out.push_back(coalitionFromText(q.text(2)));
-  return out;
+  std::size_t kept = 0;
+  while (q.step()) {
+    ++kept;
+    if (!filter.definitionsOk(q.text(0), q.text(1))) continue;
+    const std::string roles = q.text(2);
+    bool playable = true;
+    for (std::size_t at = 0; playable && at <= roles.size();) {
+      const std::size_t end = std::min(roles.find(';', at), roles.size());
+      const std::size_t from = at < roles.size() && roles[at] == '*' ? at + 1 : at;
+      playable = filter.playable(roles.substr(from, end - from));
+      at = end + 1;
+    }
+    if (playable) found.templates.push_back(coalitionFromText(q.text(3)));
+  }
+  found.sameShape = found.read - kept;
+  return found;
 }
 
 std::size_t CoalitionStore::size() const {

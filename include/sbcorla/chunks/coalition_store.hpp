@@ -30,14 +30,25 @@ class CoalitionStore {
   ChunkRepository::StoreResult store(const std::vector<CoalitionTemplate>& templates);
   /// @brief Every template, in the order first stored.
   [[nodiscard]] std::vector<CoalitionTemplate> all() const;
-  /// @brief Whether a template's schemas (distinct names, sorted, joined by ',') and
-  /// fingerprint fit the team.
-  using DefinitionsCheck = std::function<bool(const std::string& schemas, const std::string& fingerprint)>;
-  /// @brief The templates whose goals give exactly the `required` types and whose
-  /// definitions `definitionsOk` accepts, found through an index on the types given: the
-  /// others are never parsed.
-  [[nodiscard]] std::vector<CoalitionTemplate> serving(const std::vector<std::string>& required,
-                                                       const DefinitionsCheck& definitionsOk) const;
+  /// @brief What a search asks of the templates it reads.
+  struct Filter {
+    std::vector<std::string> required;  ///< the task's types: a template must give exactly these
+    /// Whether its schemas (distinct names, sorted, joined by ',') and fingerprint fit the team.
+    std::function<bool(const std::string& schemas, const std::string& fingerprint)> definitionsOk;
+    /// Whether some robot of the team can play a role needing these schemas (capability.hpp).
+    std::function<bool(const std::string& signature)> playable;
+  };
+  /// @brief What serving() found.
+  struct Found {
+    std::vector<CoalitionTemplate> templates;
+    std::size_t read = 0;       ///< rows with the required outputs
+    std::size_t sameShape = 0;  ///< left out: a cheaper template has the same shape
+  };
+  /// @brief The templates the filter accepts, found through an index on the types they give;
+  /// of templates with the same shape (the same definitions and, role by role, the same needs
+  /// and whether the role is served) only the cheapest, which does everything the others do
+  /// for less. Only the templates returned are parsed.
+  [[nodiscard]] Found serving(const Filter& filter) const;
   [[nodiscard]] std::size_t size() const;
 
  private:
