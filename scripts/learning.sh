@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Does learning pay? Trains one repository on applications A-D at 10 and 15 robots (3 seeds
 # each, the portfolio as teacher), then solves unseen teams (seed 101) at 25, 50 and 100
-# robots with the chunk searches, CA, and the hybrid with a long limit as the reference.
+# robots with the chunk searches, CA, and as the reference the hybrid with a long limit and
+# the members it had before ECA3 joined it (search and ECA: ca, ra, sensors, el, eca, exact).
 # Writes DIR/learning.csv (one row per run) and DIR/learning.md (the table of docs/chunks.md).
 #   scripts/learning.sh [--out DIR] [--sbcorla BIN] [--teacher-seconds 10] [--solve-seconds 5]
 #                       [--reference-seconds 60] [--runs 5] [--apps "A B C D"] [--sizes "25 50 100"]
+#                       [--reuse-repository]   (keep DIR/scs.db from an earlier run: solve only)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=out/learning sb=build/bin/sbcorla teach=10 solve=5 ref=60 runs=5 apps="A B C D" sizes="25 50 100"
+out=out/learning sb=build/bin/sbcorla teach=10 solve=5 ref=60 runs=5 apps="A B C D" sizes="25 50 100" reuse=
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
@@ -18,25 +20,28 @@ while [[ $# -gt 0 ]]; do
     --runs) runs="$2"; shift 2 ;;
     --apps) apps="$2"; shift 2 ;;
     --sizes) sizes="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --reuse-repository) reuse=1; shift ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "error: unknown option $1" >&2; exit 2 ;;
   esac
 done
 [[ -x "$sb" ]] || { echo "error: $sb is not built (scripts/setup.sh sbcorla_cli)" >&2; exit 2; }
 mkdir -p "$out"
 repo="$out/scs.db"
-rm -f "$repo" "$repo-wal" "$repo-shm"
-for app in $apps; do
-  for n in 10 15; do
-    for seed in 1 2 3; do
-      d="$out/train/$app$n-$seed"
-      "$sb" generate --app "$app" --robots "$n" --seed "$seed" --out "$d" >/dev/null
-      "$sb" learn --team "$d/team.yaml" --task "$d/task.yaml" --repo "$repo" --algo hybrid \
-                  --time-limit "$teach" --out "$d/teacher.json" 2>/dev/null | tail -2 | tr '\n' ' '
-      echo "<- $app$n seed $seed"
+if [[ -z "$reuse" || ! -f "$repo" ]]; then
+  rm -f "$repo" "$repo-wal" "$repo-shm"
+  for app in $apps; do
+    for n in 10 15; do
+      for seed in 1 2 3; do
+        d="$out/train/$app$n-$seed"
+        "$sb" generate --app "$app" --robots "$n" --seed "$seed" --out "$d" >/dev/null
+        "$sb" learn --team "$d/team.yaml" --task "$d/task.yaml" --repo "$repo" --algo hybrid \
+                    --time-limit "$teach" --out "$d/teacher.json" 2>/dev/null | tail -2 | tr '\n' ' '
+        echo "<- $app$n seed $seed"
+      done
     done
   done
-done
+fi
 csv="$out/learning.csv"
 echo "app,robots,algo,run,first_s,cost,assigned,valid" > "$csv"
 row() {  # app n algo run solution.json
@@ -65,7 +70,7 @@ for app in $apps; do
       done
     done
     "$sb" solve --team "$t/team.yaml" --task "$t/task.yaml" --algo hybrid --repo "$repo" \
-                --time-limit "$ref" --out "$t/hybrid.json" >/dev/null 2>&1
+                --set members=ca,ra,sensors,el,eca,exact --time-limit "$ref" --out "$t/hybrid.json" >/dev/null 2>&1
     row "$app" "$n" hybrid 1 "$t/hybrid.json"
     echo "solved $app$n"
   done

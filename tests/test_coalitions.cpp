@@ -105,6 +105,37 @@ TEST(Coalitions, JsonRoundTripAndStoredOnce) {
   for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i].key(), templates[i].key());
 }
 
+TEST(Coalitions, OnlyTheCheapestOfAShapeIsReadAndPruneRemovesTheOthers) {
+  auto templates = dissertationTemplates();
+  // A dearer twin of the whole coalition: one more instance of a schema its first role already
+  // runs (so the same needs, role by role), hence another key but the same shape.
+  CoalitionTemplate twin = templates.front();
+  ChunkNode extra = twin.graph.nodes.front();
+  extra.about = extra.about == kChunkNoRole ? ChunkRole{1} : kChunkNoRole;
+  twin.graph.nodes.push_back(extra);
+  twin.graph.cost += 1;
+  ASSERT_NE(twin.key(), templates.front().key());
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db";
+  CoalitionStore store(file);
+  store.store({twin});
+  store.store(templates);
+  CoalitionStore::Filter all;
+  all.required = {"f1"};
+  all.definitionsOk = [](const std::string&, const std::string&) { return true; };
+  all.playable = [](const std::string&) { return true; };
+  const auto found = store.serving(all);
+  EXPECT_EQ(found.read, templates.size() + 1);
+  EXPECT_EQ(found.sameShape, 1u);
+  ASSERT_EQ(found.templates.size(), templates.size());
+  for (const auto& t : found.templates) EXPECT_NE(t.key(), twin.key());
+  EXPECT_EQ(store.pruneSameShape(true), 1u);  // a dry run counts
+  EXPECT_EQ(store.size(), templates.size() + 1);
+  EXPECT_EQ(store.pruneSameShape(false), 1u);
+  EXPECT_EQ(store.size(), templates.size());
+  EXPECT_EQ(store.pruneSameShape(false), 0u);
+}
+
 SolveResult eca3(const Problem& p, std::vector<CoalitionTemplate> templates, std::uint64_t seed = 1) {
   Eca3Params params;
   params.seed = seed;

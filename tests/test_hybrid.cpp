@@ -139,8 +139,9 @@ TEST(HybridCli, IsTheDefaultAlgorithm) {
   EXPECT_NE(r.out.find("hybrid: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("best from "), std::string::npos) << r.out;
   // Improvements name their source (which member is first depends on the scheduling).
-  const bool named = r.err.find("] ca: ") != std::string::npos || r.err.find("] ra: ") != std::string::npos ||
-                     r.err.find("] el: ") != std::string::npos || r.err.find("] exact: ") != std::string::npos;
+  bool named = false;
+  for (const char* member : {"ca", "ra", "sensors", "el", "exact"})
+    named = named || r.err.find(std::string("] ") + member + ": ") != std::string::npos;
   EXPECT_TRUE(named) << r.err;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);
 }

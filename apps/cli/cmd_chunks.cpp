@@ -175,6 +175,10 @@ int runPrune(const ChunksOptions& o) {
                                            "receiver's signature)",
                                            r.protectedKept)
                              : std::string());
+  CoalitionStore coalitions(o.repo, o.dryRun ? ChunkRepository::Access::ReadOnly : ChunkRepository::Access::ReadWrite);
+  const std::size_t sameShape = onRepository(o.repo, [&] { return coalitions.pruneSameShape(o.dryRun); });
+  fmt::print("{} {} coalition templates of a shape a cheaper one has, {} {}\n", o.dryRun ? "would remove" : "removed",
+             sameShape, o.dryRun ? "keeping" : "kept", coalitions.size() - (o.dryRun ? sameShape : 0));
   return kOk;
 }
 
@@ -308,7 +312,10 @@ Command addChunksCommand(CLI::App& root) {
       "2. with --capacity N, while more than N chunks are left, the least useful goes first: fewer uses in returned "
       "plans, then fewer harvests, then an older last use, then a higher cost, then the newer one. A chunk that is "
       "the only chunk left for its (output type, receiver's capability signature) pair is never removed, so more "
-      "than N may be kept.");
+      "than N may be kept;\n"
+      "3. a coalition template is removed when a cheaper one (or, at equal cost, an older one) gives the same types "
+      "and has the same shape: the same definitions and, role by role, the same schemas and whether the role is "
+      "served. ECA3 reads only the cheapest of each shape, so nothing it uses is removed.");
   return {app, [o, harvest, list, show, exp, imp, prune] {
             if (prune->parsed()) return runPrune(*o);
             if (harvest->parsed()) return runHarvest(*o);

@@ -149,6 +149,22 @@ CoalitionStore::Found CoalitionStore::serving(const Filter& filter) const {
   return found;
 }
 
+std::size_t CoalitionStore::pruneSameShape(bool dryRun) {
+  if (!table_) return 0;
+  const char* dearer =
+      "SELECT id FROM (SELECT id, ROW_NUMBER() OVER (PARTITION BY outputs, shape ORDER BY cost, id) AS rank FROM "
+      "coalitions) WHERE rank > 1";
+  SqliteTransaction t(*db_);
+  SqliteStatement count(db_->handle(), std::string("SELECT COUNT(*) FROM (") + dearer + ")");
+  count.step();
+  const auto n = static_cast<std::size_t>(count.integer(0));
+  if (!dryRun) {
+    db_->exec(std::string("DELETE FROM coalitions WHERE id IN (") + dearer + ")");
+    t.commit();
+  }
+  return n;
+}
+
 std::size_t CoalitionStore::size() const {
   if (!table_) return 0;
   SqliteStatement q(db_->handle(), "SELECT COUNT(*) FROM coalitions");

@@ -50,6 +50,10 @@ class CoalitionStore {
   /// for less. Only the templates returned are parsed.
   [[nodiscard]] Found serving(const Filter& filter) const;
   [[nodiscard]] std::size_t size() const;
+  /// @brief Removes (or with `dryRun` counts) every template that is not the cheapest of
+  /// its shape among those giving the same types (the oldest wins a tie): one search never
+  /// reads them. One transaction. Returns how many.
+  std::size_t pruneSameShape(bool dryRun);
 
  private:
   std::unique_ptr<SqliteDatabase> db_;

@@ -20,12 +20,12 @@ namespace sbcorla {
 
 /// @brief Parameters of the portfolio.
 struct HybridParams {
-  /// Members by registry name; a member that needs a repository (ECA, ERA) takes part
-  /// only when `repository` names an existing file. Default: CA, RA, the sensor-set local
-  /// search, EL (one evaluation thread), ECA when a repository is given, and the exact
-  /// solver (which takes the others' best solution as its start once its flows are
-  /// enumerated).
-  std::vector<std::string> members{"ca", "ra", "sensors", "el", "eca", "exact"};
+  /// Members by registry name; a member that needs a repository (ECA, ERA, ECA3) takes
+  /// part only when `repository` names an existing file. Default: CA, RA, the sensor-set
+  /// local search, EL (one evaluation thread), ECA and ECA3 when a repository is given, and
+  /// the exact solver (which takes the others' best solution as its start once its flows
+  /// are enumerated).
+  std::vector<std::string> members{"ca", "ra", "sensors", "el", "eca", "eca3", "exact"};
   std::string repository;  ///< SQLite repository for ECA (empty: no ECA)
   std::uint64_t seed = 1;  ///< for the stochastic members
   double gap = 0;          ///< the exact member's relative gap
