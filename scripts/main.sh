@@ -36,7 +36,7 @@ if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
 fi
 
 echo
-echo "== 2. Reuse: a team EL never saw (application A, 25 robots, seed 8), ${limit} s per solver =="
+echo "== 2. Reuse: a team never seen in learning (application A, 25 robots, seed 8), ${limit} s per solver =="
 team="$out/solve-A25/team.yaml" task="$out/solve-A25/task.yaml"
 "$sb" generate --app A --robots 25 --seed 8 --out "$out/solve-A25" >/dev/null
 algos=(eca eca2 eca3 ca ra sensors exact hybrid)
