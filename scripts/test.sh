@@ -6,6 +6,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
+# Sanitizer builds compile at -O1 with line tables only: about half the compile time of
+# -O2 -g under ASan, with the same reports and line numbers in their stacks.
+sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+                 -DSBCORLA_BUILD_BENCH=OFF)
 
 scripts/setup.sh
 scripts/format.sh --check
@@ -18,15 +22,13 @@ if [ -z "${SBCORLA_SKIP_SANITIZERS:-}" ]; then
   scripts/tidy.sh build
   echo "== threaded tests under ThreadSanitizer =="
   threaded=(test_termination test_hybrid test_el test_experiment)
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSBCORLA_SANITIZE=thread \
-        -DSBCORLA_BUILD_BENCH=OFF >/dev/null
+  cmake -S . -B build-tsan "${sanitizer_flags[@]}" -DSBCORLA_SANITIZE=thread >/dev/null
   cmake --build build-tsan -j"$jobs" $(printf -- '--target %s ' "${threaded[@]}")
   for t in "${threaded[@]}"; do
     TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/bin/"$t" --gtest_brief=1
   done
   echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSBCORLA_SANITIZE=address,undefined \
-        -DSBCORLA_BUILD_BENCH=OFF >/dev/null
+  cmake -S . -B build-asan "${sanitizer_flags[@]}" -DSBCORLA_SANITIZE=address,undefined >/dev/null
   cmake --build build-asan -j"$jobs"
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j"$jobs")
