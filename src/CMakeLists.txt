@@ -44,7 +44,7 @@ sbcorla_layer(util
   SOURCES util/random.cpp util/sqlite.cpp util/atomic_file.cpp util/memory.cpp
   PRIVATE_LIBS SQLite::SQLite3)
 sbcorla_layer(model
-  SOURCES model/team.cpp model/team_solution.cpp model/solution_figures.cpp model/validator.cpp
+  SOURCES model/team.cpp model/success_estimates.cpp model/team_solution.cpp model/solution_figures.cpp model/validator.cpp
   DEPENDS util)
 sbcorla_layer(io
   SOURCES io/input_error.cpp io/yaml_fields.cpp io/problem_reader.cpp io/problem_writer.cpp io/solution_file.cpp

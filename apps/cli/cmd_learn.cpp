@@ -114,7 +114,7 @@ int runLearn(const LearnOptions& o) {
     return kFailure;
   }
   const SolveResult& result = plan.result;
-  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(dynamic_cast<ElSolver&>(*solver).trace()));
+  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(dynamic_cast<ElSolver&>(solver->underlying()).trace()));
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
   if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, o.algo, stats);

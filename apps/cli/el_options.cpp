@@ -73,7 +73,7 @@ void addElOptions(CLI::App* app, ElOptions& o) {
 }
 
 void attachElReporting(Solver& solver, const Team& team, bool showProgress) {
-  auto* el = dynamic_cast<ElSolver*>(&solver);
+  auto* el = dynamic_cast<ElSolver*>(&solver.underlying());
   if (!el) return;
   el->onWarning([](const std::string& m) { fmt::print(stderr, "warning: {}\n", m); });
   if (showProgress)

@@ -221,7 +221,7 @@ class TeamParser {
 };
 
 Task parseTaskNode(const YamlFields& y, const YAML::Node& root, const Team& team) {
-  y.checkMap(root, "task", {"name", "requires"});
+  y.checkMap(root, "task", {"name", "requires", "min_success"});
   Task task;
   if (auto n = YamlFields::get(root, "name"); YamlFields::present(n)) task.name = y.scalar(n, "task name");
   const auto req = YamlFields::get(root, "requires");
@@ -235,6 +235,11 @@ Task parseTaskNode(const YamlFields& y, const YAML::Node& root, const Team& team
     if (std::find(task.required.begin(), task.required.end(), *id) != task.required.end())
       y.fail(t, "task: required type '" + name + "' is listed twice");
     task.required.push_back(*id);
+  }
+  if (auto n = YamlFields::get(root, "min_success"); YamlFields::present(n)) {
+    const double v = y.number(n, "task min_success");
+    if (!(v >= 0.0 && v <= 1.0)) y.fail(n, "task: min_success must be in [0, 1], got " + y.scalar(n, "min_success"));
+    task.minSuccess = v;
   }
   return task;
 }

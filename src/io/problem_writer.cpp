@@ -95,6 +95,7 @@ std::string taskToYaml(const Team& team, const Task& task, const std::string& he
   comment(out, header);
   if (!task.name.empty()) out += "name: " + scalar(task.name) + "\n";
   out += "requires: " + list(task.required, [&](TypeId t) { return team.infoType(t).name; }) + "\n";
+  if (task.minSuccess) out += "min_success: " + number(*task.minSuccess) + "\n";
   return out;
 }
 

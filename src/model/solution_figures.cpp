@@ -18,7 +18,7 @@ SolutionFigures computeFigures(const Problem& problem, const TeamSolution& solut
   for (const SchemaInstance& n : solution.nodes) {
     const Schema& s = team.schema(n.schema);
     f.cost += s.cost;
-    f.successProbability *= s.success;
+    f.successProbability *= problem.estimates.of(team, n.robot, n.schema);
     for (SensorId sensor : s.sensors) active.emplace_back(n.robot, sensor);
   }
   std::sort(active.begin(), active.end());
@@ -41,8 +41,46 @@ SolutionFigures computeFigures(const Problem& problem, const TeamSolution& solut
     if (j - i == required.size()) f.assigned.push_back(served[i].first);
     i = j;
   }
+  if (problem.task.minSuccess) {
+    const double floor = *problem.task.minSuccess;
+    std::erase_if(f.assigned, [&](RobotId r) { return closureSuccess(problem, solution, r) < floor - 1e-12; });
+  }
   f.complete = team.robotCount() > 0 && f.assigned.size() == team.robotCount();
   return f;
+}
+
+std::vector<std::uint32_t> goalClosure(const TeamSolution& solution, RobotId robot) {
+  std::vector<std::vector<std::uint32_t>> feeders(solution.nodes.size());
+  std::vector<std::uint32_t> stack;
+  for (const SolutionEdge& e : solution.edges) {
+    if (e.from.isGoal() || e.from.index >= solution.nodes.size()) continue;
+    if (e.to.isGoal()) {
+      if (e.to.index == robot) stack.push_back(e.from.index);
+    } else if (e.to.index < solution.nodes.size()) {
+      feeders[e.to.index].push_back(e.from.index);
+    }
+  }
+  std::vector<bool> seen(solution.nodes.size(), false);
+  std::vector<std::uint32_t> closure;
+  while (!stack.empty()) {
+    const std::uint32_t n = stack.back();
+    stack.pop_back();
+    if (seen[n]) continue;
+    seen[n] = true;
+    closure.push_back(n);
+    for (std::uint32_t from : feeders[n]) stack.push_back(from);
+  }
+  std::sort(closure.begin(), closure.end());
+  return closure;
+}
+
+double closureSuccess(const Problem& problem, const TeamSolution& solution, RobotId robot) {
+  double p = 1.0;
+  for (std::uint32_t n : goalClosure(solution, robot)) {
+    const SchemaInstance& node = solution.nodes[n];
+    p *= problem.estimates.of(problem.team, node.robot, node.schema);
+  }
+  return p;
 }
 
 int compareSolutions(const SolutionFigures& a, const SolutionFigures& b) {

@@ -245,6 +245,8 @@ void checkTask(const Team& team, const Task& task) {
     throw std::invalid_argument("task: a required type is listed twice");
   for (TypeId t : task.required)
     if (t >= team.infoTypes().size()) throw std::invalid_argument("task: unknown required type");
+  if (task.minSuccess && !(*task.minSuccess >= 0.0 && *task.minSuccess <= 1.0))
+    throw std::invalid_argument("task: min_success must be in [0, 1], got " + std::to_string(*task.minSuccess));
 }
 
 Problem withLimits(const Problem& problem, std::optional<int> maxSubteam, std::optional<int> maxHelp) {

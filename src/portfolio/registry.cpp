@@ -20,6 +20,29 @@ namespace sbcorla {
 
 namespace {
 
+/// No search proves an optimum under a task's min_success (the exact model and the bounds
+/// ignore it): a proof claimed without it becomes "feasible", and its bound is dropped.
+class MinSuccessGuard final : public Solver {
+ public:
+  explicit MinSuccessGuard(std::unique_ptr<Solver> inner) : inner_(std::move(inner)) {}
+  [[nodiscard]] std::string_view name() const override { return inner_->name(); }
+  [[nodiscard]] std::string summary(const SolveResult& result) const override { return inner_->summary(result); }
+  void setIncumbentSource(IncumbentSource source) override { inner_->setIncumbentSource(std::move(source)); }
+  [[nodiscard]] Solver& underlying() override { return inner_->underlying(); }
+  SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) override {
+    SolveResult r = inner_->solve(problem, termination, progress);
+    if (problem.task.minSuccess) {
+      if (r.status == SolveStatus::Optimal) r.status = SolveStatus::Feasible;
+      if (r.bound) r.stats.extra["bound_ignores_min_success"] = true;
+      r.bound.reset();
+    }
+    return r;
+  }
+
+ private:
+  std::unique_ptr<Solver> inner_;
+};
+
 /// An entry whose parameters are those of `table` and whose solver is `build(params)`.
 template <class P, class Build>
 SolverEntry entry(std::string_view name, std::string summary, const ParamTable<P>& table, Build build) {
@@ -28,7 +51,7 @@ SolverEntry entry(std::string_view name, std::string summary, const ParamTable<P
   e.summary = std::move(summary);
   e.parameters = table.info();
   e.make = [&table, build](const nlohmann::json& params) -> std::unique_ptr<Solver> {
-    return build(table.fromJson(params));
+    return std::make_unique<MinSuccessGuard>(build(table.fromJson(params)));
   };
   e.valueFromText = [&table](const std::string& key, std::string_view text) { return table.valueFromText(key, text); };
   return e;

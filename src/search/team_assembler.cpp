@@ -18,11 +18,18 @@ TeamAssembler::TeamAssembler(const Problem& problem)
       targets_(problem.team.robotCount()),
       sensorUse_(problem.team.robotCount() * problem.team.sensors().size(), 0),
       served_(problem.team.robotCount(), false),
-      sensorClass_(problem.team.robotCount()) {
+      sensorClass_(problem.team.robotCount()),
+      minSuccess_(problem.task.minSuccess),
+      estimates_(problem.estimates) {
   std::map<std::vector<SensorId>, std::uint32_t> classes;
   for (RobotId r = 0; r < team_.robotCount(); ++r)
     sensorClass_[r] =
         classes.try_emplace(team_.robot(r).sensors, static_cast<std::uint32_t>(classes.size())).first->second;
+  // A robot with estimates of its own is not interchangeable with its sensor twins.
+  auto next = static_cast<std::uint32_t>(classes.size());
+  RobotId last = kNoId;
+  for (const auto& [key, p] : estimates_.overrides())
+    if (key.first != last && key.first < sensorClass_.size()) sensorClass_[last = key.first] = next++;
 }
 
 std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
@@ -344,6 +351,25 @@ std::vector<RobotId> TeamAssembler::closureOwners(const std::vector<std::uint32_
   return robots;
 }
 
+bool TeamAssembler::reliableEnough(const std::vector<std::uint32_t>& goalFeeders) const {
+  if (!minSuccess_) return true;
+  double p = 1.0;
+  std::vector<bool> seen(solution_.nodes.size(), false);
+  std::vector<std::uint32_t> stack;
+  for (auto v : goalFeeders)
+    if (!seen[v]) seen[v] = true, stack.push_back(v);
+  while (!stack.empty()) {
+    const auto v = stack.back();
+    stack.pop_back();
+    p *= estimates_.of(team_, solution_.nodes[v].robot, solution_.nodes[v].schema);
+    for (auto e = inHead_[v]; e != kNoId; e = inNext_[e]) {
+      const auto u = solution_.edges[e].from.index;
+      if (!seen[u]) seen[u] = true, stack.push_back(u);
+    }
+  }
+  return p >= *minSuccess_ - 1e-12;
+}
+
 bool TeamAssembler::subteamStaysWithin(std::size_t role) {
   // Robots certainly in the served robot's subteam once `role` is bound: the senders of the
   // demands now bound and the owners of what each helper's sends draw on, once all of them
@@ -388,7 +414,7 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
       addEdge(NodeRef::instance(*n), NodeRef::goal(self_), g.info);
       feeders.push_back(*n);
     }
-    if (ok && withinSubteam(self_, feeders)) return true;
+    if (ok && withinSubteam(self_, feeders) && reliableEnough(feeders)) return true;
     rollback(m);
     return false;
   }

@@ -2,6 +2,7 @@
 /// @file solution_figures.hpp
 /// @brief Cost, success probability, assigned robots and the order of solutions.
 
+#include <cstdint>
 #include <vector>
 
 #include "sbcorla/model/ids.hpp"
@@ -18,8 +19,17 @@ struct SolutionFigures {
   double successProbability = 1.0;
 };
 
-/// @brief Computes the figures of any graph (valid or not) whose ids are in range.
+/// @brief Computes the figures of any graph (valid or not) whose ids are in range. Success
+/// probabilities are the problem's estimates; with a task's `minSuccess`, a robot whose
+/// goal closure succeeds less often is not assigned.
 SolutionFigures computeFigures(const Problem& problem, const TeamSolution& solution);
+
+/// @brief Instances with a path to `robot`'s goal node (its goal closure), ascending.
+std::vector<std::uint32_t> goalClosure(const TeamSolution& solution, RobotId robot);
+
+/// @brief The probability that every instance of `robot`'s goal closure succeeds: the
+/// product of their estimates (1 for a robot without goal edges).
+double closureSuccess(const Problem& problem, const TeamSolution& solution, RobotId robot);
 
 /// @brief The order of solutions: more assigned robots, then lower cost, then higher
 /// success probability. Returns a negative value when `a` comes first, positive when

@@ -97,6 +97,9 @@ class Solver {
   virtual void setIncumbentSource(IncumbentSource source) {  // NOLINT(performance-unnecessary-value-param)
     static_cast<void>(source);
   }
+  /// @brief The search itself when this object wraps one (a registry guard), else *this:
+  /// what to cast to reach a solver's own interface (EL's trace, its callbacks).
+  [[nodiscard]] virtual Solver& underlying() { return *this; }
   /// @brief One line for people on a result of this search: its own figures (orderings,
   /// bound, members...). The default names the first solution, the work and the time.
   [[nodiscard]] virtual std::string summary(const SolveResult& result) const;

@@ -88,6 +88,8 @@ class TeamAssembler {
   std::size_t memoSlot(TypeId type, RobotId subject, int depth) const;
   std::optional<std::uint32_t> existingProducer(RobotId robot, TypeId type, RobotId subject) const;
   bool withinSubteam(RobotId robot, const std::vector<std::uint32_t>& goalFeeders) const;
+  /// The task's min_success holds for the closure of these goal feeders.
+  [[nodiscard]] bool reliableEnough(const std::vector<std::uint32_t>& goalFeeders) const;
   bool bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder);
   /// Adds the robots the demands completed by binding `role` certainly bring into the
   /// subteam; false when it would pass MSS (no binding of the later roles can succeed).
@@ -133,6 +135,8 @@ class TeamAssembler {
   std::vector<std::uint32_t> ownersKey_;
   std::uint64_t sendOwnersVersion_ = ~std::uint64_t{0};
 
+  std::optional<double> minSuccess_;
+  SuccessEstimates estimates_;
   const Termination* watch_ = nullptr;
   std::uint32_t polls_ = 0;
   bool interrupted_ = false;
