@@ -12,6 +12,7 @@
 #   chunks     harvesting, the SCS repository, ECA/ERA, ECA v.2
 #   exact      the flow model and CBC
 #   portfolio  the registry of solvers, the hybrid portfolio, the exact solver's warm starts
+#   online     a team that changes while it works: repair, accommodation, the session
 #   experiment studies of chapter 5
 function(sbcorla_layer name)
   cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
@@ -81,6 +82,10 @@ sbcorla_layer(portfolio
   SOURCES portfolio/registry.cpp portfolio/hybrid.cpp portfolio/warm_started_exact.cpp
   DEPENDS search evolve chunks exact
   PRIVATE_LIBS Threads::Threads)
+sbcorla_layer(online
+  SOURCES online/team_state.cpp online/plan_repair.cpp online/plan_change.cpp online/accommodation.cpp
+          online/online_event.cpp online/online_session.cpp
+  DEPENDS portfolio)
 sbcorla_layer(experiment
   SOURCES experiment/run_spec.cpp experiment/study.cpp experiment/csv_log.cpp experiment/run_record.cpp
           experiment/execute_run.cpp experiment/runner.cpp
@@ -91,4 +96,4 @@ sbcorla_layer(experiment
 add_library(sbcorla INTERFACE)
 add_library(sbcorla::sbcorla ALIAS sbcorla)
 target_include_directories(sbcorla INTERFACE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sbcorla INTERFACE sbcorla_experiment)
+target_link_libraries(sbcorla INTERFACE sbcorla_experiment sbcorla_online)

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 
 namespace sbcorla {
@@ -124,6 +125,9 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
   }
 
   SharedBest shared(termination, progress);
+  if (start_)
+    if (auto start = start_(); start && validate(problem, *start).valid())
+      shared.offer("start", computeFigures(problem, *start), &*start);
   for (Member& m : members) m.solver->setIncumbentSource([&shared] { return shared.solution(); });
   std::atomic<bool> stop{false};  // a member proved optimality, or failed
   {

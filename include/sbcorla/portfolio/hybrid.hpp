@@ -45,9 +45,13 @@ class HybridSolver final : public Solver {
   /// cost) and `members` (each one's status, figures and first-solution time); the bound
   /// of the members' bounds that holds for the best (with `cost_lower_bound` and `gap`).
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+  /// @brief A caller's incumbent (a warm start) becomes the shared best the members start
+  /// from and must beat (source "start").
+  void setIncumbentSource(IncumbentSource source) override { start_ = std::move(source); }
 
  private:
   HybridParams params_;
+  IncumbentSource start_;
 };
 
 }  // namespace sbcorla

@@ -1,0 +1,72 @@
+#pragma once
+/// @file accommodation.hpp
+/// @brief Accommodation (dissertation sections 3.4 and 6): valuation turns execution outcomes
+/// into evidence, learning turns evidence into the success estimates the planner uses.
+///
+/// Evidence is counted per (schema, robot) and per (schema, robot type). The estimate of a
+/// schema on a robot shrinks the robot's own record towards its type's, and the type's
+/// towards the declared `success`, each with `priorStrength` pseudo-observations:
+///   type  = (k * declared + s_type - s_robot) / (k + n_type - n_robot)
+///   robot = (k * type + s_robot) / (k + n_robot)
+/// so a robot of a type that fails is distrusted before it fails itself, and its own
+/// record decides once it has one. Valuation schemas, when a team declares any, decide
+/// whose outcomes count; learning schemas, when it declares any, decide which estimates
+/// may change (see docs/online.md).
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "sbcorla/model/success_estimates.hpp"
+#include "sbcorla/model/task.hpp"
+
+namespace sbcorla {
+
+/// @brief Parameters of accommodation.
+struct AccommodationParams {
+  bool enabled = true;        ///< false: outcomes are counted but plans use the declared success
+  double priorStrength = 10;  ///< pseudo-observations of the declared success (> 0)
+  /// @brief Throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+/// @brief Trials and successes.
+struct Evidence {
+  std::uint64_t trials = 0, successes = 0;
+};
+
+/// @brief The evidence gathered and the estimates it gives.
+class Accommodation {
+ public:
+  explicit Accommodation(AccommodationParams params = {});
+
+  /// @brief Valuation: records one outcome of an instance of `schema` on robot `robot` of
+  /// `problem`. Returns false (and records nothing) when the team's valuation schemas do
+  /// not evaluate it.
+  bool record(const Problem& problem, RobotId robot, SchemaId schema, bool succeeded);
+  /// @brief Learning: the estimates for every (robot, schema) of `problem` with evidence
+  /// (empty when accommodation is disabled).
+  [[nodiscard]] SuccessEstimates estimates(const Problem& problem) const;
+  /// @brief The estimate of `schema` on `robot` (declared when there is no evidence).
+  [[nodiscard]] double estimate(const Problem& problem, RobotId robot, SchemaId schema) const;
+
+  /// @brief Evidence by (schema name, robot type, robot id); an empty robot id holds a
+  /// type's evidence from robots no longer known (loaded, or left).
+  using Key = std::tuple<std::string, std::string, std::string>;
+  [[nodiscard]] const std::map<Key, Evidence>& evidence() const { return byRobot_; }
+  /// @brief Adds evidence (loading a store, merging another session's).
+  void add(const Key& key, Evidence e);
+  [[nodiscard]] const AccommodationParams& params() const { return params_; }
+  [[nodiscard]] nlohmann::json toJson() const;
+
+ private:
+  [[nodiscard]] bool mayLearn(const Problem& problem, SchemaId schema) const;
+  AccommodationParams params_;
+  std::map<Key, Evidence> byRobot_;
+  std::map<std::pair<std::string, std::string>, Evidence> byType_;  ///< (schema, type)
+};
+
+}  // namespace sbcorla

@@ -1,0 +1,95 @@
+#pragma once
+/// @file online_session.hpp
+/// @brief A team that changes while it works (issue "online"): the session holds the team,
+/// the task, what accommodation learned and the current plan. Each event that changes the
+/// team, the task or the estimates gets a repaired plan at once (keep what is still valid,
+/// serve the robots that lost their flows); improve() then runs a portfolio warm-started
+/// from it and publishes each better plan. Every plan carries its version, the event it
+/// answers and what changed from the one before.
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sbcorla/model/solution_figures.hpp"
+#include "sbcorla/online/accommodation.hpp"
+#include "sbcorla/online/online_event.hpp"
+#include "sbcorla/online/plan_change.hpp"
+#include "sbcorla/online/team_state.hpp"
+#include "sbcorla/search/termination.hpp"
+
+namespace sbcorla {
+
+/// @brief Parameters of a session.
+struct OnlineParams {
+  double repairSeconds = 1.0;          ///< time limit of a repair's fill (> 0)
+  std::string improveAlgo = "hybrid";  ///< what improve() runs (a registered --algo)
+  nlohmann::json improveParams = nlohmann::json::object();
+  std::string repository;     ///< a chunk repository for the chunk searches ("": none)
+  bool fewestChanges = true;  ///< among plans of the same rank, fewer robots changed first
+  double changeWeight = 0;    ///< cost units one changed robot weighs against cost (>= 0)
+  AccommodationParams accommodation;
+  /// @brief Throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+/// @brief One published plan.
+struct PlanVersion {
+  std::uint64_t version = 0;
+  std::string cause;   ///< the event it answers ("start", "leave r3", ...)
+  std::string source;  ///< "repair", or "improve:<member>"
+  TeamSolution solution;
+  SolutionFigures figures;
+  PlanChange change;           ///< from the previous version
+  double latencySeconds = 0;   ///< from the event to this plan
+  std::size_t robotsKept = 0;  ///< robots the repair kept served as they were
+};
+
+/// @brief An online planning session.
+class OnlineSession {
+ public:
+  /// @brief Plans for `initial` at once (version 1, cause "start").
+  explicit OnlineSession(const Problem& initial, OnlineParams params = {});
+
+  /// @brief Applies an event and returns the plan that answers it: a new version when the
+  /// team, the task or the judged figures changed, else the current one. Throws
+  /// std::invalid_argument for an event that does not fit (unknown robot, sensor, node...),
+  /// leaving the session unchanged.
+  const PlanVersion& apply(const OnlineEvent& event);
+  /// @brief Runs the improvement search warm-started from the current plan until
+  /// `termination` stops it; publishes (and makes current) each plan that comes first in
+  /// the session's order. Returns the number of plans published.
+  std::size_t improve(const Termination& termination, const std::function<void(const PlanVersion&)>& publish = {});
+
+  [[nodiscard]] const PlanVersion& plan() const { return history_.back(); }
+  /// @brief The problem as planned now: team, task and the estimates of accommodation.
+  [[nodiscard]] const Problem& problem() const { return problem_; }
+  [[nodiscard]] const TeamState& state() const { return state_; }
+  [[nodiscard]] const Accommodation& accommodation() const { return accommodation_; }
+  [[nodiscard]] Accommodation& accommodation() { return accommodation_; }
+  /// @brief Rebuilds the estimates from the evidence (after loading some) and re-judges the plan.
+  const PlanVersion& refreshEstimates(const std::string& cause);
+  /// @brief Whether plan `a` comes before `b` in the session's order: more robots served,
+  /// then cost (plus changeWeight per robot changed), then fewer robots changed (with
+  /// fewestChanges), then success probability.
+  [[nodiscard]] bool precedes(const SolutionFigures& a, std::size_t changedA, const SolutionFigures& b,
+                              std::size_t changedB) const;
+
+ private:
+  const PlanVersion& replan(Problem next, const std::string& cause, Termination::Clock::time_point started);
+  void publish(PlanVersion v);
+  void recordOutcomes(const OnlineEvent& event);
+
+  OnlineParams params_;
+  TeamState state_;
+  Accommodation accommodation_;
+  Problem problem_;
+  std::deque<PlanVersion> history_;  ///< the last few versions (outcomes may name them)
+  std::uint64_t versions_ = 0;
+};
+
+}  // namespace sbcorla

@@ -1,0 +1,201 @@
+#include "sbcorla/online/online_session.hpp"
+
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/online/plan_repair.hpp"
+#include "sbcorla/portfolio/registry.hpp"
+
+namespace sbcorla {
+namespace {
+
+constexpr std::size_t kHistory = 16;  // plan versions outcomes may still name
+
+double secondsSince(Termination::Clock::time_point t) {
+  return std::chrono::duration<double>(Termination::Clock::now() - t).count();
+}
+
+}  // namespace
+
+void OnlineParams::validate() const {
+  if (!(std::isfinite(repairSeconds) && repairSeconds > 0))
+    throw std::invalid_argument(fmt::format("repair time limit must be a finite number > 0, got {}", repairSeconds));
+  if (!(std::isfinite(changeWeight) && changeWeight >= 0))
+    throw std::invalid_argument(fmt::format("change weight must be a finite number >= 0, got {}", changeWeight));
+  if (!findSolver(improveAlgo))
+    throw std::invalid_argument("unknown improvement algorithm '" + improveAlgo + "' (available: " + solverNames() +
+                                ")");
+  accommodation.validate();
+}
+
+OnlineSession::OnlineSession(const Problem& initial, OnlineParams params)
+    : params_(std::move(params)), state_(initial), accommodation_(params_.accommodation) {
+  params_.validate();
+  const auto started = Termination::Clock::now();
+  problem_ = state_.problem();
+  Termination t;
+  t.timeLimit(params_.repairSeconds);
+  const KeptPlan empty = keepValidPart(problem_, {}, problem_);
+  PlanVersion v;
+  v.cause = "start";
+  v.source = "repair";
+  v.solution = repairPlan(problem_, empty, t);
+  v.figures = computeFigures(problem_, v.solution);
+  v.change = planChange(problem_, {}, problem_, v.solution);
+  v.latencySeconds = secondsSince(started);
+  publish(std::move(v));
+}
+
+void OnlineSession::publish(PlanVersion v) {
+  v.version = ++versions_;
+  history_.push_back(std::move(v));
+  if (history_.size() > kHistory) history_.pop_front();
+}
+
+bool OnlineSession::precedes(const SolutionFigures& a, std::size_t changedA, const SolutionFigures& b,
+                             std::size_t changedB) const {
+  if (a.assigned.size() != b.assigned.size()) return a.assigned.size() > b.assigned.size();
+  const double ca = a.cost + params_.changeWeight * static_cast<double>(changedA);
+  const double cb = b.cost + params_.changeWeight * static_cast<double>(changedB);
+  if (!nearlyEqual(ca, cb)) return ca < cb;
+  if (params_.fewestChanges && changedA != changedB) return changedA < changedB;
+  if (!nearlyEqual(a.successProbability, b.successProbability)) return a.successProbability > b.successProbability;
+  return false;
+}
+
+const PlanVersion& OnlineSession::replan(Problem next, const std::string& cause,
+                                         Termination::Clock::time_point started) {
+  next.estimates = accommodation_.estimates(next);
+  const PlanVersion& current = plan();
+  const KeptPlan kept = keepValidPart(problem_, current.solution, next);
+  Termination t;
+  t.timeLimit(params_.repairSeconds);
+  PlanVersion v;
+  v.cause = cause;
+  v.source = "repair";
+  v.solution = repairPlan(next, kept, t);
+  v.figures = computeFigures(next, v.solution);
+  v.change = planChange(problem_, current.solution, next, v.solution);
+  v.robotsKept = kept.served.size();
+  v.latencySeconds = secondsSince(started);
+  problem_ = std::move(next);
+  publish(std::move(v));
+  return plan();
+}
+
+void OnlineSession::recordOutcomes(const OnlineEvent& event) {
+  const PlanVersion* source = &plan();
+  if (event.plan) {
+    source = nullptr;
+    for (const auto& v : history_)
+      if (v.version == *event.plan) source = &v;
+    if (!source)
+      throw std::invalid_argument(
+          fmt::format("outcomes: plan version {} is not known (the last {} are kept)", *event.plan, kHistory));
+  }
+  // Resolve everything first: a bad outcome leaves the evidence unchanged. Nodes of an
+  // older plan are named by robot id and schema, which outlive the team they were planned for.
+  struct Resolved {
+    std::string robot, schema;
+    bool ok;
+  };
+  std::vector<Resolved> resolved;
+  for (const auto& o : event.outcomes) {
+    if (o.node) {
+      if (*o.node >= source->solution.nodes.size())
+        throw std::invalid_argument(fmt::format("outcomes: plan {} has no node n{}", source->version, *o.node));
+      const SchemaInstance& n = source->solution.nodes[*o.node];
+      const Team* team = &problem_.team;
+      if (n.robot >= team->robotCount()) throw std::invalid_argument("outcomes: the node's robot is not known");
+      resolved.push_back({team->robot(n.robot).id, team->schema(n.schema).name, o.succeeded});
+    } else {
+      resolved.push_back({o.robot, o.schema, o.succeeded});
+    }
+  }
+  for (const auto& r : resolved) {
+    const auto robot = problem_.team.findRobot(r.robot);
+    const auto schema = problem_.team.findSchema(r.schema);
+    if (!schema) throw std::invalid_argument("outcomes: unknown schema '" + r.schema + "'");
+    if (!robot) continue;  // a robot that left since: its outcome no longer teaches anything here
+    if (!problem_.team.hasSchema(*robot, *schema))
+      throw std::invalid_argument("outcomes: robot '" + r.robot + "' cannot run schema '" + r.schema + "'");
+  }
+  for (const auto& r : resolved) {
+    const auto robot = problem_.team.findRobot(r.robot);
+    if (robot) accommodation_.record(problem_, *robot, *problem_.team.findSchema(r.schema), r.ok);
+  }
+}
+
+const PlanVersion& OnlineSession::refreshEstimates(const std::string& cause) {
+  const auto started = Termination::Clock::now();
+  Problem next = problem_;
+  next.estimates = accommodation_.estimates(next);
+  const SolutionFigures judged = computeFigures(next, plan().solution);
+  const bool sameServed = judged.assigned == plan().figures.assigned;
+  if (sameServed) {
+    problem_ = std::move(next);
+    history_.back().figures = judged;  // the same plan, judged with what is believed now
+    return plan();
+  }
+  return replan(std::move(next), cause, started);
+}
+
+const PlanVersion& OnlineSession::apply(const OnlineEvent& event) {
+  const auto started = Termination::Clock::now();
+  switch (event.kind) {
+    case OnlineEvent::Kind::Join: state_.addRobot(event.robot); break;
+    case OnlineEvent::Kind::Leave: state_.removeRobot(event.robotId); break;
+    case OnlineEvent::Kind::SensorFailed: state_.failSensor(event.robotId, event.sensor); break;
+    case OnlineEvent::Kind::SensorRepaired: state_.repairSensor(event.robotId, event.sensor); break;
+    case OnlineEvent::Kind::Task: state_.setTask(event.required, event.minSuccess); break;
+    case OnlineEvent::Kind::Outcomes: recordOutcomes(event); return refreshEstimates(describe(event));
+  }
+  return replan(state_.problem(), describe(event), started);
+}
+
+std::size_t OnlineSession::improve(const Termination& termination,
+                                   const std::function<void(const PlanVersion&)>& publishFn) {
+  nlohmann::json p = params_.improveParams;
+  const SolverEntry* entry = findSolver(params_.improveAlgo);
+  if (entry->needsRepository && params_.repository.empty()) return 0;
+  if (entry->accepts("repo") && !params_.repository.empty() && !p.contains("repo")) p["repo"] = params_.repository;
+  auto solver = entry->make(p);
+  const Problem problem = problem_;
+  const TeamSolution start = plan().solution;
+  const PlanVersion base = plan();
+  solver->setIncumbentSource([start] { return std::optional<TeamSolution>(start); });
+
+  std::mutex mutex;
+  std::size_t published = 0;
+  const auto consider = [&](const TeamSolution& s, std::string_view from) {
+    const std::lock_guard lock(mutex);
+    if (!validate(problem, s).valid()) return;
+    const SolutionFigures f = computeFigures(problem, s);
+    const PlanChange change = planChange(problem, base.solution, problem, s);
+    const PlanVersion& now = plan();
+    const std::size_t nowChanged = now.version == base.version ? 0 : now.change.robotsChanged.size();
+    if (!precedes(f, change.robotsChanged.size(), now.figures, nowChanged)) return;
+    PlanVersion v;
+    v.cause = base.cause;
+    v.source = "improve:" + std::string(from.empty() ? solver->name() : from);
+    v.solution = s;
+    v.figures = f;
+    v.change = planChange(problem, now.solution, problem, s);
+    v.latencySeconds = termination.elapsed();
+    publish(std::move(v));
+    ++published;
+    if (publishFn) publishFn(plan());
+  };
+  SolveResult r = solver->solve(problem, termination, [&](const ProgressEvent& e) {
+    if (e.improved && e.solution && e.source != "start") consider(*e.solution, e.source);
+  });
+  consider(r.solution, r.stats.extra.value("best_from", std::string(solver->name())));
+  return published;
+}
+
+}  // namespace sbcorla
