@@ -84,7 +84,7 @@ sbcorla_layer(portfolio
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(online
   SOURCES online/team_state.cpp online/plan_repair.cpp online/plan_change.cpp online/accommodation.cpp
-          online/online_event.cpp online/online_session.cpp
+          online/online_event.cpp online/online_session.cpp online/evidence_store.cpp
   DEPENDS portfolio)
 sbcorla_layer(experiment
   SOURCES experiment/run_spec.cpp experiment/study.cpp experiment/csv_log.cpp experiment/run_record.cpp

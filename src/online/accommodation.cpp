@@ -39,7 +39,12 @@ bool Accommodation::record(const Problem& problem, RobotId robot, SchemaId schem
   }
   if (anyValuation && !evaluated) return false;
   const Robot& r = team.robot(robot);
-  add({s.name, r.type, r.id}, {1, succeeded ? 1U : 0U});
+  const Key key{s.name, r.type, r.id};
+  const Evidence one{1, succeeded ? 1U : 0U};
+  add(key, one);
+  auto& fresh = new_[key];
+  fresh.trials += one.trials;
+  fresh.successes += one.successes;
   return true;
 }
 

@@ -48,10 +48,13 @@ std::string readText(const std::filesystem::path& path) {
   return ss.str();
 }
 
-CliResult runCli(const std::vector<std::string>& args) {
+CliResult runCli(const std::vector<std::string>& args) { return runCliWithInput(args, std::nullopt); }
+
+CliResult runCliWithInput(const std::vector<std::string>& args, const std::optional<std::string>& standardInput) {
   TempDir tmp;
   const auto outPath = tmp.path() / "out";
   const auto errPath = tmp.path() / "err";
+  const auto inPath = standardInput ? tmp.write("in", *standardInput) : std::filesystem::path("/dev/null");
   std::vector<std::string> all{cliPath().string()};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -59,7 +62,7 @@ CliResult runCli(const std::vector<std::string>& args) {
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 0, inPath.c_str(), O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;

@@ -2,6 +2,7 @@
 // Where tests find the repository, its copy of the contract data and the built CLI.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,8 @@ struct CliResult {
 
 /// Runs the built `sbcorla` with `args` (no shell interpretation of the arguments).
 CliResult runCli(const std::vector<std::string>& args);
+/// The same with `standardInput` as the command's standard input (nullopt: /dev/null).
+CliResult runCliWithInput(const std::vector<std::string>& args, const std::optional<std::string>& standardInput);
 
 /// The specification's example team, task and solution (tests/data/spec_example, docs/model.md).
 struct SpecExample {

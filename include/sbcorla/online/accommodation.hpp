@@ -17,6 +17,7 @@
 #include <map>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -57,8 +58,10 @@ class Accommodation {
   /// type's evidence from robots no longer known (loaded, or left).
   using Key = std::tuple<std::string, std::string, std::string>;
   [[nodiscard]] const std::map<Key, Evidence>& evidence() const { return byRobot_; }
-  /// @brief Adds evidence (loading a store, merging another session's).
+  /// @brief Adds evidence (loading a store, merging another session's); not "new".
   void add(const Key& key, Evidence e);
+  /// @brief The evidence recorded since the last call (what a store has not seen yet).
+  std::map<Key, Evidence> takeNew() { return std::exchange(new_, {}); }
   [[nodiscard]] const AccommodationParams& params() const { return params_; }
   [[nodiscard]] nlohmann::json toJson() const;
 
@@ -66,6 +69,7 @@ class Accommodation {
   [[nodiscard]] bool mayLearn(const Problem& problem, SchemaId schema) const;
   AccommodationParams params_;
   std::map<Key, Evidence> byRobot_;
+  std::map<Key, Evidence> new_;
   std::map<std::pair<std::string, std::string>, Evidence> byType_;  ///< (schema, type)
 };
 
