@@ -8,6 +8,7 @@
 #include <set>
 
 #include "sbcorla/generators/application.hpp"
+#include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/online/online_session.hpp"
 #include "sbcorla/search/asymtre.hpp"
@@ -275,6 +276,46 @@ TEST(Online, ImprovementPublishesOnlyPlansThatComeFirst) {
   ca.trials = 300;
   const auto direct = CaSolver(ca).solve(s.problem(), Termination{});
   EXPECT_FALSE(isBetter(direct.figures, s.plan().figures));
+}
+
+
+/// Two robots that both localise by GPS; a valuation schema on r1 only evaluates positions
+/// (f1), and a learning schema lets estimates of what produces f1 change.
+Problem valuationTeam(bool withValuation, bool learnsPositions) {
+  std::string text = R"(team:
+  sensors: {gps: {cost: 1}, eye: {cost: 0}}
+  info_types:
+    f1: {about: self}
+    q: {about: self}
+  schemas:
+    - {name: ps_gps, kind: perceptual, sensors: [gps], inputs: [], output: f1, cost: 1, success: 0.9}
+)";
+  if (withValuation) text += "    - {name: vs, kind: valuation, sensors: [eye], inputs: [f1], output: q, cost: 0}\n";
+  text += learnsPositions ? "    - {name: ls, kind: learning, inputs: [f1], output: q, cost: 0}\n"
+                          : "    - {name: ls, kind: learning, inputs: [q], output: q, cost: 0}\n";
+  text += R"(  robots:
+    - {id: r1, sensors: [gps, eye]}
+    - {id: r2, sensors: [gps]}
+task: {requires: [f1]}
+)";
+  auto parsed = parseTeamText(text, "valuation.yaml");
+  return {std::move(parsed.team), *parsed.task};
+}
+
+TEST(Online, ValuationSchemasDecideWhoseOutcomesCountAndLearningSchemasWhatMayChange) {
+  for (const bool withValuation : {false, true})
+    for (const bool learns : {false, true}) {
+      const Problem p = valuationTeam(withValuation, learns);
+      Accommodation a;
+      const SchemaId gps = *p.team.findSchema("ps_gps");
+      const RobotId r1 = *p.team.findRobot("r1"), r2 = *p.team.findRobot("r2");
+      // r1 carries the valuation schema (its eye): its outcomes always count; r2's only
+      // when the team declares no valuation schema at all.
+      EXPECT_TRUE(a.record(p, r1, gps, false));
+      EXPECT_EQ(a.record(p, r2, gps, false), !withValuation);
+      const double expected = learns ? (10 * 0.9 + 0) / (10 + 1) : 0.9;  // r1's own record; r2's is separate type
+      EXPECT_NEAR(a.estimate(p, r1, gps), expected, 1e-12) << withValuation << learns;
+    }
 }
 
 TEST(Online, BadParametersAreRejected) {
