@@ -81,6 +81,34 @@ TEST(Eca, RebuildsTheDissertationOptimumFromItsOwnChunks) {
   EXPECT_TRUE(r.stats.extra["orderings_exhausted"].get<bool>());
 }
 
+TEST(Eca, UnderMinSuccessAChunkThatWouldServeTooRarelyIsNotPlaced) {
+  Problem p = dissertation();
+  const auto chunks = harvestChunks(p, test::dissertationSolution(p));
+  // Closures in the optimum: r3, r4 0.99 (their GPS); r5 0.99 * 0.98 * 0.98 * 0.95 * 0.99 =
+  // 0.894224 (r3's position relayed, its camera on r3, ps4); r1, r2 that times their own
+  // camera view, ps3 and the link, 0.95 * 0.99 * 0.98 * 0.98: 0.807713.
+  p.task.minSuccess = 0.8;
+  {
+    const SolveResult r = eca(p, chunks);
+    ASSERT_TRUE(validate(p, r.solution).valid());
+    EXPECT_EQ(r.figures.assigned.size(), 5u);
+  }
+  // r5's camera turns out to work half of the time: the flows of r1, r2 (r5 sees them) and r5
+  // (it sees r3) all use it and fall under the floor; r3's and r4's do not use the camera.
+  p.estimates.set(*p.team.findRobot("r5"), *p.team.findSchema("ps5"), 0.5);
+  const SolveResult r = eca(p, chunks);
+  const ValidationReport report = validate(p, r.solution);
+  ASSERT_TRUE(report.valid()) << dump(report);
+  std::vector<std::string> assigned;
+  for (RobotId robot : r.figures.assigned) assigned.push_back(p.team.robot(robot).id);
+  EXPECT_EQ(assigned, (std::vector<std::string>{"r3", "r4"}));
+  // No goal is fed by a flow under the floor: the chunks were refused, not placed and discounted.
+  for (const SolutionEdge& e : r.solution.edges) {
+    if (!e.to.isGoal()) continue;
+    EXPECT_GE(closureSuccess(p, r.solution, e.to.index), 0.8) << p.team.robot(e.to.index).id;
+  }
+}
+
 TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
   test::TempDir dir;
   const auto repoFile = (dir.path() / "scs.db").string();

@@ -278,7 +278,6 @@ TEST(Online, ImprovementPublishesOnlyPlansThatComeFirst) {
   EXPECT_FALSE(isBetter(direct.figures, s.plan().figures));
 }
 
-
 /// Two robots that both localise by GPS; a valuation schema on r1 only evaluates positions
 /// (f1), and a learning schema lets estimates of what produces f1 change.
 Problem valuationTeam(bool withValuation, bool learnsPositions) {

@@ -193,8 +193,36 @@ struct ChunkAssembler::Impl {
       }
       outputs.emplace_back(*out, problem.task.required[k]);
     }
+    if (!reliableEnough(outputs)) {
+      countSensors(cp.nodes, -1);
+      rollback(cp);
+      return false;
+    }
     for (const auto& [inst, type] : outputs) grown.connectGoal(inst, robot, type);
     return true;
+  }
+
+  /// The task's min_success holds for the closure of these outputs under the problem's
+  /// estimates: a chunk that fails in practice is refused where it would serve too rarely.
+  [[nodiscard]] bool reliableEnough(const std::vector<std::pair<std::uint32_t, TypeId>>& outputs) const {
+    if (!problem.task.minSuccess) return true;
+    const TeamSolution& s = solution();
+    std::vector<std::vector<std::uint32_t>> feeders(s.nodes.size());
+    for (const SolutionEdge& e : s.edges)
+      if (!e.to.isGoal()) feeders[e.to.index].push_back(e.from.index);
+    std::vector<bool> seen(s.nodes.size(), false);
+    std::vector<std::uint32_t> stack;
+    for (const auto& [inst, type] : outputs) stack.push_back(inst);
+    double p = 1.0;
+    while (!stack.empty()) {
+      const auto v = stack.back();
+      stack.pop_back();
+      if (seen[v]) continue;
+      seen[v] = true;
+      p *= problem.estimates.of(team, s.nodes[v].robot, s.nodes[v].schema);
+      for (auto u : feeders[v]) stack.push_back(u);
+    }
+    return p >= *problem.task.minSuccess - 1e-12;
   }
 };
 
