@@ -51,20 +51,20 @@ void TeamState::removeRobot(const std::string& id) {
   std::erase_if(robots_, [&](const OnlineRobot& r) { return r.id == id; });
 }
 
-void TeamState::failSensor(const std::string& id, const std::string& sensor) {
+OnlineRobot& TeamState::robotWith(const std::string& id, const std::string& sensor) {
   OnlineRobot& r = robot(id);
   sensorId(sensor);
   if (std::find(r.sensors.begin(), r.sensors.end(), sensor) == r.sensors.end())
     throw std::invalid_argument("robot '" + id + "' has no sensor '" + sensor + "'");
-  r.failed.insert(sensor);
+  return r;
+}
+
+void TeamState::failSensor(const std::string& id, const std::string& sensor) {
+  robotWith(id, sensor).failed.insert(sensor);
 }
 
 void TeamState::repairSensor(const std::string& id, const std::string& sensor) {
-  OnlineRobot& r = robot(id);
-  sensorId(sensor);
-  if (std::find(r.sensors.begin(), r.sensors.end(), sensor) == r.sensors.end())
-    throw std::invalid_argument("robot '" + id + "' has no sensor '" + sensor + "'");
-  r.failed.erase(sensor);
+  robotWith(id, sensor).failed.erase(sensor);
 }
 
 void TeamState::setTask(const std::vector<std::string>& required, std::optional<double> minSuccess) {

@@ -332,8 +332,8 @@ void TeamAssembler::orderDemands() {
                               [&](std::uint32_t id) { return solution_.nodes[id].role == Role::Receive; });
 }
 
-std::vector<RobotId> TeamAssembler::closureOwners(const std::vector<std::uint32_t>& from) const {
-  std::vector<RobotId> robots;
+template <class Visit>
+void TeamAssembler::visitUpstream(const std::vector<std::uint32_t>& from, Visit&& visit) const {
   std::vector<bool> seen(solution_.nodes.size(), false);
   std::vector<std::uint32_t> stack;
   for (auto v : from)
@@ -341,32 +341,26 @@ std::vector<RobotId> TeamAssembler::closureOwners(const std::vector<std::uint32_
   while (!stack.empty()) {
     const auto v = stack.back();
     stack.pop_back();
-    const RobotId owner = solution_.nodes[v].robot;
-    if (std::find(robots.begin(), robots.end(), owner) == robots.end()) robots.push_back(owner);
+    visit(solution_.nodes[v]);
     for (auto e = inHead_[v]; e != kNoId; e = inNext_[e]) {
       const auto u = solution_.edges[e].from.index;
       if (!seen[u]) seen[u] = true, stack.push_back(u);
     }
   }
+}
+
+std::vector<RobotId> TeamAssembler::closureOwners(const std::vector<std::uint32_t>& from) const {
+  std::vector<RobotId> robots;
+  visitUpstream(from, [&](const SchemaInstance& n) {
+    if (std::find(robots.begin(), robots.end(), n.robot) == robots.end()) robots.push_back(n.robot);
+  });
   return robots;
 }
 
 bool TeamAssembler::reliableEnough(const std::vector<std::uint32_t>& goalFeeders) const {
   if (!minSuccess_) return true;
   double p = 1.0;
-  std::vector<bool> seen(solution_.nodes.size(), false);
-  std::vector<std::uint32_t> stack;
-  for (auto v : goalFeeders)
-    if (!seen[v]) seen[v] = true, stack.push_back(v);
-  while (!stack.empty()) {
-    const auto v = stack.back();
-    stack.pop_back();
-    p *= estimates_.of(team_, solution_.nodes[v].robot, solution_.nodes[v].schema);
-    for (auto e = inHead_[v]; e != kNoId; e = inNext_[e]) {
-      const auto u = solution_.edges[e].from.index;
-      if (!seen[u]) seen[u] = true, stack.push_back(u);
-    }
-  }
+  visitUpstream(goalFeeders, [&](const SchemaInstance& n) { p *= estimates_.of(team_, n.robot, n.schema); });
   return p >= *minSuccess_ - 1e-12;
 }
 

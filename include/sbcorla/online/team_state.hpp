@@ -47,6 +47,7 @@ class TeamState {
  private:
   Problem build(const std::vector<OnlineRobot>& robots, const Task& task) const;
   OnlineRobot& robot(const std::string& id);
+  OnlineRobot& robotWith(const std::string& id, const std::string& sensor);  ///< which has `sensor`
   SensorId sensorId(const std::string& name) const;
 
   Team catalog_;

@@ -94,6 +94,9 @@ class TeamAssembler {
   /// Adds the robots the demands completed by binding `role` certainly bring into the
   /// subteam; false when it would pass MSS (no binding of the later roles can succeed).
   bool subteamStaysWithin(std::size_t role);
+  /// Calls `visit` once on every instance `from` draw on, themselves included.
+  template <class Visit>
+  void visitUpstream(const std::vector<std::uint32_t>& from, Visit&& visit) const;
   /// Owners of the nodes that `from` draw on, themselves included.
   [[nodiscard]] std::vector<RobotId> closureOwners(const std::vector<std::uint32_t>& from) const;
   /// Owners of what `sender`'s sends for `demands` (indices into the potential solution's,
