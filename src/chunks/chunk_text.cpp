@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "sbcorla/io/input_error.hpp"
+#include "text_block.hpp"
 
 namespace sbcorla {
 
@@ -14,22 +14,12 @@ namespace {
 
 std::string roleName(ChunkRole r) { return r == kChunkSelf ? "self" : fmt::format("helper{}", r); }
 
-std::string roleTag(Role r) { return r == Role::Send ? "send" : r == Role::Receive ? "receive" : "-"; }
+using text_block::roleTag;
+using text_block::words;
 
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-class Parser {
+class Parser : public text_block::LineContext {
  public:
-  explicit Parser(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(const std::string& message) const { throw InputError(source_, line_, 0, message); }
-
-  void setLine(int line) { line_ = line; }
+  using LineContext::LineContext;
 
   ChunkRole role(const std::string& w) const {
     if (w == "self") return kChunkSelf;
@@ -42,18 +32,6 @@ class Parser {
     }
     fail(fmt::format("'{}' is not a role (self, helper1, helper2, ...)", w));
   }
-
-  template <class T>
-  T number(const std::string& w, const char* what) const {
-    T value{};
-    const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || p != w.data() + w.size()) fail(fmt::format("{} must be a number, got '{}'", what, w));
-    return value;
-  }
-
- private:
-  std::string source_;
-  int line_ = 0;
 };
 
 }  // namespace

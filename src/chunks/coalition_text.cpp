@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "sbcorla/io/input_error.hpp"
+#include "text_block.hpp"
 
 namespace sbcorla {
 
@@ -13,38 +13,18 @@ namespace {
 
 std::string roleName(std::size_t role) { return fmt::format("r{}", role); }
 
-const char* roleTag(Role r) { return r == Role::Send ? "send" : r == Role::Receive ? "receive" : "-"; }
+using text_block::roleTag;
+using text_block::words;
 
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-class Reader {
+class Reader : public text_block::LineContext {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-  [[noreturn]] void fail(const std::string& message) const { throw InputError(source_, line_, 0, message); }
-  void setLine(int line) { line_ = line; }
-
-  template <class T>
-  T number(const std::string& w, const char* what) const {
-    T value{};
-    const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || p != w.data() + w.size()) fail(fmt::format("{} must be a number, got '{}'", what, w));
-    return value;
-  }
+  using LineContext::LineContext;
   ChunkRole role(const std::string& w, std::size_t roles) const {
     if (w.size() < 2 || w[0] != 'r') fail(fmt::format("'{}' is not a role (r0, r1, ...)", w));
     const auto r = number<unsigned>(w.substr(1), "role number");
     if (r >= roles) fail(fmt::format("role {} is not in the robot line", w));
     return static_cast<ChunkRole>(r);
   }
-
- private:
-  std::string source_;
-  int line_ = 0;
 };
 
 }  // namespace
