@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "chunk_graph.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -51,89 +52,42 @@ class CoalitionBuilder {
   CoalitionBuilder(const Problem& p, const TeamSolution& s,
                    const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& feeders,
                    const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& goalsOf)
-      : problem_(p), team_(p.team), sol_(s), feeders_(feeders), goalsOf_(goalsOf) {}
+      : problem_(p), team_(p.team), goalsOf_(goalsOf), tracer_(p.team, s, feeders, t_.graph, "coalition") {}
 
   /// `served`: the coalition's robots whose goals the template keeps (sorted), `first` one of them.
   CoalitionTemplate build(RobotId first, const std::vector<RobotId>& served) {
     t_ = CoalitionTemplate{};
-    roleOf_.clear();
-    robotOf_.clear();
-    index_.clear();
-    roleFor(first);
+    tracer_.reset();
+    tracer_.roleFor(first);
+    const auto& robotOf = tracer_.robotsByRole();
     for (std::size_t done = 0;; ++done) {
-      if (done == robotOf_.size()) {
+      if (done == robotOf.size()) {
         // Served robots not reached from the roles so far (they only take from them): the
         // one with the smallest id next, so that every one gets a role.
-        const auto missing = std::find_if(served.begin(), served.end(), [&](RobotId r) { return !roleOf_.count(r); });
+        const auto missing = std::find_if(served.begin(), served.end(), [&](RobotId r) { return !tracer_.hasRole(r); });
         if (missing == served.end()) break;
-        roleFor(*missing);
+        tracer_.roleFor(*missing);
       }
-      const RobotId robot = robotOf_[done];
+      const RobotId robot = robotOf[done];
       if (!std::binary_search(served.begin(), served.end(), robot)) continue;  // a helper only here
       for (TypeId type : problem_.task.required)
         for (const auto& [from, info] : goalsOf_[robot])
-          if (info == type) t_.goals.push_back({visit(from), static_cast<ChunkRole>(done), team_.infoType(type).name});
+          if (info == type)
+            t_.goals.push_back({tracer_.visit(from), static_cast<ChunkRole>(done), team_.infoType(type).name});
     }
     std::sort(t_.goals.begin(), t_.goals.end(), [](const CoalitionGoal& a, const CoalitionGoal& b) {
       return std::tie(a.robot, a.info, a.node) < std::tie(b.robot, b.info, b.node);
     });
-    std::set<std::pair<ChunkRole, SensorId>> sensors;
-    std::set<SchemaId> used;
-    for (const auto& [node, idx] : index_) {
-      const Schema& s = team_.schema(sol_.nodes[node].schema);
-      t_.graph.cost += s.cost;
-      used.insert(sol_.nodes[node].schema);
-      for (SensorId x : s.sensors) sensors.insert({t_.graph.nodes[idx].robot, x});
-    }
-    for (const auto& [role, x] : sensors) t_.graph.cost += team_.sensor(x).cost;
-    t_.graph.fingerprint = definitionFingerprint(team_, std::vector<SchemaId>(used.begin(), used.end()));
+    tracer_.finish();
     return std::move(t_);
   }
 
  private:
-  ChunkRole roleFor(RobotId r) {
-    if (auto it = roleOf_.find(r); it != roleOf_.end()) return it->second;
-    if (roleOf_.size() >= kChunkNoRole) throw std::invalid_argument("coalition involves too many robots");
-    const auto role = static_cast<ChunkRole>(roleOf_.size());
-    roleOf_.emplace(r, role);
-    robotOf_.push_back(r);
-    t_.graph.robotTypes.push_back(team_.robot(r).type);
-    return role;
-  }
-
-  std::uint16_t visit(std::uint32_t v) {
-    if (auto it = index_.find(v); it != index_.end()) return it->second;
-    const SchemaInstance& n = sol_.nodes[v];
-    ChunkNode c;
-    c.schema = team_.schema(n.schema).name;
-    c.role = n.role;
-    c.robot = roleFor(n.robot);
-    if (n.about != kNoId) c.about = roleFor(n.about);
-    const auto idx = static_cast<std::uint16_t>(t_.graph.nodes.size());
-    t_.graph.nodes.push_back(c);
-    index_.emplace(v, idx);
-    const auto& feeds = feeders_[v];
-    if (n.role == Role::Receive) {
-      const auto& [from, info] = feeds.front();  // exactly one link (valid solution)
-      t_.graph.edges.push_back({visit(from), idx, team_.infoType(info).name});
-      return idx;
-    }
-    for (TypeId in : team_.inputsOf(n.schema, n.role)) {
-      const auto f = std::find_if(feeds.begin(), feeds.end(), [&](const auto& e) { return e.second == in; });
-      t_.graph.edges.push_back({visit(f->first), idx, team_.infoType(in).name});
-    }
-    return idx;
-  }
-
   const Problem& problem_;
   const Team& team_;
-  const TeamSolution& sol_;
-  const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& feeders_;
   const std::vector<std::vector<std::pair<std::uint32_t, TypeId>>>& goalsOf_;
   CoalitionTemplate t_;
-  std::map<RobotId, ChunkRole> roleOf_;
-  std::vector<RobotId> robotOf_;
-  std::map<std::uint32_t, std::uint16_t> index_;
+  ChunkGraphTracer tracer_;
 };
 
 /// Coalitions with more robots than this are built from their first member only (the

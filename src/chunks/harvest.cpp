@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "chunk_graph.hpp"
 #include "sbcorla/model/validator.hpp"
 
 namespace sbcorla {
@@ -42,78 +43,28 @@ std::string typeText(const Team& team, TypeId t) {
 
 class Harvester {
  public:
-  Harvester(const Problem& p, const TeamSolution& s) : team_(p.team), sol_(s), feeders_(s.nodes.size()) {
+  Harvester(const Problem& p, const TeamSolution& s)
+      : team_(p.team), feeders_(s.nodes.size()), tracer_(p.team, s, feeders_, chunk_, "chunk") {
     for (const auto& e : s.edges)
       if (!e.to.isGoal()) feeders_[e.to.index].push_back({e.from.index, e.info});
   }
 
   FirstLevelChunk chunk(std::uint32_t source, RobotId receiver, TypeId type) {
     chunk_ = FirstLevelChunk{};
-    roleOf_.clear();
-    index_.clear();
-    schemas_.clear();
-    roleFor(receiver);
-    const auto root = visit(source);
+    tracer_.reset();
+    tracer_.roleFor(receiver);
+    const auto root = tracer_.visit(source);
     chunk_.edges.push_back({root, kChunkOutput, team_.infoType(type).name});
     chunk_.outputType = team_.infoType(type).name;
-    std::set<std::pair<ChunkRole, SensorId>> sensors;
-    for (const auto& [node, idx] : index_) {
-      const Schema& s = team_.schema(sol_.nodes[node].schema);
-      chunk_.cost += s.cost;
-      for (SensorId x : s.sensors) sensors.insert({chunk_.nodes[idx].robot, x});
-    }
-    for (const auto& [role, x] : sensors) chunk_.cost += team_.sensor(x).cost;
-    std::vector<SchemaId> used(schemas_.begin(), schemas_.end());
-    chunk_.fingerprint = definitionFingerprint(team_, used);
+    tracer_.finish();
     return std::move(chunk_);
   }
 
  private:
-  ChunkRole roleFor(RobotId r) {
-    auto it = roleOf_.find(r);
-    if (it != roleOf_.end()) return it->second;
-    if (roleOf_.size() >= kChunkNoRole) throw std::invalid_argument("chunk involves too many robots");
-    const auto role = static_cast<ChunkRole>(roleOf_.size());
-    roleOf_.emplace(r, role);
-    chunk_.robotTypes.push_back(team_.robot(r).type);
-    return role;
-  }
-
-  /// Preorder from the goal edge backwards; inputs in the schema's order, so the chunk is
-  /// the same whatever the node ids or edge order of the solution.
-  std::uint16_t visit(std::uint32_t v) {
-    if (auto it = index_.find(v); it != index_.end()) return it->second;
-    const SchemaInstance& n = sol_.nodes[v];
-    ChunkNode c;
-    c.schema = team_.schema(n.schema).name;
-    c.role = n.role;
-    c.robot = roleFor(n.robot);
-    if (n.about != kNoId) c.about = roleFor(n.about);
-    const auto idx = static_cast<std::uint16_t>(chunk_.nodes.size());
-    chunk_.nodes.push_back(c);
-    index_.emplace(v, idx);
-    schemas_.insert(n.schema);
-    const auto& feeds = feeders_[v];
-    if (n.role == Role::Receive) {
-      const auto& [from, info] = feeds.front();  // exactly one link (valid solution)
-      chunk_.edges.push_back({visit(from), idx, team_.infoType(info).name});
-      return idx;
-    }
-    for (TypeId in : team_.inputsOf(n.schema, n.role)) {
-      auto f = std::find_if(feeds.begin(), feeds.end(), [&](const auto& e) { return e.second == in; });
-      const auto child = visit(f->first);
-      chunk_.edges.push_back({child, idx, team_.infoType(in).name});
-    }
-    return idx;
-  }
-
   const Team& team_;
-  const TeamSolution& sol_;
-  std::vector<std::vector<std::pair<std::uint32_t, TypeId>>> feeders_;
+  ChunkGraphTracer::Feeders feeders_;
   FirstLevelChunk chunk_;
-  std::map<RobotId, ChunkRole> roleOf_;
-  std::map<std::uint32_t, std::uint16_t> index_;
-  std::set<SchemaId> schemas_;
+  ChunkGraphTracer tracer_;
 };
 
 }  // namespace
