@@ -183,15 +183,23 @@ TEST(Eca3, LearnedOnOneTeamValidOnOthersNeverBetterThanTheOptimumSameSeedSameAns
     const SolveResult teacher = CaSolver(ca).solve(learnedOn, Termination{});
     const auto templates = harvestCoalitions(learnedOn, teacher.solution);
     for (std::uint64_t seed : {2, 3}) {
-      const Problem target = generateApplication(app, 6, seed);
+      const Problem target = generateApplication(app, 5, seed);
       const SolveResult r = eca3(target, templates, seed);
       ASSERT_TRUE(validate(target, r.solution).valid()) << test::dump(validate(target, r.solution));
       const SolveResult again = eca3(target, templates, seed);
       EXPECT_EQ(r.solution.nodes, again.solution.nodes);
       EXPECT_EQ(r.figures.cost, again.figures.cost);
-      const SolveResult exact = WarmStartedExactSolver().solve(target, Termination{}.timeLimit(10));
-      if (exact.status != SolveStatus::Optimal) continue;
-      EXPECT_GE(compareSolutions(r.figures, exact.figures), 0) << "app " << static_cast<int>(app) << " seed " << seed;
+      // The exact solver proves A, C and D at this size within a few seconds; on B it returns a
+      // bound, which no valid solution beats either.
+      const SolveResult exact = WarmStartedExactSolver().solve(target, Termination{}.timeLimit(3));
+      if (exact.status == SolveStatus::Optimal) {
+        EXPECT_GE(compareSolutions(r.figures, exact.figures), 0) << "app " << static_cast<int>(app) << " seed " << seed;
+      } else if (exact.bound) {
+        EXPECT_LE(r.figures.assigned.size(), exact.bound->assignedUpper);
+        if (r.figures.assigned.size() == exact.bound->assignedUpper && exact.bound->costLower) {
+          EXPECT_GE(r.figures.cost, *exact.bound->costLower - 1e-9);
+        }
+      }
     }
   }
 }
