@@ -119,7 +119,8 @@ class ExactRun {
         termination_(termination),
         best_(problem, termination, progress),
         n_(problem.team.robotCount()),
-        unit_(detail::costUnit(problem.team)) {}
+        unit_(detail::costUnit(problem.team)),
+        floorPerFlow_(!problem.task.minSuccess || problem.task.required.size() <= 1) {}
 
   SolveResult run() {
     offerGivenStart();
@@ -146,6 +147,39 @@ class ExactRun {
   [[nodiscard]] bool timeToLoad(std::size_t nonzeros) const {
     const auto left = termination_.remainingSeconds();
     return !left || *left > kCbcSecondsPerNonzero * static_cast<double>(nonzeros);
+  }
+
+  /// Whether every instance of `flow` together meets the task's min_success (if any).
+  [[nodiscard]] bool reliable(const Flow& flow) const {
+    if (!problem_.task.minSuccess) return true;
+    double p = 1;
+    for (std::uint32_t placed : flow.placed) {
+      const SchemaInstance& inst = flows_.instances[flows_.placed[placed].instance];
+      p *= problem_.estimates.of(problem_.team, inst.robot, inst.schema);
+    }
+    return p >= *problem_.task.minSuccess - 1e-12;
+  }
+
+  /// Under a task's min_success, the flows that miss it leave the set (the starts' chosen
+  /// ones become -1): a robot's goal closure is the union of its flows, so a flow below the
+  /// floor serves no robot. With one required type the closure is the flow, and the model
+  /// is exact; with more, a union of reliable flows may still miss it (floorPerFlow_).
+  void dropUnreliable() {
+    if (!problem_.task.minSuccess) return;
+    for (RobotId r = 0; r < flows_.flows.size(); ++r)
+      for (std::size_t k = 0; k < flows_.flows[r].size(); ++k) {
+        std::vector<Flow>& all = flows_.flows[r][k];
+        std::vector<int> renumbered(all.size(), -1);
+        std::vector<Flow> kept;
+        for (std::size_t f = 0; f < all.size(); ++f)
+          if (reliable(all[f])) {
+            renumbered[f] = static_cast<int>(kept.size());
+            kept.push_back(std::move(all[f]));
+          }
+        all = std::move(kept);
+        for (auto& chosen : startFlows_)
+          if (int& c = chosen[r][k]; c >= 0) c = renumbered[static_cast<std::size_t>(c)];
+      }
   }
 
   /// The start of the parameters (validated), reported at once.
@@ -175,6 +209,7 @@ class ExactRun {
         for (auto& perType : perRobot) perType.clear();
       flows_.complete = false;
     }
+    dropUnreliable();
   }
 
   /// The charged bound on complete solutions (charged_bound.hpp): where the flows are not
@@ -212,7 +247,10 @@ class ExactRun {
     if (!termination_.shouldStop(0)) addStartFlows();  // columns for a model that will not be solved
   }
 
-  void addStartFlows() { startFlows_ = addSolutionFlows(flows_, problem_, starts_); }
+  void addStartFlows() {
+    startFlows_ = addSolutionFlows(flows_, problem_, starts_);
+    dropUnreliable();
+  }
 
   /// A Lagrangian bound, the solutions its averaged choices round to, restricted models
   /// over the flows of least reduced cost, and the removal of the flows it proves useless.
@@ -299,8 +337,11 @@ class ExactRun {
   /// incumbent (or comes within the gap asked for), or there is no time to load the model.
   void stageOne() {
     std::optional<double> cutoff;
-    for (const auto& chosen : startFlows_)
-      if (const auto cols = model_->columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
+    // (Where reliable flows may join into an unreliable closure, a start's columns may
+    // count a robot its figures do not: no cutoff then.)
+    if (floorPerFlow_)
+      for (const auto& chosen : startFlows_)
+        if (const auto cols = model_->columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
     // The gap is relative to the cost; CBC's objective carries -w per robot, so it gets the
     // gap as an absolute one on a cost it cannot beat (the start's, or a lower bound).
     double referenceCost = best_.figures().complete ? best_.figures().cost : completeCostLowerBound(problem_);
@@ -320,7 +361,9 @@ class ExactRun {
     }
     if (lagrangian_) stageOne_.bound = std::max(stageOne_.bound, *lagrangian_);
     if (stageOne_.found()) offer(model_->extract(stageOne_.values));
-    proven_ = stageOne_.proven && flows_.complete;
+    // The stage-1 bound holds either way (the model relaxes the floor at worst); the proof
+    // that the incumbent meets it needs the floor exact per flow.
+    proven_ = stageOne_.proven && flows_.complete && floorPerFlow_;
   }
 
   /// Stage 2, success probability at the proven robots and cost.
@@ -393,6 +436,7 @@ class ExactRun {
   Incumbent best_;
   const std::size_t n_;
   const double unit_;
+  const bool floorPerFlow_;  // no min_success, or a single required type: flows carry the floor exactly
   std::uint64_t step_ = 0;
 
   std::vector<TeamSolution> starts_;

@@ -197,7 +197,8 @@ Milp FlowModel::probabilityStage(std::size_t assigned, double cost) const {
   prob.row(paid, -kInf, cost * (1 + 1e-9) + 1e-9);
   std::fill(prob.objective.begin(), prob.objective.end(), 0.0);
   for (const auto& [p, c] : placedCol_) {
-    const double s = problem_.team.schema(fs_.instances[fs_.placed[p].instance].schema).success;
+    const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
+    const double s = problem_.estimates.of(problem_.team, inst.robot, inst.schema);
     prob.objective[static_cast<std::size_t>(c)] = s > 0 ? -std::log(s) : 1e6;
   }
   return prob;

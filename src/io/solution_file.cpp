@@ -80,7 +80,8 @@ SolutionDocument parseSolutionText(const std::string& text, const std::string& s
   }
   DocReader r(source);
   r.keys(j, "solution",
-         {"format", "algorithm", "nodes", "edges", "assigned", "complete", "cost", "success_probability", "stats"});
+         {"format", "algorithm", "nodes", "edges", "assigned", "complete", "cost", "success_probability", "judged_with",
+          "stats"});
   const std::string format = r.str(j, "format", "solution", true);
   if (format != kSolutionFormat) r.fail(fmt::format("format must be '{}', got '{}'", kSolutionFormat, format));
   SolutionDocument doc;
@@ -120,6 +121,29 @@ SolutionDocument parseSolutionText(const std::string& text, const std::string& s
   if (j.contains("cost")) doc.cost = r.num(j["cost"], "solution: 'cost'");
   if (j.contains("success_probability"))
     doc.successProbability = r.num(j["success_probability"], "solution: 'success_probability'");
+  if (j.contains("judged_with")) {
+    const json& w = j["judged_with"];
+    r.keys(w, "solution: 'judged_with'", {"min_success", "estimates"});
+    SolutionDocument::JudgedWith judged;
+    if (w.contains("min_success")) {
+      const double v = r.num(w["min_success"], "judged_with: 'min_success'");
+      if (!(v >= 0 && v <= 1)) r.fail(fmt::format("judged_with: 'min_success' must be in [0, 1], got {}", v));
+      judged.minSuccess = v;
+    }
+    if (w.contains("estimates")) {
+      if (!w["estimates"].is_array()) r.fail("judged_with: 'estimates' must be a list");
+      i = 0;
+      for (const auto& e : w["estimates"]) {
+        const std::string what = "judged_with estimate #" + std::to_string(i++);
+        r.keys(e, what, {"robot", "schema", "success"});
+        if (!e.contains("success")) r.fail(what + ": missing 'success'");
+        const double p = r.num(e["success"], what + ": 'success'");
+        if (!(p > 0 && p <= 1)) r.fail(fmt::format("{}: 'success' must be in (0, 1], got {}", what, p));
+        judged.estimates.push_back({r.str(e, "robot", what, true), r.str(e, "schema", what, true), p});
+      }
+    }
+    doc.judgedWith = std::move(judged);
+  }
   if (j.contains("stats")) doc.stats = j["stats"];
   return doc;
 }
@@ -188,8 +212,31 @@ ResolvedSolution resolveSolution(const Problem& problem, const SolutionDocument&
   return out;
 }
 
-ValidationReport checkSolution(const Problem& problem, const SolutionDocument& doc) {
-  ResolvedSolution resolved = resolveSolution(problem, doc);
+std::optional<SuccessEstimates> recordedEstimates(const Problem& problem, const SolutionDocument& doc,
+                                                  std::vector<Violation>& problems) {
+  if (!doc.judgedWith) return std::nullopt;
+  const Team& team = problem.team;
+  SuccessEstimates estimates;
+  std::size_t i = 0;
+  for (const auto& e : doc.judgedWith->estimates) {
+    const std::string what = "judged_with estimate #" + std::to_string(i++);
+    const auto robot = team.findRobot(e.robot);
+    const auto schema = team.findSchema(e.schema);
+    if (!robot) problems.push_back({Rule::Reference, fmt::format("{}: unknown robot '{}'", what, e.robot)});
+    if (!schema) problems.push_back({Rule::Reference, fmt::format("{}: unknown schema '{}'", what, e.schema)});
+    if (robot && schema) estimates.set(*robot, *schema, e.success);
+  }
+  return estimates;
+}
+
+ValidationReport checkSolution(const Problem& given, const SolutionDocument& doc) {
+  ResolvedSolution resolved = resolveSolution(given, doc);
+  std::optional<Problem> judged;  // the problem with the recorded estimates
+  if (auto estimates = recordedEstimates(given, doc, resolved.problems)) {
+    judged = given;
+    judged->estimates = std::move(*estimates);
+  }
+  const Problem& problem = judged ? *judged : given;
   ValidationReport report = validate(problem, resolved.solution);
   report.violations.insert(report.violations.begin(), resolved.problems.begin(), resolved.problems.end());
   if (!resolved.problems.empty()) return report;
@@ -247,6 +294,15 @@ nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution
   j["complete"] = f.complete;
   j["cost"] = f.cost;
   j["success_probability"] = f.successProbability;
+  if (problem.task.minSuccess || !problem.estimates.empty()) {
+    nlohmann::ordered_json judged = nlohmann::ordered_json::object();
+    if (problem.task.minSuccess) judged["min_success"] = *problem.task.minSuccess;
+    judged["estimates"] = nlohmann::ordered_json::array();
+    for (const auto& [key, p] : problem.estimates.overrides())
+      judged["estimates"].push_back(
+          {{"robot", team.robot(key.first).id}, {"schema", team.schema(key.second).name}, {"success", p}});
+    j["judged_with"] = std::move(judged);
+  }
   j["stats"] = stats;
   return j;
 }

@@ -20,8 +20,9 @@ namespace sbcorla {
 
 namespace {
 
-/// No search proves an optimum under a task's min_success (the exact model and the bounds
-/// ignore it): a proof claimed without it becomes "feasible", and its bound is dropped.
+/// Under a task's min_success, a search whose proofs ignore the floor (every one that does
+/// not opt in with provesUnderMinSuccess()) proves nothing: its Optimal becomes Feasible,
+/// and its bound is dropped.
 class MinSuccessGuard final : public Solver {
  public:
   explicit MinSuccessGuard(std::unique_ptr<Solver> inner) : inner_(std::move(inner)) {}
@@ -29,9 +30,10 @@ class MinSuccessGuard final : public Solver {
   [[nodiscard]] std::string summary(const SolveResult& result) const override { return inner_->summary(result); }
   void setIncumbentSource(IncumbentSource source) override { inner_->setIncumbentSource(std::move(source)); }
   [[nodiscard]] Solver& underlying() override { return inner_->underlying(); }
+  [[nodiscard]] bool provesUnderMinSuccess() const override { return inner_->provesUnderMinSuccess(); }
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) override {
     SolveResult r = inner_->solve(problem, termination, progress);
-    if (problem.task.minSuccess) {
+    if (problem.task.minSuccess && !inner_->provesUnderMinSuccess()) {
       if (r.status == SolveStatus::Optimal) r.status = SolveStatus::Feasible;
       if (r.bound) r.stats.extra["bound_ignores_min_success"] = true;
       r.bound.reset();
@@ -43,6 +45,14 @@ class MinSuccessGuard final : public Solver {
   std::unique_ptr<Solver> inner_;
 };
 
+}  // namespace
+
+std::unique_ptr<Solver> guardMinSuccess(std::unique_ptr<Solver> solver) {
+  return std::make_unique<MinSuccessGuard>(std::move(solver));
+}
+
+namespace {
+
 /// An entry whose parameters are those of `table` and whose solver is `build(params)`.
 template <class P, class Build>
 SolverEntry entry(std::string_view name, std::string summary, const ParamTable<P>& table, Build build) {
@@ -51,7 +61,7 @@ SolverEntry entry(std::string_view name, std::string summary, const ParamTable<P
   e.summary = std::move(summary);
   e.parameters = table.info();
   e.make = [&table, build](const nlohmann::json& params) -> std::unique_ptr<Solver> {
-    return std::make_unique<MinSuccessGuard>(build(table.fromJson(params)));
+    return guardMinSuccess(build(table.fromJson(params)));
   };
   e.valueFromText = [&table](const std::string& key, std::string_view text) { return table.valueFromText(key, text); };
   return e;

@@ -40,6 +40,7 @@ class Search {
 
   /// Every valid solution whose goal edges serve exactly the robots of `targets` fully.
   void run(Mask targets) {
+    want_ = static_cast<std::size_t>(std::popcount(targets));
     for (RobotId r = 0; r < n_; ++r) {
       if (!(targets & bit(r))) continue;
       for (TypeId t : p_.task.required) open_.push_back({NodeRef::goal(r), t, team_.isOther(t) ? kAnyOther : r, r});
@@ -335,6 +336,9 @@ class Search {
       ++res_.rejected;
       return;
     }
+    // Under a task's min_success a target whose closure is too unreliable is not served:
+    // that graph counts when its served robots are the targets (searched by themselves).
+    if (report.figures.assigned.size() != want_) return;
     if (!res_.best || isBetter(report.figures, res_.figures)) {
       res_.best = sol_;
       res_.figures = report.figures;
@@ -394,6 +398,7 @@ class Search {
   std::vector<std::vector<std::uint32_t>> out_, in_, goalIn_;
   std::vector<std::vector<int>> sensorCount_, linkCount_;
   std::vector<int> targets_;
+  std::size_t want_ = 0;  // robots of the current targets
   double cost_ = 0.0;
   std::vector<Demand> open_;
 

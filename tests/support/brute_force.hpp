@@ -38,7 +38,9 @@ struct BruteForceResult {
 /// instance (every partner), or a new receive node (every sender, reusing or creating its
 /// send node). Branches are cut when the partial cost exceeds the best cost found, when
 /// MTH or MSS is already broken (links and ancestries only grow), on a cycle, and when a
-/// demand cannot be fed at all (static reachability of (robot, type, subject)).
+/// demand cannot be fed at all (static reachability of (robot, type, subject)). Under a
+/// task's min_success, a finished graph counts only when its figures assign every target
+/// (a target below the floor is served, if at all, by the search for a smaller set).
 BruteForceResult bruteForceOptimum(const Problem& problem, bool requireComplete, std::uint64_t budget = 50'000'000);
 
 }  // namespace sbcorla::test

@@ -34,6 +34,17 @@ struct SolutionDocument {
   std::optional<bool> complete;
   std::optional<double> cost;
   std::optional<double> successProbability;
+  /// What the writer judged the graph with (`judged_with`): the task's min_success and the
+  /// success estimates that override declared successes. Absent: declared successes.
+  struct JudgedWith {
+    struct Estimate {
+      std::string robot, schema;
+      double success = 1;
+    };
+    std::optional<double> minSuccess;
+    std::vector<Estimate> estimates;
+  };
+  std::optional<JudgedWith> judgedWith;
   nlohmann::json stats = nlohmann::json::object();
 };
 
@@ -55,10 +66,19 @@ ResolvedSolution resolveSolution(const Problem& problem, const SolutionDocument&
 /// resolve. Its validity is the caller's to check.
 TeamSolution readStartSolution(const Problem& problem, const std::string& path);
 
+/// @brief The estimates a document records (`judged_with`), resolved against `problem`:
+/// nullopt without a record; every robot or schema it cannot name is a `reference`
+/// violation added to `problems`.
+std::optional<SuccessEstimates> recordedEstimates(const Problem& problem, const SolutionDocument& doc,
+                                                  std::vector<Violation>& problems);
+
 /// @brief Resolves, validates, and compares the reported figures with the computed ones.
+/// The graph is judged with the task's min_success and, when the document records
+/// estimates (`judged_with`), with those instead of the problem's.
 ValidationReport checkSolution(const Problem& problem, const SolutionDocument& doc);
 
-/// @brief Serialises a solution with its figures (computed, never trusted from callers).
+/// @brief Serialises a solution with its figures (computed, never trusted from callers);
+/// with a min_success or estimates, `judged_with` records them.
 nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution,
                                       const std::string& algorithm,
                                       const nlohmann::json& stats = nlohmann::json::object());

@@ -40,6 +40,8 @@ class HybridSolver final : public Solver {
  public:
   explicit HybridSolver(HybridParams params = {});
   [[nodiscard]] std::string_view name() const override { return "hybrid"; }
+  /// @brief Its proofs and bounds are its members', each guarded by the registry.
+  [[nodiscard]] bool provesUnderMinSuccess() const override { return true; }
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
   /// @brief Stats: `best_from` (member), `improvement_log` (time, source, assigned,
   /// cost) and `members` (each one's status, figures and first-solution time); the bound

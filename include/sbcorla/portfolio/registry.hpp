@@ -46,6 +46,11 @@ std::string solverNames();
 /// std::invalid_argument for an unknown name, an unknown parameter or a bad value.
 std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params = nlohmann::json::object());
 
+/// @brief `solver` as the registry hands it out: under a task's min_success, unless the
+/// solver opts in (Solver::provesUnderMinSuccess), its Optimal becomes Feasible and its
+/// bound is dropped.
+std::unique_ptr<Solver> guardMinSuccess(std::unique_ptr<Solver> solver);
+
 /// @brief Every solver's parameters as a Markdown section per solver (docs/parameters.md).
 std::string parametersMarkdown();
 

@@ -49,6 +49,8 @@ class WarmStartedExactSolver final : public Solver {
   explicit WarmStartedExactSolver(WarmStartParams params = {});
   [[nodiscard]] std::string_view name() const override { return "exact"; }
   [[nodiscard]] std::string summary(const SolveResult& result) const override { return exactSummary(result); }
+  /// @brief Its proofs are the exact solver's.
+  [[nodiscard]] bool provesUnderMinSuccess() const override { return true; }
   /// @brief The caller provides the incumbents: no warm starts of its own.
   void setIncumbentSource(IncumbentSource source) override { external_ = std::move(source); }
   /// @brief Stats: the exact solver's, with `sensor_sets` (sensor sets the warm starts judged).

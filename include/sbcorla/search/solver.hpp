@@ -100,6 +100,10 @@ class Solver {
   /// @brief The search itself when this object wraps one (a registry guard), else *this:
   /// what to cast to reach a solver's own interface (EL's trace, its callbacks).
   [[nodiscard]] virtual Solver& underlying() { return *this; }
+  /// @brief Whether the status and bound of this search stay honest under a task's
+  /// min_success (its proofs account for the floor). The registry's guard turns the
+  /// others' Optimal into Feasible there and drops their bounds.
+  [[nodiscard]] virtual bool provesUnderMinSuccess() const { return false; }
   /// @brief One line for people on a result of this search: its own figures (orderings,
   /// bound, members...). The default names the first solution, the work and the time.
   [[nodiscard]] virtual std::string summary(const SolveResult& result) const;
