@@ -65,7 +65,7 @@ Problem withSensors(const Problem& problem, const std::vector<std::vector<Sensor
     robot.type.clear();
     team.addRobot(std::move(robot));
   }
-  return Problem{std::move(team), problem.task};
+  return Problem{std::move(team), problem.task, problem.estimates};
 }
 
 std::string SensorSearchSolver::summary(const SolveResult& r) const {
