@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/problem_reader.hpp"
@@ -60,7 +62,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto report = sbcorla::checkSolution(p, doc);
   if (!report.valid()) return 0;
   const auto resolved = sbcorla::resolveSolution(p, doc);
-  const std::string written = sbcorla::solutionToJson(p, resolved.solution, "fuzz").dump();
+  // Written as judged: with the estimates the file records (judged_with), if any.
+  sbcorla::Problem judged = p;
+  std::vector<sbcorla::Violation> unresolved;
+  if (auto estimates = sbcorla::recordedEstimates(p, doc, unresolved)) judged.estimates = std::move(*estimates);
+  const std::string written = sbcorla::solutionToJson(judged, resolved.solution, "fuzz").dump();
   const auto again = sbcorla::checkSolution(p, sbcorla::parseSolutionText(written, "roundtrip.json"));
   if (!again.valid() || sbcorla::compareSolutions(again.figures, report.figures) != 0) {
     std::fprintf(stderr, "valid solution did not round trip:\n%s\n", written.c_str());
