@@ -255,6 +255,64 @@ TEST(Online, RandomEventsOnTwentyFiveRobotsAlwaysGiveValidPlansWithoutLeavers) {
   }
 }
 
+TEST(Online, KeptPotentialSolutionsAndTheChangeOfAllFlowsAtOnceChangeNoPlan) {
+  // The session keeps the potential solutions across repairs and computes every robot's
+  // flow of a plan in one pass: the same plans and changes as listing them at every event
+  // and comparing flowSignature robot by robot, over joins, leaves, sensors and task changes.
+  const Problem start = generateApplication(Application::B, 25, 5);
+  OnlineParams uncached = quiet();
+  uncached.cachePotentials = false;
+  OnlineSession cached(start, quiet()), fresh(start, uncached);
+  ASSERT_EQ(cached.plan().solution.nodes, fresh.plan().solution.nodes);
+  std::vector<std::string> required;
+  for (TypeId t : start.task.required) required.push_back(start.team.infoType(t).name);
+  Rng rng(23);
+  std::vector<OnlineRobot> gone;
+  int next = 1;
+  for (int i = 0; i < 120; ++i) {
+    const Problem before = cached.problem();
+    const TeamSolution old = cached.plan().solution;
+    const auto& robots = cached.state().robots();
+    const auto pick = [&] { return robots[rng.below(robots.size())]; };
+    OnlineEvent e;
+    const auto roll = rng.below(10);
+    if (i == 40 || i == 80) {
+      e.kind = OnlineEvent::Kind::Task;
+      e.required = i == 40 ? std::vector<std::string>(required.begin(), required.begin() + 1) : required;
+    } else if (roll < 3 && robots.size() > 12) {
+      const OnlineRobot r = pick();
+      e = leave(r.id);
+      gone.push_back(r);
+    } else if (roll < 6) {
+      const OnlineRobot like = gone.empty() ? pick() : gone[rng.below(gone.size())];
+      e = join("y" + std::to_string(next++), like.sensors, like.typeLabel);
+    } else {
+      const OnlineRobot r = pick();
+      const std::string name = r.sensors[rng.below(r.sensors.size())];
+      e = sensor(r.failed.contains(name) ? OnlineEvent::Kind::SensorRepaired : OnlineEvent::Kind::SensorFailed, r.id,
+                 name);
+    }
+    const auto& a = cached.apply(e);
+    const auto& b = fresh.apply(e);
+    ASSERT_EQ(a.solution.nodes, b.solution.nodes) << "after event " << i << ": " << describe(e);
+    ASSERT_EQ(a.solution.edges, b.solution.edges) << "after event " << i << ": " << describe(e);
+    ASSERT_EQ(a.change.robotsChanged, b.change.robotsChanged);
+    // robotsChanged as flowSignature tells it, robot by robot.
+    const Problem& after = cached.problem();
+    std::set<std::string> ids;
+    for (const Problem* p : {&before, &after})
+      for (const Robot& r : p->team.robots()) ids.insert(r.id);
+    std::vector<std::string> changed;
+    for (const auto& id : ids) {
+      const auto ra = before.team.findRobot(id), rb = after.team.findRobot(id);
+      const std::string fa = ra ? flowSignature(before, old, *ra) : std::string();
+      const std::string fb = rb ? flowSignature(after, a.solution, *rb) : std::string();
+      if ((!fa.empty() || !fb.empty()) && fa != fb) changed.push_back(id);
+    }
+    ASSERT_EQ(a.change.robotsChanged, changed) << "after event " << i << ": " << describe(e);
+  }
+}
+
 TEST(Online, ImprovementPublishesOnlyPlansThatComeFirst) {
   const Problem start = generateApplication(Application::C, 12, 3);
   OnlineParams params = quiet();

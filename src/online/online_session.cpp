@@ -44,7 +44,7 @@ OnlineSession::OnlineSession(const Problem& initial, OnlineParams params)
   PlanVersion v;
   v.cause = "start";
   v.source = "repair";
-  v.solution = repairPlan(problem_, empty, t);
+  v.solution = repairPlan(problem_, empty, t, params_.cachePotentials ? &potentials_ : nullptr);
   v.figures = computeFigures(problem_, v.solution);
   v.change = planChange(problem_, {}, problem_, v.solution);
   v.latencySeconds = secondsSince(started);
@@ -78,7 +78,7 @@ const PlanVersion& OnlineSession::replan(Problem next, const std::string& cause,
   PlanVersion v;
   v.cause = cause;
   v.source = "repair";
-  v.solution = repairPlan(next, kept, t);
+  v.solution = repairPlan(next, kept, t, params_.cachePotentials ? &potentials_ : nullptr);
   v.figures = computeFigures(next, v.solution);
   v.change = planChange(problem_, current.solution, next, v.solution);
   v.robotsKept = kept.served.size();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "sbcorla/model/solution_figures.hpp"
 
@@ -45,12 +47,71 @@ std::string flowSignature(const Problem& problem, const TeamSolution& plan, Robo
   return out;
 }
 
+namespace {
+
+/// Every robot's flowSignature in `plan` at once, by robot id: one pass over the plan for
+/// the node names and the edges, then one closure per robot with a goal edge (the same text
+/// as flowSignature, without rebuilding the plan's edges for each robot).
+std::map<std::string, std::string> flowsOf(const Problem& problem, const TeamSolution& plan) {
+  const Team& team = problem.team;
+  const auto nodes = static_cast<std::uint32_t>(plan.nodes.size());
+  std::vector<std::vector<std::uint32_t>> feeders(nodes), outEdges(nodes), goals(team.robotCount());
+  for (std::uint32_t k = 0; k < plan.edges.size(); ++k) {
+    const SolutionEdge& e = plan.edges[k];
+    if (e.from.isGoal() || e.from.index >= nodes) continue;
+    outEdges[e.from.index].push_back(k);
+    if (e.to.isGoal()) {
+      if (e.to.index < goals.size()) goals[e.to.index].push_back(e.from.index);
+    } else if (e.to.index < nodes) {
+      feeders[e.to.index].push_back(e.from.index);
+    }
+  }
+  std::vector<std::string> names(nodes);
+  for (std::uint32_t n = 0; n < nodes; ++n) {
+    const SchemaInstance& i = plan.nodes[n];
+    names[n] = team.robot(i.robot).id + "/" + team.schema(i.schema).name + "/" +
+               std::string(i.role == Role::None ? "-" : roleName(i.role)) + "/" +
+               (i.about == kNoId ? std::string("-") : team.robot(i.about).id);
+  }
+  std::map<std::string, std::string> out;
+  std::vector<RobotId> mark(nodes, kNoId);  // the robot whose closure holds the node
+  std::vector<std::uint32_t> stack, closure;
+  std::vector<std::string> parts;
+  for (RobotId r = 0; r < goals.size(); ++r) {
+    if (goals[r].empty()) continue;
+    closure.clear();
+    stack = goals[r];
+    while (!stack.empty()) {
+      const std::uint32_t n = stack.back();
+      stack.pop_back();
+      if (mark[n] == r) continue;
+      mark[n] = r;
+      closure.push_back(n);
+      for (std::uint32_t from : feeders[n]) stack.push_back(from);
+    }
+    parts.clear();
+    for (auto n : closure) parts.push_back("node " + names[n]);
+    for (auto n : closure)
+      for (auto k : outEdges[n]) {
+        const SolutionEdge& e = plan.edges[k];
+        if (e.to.isGoal()) {
+          if (e.to.index == r) parts.push_back("edge " + names[n] + ">goal:" + team.infoType(e.info).name);
+        } else if (e.to.index < nodes && mark[e.to.index] == r) {
+          parts.push_back("edge " + names[n] + ">" + names[e.to.index] + ":" + team.infoType(e.info).name);
+        }
+      }
+    std::sort(parts.begin(), parts.end());
+    std::string text;
+    for (const auto& p : parts) text += p + ";";
+    out[team.robot(r).id] = std::move(text);
+  }
+  return out;
+}
+
+}  // namespace
+
 PlanChange planChange(const Problem& before, const TeamSolution& a, const Problem& after, const TeamSolution& b) {
-  std::map<std::string, std::string> flowA, flowB;
-  for (RobotId r = 0; r < before.team.robotCount(); ++r)
-    if (auto f = flowSignature(before, a, r); !f.empty()) flowA[before.team.robot(r).id] = std::move(f);
-  for (RobotId r = 0; r < after.team.robotCount(); ++r)
-    if (auto f = flowSignature(after, b, r); !f.empty()) flowB[after.team.robot(r).id] = std::move(f);
+  const auto flowA = flowsOf(before, a), flowB = flowsOf(after, b);
   PlanChange change;
   std::set<std::string> ids;
   for (const auto& [id, f] : flowA) ids.insert(id);

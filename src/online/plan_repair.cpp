@@ -128,11 +128,21 @@ KeptPlan keepValidPart(const Problem& before, const TeamSolution& plan, const Pr
   return kept;
 }
 
-TeamSolution repairPlan(const Problem& after, const KeptPlan& kept, const Termination& termination) {
+std::shared_ptr<const std::vector<PotentialSolution>> PotentialCache::get(const Problem& problem) {
+  if (!listed_ || required_ != problem.task.required) {
+    listed_ = std::make_shared<const std::vector<PotentialSolution>>(enumeratePotentialSolutions(problem));
+    required_ = problem.task.required;
+  }
+  return listed_;
+}
+
+TeamSolution repairPlan(const Problem& after, const KeptPlan& kept, const Termination& termination,
+                        PotentialCache* cache) {
   if (kept.unserved.empty()) return kept.solution;
   CaParams params;
   params.trials = 1;
   params.base = kept.solution;
+  if (cache) params.potentials = cache->get(after);
   CaSolver ca(params);
   SolveResult r = ca.solve(after, termination);
   // CA keeps the base's robots served and adds what it can; an interrupted fill still

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -52,11 +54,24 @@ namespace {
 /// (partial solutions too, in the order of solutions).
 class AsymtreRun {
  public:
-  AsymtreRun(const Problem& p, const PotentialOptions& po, const Termination& t, const ProgressFn& progress)
-      : problem_(p), team_(p.team), termination_(t), incumbent_(p, t, progress), assembler_(p) {
-    all_ = enumeratePotentialSolutions(p, po);
+  AsymtreRun(const Problem& p, const PotentialOptions& po, const Termination& t, const ProgressFn& progress,
+             std::shared_ptr<const std::vector<PotentialSolution>> given = {})
+      : problem_(p),
+        team_(p.team),
+        termination_(t),
+        incumbent_(p, t, progress),
+        assembler_(p),
+        listed_(given ? std::move(given)
+                      : std::make_shared<const std::vector<PotentialSolution>>(enumeratePotentialSolutions(p, po))),
+        all_(*listed_) {
     perRobot_.resize(team_.robotCount());
-    for (RobotId r = 0; r < team_.robotCount(); ++r) perRobot_[r] = potentialSolutionsFor(team_, r, all_);
+    // Robots with the same schemas can run the same potential solutions: listed once per schema set.
+    std::map<std::vector<SchemaId>, RobotId> bySchemas;
+    for (RobotId r = 0; r < team_.robotCount(); ++r) {
+      const auto [it, fresh] =
+          bySchemas.try_emplace(std::vector<SchemaId>(team_.schemasOf(r).begin(), team_.schemasOf(r).end()), r);
+      perRobot_[r] = fresh ? potentialSolutionsFor(team_, r, all_) : perRobot_[it->second];
+    }
     // Robots with fewer schemas first (the less capable must be served before resources run
     // out); the same order is the helper preference.
     order_.resize(team_.robotCount());
@@ -165,7 +180,8 @@ class AsymtreRun {
   const Termination& termination_;
   Incumbent incumbent_;
   TeamAssembler assembler_;
-  std::vector<PotentialSolution> all_;
+  std::shared_ptr<const std::vector<PotentialSolution>> listed_;
+  const std::vector<PotentialSolution>& all_;
   double preprocessSeconds_ = 0;  // steps 1-2: potential solutions listed and given to robots
   double nextOffer_ = 0;          // when the first ordering offers what it served next
   bool firstOrdering_ = true;     // serve() has not returned yet
@@ -189,7 +205,7 @@ std::string RaSolver::summary(const SolveResult& result) const { return ordering
 CaSolver::CaSolver(CaParams params) : params_(std::move(params)) { params_.validate(); }
 
 SolveResult CaSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
-  AsymtreRun run(problem, params_.potential, termination, progress);
+  AsymtreRun run(problem, params_.potential, termination, progress, params_.potentials);
   // The robots to order: all of them, or those the base solution does not serve.
   std::vector<RobotId> pending = run.order_;
   if (params_.base) {

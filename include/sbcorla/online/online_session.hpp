@@ -19,6 +19,7 @@
 #include "sbcorla/online/accommodation.hpp"
 #include "sbcorla/online/online_event.hpp"
 #include "sbcorla/online/plan_change.hpp"
+#include "sbcorla/online/plan_repair.hpp"
 #include "sbcorla/online/team_state.hpp"
 #include "sbcorla/search/termination.hpp"
 
@@ -32,6 +33,9 @@ struct OnlineParams {
   std::string repository;     ///< a chunk repository for the chunk searches ("": none)
   bool fewestChanges = true;  ///< among plans of the same rank, fewer robots changed first
   double changeWeight = 0;    ///< cost units one changed robot weighs against cost (>= 0)
+  /// Keep the potential solutions across repairs (they change only with the task): the
+  /// same plans, sooner. Off only to check that.
+  bool cachePotentials = true;
   AccommodationParams accommodation;
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
@@ -90,6 +94,7 @@ class OnlineSession {
   Problem problem_;
   std::deque<PlanVersion> history_;  ///< the last few versions (outcomes may name them)
   std::uint64_t versions_ = 0;
+  PotentialCache potentials_;  ///< with params_.cachePotentials
 };
 
 }  // namespace sbcorla

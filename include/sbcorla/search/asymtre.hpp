@@ -4,6 +4,7 @@
 /// greedy over robot orderings) and RA (Algorithm 2, random choices), both anytime.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "sbcorla/search/potential_solution.hpp"
@@ -19,6 +20,10 @@ struct CaParams {
   /// A valid partial solution to complete (ECA v.2: what chunks served): its served robots
   /// stay as they are, the others are ordered and served from schemas, reusing its nodes.
   std::optional<TeamSolution> base;
+  /// The problem's potential solutions, listed before with the same `potential` options
+  /// (they depend on the schemas, sensors, limits and task only, not on the robots): used
+  /// instead of listing them again (the online repair keeps them across events).
+  std::shared_ptr<const std::vector<PotentialSolution>> potentials;
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
