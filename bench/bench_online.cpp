@@ -156,9 +156,9 @@ int main(int argc, char** argv) {
           const auto r = solver->solve(p, Termination().timeLimit(portfolioSeconds));
           const bool pv = validate(p, r.solution).valid();
           ++sum.portfolioRuns;
-          if (r.figures.assigned.size() == v.figures.assigned.size() && r.figures.cost > 0)
-            sum.ratios.push_back(v.figures.cost / r.figures.cost);
-          else if (r.figures.assigned.size() > v.figures.assigned.size())
+          if (r.figures.assigned.size() == v.figures.assigned.size()) {
+            if (r.figures.cost > 0) sum.ratios.push_back(v.figures.cost / r.figures.cost);  // none served: no ratio
+          } else if (r.figures.assigned.size() > v.figures.assigned.size())
             ++sum.portfolioMoreServed;
           else
             ++sum.portfolioFewerServed;
