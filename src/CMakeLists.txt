@@ -84,8 +84,9 @@ sbcorla_layer(portfolio
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(online
   SOURCES online/team_state.cpp online/plan_repair.cpp online/plan_change.cpp online/accommodation.cpp
-          online/online_event.cpp online/online_session.cpp
-  DEPENDS portfolio)
+          online/online_event.cpp online/online_session.cpp online/scenario.cpp online/simulate.cpp
+  DEPENDS portfolio generators io
+  PRIVATE_LIBS yaml-cpp)
 sbcorla_layer(experiment
   SOURCES experiment/run_spec.cpp experiment/study.cpp experiment/csv_log.cpp experiment/run_record.cpp
           experiment/execute_run.cpp experiment/runner.cpp

@@ -56,6 +56,7 @@ sbcorla_test(test_eca_v2 test_eca_v2.cpp)
 sbcorla_test(test_sensor_search test_sensor_search.cpp)
 sbcorla_test(test_experiment test_experiment.cpp)
 sbcorla_test(test_online test_online.cpp)
+sbcorla_test(test_simulate test_simulate.cpp)
 
 # The layers are enforced by the build (src/CMakeLists.txt): a higher layer's headers are
 # not on a lower layer's include path. Two probes compile a file with the search layer's

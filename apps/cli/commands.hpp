@@ -24,6 +24,7 @@ Command addChunksCommand(CLI::App& root);
 Command addLearnCommand(CLI::App& root);
 Command addExperimentCommand(CLI::App& root);
 Command addParamsCommand(CLI::App& root);
+Command addSimulateCommand(CLI::App& root);
 
 /// The whole command: parses `argv`, runs the subcommand and returns the exit status. It
 /// never calls exit(), so that the fuzz target can run it again and again.

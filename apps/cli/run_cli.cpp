@@ -42,9 +42,9 @@ int runCli(int argc, char** argv) {
   });
   app.fallthrough();
   addMaxInputOption(app);
-  std::vector<Command> commands{addGenerateCommand(app),   addCheckCommand(app), addPotentialCommand(app),
-                                addSolveCommand(app),      addLearnCommand(app), addChunksCommand(app),
-                                addExperimentCommand(app), addParamsCommand(app)};
+  std::vector<Command> commands{addGenerateCommand(app),   addCheckCommand(app),  addPotentialCommand(app),
+                                addSolveCommand(app),      addLearnCommand(app),  addChunksCommand(app),
+                                addExperimentCommand(app), addParamsCommand(app), addSimulateCommand(app)};
   addVersionFlags(app);
   try {
     app.parse(argc, argv);

@@ -70,7 +70,7 @@ bool OnlineSession::precedes(const SolutionFigures& a, std::size_t changedA, con
 
 const PlanVersion& OnlineSession::replan(Problem next, const std::string& cause,
                                          Termination::Clock::time_point started) {
-  next.estimates = accommodation_.estimates(next);
+  next.estimates = believed(next);
   const PlanVersion& current = plan();
   const KeptPlan kept = keepValidPart(problem_, current.solution, next);
   Termination t;
@@ -131,10 +131,19 @@ void OnlineSession::recordOutcomes(const OnlineEvent& event) {
   }
 }
 
+SuccessEstimates OnlineSession::believed(const Problem& problem) const {
+  return belief_ ? belief_(problem) : accommodation_.estimates(problem);
+}
+
+const PlanVersion& OnlineSession::setBelief(Belief belief, const std::string& cause) {
+  belief_ = std::move(belief);
+  return refreshEstimates(cause);
+}
+
 const PlanVersion& OnlineSession::refreshEstimates(const std::string& cause) {
   const auto started = Termination::Clock::now();
   Problem next = problem_;
-  next.estimates = accommodation_.estimates(next);
+  next.estimates = believed(next);
   const SolutionFigures judged = computeFigures(next, plan().solution);
   const bool sameServed = judged.assigned == plan().figures.assigned;
   if (sameServed) {

@@ -73,6 +73,13 @@ class OnlineSession {
   [[nodiscard]] Accommodation& accommodation() { return accommodation_; }
   /// @brief Rebuilds the estimates from the evidence (after loading some) and re-judges the plan.
   const PlanVersion& refreshEstimates(const std::string& cause);
+  /// @brief What the session plans with, computed from the problem each time it changes.
+  using Belief = std::function<SuccessEstimates(const Problem&)>;
+  /// @brief Plans with `belief` in place of accommodation's estimates from now on (outcomes
+  /// are still recorded as evidence); an empty function goes back to accommodation. The
+  /// plan is re-judged at once and repaired when the robots it serves change (an oracle
+  /// that knows the true success probabilities is a session with such a belief).
+  const PlanVersion& setBelief(Belief belief, const std::string& cause = "belief");
   /// @brief Whether plan `a` comes before `b` in the session's order: more robots served,
   /// then cost (plus changeWeight per robot changed), then fewer robots changed (with
   /// fewestChanges), then success probability.
@@ -83,10 +90,12 @@ class OnlineSession {
   const PlanVersion& replan(Problem next, const std::string& cause, Termination::Clock::time_point started);
   void publish(PlanVersion v);
   void recordOutcomes(const OnlineEvent& event);
+  [[nodiscard]] SuccessEstimates believed(const Problem& problem) const;
 
   OnlineParams params_;
   TeamState state_;
   Accommodation accommodation_;
+  Belief belief_;
   Problem problem_;
   std::deque<PlanVersion> history_;  ///< the last few versions (outcomes may name them)
   std::uint64_t versions_ = 0;

@@ -1,0 +1,237 @@
+// The simulator (issue 19, item 4): scenario files with file:line errors, a hand-worked
+// scenario on the dissertation team where accommodation learns to avoid a schema that
+// never works and the declared-success planner does not, the oracle's belief, and the
+// command's round trip.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/online/online_session.hpp"
+#include "sbcorla/online/scenario.hpp"
+#include "support/fixtures.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+std::filesystem::path dissertationDir() { return test::sourceDir() / "examples" / "dissertation"; }
+
+// r5 (type "4", laser + camera + comm) localises itself with ps1_laser, declared 0.97,
+// which in truth never works; every other schema always works. Under min_success 0.9 one
+// failure is enough: r5's estimate becomes (10 * 0.97 + 0) / 11 = 0.882.
+const char* kLaserNeverWorks = R"(team: team.yaml
+task: task.yaml
+min_success: 0.9
+episodes: 8
+seed: 3
+truth:
+  - {schema: ps1_laser, type: "4", success: 0}
+  - {schema: ps1_gps, success: 1}
+  - {schema: ps2, success: 1}
+  - {schema: ps3, success: 1}
+  - {schema: ps4, success: 1}
+  - {schema: ps5, success: 1}
+  - {schema: ms, success: 1}
+  - {schema: cs_own, success: 1}
+  - {schema: cs_other, success: 1}
+)";
+
+Scenario laserNeverWorks() { return parseScenarioText(kLaserNeverWorks, "laser.yaml", dissertationDir()); }
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseScenarioText(text, "S.yaml", dissertationDir());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+bool usesLaserOnR5(const Problem& p, const TeamSolution& s) {
+  for (const auto& n : s.nodes)
+    if (p.team.robot(n.robot).id == "r5" && p.team.schema(n.schema).name == "ps1_laser") return true;
+  return false;
+}
+
+TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
+  const std::string head = "team: team.yaml\ntask: task.yaml\n";
+  EXPECT_EQ(errorOf(head + "episodes: 0\n"), "S.yaml:3:11: episodes must be in [1, 1000000]");
+  EXPECT_EQ(errorOf(head + "colour: red\n").substr(0, 43), "S.yaml:3:1: scenario: unknown key 'colour' ");
+  EXPECT_EQ(errorOf(head + "truth:\n  - {schema: warp, success: 0.5}\n"),
+            "S.yaml:4:13: truth entry: unknown schema 'warp'");
+  EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, success: 1.5}\n"),
+            "S.yaml:4:27: truth entry: success must be in [0, 1]");
+  EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, type: '4', robot: r5, success: 0.5}\n"),
+            "S.yaml:4:38: truth entry: give 'type' or 'robot', not both");
+  EXPECT_EQ(errorOf(head + "episodes: 5\nevents:\n  - {episode: 9, event: leave, robot: r1}\n"),
+            "S.yaml:5:15: event: episode must be in [1, 5] (the episodes)");
+  EXPECT_EQ(errorOf(head + "events:\n  - {episode: 1, event: leave, robot: r1, x: 2}\n"),
+            "S.yaml:4:5: event: 'leave': unknown field 'x'");
+  EXPECT_EQ(errorOf(head + "events:\n  - {episode: 1, event: fly}\n"),
+            "S.yaml:4:5: event: unknown event 'fly' (join, leave, sensor_failed, sensor_repaired, task, outcomes)");
+  EXPECT_EQ(errorOf("generate: {app: Q, robots: 5}\n"), "S.yaml:1:17: generate: app must be A, B, C or D, got 'Q'");
+  EXPECT_EQ(errorOf("generate: {app: A, robots: 5}\nteam: team.yaml\n"),
+            "S.yaml:1:11: give either 'generate' or 'team' (and 'task'), not both");
+  // A team file that is not there is named with its path.
+  const std::string missing = errorOf("team: nowhere.yaml\ntask: task.yaml\n");
+  EXPECT_NE(missing.find("nowhere.yaml:0:0: cannot read file"), std::string::npos) << missing;
+}
+
+TEST(Simulate, ScenarioFieldsAreRead) {
+  const Scenario sc = parseScenarioText(
+      "generate: {app: A, robots: 6, seed: 2}\nmin_success: 0.8\nepisodes: 7\nseed: 9\nimprove_seconds: 0\n"
+      "events:\n  - {episode: 3, event: sensor_repaired, robot: r1, sensor: comm}\n"
+      "  - {episode: 2, event: join, robot: {id: r9, sensors: [gps, comm]}}\n"
+      "  - {episode: 2, event: task, requires: [f5], min_success: 0.7}\n",
+      "gen.yaml", ".");
+  EXPECT_EQ(sc.name, "gen");
+  EXPECT_EQ(sc.problem.team.robotCount(), 6U);
+  EXPECT_EQ(sc.problem.task.minSuccess, 0.8);
+  EXPECT_EQ(sc.episodes, 7);
+  EXPECT_EQ(sc.seed, 9U);
+  ASSERT_EQ(sc.events.size(), 3U);
+  EXPECT_EQ(sc.events[0].episode, 2);  // ordered by episode, stable
+  EXPECT_EQ(sc.events[0].event.kind, OnlineEvent::Kind::Join);
+  EXPECT_EQ(sc.events[1].event.minSuccess, 0.7);
+  EXPECT_EQ(sc.events[2].event.kind, OnlineEvent::Kind::SensorRepaired);
+}
+
+TEST(Simulate, TrueSuccessTakesTheMostSpecificEntry) {
+  Scenario sc = laserNeverWorks();
+  sc.truth.push_back({"ps1_laser", "", "r5", 0.25});
+  const Schema& laser = sc.problem.team.schema(*sc.problem.team.findSchema("ps1_laser"));
+  const Schema& gps = sc.problem.team.schema(*sc.problem.team.findSchema("ps1_gps"));
+  EXPECT_EQ(sc.trueSuccess(laser, "r5", "4"), 0.25);
+  EXPECT_EQ(sc.trueSuccess(laser, "r6", "4"), 0.0);
+  EXPECT_EQ(sc.trueSuccess(laser, "r6", "7"), 0.97);  // declared
+  EXPECT_EQ(sc.trueSuccess(gps, "r3", "5"), 1.0);
+}
+
+TEST(Simulate, AccommodationLearnsToAvoidASchemaThatNeverWorksAndTheDeclaredPlannerDoesNot) {
+  const Scenario sc = laserNeverWorks();
+  const auto acc = simulate(sc, SimulationMode::Accommodation);
+  const auto none = simulate(sc, SimulationMode::None);
+  ASSERT_EQ(acc.size(), 8U);
+  ASSERT_EQ(none.size(), 8U);
+  // Episode 1: the same plan in both, r5's mission fails (its laser never works).
+  EXPECT_EQ(acc[0].served, 5U);
+  EXPECT_LT(acc[0].missionsSucceeded, 5U);
+  EXPECT_EQ(acc[0].missionsSucceeded, none[0].missionsSucceeded);
+  // After the first failure the plan routes r5 around its laser: every mission succeeds.
+  for (std::size_t e = 1; e < acc.size(); ++e) {
+    EXPECT_EQ(acc[e].missionsSucceeded, 5U) << "episode " << e + 1;
+    EXPECT_DOUBLE_EQ(acc[e].successRate, 1.0);
+  }
+  EXPECT_GT(acc[1].robotsChanged, 0U);
+  // Without accommodation the plan never changes and keeps failing.
+  for (const auto& r : none) {
+    EXPECT_LE(r.missionsSucceeded, 4U) << "episode " << r.episode;
+    EXPECT_EQ(r.planVersion, none[0].planVersion);
+    EXPECT_EQ(r.robotsChanged, r.episode == 1 ? 5U : 0U);
+  }
+}
+
+TEST(Simulate, TheSameSeedGivesTheSameRows) {
+  const Scenario sc = laserNeverWorks();
+  Scenario other = sc;
+  other.seed = 4;
+  for (auto mode : {SimulationMode::Accommodation, SimulationMode::None, SimulationMode::Oracle}) {
+    const auto a = simulate(sc, mode), b = simulate(sc, mode);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].served, b[i].served);
+      EXPECT_EQ(a[i].missionsSucceeded, b[i].missionsSucceeded);
+      EXPECT_EQ(a[i].planCost, b[i].planCost);
+      EXPECT_EQ(a[i].robotsChanged, b[i].robotsChanged);
+      EXPECT_EQ(a[i].planVersion, b[i].planVersion);
+    }
+  }
+  // Draws depend on the seed: with declared 0.95-0.99 successes, 40 episodes of 5 robots
+  // do not give the same missions under two seeds.
+  Scenario declared = sc;
+  declared.truth.clear();
+  declared.episodes = 40;
+  Scenario declared2 = declared;
+  declared2.seed = 4;
+  std::size_t same = 0;
+  const auto x = simulate(declared, SimulationMode::None), y = simulate(declared2, SimulationMode::None);
+  for (std::size_t i = 0; i < x.size(); ++i) same += x[i].missionsSucceeded == y[i].missionsSucceeded ? 1 : 0;
+  EXPECT_LT(same, x.size());
+}
+
+TEST(Simulate, TheOracleNeverUsesTheSchemaThatNeverWorks) {
+  const Scenario sc = laserNeverWorks();
+  const auto oracle = simulate(sc, SimulationMode::Oracle);
+  for (const auto& r : oracle) {
+    EXPECT_EQ(r.served, 5U);
+    EXPECT_EQ(r.missionsSucceeded, 5U) << "episode " << r.episode;
+  }
+}
+
+TEST(Simulate, ABeliefReplacesAccommodationsEstimates) {
+  Problem p = test::dissertation();
+  p.task.minSuccess = 0.9;
+  OnlineParams params;
+  params.improveAlgo = "ca";
+  OnlineSession s(p, params);
+  ASSERT_TRUE(usesLaserOnR5(s.problem(), s.plan().solution));
+  const auto& v = s.setBelief([](const Problem& q) {
+    SuccessEstimates e;
+    const RobotId r5 = *q.team.findRobot("r5");
+    e.set(r5, *q.team.findSchema("ps1_laser"), 0.01);
+    return e;
+  });
+  EXPECT_EQ(v.cause, "belief");
+  EXPECT_FALSE(usesLaserOnR5(s.problem(), v.solution));
+  EXPECT_EQ(v.figures.assigned.size(), 5U);
+  // The belief holds across events, and outcomes no longer change the estimates.
+  OnlineEvent o;
+  o.kind = OnlineEvent::Kind::Outcomes;
+  o.outcomes.assign(20, {std::nullopt, "r3", "ps1_gps", false});
+  s.apply(o);
+  EXPECT_EQ(s.problem().estimates.overrides().size(), 1U);
+  OnlineEvent join;
+  join.kind = OnlineEvent::Kind::Join;
+  join.robot = {"r6", {"gps", "comm"}, "5", {}};
+  s.apply(join);
+  EXPECT_FALSE(usesLaserOnR5(s.problem(), s.plan().solution));
+  // Back to accommodation: r3's 20 failures count again.
+  s.setBelief({});
+  EXPECT_LT(s.problem().estimates.of(s.problem().team, *s.problem().team.findRobot("r3"),
+                                     *s.problem().team.findSchema("ps1_gps")),
+            0.9);
+}
+
+TEST(Simulate, CommandWritesTheCsvAndRefusesABadScenario) {
+  const test::TempDir dir;
+  std::string text = kLaserNeverWorks;
+  text.replace(text.find("team: team.yaml"), 15, "team: " + (dissertationDir() / "team.yaml").string());
+  text.replace(text.find("task: task.yaml"), 15, "task: " + (dissertationDir() / "task.yaml").string());
+  const auto scenario = dir.write("s.yaml", text);
+  const auto csv = dir.path() / "episodes.csv";
+  const auto r = test::runCli({"simulate", "--scenario", scenario.string(), "--out", csv.string(), "--episodes", "4"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string content = test::readText(csv);
+  EXPECT_EQ(content.substr(0, content.find('\n')),
+            "mode,episode,robots,served,missions_succeeded,success_rate,plan_cost,replan_latency_ms,robots_changed,"
+            "plan_version");
+  EXPECT_EQ(std::count(content.begin(), content.end(), '\n'), 1 + 3 * 4);
+  EXPECT_NE(content.find("\noracle,4,5,5,5,1.0000,"), std::string::npos) << content;
+  EXPECT_NE(r.out.find("s: accommodation / oracle over the last 10 episodes: "), std::string::npos) << r.out;
+
+  const auto bad = dir.write("bad.yaml", text + "episodes: 0\n");
+  const auto csv2 = dir.path() / "bad.csv";
+  const auto b = test::runCli({"simulate", "--scenario", bad.string(), "--out", csv2.string()});
+  EXPECT_EQ(b.exitCode, 2);
+  EXPECT_NE(b.err.find("bad.yaml:"), std::string::npos) << b.err;
+  EXPECT_EQ(b.err.rfind("error: ", 0), 0U) << b.err;
+  EXPECT_FALSE(std::filesystem::exists(csv2));
+  const auto m = test::runCli({"simulate", "--scenario", scenario.string(), "--modes", "oracle,psychic"});
+  EXPECT_EQ(m.exitCode, 2);
+  EXPECT_NE(m.err.find("unknown mode 'psychic'"), std::string::npos) << m.err;
+}
+
+}  // namespace
+}  // namespace sbcorla
