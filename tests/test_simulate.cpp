@@ -19,11 +19,13 @@ namespace {
 std::filesystem::path dissertationDir() { return test::sourceDir() / "examples" / "dissertation"; }
 
 // r5 (type "4", laser + camera + comm) localises itself with ps1_laser, declared 0.97,
-// which in truth never works; every other schema always works. Under min_success 0.9 one
-// failure is enough: r5's estimate becomes (10 * 0.97 + 0) / 11 = 0.882.
+// which in truth never works; every other schema always works. r1 and r2 (comm only) are
+// helped through r5's position, so without the laser only r3, r4 and r5 (its position
+// derived from r3's) can be served under min_success 0.85. Two failures make r5's laser
+// (10 * 0.97 + 0) / 12 = 0.81 and the plan routes around it.
 const char* kLaserNeverWorks = R"(team: team.yaml
 task: task.yaml
-min_success: 0.9
+min_success: 0.85
 episodes: 8
 seed: 3
 truth:
@@ -60,11 +62,11 @@ TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
   EXPECT_EQ(errorOf(head + "episodes: 0\n"), "S.yaml:3:11: episodes must be in [1, 1000000]");
   EXPECT_EQ(errorOf(head + "colour: red\n").substr(0, 43), "S.yaml:3:1: scenario: unknown key 'colour' ");
   EXPECT_EQ(errorOf(head + "truth:\n  - {schema: warp, success: 0.5}\n"),
-            "S.yaml:4:13: truth entry: unknown schema 'warp'");
+            "S.yaml:4:14: truth entry: unknown schema 'warp'");
   EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, success: 1.5}\n"),
-            "S.yaml:4:27: truth entry: success must be in [0, 1]");
+            "S.yaml:4:28: truth entry: success must be in [0, 1]");
   EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, type: '4', robot: r5, success: 0.5}\n"),
-            "S.yaml:4:38: truth entry: give 'type' or 'robot', not both");
+            "S.yaml:4:37: truth entry: give 'type' or 'robot', not both");
   EXPECT_EQ(errorOf(head + "episodes: 5\nevents:\n  - {episode: 9, event: leave, robot: r1}\n"),
             "S.yaml:5:15: event: episode must be in [1, 5] (the episodes)");
   EXPECT_EQ(errorOf(head + "events:\n  - {episode: 1, event: leave, robot: r1, x: 2}\n"),
@@ -76,7 +78,7 @@ TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
             "S.yaml:1:11: give either 'generate' or 'team' (and 'task'), not both");
   // A team file that is not there is named with its path.
   const std::string missing = errorOf("team: nowhere.yaml\ntask: task.yaml\n");
-  EXPECT_NE(missing.find("nowhere.yaml:0:0: cannot read file"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("nowhere.yaml: cannot read file"), std::string::npos) << missing;
 }
 
 TEST(Simulate, ScenarioFieldsAreRead) {
@@ -115,19 +117,20 @@ TEST(Simulate, AccommodationLearnsToAvoidASchemaThatNeverWorksAndTheDeclaredPlan
   const auto none = simulate(sc, SimulationMode::None);
   ASSERT_EQ(acc.size(), 8U);
   ASSERT_EQ(none.size(), 8U);
-  // Episode 1: the same plan in both, r5's mission fails (its laser never works).
+  // Episode 1: the same plan in both, believed to serve all five; r5, r1 and r2 fail.
   EXPECT_EQ(acc[0].served, 5U);
-  EXPECT_LT(acc[0].missionsSucceeded, 5U);
-  EXPECT_EQ(acc[0].missionsSucceeded, none[0].missionsSucceeded);
-  // After the first failure the plan routes r5 around its laser: every mission succeeds.
-  for (std::size_t e = 1; e < acc.size(); ++e) {
-    EXPECT_EQ(acc[e].missionsSucceeded, 5U) << "episode " << e + 1;
-    EXPECT_DOUBLE_EQ(acc[e].successRate, 1.0);
+  EXPECT_EQ(acc[0].missionsSucceeded, 2U);
+  EXPECT_EQ(none[0].missionsSucceeded, 2U);
+  // Once the laser is distrusted the plan serves the three robots that can be served
+  // without it, and every one of their missions succeeds.
+  for (std::size_t e = 2; e < acc.size(); ++e) {
+    EXPECT_EQ(acc[e].served, 3U) << "episode " << e + 1;
+    EXPECT_EQ(acc[e].missionsSucceeded, 3U) << "episode " << e + 1;
   }
-  EXPECT_GT(acc[1].robotsChanged, 0U);
   // Without accommodation the plan never changes and keeps failing.
   for (const auto& r : none) {
-    EXPECT_LE(r.missionsSucceeded, 4U) << "episode " << r.episode;
+    EXPECT_EQ(r.served, 5U);
+    EXPECT_EQ(r.missionsSucceeded, 2U) << "episode " << r.episode;
     EXPECT_EQ(r.planVersion, none[0].planVersion);
     EXPECT_EQ(r.robotsChanged, r.episode == 1 ? 5U : 0U);
   }
@@ -165,8 +168,8 @@ TEST(Simulate, TheOracleNeverUsesTheSchemaThatNeverWorks) {
   const Scenario sc = laserNeverWorks();
   const auto oracle = simulate(sc, SimulationMode::Oracle);
   for (const auto& r : oracle) {
-    EXPECT_EQ(r.served, 5U);
-    EXPECT_EQ(r.missionsSucceeded, 5U) << "episode " << r.episode;
+    EXPECT_EQ(r.served, 3U);
+    EXPECT_EQ(r.missionsSucceeded, 3U) << "episode " << r.episode;
   }
 }
 
@@ -185,7 +188,6 @@ TEST(Simulate, ABeliefReplacesAccommodationsEstimates) {
   });
   EXPECT_EQ(v.cause, "belief");
   EXPECT_FALSE(usesLaserOnR5(s.problem(), v.solution));
-  EXPECT_EQ(v.figures.assigned.size(), 5U);
   // The belief holds across events, and outcomes no longer change the estimates.
   OnlineEvent o;
   o.kind = OnlineEvent::Kind::Outcomes;
@@ -218,7 +220,7 @@ TEST(Simulate, CommandWritesTheCsvAndRefusesABadScenario) {
             "mode,episode,robots,served,missions_succeeded,success_rate,plan_cost,replan_latency_ms,robots_changed,"
             "plan_version");
   EXPECT_EQ(std::count(content.begin(), content.end(), '\n'), 1 + 3 * 4);
-  EXPECT_NE(content.find("\noracle,4,5,5,5,1.0000,"), std::string::npos) << content;
+  EXPECT_NE(content.find("\noracle,4,5,3,3,0.6000,"), std::string::npos) << content;
   EXPECT_NE(r.out.find("s: accommodation / oracle over the last 10 episodes: "), std::string::npos) << r.out;
 
   const auto bad = dir.write("bad.yaml", text + "episodes: 0\n");

@@ -85,9 +85,9 @@ double Scenario::trueSuccess(const Schema& schema, std::string_view robot, std::
 Scenario parseScenarioText(const std::string& text, const std::string& source, const std::filesystem::path& base) {
   const YamlFields f(source);
   const YAML::Node root = f.load(text);
-  f.checkMap(
-      root, "scenario",
-      {"name", "team", "task", "generate", "min_success", "episodes", "seed", "improve_seconds", "truth", "events"});
+  f.checkMap(root, "scenario",
+             {"name", "team", "task", "generate", "min_success", "episodes", "seed", "improve_seconds",
+              "prior_strength", "truth", "events"});
   Scenario sc;
   sc.name = std::filesystem::path(source).stem().string();
   if (sc.name.empty()) sc.name = "scenario";
@@ -143,6 +143,12 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
     const double v = f.number(s, "improve_seconds");
     if (v < 0 || v > 3600) f.fail(s, "improve_seconds must be in [0, 3600]");
     sc.improveSeconds = v;
+  }
+
+  if (const auto s = YamlFields::get(root, "prior_strength"); YamlFields::present(s)) {
+    const double v = f.number(s, "prior_strength");
+    if (v <= 0 || v > 1e6) f.fail(s, "prior_strength must be in (0, 1000000]");
+    sc.priorStrength = v;
   }
 
   const Team& t = sc.problem.team;

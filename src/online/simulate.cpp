@@ -73,6 +73,7 @@ std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, 
   OnlineParams params;
   params.improveAlgo = "ca";
   params.accommodation.enabled = mode == SimulationMode::Accommodation;
+  params.accommodation.priorStrength = scenario.priorStrength;
   OnlineSession session(scenario.problem, params);
   if (mode == SimulationMode::Oracle) {
     session.setBelief(
