@@ -3,7 +3,8 @@
 # The camera's landmarks (0.97) and odometry (0.9) are the alternatives.
 # docs/online_simulation.md.
 generate: {app: C, robots: 25, seed: 1}
-min_success: 0.75
+min_success: 0.8
+prior_strength: 30
 episodes: 50
 seed: 1
 truth:
