@@ -67,6 +67,13 @@ TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
             "S.yaml:4:28: truth entry: success must be in [0, 1]");
   EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, type: '4', robot: r5, success: 0.5}\n"),
             "S.yaml:4:37: truth entry: give 'type' or 'robot', not both");
+  EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, type: '9', success: 0.5}\n"),
+            "S.yaml:4:25: truth entry: no robot of type '9' in the team or joining it");
+  EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, robot: r9, success: 0.5}\n"),
+            "S.yaml:4:26: truth entry: no robot 'r9' in the team or joining it");
+  EXPECT_EQ(errorOf(head + "truth:\n  - {schema: ps5, robot: r9, success: 0.5}\n"
+                           "events:\n  - {episode: 2, event: join, robot: {id: r9, sensors: [comm]}}\n"),
+            "no error");
   EXPECT_EQ(errorOf(head + "episodes: 5\nevents:\n  - {episode: 9, event: leave, robot: r1}\n"),
             "S.yaml:5:15: event: episode must be in [1, 5] (the episodes)");
   EXPECT_EQ(errorOf(head + "events:\n  - {episode: 1, event: leave, robot: r1, x: 2}\n"),
@@ -98,6 +105,17 @@ TEST(Simulate, ScenarioFieldsAreRead) {
   EXPECT_EQ(sc.events[0].event.kind, OnlineEvent::Kind::Join);
   EXPECT_EQ(sc.events[1].event.minSuccess, 0.7);
   EXPECT_EQ(sc.events[2].event.kind, OnlineEvent::Kind::SensorRepaired);
+}
+
+TEST(Simulate, TheShippedScenariosAreValid) {
+  for (const char* app : {"A", "B", "C", "D"}) {
+    const Scenario sc = readScenario(test::sourceDir() / "examples" / "online" / (std::string(app) + ".yaml"));
+    EXPECT_EQ(sc.problem.team.robotCount(), 25U) << app;
+    EXPECT_EQ(sc.episodes, 50) << app;
+    EXPECT_EQ(sc.truth.size(), 1U) << app;
+    EXPECT_EQ(sc.events.size(), 4U) << app;
+    EXPECT_TRUE(sc.problem.task.minSuccess.has_value()) << app;
+  }
 }
 
 TEST(Simulate, TrueSuccessTakesTheMostSpecificEntry) {

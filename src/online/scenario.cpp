@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -152,6 +153,7 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
   }
 
   const Team& t = sc.problem.team;
+  std::vector<std::pair<YAML::Node, YAML::Node>> truthAt;  // (type node, robot node) per entry
   for (const auto& entry : f.sequence(YamlFields::get(root, "truth"), "truth")) {
     f.checkMap(entry, "truth entry", {"schema", "type", "robot", "success"});
     TrueSuccess ts;
@@ -170,6 +172,7 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
     ts.success = f.number(success, "truth entry: success");
     if (ts.success < 0 || ts.success > 1) f.fail(success, "truth entry: success must be in [0, 1]");
     sc.truth.push_back(std::move(ts));
+    truthAt.emplace_back(type, robot);
   }
 
   for (const auto& entry : f.sequence(YamlFields::get(root, "events"), "events")) {
@@ -190,6 +193,26 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
       f.fail(entry, e.what());
     }
     sc.events.push_back(std::move(se));
+  }
+  // A type or robot of a truth entry must be one of the team's or of a robot that joins.
+  std::set<std::string> types, robots;
+  for (const Robot& r : t.robots()) {
+    std::vector<std::string> names;
+    for (SensorId id : r.sensors) names.push_back(t.sensor(id).name);
+    types.insert(r.typeLabel.empty() ? canonicalRobotType(names) : r.typeLabel);
+    robots.insert(r.id);
+  }
+  for (const auto& e : sc.events)
+    if (e.event.kind == OnlineEvent::Kind::Join) {
+      types.insert(e.event.robot.typeLabel.empty() ? canonicalRobotType(e.event.robot.sensors)
+                                                   : e.event.robot.typeLabel);
+      robots.insert(e.event.robot.id);
+    }
+  for (std::size_t i = 0; i < sc.truth.size(); ++i) {
+    if (!sc.truth[i].type.empty() && !types.contains(sc.truth[i].type))
+      f.fail(truthAt[i].first, "truth entry: no robot of type '" + sc.truth[i].type + "' in the team or joining it");
+    if (!sc.truth[i].robot.empty() && !robots.contains(sc.truth[i].robot))
+      f.fail(truthAt[i].second, "truth entry: no robot '" + sc.truth[i].robot + "' in the team or joining it");
   }
   std::stable_sort(sc.events.begin(), sc.events.end(),
                    [](const ScheduledEvent& a, const ScheduledEvent& b) { return a.episode < b.episode; });
