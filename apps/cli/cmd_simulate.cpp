@@ -88,8 +88,9 @@ int runSimulate(const SimulateOptions& o) {
     if (rows.empty()) continue;
     if (rows.front().mode == SimulationMode::Accommodation) acc = end;
     if (rows.front().mode == SimulationMode::Oracle) oracle = end;
-    fmt::print("{}: {:<13} success rate {:.3f} in the first 5 episodes, {:.3f} in the last {}\n", scenario.name,
-               modeName(rows.front().mode), start, end, std::min(kWindow, rows.size()));
+    fmt::print("{}: {:<13} success rate {:.3f} in the first {} episodes, {:.3f} in the last {}\n", scenario.name,
+               modeName(rows.front().mode), start, std::min<std::size_t>(5, rows.size()), end,
+               std::min(kWindow, rows.size()));
   }
   if (acc && oracle)
     fmt::print("{}: accommodation / oracle over the last {} episodes: {:.3f}\n", scenario.name, kWindow,
