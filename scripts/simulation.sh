@@ -20,7 +20,7 @@ for app in A B C D; do
   "$cli" simulate --scenario "examples/online/$app.yaml" --out "$out/$app.csv" | tee "$out/$app.txt"
   /usr/bin/python3 scripts/plot_simulation.py "$out/$app.csv" "$out/$app.png" --title "application $app: success rate by episode"
   # "A: accommodation success rate 0.612 in the first 5 episodes, 0.957 in the last 10"
-  sed -n 's/^\([A-D]\): \([a-z]*\) *success rate \([0-9.]*\) in the first 5 episodes, \([0-9.]*\) in the last.*/| \1 | \2 | \3 | \4 |/p' \
+  sed -n 's/^\([A-D]\): \([a-z]*\) *success rate \([0-9.]*\) in the first [0-9]* episodes, \([0-9.]*\) in the last.*/| \1 | \2 | \3 | \4 |/p' \
     "$out/$app.txt" >>"$summary.tmp"
   ratios+=("$(sed -n 's/^[A-D]: accommodation \/ oracle over the last 10 episodes: //p' "$out/$app.txt")")
   rm "$out/$app.txt"
