@@ -91,6 +91,7 @@ TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
 TEST(Simulate, ScenarioFieldsAreRead) {
   const Scenario sc = parseScenarioText(
       "generate: {app: A, robots: 6, seed: 2}\nmin_success: 0.8\nepisodes: 7\nseed: 9\nimprove_seconds: 0\n"
+      "repair_seconds: 5\nprior_strength: 20\n"
       "events:\n  - {episode: 3, event: sensor_repaired, robot: r1, sensor: comm}\n"
       "  - {episode: 2, event: join, robot: {id: r9, sensors: [gps, comm]}}\n"
       "  - {episode: 2, event: task, requires: [f5], min_success: 0.7}\n",
@@ -100,6 +101,8 @@ TEST(Simulate, ScenarioFieldsAreRead) {
   EXPECT_EQ(sc.problem.task.minSuccess, 0.8);
   EXPECT_EQ(sc.episodes, 7);
   EXPECT_EQ(sc.seed, 9U);
+  EXPECT_EQ(sc.repairSeconds, 5);
+  EXPECT_EQ(sc.priorStrength, 20);
   ASSERT_EQ(sc.events.size(), 3U);
   EXPECT_EQ(sc.events[0].episode, 2);  // ordered by episode, stable
   EXPECT_EQ(sc.events[0].event.kind, OnlineEvent::Kind::Join);

@@ -146,6 +146,11 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
     sc.improveSeconds = v;
   }
 
+  if (const auto s = YamlFields::get(root, "repair_seconds"); YamlFields::present(s)) {
+    const double v = f.number(s, "repair_seconds");
+    if (v <= 0 || v > 3600) f.fail(s, "repair_seconds must be in (0, 3600]");
+    sc.repairSeconds = v;
+  }
   if (const auto s = YamlFields::get(root, "prior_strength"); YamlFields::present(s)) {
     const double v = f.number(s, "prior_strength");
     if (v <= 0 || v > 1e6) f.fail(s, "prior_strength must be in (0, 1000000]");

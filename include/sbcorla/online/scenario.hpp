@@ -46,6 +46,9 @@ struct Scenario {
   std::uint64_t seed = 1;
   double improveSeconds = 0;  ///< > 0: improve() for this long after each episode's events
   double priorStrength = 10;  ///< accommodation's pseudo-observations of the declared success
+  /// Time limit of a repair. A repair is one CA ordering; the generous default lets it finish
+  /// on a loaded machine too, so that the rows do not depend on the machine's speed.
+  double repairSeconds = 60;
 
   /// @brief The true success probability of `schema` on a robot with id `robot` and
   /// declared type `type` (the most specific entry; the declared success without one).
@@ -54,7 +57,7 @@ struct Scenario {
 
 /// @brief Reads a scenario file. Keys: `team` (a team file, or a combined team + task
 /// file) and `task`, or `generate: {app, robots, seed}`; `min_success`, `episodes`,
-/// `seed`, `improve_seconds`, `prior_strength`, `truth` (list of {schema, type | robot, success}) and
+/// `seed`, `improve_seconds`, `repair_seconds`, `prior_strength`, `truth` (list of {schema, type | robot, success}) and
 /// `events` (list of {episode, event, ...} with the fields of the online events). Paths
 /// are relative to the scenario file's folder. Throws InputError naming the file and the
 /// line of every bad field.
