@@ -88,7 +88,7 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
   const YAML::Node root = f.load(text);
   f.checkMap(root, "scenario",
              {"name", "team", "task", "generate", "min_success", "episodes", "seed", "improve_seconds",
-              "prior_strength", "truth", "events"});
+              "repair_seconds", "prior_strength", "truth", "events"});
   Scenario sc;
   sc.name = std::filesystem::path(source).stem().string();
   if (sc.name.empty()) sc.name = "scenario";
