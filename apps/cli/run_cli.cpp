@@ -44,7 +44,8 @@ int runCli(int argc, char** argv) {
   addMaxInputOption(app);
   std::vector<Command> commands{addGenerateCommand(app),   addCheckCommand(app),  addPotentialCommand(app),
                                 addSolveCommand(app),      addLearnCommand(app),  addChunksCommand(app),
-                                addExperimentCommand(app), addParamsCommand(app), addOnlineCommand(app)};
+                                addExperimentCommand(app), addParamsCommand(app), addOnlineCommand(app),
+                                addSimulateCommand(app)};
   addVersionFlags(app);
   try {
     app.parse(argc, argv);
