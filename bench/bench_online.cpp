@@ -9,6 +9,7 @@
 //                [--portfolio-seconds 5] [--portfolio-samples 10] [--out FILE.csv]
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -45,7 +46,7 @@ struct Summary {
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  const auto i = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
   return v[std::min(i, v.size() - 1)];
 }
 
@@ -58,7 +59,7 @@ OnlineEvent randomEvent(Rng& rng, const OnlineSession& s, std::vector<OnlineRobo
   if (roll < 3 && robots.size() <= low) roll = 3;                // too few: join instead
   if (roll >= 3 && roll < 6 && robots.size() >= high) roll = 0;  // too many: leave instead
   if (roll < 3) {
-    const OnlineRobot r = pick();
+    const OnlineRobot& r = pick();
     e.kind = OnlineEvent::Kind::Leave;
     e.robotId = r.id;
     gone.push_back(r);
