@@ -9,8 +9,8 @@
 //                [--portfolio-seconds 5] [--portfolio-samples 10] [--out FILE.csv]
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>

@@ -23,7 +23,7 @@ struct CaParams {
   /// The problem's potential solutions, listed before with the same `potential` options
   /// (they depend on the schemas, sensors, limits and task only, not on the robots): used
   /// instead of listing them again (the online repair keeps them across events).
-  std::shared_ptr<const std::vector<PotentialSolution>> potentials;
+  std::shared_ptr<const std::vector<PotentialSolution>> potentials{};
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
