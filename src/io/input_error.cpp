@@ -1,5 +1,10 @@
 #include "sbcorla/io/input_error.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
 namespace sbcorla {
 
 namespace {
@@ -19,5 +24,13 @@ InputError::InputError(std::string file, int line, int column, std::string messa
       line_(line),
       column_(column),
       message_(std::move(message)) {}
+
+std::string readInputText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), 0, 0, std::string("cannot read file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 }  // namespace sbcorla

@@ -15,14 +15,6 @@ namespace {
 
 using detail::YamlFields;
 
-std::string readWhole(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, 0, std::string("cannot read file: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string listed(const std::vector<std::string>& names) {
   std::string out = "[";
   for (const auto& n : names) out += (out.size() > 1 ? ", " : "") + n;
@@ -269,10 +261,12 @@ Task parseTaskText(const std::string& text, const std::string& source, const Tea
   return parseTaskNode(y, y.load(text), team);
 }
 
-ParsedTeamFile readTeamFile(const std::filesystem::path& path) { return parseTeamText(readWhole(path), path.string()); }
+ParsedTeamFile readTeamFile(const std::filesystem::path& path) {
+  return parseTeamText(readInputText(path), path.string());
+}
 
 Task readTaskFile(const std::filesystem::path& path, const Team& team) {
-  return parseTaskText(readWhole(path), path.string(), team);
+  return parseTaskText(readInputText(path), path.string(), team);
 }
 
 Problem readProblem(const std::filesystem::path& teamPath, const std::optional<std::filesystem::path>& taskPath) {

@@ -22,14 +22,6 @@ namespace {
 
 using detail::YamlFields;
 
-std::string readWhole(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, 0, std::string("cannot read file: ") + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// An event's YAML map as the JSON the online events are read from: `min_success` and
 /// `plan` are numbers, `ok` a boolean, a numeric `node` an index, the rest text.
 nlohmann::json toJson(const YamlFields& f, const YAML::Node& node, const std::string& key) {
@@ -225,7 +217,7 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
 }
 
 Scenario readScenario(const std::filesystem::path& path) {
-  return parseScenarioText(readWhole(path), path.string(), path.parent_path());
+  return parseScenarioText(readInputText(path), path.string(), path.parent_path());
 }
 
 }  // namespace sbcorla

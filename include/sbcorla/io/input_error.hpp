@@ -2,6 +2,7 @@
 /// @file input_error.hpp
 /// @brief The error raised for bad input files: it names the file, the line and the value.
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -24,5 +25,8 @@ class InputError : public std::runtime_error {
   int column_;
   std::string message_;
 };
+
+/// @brief The whole content of an input file; throws InputError naming it when it cannot be read.
+std::string readInputText(const std::filesystem::path& path);
 
 }  // namespace sbcorla
