@@ -352,7 +352,7 @@ std::vector<SolverRun> runAll(const Problem& p) {
 }
 
 TEST(MinSuccess, EverySolverMeetsTheFloorAndNoneBeatsTheExhaustiveOptimum) {
-  int compared = 0, floorMattered = 0, exactProofs = 0;
+  int compared = 0, floorMattered = 0, exactProofs = 0, exactProofsSeveralTypes = 0;
   for (int seed = 1; seed <= 12; ++seed) {
     const Problem p = floored(static_cast<std::uint64_t>(seed) * 7919, 0.85);
     const auto brute = test::bruteForceOptimum(p, false, 2'000'000);
@@ -382,12 +382,12 @@ TEST(MinSuccess, EverySolverMeetsTheFloorAndNoneBeatsTheExhaustiveOptimum) {
           << solutionToJson(p, *brute.best, "brute").dump() << "\nbrute figures " << brute.figures.assigned.size()
           << " " << brute.figures.cost << " " << brute.figures.successProbability;
       if (run.name == "exact" || run.name == "hybrid") {
-        if (p.task.required.size() > 1) {
-          // Reliable flows may join into an unreliable closure: no proof is claimed.
-          EXPECT_NE(r.status, SolveStatus::Optimal) << what;
-        } else if (r.status == SolveStatus::Optimal) {
+        if (r.status == SolveStatus::Optimal) {
           EXPECT_EQ(compareSolutions(r.figures, brute.figures), 0) << what;
-          if (run.name == "exact") ++exactProofs;
+          if (run.name == "exact") {
+            ++exactProofs;
+            if (p.task.required.size() > 1) ++exactProofsSeveralTypes;
+          }
         }
         // A bound it keeps holds for the optimum.
         if (r.bound && r.bound->costLower && r.bound->assignedUpper == brute.figures.assigned.size()) {
@@ -404,6 +404,7 @@ TEST(MinSuccess, EverySolverMeetsTheFloorAndNoneBeatsTheExhaustiveOptimum) {
   EXPECT_GE(compared, 8);
   EXPECT_GE(floorMattered, 1);  // the floor changed the optimum somewhere: the test tests it
   EXPECT_GE(exactProofs, 1);
+  EXPECT_GE(exactProofsSeveralTypes, 1);  // the per-robot closure row is exercised
 }
 
 // ---------------------------------------------------------------------------------------
@@ -446,8 +447,9 @@ TEST(MinSuccess, TheGuardDropsProofsThatIgnoreTheFloor) {
     EXPECT_FALSE(makeSolver(name)->provesUnderMinSuccess()) << name;
 }
 
-TEST(MinSuccess, ExactClaimsNoProofWhenReliableFlowsMayJoinIntoAnUnreliableClosure) {
-  // Two required types, each reliable by itself, together below the floor.
+TEST(MinSuccess, ExactProvesTheOptimumWhenReliableFlowsJoinIntoAnUnreliableClosure) {
+  // Two required types, each reliable by itself, together below the floor: only the
+  // per-robot row on the union's log-estimates sees it.
   const auto parsed = parseTeamText(R"(
 info_types:
   f1: {about: self}
@@ -456,6 +458,7 @@ schemas:
   - {name: a, kind: perceptual, output: f1, cost: 1, success: 0.9}
   - {name: b, kind: perceptual, output: f4, cost: 1, success: 0.9}
   - {name: a_sure, kind: perceptual, output: f1, cost: 2, success: 1}
+  - {name: b_sure, kind: perceptual, output: f4, cost: 2.5, success: 1}
 robots:
   - {id: r1}
 )",
@@ -463,16 +466,24 @@ robots:
   Problem p{parsed.team, parseTaskText("requires: [f1, f4]\nmin_success: 0.85\n", "task.yaml", parsed.team)};
   const SolveResult r = makeSolver("exact")->solve(p, Termination{}.timeLimit(30));
   ASSERT_TRUE(validate(p, r.solution).valid());
-  // a and b together: 0.81 < 0.85; a_sure and b: 0.9. The exhaustive optimum costs 3.
+  // a + b: 0.81 < 0.85 (cost 2); a_sure + b: 0.9 (cost 3); a + b_sure: 0.9 (cost 3.5);
+  // a_sure + b_sure: 1 (cost 4.5). The optimum is a_sure + b at 3, and it is proven.
   const auto brute = test::bruteForceOptimum(p, false);
   ASSERT_TRUE(brute.exhausted);
   EXPECT_NEAR(brute.figures.cost, 3.0, 1e-12);
   EXPECT_EQ(brute.figures.assigned.size(), 1u);
-  EXPECT_GE(compareSolutions(r.figures, brute.figures), 0);
-  EXPECT_NE(r.status, SolveStatus::Optimal);
-  if (r.bound && r.bound->costLower && r.bound->assignedUpper == 1) {
-    EXPECT_LE(*r.bound->costLower, 3.0 + 1e-9);
-  }
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(r.figures.assigned, std::vector<RobotId>{0});
+  EXPECT_NEAR(r.figures.cost, 3.0, 1e-12);
+  EXPECT_NEAR(r.figures.successProbability, 0.9, 1e-12);
+  ASSERT_TRUE(r.bound && r.bound->costLower);
+  EXPECT_NEAR(*r.bound->costLower, 3.0, 1e-9);
+  // Raised to 0.95, only a_sure + b_sure (1.0) serves r1.
+  p.task.minSuccess = 0.95;
+  const SolveResult sure = makeSolver("exact")->solve(p, Termination{}.timeLimit(30));
+  EXPECT_EQ(sure.status, SolveStatus::Optimal);
+  EXPECT_NEAR(sure.figures.cost, 4.5, 1e-12);
+  EXPECT_EQ(compareSolutions(sure.figures, test::bruteForceOptimum(p, false).figures), 0);
 }
 
 }  // namespace

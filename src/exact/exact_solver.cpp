@@ -119,8 +119,7 @@ class ExactRun {
         termination_(termination),
         best_(problem, termination, progress),
         n_(problem.team.robotCount()),
-        unit_(detail::costUnit(problem.team)),
-        floorPerFlow_(!problem.task.minSuccess || problem.task.required.size() <= 1) {}
+        unit_(detail::costUnit(problem.team)) {}
 
   SolveResult run() {
     offerGivenStart();
@@ -162,8 +161,8 @@ class ExactRun {
 
   /// Under a task's min_success, the flows that miss it leave the set (the starts' chosen
   /// ones become -1): a robot's goal closure is the union of its flows, so a flow below the
-  /// floor serves no robot. With one required type the closure is the flow, and the model
-  /// is exact; with more, a union of reliable flows may still miss it (floorPerFlow_).
+  /// floor serves no robot. (With several required types the model also bounds each
+  /// robot's union: flow_model.cpp.)
   void dropUnreliable() {
     if (!problem_.task.minSuccess) return;
     for (RobotId r = 0; r < flows_.flows.size(); ++r)
@@ -337,11 +336,8 @@ class ExactRun {
   /// incumbent (or comes within the gap asked for), or there is no time to load the model.
   void stageOne() {
     std::optional<double> cutoff;
-    // (Where reliable flows may join into an unreliable closure, a start's columns may
-    // count a robot its figures do not: no cutoff then.)
-    if (floorPerFlow_)
-      for (const auto& chosen : startFlows_)
-        if (const auto cols = model_->columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
+    for (const auto& chosen : startFlows_)
+      if (const auto cols = model_->columnsOf(chosen)) cutoff = std::min(cutoff.value_or(cols->second), cols->second);
     // The gap is relative to the cost; CBC's objective carries -w per robot, so it gets the
     // gap as an absolute one on a cost it cannot beat (the start's, or a lower bound).
     double referenceCost = best_.figures().complete ? best_.figures().cost : completeCostLowerBound(problem_);
@@ -361,9 +357,7 @@ class ExactRun {
     }
     if (lagrangian_) stageOne_.bound = std::max(stageOne_.bound, *lagrangian_);
     if (stageOne_.found()) offer(model_->extract(stageOne_.values));
-    // The stage-1 bound holds either way (the model relaxes the floor at worst); the proof
-    // that the incumbent meets it needs the floor exact per flow.
-    proven_ = stageOne_.proven && flows_.complete && floorPerFlow_;
+    proven_ = stageOne_.proven && flows_.complete;
   }
 
   /// Stage 2, success probability at the proven robots and cost.
@@ -436,7 +430,6 @@ class ExactRun {
   Incumbent best_;
   const std::size_t n_;
   const double unit_;
-  const bool floorPerFlow_;  // no min_success, or a single required type: flows carry the floor exactly
   std::uint64_t step_ = 0;
 
   std::vector<TeamSolution> starts_;

@@ -22,11 +22,15 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs, const Terminatio
   flowCol_.assign(n, std::vector<std::vector<int>>(required.size()));
   assignedCol_.resize(n);
   for (RobotId r = 0; r < n; ++r) assignedCol_[r] = milp_.column(-weight_);
+  // With several required types, flows that each meet min_success may join into a closure
+  // that does not: a per-robot row bounds the sum of -log(estimate) over the union.
+  const std::optional<double> logFloor = closureLogFloor(problem);
   for (RobotId r = 0; r < n; ++r) {
     if (stop && stop->checkInherited()) {
       cut_ = true;
       return;
     }
+    std::vector<std::pair<int, double>> closureTerms;
     for (std::size_t k = 0; k < required.size(); ++k) {
       std::vector<std::pair<int, double>> one, covers{{assignedCol_[r], 1}};
       std::map<std::uint32_t, std::vector<std::pair<int, double>>> uses;
@@ -58,6 +62,18 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs, const Terminatio
       }
       coverRows_.push_back(static_cast<int>(milp_.rows.size()));
       milp_.row(covers, -kInf, 0);  // assigned only when every type has a flow
+      if (logFloor)
+        for (const auto& [p, terms] : uses)
+          if (const double w = minusLogEstimate(p); w > 0) {
+            const auto [yc, added] = closureCol_.try_emplace({r, p}, 0);
+            if (added) {
+              yc->second = milp_.column(0);
+              closureTerms.emplace_back(yc->second, w);
+            }
+            auto row = terms;
+            row.emplace_back(yc->second, -1);
+            milp_.row(row, -kInf, 0);  // in r's closure when one of r's flows uses it
+          }
       // Aggregated linking: the flows of one demand that use a placed node need it.
       for (auto& [p, terms] : uses) {
         const int payer = placedColumn(p);
@@ -84,6 +100,7 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs, const Terminatio
         milp_.row(terms, -kInf, 0);
       }
     }
+    if (!closureTerms.empty()) milp_.row(closureTerms, -kInf, *logFloor);
   }
   std::map<std::uint32_t, std::vector<std::pair<int, double>>> perInstance;
   for (const auto& [p, c] : placedCol_) perInstance[fs.placed[p].instance].emplace_back(c, 1);
@@ -105,6 +122,19 @@ FlowModel::FlowModel(const Problem& problem, const FlowSet& fs, const Terminatio
   for (auto& [r, terms] : mssRows) milp_.row(terms, -kInf, team.limits().maxSubteam);
   for (auto& [j, terms] : mthRows) milp_.row(terms, -kInf, team.limits().maxHelp);
   if (!milp_.priority.empty()) milp_.priority.resize(milp_.objective.size(), 1000);
+}
+
+std::optional<double> FlowModel::closureLogFloor(const Problem& problem) {
+  const auto& floor = problem.task.minSuccess;
+  // The validator's tolerance: a closure counts when its product is >= floor - 1e-12.
+  if (!floor || problem.task.required.size() < 2 || *floor <= 1e-12) return std::nullopt;
+  return -std::log(*floor - 1e-12);
+}
+
+double FlowModel::minusLogEstimate(std::uint32_t placed) const {
+  const SchemaInstance& inst = fs_.instances[fs_.placed[placed].instance];
+  const double s = problem_.estimates.of(problem_.team, inst.robot, inst.schema);
+  return s > 0 ? -std::log(s) : 1e6;
 }
 
 std::set<std::tuple<RobotId, SensorId, RobotId>> FlowModel::helperKeys(const Flow& f) const {
@@ -184,6 +214,8 @@ std::vector<int> FlowModel::forcedColumns(RobotId r, std::size_t k, std::size_t 
   }
   for (RobotId j : flow.robots) cols.insert(mssCol_.at({r, j}));
   for (const auto& key : helperKeys(flow)) cols.insert(helperCol_.at(key));
+  for (std::uint32_t p : flow.placed)
+    if (const auto y = closureCol_.find({r, p}); y != closureCol_.end()) cols.insert(y->second);
   return {cols.begin(), cols.end()};
 }
 
@@ -196,11 +228,7 @@ Milp FlowModel::probabilityStage(std::size_t assigned, double cost) const {
     if (milp_.objective[c] > 0) paid.emplace_back(static_cast<int>(c), milp_.objective[c]);
   prob.row(paid, -kInf, cost * (1 + 1e-9) + 1e-9);
   std::fill(prob.objective.begin(), prob.objective.end(), 0.0);
-  for (const auto& [p, c] : placedCol_) {
-    const SchemaInstance& inst = fs_.instances[fs_.placed[p].instance];
-    const double s = problem_.estimates.of(problem_.team, inst.robot, inst.schema);
-    prob.objective[static_cast<std::size_t>(c)] = s > 0 ? -std::log(s) : 1e6;
-  }
+  for (const auto& [p, c] : placedCol_) prob.objective[static_cast<std::size_t>(c)] = minusLogEstimate(p);
   return prob;
 }
 
@@ -238,7 +266,18 @@ std::optional<std::pair<std::vector<double>, double>> FlowModel::columnsOf(
     const std::vector<std::vector<int>>& chosen) const {
   std::vector<double> x(milp_.objective.size(), 0.0);
   const auto& required = problem_.task.required;
+  const std::optional<double> logFloor = closureLogFloor(problem_);
   for (RobotId r = 0; r < chosen.size(); ++r) {
+    if (logFloor) {  // a robot whose flows join under the floor is not served: its flows go
+      std::set<std::uint32_t> closure;
+      for (std::size_t k = 0; k < required.size(); ++k)
+        if (const int f = chosen[r][k]; f >= 0)
+          closure.insert(fs_.flows[r][k][static_cast<std::size_t>(f)].placed.begin(),
+                         fs_.flows[r][k][static_cast<std::size_t>(f)].placed.end());
+      double sum = 0;
+      for (std::uint32_t p : closure) sum += minusLogEstimate(p);
+      if (sum > *logFloor) continue;
+    }
     bool all = true;
     for (std::size_t k = 0; k < required.size(); ++k) {
       const int f = chosen[r][k];
@@ -248,7 +287,10 @@ std::optional<std::pair<std::vector<double>, double>> FlowModel::columnsOf(
       }
       const Flow& flow = fs_.flows[r][k][static_cast<std::size_t>(f)];
       x[static_cast<std::size_t>(flowCol_[r][k][static_cast<std::size_t>(f)])] = 1;
-      for (std::uint32_t p : flow.placed) x[static_cast<std::size_t>(placedCol_.at(p))] = 1;
+      for (std::uint32_t p : flow.placed) {
+        x[static_cast<std::size_t>(placedCol_.at(p))] = 1;
+        if (const auto y = closureCol_.find({r, p}); y != closureCol_.end()) x[static_cast<std::size_t>(y->second)] = 1;
+      }
       for (RobotId j : flow.robots) x[static_cast<std::size_t>(mssCol_.at({r, j}))] = 1;
       for (const auto& key : helperKeys(flow))
         if (const auto h = helperCol_.find(key); h != helperCol_.end()) x[static_cast<std::size_t>(h->second)] = 1;

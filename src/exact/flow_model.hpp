@@ -3,6 +3,7 @@
 // its solutions to team solutions and from team solutions to its columns.
 
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -57,6 +58,10 @@ class FlowModel {
   /// (sender, sensor of the sender that the flow uses, receiver) of each link of a flow.
   [[nodiscard]] std::set<std::tuple<RobotId, SensorId, RobotId>> helperKeys(const Flow& f) const;
   int sensorColumn(RobotId robot, SensorId sensor);
+  /// The bound on a robot's sum of -log(estimate) over its closure, when the model needs
+  /// that row (min_success with two or more required types).
+  static std::optional<double> closureLogFloor(const Problem& problem);
+  [[nodiscard]] double minusLogEstimate(std::uint32_t placed) const;
 
   const Problem& problem_;
   const FlowSet& fs_;
@@ -72,6 +77,7 @@ class FlowModel {
   std::map<std::pair<RobotId, SensorId>, int> sensorCol_;
   std::map<std::pair<RobotId, RobotId>, int> mssCol_, mthCol_;
   std::map<std::tuple<RobotId, SensorId, RobotId>, int> helperCol_;  // (sender, its sensor, receiver)
+  std::map<std::pair<RobotId, std::uint32_t>, int> closureCol_;      // (robot, placed): in its closure
 };
 
 }  // namespace sbcorla::detail

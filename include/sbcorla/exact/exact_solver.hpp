@@ -58,7 +58,8 @@ class ExactSolver final : public Solver {
  public:
   explicit ExactSolver(ExactParams params = {});
   [[nodiscard]] std::string_view name() const override { return "exact"; }
-  /// @brief Its model keeps only flows that meet a task's min_success (docs/exact.md).
+  /// @brief Its model serves a robot only where its closure meets a task's min_success
+  /// (docs/exact.md), so its proofs hold under the floor.
   [[nodiscard]] bool provesUnderMinSuccess() const override { return true; }
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
   /// @brief The best solution known elsewhere, asked for once the flows are enumerated
