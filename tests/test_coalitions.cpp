@@ -139,15 +139,13 @@ TEST(Coalitions, OnlyTheCheapestOfAShapeIsReadAndPruneRemovesTheOthers) {
 SolveResult eca3(const Problem& p, std::vector<CoalitionTemplate> templates, std::uint64_t seed = 1) {
   Eca3Params params;
   params.seed = seed;
+  params.orderings = 256;
   CoalitionSearchSolver solver(params, std::move(templates));
   return solver.solve(p, Termination{});
 }
 
 TEST(Eca3, BadParametersAreRejected) {
   Eca3Params p;
-  p.orderings = 0;
-  EXPECT_THROW(CoalitionSearchSolver{p}, std::invalid_argument);
-  p = {};
   p.caTrials = 0;
   EXPECT_THROW(CoalitionSearchSolver{p}, std::invalid_argument);
   p = {};
@@ -213,7 +211,8 @@ TEST(Eca3Cli, LearnStoresCoalitionsAndSolveUsesThem) {
       test::runCli({"learn", "--team", team, "--task", task, "--repo", repo, "--algo", "exact", "--time-limit", "20"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("coalition templates"), std::string::npos) << r.out;
-  r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "eca3", "--repo", repo, "--out", out});
+  r = test::runCli({"solve", "--team", team, "--task", task, "--algo", "eca3", "--repo", repo, "--set", "orderings=256",
+                    "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("5 of 5 robots assigned, cost 17"), std::string::npos) << r.out;
   EXPECT_EQ(test::runCli({"check", "--team", team, "--task", task, "--solution", out}).exitCode, 0);

@@ -346,6 +346,7 @@ std::vector<SolverRun> runAll(const Problem& p) {
   run("eca2", eca2);
   Eca3Params e3;
   e3.seed = 3;
+  e3.orderings = 256;
   CoalitionSearchSolver eca3(e3, harvestCoalitions(unfloored, teacher.solution));
   run("eca3", eca3);
   return runs;

@@ -68,9 +68,15 @@ bool DefinitionCheck::matches(const std::string& schemas, const std::string& fin
       if (known) ids.push_back(*id);
       at = comma + 1;
     }
-    if (known) {
-      std::sort(ids.begin(), ids.end());
-      value = definitionFingerprint(team_, ids);
+    if (known) {  // each schema's text is made once: many sets share schemas
+      std::vector<std::string> texts;
+      texts.reserve(ids.size());
+      for (SchemaId id : ids) {
+        if (id >= texts_.size()) texts_.resize(team_.schemas().size());
+        if (texts_[id].empty()) texts_[id] = schemaDefinitionText(team_, id);
+        texts.push_back(texts_[id]);
+      }
+      value = fingerprintOfDefinitions(std::move(texts));
     }
     it = fingerprints_.emplace(schemas, std::move(value)).first;
   }

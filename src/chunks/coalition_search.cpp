@@ -22,7 +22,8 @@ const ParamTable<Eca3Params>& eca3ParamTable() {
   static const ParamTable<Eca3Params> table = [] {
     ParamTable<Eca3Params> t("eca3");
     t.addText("repo", SBCORLA_FIELD(repository), "SQLite repository holding coalition templates");
-    t.add("orderings", SBCORLA_FIELD(orderings), atLeast<std::uint64_t>(1), "template orders packed");
+    t.add("orderings", SBCORLA_FIELD(orderings), anyValue<std::uint64_t>(),
+          "template orders packed (0: until the time limit; without one, 4096)");
     t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed of the perturbed orders");
     t.add("ca_trials", SBCORLA_FIELD(caTrials), atLeast<std::uint64_t>(1),
           "CA orderings for the robots a packing leaves", "ca trials");
@@ -55,6 +56,9 @@ std::string CoalitionSearchSolver::summary(const SolveResult& r) const {
 
 namespace {
 
+/// Packings when `orderings` is 0 and the run has no time limit.
+constexpr std::uint64_t kUnlimitedOrderings = 4096;
+
 /// A template as this team can use it: schema and type ids resolved, the team's robot
 /// types that can play each role (the template's own type first).
 struct Usable {
@@ -67,8 +71,32 @@ struct Usable {
   bool dropped = false;  // found invalid on this team
 };
 
-std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t,
-                             const std::vector<RobotId>& representative, DefinitionCheck& definitions) {
+/// The team's robot types (indexes) that have every schema of a set, computed once per set:
+/// the roles of hundreds of templates need few distinct sets.
+class TypesWithSchemas {
+ public:
+  TypesWithSchemas(const Team& team, const std::vector<RobotId>& representative)
+      : team_(team), representative_(representative) {}
+  const std::vector<std::size_t>& operator()(std::vector<SchemaId> needs) {
+    std::sort(needs.begin(), needs.end());
+    needs.erase(std::unique(needs.begin(), needs.end()), needs.end());
+    auto [it, fresh] = cache_.try_emplace(std::move(needs));
+    if (fresh)
+      for (std::size_t ti = 0; ti < representative_.size(); ++ti)
+        if (std::all_of(it->first.begin(), it->first.end(),
+                        [&](SchemaId s) { return team_.hasSchema(representative_[ti], s); }))
+          it->second.push_back(ti);
+    return it->second;
+  }
+
+ private:
+  const Team& team_;
+  const std::vector<RobotId>& representative_;
+  std::map<std::vector<SchemaId>, std::vector<std::size_t>> cache_;
+};
+
+std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t, DefinitionCheck& definitions,
+                             TypesWithSchemas& typesWith) {
   const Team& team = problem.team;
   if (t.servedCount() == 0 || !definitions.matches(t.graph)) return std::nullopt;
   std::set<std::string> required;
@@ -87,10 +115,11 @@ std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t,
   }
   for (const CoalitionGoal& g : t.goals) u.goalInfo.push_back(*team.findInfoType(g.info));
   const auto& types = team.robotTypes();
+  std::vector<std::vector<SchemaId>> needs(t.robotCount());
+  for (std::size_t n = 0; n < t.graph.nodes.size(); ++n) needs[t.graph.nodes[n].robot].push_back(u.schemas[n]);
   u.playedBy.resize(t.robotCount());
   for (std::size_t role = 0; role < t.robotCount(); ++role) {
-    for (std::size_t ti = 0; ti < types.size(); ++ti)
-      if (canPlay(team, representative[ti], t.graph, static_cast<ChunkRole>(role))) u.playedBy[role].push_back(ti);
+    u.playedBy[role] = typesWith(std::move(needs[role]));  // canPlay, by schema ids
     const auto own = std::find(
         u.playedBy[role].begin(), u.playedBy[role].end(),
         static_cast<std::size_t>(std::find(types.begin(), types.end(), t.graph.robotTypes[role]) - types.begin()));
@@ -218,8 +247,9 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   const double loaded = termination.elapsed();
   std::vector<Usable> usables;
   usables.reserve(templates.size());
+  TypesWithSchemas typesWith(team, representative);
   for (const CoalitionTemplate& t : templates)
-    if (auto u = usable(problem, t, representative, definitions)) usables.push_back(std::move(*u));
+    if (auto u = usable(problem, t, definitions, typesWith)) usables.push_back(std::move(*u));
   std::stable_sort(usables.begin(), usables.end(), [](const Usable& a, const Usable& b) {
     if (a.perServed != b.perServed) return a.perServed < b.perServed;
     return a.t->servedCount() > b.t->servedCount();
@@ -247,7 +277,10 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   StopReason stopped = StopReason::Completed;
   std::vector<double> priority(usables.size()), urgency(team.robotCount());
   std::vector<RobotId> robots(team.robotCount());
-  for (; packings < params_.orderings; ++packings) {
+  // Anytime: by default packings go on until the termination stops them.
+  const std::uint64_t orderings =
+      params_.orderings > 0 ? params_.orderings : (termination.remainingSeconds() ? UINT64_MAX : kUnlimitedOrderings);
+  for (; packings < orderings; ++packings) {
     if (const auto reason = termination.check(packings)) {
       stopped = *reason;
       break;
@@ -312,7 +345,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
       break;  // every order is the same
     }
   }
-  if (packings == params_.orderings) stopped = StopReason::IterationLimit;
+  if (packings == orderings) stopped = StopReason::IterationLimit;
   SolveResult result = best.result(SolveStatus::Timeout, stopped);
   result.stats.extra = {{"templates_read", templates_ ? templates.size() : read},
                         {"templates_same_shape", sameShape},

@@ -118,24 +118,28 @@ CoalitionStore::Found CoalitionStore::serving(const Filter& filter) const {
   std::sort(sorted.begin(), sorted.end());
   std::string outputs;
   for (const auto& t : sorted) outputs += (outputs.empty() ? "" : ",") + t;
-  {
-    SqliteStatement count(db_->handle(), "SELECT COUNT(*) FROM coalitions WHERE outputs = ?");
-    count.bind(1, outputs);
-    count.step();
-    found.read = static_cast<std::size_t>(count.integer(0));
-  }
-  // The cheapest of each shape (then the oldest), through the (outputs, shape, cost, id) index.
-  SqliteStatement q(
-      db_->handle(),
-      "SELECT c.schemas, c.fingerprint, c.roles, c.body FROM coalitions c JOIN (SELECT id, ROW_NUMBER() "
-      "OVER (PARTITION BY shape ORDER BY cost, id) AS rank FROM coalitions WHERE outputs = ?) r ON c.id = "
-      "r.id WHERE r.rank = 1 ORDER BY c.cost, c.id");
+  // In the (outputs, shape, cost, id) index's order the first row of each shape is its
+  // cheapest (then oldest): no sort, and the others' bodies are never read.
+  SqliteStatement q(db_->handle(),
+                    "SELECT shape, id, cost, schemas, fingerprint, roles, body FROM coalitions WHERE outputs = ? "
+                    "ORDER BY shape, cost, id");
   q.bind(1, outputs);
-  std::size_t kept = 0;
+  struct Kept {
+    double cost;
+    std::int64_t id;
+    std::string body;
+  };
+  std::vector<Kept> kept;
+  std::string shape;
+  std::size_t shapes = 0;
   while (q.step()) {
-    ++kept;
-    if (!filter.definitionsOk(q.text(0), q.text(1))) continue;
-    const std::string roles = q.text(2);
+    ++found.read;
+    std::string rowShape = q.text(0);
+    if (found.read > 1 && rowShape == shape) continue;
+    shape = std::move(rowShape);
+    ++shapes;
+    if (!filter.definitionsOk(q.text(3), q.text(4))) continue;
+    const std::string roles = q.text(5);
     bool playable = true;
     for (std::size_t at = 0; playable && at <= roles.size();) {
       const std::size_t end = std::min(roles.find(';', at), roles.size());
@@ -143,9 +147,13 @@ CoalitionStore::Found CoalitionStore::serving(const Filter& filter) const {
       playable = filter.playable(roles.substr(from, end - from));
       at = end + 1;
     }
-    if (playable) found.templates.push_back(coalitionFromText(q.text(3)));
+    if (playable) kept.push_back({q.real(2), q.integer(1), q.text(6)});
   }
-  found.sameShape = found.read - kept;
+  std::sort(kept.begin(), kept.end(),
+            [](const Kept& a, const Kept& b) { return a.cost != b.cost ? a.cost < b.cost : a.id < b.id; });
+  found.templates.reserve(kept.size());
+  for (const Kept& k : kept) found.templates.push_back(coalitionFromText(k.body));
+  found.sameShape = found.read - shapes;
   return found;
 }
 

@@ -69,25 +69,32 @@ class Harvester {
 
 }  // namespace
 
+std::string schemaDefinitionText(const Team& team, SchemaId id) {
+  const Schema& s = team.schema(id);
+  std::string t = s.name + "|" + std::string(kindName(s.kind)) + "|";
+  for (SensorId x : s.sensors) t += fmt::format("{}={:.17g},", team.sensor(x).name, team.sensor(x).cost);
+  t += "|";
+  for (TypeId in : s.inputs) t += typeText(team, in) + ",";
+  if (s.isCommunication())
+    t += "|" + typeText(team, s.send) + ">" + typeText(team, s.receive);
+  else
+    t += "|" + typeText(team, s.output);
+  t += fmt::format("|{:.17g}|{:.17g}", s.cost, s.success);
+  return t;
+}
+
+std::string fingerprintOfDefinitions(std::vector<std::string> texts) {
+  std::sort(texts.begin(), texts.end());
+  std::string all;
+  for (const auto& p : texts) all += p + "\n";
+  return fmt::format("{:016x}", fnv1a(all));
+}
+
 std::string definitionFingerprint(const Team& team, const std::vector<SchemaId>& schemas) {
   std::vector<std::string> parts;
-  for (SchemaId id : schemas) {
-    const Schema& s = team.schema(id);
-    std::string t = s.name + "|" + std::string(kindName(s.kind)) + "|";
-    for (SensorId x : s.sensors) t += fmt::format("{}={:.17g},", team.sensor(x).name, team.sensor(x).cost);
-    t += "|";
-    for (TypeId in : s.inputs) t += typeText(team, in) + ",";
-    if (s.isCommunication())
-      t += "|" + typeText(team, s.send) + ">" + typeText(team, s.receive);
-    else
-      t += "|" + typeText(team, s.output);
-    t += fmt::format("|{:.17g}|{:.17g}", s.cost, s.success);
-    parts.push_back(std::move(t));
-  }
-  std::sort(parts.begin(), parts.end());
-  std::string all;
-  for (const auto& p : parts) all += p + "\n";
-  return fmt::format("{:016x}", fnv1a(all));
+  parts.reserve(schemas.size());
+  for (SchemaId id : schemas) parts.push_back(schemaDefinitionText(team, id));
+  return fingerprintOfDefinitions(std::move(parts));
 }
 
 std::vector<FirstLevelChunk> harvestChunks(const Problem& problem, const TeamSolution& solution) {

@@ -105,6 +105,8 @@ std::vector<SolverEntry> buildRegistry() {
                       eca3ParamTable(),
                       [](const Eca3Params& p) { return std::make_unique<CoalitionSearchSolver>(p); }));
   all.back().needsRepository = true;
+  // In a portfolio its first packings are what it adds; the other members get the cores.
+  all.back().asMember = {{"orderings", 256}};
   std::string members;
   const std::vector<std::string> defaults = HybridParams{}.members;
   for (std::size_t i = 0; i < defaults.size(); ++i)

@@ -43,6 +43,7 @@ class DefinitionCheck {
  private:
   const Team& team_;
   std::map<std::string, std::optional<std::string>, std::less<>> fingerprints_;
+  std::vector<std::string> texts_;  // schemaDefinitionText by schema id, made on first use
 };
 
 /// @brief The distinct schema names of the chunk's nodes, sorted, joined by ','.

@@ -22,7 +22,7 @@ namespace sbcorla {
 /// @brief Parameters of ECA3.
 struct Eca3Params {
   std::string repository = "scs.db";  ///< SQLite file holding coalition templates
-  std::uint64_t orderings = 256;      ///< template orders packed (>= 1)
+  std::uint64_t orderings = 0;        ///< template orders packed (0: until the time limit; without one, 4096)
   std::uint64_t seed = 1;             ///< for the perturbed orders
   std::uint64_t caTrials = 1;         ///< CA orderings for the robots a packing leaves (>= 1)
   /// @brief Throws std::invalid_argument naming the bad value.

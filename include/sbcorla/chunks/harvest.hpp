@@ -19,5 +19,10 @@ std::vector<FirstLevelChunk> harvestChunks(const Problem& problem, const TeamSol
 /// @brief The fingerprint of the definitions a set of schemas relies on (the schemas
 /// themselves, their sensors, and the types they name), independent of schema order.
 std::string definitionFingerprint(const Team& team, const std::vector<SchemaId>& schemas);
+/// @brief One schema's part of a fingerprint: its name, kind, sensors and their costs,
+/// inputs, output (or send and receive), cost and success.
+std::string schemaDefinitionText(const Team& team, SchemaId schema);
+/// @brief The fingerprint of the definitions' texts (schemaDefinitionText), in any order.
+std::string fingerprintOfDefinitions(std::vector<std::string> texts);
 
 }  // namespace sbcorla
