@@ -197,6 +197,7 @@ double robotBound(const Problem& p, const Candidates& c, RobotId j, const Termin
   if (m.objective.empty()) return 0;
   MilpOptions options;
   options.stop = stop;
+  options.zeroHalfCuts = false;  // a bound is wanted, within the time left
   if (stop && stop->remainingSeconds()) options.seconds = *stop->remainingSeconds();
   const MilpResult r = solveMilp(m, options);
   if (r.proven) return r.found() ? r.objective : std::numeric_limits<double>::infinity();

@@ -120,6 +120,10 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
                                 fmt::format("{:.3f}", seconds),
                                 "-allow",
                                 fmt::format("{:.9g}", options.absoluteGap)};
+  if (!options.zeroHalfCuts) {
+    args.emplace_back("-zeroHalfCuts");
+    args.emplace_back("off");
+  }
   if (options.cutoff) {
     args.emplace_back("-cutoff");
     args.push_back(fmt::format("{:.12g}", *options.cutoff));

@@ -37,6 +37,9 @@ struct MilpOptions {
   double absoluteGap = 0;        ///< objective gap at which CBC may stop
   std::optional<double> cutoff;  ///< only solutions with objective below it are wanted
   const Termination* stop = nullptr;
+  /// CBC's zero-half cuts: one pass at the root can take seconds without looking at the
+  /// clock (measured: 3.5 s of a 4.3 s limit on the charged bound's model at A-250).
+  bool zeroHalfCuts = true;
 };
 
 struct MilpResult {
