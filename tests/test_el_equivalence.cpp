@@ -18,6 +18,7 @@
 #include "sbcorla/evolve/genome_space.hpp"
 #include "sbcorla/evolve/pruning.hpp"
 #include "sbcorla/generators/application.hpp"
+#include "sbcorla/model/validator.hpp"
 #include "support/random_problem.hpp"
 
 namespace sbcorla {
@@ -25,6 +26,7 @@ namespace {
 
 using detail::Eval;
 using detail::EvalMemo;
+using detail::FlatMemo;
 
 Eval randomEval(Rng& rng) {
   Eval e{static_cast<double>(rng.below(100)) / 4, {}};
@@ -62,6 +64,26 @@ TEST(EvalMemo, DenseIndicesAndKeysAnswerAsAPlainMap) {
       }
     }
   }
+}
+
+TEST(FlatMemo, StopsGrowingAtItsCapacityAndStillUpdatesWhatItHolds) {
+  // Capacity 600: the table grows 1024 -> 2048 slots at 512 entries, and is full at 1024 >= 600.
+  FlatMemo<int> memo(600);
+  for (std::uint64_t k = 0; k < 5000; ++k) memo.put(k, static_cast<int>(k));
+  std::size_t held = 0;
+  for (std::uint64_t k = 0; k < 5000; ++k)
+    if (const int* v = memo.find(k)) {
+      EXPECT_EQ(*v, static_cast<int>(k));
+      ++held;
+    }
+  EXPECT_EQ(held, 1024u);  // what fits before the next doubling; the rest was forgotten
+  EXPECT_TRUE(memo.find(3));
+  memo.put(3, -3);  // a key it holds is updated when full
+  EXPECT_EQ(*memo.find(3), -3);
+  EXPECT_FALSE(memo.find(4999));
+  memo.clear();  // and cleared, it takes new keys again
+  memo.put(4999, 1);
+  EXPECT_EQ(*memo.find(4999), 1);
 }
 
 TEST(FindEvaluated, PointsAtAnIdenticalGenomeExactlyWhenAPairwiseSearchFindsOne) {
@@ -136,6 +158,27 @@ TEST(Pruning, IsAFunctionOfTheGenomeAloneWhateverWasPrunedBefore) {
       expectSamePruned(reversed.prune(genomes[i]), first[i], what + " (reversed)");
     }
   }
+}
+
+TEST(Pruning, AStopDuringARobotsDerivationsCutsTheRunAndKeepsItValid) {
+  const Problem p = generateApplication(Application::B, 12, 3);
+  const GenomeSpace space(p);
+  Rng rng(5);
+  const Genome g = randomGenome(space, 1.0, 1.0, rng);
+  Pruner pruner(space, p.team.limits());
+  const PrunedSolution whole = pruner.prune(g);
+  ASSERT_FALSE(whole.cut);
+  ASSERT_FALSE(whole.figures.assigned.empty());
+  // The stop is asked before robot 0 (no) and then inside its first derivations (yes):
+  // the run stops there, not at the next robot.
+  int asked = 0;
+  const PrunedSolution stopped = pruner.prune(g, [&] { return ++asked >= 2; });
+  EXPECT_TRUE(stopped.cut);
+  EXPECT_EQ(asked, 2);
+  EXPECT_TRUE(validate(p, stopped.solution).valid());
+  EXPECT_TRUE(stopped.figures.assigned.empty());
+  // And the pruner is whole again for the next genome.
+  expectSamePruned(pruner.prune(g), whole, "after the stop");
 }
 
 /// One generation of a trace as the implementation before the speed-ups wrote it

@@ -24,6 +24,7 @@ namespace {
 constexpr RobotId kAny = kNoId - 1;                   // a goal's `other` input: any robot but its own
 constexpr std::uint64_t kMaxEvaluations = 4'000'000;  // per individual; beyond it, nothing new is derivable
 constexpr std::uint32_t kMaxBuildSteps = 4'000;       // per goal type, bounds backtracking in build()
+constexpr std::uint64_t kStopCheckEvaluations = 1 << 14;
 
 using detail::demandKey;
 using detail::instanceKey;
@@ -53,6 +54,8 @@ struct Pruner::Impl {
 
   // Derivation costs, memoised; an item (robot, type, subject) is never derived from itself.
   detail::EvalMemo stateMemo, demandMemo;
+  const std::function<bool()>* stop_ = nullptr;  // during run()
+  bool stopped_ = false;                         // the stop came during a robot's derivations
   const detail::PruningTables tables;
   std::vector<std::uint64_t> inProgress;  // items being derived (a short stack)
   std::uint64_t evaluations = 0;
@@ -202,7 +205,10 @@ struct Pruner::Impl {
   template <class Compute>
   Eval memoised(detail::EvalMemo& memo, std::size_t index, std::uint64_t key, Compute&& compute) {
     if (const auto hit = memo.find(index, key); hit.found && valid(hit.deps)) return hit.eval();
-    if (++evaluations > kMaxEvaluations) {
+    // The stop is asked every kStopCheckEvaluations too: one robot's derivations on B-1000
+    // took more than a second.
+    if (stop_ && !stopped_ && evaluations % kStopCheckEvaluations == 0 && (*stop_)()) stopped_ = true;
+    if (stopped_ || ++evaluations > kMaxEvaluations) {
       Eval none{kInf, {}};
       none.deps.overflow = true;
       return none;
@@ -350,6 +356,8 @@ struct Pruner::Impl {
 
   PrunedSolution run(const Genome& g, const std::function<bool()>& stop) {
     genome = &g;
+    stop_ = stop ? &stop : nullptr;
+    stopped_ = false;
     const std::size_t n = team.robotCount();
     stateMemo.clear();
     demandMemo.clear();
@@ -369,11 +377,11 @@ struct Pruner::Impl {
     std::vector<char> served(n * required.size(), 0);
     PrunedSolution out;
     const int passes = limits.maxSubteam > 1 ? 2 : 1;
-    for (int pass = 0; pass < passes && !out.cut; ++pass) {
+    for (int pass = 0; pass < passes && !out.cut && !stopped_; ++pass) {
       const auto budget = static_cast<std::uint8_t>(pass == 0 ? 0 : std::min(limits.maxSubteam - 1, 255));
       for (RobotId r = 0; r < n; ++r) {
         // Between robots the solution is valid: a cut keeps the robots served so far.
-        if (stop && stop()) {
+        if (stopped_ || (stop && stop())) {
           out.cut = true;
           break;
         }
@@ -397,6 +405,8 @@ struct Pruner::Impl {
         }
       }
     }
+    out.cut = out.cut || stopped_;
+    stop_ = nullptr;
     out.solution = grown.take();
     out.figures = computeFigures(space.problem(), out.solution);
     return out;
