@@ -1,8 +1,10 @@
 #include "charged_bound.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <map>
+#include <memory_resource>
 #include <optional>
 #include <tuple>
 
@@ -20,14 +22,20 @@ constexpr RobotId kAny = kNoId - 1;  // a goal's `other` input: about any robot 
 /// Every instance that can be upstream of some goal, with what each needs: one list of
 /// possible producers per input (a receive's single input: the sends it may be linked to),
 /// following the derivation rules of the flow enumeration (flow_enumeration.cpp).
+/// Millions of small nodes at 500 robots: they live in one arena, so that dropping them
+/// takes milliseconds (freeing them one by one took a second past the time limit on B-500).
 class Candidates {
  public:
+  using Ids = std::pmr::vector<std::uint32_t>;  // instance numbers (fewer than 2^32: memory runs out first)
+  using Needs = std::pmr::vector<Ids>;
+
   /// Stops early (complete() false) when `stop` says stop or memory is short.
   Candidates(const Problem& p, const Termination* stop) : team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())) {
     constexpr std::size_t kCheckEvery = 1024;  // instances expanded between checks
-    goals_.resize(n_);
-    for (RobotId r = 0; r < n_; ++r)
+    for (RobotId r = 0; r < n_; ++r) {
+      goals_.emplace_back(&arena_);
       for (TypeId t : p.task.required) goals_[r].push_back(producers(r, t, team_.isOther(t) ? kAny : r));
+    }
     for (std::size_t expanded = 0; !pending_.empty(); ++expanded) {
       if (stop && expanded % kCheckEvery == 0 && (stop->checkInherited() || stop->memoryPressure())) {
         stoppedBy_ = stop->memoryPressure() ? StopReason::MemoryLimit : StopReason::Cancelled;
@@ -36,7 +44,8 @@ class Candidates {
       const std::size_t v = pending_.back();
       pending_.pop_back();
       const SchemaInstance inst = instances_[v];
-      std::vector<std::vector<std::size_t>> needs;
+      Needs needs(&arena_);
+      needs.reserve(inst.role == Role::Receive ? 1 : team_.inputsOf(inst.schema, inst.role).size());
       if (inst.role == Role::Receive) {
         needs.push_back(senders(inst));
       } else {
@@ -51,25 +60,26 @@ class Candidates {
   [[nodiscard]] std::optional<StopReason> stoppedBy() const { return stoppedBy_; }
   [[nodiscard]] std::size_t size() const { return instances_.size(); }
   [[nodiscard]] const SchemaInstance& instance(std::size_t v) const { return instances_[v]; }
-  [[nodiscard]] const std::vector<std::vector<std::size_t>>& needs(std::size_t v) const { return needs_[v]; }
-  [[nodiscard]] const std::vector<std::vector<std::size_t>>& goals(RobotId r) const { return goals_[r]; }
+  [[nodiscard]] const Needs& needs(std::size_t v) const { return needs_[v]; }
+  [[nodiscard]] const Needs& goals(RobotId r) const { return goals_[r]; }
 
  private:
-  std::size_t id(const SchemaInstance& i) {
-    const auto [it, added] = ids_.try_emplace(std::make_tuple(i.robot, i.schema, i.role, i.about), instances_.size());
+  std::uint32_t id(const SchemaInstance& i) {
+    const auto [it, added] = ids_.try_emplace(std::make_tuple(i.robot, i.schema, i.role, i.about),
+                                              static_cast<std::uint32_t>(instances_.size()));
     if (added) {
       instances_.push_back(i);
-      needs_.emplace_back();
+      needs_.emplace_back(&arena_);
       pending_.push_back(it->second);
     }
     return it->second;
   }
 
   /// Instances on h producing type t about q (kAny: about any robot but h).
-  std::vector<std::size_t> producers(RobotId h, TypeId t, RobotId q) {
+  Ids producers(RobotId h, TypeId t, RobotId q) {
     const auto key = std::make_tuple(h, t, q);
     if (const auto it = producers_.find(key); it != producers_.end()) return it->second;
-    std::vector<std::size_t> out;
+    Ids out;  // built on the heap, stored in the arena once complete
     for (SchemaId s : team_.schemasOf(h)) {
       const Schema& schema = team_.schema(s);
       if (schema.isCommunication()) {
@@ -93,14 +103,14 @@ class Candidates {
           if (about != h) out.push_back(id({h, s, Role::None, about}));
       }
     }
-    producers_.emplace(key, out);
+    producers_.emplace(key, out);  // copied into the arena
     return out;
   }
 
   /// The send instances a receive may be linked to (spec section 3's link rule).
-  std::vector<std::size_t> senders(const SchemaInstance& r) {
+  Ids senders(const SchemaInstance& r) {
     const bool sendOther = team_.isOther(team_.schema(r.schema).send);
-    std::vector<std::size_t> out;
+    Ids out;  // built on the heap, stored in the arena once complete
     for (RobotId j = 0; j < n_; ++j) {
       if (j == r.robot || !team_.hasSchema(j, r.schema)) continue;
       RobotId sendAbout = kNoId;
@@ -118,15 +128,18 @@ class Candidates {
     return out;
   }
 
+  std::pmr::monotonic_buffer_resource arena_;  // first: it outlives everything below
   const Team& team_;
   RobotId n_;
+  // The growing vectors stay on the heap (an arena would keep every old buffer); their
+  // elements' lists are in the arena.
   std::vector<SchemaInstance> instances_;
-  std::vector<std::vector<std::vector<std::size_t>>> needs_;
-  std::vector<std::vector<std::vector<std::size_t>>> goals_;
-  std::vector<std::size_t> pending_;
+  std::vector<Needs> needs_;
+  std::vector<Needs> goals_;
+  std::vector<std::uint32_t> pending_;
   std::optional<StopReason> stoppedBy_;
-  std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::size_t> ids_;
-  std::map<std::tuple<RobotId, TypeId, RobotId>, std::vector<std::size_t>> producers_;
+  std::pmr::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::uint32_t> ids_{&arena_};
+  std::pmr::map<std::tuple<RobotId, TypeId, RobotId>, Ids> producers_{&arena_};
 };
 
 RobotId chargedTo(const SchemaInstance& i) { return i.role != Role::Receive && i.about != kNoId ? i.about : i.robot; }
@@ -143,7 +156,7 @@ double robotBound(const Problem& p, const Candidates& c, RobotId j, const Termin
   };
   // Instances j can have for nothing, with everything they need: they satisfy a need alone.
   std::vector<char> freeOk(c.size(), 0);
-  const auto satisfied = [&](const std::vector<std::size_t>& producers) {
+  const auto satisfied = [&](const Candidates::Ids& producers) {
     return std::any_of(producers.begin(), producers.end(), [&](std::size_t u) { return freeOk[u] != 0; });
   };
   for (bool changed = true; changed;) {
