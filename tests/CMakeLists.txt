@@ -58,6 +58,7 @@ sbcorla_test(test_sensor_search test_sensor_search.cpp)
 sbcorla_test(test_experiment test_experiment.cpp)
 sbcorla_test(test_online test_online.cpp test_online_cli.cpp)
 sbcorla_test(test_simulate test_simulate.cpp)
+sbcorla_test(test_chunk_evidence test_chunk_evidence.cpp)
 
 # The layers are enforced by the build (src/CMakeLists.txt): a higher layer's headers are
 # not on a lower layer's include path. Two probes compile a file with the search layer's

@@ -166,7 +166,7 @@ TEST(RepositoryIndex, UpgradesAVersion2FileInPlaceAndReadsItAsItIsReadOnly) {
   EXPECT_EQ(versionInFile(file), 2);  // untouched
   ChunkRepository repo(file);
   EXPECT_EQ(repo.fileVersion(), ChunkRepository::kSchemaVersion);
-  EXPECT_EQ(versionInFile(file), 3);
+  EXPECT_EQ(versionInFile(file), ChunkRepository::kSchemaVersion);
   EXPECT_EQ(keysOf(repo.query()), keysOf(chunks));
   EXPECT_EQ(keysOf(repo.relevantTo(p)), readOnlyRelevant);
   EXPECT_EQ(repo.queryStored().front().usage.harvested, 1);  // counted once, never used

@@ -143,11 +143,17 @@ TEST(Simulate, AccommodationLearnsToAvoidASchemaThatNeverWorksAndTheDeclaredPlan
   EXPECT_EQ(acc[0].missionsSucceeded, 2U);
   EXPECT_EQ(none[0].missionsSucceeded, 2U);
   // Once the laser is distrusted the plan serves the three robots that can be served
-  // without it, and every one of their missions succeeds.
+  // without it under the declared success, and every one of their missions succeeds. The
+  // schemas that always work gain estimates above their declared success; by episode 5
+  // r1's and r2's flows through r5's derived position (declared 0.81, under the floor) pass
+  // 0.85, and the session, which repairs after outcomes while a robot is not served, serves
+  // all five with the optimum of cost 17.
   for (std::size_t e = 2; e < acc.size(); ++e) {
-    EXPECT_EQ(acc[e].served, 3U) << "episode " << e + 1;
-    EXPECT_EQ(acc[e].missionsSucceeded, 3U) << "episode " << e + 1;
+    const unsigned expected = e < 4 ? 3U : 5U;
+    EXPECT_EQ(acc[e].served, expected) << "episode " << e + 1;
+    EXPECT_EQ(acc[e].missionsSucceeded, expected) << "episode " << e + 1;
   }
+  EXPECT_NEAR(acc.back().planCost, 17.0, 1e-9);
   // Without accommodation the plan never changes and keeps failing.
   for (const auto& r : none) {
     EXPECT_EQ(r.served, 5U);
@@ -186,12 +192,17 @@ TEST(Simulate, TheSameSeedGivesTheSameRows) {
 }
 
 TEST(Simulate, TheOracleNeverUsesTheSchemaThatNeverWorks) {
+  // Knowing the truth (every schema but r5's laser always works), every flow that avoids the
+  // laser succeeds surely: the first repair serves r3, r4 and r5, the repair after the first
+  // outcomes serves r1 and r2 as well (the optimum, cost 17), and every mission succeeds.
   const Scenario sc = laserNeverWorks();
   const auto oracle = simulate(sc, SimulationMode::Oracle);
   for (const auto& r : oracle) {
-    EXPECT_EQ(r.served, 3U);
-    EXPECT_EQ(r.missionsSucceeded, 3U) << "episode " << r.episode;
+    const unsigned expected = r.episode == 1 ? 3U : 5U;
+    EXPECT_EQ(r.served, expected) << "episode " << r.episode;
+    EXPECT_EQ(r.missionsSucceeded, expected) << "episode " << r.episode;
   }
+  EXPECT_NEAR(oracle.back().planCost, 17.0, 1e-9);
 }
 
 TEST(Simulate, ABeliefReplacesAccommodationsEstimates) {
@@ -241,7 +252,7 @@ TEST(Simulate, CommandWritesTheCsvAndRefusesABadScenario) {
             "mode,episode,robots,served,missions_succeeded,success_rate,plan_cost,replan_latency_ms,robots_changed,"
             "plan_version");
   EXPECT_EQ(std::count(content.begin(), content.end(), '\n'), 1 + 3 * 4);
-  EXPECT_NE(content.find("\noracle,4,5,3,3,0.6000,"), std::string::npos) << content;
+  EXPECT_NE(content.find("\noracle,4,5,5,5,1.0000,"), std::string::npos) << content;
   EXPECT_NE(r.out.find("s: accommodation / oracle over the last 10 episodes: "), std::string::npos) << r.out;
 
   const auto bad = dir.write("bad.yaml", text + "episodes: 0\n");

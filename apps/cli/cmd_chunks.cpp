@@ -98,12 +98,39 @@ int runHarvest(const ChunksOptions& o) {
   return kOk;
 }
 
-/// The chunks a read command shows: the repository must exist, and is never written.
-std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
+/// The chunks a read command shows, with their usage figures: the repository must exist, and
+/// is never written.
+std::vector<StoredChunk> queriedStored(const ChunksOptions& o) {
   FilePlan files;
   files.repository("--repo", o.repo, false);
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, false);
-  return onRepository(o.repo, [&] { return repo->query(opt(o.output), opt(o.robotType)); });
+  return onRepository(o.repo, [&] { return repo->queryStored(opt(o.output), opt(o.robotType)); });
+}
+
+std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
+  std::vector<FirstLevelChunk> out;
+  for (StoredChunk& s : queriedStored(o)) out.push_back(std::move(s.chunk));
+  return out;
+}
+
+nlohmann::ordered_json usageToJson(const ChunkUsage& u) {
+  return {{"harvested", u.harvested},
+          {"used", u.used},
+          {"last_used", u.lastUsed},
+          {"trials", u.trials},
+          {"successes", u.successes}};
+}
+
+/// The execution record of an imported chunk entry's "usage" (absent: none). Only trials and
+/// successes are imported: they are evidence, which adds up; an import is one harvest.
+ChunkRecord recordFromJson(const nlohmann::json& entry) {
+  if (!entry.contains("usage")) return {};
+  const auto& u = entry.at("usage");
+  ChunkRecord r{u.value("trials", std::int64_t{0}), u.value("successes", std::int64_t{0})};
+  if (r.trials < 0 || r.successes < 0 || r.successes > r.trials)
+    throw std::invalid_argument("chunk usage: need 0 <= successes <= trials, got " + std::to_string(r.successes) +
+                                " of " + std::to_string(r.trials));
+  return r;
 }
 
 std::string roleName(ChunkRole role) { return role == kChunkSelf ? "self" : fmt::format("helper{}", role); }
@@ -140,8 +167,8 @@ int runList(const ChunksOptions& o) {
     }
     ++shown;
     const ChunkUsage& u = chunks[i].usage;
-    fmt::print("{:>4}  {}; harvested {}, used {}, last used {}{}\n", i, summary(chunks[i].chunk), u.harvested, u.used,
-               isoTime(u.lastUsed), roles);
+    fmt::print("{:>4}  {}; harvested {}, used {}, last used {}, trials {}, successes {}{}\n", i,
+               summary(chunks[i].chunk), u.harvested, u.used, isoTime(u.lastUsed), u.trials, u.successes, roles);
   }
   if (robot)
     fmt::print("{} of {} chunks can use robot {} (type {})\n", shown, chunks.size(), o.robot,
@@ -197,9 +224,11 @@ int runExport(const ChunksOptions& o) {
     FilePlan files;
     files.repository("--repo", o.repo, false).output("--out", o.file);
   }
-  const auto chunks = queried(o);
+  const auto stored = queriedStored(o);
   std::string text;
   if (o.format == "text") {
+    std::vector<FirstLevelChunk> chunks;
+    for (const StoredChunk& s : stored) chunks.push_back(s.chunk);
     const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
     text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks) +
            coalitionsToText(store.all());
@@ -207,7 +236,11 @@ int runExport(const ChunksOptions& o) {
     nlohmann::ordered_json j;
     j["format"] = "sbcorla-chunks/1";
     j["chunks"] = nlohmann::ordered_json::array();
-    for (const auto& c : chunks) j["chunks"].push_back(chunkToJson(c));
+    for (const StoredChunk& s : stored) {
+      nlohmann::ordered_json c = chunkToJson(s.chunk);
+      c["usage"] = usageToJson(s.usage);
+      j["chunks"].push_back(std::move(c));
+    }
     // The third level, unfiltered (a template has no single output or receiving type).
     const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
     j["coalitions"] = nlohmann::ordered_json::array();
@@ -229,6 +262,7 @@ int runImport(const ChunksOptions& o) {
   std::stringstream ss;
   ss << in.rdbuf();
   std::vector<FirstLevelChunk> chunks;
+  std::vector<ChunkOutcomes> records;
   std::vector<CoalitionTemplate> templates;
   const std::string content = ss.str();
   const auto first = content.find_first_not_of(" \t\r\n");
@@ -240,7 +274,11 @@ int runImport(const ChunksOptions& o) {
       const auto j = nlohmann::json::parse(content);
       if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
         throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
-      for (const auto& c : j.at("chunks")) chunks.push_back(chunkFromJson(c));
+      for (const auto& c : j.at("chunks")) {
+        chunks.push_back(chunkFromJson(c));
+        const ChunkRecord r = recordFromJson(c);
+        if (r.trials > 0) records.push_back({chunks.back(), r.trials, r.successes});
+      }
       if (j.contains("coalitions"))
         for (const auto& c : j.at("coalitions")) templates.push_back(coalitionFromJson(c));
     } catch (const nlohmann::json::parse_error& e) {
@@ -253,7 +291,11 @@ int runImport(const ChunksOptions& o) {
       throw InputError(o.file, 0, 0, e.what());
     }
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
-  const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
+  const auto r = onRepository(o.repo, [&] {
+    const auto stored = repo->store(chunks);
+    repo->recordOutcomes(records);
+    return stored;
+  });
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
              repo->size(), o.repo);
   if (!templates.empty()) {

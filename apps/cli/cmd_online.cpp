@@ -37,7 +37,7 @@ struct OnlineOptions {
   std::string team, task, algo = "hybrid";
   std::optional<std::string> repo;
   std::optional<double> minSuccess;
-  double improveSeconds = 2, repairSeconds = 1, priorStrength = 10, changeWeight = 0;
+  double improveSeconds = 2, repairSeconds = 1, priorStrength = 10, forgetting = 1, changeWeight = 0;
   bool noAccommodation = false, anyChanges = false, brief = false;
   std::vector<std::string> settings;
 };
@@ -133,6 +133,7 @@ int runOnline(const OnlineOptions& o) {
   params.fewestChanges = !o.anyChanges;
   params.accommodation.enabled = !o.noAccommodation;
   params.accommodation.priorStrength = o.priorStrength;
+  params.accommodation.forgetting = o.forgetting;
   const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
@@ -202,8 +203,7 @@ int runOnline(const OnlineOptions& o) {
       } else {
         out.line({{"type", "unchanged"}, {"version", v.version}, {"cause", describe(event)}});
       }
-      if (o.repo && event.kind == OnlineEvent::Kind::Outcomes)
-        saveEvidence(*o.repo, session->accommodation().takeNew());
+      if (o.repo && event.kind == OnlineEvent::Kind::Outcomes) saveLearned(*o.repo, session->accommodation());
     } catch (const nlohmann::json::parse_error& e) {
       ++refused;
       const std::string why = fmt::format("<stdin>:{}: not JSON: {}", lineNo, e.what());
@@ -218,7 +218,7 @@ int runOnline(const OnlineOptions& o) {
   }
   // At the end of the input the last improvement runs out its time; a signal cuts it short.
   if (improver.joinable()) improver.join();
-  if (o.repo) saveEvidence(*o.repo, session->accommodation().takeNew());
+  if (o.repo) saveLearned(*o.repo, session->accommodation());
   if (signals.flag()->load()) fmt::print(stderr, "note: stopped by a signal after {} events\n", lineNo);
   return refused == 0 ? kOk : kBadInput;
 }
@@ -251,6 +251,10 @@ Command addOnlineCommand(CLI::App& root) {
   app->add_option("--prior-strength", o->priorStrength,
                   "Accommodation: pseudo-observations of each schema's declared success")
       ->check(positiveFinite())
+      ->capture_default_str();
+  app->add_option("--forgetting", o->forgetting,
+                  "Accommodation: weight old evidence keeps at each outcomes event, in (0,1] (1: none), so that a "
+                  "distrusted robot is tried again")
       ->capture_default_str();
   app->add_flag("--no-accommodation", o->noAccommodation, "Count outcomes but plan with the declared success");
   app->add_option("--change-weight", o->changeWeight, "Cost units one changed robot weighs against cost")

@@ -42,6 +42,12 @@ class ChunkGraphTracer {
 
   [[nodiscard]] bool hasRole(RobotId r) const { return roleOf_.count(r) != 0; }
   [[nodiscard]] const std::vector<RobotId>& robotsByRole() const { return robotOf_; }
+  /// The solution nodes visited since reset(), ascending.
+  [[nodiscard]] std::vector<std::uint32_t> visitedNodes() const {
+    std::vector<std::uint32_t> out;
+    for (const auto& [node, idx] : index_) out.push_back(node);
+    return out;
+  }
 
   /// The graph node of solution node `v`, adding it and what feeds it (preorder).
   std::uint16_t visit(std::uint32_t v) {

@@ -1,6 +1,7 @@
 #include "sbcorla/chunks/chunk_library.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <set>
@@ -13,13 +14,19 @@ namespace sbcorla {
 
 namespace {
 
-bool ranksBefore(double ca, std::size_t sa, std::size_t ra, double cb, std::size_t sb, std::size_t rb) {
-  return std::tie(ca, sa, ra) < std::tie(cb, sb, rb);
+// Cost first; among equal costs the higher posterior success (a chunk that fails in practice
+// is tried after an equally cheap one that works), then fewer schemas, then fewer robots.
+bool ranksBefore(double ca, double pa, std::size_t sa, std::size_t ra, double cb, double pb, std::size_t sb,
+                 std::size_t rb) {
+  if (ca != cb) return ca < cb;
+  if (std::abs(pa - pb) > 1e-12) return pa > pb;
+  return std::tie(sa, ra) < std::tie(sb, rb);
 }
 
 }  // namespace
 
-ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits) {
+ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits,
+                           const ChunkRanking& ranking) {
   const Team& team = problem.team;
   std::vector<RobotId> representative;  // one robot per type: robots of a type have the same schemas
   for (RobotId r = 0; r < team.robotCount(); ++r)
@@ -67,7 +74,20 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
       ++rejectedDefinitions_;
       continue;
     }
+    double declared = 1;
+    for (SchemaId id : ids) declared *= team.schema(id).success;
+    const auto record = ranking.records.find(c.key());
+    const bool hasRecord = record != ranking.records.end() && record->second.trials > 0;
+    const double posterior = hasRecord ? chunkPosterior(declared, record->second, ranking.priorStrength) : declared;
+    // Only a record rules a chunk out here: without one, the assembler judges the flow with
+    // the robots' current estimates when it binds it.
+    if (hasRecord && problem.task.minSuccess && posterior < *problem.task.minSuccess - 1e-12) {
+      ++rejected_;
+      ++rejectedByRecord_;
+      continue;
+    }
     if (substitutes) ++substituted_;
+    posterior_.push_back(posterior);
     relevant_.push_back(std::move(c));
     schemaIds_.push_back(std::move(ids));
     playedBy_.push_back(std::move(roles));
@@ -76,8 +96,12 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
   const auto chunkLess = [&](std::size_t a, std::size_t b) {
     const FirstLevelChunk& x = relevant_[a];
     const FirstLevelChunk& y = relevant_[b];
-    if (x.cost != y.cost || x.schemaCount() != y.schemaCount() || x.robotCount() != y.robotCount())
-      return ranksBefore(x.cost, x.schemaCount(), x.robotCount(), y.cost, y.schemaCount(), y.robotCount());
+    if (ranksBefore(x.cost, posterior_[a], x.schemaCount(), x.robotCount(), y.cost, posterior_[b], y.schemaCount(),
+                    y.robotCount()))
+      return true;
+    if (ranksBefore(y.cost, posterior_[b], y.schemaCount(), y.robotCount(), x.cost, posterior_[a], x.schemaCount(),
+                    x.robotCount()))
+      return false;
     return x.key() < y.key();  // a total order, independent of the repository's row order
   };
 
@@ -122,7 +146,7 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
         Combo next = at;
         if (++next[k] < lists[k].size() && seen.insert(next).second) frontier.emplace(sumCost(next), next);
       }
-      SecondLevelChunk s{type, {}, 0, 0, 1};
+      SecondLevelChunk s{type, {}, 0, 0, 1, 1};
       // Merged node key: (schema, role, robot role, about role) with helpers numbered per part.
       std::set<std::tuple<SchemaId, Role, std::size_t, std::size_t>> nodes;
       std::set<std::pair<std::size_t, SensorId>> sensors;
@@ -130,6 +154,7 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
       for (std::size_t k = 0; k < lists.size(); ++k) {
         const std::size_t ci = lists[k][at[k]];
         s.parts.push_back(ci);
+        s.success *= posterior_[ci];
         const FirstLevelChunk& c = relevant_[ci];
         const auto global = [&](ChunkRole role) -> std::size_t {
           if (role == kChunkNoRole) return SIZE_MAX;
@@ -151,7 +176,7 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
       out.push_back(std::move(s));
     }
     std::stable_sort(out.begin(), out.end(), [](const SecondLevelChunk& a, const SecondLevelChunk& b) {
-      return ranksBefore(a.cost, a.schemas, a.robots, b.cost, b.schemas, b.robots);
+      return ranksBefore(a.cost, a.success, a.schemas, a.robots, b.cost, b.success, b.schemas, b.robots);
     });
   }
 }

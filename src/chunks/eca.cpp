@@ -26,6 +26,8 @@ ParamTable<EcaParams> chunkSearchTable(const char* owner, bool randomised) {
   if (randomised) t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
   t.add("max_bindings", SBCORLA_FIELD(maxBindings), atLeast<std::size_t>(1), "helper bindings tried per chunk part",
         "max bindings");
+  t.add("prior_strength", SBCORLA_FIELD(priorStrength), above(0.0),
+        "pseudo-observations of a chunk's declared success against its execution record", "prior strength");
   t.rule([](const EcaParams& p) {
     if (p.repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
     if (p.limits.perTypeAndOutput < 1 || p.limits.perRobotType < 1)
@@ -52,8 +54,9 @@ ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised)
   params_.validate();
 }
 
-ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks)
-    : params_(std::move(params)), randomised_(randomised), chunks_(std::move(chunks)) {
+ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks,
+                                     ChunkRecords records)
+    : params_(std::move(params)), randomised_(randomised), chunks_(std::move(chunks)), records_(std::move(records)) {
   params_.validate();
 }
 
@@ -71,15 +74,17 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
                                      const ProgressFn& progress) {
   const Team& team = problem.team;
   std::vector<FirstLevelChunk> chunks;
+  ChunkRanking ranking{records_, params_.priorStrength};
   if (chunks_) {
     chunks = *chunks_;
   } else if (std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
     const ChunkRepository repo(params_.repository, ChunkRepository::Access::ReadOnly);
     chunks = repo.relevantTo(problem);  // through the indexes: required outputs, roles the team can play
+    ranking.records = repo.records();
   }
   const double loaded = termination.elapsed();
   const std::size_t offered = chunks.size();
-  const ChunkLibrary library(problem, std::move(chunks), params_.limits);
+  const ChunkLibrary library(problem, std::move(chunks), params_.limits, ranking);
   const double built = termination.elapsed();
 
   // The ordering: one entry per robot that some chunk covers, its type's index; the k-th
@@ -152,6 +157,7 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
   result.stats.extra = {{"chunks_offered", offered},
                         {"chunks_relevant", library.relevant().size()},
                         {"chunks_rejected_definitions", library.rejectedDefinitions()},
+                        {"chunks_rejected_by_record", library.rejectedByRecord()},
                         {"second_level_chunks", library.secondLevelCount()},
                         {"load_s", loaded},
                         {"second_level_s", built - loaded},

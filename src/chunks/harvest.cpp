@@ -60,6 +60,9 @@ class Harvester {
     return std::move(chunk_);
   }
 
+  /// The solution nodes of the last chunk().
+  [[nodiscard]] std::vector<std::uint32_t> nodes() const { return tracer_.visitedNodes(); }
+
  private:
   const Team& team_;
   ChunkGraphTracer::Feeders feeders_;
@@ -90,10 +93,32 @@ std::string definitionFingerprint(const Team& team, const std::vector<SchemaId>&
   return fmt::format("{:016x}", fnv1a(all));
 }
 
-std::vector<FirstLevelChunk> harvestChunks(const Problem& problem, const TeamSolution& solution) {
+namespace {
+void requireValid(const Problem& problem, const TeamSolution& solution) {
   const auto report = validate(problem, solution);
   if (!report.valid())
     throw std::invalid_argument("cannot harvest an invalid solution: " + report.violations.front().message);
+}
+}  // namespace
+
+std::vector<GoalChunk> goalChunks(const Problem& problem, const TeamSolution& solution) {
+  requireValid(problem, solution);
+  Harvester h(problem, solution);
+  std::vector<GoalChunk> out;
+  for (const auto& e : solution.edges) {
+    if (!e.to.isGoal()) continue;
+    GoalChunk g;
+    g.robot = e.to.index;
+    g.type = e.info;
+    g.chunk = h.chunk(e.from.index, e.to.index, e.info);
+    g.nodes = h.nodes();
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<FirstLevelChunk> harvestChunks(const Problem& problem, const TeamSolution& solution) {
+  requireValid(problem, solution);
   Harvester h(problem, solution);
   std::vector<FirstLevelChunk> out;
   std::set<std::string> seen;

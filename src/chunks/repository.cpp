@@ -69,8 +69,10 @@ ChunkRepository::StoreResult ChunkRepository::store(const std::vector<FirstLevel
 
 std::vector<StoredChunk> ChunkRepository::queryStored(const std::optional<std::string>& outputType,
                                                       const std::optional<std::string>& robotType) const {
-  std::string sql =
-      indexed() ? "SELECT id, body, harvested, used, last_used FROM chunks" : "SELECT id, body FROM chunks";
+  const bool recorded = version_ >= 4;
+  std::string sql = recorded    ? "SELECT id, body, harvested, used, last_used, trials, successes FROM chunks"
+                    : indexed() ? "SELECT id, body, harvested, used, last_used FROM chunks"
+                                : "SELECT id, body FROM chunks";
   if (outputType || robotType) sql += " WHERE ";
   if (outputType) sql += "output_type = ?1";
   if (outputType && robotType) sql += " AND ";
@@ -83,6 +85,10 @@ std::vector<StoredChunk> ChunkRepository::queryStored(const std::optional<std::s
   while (q.step()) {
     StoredChunk s{q.integer(0), chunkFromJson(nlohmann::json::parse(q.text(1))), {}};
     if (indexed()) s.usage = {q.integer(2), q.integer(3), q.integer(4)};
+    if (recorded) {
+      s.usage.trials = q.integer(5);
+      s.usage.successes = q.integer(6);
+    }
     out.push_back(std::move(s));
   }
   return out;
@@ -145,6 +151,44 @@ std::size_t ChunkRepository::recordUse(const std::vector<std::string>& keys, std
   }
   t.commit();
   return counted;
+}
+
+void ChunkRepository::recordOutcomes(const std::vector<ChunkOutcomes>& outcomes) {
+  if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
+  SqliteTransaction t(*db_);
+  repository_detail::RoleIndexer roles(*db_);
+  SqliteStatement add(db_->handle(), "UPDATE chunks SET trials = trials + ?, successes = successes + ? WHERE key = ?");
+  for (const ChunkOutcomes& o : outcomes) {
+    if (o.trials < 0 || o.successes < 0 || o.successes > o.trials)
+      throw std::invalid_argument("chunk outcomes: need 0 <= successes <= trials, got " + std::to_string(o.successes) +
+                                  " of " + std::to_string(o.trials));
+    const std::string key = o.chunk.key();
+    add.bind(1, o.trials).bind(2, o.successes).bind(3, key).step();
+    add.reset();
+    if (db_->changes() > 0) continue;
+    insert_->bind(1, key)
+        .bind(2, o.chunk.outputType)
+        .bind(3, o.chunk.receiverType())
+        .bind(4, o.chunk.cost)
+        .bind(5, static_cast<std::int64_t>(o.chunk.schemaCount()))
+        .bind(6, static_cast<std::int64_t>(o.chunk.robotCount()))
+        .bind(7, o.chunk.fingerprint)
+        .bind(8, chunkToJson(o.chunk).dump());
+    insert_->step();
+    insert_->reset();
+    roles.index(db_->lastInsertRowid(), o.chunk);
+    add.bind(1, o.trials).bind(2, o.successes).bind(3, key).step();
+    add.reset();
+  }
+  t.commit();
+}
+
+ChunkRecords ChunkRepository::records() const {
+  ChunkRecords out;
+  if (version_ < 4) return out;
+  SqliteStatement q(db_->handle(), "SELECT key, trials, successes FROM chunks WHERE trials > 0");
+  while (q.step()) out[q.text(0)] = {q.integer(1), q.integer(2)};
+  return out;
 }
 
 std::size_t ChunkRepository::size() const {

@@ -61,6 +61,13 @@ void upgradeFromVersion2(SqliteDatabase& db) {
   while (all.step()) indexer.index(all.integer(0), chunkFromJson(nlohmann::json::parse(all.text(1))));
 }
 
+// Version 4 adds each chunk's execution record (online accommodation); an older chunk has
+// none yet.
+void upgradeFromVersion3(SqliteDatabase& db) {
+  db.exec("ALTER TABLE chunks ADD COLUMN trials INTEGER NOT NULL DEFAULT 0");
+  db.exec("ALTER TABLE chunks ADD COLUMN successes INTEGER NOT NULL DEFAULT 0");
+}
+
 void setVersion(SqliteDatabase& db, int version) {
   SqliteStatement set(db.handle(), "INSERT OR REPLACE INTO meta (key, value) VALUES ('schema_version', ?)");
   set.bind(1, std::to_string(version));
@@ -89,11 +96,13 @@ void createOrUpgrade(SqliteDatabase& db, const std::filesystem::path& file) {
         "CREATE TABLE IF NOT EXISTS chunks (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, output_type TEXT NOT "
         "NULL, robot_type TEXT NOT NULL, cost REAL NOT NULL, schemas INTEGER NOT NULL, robots INTEGER NOT NULL, "
         "fingerprint TEXT NOT NULL, body TEXT NOT NULL, harvested INTEGER NOT NULL DEFAULT 1, used INTEGER NOT NULL "
-        "DEFAULT 0, last_used INTEGER NOT NULL DEFAULT 0)");
+        "DEFAULT 0, last_used INTEGER NOT NULL DEFAULT 0, trials INTEGER NOT NULL DEFAULT 0, successes INTEGER NOT "
+        "NULL DEFAULT 0)");
     createIndexTables(db);
   }
   if (version == 1) rekeyFromVersion1(db);
   if (version == 1 || version == 2) upgradeFromVersion2(db);
+  if (version >= 1 && version <= 3) upgradeFromVersion3(db);
   db.exec("CREATE INDEX IF NOT EXISTS chunks_by_output_and_type ON chunks (output_type, robot_type)");
   db.exec("CREATE INDEX IF NOT EXISTS chunks_by_output_and_robots ON chunks (output_type, robots)");
   if (version != ChunkRepository::kSchemaVersion) setVersion(db, ChunkRepository::kSchemaVersion);

@@ -23,6 +23,8 @@ bool lists(const Schema& s, TypeId type) { return std::find(s.inputs.begin(), s.
 void AccommodationParams::validate() const {
   if (!(std::isfinite(priorStrength) && priorStrength > 0))
     throw std::invalid_argument(fmt::format("prior strength must be a finite number > 0, got {}", priorStrength));
+  if (!(forgetting > 0 && forgetting <= 1))
+    throw std::invalid_argument(fmt::format("forgetting must be in (0,1], got {}", forgetting));
 }
 
 Accommodation::Accommodation(AccommodationParams params) : params_(params) { params_.validate(); }
@@ -52,9 +54,48 @@ void Accommodation::add(const Key& key, Evidence e) {
   auto& mine = byRobot_[key];
   mine.trials += e.trials;
   mine.successes += e.successes;
+  auto& weight = weightByRobot_[key];
+  weight.trials += static_cast<double>(e.trials);
+  weight.successes += static_cast<double>(e.successes);
   auto& type = byType_[{std::get<0>(key), std::get<1>(key)}];
-  type.trials += e.trials;
-  type.successes += e.successes;
+  type.trials += static_cast<double>(e.trials);
+  type.successes += static_cast<double>(e.successes);
+}
+
+void Accommodation::forget() {
+  if (params_.forgetting == 1) return;
+  const double g = params_.forgetting;
+  for (auto& [key, w] : weightByRobot_) {
+    w.trials *= g;
+    w.successes *= g;
+  }
+  // The type's weight is the sum of its robots' (one robot id may be empty), so it decays alike.
+  for (auto& [key, w] : byType_) {
+    w.trials *= g;
+    w.successes *= g;
+  }
+}
+
+std::pair<double, double> Accommodation::weighted(const Key& key) const {
+  const auto it = weightByRobot_.find(key);
+  return it == weightByRobot_.end() ? std::pair{0.0, 0.0} : std::pair{it->second.trials, it->second.successes};
+}
+
+void Accommodation::recordChunk(const FirstLevelChunk& chunk, bool succeeded) {
+  const std::string key = chunk.key();
+  auto& e = byChunk_[key];
+  ++e.trials;
+  e.successes += succeeded ? 1 : 0;
+  auto [it, added] = newChunks_.try_emplace(key, ChunkOutcomes{chunk, 0, 0});
+  ++it->second.trials;
+  it->second.successes += succeeded ? 1 : 0;
+}
+
+std::vector<ChunkOutcomes> Accommodation::takeNewChunks() {
+  std::vector<ChunkOutcomes> out;
+  for (auto& [key, o] : newChunks_) out.push_back(std::move(o));
+  newChunks_.clear();
+  return out;
 }
 
 bool Accommodation::mayLearn(const Problem& problem, SchemaId schema) const {
@@ -75,13 +116,13 @@ double Accommodation::estimate(const Problem& problem, RobotId robot, SchemaId s
   const Robot& r = team.robot(robot);
   const auto t = byType_.find({s.name, r.type});
   if (t == byType_.end()) return s.success;
-  Evidence own;
-  if (const auto m = byRobot_.find({s.name, r.type, r.id}); m != byRobot_.end()) own = m->second;
+  const auto [ownTrials, ownOk] = weighted({s.name, r.type, r.id});
   const double k = params_.priorStrength;
-  const auto others = static_cast<double>(t->second.trials - own.trials);
-  const auto othersOk = static_cast<double>(t->second.successes - own.successes);
+  // max(0, ...): the type's sum and the robot's weight decay alike, but not bit for bit.
+  const double others = std::max(0.0, t->second.trials - ownTrials);
+  const double othersOk = std::max(0.0, t->second.successes - ownOk);
   const double type = (k * s.success + othersOk) / (k + others);
-  const double p = (k * type + static_cast<double>(own.successes)) / (k + static_cast<double>(own.trials));
+  const double p = (k * type + ownOk) / (k + ownTrials);
   return std::clamp(p, 1e-6, 1.0);
 }
 

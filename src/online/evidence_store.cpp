@@ -1,5 +1,6 @@
 #include "sbcorla/online/evidence_store.hpp"
 
+#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/util/sqlite.hpp"
 
 namespace sbcorla {
@@ -42,6 +43,14 @@ void saveEvidence(const std::filesystem::path& file, const std::map<Accommodatio
     upsert.reset();
   }
   tx.commit();
+}
+
+void saveLearned(const std::filesystem::path& file, Accommodation& from) {
+  saveEvidence(file, from.takeNew());
+  const std::vector<ChunkOutcomes> chunks = from.takeNewChunks();
+  if (chunks.empty()) return;
+  ChunkRepository repo(file);
+  repo.recordOutcomes(chunks);
 }
 
 }  // namespace sbcorla

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/online/plan_repair.hpp"
 #include "sbcorla/portfolio/registry.hpp"
@@ -53,6 +54,19 @@ OnlineSession::OnlineSession(const Problem& initial, OnlineParams params)
 
 void OnlineSession::publish(PlanVersion v) {
   v.version = ++versions_;
+  // The flows as outcomes will name them, with the team the plan was made for.
+  try {
+    for (GoalChunk& g : goalChunks(problem_, v.solution)) {
+      PlanFlow flow;
+      for (std::uint32_t n : g.nodes)
+        flow.nodes.push_back({n, problem_.team.robot(v.solution.nodes[n].robot).id,
+                              problem_.team.schema(v.solution.nodes[n].schema).name});
+      flow.chunk = std::move(g.chunk);
+      v.flows.push_back(std::move(flow));
+    }
+  } catch (const std::invalid_argument&) {
+    v.flows.clear();  // not valid (cannot happen for a published plan): no chunk to learn about
+  }
   history_.push_back(std::move(v));
   if (history_.size() > kHistory) history_.pop_front();
 }
@@ -71,6 +85,14 @@ bool OnlineSession::precedes(const SolutionFigures& a, std::size_t changedA, con
 const PlanVersion& OnlineSession::replan(Problem next, const std::string& cause,
                                          Termination::Clock::time_point started) {
   next.estimates = believed(next);
+  PlanVersion v = repaired(next, cause, started);
+  problem_ = std::move(next);
+  publish(std::move(v));
+  return plan();
+}
+
+PlanVersion OnlineSession::repaired(const Problem& next, const std::string& cause,
+                                    Termination::Clock::time_point started) {
   const PlanVersion& current = plan();
   const KeptPlan kept = keepValidPart(problem_, current.solution, next);
   Termination t;
@@ -83,9 +105,7 @@ const PlanVersion& OnlineSession::replan(Problem next, const std::string& cause,
   v.change = planChange(problem_, current.solution, next, v.solution);
   v.robotsKept = kept.served.size();
   v.latencySeconds = secondsSince(started);
-  problem_ = std::move(next);
-  publish(std::move(v));
-  return plan();
+  return v;
 }
 
 void OnlineSession::recordOutcomes(const OnlineEvent& event) {
@@ -103,6 +123,8 @@ void OnlineSession::recordOutcomes(const OnlineEvent& event) {
   struct Resolved {
     std::string robot, schema;
     bool ok;
+    std::optional<std::uint32_t> node;
+    bool counted = false;
   };
   std::vector<Resolved> resolved;
   for (const auto& o : event.outcomes) {
@@ -112,9 +134,9 @@ void OnlineSession::recordOutcomes(const OnlineEvent& event) {
       const SchemaInstance& n = source->solution.nodes[*o.node];
       const Team* team = &problem_.team;
       if (n.robot >= team->robotCount()) throw std::invalid_argument("outcomes: the node's robot is not known");
-      resolved.push_back({team->robot(n.robot).id, team->schema(n.schema).name, o.succeeded});
+      resolved.push_back({team->robot(n.robot).id, team->schema(n.schema).name, o.succeeded, *o.node});
     } else {
-      resolved.push_back({o.robot, o.schema, o.succeeded});
+      resolved.push_back({o.robot, o.schema, o.succeeded, std::nullopt});
     }
   }
   for (const auto& r : resolved) {
@@ -125,9 +147,26 @@ void OnlineSession::recordOutcomes(const OnlineEvent& event) {
     if (!problem_.team.hasSchema(*robot, *schema))
       throw std::invalid_argument("outcomes: robot '" + r.robot + "' cannot run schema '" + r.schema + "'");
   }
-  for (const auto& r : resolved) {
+  accommodation_.forget();
+  for (auto& r : resolved) {
     const auto robot = problem_.team.findRobot(r.robot);
-    if (robot) accommodation_.record(problem_, *robot, *problem_.team.findSchema(r.schema), r.ok);
+    if (robot) r.counted = accommodation_.record(problem_, *robot, *problem_.team.findSchema(r.schema), r.ok);
+  }
+  // A flow every node of which got a counted outcome is one trial of its chunk; a success
+  // iff all of them succeeded. An outcome names a node by index, or every node of its robot
+  // and schema.
+  for (const PlanFlow& flow : source->flows) {
+    bool all = true, ok = true;
+    for (const PlanFlow::Node& n : flow.nodes) {
+      bool covered = false;
+      for (const auto& r : resolved)
+        if (r.counted && (r.node ? *r.node == n.index : r.robot == n.robot && r.schema == n.schema)) {
+          covered = true;
+          ok = ok && r.ok;
+        }
+      all = all && covered;
+    }
+    if (all && !flow.nodes.empty()) accommodation_.recordChunk(flow.chunk, ok);
   }
 }
 
@@ -146,6 +185,16 @@ const PlanVersion& OnlineSession::refreshEstimates(const std::string& cause) {
   next.estimates = believed(next);
   const SolutionFigures judged = computeFigures(next, plan().solution);
   const bool sameServed = judged.assigned == plan().figures.assigned;
+  if (sameServed && !judged.complete && !next.team.robots().empty()) {
+    // Robots left out may deserve trust again (forgetting, or their type's successes): a
+    // repair that serves more of them is published.
+    PlanVersion v = repaired(next, cause, started);
+    if (v.figures.assigned.size() > judged.assigned.size()) {
+      problem_ = std::move(next);
+      publish(std::move(v));
+      return plan();
+    }
+  }
   if (sameServed) {
     problem_ = std::move(next);
     history_.back().figures = judged;  // the same plan, judged with what is believed now
@@ -173,6 +222,9 @@ std::size_t OnlineSession::improve(const Termination& termination,
   const SolverEntry* entry = findSolver(params_.improveAlgo);
   if (entry->needsRepository && params_.repository.empty()) return 0;
   if (entry->accepts("repo") && !params_.repository.empty() && !p.contains("repo")) p["repo"] = params_.repository;
+  // The chunk searches weigh chunk records with accommodation's prior strength.
+  if (entry->accepts("prior_strength") && !p.contains("prior_strength"))
+    p["prior_strength"] = params_.accommodation.priorStrength;
   auto solver = entry->make(p);
   const Problem problem = problem_;
   const TeamSolution start = plan().solution;

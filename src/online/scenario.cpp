@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "sbcorla/generators/application.hpp"
@@ -80,7 +81,7 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
   const YAML::Node root = f.load(text);
   f.checkMap(root, "scenario",
              {"name", "team", "task", "generate", "min_success", "episodes", "seed", "improve_seconds",
-              "repair_seconds", "prior_strength", "truth", "events"});
+              "repair_seconds", "prior_strength", "forgetting", "truth", "events"});
   Scenario sc;
   sc.name = std::filesystem::path(source).stem().string();
   if (sc.name.empty()) sc.name = "scenario";
@@ -147,6 +148,11 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
     const double v = f.number(s, "prior_strength");
     if (v <= 0 || v > 1e6) f.fail(s, "prior_strength must be in (0, 1000000]");
     sc.priorStrength = v;
+  }
+  if (const auto s = YamlFields::get(root, "forgetting"); YamlFields::present(s)) {
+    const double v = f.number(s, "forgetting");
+    if (!(v > 0 && v <= 1)) f.fail(s, fmt::format("forgetting must be in (0,1], got {}", v));
+    sc.forgetting = v;
   }
 
   const Team& t = sc.problem.team;

@@ -74,6 +74,7 @@ std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, 
   params.improveAlgo = "ca";
   params.accommodation.enabled = mode == SimulationMode::Accommodation;
   params.accommodation.priorStrength = scenario.priorStrength;
+  params.accommodation.forgetting = scenario.forgetting;
   params.repairSeconds = scenario.repairSeconds;
   OnlineSession session(scenario.problem, params);
   if (mode == SimulationMode::Oracle) {

@@ -27,6 +27,9 @@ const ParamTable<HybridParams>& hybridParamTable() {
           "hybrid: gap");
     t.addText("start", SBCORLA_FIELD(startFile),
               "a solution file the members that take a start begin from (empty: none)");
+    t.add("prior_strength", SBCORLA_FIELD(priorStrength), above(0.0),
+          "for the chunk searches: pseudo-observations of a chunk's declared success against its record",
+          "prior strength");
     t.rule([](const HybridParams& p) {
       if (p.members.empty()) throw std::invalid_argument("hybrid: at least one member is needed");
       for (const std::string& m : p.members) {
@@ -121,6 +124,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     if (entry.accepts("seed")) p["seed"] = params_.seed;
     if (entry.accepts("gap") && params_.gap > 0) p["gap"] = params_.gap;
     if (entry.accepts("start") && !params_.startFile.empty()) p["start"] = params_.startFile;
+    if (entry.accepts("prior_strength")) p["prior_strength"] = params_.priorStrength;
     members.push_back({name, entry.make(p), {}, nullptr});
   }
 

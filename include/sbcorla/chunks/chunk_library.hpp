@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/chunks/chunk_record.hpp"
 #include "sbcorla/model/task.hpp"
 
 namespace sbcorla {
@@ -23,6 +24,7 @@ struct SecondLevelChunk {
   double cost = 0;                 ///< merged: shared nodes and sensors once
   std::size_t schemas = 0;         ///< merged node count
   std::size_t robots = 0;          ///< roles: the receiver plus every part's helpers
+  double success = 1;              ///< product of the parts' posterior success (chunk_record.hpp)
 };
 
 /// @brief A robot type of the team that no chunk serves completely.
@@ -44,16 +46,27 @@ struct ChunkLibraryLimits {
 /// schema the role runs (capability.hpp), whatever the type's name. Second-level chunks
 /// combine one relevant chunk per required type for a robot type that plays the receiving
 /// role (the combinations with the cheapest parts, up to the limit; each combination once),
-/// sorted by merged cost, then schemas, then robots.
+/// sorted by merged cost, then posterior success (higher first), then schemas, then robots.
+///
+/// With a ranking (chunk_record.hpp), a first-level chunk's posterior success is
+/// (k * declared + successes) / (k + trials), declared being the product of its nodes'
+/// declared success: among chunks of equal cost the one with the higher posterior comes
+/// first, and a chunk with trials whose posterior is under the task's min_success is not
+/// relevant (rejectedByRecord()). Without trials a chunk ranks by its declared success.
 class ChunkLibrary {
  public:
-  ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits = {});
+  ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> candidates, ChunkLibraryLimits limits = {},
+               const ChunkRanking& ranking = {});
 
   [[nodiscard]] const std::vector<FirstLevelChunk>& relevant() const { return relevant_; }
   /// @brief Chunks offered that were not relevant, and of those the ones rejected only
   /// because their definitions changed (fingerprint mismatch).
   [[nodiscard]] std::size_t rejected() const { return rejected_; }
   [[nodiscard]] std::size_t rejectedDefinitions() const { return rejectedDefinitions_; }
+  /// @brief Chunks rejected because their record puts them under the task's min_success.
+  [[nodiscard]] std::size_t rejectedByRecord() const { return rejectedByRecord_; }
+  /// @brief The posterior success of a relevant chunk.
+  [[nodiscard]] double posterior(std::size_t chunk) const { return posterior_[chunk]; }
   /// @brief Ranked second-level chunks of a robot type (empty when it is not covered).
   [[nodiscard]] const std::vector<SecondLevelChunk>& forType(const std::string& robotType) const;
   [[nodiscard]] std::size_t secondLevelCount() const;
@@ -74,11 +87,12 @@ class ChunkLibrary {
  private:
   std::vector<FirstLevelChunk> relevant_;
   std::vector<std::vector<SchemaId>> schemaIds_;
+  std::vector<double> posterior_;
   std::vector<std::vector<std::vector<std::uint32_t>>> playedBy_;  // [chunk][role] -> type indexes
   std::vector<std::string> types_;                                 // robot types of the team, first appearance
   std::vector<std::vector<SecondLevelChunk>> byType_;
   std::vector<CoverageGap> gaps_;
-  std::size_t rejected_ = 0, rejectedDefinitions_ = 0, substituted_ = 0;
+  std::size_t rejected_ = 0, rejectedDefinitions_ = 0, rejectedByRecord_ = 0, substituted_ = 0;
 };
 
 }  // namespace sbcorla

@@ -27,12 +27,16 @@ struct EcaParams {
   std::uint64_t trials = 0;           ///< orderings; 0: all (ECA), ERA default 10000
   std::uint64_t seed = 1;             ///< ERA only
   std::size_t maxBindings = 32;       ///< helper bindings tried per chunk part
+  /// Pseudo-observations of a chunk's declared success against its record (chunk_record.hpp);
+  /// an online session passes its accommodation's prior strength.
+  double priorStrength = 10;
   ChunkLibraryLimits limits;
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
 
-/// @brief The parameter tables of ECA (`repo`, `trials`, `max_bindings`) and ERA (and `seed`).
+/// @brief The parameter tables of ECA (`repo`, `trials`, `max_bindings`, `prior_strength`) and
+/// ERA (and `seed`).
 const ParamTable<EcaParams>& ecaParamTable();
 const ParamTable<EcaParams>& eraParamTable();
 
@@ -40,8 +44,9 @@ const ParamTable<EcaParams>& eraParamTable();
 class ChunkSearchSolver final : public Solver {
  public:
   ChunkSearchSolver(EcaParams params, bool randomised);
-  /// @brief Uses these chunks instead of reading the repository (tests, embedding).
-  ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks);
+  /// @brief Uses these chunks instead of reading the repository (tests, embedding), and
+  /// these records (by chunk key) instead of the repository's.
+  ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks, ChunkRecords records = {});
 
   [[nodiscard]] std::string_view name() const override { return randomised_ ? "era" : "eca"; }
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
@@ -51,6 +56,7 @@ class ChunkSearchSolver final : public Solver {
   EcaParams params_;
   bool randomised_;
   std::optional<std::vector<FirstLevelChunk>> chunks_;
+  ChunkRecords records_;
 };
 
 }  // namespace sbcorla

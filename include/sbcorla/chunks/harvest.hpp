@@ -16,6 +16,19 @@ namespace sbcorla {
 /// not valid (a chunk of an invalid flow would teach a wrong thing).
 std::vector<FirstLevelChunk> harvestChunks(const Problem& problem, const TeamSolution& solution);
 
+/// @brief One goal edge of a solution: the robot it serves, the type it gives, the solution
+/// nodes of its flow (ascending) and its first-level chunk.
+struct GoalChunk {
+  RobotId robot = kNoId;
+  TypeId type = kNoId;
+  std::vector<std::uint32_t> nodes;
+  FirstLevelChunk chunk;
+};
+
+/// @brief The chunk of every goal edge of a valid solution, in the solution's edge order (a
+/// chunk twice when two robots use the same one). Throws as harvestChunks does.
+std::vector<GoalChunk> goalChunks(const Problem& problem, const TeamSolution& solution);
+
 /// @brief The fingerprint of the definitions a set of schemas relies on (the schemas
 /// themselves, their sensors, and the types they name), independent of schema order.
 std::string definitionFingerprint(const Team& team, const std::vector<SchemaId>& schemas);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/chunks/chunk_record.hpp"
 #include "sbcorla/model/task.hpp"
 
 namespace sbcorla {
@@ -20,11 +21,19 @@ namespace sbcorla {
 class SqliteDatabase;
 class SqliteStatement;
 
-/// @brief How often a stored chunk was harvested and used.
+/// @brief How often a stored chunk was harvested and used, and how it fared when executed.
 struct ChunkUsage {
   std::int64_t harvested = 0;  ///< times store() saw it (new or present)
   std::int64_t used = 0;       ///< times it was part of a plan a chunk search returned
   std::int64_t lastUsed = 0;   ///< unix seconds (UTC) of the last use; 0: never
+  std::int64_t trials = 0;     ///< executions with an outcome for every node (online accommodation)
+  std::int64_t successes = 0;  ///< of those, the ones where every node succeeded
+};
+
+/// @brief Execution evidence about one chunk, to add to its usage figures.
+struct ChunkOutcomes {
+  FirstLevelChunk chunk;  ///< stored (counted as harvested once) when the repository lacks it
+  std::int64_t trials = 0, successes = 0;
 };
 
 /// @brief A stored chunk with its row id (the storage order) and usage figures.
@@ -44,8 +53,9 @@ struct PruneResult {
 
 class ChunkRepository {
  public:
-  /// 2: keys with edges in canonical order; 3: role signatures indexed, usage figures.
-  static constexpr int kSchemaVersion = 3;
+  /// 2: keys with edges in canonical order; 3: role signatures indexed, usage figures;
+  /// 4: trials and successes per chunk.
+  static constexpr int kSchemaVersion = 4;
 
   enum class Access { ReadWrite, ReadOnly };
 
@@ -91,6 +101,14 @@ class ChunkRepository {
   std::size_t recordUse(const std::vector<std::string>& keys);
   /// @brief recordUse at a given time (unix seconds).
   std::size_t recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds);
+
+  /// @brief Adds execution evidence to the chunks' usage figures, in one transaction (all or
+  /// none); a chunk not stored yet is stored first (harvested once), so that what was
+  /// learned about it is kept.
+  void recordOutcomes(const std::vector<ChunkOutcomes>& outcomes);
+  /// @brief The chunks with trials > 0: their (trials, successes) by key (zero for an older
+  /// file opened read-only).
+  [[nodiscard]] ChunkRecords records() const;
 
   /// @brief Removes, in one transaction (rolled back when `dryRun`):
   /// 1. dominated chunks: another chunk has the same output type, fingerprint and role

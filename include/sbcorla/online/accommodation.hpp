@@ -12,15 +12,28 @@
 /// record decides once it has one. Valuation schemas, when a team declares any, decide
 /// whose outcomes count; learning schemas, when it declares any, decide which estimates
 /// may change (see docs/online.md).
+///
+/// Forgetting: at each outcomes event (before its outcomes are counted) the evidence the
+/// estimates use is multiplied by `forgetting`, so that old outcomes weigh less and an
+/// estimate drifts back towards the prior: a robot pushed under a task's min_success by
+/// early bad luck is planned again after a number of events that follows from the formula
+/// (docs/online.md), and its new outcomes then decide. The counts kept (evidence(), the
+/// repository) are what was observed; forgetting is how a session weighs them.
+///
+/// Chunks: each first-level chunk of a plan whose flow got an outcome for every node counts
+/// one trial (a success iff every node succeeded), kept by chunk key for the repository,
+/// where the chunk searches rank by it (chunks/chunk_record.hpp).
 
 #include <cstdint>
 #include <map>
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/model/success_estimates.hpp"
 #include "sbcorla/model/task.hpp"
 
@@ -30,6 +43,7 @@ namespace sbcorla {
 struct AccommodationParams {
   bool enabled = true;        ///< false: outcomes are counted but plans use the declared success
   double priorStrength = 10;  ///< pseudo-observations of the declared success (> 0)
+  double forgetting = 1;      ///< weight kept by old evidence at each outcomes event, in (0, 1]; 1: none
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
@@ -60,6 +74,19 @@ class Accommodation {
   [[nodiscard]] const std::map<Key, Evidence>& evidence() const { return byRobot_; }
   /// @brief Adds evidence (loading a store, merging another session's); not "new".
   void add(const Key& key, Evidence e);
+  /// @brief One outcomes event begins: the evidence the estimates use is multiplied by
+  /// `forgetting` (nothing changes with the default 1).
+  void forget();
+  /// @brief The weight of the evidence of a (schema, type, robot) key as the estimates use it:
+  /// (trials, successes) after forgetting.
+  [[nodiscard]] std::pair<double, double> weighted(const Key& key) const;
+
+  /// @brief Valuation of a chunk: one execution of `chunk`, a success iff every node succeeded.
+  void recordChunk(const FirstLevelChunk& chunk, bool succeeded);
+  /// @brief Chunk evidence by chunk key, gathered in this session.
+  [[nodiscard]] const std::map<std::string, Evidence>& chunkEvidence() const { return byChunk_; }
+  /// @brief The chunk evidence recorded since the last call (what a repository has not seen yet).
+  std::vector<ChunkOutcomes> takeNewChunks();
   /// @brief The evidence recorded since the last call (what a store has not seen yet).
   std::map<Key, Evidence> takeNew() { return std::exchange(new_, {}); }
   [[nodiscard]] const AccommodationParams& params() const { return params_; }
@@ -70,7 +97,13 @@ class Accommodation {
   AccommodationParams params_;
   std::map<Key, Evidence> byRobot_;
   std::map<Key, Evidence> new_;
-  std::map<std::pair<std::string, std::string>, Evidence> byType_;  ///< (schema, type)
+  struct Weight {
+    double trials = 0, successes = 0;
+  };
+  std::map<Key, Weight> weightByRobot_;                           ///< byRobot_ after forgetting
+  std::map<std::pair<std::string, std::string>, Weight> byType_;  ///< (schema, type), after forgetting
+  std::map<std::string, Evidence> byChunk_;
+  std::map<std::string, ChunkOutcomes> newChunks_;
 };
 
 }  // namespace sbcorla

@@ -18,4 +18,10 @@ void loadEvidence(const std::filesystem::path& file, Accommodation& into);
 /// transaction, creating the file and the table when needed.
 void saveEvidence(const std::filesystem::path& file, const std::map<Accommodation::Key, Evidence>& delta);
 
+/// @brief Saves what `from` learned since the last save: the evidence per (schema, robot
+/// type, robot) as saveEvidence does, then the chunks' trials and successes into their
+/// usage figures (ChunkRepository::recordOutcomes, one transaction; the file is a chunk
+/// repository, created or upgraded when needed).
+void saveLearned(const std::filesystem::path& file, Accommodation& from);
+
 }  // namespace sbcorla

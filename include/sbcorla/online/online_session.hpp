@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/chunks/chunk.hpp"
 #include "sbcorla/model/solution_figures.hpp"
 #include "sbcorla/online/accommodation.hpp"
 #include "sbcorla/online/online_event.hpp"
@@ -41,6 +42,17 @@ struct OnlineParams {
   void validate() const;
 };
 
+/// @brief The flow of one goal edge of a plan, as outcomes find it: its nodes (index, robot
+/// id, schema name) and its first-level chunk.
+struct PlanFlow {
+  struct Node {
+    std::uint32_t index = 0;
+    std::string robot, schema;
+  };
+  std::vector<Node> nodes;
+  FirstLevelChunk chunk;
+};
+
 /// @brief One published plan.
 struct PlanVersion {
   std::uint64_t version = 0;
@@ -48,9 +60,10 @@ struct PlanVersion {
   std::string source;  ///< "repair", or "improve:<member>"
   TeamSolution solution;
   SolutionFigures figures;
-  PlanChange change;           ///< from the previous version
-  double latencySeconds = 0;   ///< from the event to this plan
-  std::size_t robotsKept = 0;  ///< robots the repair kept served as they were
+  PlanChange change;            ///< from the previous version
+  double latencySeconds = 0;    ///< from the event to this plan
+  std::size_t robotsKept = 0;   ///< robots the repair kept served as they were
+  std::vector<PlanFlow> flows;  ///< one per goal edge, for the chunks' evidence
 };
 
 /// @brief An online planning session.
@@ -92,6 +105,8 @@ class OnlineSession {
 
  private:
   const PlanVersion& replan(Problem next, const std::string& cause, Termination::Clock::time_point started);
+  [[nodiscard]] PlanVersion repaired(const Problem& next, const std::string& cause,
+                                     Termination::Clock::time_point started);
   void publish(PlanVersion v);
   void recordOutcomes(const OnlineEvent& event);
   [[nodiscard]] SuccessEstimates believed(const Problem& problem) const;

@@ -46,6 +46,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   double improveSeconds = 0;  ///< > 0: improve() for this long after each episode's events
   double priorStrength = 10;  ///< accommodation's pseudo-observations of the declared success
+  double forgetting = 1;      ///< accommodation's forgetting per outcomes event, in (0, 1]
   /// Time limit of a repair. A repair is one CA ordering; the generous default lets it finish
   /// on a loaded machine too, so that the rows do not depend on the machine's speed.
   double repairSeconds = 60;

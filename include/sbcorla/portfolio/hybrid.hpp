@@ -26,10 +26,11 @@ struct HybridParams {
   /// the exact solver (which takes the others' best solution as its start once its flows
   /// are enumerated).
   std::vector<std::string> members{"ca", "ra", "sensors", "el", "eca", "eca3", "exact"};
-  std::string repository;  ///< SQLite repository for ECA (empty: no ECA)
-  std::uint64_t seed = 1;  ///< for the stochastic members
-  double gap = 0;          ///< the exact member's relative gap
-  std::string startFile;   ///< a solution file the exact member starts from (empty: none)
+  std::string repository;     ///< SQLite repository for ECA (empty: no ECA)
+  std::uint64_t seed = 1;     ///< for the stochastic members
+  double gap = 0;             ///< the exact member's relative gap
+  std::string startFile;      ///< a solution file the exact member starts from (empty: none)
+  double priorStrength = 10;  ///< the chunk searches' prior strength against chunk records
   void validate() const;
 };
 

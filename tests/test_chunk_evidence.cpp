@@ -1,0 +1,293 @@
+// Evidence per chunk (issue 19): outcomes on a plan count trials of the chunks of the flows
+// they cover, the repository keeps them (across opens, upgraded from version 3), the chunk
+// searches rank by the posterior and do not place a chunk under min_success; forgetting
+// brings a distrusted robot back after the number of events its formula gives.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "sbcorla/chunks/chunk_library.hpp"
+#include "sbcorla/chunks/eca.hpp"
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/io/problem_reader.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/online/evidence_store.hpp"
+#include "sbcorla/online/online_session.hpp"
+#include "sbcorla/util/sqlite.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+/// Two robots of one type, each able to get f1 from its GPS or its laser: two chunks of equal
+/// cost (schema 1 + sensor 1), one node, one robot; declared success 0.95 each.
+Problem twoWays(std::optional<double> minSuccess = std::nullopt) {
+  auto parsed = parseTeamText(R"(team:
+  sensors: {gps: {cost: 1}, laser: {cost: 1}}
+  info_types:
+    f1: {about: self}
+  schemas:
+    - {name: ps_gps, kind: perceptual, sensors: [gps], inputs: [], output: f1, cost: 1, success: 0.95}
+    - {name: ps_laser, kind: perceptual, sensors: [laser], inputs: [], output: f1, cost: 1, success: 0.95}
+  robots:
+    - {id: r1, sensors: [gps, laser]}
+    - {id: r2, sensors: [gps, laser]}
+task: {requires: [f1]}
+)",
+                              "two_ways.yaml");
+  Problem p{std::move(parsed.team), *parsed.task};
+  p.task.minSuccess = minSuccess;
+  return p;
+}
+
+/// The one-node chunk giving a robot of `problem` f1 through `schema`, as harvesting keys it.
+FirstLevelChunk chunkOf(const Problem& problem, const std::string& schema) {
+  TeamSolution s;
+  const auto n = s.add({0, *problem.team.findSchema(schema), Role::None, kNoId});
+  s.connect(NodeRef::instance(n), NodeRef::goal(0), *problem.team.findInfoType("f1"));
+  return harvestChunks(problem, s).at(0);
+}
+
+OnlineParams quiet() {
+  OnlineParams p;
+  p.improveAlgo = "ca";
+  p.improveParams = {{"trials", 10}};
+  return p;
+}
+
+OnlineEvent outcomes(std::vector<ExecutionOutcome> list) {
+  OnlineEvent e;
+  e.kind = OnlineEvent::Kind::Outcomes;
+  e.outcomes = std::move(list);
+  return e;
+}
+
+/// The schema of the one node serving `robot` in the session's plan.
+std::string schemaServing(const OnlineSession& s, const std::string& robot) {
+  const Problem& p = s.problem();
+  for (const auto& n : s.plan().solution.nodes)
+    if (p.team.robot(n.robot).id == robot) return p.team.schema(n.schema).name;
+  return "";
+}
+
+TEST(ChunkEvidence, OutcomesCountOneTrialPerFullyReportedFlowByChunkKey) {
+  OnlineSession s(twoWays(), quiet());
+  ASSERT_EQ(s.plan().flows.size(), 2u);  // one goal edge per robot
+  const std::string used = schemaServing(s, "r1");
+  ASSERT_EQ(schemaServing(s, "r2"), used);  // CA gives both the same (cheapest, first) way
+  const std::string key = chunkOf(s.problem(), used).key();
+  EXPECT_EQ(s.plan().flows[0].chunk.key(), key);
+  // r1's node succeeds, r2's fails: two trials of the one chunk, one success.
+  s.apply(outcomes({{0, "", "", true}, {1, "", "", false}}));
+  ASSERT_EQ(s.accommodation().chunkEvidence().size(), 1u);
+  EXPECT_EQ(s.accommodation().chunkEvidence().at(key).trials, 2u);
+  EXPECT_EQ(s.accommodation().chunkEvidence().at(key).successes, 1u);
+  // Only r1's node reported (by robot and schema): r2's flow is not a trial.
+  s.apply(outcomes({{std::nullopt, "r1", used, false}}));
+  EXPECT_EQ(s.accommodation().chunkEvidence().at(key).trials, 3u);
+  EXPECT_EQ(s.accommodation().chunkEvidence().at(key).successes, 1u);
+  const auto fresh = s.accommodation().takeNewChunks();
+  ASSERT_EQ(fresh.size(), 1u);
+  EXPECT_EQ(fresh[0].chunk.key(), key);
+  EXPECT_EQ(fresh[0].trials, 3);
+  EXPECT_EQ(fresh[0].successes, 1);
+  EXPECT_TRUE(s.accommodation().takeNewChunks().empty());
+  // The posterior, k = 10, declared 0.95: (10 * 0.95 + 1) / (10 + 3) = 10.5 / 13.
+  EXPECT_NEAR(chunkPosterior(0.95, {3, 1}, 10), 10.5 / 13, 1e-15);
+}
+
+TEST(ChunkEvidence, RecordsSurviveReopeningAndAreSharedBySessions) {
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db";
+  const Problem p = twoWays();
+  std::string key;
+  for (int run = 0; run < 2; ++run) {
+    OnlineSession s(p, quiet());
+    key = chunkOf(s.problem(), schemaServing(s, "r1")).key();
+    s.apply(outcomes({{0, "", "", false}, {1, "", "", run == 1}}));
+    saveLearned(file, s.accommodation());
+  }
+  const ChunkRepository repo(file, ChunkRepository::Access::ReadOnly);
+  const auto stored = repo.queryStored();
+  ASSERT_EQ(stored.size(), 1u);  // stored when first learned about (it came from a repair, not a harvest)
+  EXPECT_EQ(stored[0].chunk.key(), key);
+  EXPECT_EQ(stored[0].usage.harvested, 1);
+  EXPECT_EQ(stored[0].usage.trials, 4);
+  EXPECT_EQ(stored[0].usage.successes, 1);
+  EXPECT_EQ(repo.records().at(key).trials, 4);
+}
+
+TEST(ChunkEvidence, AVersion3RepositoryIsUpgradedWithItsFiguresKept) {
+  test::TempDir dir;
+  const auto file = dir.path() / "v3.db";
+  const Problem p = twoWays();
+  const FirstLevelChunk gps = chunkOf(p, "ps_gps");
+  {
+    ChunkRepository repo(file);
+    repo.store({gps, chunkOf(p, "ps_laser")});
+    repo.store({gps});
+    repo.recordUse({gps.key()}, 20);
+  }
+  {  // back to version 3's layout, as sbcorla wrote it then
+    SqliteDatabase db(file);
+    db.exec("ALTER TABLE chunks DROP COLUMN trials");
+    db.exec("ALTER TABLE chunks DROP COLUMN successes");
+    db.exec("UPDATE meta SET value = '3' WHERE key = 'schema_version'");
+  }
+  {
+    const ChunkRepository old(file, ChunkRepository::Access::ReadOnly);
+    EXPECT_EQ(old.fileVersion(), 3);
+    EXPECT_EQ(old.queryStored().front().usage.harvested, 2);
+    EXPECT_TRUE(old.records().empty());
+  }
+  ChunkRepository repo(file);
+  EXPECT_EQ(repo.fileVersion(), ChunkRepository::kSchemaVersion);
+  const auto stored = repo.queryStored();
+  ASSERT_EQ(stored.size(), 2u);
+  EXPECT_EQ(stored[0].usage.harvested, 2);
+  EXPECT_EQ(stored[0].usage.used, 1);
+  EXPECT_EQ(stored[0].usage.lastUsed, 20);
+  EXPECT_EQ(stored[0].usage.trials, 0);
+  repo.recordOutcomes({{gps, 5, 2}});
+  EXPECT_EQ(repo.queryStored()[0].usage.trials, 5);
+  EXPECT_EQ(repo.queryStored()[0].usage.successes, 2);
+  EXPECT_EQ(repo.size(), 2u);
+  EXPECT_THROW(repo.recordOutcomes({{gps, 1, 2}}), std::invalid_argument);
+  EXPECT_EQ(repo.queryStored()[0].usage.trials, 5);  // all or none
+  EXPECT_TRUE(repo.integrityOk());
+}
+
+TEST(ChunkEvidence, EqualChunksAreOrderedByTheirRecordAndOneUnderTheFloorIsNotPlaced) {
+  const Problem p = twoWays();
+  const FirstLevelChunk gps = chunkOf(p, "ps_gps"), laser = chunkOf(p, "ps_laser");
+  const auto firstPart = [](const ChunkLibrary& l) { return l.relevant()[l.forType(l.types()[0]).front().parts[0]]; };
+  {  // no record: equal cost, posterior and size; the key decides (ps_gps < ps_laser)
+    const ChunkLibrary l(p, {laser, gps});
+    EXPECT_EQ(firstPart(l).key(), gps.key());
+  }
+  // GPS: 5 trials, 2 successes; k = 10: (10 * 0.95 + 2) / (10 + 5) = 11.5 / 15 = 0.7667.
+  const ChunkRanking ranking{{{gps.key(), {5, 2}}}, 10};
+  {
+    const ChunkLibrary l(p, {gps, laser}, {}, ranking);
+    ASSERT_EQ(l.relevant().size(), 2u);
+    EXPECT_EQ(firstPart(l).key(), laser.key());
+    EXPECT_NEAR(l.posterior(0), 11.5 / 15, 1e-15);
+    EXPECT_NEAR(l.posterior(1), 0.95, 1e-15);
+    EXPECT_EQ(l.forType(l.types()[0]).size(), 2u);
+  }
+  {  // min_success 0.8: the GPS chunk (0.7667) is not relevant; 0.75 keeps it, ranked second
+    const ChunkLibrary under(twoWays(0.8), {gps, laser}, {}, ranking);
+    EXPECT_EQ(under.relevant().size(), 1u);
+    EXPECT_EQ(under.rejectedByRecord(), 1u);
+    const ChunkLibrary over(twoWays(0.75), {gps, laser}, {}, ranking);
+    EXPECT_EQ(over.relevant().size(), 2u);
+    EXPECT_EQ(over.rejectedByRecord(), 0u);
+  }
+  // ECA: with the record and min_success 0.8 both robots are served through the laser.
+  const Problem floor = twoWays(0.8);
+  ChunkSearchSolver eca(EcaParams{}, false, {gps, laser}, ranking.records);
+  const SolveResult r = eca.solve(floor, Termination{});
+  ASSERT_TRUE(validate(floor, r.solution).valid());
+  EXPECT_EQ(r.figures.assigned.size(), 2u);
+  for (const auto& n : r.solution.nodes) EXPECT_EQ(floor.team.schema(n.schema).name, "ps_laser");
+  EXPECT_EQ(r.stats.extra.at("chunks_rejected_by_record").get<int>(), 1);
+}
+
+TEST(ChunkEvidence, ExportShowsUsageAndImportAcceptsItOrNot) {
+  test::TempDir dir;
+  const auto from = (dir.path() / "a.db").string(), to = (dir.path() / "b.db").string();
+  const Problem p = twoWays();
+  const FirstLevelChunk gps = chunkOf(p, "ps_gps");
+  {
+    ChunkRepository repo(from);
+    repo.store({gps, chunkOf(p, "ps_laser")});
+    repo.recordOutcomes({{gps, 4, 3}});
+  }
+  auto r = test::runCli({"chunks", "list", "--repo", from});
+  EXPECT_NE(r.out.find("last used never, trials 4, successes 3"), std::string::npos) << r.out;
+  const auto file = (dir.path() / "chunks.json").string();
+  ASSERT_EQ(test::runCli({"chunks", "export", "--repo", from, "--out", file}).exitCode, 0);
+  std::ifstream in(file);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("chunks").at(0).at("usage").at("trials").get<int>(), 4);
+  EXPECT_EQ(j.at("chunks").at(0).at("usage").at("harvested").get<int>(), 1);
+  r = test::runCli({"chunks", "import", file, "--repo", to});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(ChunkRepository(to, ChunkRepository::Access::ReadOnly).records().at(gps.key()).successes, 3);
+  auto bare = j;  // a file without usage figures, as older sbcorla wrote them
+  for (auto& c : bare.at("chunks")) c.erase("usage");
+  const auto bareFile = (dir.path() / "bare.json").string();
+  std::ofstream(bareFile) << bare.dump();
+  r = test::runCli({"chunks", "import", bareFile, "--repo", (dir.path() / "c.db").string()});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("imported 2 chunks: 2 new"), std::string::npos) << r.out;
+}
+
+/// r1 has only a GPS (declared 0.99), type a; r2 the same sensor, type b (its record is apart).
+Problem distrusted() {
+  auto parsed = parseTeamText(R"(team:
+  sensors: {gps: {cost: 1}}
+  info_types:
+    f1: {about: self}
+  schemas:
+    - {name: ps_gps, kind: perceptual, sensors: [gps], inputs: [], output: f1, cost: 1, success: 0.99}
+  robots:
+    - {id: r1, sensors: [gps], type: a}
+    - {id: r2, sensors: [gps], type: b}
+task: {requires: [f1], min_success: 0.9}
+)",
+                              "distrusted.yaml");
+  return {std::move(parsed.team), *parsed.task};
+}
+
+TEST(Forgetting, ADistrustedRobotIsPlannedAgainAfterTheEventsTheFormulaGives) {
+  // k = 10, forgetting 0.8. Event 1: r1 fails 3 times, estimate 9.9 / 13 = 0.76 < 0.9. Each
+  // later outcomes event multiplies r1's weight by 0.8 first: after event j it is 3 * 0.8^(j-1)
+  // trials, estimate 9.9 / (10 + 3 * 0.8^(j-1)): event 5: 9.9 / 11.2288 = 0.8817 (out),
+  // event 6: 9.9 / 10.98304 = 0.9014 (served again). Without forgetting r1 stays out.
+  for (const double forgetting : {0.8, 1.0}) {
+    OnlineParams params = quiet();
+    params.accommodation.forgetting = forgetting;
+    OnlineSession s(distrusted(), params);
+    ASSERT_EQ(s.plan().figures.assigned.size(), 2u);
+    const RobotId r1 = *s.problem().team.findRobot("r1");
+    const SchemaId gps = *s.problem().team.findSchema("ps_gps");
+    s.apply(outcomes(std::vector<ExecutionOutcome>(3, {std::nullopt, "r1", "ps_gps", false})));
+    EXPECT_NEAR(s.accommodation().estimate(s.problem(), r1, gps), 9.9 / 13, 1e-12);
+    EXPECT_EQ(s.plan().figures.assigned.size(), 1u);
+    for (int event = 2; event <= 6; ++event) {
+      s.apply(outcomes({{std::nullopt, "r2", "ps_gps", true}}));
+      const double weight = forgetting == 1 ? 3 : 3 * std::pow(0.8, event - 1);
+      EXPECT_NEAR(s.accommodation().estimate(s.problem(), r1, gps), 9.9 / (10 + weight), 1e-12) << event;
+      const bool back = forgetting < 1 && event >= 6;
+      EXPECT_EQ(s.plan().figures.assigned.size(), back ? 2u : 1u) << "forgetting " << forgetting << ", event " << event;
+    }
+    ASSERT_TRUE(validate(s.problem(), s.plan().solution).valid());
+    // The counts kept are what was observed.
+    EXPECT_EQ(s.accommodation().evidence().at({"ps_gps", "a", "r1"}).trials, 3u);
+  }
+}
+
+TEST(Forgetting, IsValidatedWithAPreciseMessage) {
+  AccommodationParams p;
+  p.forgetting = 1.3;
+  try {
+    p.validate();
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "forgetting must be in (0,1], got 1.3");
+  }
+  p.forgetting = 0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.forgetting = std::nan("");
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.forgetting = 1;
+  EXPECT_NO_THROW(p.validate());
+}
+
+}  // namespace
+}  // namespace sbcorla
