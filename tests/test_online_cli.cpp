@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/online/accommodation.hpp"
 #include "sbcorla/online/evidence_store.hpp"
@@ -120,6 +121,24 @@ TEST(OnlineCli, WhatAccommodationLearnedSurvivesARestartThroughTheRepository) {
   EXPECT_EQ(out[1]["cause"], "evidence from " + repo);
   for (const auto& n : out[1]["solution"]["nodes"])
     EXPECT_FALSE(n["robot"] == "r3" && n["schema"] == "ps1_gps") << n.dump();
+  // The chunks' records too: r3's flow is its GPS alone (the first plan), so each of the ten
+  // events is one failed trial of that chunk; r4's flow (the same chunk) got no outcome.
+  const ChunkRepository chunks(repo, ChunkRepository::Access::ReadOnly);
+  std::int64_t trials = 0, successes = 0;
+  for (const StoredChunk& c : chunks.queryStored()) {
+    trials += c.usage.trials;
+    successes += c.usage.successes;
+  }
+  EXPECT_EQ(trials, 10);
+  EXPECT_EQ(successes, 0);
+  EXPECT_EQ(chunks.records().size(), 1U);
+}
+
+TEST(OnlineCli, ForgettingIsCheckedWithAPreciseMessage) {
+  const auto r = runCliWithInput(args({"--forgetting", "1.3"}), "");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("forgetting must be in (0,1], got 1.3"), std::string::npos) << r.err;
+  EXPECT_EQ(runCliWithInput(args({"--brief", "--forgetting", "0.5"}), "").exitCode, 0);
 }
 
 }  // namespace

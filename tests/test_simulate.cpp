@@ -60,6 +60,8 @@ bool usesLaserOnR5(const Problem& p, const TeamSolution& s) {
 TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
   const std::string head = "team: team.yaml\ntask: task.yaml\n";
   EXPECT_EQ(errorOf(head + "episodes: 0\n"), "S.yaml:3:11: episodes must be in [1, 1000000]");
+  EXPECT_EQ(errorOf(head + "forgetting: 1.3\n"), "S.yaml:3:13: forgetting must be in (0,1], got 1.3");
+  EXPECT_EQ(errorOf(head + "forgetting: 0.9\n"), "no error");
   EXPECT_EQ(errorOf(head + "colour: red\n").substr(0, 43), "S.yaml:3:1: scenario: unknown key 'colour' ");
   EXPECT_EQ(errorOf(head + "truth:\n  - {schema: warp, success: 0.5}\n"),
             "S.yaml:4:14: truth entry: unknown schema 'warp'");

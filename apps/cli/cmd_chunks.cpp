@@ -177,7 +177,7 @@ int runList(const ChunksOptions& o) {
     fmt::print("{} chunks\n", chunks.size());
   if (repo->fileVersion() < ChunkRepository::kSchemaVersion)
     fmt::print(
-        "note: {} has schema version {}, without usage figures (shown as 0); any command that writes it "
+        "note: {} has schema version {}, without some usage figures (shown as 0); any command that writes it "
         "upgrades it to version {}\n",
         o.repo, repo->fileVersion(), ChunkRepository::kSchemaVersion);
   return kOk;
