@@ -18,6 +18,7 @@
 #include "sbcorla/online/evidence_store.hpp"
 #include "sbcorla/online/online_session.hpp"
 #include "sbcorla/util/sqlite.hpp"
+#include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
@@ -98,6 +99,61 @@ TEST(ChunkEvidence, OutcomesCountOneTrialPerFullyReportedFlowByChunkKey) {
   EXPECT_TRUE(s.accommodation().takeNewChunks().empty());
   // The posterior, k = 10, declared 0.95: (10 * 0.95 + 1) / (10 + 3) = 10.5 / 13.
   EXPECT_NEAR(chunkPosterior(0.95, {3, 1}, 10), 10.5 / 13, 1e-15);
+}
+
+TEST(ChunkEvidence, AFlowIsATrialOnlyWhenEveryNodeIsReported) {
+  // The dissertation's team: r1's flow is 5 nodes, its position received from r5 (r1's
+  // receive; on r5: the send, ps3 and ps5 about r1, and r5's laser), r5's own flow is its
+  // laser alone, r3's and r4's their GPS. r1 and r2 share one chunk, r3 and r4 another.
+  OnlineSession s(test::dissertation(), quiet());
+  const PlanVersion v = s.plan();
+  std::vector<RobotId> owners;
+  for (const SolutionEdge& e : v.solution.edges)
+    if (e.to.isGoal()) owners.push_back(e.to.index);
+  ASSERT_EQ(v.flows.size(), 5u);
+  ASSERT_EQ(owners.size(), 5u);
+  // Each flow's nodes are its robot's goal closure (solution_figures.hpp computes it apart).
+  for (std::size_t i = 0; i < v.flows.size(); ++i) {
+    std::vector<std::uint32_t> nodes;
+    for (const auto& n : v.flows[i].nodes) nodes.push_back(n.index);
+    EXPECT_EQ(nodes, goalClosure(v.solution, owners[i])) << "flow " << i;
+  }
+  const auto flowOf = [&](const std::string& robot) -> const PlanFlow& {
+    for (std::size_t i = 0; i < owners.size(); ++i)
+      if (s.problem().team.robot(owners[i]).id == robot) return v.flows[i];
+    throw std::logic_error("no flow of " + robot);
+  };
+  const PlanFlow& r1 = flowOf("r1");
+  const PlanFlow& r5 = flowOf("r5");
+  ASSERT_EQ(r1.nodes.size(), 5u);
+  ASSERT_EQ(r5.nodes.size(), 1u);
+  EXPECT_EQ(flowOf("r2").chunk.key(), r1.chunk.key());
+  EXPECT_EQ(r5.nodes[0].schema, "ps1_laser");
+  // Event 1: r1's nodes on r5, all succeeding, not r1's receive: r5's flow (its laser) is a
+  // successful trial, r1's flow is none.
+  std::vector<ExecutionOutcome> onR5;
+  for (const auto& n : r1.nodes)
+    if (n.robot == "r5") onR5.push_back({n.index, "", "", true});
+  ASSERT_EQ(onR5.size(), 4u);
+  OnlineEvent first = outcomes(onR5);
+  first.plan = v.version;
+  s.apply(first);
+  ASSERT_EQ(s.accommodation().chunkEvidence().size(), 1u);
+  EXPECT_EQ(s.accommodation().chunkEvidence().at(r5.chunk.key()).trials, 1u);
+  // Event 2: all of r1's nodes, its receive failing: r1's chunk 1 trial, 0 successes; r5's
+  // chunk 2 trials, 2 successes; r2's flow (it shares only r5's laser) is none.
+  std::vector<ExecutionOutcome> all = onR5;
+  for (const auto& n : r1.nodes)
+    if (n.robot == "r1") all.push_back({n.index, "", "", false});
+  OnlineEvent second = outcomes(all);
+  second.plan = v.version;
+  s.apply(second);
+  const auto& evidence = s.accommodation().chunkEvidence();
+  ASSERT_EQ(evidence.size(), 2u);
+  EXPECT_EQ(evidence.at(r1.chunk.key()).trials, 1u);
+  EXPECT_EQ(evidence.at(r1.chunk.key()).successes, 0u);
+  EXPECT_EQ(evidence.at(r5.chunk.key()).trials, 2u);
+  EXPECT_EQ(evidence.at(r5.chunk.key()).successes, 2u);
 }
 
 TEST(ChunkEvidence, RecordsSurviveReopeningAndAreSharedBySessions) {
