@@ -197,13 +197,14 @@ int runOnline(const OnlineOptions& o) {
       const OnlineEvent event = eventFromJson(nlohmann::json::parse(*text));
       const std::uint64_t before = session->plan().version;
       const PlanVersion& v = session->apply(event);
+      // Saved before the improvement starts, so that its chunk searches rank by it.
+      if (o.repo && event.kind == OnlineEvent::Kind::Outcomes) saveLearned(*o.repo, session->accommodation());
       if (v.version != before) {
         out.line(planLine(*session, v, o.brief));
         startImprover();
       } else {
         out.line({{"type", "unchanged"}, {"version", v.version}, {"cause", describe(event)}});
       }
-      if (o.repo && event.kind == OnlineEvent::Kind::Outcomes) saveLearned(*o.repo, session->accommodation());
     } catch (const nlohmann::json::parse_error& e) {
       ++refused;
       const std::string why = fmt::format("<stdin>:{}: not JSON: {}", lineNo, e.what());
