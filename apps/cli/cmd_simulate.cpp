@@ -2,6 +2,7 @@
 // oracle; one CSV row per episode and mode (docs/online_simulation.md).
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -25,6 +26,7 @@ namespace {
 struct SimulateOptions {
   std::string scenario, out, modes = "accommodation,none,oracle";
   std::optional<int> episodes;
+  std::optional<std::uint64_t> seed;
 };
 
 std::vector<SimulationMode> parseModes(const std::string& text) {
@@ -70,7 +72,8 @@ std::string csv(const std::vector<std::vector<EpisodeRow>>& all) {
 
 int runSimulate(const SimulateOptions& o) {
   const auto modes = parseModes(o.modes);
-  const Scenario scenario = readScenario(o.scenario);
+  Scenario scenario = readScenario(o.scenario);
+  if (o.seed) scenario.seed = *o.seed;
   const int episodes = o.episodes.value_or(scenario.episodes);
   std::vector<std::vector<EpisodeRow>> all;
   for (auto m : modes) {
@@ -111,6 +114,8 @@ Command addSimulateCommand(CLI::App& root) {
   app->add_option("--modes", o->modes, "Comma-separated: accommodation, none, oracle")->capture_default_str();
   app->add_option("--episodes", o->episodes, "Episodes to run (default: the scenario's)")
       ->check(CLI::Range(1, 1000000));
+  app->add_option("--seed", o->seed,
+                  "Seed of the draws (default: the scenario's); the team stays as the scenario says");
   app->footer(
       "Each episode the session's plan is executed: every instance of a served robot's goal closure succeeds\n"
       "with its true probability (the scenario's 'truth', else the declared success); a mission succeeds when\n"
