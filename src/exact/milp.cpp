@@ -55,6 +55,12 @@ std::size_t Milp::nonzeros() const {
 }
 
 MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
+  // The budget counts from here: loading a large model takes a good part of a second.
+  const auto began = std::chrono::steady_clock::now();
+  const auto secondsLeft = [&] {
+    return std::max(0.01,
+                    options.seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
+  };
   const int n = static_cast<int>(m.objective.size());
   // Row-ordered arrays in one go (appending rows one by one is quadratic in CoinUtils).
   std::vector<CoinBigIndex> start;
@@ -78,16 +84,23 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   for (int c = 0; c < n; ++c) solver.setInteger(c);
   // The root LP of a large model can take longer than the whole budget (degenerate
   // linking rows); CBC's -sec is only checked after it, Clp's own limit inside it.
-  solver.getModelPtr()->setMaximumWallSeconds(std::max(0.01, options.seconds));
+  solver.getModelPtr()->setMaximumWallSeconds(secondsLeft());
   const LpStopHandler lpHandler(options.stop);
   solver.getModelPtr()->passInEventHandler(&lpHandler);
   // The root LP solved here first: its optimum bounds the objective whatever CBC does
   // next (CBC's own bound is unknown when its preprocessing or heuristics use up the time
   // before its search starts), and its basis starts CBC's root.
-  const auto began = std::chrono::steady_clock::now();
   double rootBound = -std::numeric_limits<double>::infinity();
   solver.initialSolve();
   if (solver.isProvenOptimal()) rootBound = solver.getObjValue();
+  // The root LP stopped by the clock or a stop: CBC would only redo it, and copying a large
+  // model into CBC and its preprocessing take seconds that no longer exist (D-100's model
+  // of 2.9 million nonzeros: 2.3 s past the limit).
+  if (!solver.isProvenOptimal() && !solver.isProvenPrimalInfeasible() && !solver.isProvenDualInfeasible()) {
+    MilpResult r;
+    r.bound = rootBound;
+    return r;
+  }
   // Within the gap of the cutoff (a known solution) already: CBC, which only looks below
   // the cutoff, would never see that it may stop.
   if (options.cutoff && options.absoluteGap > 0 && rootBound >= *options.cutoff - options.absoluteGap) {
@@ -95,8 +108,7 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
     r.rootBound = r.bound = rootBound;
     return r;
   }
-  const double seconds =
-      std::max(0.01, options.seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
+  const double seconds = secondsLeft();
   solver.getModelPtr()->setMaximumWallSeconds(seconds);
   CbcModel model(solver);
   const StopHandler handler(options.stop);

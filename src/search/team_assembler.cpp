@@ -386,6 +386,30 @@ bool TeamAssembler::subteamStaysWithin(std::size_t role) {
   return static_cast<int>(subteam_.size()) <= team_.limits().maxSubteam;
 }
 
+std::vector<std::uint8_t>* TeamAssembler::firstRoleVerdicts() {
+  if (verdictsVersion_ != version_ || verdictsSelf_ != self_)
+    verdicts_.clear(), verdictsVersion_ = version_, verdictsSelf_ = self_;
+  // Everything binding role 1 (whose subteam so far is the served robot alone) checks: the
+  // demands "fits" reads and, when its sends are tried, what they send about whom. A demand
+  // about another helper role makes the verdict depend on that role's binding: none then.
+  std::vector<std::uint32_t>& key = verdictsKey_;
+  key.assign(1, trialsExact_ && demandsReady_[1] == 1 ? 1U : 0U);
+  for (const auto& d : ps_->demands)
+    if (d.sender == 1 || (d.subject == 1 && d.sender < 1)) {
+      if (d.sender > 1 || d.subject > 1) return nullptr;
+      key.insert(key.end(), {d.sender, d.subject, ps_->nodes[d.receiveNode].schema});
+    }
+  key.push_back(kNoId);
+  if (key[0] == 1)
+    for (auto k : demandOrder_[1]) {
+      const auto& d = ps_->demands[k];
+      key.insert(key.end(), {ps_->nodes[d.receiveNode].schema, d.subject});
+    }
+  auto& verdicts = verdicts_[key];
+  verdicts.resize(team_.robotCount(), 0);
+  return &verdicts;
+}
+
 bool TeamAssembler::poll() {
   constexpr std::uint32_t kPollEvery = 256;  // a clock read per this many bindings tried
   if (!interrupted_ && watch_ && ++polls_ % kPollEvery == 0 && watch_->checkInherited()) interrupted_ = true;
@@ -417,14 +441,26 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
   // one has failed in this role, the others of its class would too. At a thousand robots
   // of application B this spares millions of failing bindings, with the same answer.
   std::vector<std::uint32_t> failedClasses;
-  for (RobotId r : helperOrder) {
-    if (r == self_ || std::find(binding_.begin(), binding_.begin() + static_cast<std::ptrdiff_t>(role), r) !=
-                          binding_.begin() + static_cast<std::ptrdiff_t>(role))
-      continue;
-    const bool fresh = byRobot_[r].empty() && targets_[r].empty();
-    if (fresh && std::find(failedClasses.begin(), failedClasses.end(), sensorClass_[r]) != failedClasses.end())
-      continue;
-    if (poll()) return false;
+  const auto bound = [&](RobotId r) {
+    const auto end = binding_.begin() + static_cast<std::ptrdiff_t>(role);
+    return r == self_ || std::find(binding_.begin(), end, r) != end;
+  };
+  const auto fresh = [&](RobotId r) { return byRobot_[r].empty() && targets_[r].empty(); };
+  const auto classFailed = [&](RobotId r) {
+    return std::find(failedClasses.begin(), failedClasses.end(), sensorClass_[r]) != failedClasses.end();
+  };
+  // Whether robot r binds the role and the rest completes; false for a failure (and its
+  // class is marked, when it is fresh) or an interruption.
+  // For role 1, what is known of each robot: 2 when it fails to fit or to keep within the
+  // subteam, 1 when it passes both, 0 not yet known. Deeper roles are entered once per
+  // binding of the ones before, too often with too little in common to pay for a lookup
+  // (measured on B-1000).
+  std::vector<std::uint8_t>* verdicts = role == 1 ? firstRoleVerdicts() : nullptr;
+  const auto attempt = [&](RobotId r, bool isFresh) {
+    if (verdicts && (*verdicts)[r] == 2) {
+      if (isFresh) failedClasses.push_back(sensorClass_[r]);
+      return false;
+    }
     binding_[role] = r;
     // A sender must have the channel and be able to produce what it sends (checked as
     // soon as the subject is bound).
@@ -437,16 +473,61 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
       if (!fits || d.subject > role) continue;
       if (sendCost(sender, channel, binding_[d.subject]) == kInf) fits = false;
     }
+    if (verdicts && !fits) (*verdicts)[r] = 2;
     if (fits) {
       const std::size_t subteamSize = subteam_.size();
       const bool within = subteamStaysWithin(role);
+      if (verdicts) (*verdicts)[r] = within ? 1 : 2;
       if (within && bindRoles(role + 1, helperOrder)) return true;
       subteam_.resize(subteamSize);
     }
+    if (isFresh && !interrupted_) failedClasses.push_back(sensorClass_[r]);
+    return false;
+  };
+  // A full subteam admits no one new: a robot outside it would fail subteamStaysWithin, so
+  // only its members are tried, in the helper order. A robot outside it fails (marking its
+  // class): a fresh member is passed over when a fresh robot of its class comes before it.
+  const bool full = static_cast<int>(subteam_.size()) >= team_.limits().maxSubteam &&
+                    std::any_of(ps_->demands.begin(), ps_->demands.end(),
+                                [&](const PotentialSolution::Demand& d) { return d.sender == role; });
+  if (full) {
+    const std::vector<std::size_t>& pos = orderPositions(helperOrder);
+    std::vector<RobotId> members = subteam_;
+    std::sort(members.begin(), members.end(), [&](RobotId a, RobotId b) { return pos[a] < pos[b]; });
+    for (RobotId r : members) {
+      if (bound(r)) continue;
+      const bool isFresh = fresh(r);
+      if (isFresh && classFailed(r)) continue;
+      if (isFresh &&
+          std::any_of(helperOrder.begin(), helperOrder.begin() + static_cast<std::ptrdiff_t>(pos[r]), [&](RobotId o) {
+            return sensorClass_[o] == sensorClass_[r] && fresh(o) && !bound(o) &&
+                   std::find(members.begin(), members.end(), o) == members.end();
+          }))
+        continue;
+      if (poll()) return false;
+      if (attempt(r, isFresh)) return true;
+      if (interrupted_) return false;
+    }
+    return false;
+  }
+  for (RobotId r : helperOrder) {
+    if (bound(r)) continue;
+    const bool isFresh = fresh(r);
+    if (isFresh && classFailed(r)) continue;
+    if (poll()) return false;
+    if (attempt(r, isFresh)) return true;
     if (interrupted_) return false;
-    if (fresh) failedClasses.push_back(sensorClass_[r]);
   }
   return false;
+}
+
+const std::vector<std::size_t>& TeamAssembler::orderPositions(const std::vector<RobotId>& helperOrder) {
+  if (!orderPositionsValid_) {
+    orderPositions_.assign(team_.robotCount(), helperOrder.size());
+    for (std::size_t i = 0; i < helperOrder.size(); ++i) orderPositions_[helperOrder[i]] = i;
+    orderPositionsValid_ = true;
+  }
+  return orderPositions_;
 }
 
 void TeamAssembler::adopt(const TeamSolution& base, const std::vector<RobotId>& served) {
@@ -475,6 +556,7 @@ bool TeamAssembler::assign(RobotId robot, const PotentialSolution& ps, const std
   binding_.assign(ps.roles, kNoId);
   binding_[kSelfRole] = robot;
   subteam_.assign(1, robot);
+  orderPositionsValid_ = false;
   orderDemands();
   if (!bindRoles(1, helperOrder)) return false;
   served_[robot] = true;

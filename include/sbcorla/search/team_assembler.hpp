@@ -137,6 +137,13 @@ class TeamAssembler {
   std::unordered_map<std::vector<std::uint32_t>, std::optional<std::vector<RobotId>>, KeyHash> sendOwners_;
   std::vector<std::uint32_t> ownersKey_;
   std::uint64_t sendOwnersVersion_ = ~std::uint64_t{0};
+  // Whether each robot can take helper role 1, per state, served robot and what the role
+  // asks (its demands and the sends they need): many potential solutions ask the same of it.
+  std::unordered_map<std::vector<std::uint32_t>, std::vector<std::uint8_t>, KeyHash> verdicts_;
+  std::vector<std::uint32_t> verdictsKey_;
+  std::uint64_t verdictsVersion_ = ~std::uint64_t{0};
+  RobotId verdictsSelf_ = kNoId;
+  std::vector<std::uint8_t>* firstRoleVerdicts();  ///< nullptr when role 1's checks involve another role
 
   std::optional<double> minSuccess_;
   SuccessEstimates estimates_;
@@ -152,7 +159,10 @@ class TeamAssembler {
   std::vector<std::vector<std::uint16_t>> demandOrder_;  ///< per helper role: its demands, in build order
   std::vector<RoleIndex> demandsReady_;  ///< per helper role: the role after which its demands are bound
   bool trialsExact_ = false;
-  std::vector<RobotId> subteam_;  ///< robots certainly in the subteam of the binding so far
+  std::vector<RobotId> subteam_;             ///< robots certainly in the subteam of the binding so far
+  std::vector<std::size_t> orderPositions_;  ///< each robot's place in the helper order of this assign()
+  bool orderPositionsValid_ = false;
+  const std::vector<std::size_t>& orderPositions(const std::vector<RobotId>& helperOrder);
   std::vector<std::optional<std::uint32_t>> memo_;
 };
 
