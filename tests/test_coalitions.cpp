@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <set>
+#include <string_view>
+
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/coalition.hpp"
 #include "sbcorla/chunks/coalition_search.hpp"
@@ -13,6 +17,7 @@
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/search/asymtre.hpp"
+#include "sbcorla/util/sqlite.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
@@ -134,6 +139,197 @@ TEST(Coalitions, OnlyTheCheapestOfAShapeIsReadAndPruneRemovesTheOthers) {
   EXPECT_EQ(store.pruneSameShape(false), 1u);
   EXPECT_EQ(store.size(), templates.size());
   EXPECT_EQ(store.pruneSameShape(false), 0u);
+}
+
+/// Another template of `of`'s shape costing `cost`: one more instance of a schema its first
+/// role already runs (the same needs, role by role), hence another key.
+CoalitionTemplate sameShapeTwin(const CoalitionTemplate& of, double cost) {
+  CoalitionTemplate twin = of;
+  ChunkNode extra = twin.graph.nodes.front();
+  extra.about = extra.about == kChunkNoRole ? ChunkRole{1} : kChunkNoRole;
+  twin.graph.nodes.push_back(extra);
+  twin.graph.cost = cost;
+  return twin;
+}
+
+CoalitionStore::Filter acceptingAll() {
+  CoalitionStore::Filter all;
+  all.required = {"f1"};
+  all.definitionsOk = [](const std::string&, const std::string&) { return true; };
+  all.playable = [](const std::string&) { return true; };
+  return all;
+}
+
+std::vector<std::string> keysOf(const std::vector<CoalitionTemplate>& templates) {
+  std::vector<std::string> keys;
+  for (const auto& t : templates) keys.push_back(t.key());
+  return keys;
+}
+
+constexpr const char* kOldColumns =
+    "id, key, robots, served, cost, fingerprint, outputs, schemas, roles, shape, harvested, body";
+
+/// A copy of `from`'s coalitions as sbcorla wrote them before the shape keys (that version's
+/// table and index, no shape_key column).
+void writeUnkeyedCopy(const std::filesystem::path& from, const std::filesystem::path& to) {
+  SqliteDatabase db(to);
+  db.exec(
+      "CREATE TABLE coalitions (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, robots INTEGER NOT NULL, served "
+      "INTEGER NOT NULL, cost REAL NOT NULL, fingerprint TEXT NOT NULL, outputs TEXT NOT NULL, schemas TEXT NOT NULL, "
+      "roles TEXT NOT NULL, shape TEXT NOT NULL, harvested INTEGER NOT NULL DEFAULT 1, body TEXT NOT NULL)");
+  db.exec("CREATE INDEX coalitions_by_shape ON coalitions (outputs, shape, cost, id)");
+  db.exec("ATTACH DATABASE '" + from.string() + "' AS src");
+  db.exec(std::string("INSERT INTO coalitions (") + kOldColumns + ") SELECT " + kOldColumns + " FROM src.coalitions");
+  db.exec("DETACH DATABASE src");
+}
+
+/// Adds `from`'s rows to `to` as an older sbcorla's INSERT does (it names no shape_key).
+void addRowsAsAnOlderSbcorla(const std::filesystem::path& from, const std::filesystem::path& to) {
+  SqliteDatabase db(to);
+  db.exec("ATTACH DATABASE '" + from.string() + "' AS src");
+  const std::string columns = "key, robots, served, cost, fingerprint, outputs, schemas, roles, shape, body";
+  db.exec("INSERT INTO coalitions (" + columns + ") SELECT " + columns + " FROM src.coalitions");
+  db.exec("DETACH DATABASE src");
+}
+
+bool hasShapeKeyColumn(const std::filesystem::path& file) {
+  SqliteDatabase db(file, 30000, true);
+  SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM pragma_table_info('coalitions') WHERE name = 'shape_key'");
+  q.step();
+  return q.integer(0) == 1;
+}
+
+std::int64_t unkeyedRows(const std::filesystem::path& file) {
+  SqliteDatabase db(file, 30000, true);
+  SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM coalitions WHERE shape_key IS NULL");
+  q.step();
+  return q.integer(0);
+}
+
+TEST(CoalitionStore, ServesOnlyTheCheapestOfEachShapeInCostOrder) {
+  auto templates = dissertationTemplates();
+  ASSERT_GE(templates.size(), 3u);
+  // A cheaper twin replaces templates[1]; a dearer twin of templates[2] is left out; both
+  // stored after the originals (so neither wins as the oldest).
+  const CoalitionTemplate cheaper = sameShapeTwin(templates[1], templates[1].cost() - 0.5);
+  const CoalitionTemplate dearer = sameShapeTwin(templates[2], templates[2].cost() + 0.5);
+  test::TempDir dir;
+  CoalitionStore store(dir.path() / "scs.db");
+  store.store(templates);
+  store.store({cheaper, dearer});
+  const auto found = store.serving(acceptingAll());
+  EXPECT_EQ(found.read, templates.size() + 2);
+  EXPECT_EQ(found.sameShape, 2u);
+  ASSERT_EQ(found.templates.size(), templates.size());
+  std::vector<std::string> expected = keysOf(templates);
+  expected[1] = cheaper.key();
+  const auto got = keysOf(found.templates);
+  EXPECT_EQ(std::set<std::string>(got.begin(), got.end()), std::set<std::string>(expected.begin(), expected.end()));
+  for (std::size_t i = 1; i < found.templates.size(); ++i)
+    EXPECT_LE(found.templates[i - 1].cost(), found.templates[i].cost());
+  // visitServing() tells of the same templates, unparsed, and byId() reads each again.
+  std::set<std::string> visited;
+  const auto counts = store.visitServing(acceptingAll(), [&](std::int64_t id, double cost, std::string_view body) {
+    const CoalitionTemplate t = coalitionFromText(body);
+    EXPECT_EQ(t.cost(), cost);
+    const auto again = store.byId(id);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(again->key(), t.key());
+    visited.insert(t.key());
+  });
+  EXPECT_TRUE(counts.templates.empty());
+  EXPECT_EQ(counts.kept, found.templates.size());
+  EXPECT_EQ(counts.read, found.read);
+  EXPECT_EQ(counts.sameShape, found.sameShape);
+  EXPECT_EQ(visited, std::set<std::string>(got.begin(), got.end()));
+  EXPECT_FALSE(store.byId(1'000'000).has_value());
+  // A filter refusing a shape's cheapest drops the shape: a dearer one is no substitute.
+  auto refusing = acceptingAll();
+  refusing.definitionsOk = [&](const std::string&, const std::string& fingerprint) {
+    return fingerprint != templates[2].graph.fingerprint;
+  };
+  for (const auto& t : store.serving(refusing).templates)
+    EXPECT_NE(t.graph.fingerprint, templates[2].graph.fingerprint);
+}
+
+TEST(CoalitionStore, AnOldFileIsReadAsItIsWhenReadOnlyAndUpgradedWhenWritten) {
+  auto templates = dissertationTemplates();
+  templates.push_back(sameShapeTwin(templates.front(), templates.front().cost() + 1));
+  test::TempDir dir;
+  const auto keyed = dir.path() / "keyed.db", old = dir.path() / "old.db";
+  CoalitionStore(keyed).store(templates);
+  const auto expected = CoalitionStore(keyed, ChunkRepository::Access::ReadOnly).serving(acceptingAll());
+  ASSERT_EQ(expected.sameShape, 1u);
+  writeUnkeyedCopy(keyed, old);
+  ASSERT_FALSE(hasShapeKeyColumn(old));
+  const auto same = [&](const CoalitionStore::Found& f) {
+    EXPECT_EQ(keysOf(f.templates), keysOf(expected.templates));
+    EXPECT_EQ(f.read, expected.read);
+    EXPECT_EQ(f.sameShape, expected.sameShape);
+  };
+  same(CoalitionStore(old, ChunkRepository::Access::ReadOnly).serving(acceptingAll()));
+  EXPECT_FALSE(hasShapeKeyColumn(old)) << "a read-only open must never write";
+  {
+    CoalitionStore upgraded(old);
+    EXPECT_TRUE(hasShapeKeyColumn(old));
+    EXPECT_EQ(unkeyedRows(old), 0);
+    same(upgraded.serving(acceptingAll()));
+    EXPECT_EQ(keysOf(upgraded.all()), keysOf(CoalitionStore(keyed, ChunkRepository::Access::ReadOnly).all()));
+    EXPECT_EQ(upgraded.store(templates).present, templates.size());  // upgraded once: the keys are stable
+  }
+  same(CoalitionStore(old, ChunkRepository::Access::ReadOnly).serving(acceptingAll()));
+  { const CoalitionStore again(old); }  // opening an upgraded file again changes nothing
+  EXPECT_EQ(unkeyedRows(old), 0);
+  same(CoalitionStore(old, ChunkRepository::Access::ReadOnly).serving(acceptingAll()));
+}
+
+TEST(CoalitionStore, RowsAnOlderSbcorlaAddsAfterTheUpgradeAreServedAndKeyedLater) {
+  const auto templates = dissertationTemplates();
+  const CoalitionTemplate cheaper = sameShapeTwin(templates[1], templates[1].cost() - 0.5);
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db", extra = dir.path() / "extra.db", all = dir.path() / "all.db";
+  CoalitionStore(file).store(templates);
+  CoalitionStore(extra).store({cheaper});
+  CoalitionStore(all).store(templates);
+  CoalitionStore(all).store({cheaper});
+  const auto expected = CoalitionStore(all, ChunkRepository::Access::ReadOnly).serving(acceptingAll());
+  addRowsAsAnOlderSbcorla(extra, file);
+  ASSERT_EQ(unkeyedRows(file), 1);
+  const auto readOnly = CoalitionStore(file, ChunkRepository::Access::ReadOnly).serving(acceptingAll());
+  EXPECT_EQ(keysOf(readOnly.templates), keysOf(expected.templates));
+  EXPECT_EQ(readOnly.sameShape, 1u);
+  EXPECT_EQ(unkeyedRows(file), 1);
+  const auto written = CoalitionStore(file).serving(acceptingAll());
+  EXPECT_EQ(unkeyedRows(file), 0);
+  EXPECT_EQ(keysOf(written.templates), keysOf(expected.templates));
+  EXPECT_EQ(written.sameShape, 1u);
+}
+
+TEST(Eca3, AnOldRepositoryGivesTheSameSolutionBeforeAndAfterItsUpgrade) {
+  const Problem p = test::dissertation();
+  auto templates = dissertationTemplates();
+  templates.push_back(sameShapeTwin(templates.front(), templates.front().cost() + 1));
+  test::TempDir dir;
+  const auto keyed = dir.path() / "keyed.db", old = dir.path() / "old.db";
+  CoalitionStore(keyed).store(templates);
+  writeUnkeyedCopy(keyed, old);
+  const auto solve = [&](const std::filesystem::path& repo) {
+    Eca3Params params;
+    params.repository = repo.string();
+    params.orderings = 64;
+    return CoalitionSearchSolver(params).solve(p, Termination{});
+  };
+  const SolveResult fromKeyed = solve(keyed), fromOld = solve(old);
+  EXPECT_FALSE(hasShapeKeyColumn(old));
+  { const CoalitionStore upgrade(old); }
+  const SolveResult fromUpgraded = solve(old);
+  for (const SolveResult* r : {&fromOld, &fromUpgraded}) {
+    EXPECT_EQ(r->solution.nodes, fromKeyed.solution.nodes);
+    EXPECT_EQ(r->figures.cost, fromKeyed.figures.cost);
+    EXPECT_EQ(r->stats.extra["templates_read"], fromKeyed.stats.extra["templates_read"]);
+    EXPECT_EQ(r->stats.extra["templates_same_shape"], 1);
+  }
+  EXPECT_NEAR(fromKeyed.figures.cost, 17.0, 1e-9);
 }
 
 SolveResult eca3(const Problem& p, std::vector<CoalitionTemplate> templates, std::uint64_t seed = 1) {

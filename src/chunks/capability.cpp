@@ -69,10 +69,10 @@ bool DefinitionCheck::matches(const std::string& schemas, const std::string& fin
       at = comma + 1;
     }
     if (known) {  // each schema's text is made once: many sets share schemas
-      std::vector<std::string> texts;
+      if (texts_.size() < team_.schemas().size()) texts_.resize(team_.schemas().size());  // before any view
+      std::vector<std::string_view> texts;
       texts.reserve(ids.size());
       for (SchemaId id : ids) {
-        if (id >= texts_.size()) texts_.resize(team_.schemas().size());
         if (texts_[id].empty()) texts_[id] = schemaDefinitionText(team_, id);
         texts.push_back(texts_[id]);
       }

@@ -1,6 +1,7 @@
 #include "sbcorla/chunks/coalition.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <map>
 #include <numeric>
@@ -251,15 +252,33 @@ std::string coalitionToText(const CoalitionTemplate& c) {
 
 namespace {
 
-std::vector<std::string_view> split(std::string_view text, char by) {
-  std::vector<std::string_view> out;
-  if (text.empty()) return out;
+/// Calls `each` with every piece of `text` between `by`s (none for an empty text). No
+/// vectors: a search parses hundreds of templates of ~40 nodes and edges before its first
+/// packing, and the allocations were most of the time.
+template <class Each>
+void forEachPiece(std::string_view text, char by, Each&& each) {
+  if (text.empty()) return;
   for (std::size_t at = 0;;) {
     const std::size_t next = text.find(by, at);
-    out.push_back(text.substr(at, next == std::string_view::npos ? std::string_view::npos : next - at));
-    if (next == std::string_view::npos) return out;
+    each(text.substr(at, next == std::string_view::npos ? std::string_view::npos : next - at));
+    if (next == std::string_view::npos) return;
     at = next + 1;
   }
+}
+
+std::size_t pieceCount(std::string_view text, char by) {
+  return text.empty() ? 0 : static_cast<std::size_t>(std::count(text.begin(), text.end(), by)) + 1;
+}
+
+/// Splits `text` at `by` into `f`; returns the number of pieces (more than N when there are).
+template <std::size_t N>
+std::size_t splitInto(std::string_view text, char by, std::array<std::string_view, N>& f) {
+  std::size_t n = 0;
+  forEachPiece(text, by, [&](std::string_view piece) {
+    if (n < N) f[n] = piece;
+    ++n;
+  });
+  return n;
 }
 
 unsigned number(std::string_view w, unsigned limit) {
@@ -273,36 +292,41 @@ unsigned number(std::string_view w, unsigned limit) {
 }  // namespace
 
 CoalitionTemplate coalitionFromText(std::string_view text) {
-  const auto sections = split(text, '|');
-  if (sections.size() != 6) throw std::invalid_argument("coalition text: expected 6 sections");
+  std::array<std::string_view, 6> sections;
+  if (splitInto(text, '|', sections) != 6) throw std::invalid_argument("coalition text: expected 6 sections");
   CoalitionTemplate c;
-  for (std::string_view type : split(sections[0], ' ')) c.graph.robotTypes.emplace_back(type);
+  c.graph.robotTypes.reserve(pieceCount(sections[0], ' '));
+  forEachPiece(sections[0], ' ', [&](std::string_view type) { c.graph.robotTypes.emplace_back(type); });
   const auto roles = static_cast<unsigned>(c.graph.robotTypes.size());
   if (roles == 0) throw std::invalid_argument("coalition text: no roles");
-  for (std::string_view item : split(sections[1], ' ')) {
-    const auto f = split(item, ':');
-    if (f.size() != 4 || f[1].size() != 1)
+  c.graph.nodes.reserve(pieceCount(sections[1], ' '));
+  forEachPiece(sections[1], ' ', [&](std::string_view item) {
+    std::array<std::string_view, 4> f;
+    if (splitInto(item, ':', f) != 4 || f[1].size() != 1)
       throw std::invalid_argument("coalition text: bad node '" + std::string(item) + "'");
-    ChunkNode n;
+    ChunkNode& n = c.graph.nodes.emplace_back();
     n.schema = std::string(f[0]);
     n.role = f[1][0] == 's' ? Role::Send : f[1][0] == 'r' ? Role::Receive : Role::None;
     n.robot = static_cast<ChunkRole>(number(f[2], roles));
     if (f[3] != "-") n.about = static_cast<ChunkRole>(number(f[3], roles));
-    c.graph.nodes.push_back(std::move(n));
-  }
+  });
   const auto nodes = static_cast<unsigned>(c.graph.nodes.size());
-  for (std::string_view item : split(sections[2], ' ')) {
-    const auto f = split(item, ':');
-    if (f.size() != 3) throw std::invalid_argument("coalition text: bad edge '" + std::string(item) + "'");
+  c.graph.edges.reserve(pieceCount(sections[2], ' '));
+  forEachPiece(sections[2], ' ', [&](std::string_view item) {
+    std::array<std::string_view, 3> f;
+    if (splitInto(item, ':', f) != 3)
+      throw std::invalid_argument("coalition text: bad edge '" + std::string(item) + "'");
     c.graph.edges.push_back({static_cast<std::uint16_t>(number(f[0], nodes)),
                              static_cast<std::uint16_t>(number(f[1], nodes)), std::string(f[2])});
-  }
-  for (std::string_view item : split(sections[3], ' ')) {
-    const auto f = split(item, ':');
-    if (f.size() != 3) throw std::invalid_argument("coalition text: bad goal '" + std::string(item) + "'");
+  });
+  c.goals.reserve(pieceCount(sections[3], ' '));
+  forEachPiece(sections[3], ' ', [&](std::string_view item) {
+    std::array<std::string_view, 3> f;
+    if (splitInto(item, ':', f) != 3)
+      throw std::invalid_argument("coalition text: bad goal '" + std::string(item) + "'");
     c.goals.push_back({static_cast<std::uint16_t>(number(f[0], nodes)), static_cast<ChunkRole>(number(f[1], roles)),
                        std::string(f[2])});
-  }
+  });
   double cost = 0;
   const auto [p, ec] = std::from_chars(sections[4].data(), sections[4].data() + sections[4].size(), cost);
   if (ec != std::errc() || p != sections[4].data() + sections[4].size())

@@ -1,9 +1,11 @@
 #include "sbcorla/chunks/coalition_search.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -62,8 +64,12 @@ constexpr std::uint64_t kUnlimitedOrderings = 4096;
 /// A template as this team can use it: schema and type ids resolved, the team's robot
 /// types that can play each role (the template's own type first).
 struct Usable {
-  const CoalitionTemplate* t = nullptr;
-  std::vector<SchemaId> schemas;  // per node
+  const CoalitionTemplate* t = nullptr;  // null until first laid, for a template read from the store
+  std::int64_t row = -1;                 // the store's id of a template read from it
+  double order = 0;                      // then cost and row id: the store's order; else the index
+  std::size_t served = 0;                // roles served
+  std::vector<ChunkRole> goalRobots;     // per goal, the role it serves
+  std::vector<SchemaId> schemas;         // per node
   std::vector<TypeId> edgeInfo, goalInfo;
   std::vector<std::vector<std::size_t>> playedBy;  // per role: indexes into the team's types
   double perServed = 0;
@@ -95,18 +101,21 @@ class TypesWithSchemas {
   std::map<std::vector<SchemaId>, std::vector<std::size_t>> cache_;
 };
 
-std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t, DefinitionCheck& definitions,
-                             TypesWithSchemas& typesWith) {
+/// `definitions` null: the template's definitions were checked already (the store's filter
+/// does the same check on the columns it keeps for it).
+std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t, DefinitionCheck* definitions,
+                             TypesWithSchemas& typesWith, const std::set<std::string>& required) {
   const Team& team = problem.team;
-  if (t.servedCount() == 0 || !definitions.matches(t.graph)) return std::nullopt;
-  std::set<std::string> required;
-  for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
+  if (t.servedCount() == 0 || (definitions && !definitions->matches(t.graph))) return std::nullopt;
   std::vector<std::set<std::string>> got(t.robotCount());
   for (const CoalitionGoal& g : t.goals) got[g.robot].insert(g.info);
   for (const auto& types : got)
     if (!types.empty() && types != required) return std::nullopt;  // serves another task
   Usable u;
   u.t = &t;
+  u.schemas.reserve(t.graph.nodes.size());
+  u.edgeInfo.reserve(t.graph.edges.size());
+  u.goalInfo.reserve(t.goals.size());
   for (const ChunkNode& n : t.graph.nodes) u.schemas.push_back(*team.findSchema(n.schema));
   for (const ChunkEdge& e : t.graph.edges) {
     const auto type = team.findInfoType(e.info);
@@ -127,6 +136,8 @@ std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t,
     if (u.playedBy[role].empty()) return std::nullopt;
   }
   u.perServed = t.cost() / static_cast<double>(t.servedCount());
+  u.served = t.servedCount();
+  for (const CoalitionGoal& g : t.goals) u.goalRobots.push_back(g.robot);
   return u;
 }
 
@@ -150,7 +161,7 @@ bool someRobotHas(const Team& team, const std::vector<RobotId>& representative, 
 void layOnto(TeamSolution& s, const Usable& u, const std::vector<RobotId>& robots) {
   const auto base = static_cast<std::uint32_t>(s.nodes.size());
   for (std::size_t n = 0; n < u.schemas.size(); ++n) {
-    const ChunkNode& node = u.t->graph.nodes[n];
+    const ChunkNode& node = u.t->graph.nodes[n];  // the template is parsed by then
     s.add({robots[node.robot], u.schemas[n], node.role, node.about == kChunkNoRole ? kNoId : robots[node.about]});
   }
   for (std::size_t e = 0; e < u.edgeInfo.size(); ++e) {
@@ -221,12 +232,18 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   std::vector<CoalitionTemplate> templates;
   DefinitionCheck definitions(team);
   if (templates_) templates = *templates_;
-  std::size_t read = 0, sameShape = 0;
+  std::size_t read = 0, sameShape = 0, offered = templates.size();
+  std::vector<Usable> usables;
+  std::unique_ptr<CoalitionStore> store;  // kept open: templates are parsed when first laid
+  std::deque<CoalitionTemplate> parsed;   // those, at stable addresses
   std::vector<RobotId> representative(team.robotTypes().size(), kNoId);
   for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;)
     representative[static_cast<std::size_t>(
         std::find(team.robotTypes().begin(), team.robotTypes().end(), team.robot(r).type) -
         team.robotTypes().begin())] = r;
+  TypesWithSchemas typesWith(team, representative);
+  std::set<std::string> required;
+  for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
   if (!templates_ && std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
     CoalitionStore::Filter filter;
     for (TypeId t : problem.task.required) filter.required.push_back(team.infoType(t).name);
@@ -239,20 +256,37 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
       if (fresh) it->second = someRobotHas(team, representative, signature);
       return it->second;
     };
-    auto found = CoalitionStore(params_.repository, ChunkRepository::Access::ReadOnly).serving(filter);
-    templates = std::move(found.templates);
+    // Each body is parsed into a template that lives only during the visit (malloc reuses its
+    // memory for the next one) and only what the packings need is kept: a packing lays few
+    // distinct templates (2 of 273 on B-100's first), which are parsed again, by id, when
+    // first laid. Fresh memory was most of the load: each page's first touch is a fault.
+    store = std::make_unique<CoalitionStore>(params_.repository, ChunkRepository::Access::ReadOnly);
+    const auto found = store->visitServing(filter, [&](std::int64_t id, double cost, std::string_view body) {
+      const CoalitionTemplate t = coalitionFromText(body);
+      if (auto u = usable(problem, t, nullptr, typesWith, required)) {  // the filter checked the definitions
+        u->t = nullptr;
+        u->row = id;
+        u->order = cost;
+        usables.push_back(std::move(*u));
+      }
+    });
+    offered = found.kept;
     read = found.read;
     sameShape = found.sameShape;
   }
   const double loaded = termination.elapsed();
-  std::vector<Usable> usables;
-  usables.reserve(templates.size());
-  TypesWithSchemas typesWith(team, representative);
-  for (const CoalitionTemplate& t : templates)
-    if (auto u = usable(problem, t, definitions, typesWith)) usables.push_back(std::move(*u));
-  std::stable_sort(usables.begin(), usables.end(), [](const Usable& a, const Usable& b) {
+  for (std::size_t i = 0; i < templates.size(); ++i)
+    if (auto u = usable(problem, templates[i], &definitions, typesWith, required)) {
+      u->order = static_cast<double>(i);
+      usables.push_back(std::move(*u));
+    }
+  // Cheapest per robot served first, then the most robots served; ties in the store's order
+  // (cost, then id) or the given one.
+  std::sort(usables.begin(), usables.end(), [](const Usable& a, const Usable& b) {
     if (a.perServed != b.perServed) return a.perServed < b.perServed;
-    return a.t->servedCount() > b.t->servedCount();
+    if (a.served != b.served) return a.served > b.served;
+    if (a.order != b.order) return a.order < b.order;
+    return a.row < b.row;
   });
   const double prepared = termination.elapsed();
 
@@ -264,10 +298,10 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     typeOf[r] = static_cast<std::size_t>(std::find(types.begin(), types.end(), team.robot(r).type) - types.begin());
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> options(types.size());
   for (std::size_t i = 0; i < usables.size(); ++i)
-    for (const CoalitionGoal& g : usables[i].t->goals)
-      for (std::size_t ti : usables[i].playedBy[g.robot])
-        if (options[ti].empty() || options[ti].back() != std::pair{i, std::size_t{g.robot}})
-          options[ti].emplace_back(i, g.robot);
+    for (const ChunkRole robot : usables[i].goalRobots)
+      for (std::size_t ti : usables[i].playedBy[robot])
+        if (options[ti].empty() || options[ti].back() != std::pair{i, std::size_t{robot}})
+          options[ti].emplace_back(i, robot);
 
   Incumbent best(problem, termination, progress);
   Rng rng(params_.seed);
@@ -310,6 +344,15 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
         const auto bound = free.take(u, role, r, typeOf[r]);
         if (!bound) continue;
         if (!u.checked) {  // the team's limits may be tighter than the learned team's
+          if (!u.t) {
+            auto t = store->byId(u.row);
+            if (!t) {  // pruned by another process since it was read
+              free.untake(*bound);
+              u.dropped = true;
+              continue;
+            }
+            u.t = &parsed.emplace_back(std::move(*t));
+          }
           TeamSolution alone;
           layOnto(alone, u, *bound);
           if (!validate(problem, alone).valid()) {
@@ -321,7 +364,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
         }
         layOnto(packed, u, *bound);
         for (RobotId b : *bound) taken[b] = 1;
-        served += u.t->servedCount();
+        served += u.served;
         break;
       }
     }
@@ -349,7 +392,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   SolveResult result = best.result(SolveStatus::Timeout, stopped);
   result.stats.extra = {{"templates_read", templates_ ? templates.size() : read},
                         {"templates_same_shape", sameShape},
-                        {"templates_offered", templates.size()},
+                        {"templates_offered", offered},
                         {"templates_relevant", usables.size()},
                         {"packings", packings},
                         {"template_assigned", templateAssigned},

@@ -30,11 +30,7 @@ std::string FirstLevelChunk::key() const {
 
 namespace {
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ULL, kFnvPrime = 1099511628211ULL;
 
 std::string typeText(const Team& team, TypeId t) {
   const auto& ty = team.infoType(t);
@@ -87,10 +83,19 @@ std::string schemaDefinitionText(const Team& team, SchemaId id) {
 }
 
 std::string fingerprintOfDefinitions(std::vector<std::string> texts) {
+  return fingerprintOfDefinitions(std::vector<std::string_view>(texts.begin(), texts.end()));
+}
+
+std::string fingerprintOfDefinitions(std::vector<std::string_view> texts) {
+  // FNV-1a of the sorted texts, each followed by a newline, hashed in place: a search checks
+  // hundreds of schema sets (C-100: 577 templates) and the copies were most of the time.
   std::sort(texts.begin(), texts.end());
-  std::string all;
-  for (const auto& p : texts) all += p + "\n";
-  return fmt::format("{:016x}", fnv1a(all));
+  std::uint64_t h = kFnvOffset;
+  for (const std::string_view text : texts) {
+    for (const unsigned char c : text) h = (h ^ c) * kFnvPrime;
+    h = (h ^ static_cast<unsigned char>('\n')) * kFnvPrime;
+  }
+  return fmt::format("{:016x}", h);
 }
 
 std::string definitionFingerprint(const Team& team, const std::vector<SchemaId>& schemas) {

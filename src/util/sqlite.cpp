@@ -54,8 +54,16 @@ std::string SqliteStatement::text(int column) const {
            : std::string();
 }
 
+std::string_view SqliteStatement::textView(int column) const {
+  const auto* p = sqlite3_column_text(stmt_, column);
+  return p ? std::string_view(reinterpret_cast<const char*>(p),
+                              static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)))
+           : std::string_view();
+}
+
 double SqliteStatement::real(int column) const { return sqlite3_column_double(stmt_, column); }
 std::int64_t SqliteStatement::integer(int column) const { return sqlite3_column_int64(stmt_, column); }
+bool SqliteStatement::isNull(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
 
 SqliteDatabase::SqliteDatabase(const std::filesystem::path& file, int busyTimeoutMs, bool readOnly) {
   const int mode = readOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sbcorla/chunks/coalition.hpp"
@@ -16,10 +18,14 @@
 namespace sbcorla {
 
 class SqliteDatabase;
+class SqliteStatement;
 
 class CoalitionStore {
  public:
   /// @brief Opens the repository file; ReadOnly never creates the file or the table.
+  /// ReadWrite also gives a file from before the shape keys (or rows an older sbcorla added)
+  /// its `shape_key` column and index, in one transaction; ReadOnly never writes, and reads
+  /// such a file through the shape text instead.
   explicit CoalitionStore(const std::filesystem::path& file,
                           ChunkRepository::Access access = ChunkRepository::Access::ReadWrite);
   ~CoalitionStore();
@@ -40,15 +46,27 @@ class CoalitionStore {
   };
   /// @brief What serving() found.
   struct Found {
-    std::vector<CoalitionTemplate> templates;
-    std::size_t read = 0;       ///< rows with the required outputs
-    std::size_t sameShape = 0;  ///< left out: a cheaper template has the same shape
+    std::vector<CoalitionTemplate> templates;  ///< by cost, then id (empty from visitServing)
+    std::size_t read = 0;                      ///< rows with the required outputs
+    std::size_t sameShape = 0;                 ///< left out: a cheaper template has the same shape
+    std::size_t kept = 0;                      ///< the filter accepted (serving() returns these)
   };
+  /// @brief Told of each template serving() would return: its row id (for byId()), cost and
+  /// body (coalitionToText's, valid during the call only), in no set order.
+  using Visit = std::function<void(std::int64_t id, double cost, std::string_view body)>;
   /// @brief The templates the filter accepts, found through an index on the types they give;
   /// of templates with the same shape (the same definitions and, role by role, the same needs
   /// and whether the role is served) only the cheapest, which does everything the others do
-  /// for less. Only the templates returned are parsed.
+  /// for less. Only the templates returned are parsed; only the rows returned or refused by
+  /// the filter are read (the rest is an index-only scan of the shape keys).
   [[nodiscard]] Found serving(const Filter& filter) const;
+  /// @brief serving() without parsing or keeping the templates: each body is handed to
+  /// `visit` straight from SQLite's buffer (a search can parse it into memory it reuses and
+  /// keep only what it needs). One read transaction.
+  Found visitServing(const Filter& filter, const Visit& visit) const;
+  /// @brief The template of a row visitServing() told of, read again by id; nullopt when the
+  /// row has gone since (another process pruned it).
+  [[nodiscard]] std::optional<CoalitionTemplate> byId(std::int64_t id) const;
   [[nodiscard]] std::size_t size() const;
   /// @brief Removes (or with `dryRun` counts) every template that is not the cheapest of
   /// its shape among those giving the same types (the oldest wins a tie): one search never
@@ -58,6 +76,8 @@ class CoalitionStore {
  private:
   std::unique_ptr<SqliteDatabase> db_;
   bool table_ = false;
+  bool keyed_ = false;  // the file has the shape_key column (serving() reads through its index)
+  mutable std::unique_ptr<SqliteStatement> byId_;  // prepared on first use, then reused
 };
 
 }  // namespace sbcorla

@@ -3,6 +3,8 @@
 /// @brief Harvesting (Algorithm 4): every goal edge of a solution traced backwards into a
 /// first-level chunk; identical chunks are returned once.
 
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "sbcorla/chunks/chunk.hpp"
@@ -37,5 +39,7 @@ std::string definitionFingerprint(const Team& team, const std::vector<SchemaId>&
 std::string schemaDefinitionText(const Team& team, SchemaId schema);
 /// @brief The fingerprint of the definitions' texts (schemaDefinitionText), in any order.
 std::string fingerprintOfDefinitions(std::vector<std::string> texts);
+/// @brief The same, of texts held elsewhere (no copies).
+std::string fingerprintOfDefinitions(std::vector<std::string_view> texts);
 
 }  // namespace sbcorla

@@ -29,8 +29,12 @@ class SqliteStatement {
   /// @brief Resets for the next use (bindings cleared).
   void reset();
   [[nodiscard]] std::string text(int column) const;
+  /// @brief The column's text without a copy: valid until the next step() or reset().
+  [[nodiscard]] std::string_view textView(int column) const;
   [[nodiscard]] double real(int column) const;
   [[nodiscard]] std::int64_t integer(int column) const;
+  /// @brief Whether the column of the current row is SQL NULL.
+  [[nodiscard]] bool isNull(int column) const;
 
  private:
   sqlite3* db_;
