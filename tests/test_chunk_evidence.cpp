@@ -308,6 +308,7 @@ TEST(Forgetting, ADistrustedRobotIsPlannedAgainAfterTheEventsTheFormulaGives) {
   for (const double forgetting : {0.8, 1.0}) {
     OnlineParams params = quiet();
     params.accommodation.forgetting = forgetting;
+    params.accommodation.optimism = 0;  // the posterior mean alone (Optimism.* below)
     OnlineSession s(distrusted(), params);
     ASSERT_EQ(s.plan().figures.assigned.size(), 2u);
     const RobotId r1 = *s.problem().team.findRobot("r1");
@@ -326,6 +327,50 @@ TEST(Forgetting, ADistrustedRobotIsPlannedAgainAfterTheEventsTheFormulaGives) {
     // The counts kept are what was observed.
     EXPECT_EQ(s.accommodation().evidence().at({"ps_gps", "a", "r1"}).trials, 3u);
   }
+}
+
+TEST(Optimism, ARobotDistrustedOnFewOutcomesIsPlannedAgainAndOneDistrustedOnManyIsNot) {
+  // k = 10, GPS declared 0.99, floor 0.9. Two failures of r1: mean 9.9 / 12 = 0.825, out on
+  // the mean alone (optimism 0) for good, since it is never planned again. With optimism 1
+  // it is planned as 0.825 + sqrt(0.825 * 0.175 / 13) = 0.930 and served; ten successes
+  // then make its mean (9.9 + 10) / 22 = 0.9045, over the floor on its own. Ten failures
+  // of r2 (type b): mean 9.9 / 20 = 0.495, planned 0.495 + sqrt(0.495 * 0.505 / 21) = 0.604:
+  // out with either.
+  for (const double optimism : {0.0, 1.0}) {
+    OnlineParams params = quiet();
+    params.accommodation.optimism = optimism;
+    OnlineSession s(distrusted(), params);
+    const RobotId r1 = *s.problem().team.findRobot("r1"), r2 = *s.problem().team.findRobot("r2");
+    const SchemaId gps = *s.problem().team.findSchema("ps_gps");
+    std::vector<ExecutionOutcome> bad(2, {std::nullopt, "r1", "ps_gps", false});
+    bad.insert(bad.end(), 10, {std::nullopt, "r2", "ps_gps", false});
+    s.apply(outcomes(bad));
+    EXPECT_NEAR(s.accommodation().posteriorMean(s.problem(), r1, gps), 0.825, 1e-12);
+    const double planned = optimism == 0 ? 0.825 : 0.825 + std::sqrt(0.825 * 0.175 / 13);
+    EXPECT_NEAR(s.accommodation().estimate(s.problem(), r1, gps), planned, 1e-12);
+    EXPECT_NEAR(s.accommodation().estimate(s.problem(), r2, gps),
+                optimism == 0 ? 0.495 : 0.495 + std::sqrt(0.495 * 0.505 / 21), 1e-12);
+    const std::vector<RobotId> onlyR1{r1};
+    EXPECT_EQ(s.plan().figures.assigned, optimism == 0 ? std::vector<RobotId>{} : onlyR1) << optimism;
+    if (optimism == 0) continue;
+    s.apply(outcomes(std::vector<ExecutionOutcome>(10, {std::nullopt, "r1", "ps_gps", true})));
+    EXPECT_NEAR(s.accommodation().posteriorMean(s.problem(), r1, gps), 19.9 / 22, 1e-12);
+    EXPECT_EQ(s.plan().figures.assigned, onlyR1);
+    ASSERT_TRUE(validate(s.problem(), s.plan().solution).valid());
+  }
+}
+
+TEST(Optimism, IsValidatedWithAPreciseMessage) {
+  AccommodationParams p;
+  p.optimism = -0.5;
+  try {
+    p.validate();
+    FAIL() << "accepted a negative optimism";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "optimism must be a finite number >= 0, got -0.5");
+  }
+  p.optimism = 0;
+  EXPECT_NO_THROW(p.validate());
 }
 
 TEST(Forgetting, IsValidatedWithAPreciseMessage) {

@@ -190,12 +190,19 @@ TEST(Online, EstimatesFollowTheHandWorkedShrinkage) {
   s.apply(o);
   const Problem& p = s.problem();
   const SchemaId gps = *p.team.findSchema("ps1_gps");
-  EXPECT_NEAR(s.accommodation().estimate(p, *p.team.findRobot("r3"), gps), 0.33, 1e-12);
-  EXPECT_NEAR(s.accommodation().estimate(p, *p.team.findRobot("r4"), gps), 0.33, 1e-12);
-  EXPECT_NEAR(p.estimates.of(p.team, *p.team.findRobot("r4"), gps), 0.33, 1e-12);
+  EXPECT_NEAR(s.accommodation().posteriorMean(p, *p.team.findRobot("r3"), gps), 0.33, 1e-12);
+  EXPECT_NEAR(s.accommodation().posteriorMean(p, *p.team.findRobot("r4"), gps), 0.33, 1e-12);
+  // Planned with optimism 1: mean + sqrt(mean (1 - mean) / (k + own trials + 1)), under 0.99.
+  const double r3 = 0.33 + std::sqrt(0.33 * 0.67 / 31), r4 = 0.33 + std::sqrt(0.33 * 0.67 / 11);
+  EXPECT_NEAR(s.accommodation().estimate(p, *p.team.findRobot("r3"), gps), r3, 1e-12);
+  EXPECT_NEAR(s.accommodation().estimate(p, *p.team.findRobot("r4"), gps), r4, 1e-12);
+  EXPECT_NEAR(p.estimates.of(p.team, *p.team.findRobot("r4"), gps), r4, 1e-12);
   o.outcomes.assign(10, {std::nullopt, "r4", "ps1_gps", true});
   s.apply(o);
-  EXPECT_NEAR(s.accommodation().estimate(s.problem(), *s.problem().team.findRobot("r4"), gps), 0.665, 1e-12);
+  const Problem& q = s.problem();
+  EXPECT_NEAR(s.accommodation().posteriorMean(q, *q.team.findRobot("r4"), gps), 0.665, 1e-12);
+  EXPECT_NEAR(s.accommodation().estimate(q, *q.team.findRobot("r4"), gps), 0.665 + std::sqrt(0.665 * 0.335 / 21),
+              1e-12);
   // A schema with no evidence keeps its declared success.
   EXPECT_DOUBLE_EQ(s.accommodation().estimate(s.problem(), 0, *s.problem().team.findSchema("ms")), 0.99);
 }
@@ -371,7 +378,7 @@ TEST(Online, ValuationSchemasDecideWhoseOutcomesCountAndLearningSchemasWhatMayCh
       EXPECT_TRUE(a.record(p, r1, gps, false));
       EXPECT_EQ(a.record(p, r2, gps, false), !withValuation);
       const double expected = learns ? (10 * 0.9 + 0) / (10 + 1) : 0.9;  // r1's own record; r2's is separate type
-      EXPECT_NEAR(a.estimate(p, r1, gps), expected, 1e-12) << withValuation << learns;
+      EXPECT_NEAR(a.posteriorMean(p, r1, gps), expected, 1e-12) << withValuation << learns;
     }
 }
 

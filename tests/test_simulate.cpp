@@ -22,12 +22,14 @@ std::filesystem::path dissertationDir() { return test::sourceDir() / "examples" 
 // which in truth never works; every other schema always works. r1 and r2 (comm only) are
 // helped through r5's position, so without the laser only r3, r4 and r5 (its position
 // derived from r3's) can be served under min_success 0.85. Two failures make r5's laser
-// (10 * 0.97 + 0) / 12 = 0.81 and the plan routes around it.
+// (10 * 0.97 + 0) / 12 = 0.81 and the plan routes around it (planned on the posterior mean:
+// optimism 0; with the default 1 the laser gets the benefit of the doubt a little longer).
 const char* kLaserNeverWorks = R"(team: team.yaml
 task: task.yaml
 min_success: 0.85
 episodes: 8
 seed: 3
+optimism: 0
 truth:
   - {schema: ps1_laser, type: "4", success: 0}
   - {schema: ps1_gps, success: 1}
@@ -62,6 +64,7 @@ TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
   EXPECT_EQ(errorOf(head + "episodes: 0\n"), "S.yaml:3:11: episodes must be in [1, 1000000]");
   EXPECT_EQ(errorOf(head + "forgetting: 1.3\n"), "S.yaml:3:13: forgetting must be in (0,1], got 1.3");
   EXPECT_EQ(errorOf(head + "forgetting: 0.9\n"), "no error");
+  EXPECT_EQ(errorOf(head + "optimism: -1\n"), "S.yaml:3:11: optimism must be in [0, 100], got -1");
   EXPECT_EQ(errorOf(head + "colour: red\n").substr(0, 43), "S.yaml:3:1: scenario: unknown key 'colour' ");
   EXPECT_EQ(errorOf(head + "truth:\n  - {schema: warp, success: 0.5}\n"),
             "S.yaml:4:14: truth entry: unknown schema 'warp'");
@@ -93,7 +96,7 @@ TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
 TEST(Simulate, ScenarioFieldsAreRead) {
   const Scenario sc = parseScenarioText(
       "generate: {app: A, robots: 6, seed: 2}\nmin_success: 0.8\nepisodes: 7\nseed: 9\nimprove_seconds: 0\n"
-      "repair_seconds: 5\nprior_strength: 20\n"
+      "repair_seconds: 5\nprior_strength: 20\noptimism: 0.5\n"
       "events:\n  - {episode: 3, event: sensor_repaired, robot: r1, sensor: comm}\n"
       "  - {episode: 2, event: join, robot: {id: r9, sensors: [gps, comm]}}\n"
       "  - {episode: 2, event: task, requires: [f5], min_success: 0.7}\n",
@@ -104,7 +107,8 @@ TEST(Simulate, ScenarioFieldsAreRead) {
   EXPECT_EQ(sc.episodes, 7);
   EXPECT_EQ(sc.seed, 9U);
   EXPECT_EQ(sc.repairSeconds, 5);
-  EXPECT_EQ(sc.priorStrength, 20);
+  EXPECT_EQ(sc.accommodation.priorStrength, 20);
+  EXPECT_EQ(sc.accommodation.optimism, 0.5);
   ASSERT_EQ(sc.events.size(), 3U);
   EXPECT_EQ(sc.events[0].episode, 2);  // ordered by episode, stable
   EXPECT_EQ(sc.events[0].event.kind, OnlineEvent::Kind::Join);
@@ -156,6 +160,20 @@ TEST(Simulate, AccommodationLearnsToAvoidASchemaThatNeverWorksAndTheDeclaredPlan
     EXPECT_EQ(acc[e].missionsSucceeded, expected) << "episode " << e + 1;
   }
   EXPECT_NEAR(acc.back().planCost, 17.0, 1e-9);
+  // With the default optimism 1 the laser keeps the benefit of the doubt one episode longer,
+  // and the session ends at the same optimum.
+  Scenario optimistic = sc;
+  optimistic.accommodation.optimism = 1;
+  const auto opt = simulate(optimistic, SimulationMode::Accommodation);
+  ASSERT_EQ(opt.size(), 8U);
+  EXPECT_EQ(opt[2].served, 5U);
+  EXPECT_EQ(opt[2].missionsSucceeded, 2U);
+  EXPECT_EQ(opt[3].served, 3U);
+  for (std::size_t e = 5; e < opt.size(); ++e) {
+    EXPECT_EQ(opt[e].served, 5U) << "episode " << e + 1;
+    EXPECT_EQ(opt[e].missionsSucceeded, 5U) << "episode " << e + 1;
+    EXPECT_NEAR(opt[e].planCost, 17.0, 1e-9) << "episode " << e + 1;
+  }
   // Without accommodation the plan never changes and keeps failing.
   for (const auto& r : none) {
     EXPECT_EQ(r.served, 5U);

@@ -37,7 +37,7 @@ struct OnlineOptions {
   std::string team, task, algo = "hybrid";
   std::optional<std::string> repo;
   std::optional<double> minSuccess;
-  double improveSeconds = 2, repairSeconds = 1, priorStrength = 10, forgetting = 1, changeWeight = 0;
+  double improveSeconds = 2, repairSeconds = 1, priorStrength = 10, forgetting = 1, optimism = 1, changeWeight = 0;
   bool noAccommodation = false, anyChanges = false, brief = false;
   std::vector<std::string> settings;
 };
@@ -134,6 +134,7 @@ int runOnline(const OnlineOptions& o) {
   params.accommodation.enabled = !o.noAccommodation;
   params.accommodation.priorStrength = o.priorStrength;
   params.accommodation.forgetting = o.forgetting;
+  params.accommodation.optimism = o.optimism;
   const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
@@ -256,6 +257,12 @@ Command addOnlineCommand(CLI::App& root) {
   app->add_option("--forgetting", o->forgetting,
                   "Accommodation: weight old evidence keeps at each outcomes event, in (0,1] (1: none), so that a "
                   "distrusted robot is tried again")
+      ->capture_default_str();
+  app->add_option("--optimism", o->optimism,
+                  "Accommodation: benefit of the doubt in standard deviations; an estimate under the declared "
+                  "success is planned as min(declared, mean + optimism * sd), so that a robot distrusted on few "
+                  "outcomes is tried again (0: the posterior mean)")
+      ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   app->add_flag("--no-accommodation", o->noAccommodation, "Count outcomes but plan with the declared success");
   app->add_option("--change-weight", o->changeWeight, "Cost units one changed robot weighs against cost")

@@ -4,7 +4,7 @@
 # docs/online_simulation.md.
 generate: {app: C, robots: 25, seed: 1}
 min_success: 0.8
-prior_strength: 30
+prior_strength: 10
 episodes: 50
 seed: 1
 truth:

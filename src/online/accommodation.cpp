@@ -25,6 +25,8 @@ void AccommodationParams::validate() const {
     throw std::invalid_argument(fmt::format("prior strength must be a finite number > 0, got {}", priorStrength));
   if (!(forgetting > 0 && forgetting <= 1))
     throw std::invalid_argument(fmt::format("forgetting must be in (0,1], got {}", forgetting));
+  if (!(std::isfinite(optimism) && optimism >= 0))
+    throw std::invalid_argument(fmt::format("optimism must be a finite number >= 0, got {}", optimism));
 }
 
 Accommodation::Accommodation(AccommodationParams params) : params_(params) { params_.validate(); }
@@ -109,21 +111,33 @@ bool Accommodation::mayLearn(const Problem& problem, SchemaId schema) const {
   return !anyLearning;
 }
 
+double Accommodation::posteriorMean(const Problem& problem, RobotId robot, SchemaId schema) const {
+  return posterior(problem, robot, schema).mean;
+}
+
 double Accommodation::estimate(const Problem& problem, RobotId robot, SchemaId schema) const {
+  const Posterior p = posterior(problem, robot, schema);
+  const double declared = problem.team.schema(schema).success;
+  if (params_.optimism == 0 || p.mean >= declared) return p.mean;
+  const double sd = std::sqrt(p.mean * (1 - p.mean) / (p.weight + 1));
+  return std::clamp(std::min(declared, p.mean + params_.optimism * sd), 1e-6, 1.0);
+}
+
+Accommodation::Posterior Accommodation::posterior(const Problem& problem, RobotId robot, SchemaId schema) const {
   const Team& team = problem.team;
   const Schema& s = team.schema(schema);
-  if (!params_.enabled || !mayLearn(problem, schema)) return s.success;
+  const double k = params_.priorStrength;
+  if (!params_.enabled || !mayLearn(problem, schema)) return {s.success, k};
   const Robot& r = team.robot(robot);
   const auto t = byType_.find({s.name, r.type});
-  if (t == byType_.end()) return s.success;
+  if (t == byType_.end()) return {s.success, k};
   const auto [ownTrials, ownOk] = weighted({s.name, r.type, r.id});
-  const double k = params_.priorStrength;
   // max(0, ...): the type's sum and the robot's weight decay alike, but not bit for bit.
   const double others = std::max(0.0, t->second.trials - ownTrials);
   const double othersOk = std::max(0.0, t->second.successes - ownOk);
   const double type = (k * s.success + othersOk) / (k + others);
   const double p = (k * type + ownOk) / (k + ownTrials);
-  return std::clamp(p, 1e-6, 1.0);
+  return {std::clamp(p, 1e-6, 1.0), k + ownTrials};
 }
 
 SuccessEstimates Accommodation::estimates(const Problem& problem) const {

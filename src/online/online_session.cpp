@@ -1,8 +1,11 @@
 #include "sbcorla/online/online_session.hpp"
 
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
+#include <unordered_map>
 #include <utility>
 
 #include <fmt/format.h>
@@ -154,19 +157,31 @@ void OnlineSession::recordOutcomes(const OnlineEvent& event) {
   }
   // A flow every node of which got a counted outcome is one trial of its chunk; a success
   // iff all of them succeeded. An outcome names a node by index, or every node of its robot
-  // and schema.
-  for (const PlanFlow& flow : source->flows) {
-    bool all = true, ok = true;
-    for (const PlanFlow::Node& n : flow.nodes) {
-      bool covered = false;
-      for (const auto& r : resolved)
-        if (r.counted && (r.node ? *r.node == n.index : r.robot == n.robot && r.schema == n.schema)) {
-          covered = true;
-          ok = ok && r.ok;
-        }
-      all = all && covered;
+  // and schema. Whether all of a node's outcomes succeeded, by index and by name:
+  std::unordered_map<std::uint32_t, bool> byNode;
+  std::map<std::pair<std::string_view, std::string_view>, bool> byName;
+  for (const auto& r : resolved) {
+    if (!r.counted) continue;
+    if (r.node) {
+      auto [it, added] = byNode.try_emplace(*r.node, r.ok);
+      it->second = it->second && r.ok;
+    } else {
+      auto [it, added] = byName.try_emplace({r.robot, r.schema}, r.ok);
+      it->second = it->second && r.ok;
     }
-    if (all && !flow.nodes.empty()) accommodation_.recordChunk(flow.chunk, ok);
+  }
+  for (const PlanFlow& flow : source->flows) {
+    bool all = !flow.nodes.empty(), ok = true;
+    for (const PlanFlow::Node& n : flow.nodes) {
+      const auto i = byNode.find(n.index);
+      const auto j = byName.find({n.robot, n.schema});
+      if (i == byNode.end() && j == byName.end()) {
+        all = false;
+        break;
+      }
+      ok = ok && (i == byNode.end() || i->second) && (j == byName.end() || j->second);
+    }
+    if (all) accommodation_.recordChunk(flow.chunk, ok);
   }
 }
 

@@ -81,7 +81,7 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
   const YAML::Node root = f.load(text);
   f.checkMap(root, "scenario",
              {"name", "team", "task", "generate", "min_success", "episodes", "seed", "improve_seconds",
-              "repair_seconds", "prior_strength", "forgetting", "truth", "events"});
+              "repair_seconds", "prior_strength", "forgetting", "optimism", "truth", "events"});
   Scenario sc;
   sc.name = std::filesystem::path(source).stem().string();
   if (sc.name.empty()) sc.name = "scenario";
@@ -147,12 +147,17 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
   if (const auto s = YamlFields::get(root, "prior_strength"); YamlFields::present(s)) {
     const double v = f.number(s, "prior_strength");
     if (v <= 0 || v > 1e6) f.fail(s, "prior_strength must be in (0, 1000000]");
-    sc.priorStrength = v;
+    sc.accommodation.priorStrength = v;
   }
   if (const auto s = YamlFields::get(root, "forgetting"); YamlFields::present(s)) {
     const double v = f.number(s, "forgetting");
     if (!(v > 0 && v <= 1)) f.fail(s, fmt::format("forgetting must be in (0,1], got {}", v));
-    sc.forgetting = v;
+    sc.accommodation.forgetting = v;
+  }
+  if (const auto s = YamlFields::get(root, "optimism"); YamlFields::present(s)) {
+    const double v = f.number(s, "optimism");
+    if (!(v >= 0 && v <= 100)) f.fail(s, fmt::format("optimism must be in [0, 100], got {}", v));
+    sc.accommodation.optimism = v;
   }
 
   const Team& t = sc.problem.team;

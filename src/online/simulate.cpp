@@ -72,9 +72,8 @@ std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, 
 
   OnlineParams params;
   params.improveAlgo = "ca";
+  params.accommodation = scenario.accommodation;
   params.accommodation.enabled = mode == SimulationMode::Accommodation;
-  params.accommodation.priorStrength = scenario.priorStrength;
-  params.accommodation.forgetting = scenario.forgetting;
   params.repairSeconds = scenario.repairSeconds;
   OnlineSession session(scenario.problem, params);
   if (mode == SimulationMode::Oracle) {

@@ -20,6 +20,13 @@
 /// (docs/online.md), and its new outcomes then decide. The counts kept (evidence(), the
 /// repository) are what was observed; forgetting is how a session weighs them.
 ///
+/// Optimism: a robot whose estimate fell under a task's min_success by bad luck is no longer
+/// planned, so it would gather no evidence and stay out. The planner therefore uses
+///   planned = min(declared, mean + optimism * sqrt(mean (1 - mean) / (k + n_robot + 1)))
+/// when the posterior mean is under the declared success (the mean otherwise): an estimate
+/// resting on few outcomes keeps the benefit of the doubt, one resting on many does not, and
+/// nothing is believed better than declared without evidence that it is.
+///
 /// Chunks: each first-level chunk of a plan whose flow got an outcome for every node counts
 /// one trial (a success iff every node succeeded), kept by chunk key for the repository,
 /// where the chunk searches rank by it (chunks/chunk_record.hpp).
@@ -44,6 +51,9 @@ struct AccommodationParams {
   bool enabled = true;        ///< false: outcomes are counted but plans use the declared success
   double priorStrength = 10;  ///< pseudo-observations of the declared success (> 0)
   double forgetting = 1;      ///< weight kept by old evidence at each outcomes event, in (0, 1]; 1: none
+  /// Benefit of the doubt, in standard deviations (>= 0; 0: plan with the posterior mean):
+  /// an estimate under the declared success is planned as min(declared, mean + optimism * sd).
+  double optimism = 1;
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
@@ -65,8 +75,11 @@ class Accommodation {
   /// @brief Learning: the estimates for every (robot, schema) of `problem` with evidence
   /// (empty when accommodation is disabled).
   [[nodiscard]] SuccessEstimates estimates(const Problem& problem) const;
-  /// @brief The estimate of `schema` on `robot` (declared when there is no evidence).
+  /// @brief The estimate of `schema` on `robot` the planner uses: the posterior mean with the
+  /// benefit of the doubt (`optimism`); declared when there is no evidence.
   [[nodiscard]] double estimate(const Problem& problem, RobotId robot, SchemaId schema) const;
+  /// @brief The posterior mean of `schema` on `robot` (declared when there is no evidence).
+  [[nodiscard]] double posteriorMean(const Problem& problem, RobotId robot, SchemaId schema) const;
 
   /// @brief Evidence by (schema name, robot type, robot id); an empty robot id holds a
   /// type's evidence from robots no longer known (loaded, or left).
@@ -94,6 +107,11 @@ class Accommodation {
 
  private:
   [[nodiscard]] bool mayLearn(const Problem& problem, SchemaId schema) const;
+  struct Posterior {
+    double mean;    ///< shrunk towards the type's, the type's towards the declared success
+    double weight;  ///< k + the robot's own (weighted) trials
+  };
+  [[nodiscard]] Posterior posterior(const Problem& problem, RobotId robot, SchemaId schema) const;
   AccommodationParams params_;
   std::map<Key, Evidence> byRobot_;
   std::map<Key, Evidence> new_;

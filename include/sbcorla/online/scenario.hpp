@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sbcorla/model/task.hpp"
+#include "sbcorla/online/accommodation.hpp"
 #include "sbcorla/online/online_event.hpp"
 
 namespace sbcorla {
@@ -45,8 +46,9 @@ struct Scenario {
   int episodes = 50;
   std::uint64_t seed = 1;
   double improveSeconds = 0;  ///< > 0: improve() for this long after each episode's events
-  double priorStrength = 10;  ///< accommodation's pseudo-observations of the declared success
-  double forgetting = 1;      ///< accommodation's forgetting per outcomes event, in (0, 1]
+  /// Accommodation's prior strength, forgetting and optimism (keys `prior_strength`,
+  /// `forgetting`, `optimism`); `enabled` is set by the simulation mode.
+  AccommodationParams accommodation;
   /// Time limit of a repair. A repair is one CA ordering; the generous default lets it finish
   /// on a loaded machine too, so that the rows do not depend on the machine's speed.
   double repairSeconds = 60;
