@@ -11,25 +11,30 @@ jobs=$(nproc 2>/dev/null || echo 2)
 sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
                  -DSBCORLA_BUILD_BENCH=OFF)
 
+phase() { echo "== $1 (at ${SECONDS} s) =="; }  # the elapsed times show where CI's budget goes
+phase "setup and build"
 scripts/setup.sh
+phase "format check"
 scripts/format.sh --check
+phase "tests"
 (cd build && ctest --output-on-failure -j"$jobs")
 
 if [ -z "${SBCORLA_SKIP_SANITIZERS:-}" ]; then
-  echo "== fuzz targets: smoke run on the seed corpus =="
+  phase "fuzz targets: smoke run on the seed corpus"
   scripts/fuzz.sh 20
-  echo "== clang-tidy =="
+  phase "clang-tidy"
   scripts/tidy.sh build
-  echo "== threaded tests under ThreadSanitizer =="
+  phase "threaded tests under ThreadSanitizer"
   threaded=(test_termination test_hybrid test_el test_experiment)
   cmake -S . -B build-tsan "${sanitizer_flags[@]}" -DSBCORLA_SANITIZE=thread >/dev/null
   cmake --build build-tsan -j"$jobs" $(printf -- '--target %s ' "${threaded[@]}")
   for t in "${threaded[@]}"; do
     TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/bin/"$t" --gtest_brief=1
   done
-  echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
+  phase "tests under AddressSanitizer + UndefinedBehaviorSanitizer"
   cmake -S . -B build-asan "${sanitizer_flags[@]}" -DSBCORLA_SANITIZE=address,undefined >/dev/null
   cmake --build build-asan -j"$jobs"
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j"$jobs")
 fi
+phase "done"
