@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <random>
 #include <set>
 #include <string_view>
 
@@ -128,7 +130,7 @@ TEST(Coalitions, OnlyTheCheapestOfAShapeIsReadAndPruneRemovesTheOthers) {
   CoalitionStore::Filter all;
   all.required = {"f1"};
   all.definitionsOk = [](const std::string&, const std::string&) { return true; };
-  all.playable = [](const std::string&) { return true; };
+  all.playable = [](std::string_view) { return true; };
   const auto found = store.serving(all);
   EXPECT_EQ(found.read, templates.size() + 1);
   EXPECT_EQ(found.sameShape, 1u);
@@ -156,7 +158,7 @@ CoalitionStore::Filter acceptingAll() {
   CoalitionStore::Filter all;
   all.required = {"f1"};
   all.definitionsOk = [](const std::string&, const std::string&) { return true; };
-  all.playable = [](const std::string&) { return true; };
+  all.playable = [](std::string_view) { return true; };
   return all;
 }
 
@@ -227,15 +229,17 @@ TEST(CoalitionStore, ServesOnlyTheCheapestOfEachShapeInCostOrder) {
   EXPECT_EQ(std::set<std::string>(got.begin(), got.end()), std::set<std::string>(expected.begin(), expected.end()));
   for (std::size_t i = 1; i < found.templates.size(); ++i)
     EXPECT_LE(found.templates[i - 1].cost(), found.templates[i].cost());
-  // visitServing() tells of the same templates, unparsed, and byId() reads each again.
+  // visitServing() tells of the same templates, unread, with what a search needs first;
+  // byId() reads each.
   std::set<std::string> visited;
-  const auto counts = store.visitServing(acceptingAll(), [&](std::int64_t id, double cost, std::string_view body) {
-    const CoalitionTemplate t = coalitionFromText(body);
-    EXPECT_EQ(t.cost(), cost);
-    const auto again = store.byId(id);
-    ASSERT_TRUE(again.has_value());
-    EXPECT_EQ(again->key(), t.key());
-    visited.insert(t.key());
+  const auto counts = store.visitServing(acceptingAll(), [&](const CoalitionStore::Candidate& c) {
+    const auto t = store.byId(c.id);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_EQ(t->cost(), c.cost);
+    EXPECT_EQ(t->servedCount(), c.served);
+    EXPECT_EQ(coalitionRolesText(*t), c.roles);
+    EXPECT_EQ(coalitionTypesText(*t), c.types);
+    visited.insert(t->key());
   });
   EXPECT_TRUE(counts.templates.empty());
   EXPECT_EQ(counts.kept, found.templates.size());
@@ -281,6 +285,88 @@ TEST(CoalitionStore, AnOldFileIsReadAsItIsWhenReadOnlyAndUpgradedWhenWritten) {
   { const CoalitionStore again(old); }  // opening an upgraded file again changes nothing
   EXPECT_EQ(unkeyedRows(old), 0);
   same(CoalitionStore(old, ChunkRepository::Access::ReadOnly).serving(acceptingAll()));
+}
+
+/// A copy of the repository file, through SQLite (the WAL included).
+void copyRepository(const std::filesystem::path& from, const std::filesystem::path& to) {
+  SqliteDatabase db(from, 30000, true);
+  db.exec("VACUUM INTO '" + to.string() + "'");
+}
+
+TEST(CoalitionStore, TheTableOfTheCheapestFollowsStoresPrunesAndOlderWriters) {
+  // Batches of same-shape twins with seeded costs (ties included: the oldest wins), checked
+  // after each batch against the cheapest worked out here from what was stored, and against
+  // the read through the shape texts that files without the table get.
+  const auto originals = dissertationTemplates();
+  struct Stored {
+    std::string key;
+    std::size_t shape;
+    double cost;
+  };
+  std::vector<Stored> stored;
+  std::vector<CoalitionTemplate> last = originals;  // per shape, the latest twin (keys grow)
+  test::TempDir dir;
+  const auto file = dir.path() / "scs.db";
+  const auto expectedKeys = [&] {
+    std::vector<const Stored*> best(originals.size(), nullptr);
+    for (const Stored& s : stored)  // in the order stored: a tie keeps the older
+      if (!best[s.shape] || s.cost < best[s.shape]->cost) best[s.shape] = &s;
+    std::set<std::string> keys;
+    for (const Stored* b : best) keys.insert(b->key);
+    return keys;
+  };
+  const auto check = [&](const CoalitionStore& store, std::size_t rows) {
+    const auto found = store.serving(acceptingAll());
+    const auto got = keysOf(found.templates);
+    EXPECT_EQ(std::set<std::string>(got.begin(), got.end()), expectedKeys());
+    EXPECT_EQ(found.read, rows);
+    EXPECT_EQ(found.sameShape, rows - originals.size());
+    for (std::size_t i = 1; i < found.templates.size(); ++i)
+      EXPECT_LE(found.templates[i - 1].cost(), found.templates[i].cost());
+  };
+  std::mt19937 rng(7);
+  {
+    CoalitionStore store(file);
+    store.store(originals);
+    for (std::size_t i = 0; i < originals.size(); ++i) stored.push_back({originals[i].key(), i, originals[i].cost()});
+    for (int batch = 0; batch < 4; ++batch) {
+      std::vector<CoalitionTemplate> twins;
+      for (std::size_t i = 0; i < originals.size(); ++i)
+        for (auto k = originals[i].robotCount() > 1 ? rng() % 3 : 0; k-- > 0;) {  // a twin needs role 1
+          const double cost = originals[i].cost() + 0.5 * static_cast<double>(static_cast<int>(rng() % 5) - 2);
+          last[i] = sameShapeTwin(last[i], cost);
+          twins.push_back(last[i]);
+          stored.push_back({last[i].key(), i, cost});
+        }
+      store.store(twins);
+      check(store, stored.size());
+    }
+  }
+  ASSERT_GT(stored.size(), originals.size() + 4);
+  const auto legacy = dir.path() / "legacy.db";
+  copyRepository(file, legacy);
+  SqliteDatabase(legacy).exec("DROP TABLE coalition_cheapest");
+  check(CoalitionStore(legacy, ChunkRepository::Access::ReadOnly), stored.size());
+  check(CoalitionStore(legacy), stored.size());  // rebuilt when opened for writing
+
+  // An older sbcorla deletes the cheapest row of shape 0 without the table: writing opens rebuild it.
+  const std::set<std::string> before = expectedKeys();
+  const auto gone =
+      std::find_if(stored.begin(), stored.end(), [&](const Stored& s) { return s.shape == 0 && before.count(s.key); });
+  ASSERT_NE(gone, stored.end());
+  {
+    SqliteDatabase db(file);
+    SqliteStatement del(db.handle(), "DELETE FROM coalitions WHERE key = ?");
+    del.bind(1, gone->key).step();
+  }
+  stored.erase(gone);
+  check(CoalitionStore(file), stored.size());
+
+  CoalitionStore store(file);
+  EXPECT_EQ(store.pruneSameShape(false), stored.size() - originals.size());
+  const std::set<std::string> kept = expectedKeys();
+  std::erase_if(stored, [&](const Stored& s) { return !kept.count(s.key); });
+  check(store, originals.size());
 }
 
 TEST(CoalitionStore, RowsAnOlderSbcorlaAddsAfterTheUpgradeAreServedAndKeyedLater) {

@@ -61,15 +61,15 @@ namespace {
 /// Packings when `orderings` is 0 and the run has no time limit.
 constexpr std::uint64_t kUnlimitedOrderings = 4096;
 
-/// A template as this team can use it: schema and type ids resolved, the team's robot
-/// types that can play each role (the template's own type first).
+/// A template as this team can use it: the team's robot types that can play each role (the
+/// template's own type first); schema and type ids once its body is read.
 struct Usable {
   const CoalitionTemplate* t = nullptr;  // null until first laid, for a template read from the store
   std::int64_t row = -1;                 // the store's id of a template read from it
   double order = 0;                      // then cost and row id: the store's order; else the index
   std::size_t served = 0;                // roles served
-  std::vector<ChunkRole> goalRobots;     // per goal, the role it serves
-  std::vector<SchemaId> schemas;         // per node
+  std::vector<ChunkRole> servedRoles;    // ascending
+  std::vector<SchemaId> schemas;         // per node, once resolved
   std::vector<TypeId> edgeInfo, goalInfo;
   std::vector<std::vector<std::size_t>> playedBy;  // per role: indexes into the team's types
   double perServed = 0;
@@ -77,84 +77,93 @@ struct Usable {
   bool dropped = false;  // found invalid on this team
 };
 
-/// The team's robot types (indexes) that have every schema of a set, computed once per set:
-/// the roles of hundreds of templates need few distinct sets.
-class TypesWithSchemas {
+/// The team's robot types (indexes) that can play a role needing the schemas of a capability
+/// signature ("a,b,c"; "" needs nothing), computed once per signature: the roles of hundreds
+/// of templates need few distinct sets. Empty when a schema is unknown to the team.
+class RolePlayers {
  public:
-  TypesWithSchemas(const Team& team, const std::vector<RobotId>& representative)
+  RolePlayers(const Team& team, const std::vector<RobotId>& representative)
       : team_(team), representative_(representative) {}
-  const std::vector<std::size_t>& operator()(std::vector<SchemaId> needs) {
-    std::sort(needs.begin(), needs.end());
-    needs.erase(std::unique(needs.begin(), needs.end()), needs.end());
-    auto [it, fresh] = cache_.try_emplace(std::move(needs));
-    if (fresh)
+  const std::vector<std::size_t>& operator()(std::string_view signature) {
+    auto it = cache_.find(signature);
+    if (it != cache_.end()) return it->second;
+    std::vector<std::size_t> types;
+    std::vector<SchemaId> needs;
+    bool known = true;
+    for (std::size_t at = 0; known && !signature.empty() && at <= signature.size();) {
+      const std::size_t comma = std::min(signature.find(',', at), signature.size());
+      const auto id = team_.findSchema(signature.substr(at, comma - at));
+      known = id.has_value();
+      if (known) needs.push_back(*id);
+      at = comma + 1;
+    }
+    if (known)  // one robot per type: robots of a type have the same schemas
       for (std::size_t ti = 0; ti < representative_.size(); ++ti)
-        if (std::all_of(it->first.begin(), it->first.end(),
+        if (std::all_of(needs.begin(), needs.end(),
                         [&](SchemaId s) { return team_.hasSchema(representative_[ti], s); }))
-          it->second.push_back(ti);
-    return it->second;
+          types.push_back(ti);
+    return cache_.emplace(std::string(signature), std::move(types)).first->second;
   }
 
  private:
   const Team& team_;
   const std::vector<RobotId>& representative_;
-  std::map<std::vector<SchemaId>, std::vector<std::size_t>> cache_;
+  std::map<std::string, std::vector<std::size_t>, std::less<>> cache_;
 };
 
-/// `definitions` null: the template's definitions were checked already (the store's filter
-/// does the same check on the columns it keeps for it).
-std::optional<Usable> usable(const Problem& problem, const CoalitionTemplate& t, DefinitionCheck* definitions,
-                             TypesWithSchemas& typesWith, const std::set<std::string>& required) {
-  const Team& team = problem.team;
-  if (t.servedCount() == 0 || (definitions && !definitions->matches(t.graph))) return std::nullopt;
-  std::vector<std::set<std::string>> got(t.robotCount());
-  for (const CoalitionGoal& g : t.goals) got[g.robot].insert(g.info);
-  for (const auto& types : got)
-    if (!types.empty() && types != required) return std::nullopt;  // serves another task
+/// The template of a candidate, from its roles' needs and robot types alone (the body is read
+/// when first laid); nullopt when it serves nobody or some role has no player in the team.
+std::optional<Usable> usable(const Team& team, const CoalitionStore::Candidate& c, RolePlayers& players) {
+  if (c.served == 0) return std::nullopt;
   Usable u;
-  u.t = &t;
-  u.schemas.reserve(t.graph.nodes.size());
-  u.edgeInfo.reserve(t.graph.edges.size());
-  u.goalInfo.reserve(t.goals.size());
-  for (const ChunkNode& n : t.graph.nodes) u.schemas.push_back(*team.findSchema(n.schema));
-  for (const ChunkEdge& e : t.graph.edges) {
-    const auto type = team.findInfoType(e.info);
-    if (!type) return std::nullopt;
-    u.edgeInfo.push_back(*type);
+  std::vector<std::string_view> own;  // the template's robot types, by role
+  for (std::size_t at = 0; at <= c.types.size();) {
+    const std::size_t end = std::min(c.types.find(' ', at), c.types.size());
+    own.push_back(c.types.substr(at, end - at));
+    at = end + 1;
   }
-  for (const CoalitionGoal& g : t.goals) u.goalInfo.push_back(*team.findInfoType(g.info));
   const auto& types = team.robotTypes();
-  std::vector<std::vector<SchemaId>> needs(t.robotCount());
-  for (std::size_t n = 0; n < t.graph.nodes.size(); ++n) needs[t.graph.nodes[n].robot].push_back(u.schemas[n]);
-  u.playedBy.resize(t.robotCount());
-  for (std::size_t role = 0; role < t.robotCount(); ++role) {
-    u.playedBy[role] = typesWith(std::move(needs[role]));  // canPlay, by schema ids
-    const auto own = std::find(
-        u.playedBy[role].begin(), u.playedBy[role].end(),
-        static_cast<std::size_t>(std::find(types.begin(), types.end(), t.graph.robotTypes[role]) - types.begin()));
-    if (own != u.playedBy[role].end()) std::rotate(u.playedBy[role].begin(), own, own + 1);
-    if (u.playedBy[role].empty()) return std::nullopt;
+  for (std::size_t at = 0, role = 0; at <= c.roles.size(); ++role) {
+    const std::size_t end = std::min(c.roles.find(';', at), c.roles.size());
+    std::string_view signature = c.roles.substr(at, end - at);
+    at = end + 1;
+    if (!signature.empty() && signature.front() == '*') {
+      signature.remove_prefix(1);
+      u.servedRoles.push_back(static_cast<ChunkRole>(role));
+    }
+    auto played = players(signature);
+    if (played.empty()) return std::nullopt;
+    if (role < own.size()) {
+      const auto mine = static_cast<std::size_t>(std::find(types.begin(), types.end(), own[role]) - types.begin());
+      const auto first = std::find(played.begin(), played.end(), mine);
+      if (first != played.end()) std::rotate(played.begin(), first, first + 1);
+    }
+    u.playedBy.push_back(std::move(played));
   }
-  u.perServed = t.cost() / static_cast<double>(t.servedCount());
-  u.served = t.servedCount();
-  for (const CoalitionGoal& g : t.goals) u.goalRobots.push_back(g.robot);
+  u.served = c.served;
+  u.perServed = c.cost / static_cast<double>(c.served);
   return u;
 }
 
-/// Whether some robot of the team (one per robot type: they have the same schemas) has every
-/// schema of a signature ("a,b,c"; "" needs nothing).
-bool someRobotHas(const Team& team, const std::vector<RobotId>& representative, const std::string& signature) {
-  std::vector<SchemaId> needs;
-  for (std::size_t at = 0; !signature.empty() && at <= signature.size();) {
-    const std::size_t comma = std::min(signature.find(',', at), signature.size());
-    const auto id = team.findSchema(std::string_view(signature).substr(at, comma - at));
+/// Resolves the schema and type ids of the template's body; false when the team lacks one.
+bool resolve(const Team& team, Usable& u) {
+  const CoalitionTemplate& t = *u.t;
+  for (const ChunkNode& n : t.graph.nodes) {
+    const auto id = team.findSchema(n.schema);
     if (!id) return false;
-    needs.push_back(*id);
-    at = comma + 1;
+    u.schemas.push_back(*id);
   }
-  return std::any_of(representative.begin(), representative.end(), [&](RobotId r) {
-    return std::all_of(needs.begin(), needs.end(), [&](SchemaId s) { return team.hasSchema(r, s); });
-  });
+  for (const ChunkEdge& e : t.graph.edges) {
+    const auto type = team.findInfoType(e.info);
+    if (!type) return false;
+    u.edgeInfo.push_back(*type);
+  }
+  for (const CoalitionGoal& g : t.goals) {
+    const auto type = team.findInfoType(g.info);
+    if (!type) return false;
+    u.goalInfo.push_back(*type);
+  }
+  return true;
 }
 
 /// Appends the template's instances, edges and goals with roles bound to `robots`.
@@ -241,32 +250,23 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     representative[static_cast<std::size_t>(
         std::find(team.robotTypes().begin(), team.robotTypes().end(), team.robot(r).type) -
         team.robotTypes().begin())] = r;
-  TypesWithSchemas typesWith(team, representative);
+  RolePlayers players(team, representative);
   std::set<std::string> required;
   for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
   if (!templates_ && std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
     CoalitionStore::Filter filter;
     for (TypeId t : problem.task.required) filter.required.push_back(team.infoType(t).name);
-    filter.definitionsOk = [&](const std::string& schemas, const std::string& fingerprint) {
-      return definitions.matches(schemas, fingerprint);
-    };
-    std::map<std::string, bool, std::less<>> playable;  // by signature
-    filter.playable = [&](const std::string& signature) {
-      auto [it, fresh] = playable.try_emplace(signature, false);
-      if (fresh) it->second = someRobotHas(team, representative, signature);
-      return it->second;
-    };
-    // Each body is parsed into a template that lives only during the visit (malloc reuses its
-    // memory for the next one) and only what the packings need is kept: a packing lays few
-    // distinct templates (2 of 273 on B-100's first), which are parsed again, by id, when
-    // first laid. Fresh memory was most of the load: each page's first touch is a fault.
+    filter.playable = [&](std::string_view signature) { return !players(signature).empty(); };
+    // Only what the packings need is read and checked: a packing lays few distinct templates
+    // (2 of 273 on B-100's first), whose bodies are read, by id, and definitions checked when
+    // first laid. Checking all first was most of the time where schema sets are all distinct
+    // (C: 577 of 577, each set's texts hashed); a template that fails is dropped then, and only
+    // the robots' urgencies of that packing counted it.
     store = std::make_unique<CoalitionStore>(params_.repository, ChunkRepository::Access::ReadOnly);
-    const auto found = store->visitServing(filter, [&](std::int64_t id, double cost, std::string_view body) {
-      const CoalitionTemplate t = coalitionFromText(body);
-      if (auto u = usable(problem, t, nullptr, typesWith, required)) {  // the filter checked the definitions
-        u->t = nullptr;
-        u->row = id;
-        u->order = cost;
+    const auto found = store->visitServing(filter, [&](const CoalitionStore::Candidate& c) {
+      if (auto u = usable(team, c, players)) {
+        u->row = c.id;
+        u->order = c.cost;
         usables.push_back(std::move(*u));
       }
     });
@@ -275,11 +275,19 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     sameShape = found.sameShape;
   }
   const double loaded = termination.elapsed();
-  for (std::size_t i = 0; i < templates.size(); ++i)
-    if (auto u = usable(problem, templates[i], &definitions, typesWith, required)) {
+  for (std::size_t i = 0; i < templates.size(); ++i) {
+    const CoalitionTemplate& t = templates[i];
+    std::set<std::string> outputs;
+    for (const CoalitionGoal& g : t.goals) outputs.insert(g.info);
+    if (outputs != required || !everyServedRoleGetsAll(t) || !definitions.matches(t.graph)) continue;
+    const std::string roles = coalitionRolesText(t), types = coalitionTypesText(t);
+    if (auto u = usable(team, {0, t.cost(), t.servedCount(), roles, types}, players)) {
+      u->t = &t;
       u->order = static_cast<double>(i);
+      if (!resolve(team, *u)) continue;
       usables.push_back(std::move(*u));
     }
+  }
   // Cheapest per robot served first, then the most robots served; ties in the store's order
   // (cost, then id) or the given one.
   std::sort(usables.begin(), usables.end(), [](const Usable& a, const Usable& b) {
@@ -298,10 +306,8 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     typeOf[r] = static_cast<std::size_t>(std::find(types.begin(), types.end(), team.robot(r).type) - types.begin());
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> options(types.size());
   for (std::size_t i = 0; i < usables.size(); ++i)
-    for (const ChunkRole robot : usables[i].goalRobots)
-      for (std::size_t ti : usables[i].playedBy[robot])
-        if (options[ti].empty() || options[ti].back() != std::pair{i, std::size_t{robot}})
-          options[ti].emplace_back(i, robot);
+    for (const ChunkRole role : usables[i].servedRoles)
+      for (std::size_t ti : usables[i].playedBy[role]) options[ti].emplace_back(i, role);
 
   Incumbent best(problem, termination, progress);
   Rng rng(params_.seed);
@@ -352,6 +358,11 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
               continue;
             }
             u.t = &parsed.emplace_back(std::move(*t));
+            if (!definitions.matches(u.t->graph) || !resolve(team, u)) {
+              free.untake(*bound);
+              u.dropped = true;
+              continue;
+            }
           }
           TeamSolution alone;
           layOnto(alone, u, *bound);

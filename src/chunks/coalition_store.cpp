@@ -19,8 +19,9 @@ std::string outputsText(const CoalitionTemplate& c) {
   return text;
 }
 
-/// Each role's capability signature in role order, '*' before a served role's, joined by ';'.
-std::string rolesText(const CoalitionTemplate& c) {
+}  // namespace
+
+std::string coalitionRolesText(const CoalitionTemplate& c) {
   std::vector<char> served(c.robotCount(), 0);
   for (const CoalitionGoal& g : c.goals) served[g.robot] = 1;
   std::string text;
@@ -30,10 +31,27 @@ std::string rolesText(const CoalitionTemplate& c) {
   return text;
 }
 
-/// The fingerprint and the roles' texts (rolesText) sorted: templates of one shape need the
+std::string coalitionTypesText(const CoalitionTemplate& c) {
+  std::string text;
+  for (const auto& type : c.graph.robotTypes) text += (text.empty() ? "" : " ") + type;
+  return text;
+}
+
+bool everyServedRoleGetsAll(const CoalitionTemplate& c) {
+  std::set<std::string> all;
+  std::vector<std::set<std::string>> got(c.robotCount());
+  for (const CoalitionGoal& g : c.goals) {
+    all.insert(g.info);
+    got[g.robot].insert(g.info);
+  }
+  return std::all_of(got.begin(), got.end(), [&](const auto& types) { return types.empty() || types == all; });
+}
+
+namespace {
+/// The fingerprint and the roles' texts (coalitionRolesText) sorted: templates of one shape need the
 /// same robots and serve the same of them.
 std::string shapeText(const CoalitionTemplate& c) {
-  const std::string roles = rolesText(c);
+  const std::string roles = coalitionRolesText(c);
   std::vector<std::string> parts;
   for (std::size_t at = 0; at <= roles.size();) {
     const std::size_t end = std::min(roles.find(';', at), roles.size());
@@ -46,8 +64,9 @@ std::string shapeText(const CoalitionTemplate& c) {
   return text;
 }
 
-bool hasTable(SqliteDatabase& db) {
-  SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'coalitions'");
+bool hasTable(SqliteDatabase& db, const char* name) {
+  SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  q.bind(1, std::string(name));
   q.step();
   return q.integer(0) == 1;
 }
@@ -92,6 +111,60 @@ void keyShapes(SqliteDatabase& db) {
       "AND s.shape = coalitions.shape) WHERE shape_key IS NULL");
   db.exec("CREATE INDEX IF NOT EXISTS coalitions_by_shape_key ON coalitions (outputs, shape_key, cost, id)");
 }
+
+/// The cheapest template of each (outputs, shape_key), the oldest on a tie, with what a search
+/// asks before it needs the body, and how many rows share the shape. Clustered by its key:
+/// a search reads one range of the file for its task instead of rows spread all over it.
+constexpr const char* kCheapestTable =
+    "CREATE TABLE IF NOT EXISTS coalition_cheapest (outputs TEXT NOT NULL, shape_key INTEGER NOT NULL, cost REAL NOT "
+    "NULL, id INTEGER NOT NULL, served INTEGER NOT NULL, whole INTEGER NOT NULL, rows INTEGER NOT NULL, fingerprint "
+    "TEXT NOT NULL, roles TEXT NOT NULL, types TEXT NOT NULL, PRIMARY KEY (outputs, shape_key)) WITHOUT ROWID";
+
+/// Fills coalition_cheapest again from every keyed row.
+void rebuildCheapest(SqliteDatabase& db) {
+  db.exec(kCheapestTable);
+  db.exec("DELETE FROM coalition_cheapest");
+  SqliteStatement q(db.handle(),
+                    "SELECT outputs, shape_key, cost, id, served, fingerprint, roles, body, COUNT(*) OVER "
+                    "(PARTITION BY outputs, shape_key) FROM coalitions WHERE shape_key IS NOT NULL ORDER BY outputs, "
+                    "shape_key, cost, id");
+  SqliteStatement insert(db.handle(),
+                         "INSERT INTO coalition_cheapest (outputs, shape_key, cost, id, served, whole, rows, "
+                         "fingerprint, roles, types) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  std::string outputs;
+  std::int64_t key = 0;
+  bool first = true;
+  while (q.step()) {
+    if (!first && q.integer(1) == key && q.textView(0) == outputs) continue;
+    first = false;
+    outputs = q.text(0);
+    key = q.integer(1);
+    const CoalitionTemplate c = coalitionFromText(q.textView(7));
+    insert.bind(1, outputs)
+        .bind(2, key)
+        .bind(3, q.real(2))
+        .bind(4, q.integer(3))
+        .bind(5, q.integer(4))
+        .bind(6, static_cast<std::int64_t>(everyServedRoleGetsAll(c)))
+        .bind(7, q.integer(8))
+        .bind(8, q.textView(5))
+        .bind(9, q.textView(6))
+        .bind(10, coalitionTypesText(c));
+    insert.step();
+    insert.reset();
+  }
+}
+
+/// Whether coalition_cheapest accounts for every row (an older sbcorla may have added or
+/// pruned rows without it).
+bool cheapestInStep(SqliteDatabase& db) {
+  if (!hasTable(db, "coalition_cheapest")) return false;
+  SqliteStatement q(
+      db.handle(),
+      "SELECT (SELECT COUNT(*) FROM coalitions) = (SELECT COALESCE(SUM(rows), 0) FROM coalition_cheapest)");
+  q.step();
+  return q.integer(0) == 1;
+}
 }  // namespace
 
 CoalitionStore::CoalitionStore(const std::filesystem::path& file, ChunkRepository::Access access)
@@ -105,16 +178,17 @@ CoalitionStore::CoalitionStore(const std::filesystem::path& file, ChunkRepositor
         "NULL, shape_key INTEGER)");
     // Still used by pruneSameShape, by reads of files with unkeyed rows and by older sbcorla.
     db_->exec("CREATE INDEX IF NOT EXISTS coalitions_by_shape ON coalitions (outputs, shape, cost, id)");
-    if (needsKeys(*db_)) {
-      SqliteTransaction t(*db_);  // keyShapes checks again: another process may have upgraded it meanwhile
+    if (needsKeys(*db_) || !cheapestInStep(*db_)) {
+      SqliteTransaction t(*db_);  // each step checks again: another process may have upgraded it meanwhile
       keyShapes(*db_);
+      if (!cheapestInStep(*db_)) rebuildCheapest(*db_);
       t.commit();
     }
   }
-  // Memory-mapped reads: a search reads hundreds of templates spread over the file.
+  // Memory-mapped reads: byId() reads rows spread over the file.
   db_->exec("PRAGMA mmap_size=268435456");
-  table_ = hasTable(*db_);
-  keyed_ = table_ && hasShapeKey(*db_);
+  table_ = hasTable(*db_, "coalitions");
+  cheapest_ = table_ && hasTable(*db_, "coalition_cheapest");
 }
 
 CoalitionStore::~CoalitionStore() = default;
@@ -131,6 +205,16 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
   SqliteStatement known(db_->handle(), "SELECT 1 FROM coalitions WHERE key = ?");
   SqliteStatement addShape(db_->handle(), "INSERT OR IGNORE INTO coalition_shapes (outputs, shape) VALUES (?, ?)");
   SqliteStatement findShape(db_->handle(), "SELECT id FROM coalition_shapes WHERE outputs = ? AND shape = ?");
+  SqliteStatement idOf(db_->handle(), "SELECT id FROM coalitions WHERE key = ?");
+  SqliteStatement countRow(db_->handle(),
+                           "UPDATE coalition_cheapest SET rows = rows + 1 WHERE outputs = ? AND shape_key = ?");
+  // A new row is the newest: it replaces the shape's cheapest only when strictly cheaper.
+  SqliteStatement offerCheapest(
+      db_->handle(),
+      "INSERT INTO coalition_cheapest (outputs, shape_key, cost, id, served, whole, rows, fingerprint, roles, types) "
+      "VALUES (?, ?, ?, ?, ?, ?, 1, ?, ?, ?) ON CONFLICT (outputs, shape_key) DO UPDATE SET cost = excluded.cost, id = "
+      "excluded.id, served = excluded.served, whole = excluded.whole, fingerprint = excluded.fingerprint, roles = "
+      "excluded.roles, types = excluded.types WHERE excluded.cost < coalition_cheapest.cost");
   for (const CoalitionTemplate& c : templates) {
     const std::string key = c.key();
     known.bind(1, key);
@@ -143,19 +227,39 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
     if (!findShape.step()) throw std::logic_error("coalition store: a shape just stored is missing");
     const std::int64_t shapeKey = findShape.integer(0);
     findShape.reset();
+    const std::string schemas = schemaSetText(c.graph), roles = coalitionRolesText(c);
     insert.bind(1, key)
         .bind(2, static_cast<std::int64_t>(c.robotCount()))
         .bind(3, static_cast<std::int64_t>(c.servedCount()))
         .bind(4, c.cost())
         .bind(5, c.graph.fingerprint)
         .bind(6, outputs)
-        .bind(7, schemaSetText(c.graph))
-        .bind(8, rolesText(c))
+        .bind(7, schemas)
+        .bind(8, roles)
         .bind(9, shape)
         .bind(10, coalitionToText(c))
         .bind(11, shapeKey);
     insert.step();
     insert.reset();
+    if (!present) {
+      idOf.bind(1, key);
+      if (!idOf.step()) throw std::logic_error("coalition store: a template just stored is missing");
+      const std::int64_t id = idOf.integer(0);
+      idOf.reset();
+      countRow.bind(1, outputs).bind(2, shapeKey).step();
+      countRow.reset();
+      offerCheapest.bind(1, outputs)
+          .bind(2, shapeKey)
+          .bind(3, c.cost())
+          .bind(4, id)
+          .bind(5, static_cast<std::int64_t>(c.servedCount()))
+          .bind(6, static_cast<std::int64_t>(everyServedRoleGetsAll(c)))
+          .bind(7, c.graph.fingerprint)
+          .bind(8, roles)
+          .bind(9, coalitionTypesText(c));
+      offerCheapest.step();
+      offerCheapest.reset();
+    }
     (present ? r.present : r.added)++;
   }
   t.commit();
@@ -191,7 +295,7 @@ class ReadSnapshot {
 };
 
 /// Whether some robot type can play each role of `roles` (rolesText), served or not.
-bool everyRolePlayable(const CoalitionStore::Filter& filter, const std::string& roles) {
+bool everyRolePlayable(const CoalitionStore::Filter& filter, std::string_view roles) {
   for (std::size_t at = 0; at <= roles.size();) {
     const std::size_t end = std::min(roles.find(';', at), roles.size());
     const std::size_t from = at < roles.size() && roles[at] == '*' ? at + 1 : at;
@@ -199,6 +303,22 @@ bool everyRolePlayable(const CoalitionStore::Filter& filter, const std::string& 
     at = end + 1;
   }
   return true;
+}
+
+/// The distinct schema names of a roles text (coalitionRolesText), sorted, joined by ',': the
+/// template's schema set (every node is on some role).
+std::string schemasOfRoles(std::string_view roles) {
+  std::set<std::string_view> names;
+  for (std::size_t at = 0; at <= roles.size();) {
+    const std::size_t end = std::min(roles.find_first_of(",;", at), roles.size());
+    std::string_view name = roles.substr(at, end - at);
+    if (!name.empty() && name.front() == '*') name.remove_prefix(1);
+    if (!name.empty()) names.insert(name);
+    at = end + 1;
+  }
+  std::string text;
+  for (const std::string_view name : names) (text += text.empty() ? "" : ",") += name;
+  return text;
 }
 }  // namespace
 
@@ -211,47 +331,38 @@ CoalitionStore::Found CoalitionStore::visitServing(const Filter& filter, const V
   for (const auto& t : sorted) outputs += (outputs.empty() ? "" : ",") + t;
   std::size_t shapes = 0;
   const ReadSnapshot snapshot(*db_);
-  // In an (outputs, shape or shape_key, cost, id) index's order the first row of each shape
-  // is its cheapest (then oldest): no sort, and the others' bodies are never read.
-  bool unkeyed = !keyed_;
-  if (keyed_) {
-    // Index-only: the keys are small integers, so the scan touches a few index pages and no
-    // row; then only the first row of each key is read, by id.
-    std::vector<std::int64_t> firsts;
-    SqliteStatement scan(db_->handle(),
-                         "SELECT shape_key, id FROM coalitions WHERE outputs = ? ORDER BY shape_key, cost, id");
-    scan.bind(1, outputs);
-    std::int64_t key = 0;
-    while (scan.step()) {
-      if (scan.isNull(0)) {  // a row an older sbcorla added since the file was keyed: NULLs come first
-        unkeyed = true;
-        break;
-      }
-      ++found.read;
-      if (found.read > 1 && scan.integer(0) == key) continue;
-      key = scan.integer(0);
-      firsts.push_back(scan.integer(1));
+  const auto offer = [&](const Candidate& c, bool whole, std::string_view fingerprint) {
+    // Playability first: it is cached per role's needs, while a definitions check hashes the
+    // texts of a schema set, and sets are often all distinct (C-100: 577 of 577).
+    if (whole && everyRolePlayable(filter, c.roles) &&
+        (!filter.definitionsOk || filter.definitionsOk(schemasOfRoles(c.roles), std::string(fingerprint)))) {
+      ++found.kept;
+      visit(c);
     }
-    if (!unkeyed) {
-      shapes = firsts.size();
-      std::sort(firsts.begin(), firsts.end());  // rowid order: the table's pages in file order
-      SqliteStatement row(db_->handle(), "SELECT cost, schemas, fingerprint, roles, body FROM coalitions WHERE id = ?");
-      for (const std::int64_t id : firsts) {
-        row.bind(1, id);
-        if (!row.step()) throw std::logic_error("coalition store: a row just indexed is missing");
-        if (filter.definitionsOk(row.text(1), row.text(2)) && everyRolePlayable(filter, row.text(3))) {
-          ++found.kept;
-          visit(id, row.real(0), row.textView(4));
-        }
-        row.reset();
-      }
-    } else {
-      found.read = 0;
-    }
+  };
+  bool unkeyed = !cheapest_;
+  if (cheapest_) {  // rows an older sbcorla added since the file was last written by this one?
+    SqliteStatement q(db_->handle(), "SELECT 1 FROM coalitions WHERE outputs = ? AND shape_key IS NULL LIMIT 1");
+    q.bind(1, outputs);
+    unkeyed = q.step();
   }
-  if (unkeyed) {  // a file from before the shape keys, opened read-only (never written)
+  if (!unkeyed) {
+    // One range of the clustered table: the shapes giving these types, each with its cheapest.
     SqliteStatement q(db_->handle(),
-                      "SELECT shape, id, cost, schemas, fingerprint, roles, body FROM coalitions WHERE outputs = ? "
+                      "SELECT id, cost, served, whole, rows, fingerprint, roles, types FROM coalition_cheapest WHERE "
+                      "outputs = ?");
+    q.bind(1, outputs);
+    while (q.step()) {
+      ++shapes;
+      found.read += static_cast<std::size_t>(q.integer(4));
+      offer({q.integer(0), q.real(1), static_cast<std::size_t>(q.integer(2)), q.textView(6), q.textView(7)},
+            q.integer(3) != 0, q.textView(5));
+    }
+  } else {  // a file from before the cheapest table, opened read-only (never written)
+    // In the (outputs, shape, cost, id) index's order the first row of each shape is its
+    // cheapest (then oldest): no sort, and the others' bodies are never read.
+    SqliteStatement q(db_->handle(),
+                      "SELECT shape, id, cost, fingerprint, roles, body FROM coalitions WHERE outputs = ? "
                       "ORDER BY shape, cost, id");
     q.bind(1, outputs);
     std::string shape;
@@ -261,10 +372,9 @@ CoalitionStore::Found CoalitionStore::visitServing(const Filter& filter, const V
       if (found.read > 1 && rowShape == shape) continue;
       shape = std::move(rowShape);
       ++shapes;
-      if (filter.definitionsOk(q.text(3), q.text(4)) && everyRolePlayable(filter, q.text(5))) {
-        ++found.kept;
-        visit(q.integer(1), q.real(2), q.textView(6));
-      }
+      const CoalitionTemplate c = coalitionFromText(q.textView(5));
+      const std::string types = coalitionTypesText(c);
+      offer({q.integer(1), q.real(2), c.servedCount(), q.textView(4), types}, everyServedRoleGetsAll(c), q.textView(3));
     }
   }
   found.sameShape = found.read - shapes;
@@ -272,21 +382,12 @@ CoalitionStore::Found CoalitionStore::visitServing(const Filter& filter, const V
 }
 
 CoalitionStore::Found CoalitionStore::serving(const Filter& filter) const {
-  struct Kept {
-    double cost;
-    std::int64_t id;
-    CoalitionTemplate t;
-  };
-  std::vector<Kept> kept;
-  // Parsed straight from SQLite's buffer as each row is read (a copy of every body first
-  // was a hundred more fresh heap pages, each first touch a page fault).
-  Found found = visitServing(filter, [&](std::int64_t id, double cost, std::string_view body) {
-    kept.push_back({cost, id, coalitionFromText(body)});
-  });
-  std::sort(kept.begin(), kept.end(),
-            [](const Kept& a, const Kept& b) { return a.cost != b.cost ? a.cost < b.cost : a.id < b.id; });
+  std::vector<std::pair<double, std::int64_t>> kept;
+  Found found = visitServing(filter, [&](const Candidate& c) { kept.emplace_back(c.cost, c.id); });
+  std::sort(kept.begin(), kept.end());
   found.templates.reserve(kept.size());
-  for (Kept& k : kept) found.templates.push_back(std::move(k.t));
+  for (const auto& [cost, id] : kept)
+    if (auto t = byId(id)) found.templates.push_back(std::move(*t));
   return found;
 }
 
@@ -311,6 +412,7 @@ std::size_t CoalitionStore::pruneSameShape(bool dryRun) {
   const auto n = static_cast<std::size_t>(count.integer(0));
   if (!dryRun) {
     db_->exec(std::string("DELETE FROM coalitions WHERE id IN (") + dearer + ")");
+    if (cheapest_) db_->exec("UPDATE coalition_cheapest SET rows = 1");  // only the cheapest of each shape is left
     t.commit();
   }
   return n;
