@@ -116,6 +116,38 @@ TEST(Ra, SameSeedSameResultDifferentSeedsExplore) {
   EXPECT_GT(distinct.size(), 1u);
 }
 
+TEST(Ra, UnservedFirstServesMoreWhereOrderingsLeaveRobotsOutSameSeedSameResult) {
+  // Application D at 60 robots: within 100 orderings plain RA leaves robots unserved, while
+  // orderings that put the best one's unserved robots first serve them all (measured with
+  // the CLI: 57 against 60, both valid).
+  const Problem p = generateApplication(Application::D, 60, 1);
+  auto run = [&](double unservedFirst) {
+    RaParams params;
+    params.trials = 100;
+    params.unservedFirst = unservedFirst;
+    const auto r = RaSolver(params).solve(p, Termination());
+    const auto report = validate(p, r.solution);
+    EXPECT_TRUE(report.valid()) << dump(report);
+    EXPECT_EQ(compareSolutions(report.figures, r.figures), 0);
+    return r;
+  };
+  const auto plain = run(0), squeaky = run(0.5);
+  EXPECT_EQ(plain.stats.extra.at("unserved_first_orderings"), 0);
+  EXPECT_GT(squeaky.stats.extra.at("unserved_first_orderings"), 0);
+  EXPECT_LT(plain.figures.assigned.size(), p.team.robotCount());
+  EXPECT_EQ(squeaky.figures.assigned.size(), p.team.robotCount());
+  EXPECT_EQ(solutionToJson(p, run(0.5).solution, "ra").dump(), solutionToJson(p, squeaky.solution, "ra").dump());
+  RaParams bad;
+  bad.unservedFirst = 1.3;
+  try {
+    bad.validate();
+    ADD_FAILURE() << "unserved_first 1.3 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unserved_first"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1.3"), std::string::npos) << e.what();
+  }
+}
+
 class EveryApplication : public ::testing::TestWithParam<std::tuple<Application, int>> {};
 
 TEST_P(EveryApplication, CaAndRaSolutionsAreValidAndComplete) {

@@ -38,6 +38,9 @@ const ParamTable<RaParams>& raParamTable() {
     ParamTable<RaParams> t("ra");
     t.add("trials", SBCORLA_FIELD(trials), atLeast<std::uint64_t>(1), "random orderings to evaluate", "RA trials");
     t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
+    t.add("unserved_first", SBCORLA_FIELD(unservedFirst), between(0.0, 1.0),
+          "while no ordering serves every robot, the share of orderings that take the best one's robots left "
+          "unserved first (squeaky wheel); 0: none");
     addMaxLocalNodes(t);
     return t;
   }();
@@ -49,6 +52,9 @@ void CaParams::validate() const { caParamTable().check(*this); }
 void RaParams::validate() const { raParamTable().check(*this); }
 
 namespace {
+
+/// The stream of RA's unserved-first orderings (any constant other than an ordering's index).
+constexpr std::uint64_t kWheelStream = 0x9e3779b97f4a7c15ULL;
 
 /// What CA and RA share: potential solutions per robot, helper preference, the incumbent
 /// (partial solutions too, in the order of solutions).
@@ -115,12 +121,13 @@ class AsymtreRun {
 
   /// Offers what the assembler holds, `served` robots served; a partial solution only when
   /// it could precede the best (most robots served, then cost).
-  void offer(std::size_t served) {
+  bool offer(std::size_t served) {
     if (incumbent_.has()) {
       const auto& best = incumbent_.figures();
-      if (served < best.assigned.size() || (served == best.assigned.size() && !(assembler_.cost() < best.cost))) return;
+      if (served < best.assigned.size() || (served == best.assigned.size() && !(assembler_.cost() < best.cost)))
+        return false;
     }
-    incumbent_.offer(assembler_.solution());
+    return incumbent_.offer(assembler_.solution());
   }
   void offerWhileFirst(std::size_t served) {
     constexpr double kEvery = 0.5;  // seconds
@@ -268,13 +275,31 @@ RaSolver::RaSolver(RaParams params) : params_(params) { params_.validate(); }
 SolveResult RaSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
   AsymtreRun run(problem, params_.potential, termination, progress);
   Rng rng(params_.seed);
+  // The squeaky wheel's orderings and choices have a stream of their own: RA's own orderings
+  // draw from the main stream as they would without them.
+  Rng wheel = rng.split(kWheelStream);
+  std::vector<RobotId> bestOrder;  // of the best partial solution, while no solution is complete
+  std::vector<char> servedNow(problem.team.robotCount()), bestServed;
   const auto empty = run.assembler_.mark();
   std::optional<StopReason> stop;
+  std::uint64_t squeaks = 0;
   while (run.iterations() < params_.trials) {
     if ((stop = termination.check(run.iterations()))) break;
     run.assembler_.rollback(empty);
-    auto order = run.order_;
-    rng.shuffle(order);
+    const bool squeak = !bestOrder.empty() && !run.complete() && wheel.chance(params_.unservedFirst);
+    std::vector<RobotId> order;
+    if (squeak) {  // the robots the best left unserved first, in a random order; the others as they were
+      for (RobotId r : bestOrder)
+        if (!bestServed[r]) order.push_back(r);
+      wheel.shuffle(order);
+      for (RobotId r : bestOrder)
+        if (bestServed[r]) order.push_back(r);
+      ++squeaks;
+    } else {
+      order = run.order_;
+      rng.shuffle(order);
+    }
+    std::fill(servedNow.begin(), servedNow.end(), 0);
     std::size_t served = 0;
     // Past a failure (a partial solution, while none is complete) the choices come from a
     // stream of their own, so that the main stream, and every complete solution, stay as
@@ -283,19 +308,25 @@ SolveResult RaSolver::solve(const Problem& problem, const Termination& terminati
     run.serve(
         order, 0, served,
         [&](RobotId r) {
-          if (past) return run.assignRandom(r, *past);
-          if (run.assignRandom(r, rng)) return true;
-          past = rng.split(run.iterations());
-          return false;
+          const bool ok = squeak ? run.assignRandom(r, wheel)
+                          : past ? run.assignRandom(r, *past)
+                                 : run.assignRandom(r, rng);
+          if (ok) servedNow[r] = 1;
+          if (!ok && !squeak && !past) past = rng.split(run.iterations());
+          return ok;
         },
         [](std::size_t) {});
-    run.offer(served);
+    if (run.offer(served) && served < problem.team.robotCount() && params_.unservedFirst > 0) {
+      bestOrder = order;
+      bestServed = servedNow;
+    }
     if ((stop = run.interruption())) break;
     run.incumbent_.tick();
   }
   SolveResult r = run.finish(false, stop ? stop : std::optional<StopReason>(StopReason::IterationLimit));
   if (!stop) r.stats.stoppedBy = StopReason::IterationLimit;
   r.stats.extra["orderings_evaluated"] = r.stats.iterations;
+  r.stats.extra["unserved_first_orderings"] = squeaks;
   r.stats.extra["seed"] = params_.seed;
   return r;
 }

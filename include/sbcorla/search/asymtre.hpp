@@ -32,6 +32,9 @@ struct CaParams {
 struct RaParams {
   std::uint64_t seed = 1;
   std::uint64_t trials = 10000;  ///< random orderings to evaluate (>= 1)
+  /// While no ordering serves every robot: the share of orderings, in [0,1], that put the
+  /// robots the best ordering left unserved first (a squeaky wheel), the others in its order.
+  double unservedFirst = 0.5;
   PotentialOptions potential;
   void validate() const;
 };
