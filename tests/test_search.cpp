@@ -125,7 +125,7 @@ TEST(Ra, UnservedFirstServesMoreWhereOrderingsLeaveRobotsOutSameSeedSameResult) 
     RaParams params;
     params.trials = 100;
     params.unservedFirst = unservedFirst;
-    const auto r = RaSolver(params).solve(p, Termination());
+    auto r = RaSolver(params).solve(p, Termination());
     const auto report = validate(p, r.solution);
     EXPECT_TRUE(report.valid()) << dump(report);
     EXPECT_EQ(compareSolutions(report.figures, r.figures), 0);
