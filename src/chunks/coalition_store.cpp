@@ -205,7 +205,6 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
   SqliteStatement known(db_->handle(), "SELECT 1 FROM coalitions WHERE key = ?");
   SqliteStatement addShape(db_->handle(), "INSERT OR IGNORE INTO coalition_shapes (outputs, shape) VALUES (?, ?)");
   SqliteStatement findShape(db_->handle(), "SELECT id FROM coalition_shapes WHERE outputs = ? AND shape = ?");
-  SqliteStatement idOf(db_->handle(), "SELECT id FROM coalitions WHERE key = ?");
   SqliteStatement countRow(db_->handle(),
                            "UPDATE coalition_cheapest SET rows = rows + 1 WHERE outputs = ? AND shape_key = ?");
   // A new row is the newest: it replaces the shape's cheapest only when strictly cheaper.
@@ -242,10 +241,7 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
     insert.step();
     insert.reset();
     if (!present) {
-      idOf.bind(1, key);
-      if (!idOf.step()) throw std::logic_error("coalition store: a template just stored is missing");
-      const std::int64_t id = idOf.integer(0);
-      idOf.reset();
+      const std::int64_t id = db_->lastInsertRowid();  // a new row: the insert, not its conflict clause, ran
       countRow.bind(1, outputs).bind(2, shapeKey).step();
       countRow.reset();
       offerCheapest.bind(1, outputs)
