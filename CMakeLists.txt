@@ -5,6 +5,9 @@ project(sbcorla VERSION 0.1.0 LANGUAGES CXX
 option(SBCORLA_BUILD_TESTS "Build the unit tests" ON)
 option(SBCORLA_BUILD_BENCH "Build the benchmarks" ON)
 option(SBCORLA_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+set(SBCORLA_FUZZ_COVERAGE all CACHE STRING
+    "What the fuzz targets see coverage of: all (every project target) or inputs (the readers and the command)")
+set_property(CACHE SBCORLA_FUZZ_COVERAGE PROPERTY STRINGS all inputs)
 set(SBCORLA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -30,9 +33,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sbcorla_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                          -Wno-sign-conversion)
 endif()
-if(SBCORLA_BUILD_FUZZ)
+if(SBCORLA_BUILD_FUZZ AND SBCORLA_FUZZ_COVERAGE STREQUAL "all")
   # Coverage instrumentation for everything libFuzzer links against.
   target_compile_options(sbcorla_build_flags INTERFACE -fsanitize=fuzzer-no-link)
+elseif(SBCORLA_BUILD_FUZZ AND NOT SBCORLA_FUZZ_COVERAGE STREQUAL "inputs")
+  message(FATAL_ERROR "SBCORLA_FUZZ_COVERAGE must be all or inputs, got '${SBCORLA_FUZZ_COVERAGE}'")
 endif()
 if(SBCORLA_SANITIZE)
   target_compile_options(sbcorla_build_flags INTERFACE -fsanitize=${SBCORLA_SANITIZE} -fno-omit-frame-pointer
@@ -42,6 +47,12 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/cli)
+if(SBCORLA_BUILD_FUZZ AND SBCORLA_FUZZ_COVERAGE STREQUAL "inputs")
+  # Only the code that reads what the fuzzers write is instrumented, so that the tests built
+  # in the same tree run at the sanitizers' speed (CI's sanitizer tree holds both).
+  target_compile_options(sbcorla_io PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(sbcorla_cli_lib PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 if(SBCORLA_BUILD_TESTS)
   enable_testing()

@@ -11,6 +11,61 @@ bool nearlyEqual(double a, double b, double tol) {
   return std::fabs(a - b) <= tol * scale;
 }
 
+namespace {
+
+/// Who feeds each node and which nodes feed each goal, built once per solution, so that the
+/// closures of many robots cost one pass over the edges.
+class Feeders {
+ public:
+  explicit Feeders(const TeamSolution& solution) : n_(static_cast<std::uint32_t>(solution.nodes.size())) {
+    for (const SolutionEdge& e : solution.edges) {
+      if (e.from.isGoal() || e.from.index >= n_) continue;
+      if (e.to.isGoal())
+        goalArcs_.emplace_back(e.to.index, e.from.index);
+      else if (e.to.index < n_)
+        arcs_.emplace_back(e.to.index, e.from.index);
+    }
+    std::stable_sort(arcs_.begin(), arcs_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    start_.assign(n_ + 1, 0);
+    for (const auto& arc : arcs_) ++start_[arc.first + 1];
+    for (std::uint32_t v = 0; v < n_; ++v) start_[v + 1] += start_[v];
+    seen_.assign(n_, kNoId);
+  }
+
+  /// The nodes that reach goal:robot, sorted.
+  std::vector<std::uint32_t> closure(RobotId robot) {
+    ++round_;
+    std::vector<std::uint32_t> stack, out;
+    for (const auto& [goal, from] : goalArcs_)
+      if (goal == robot) stack.push_back(from);
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      if (seen_[v] == round_) continue;
+      seen_[v] = round_;
+      out.push_back(v);
+      for (std::uint32_t k = start_[v]; k < start_[v + 1]; ++k) stack.push_back(arcs_[k].second);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  std::uint32_t n_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs_, goalArcs_;  ///< (to, from)
+  std::vector<std::uint32_t> start_, seen_;
+  std::uint32_t round_ = 0;
+};
+
+double productOver(const Problem& problem, const TeamSolution& solution, const std::vector<std::uint32_t>& nodes) {
+  double p = 1.0;
+  for (std::uint32_t n : nodes)
+    p *= problem.estimates.of(problem.team, solution.nodes[n].robot, solution.nodes[n].schema);
+  return p;
+}
+
+}  // namespace
+
 SolutionFigures computeFigures(const Problem& problem, const TeamSolution& solution) {
   const Team& team = problem.team;
   SolutionFigures f;
@@ -43,44 +98,20 @@ SolutionFigures computeFigures(const Problem& problem, const TeamSolution& solut
   }
   if (problem.task.minSuccess) {
     const double floor = *problem.task.minSuccess;
-    std::erase_if(f.assigned, [&](RobotId r) { return closureSuccess(problem, solution, r) < floor - 1e-12; });
+    Feeders feeders(solution);
+    std::erase_if(f.assigned,
+                  [&](RobotId r) { return productOver(problem, solution, feeders.closure(r)) < floor - 1e-12; });
   }
   f.complete = team.robotCount() > 0 && f.assigned.size() == team.robotCount();
   return f;
 }
 
 std::vector<std::uint32_t> goalClosure(const TeamSolution& solution, RobotId robot) {
-  std::vector<std::vector<std::uint32_t>> feeders(solution.nodes.size());
-  std::vector<std::uint32_t> stack;
-  for (const SolutionEdge& e : solution.edges) {
-    if (e.from.isGoal() || e.from.index >= solution.nodes.size()) continue;
-    if (e.to.isGoal()) {
-      if (e.to.index == robot) stack.push_back(e.from.index);
-    } else if (e.to.index < solution.nodes.size()) {
-      feeders[e.to.index].push_back(e.from.index);
-    }
-  }
-  std::vector<bool> seen(solution.nodes.size(), false);
-  std::vector<std::uint32_t> closure;
-  while (!stack.empty()) {
-    const std::uint32_t n = stack.back();
-    stack.pop_back();
-    if (seen[n]) continue;
-    seen[n] = true;
-    closure.push_back(n);
-    for (std::uint32_t from : feeders[n]) stack.push_back(from);
-  }
-  std::sort(closure.begin(), closure.end());
-  return closure;
+  return Feeders(solution).closure(robot);
 }
 
 double closureSuccess(const Problem& problem, const TeamSolution& solution, RobotId robot) {
-  double p = 1.0;
-  for (std::uint32_t n : goalClosure(solution, robot)) {
-    const SchemaInstance& node = solution.nodes[n];
-    p *= problem.estimates.of(problem.team, node.robot, node.schema);
-  }
-  return p;
+  return productOver(problem, solution, goalClosure(solution, robot));
 }
 
 int compareSolutions(const SolutionFigures& a, const SolutionFigures& b) {

@@ -1,8 +1,7 @@
 #include "sbcorla/model/validator.hpp"
 
 #include <algorithm>
-#include <map>
-#include <set>
+#include <span>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -35,6 +34,27 @@ bool ValidationReport::has(Rule rule) const {
 
 namespace {
 
+/// Lists of neighbours in one array (compressed rows): a graph of n nodes costs three
+/// allocations, not n.
+class Adjacency {
+ public:
+  /// Row a of arc (a, b) gets b; with `reversed`, row b gets a. Rows keep the arcs' order.
+  void build(std::uint32_t rows, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& arcs, bool reversed) {
+    start_.assign(rows + 1, 0);
+    for (const auto& [a, b] : arcs) ++start_[(reversed ? b : a) + 1];
+    for (std::uint32_t r = 0; r < rows; ++r) start_[r + 1] += start_[r];
+    items_.resize(arcs.size());
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (const auto& [a, b] : arcs) items_[fill[reversed ? b : a]++] = reversed ? a : b;
+  }
+  [[nodiscard]] std::span<const std::uint32_t> operator[](std::uint32_t row) const {
+    return {items_.data() + start_[row], items_.data() + start_[row + 1]};
+  }
+
+ private:
+  std::vector<std::uint32_t> start_, items_;
+};
+
 class Validator {
  public:
   Validator(const Problem& problem, const TeamSolution& solution)
@@ -61,6 +81,8 @@ class Validator {
 
   std::string node(std::uint32_t i) const { return sol_.name(team_, NodeRef::instance(i)); }
   std::string ref(NodeRef r) const { return sol_.name(team_, r); }
+  /// An edge's name, made only for a message: valid graphs never pay for it.
+  std::string label(const SolutionEdge& e) const { return ref(e.from) + "->" + ref(e.to); }
   std::string robot(RobotId r) const { return r < team_.robotCount() ? team_.robot(r).id : "none"; }
   std::string type(TypeId t) const { return t < team_.infoTypes().size() ? team_.infoType(t).name : "none"; }
   const SchemaInstance& at(std::uint32_t i) const { return sol_.nodes[i]; }
@@ -79,7 +101,19 @@ class Validator {
   void checkNodes() {
     const auto n = sol_.nodes.size();
     usable_.assign(n, false);
-    std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::uint32_t> seen;
+    // Each node's first equal node (same robot, schema, role and about), or itself.
+    std::vector<std::tuple<RobotId, SchemaId, Role, RobotId, std::uint32_t>> keys(n);
+    for (std::uint32_t i = 0; i < n; ++i) keys[i] = {at(i).robot, at(i).schema, at(i).role, at(i).about, i};
+    std::sort(keys.begin(), keys.end());  // equal instances end up adjacent, lowest index first
+    std::vector<std::uint32_t> firstEqual(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto same = [&](std::size_t a, std::size_t b) {
+        return std::get<0>(keys[a]) == std::get<0>(keys[b]) && std::get<1>(keys[a]) == std::get<1>(keys[b]) &&
+               std::get<2>(keys[a]) == std::get<2>(keys[b]) && std::get<3>(keys[a]) == std::get<3>(keys[b]);
+      };
+      const std::uint32_t i = std::get<4>(keys[k]);
+      firstEqual[i] = k > 0 && same(k - 1, k) ? firstEqual[std::get<4>(keys[k - 1])] : i;
+    }
     for (std::uint32_t i = 0; i < n; ++i) {
       const SchemaInstance& v = at(i);
       if (v.robot >= team_.robotCount() || v.schema >= team_.schemas().size()) {
@@ -111,28 +145,26 @@ class Validator {
           usable_[i] = true;
         }
       }
-      auto [it, inserted] = seen.emplace(std::make_tuple(v.robot, v.schema, v.role, v.about), i);
-      if (!inserted)
+      if (firstEqual[i] != i)
         fail(Rule::Instance, "node {}: duplicate of node {} (same robot, schema, role and about)",
-             sol_.describe(team_, i), node(it->second));
+             sol_.describe(team_, i), node(firstEqual[i]));
     }
   }
 
   void checkEdges() {
-    inCount_.assign(sol_.nodes.size(), {});
+    inputs_.clear();
     for (const SolutionEdge& e : sol_.edges) {
-      const std::string label = ref(e.from) + "->" + ref(e.to);
       if (e.from.isGoal()) {
-        fail(Rule::Edge, "edge {}: goal nodes have no outputs", label);
+        fail(Rule::Edge, "edge {}: goal nodes have no outputs", label(e));
         continue;
       }
       if (e.info >= team_.infoTypes().size()) {
-        fail(Rule::Reference, "edge {}: unknown information type", label);
+        fail(Rule::Reference, "edge {}: unknown information type", label(e));
         continue;
       }
       if ((!e.to.isGoal() && e.to.index >= sol_.nodes.size()) || (e.to.isGoal() && e.to.index >= team_.robotCount()) ||
           e.from.index >= sol_.nodes.size()) {
-        fail(Rule::Reference, "edge {}: unknown node", label);
+        fail(Rule::Reference, "edge {}: unknown node", label(e));
         continue;
       }
       // Counts first, so that a broken node does not also make its neighbours look unfed.
@@ -140,7 +172,7 @@ class Validator {
       if (e.to.isGoal()) {
         goalEdges_.emplace_back(e.to.index, e.info);
       } else {
-        inCount_[e.to.index].push_back(e.info);
+        inputs_.emplace_back(e.to.index, e.info);
         const SchemaInstance& va = at(a);
         const SchemaInstance& vb = at(e.to.index);
         if (va.role == Role::Send && vb.role == Role::Receive && va.robot != vb.robot)
@@ -148,95 +180,99 @@ class Validator {
       }
       if (!endOk(e.from) || !endOk(e.to)) continue;  // the node's own problem is reported already
       if (e.to.isGoal())
-        checkGoalEdge(label, a, e.to.index, e.info);
+        checkGoalEdge(e, a, e.to.index, e.info);
       else
-        checkNodeEdge(label, a, e.to.index, e.info);
+        checkNodeEdge(e, a, e.to.index, e.info);
     }
+    std::sort(inputs_.begin(), inputs_.end());
   }
 
-  void checkGoalEdge(const std::string& label, std::uint32_t a, RobotId r, TypeId info) {
+  void checkGoalEdge(const SolutionEdge& e, std::uint32_t a, RobotId r, TypeId info) {
     const SchemaInstance& v = at(a);
-    if (v.robot != r) fail(Rule::Goal, "goal edge {} crosses robots", label);
+    if (v.robot != r) fail(Rule::Goal, "goal edge {} crosses robots", label(e));
     if (v.role == Role::Send) {
-      fail(Rule::Goal, "goal edge {}: a send node feeds only links", label);
+      fail(Rule::Goal, "goal edge {}: a send node feeds only links", label(e));
       return;
     }
     const TypeId out = team_.outputOf(v.schema, v.role);
     if (info != out)
-      fail(Rule::Edge, "goal edge {} carries {}, but {} outputs {}", label, type(info), node(a), type(out));
+      fail(Rule::Edge, "goal edge {} carries {}, but {} outputs {}", label(e), type(info), node(a), type(out));
     if (std::find(task_.required.begin(), task_.required.end(), info) == task_.required.end()) {
-      fail(Rule::Goal, "goal edge {} carries {}, which the task does not require", label, type(info));
+      fail(Rule::Goal, "goal edge {} carries {}, which the task does not require", label(e), type(info));
       return;
     }
     if (info != out || v.robot != r) return;
     const RobotId subject = outputSubject(a);
     if (team_.isOther(info) ? subject == r : subject != r)
-      fail(Rule::Subject, "goal edge {}: {} is about {}, goal:{} needs it about {}", label, type(info), robot(subject),
-           robot(r), team_.isOther(info) ? "another robot" : robot(r));
+      fail(Rule::Subject, "goal edge {}: {} is about {}, goal:{} needs it about {}", label(e), type(info),
+           robot(subject), robot(r), team_.isOther(info) ? "another robot" : robot(r));
   }
 
-  void checkNodeEdge(const std::string& label, std::uint32_t a, std::uint32_t b, TypeId info) {
+  void checkNodeEdge(const SolutionEdge& e, std::uint32_t a, std::uint32_t b, TypeId info) {
     const SchemaInstance& va = at(a);
     const SchemaInstance& vb = at(b);
     if (va.role == Role::Send || vb.role == Role::Receive) {
       if (!(va.role == Role::Send && vb.role == Role::Receive && va.schema == vb.schema && va.robot != vb.robot)) {
         if (va.role == Role::Send)
           fail(Rule::Link, "edge {}: a send node may only link to the receive node of the same schema on another robot",
-               label);
+               label(e));
         else
           fail(Rule::Link,
-               "edge {}: a receive node is fed only by a link from a send node of its schema on another robot", label);
+               "edge {}: a receive node is fed only by a link from a send node of its schema on another robot",
+               label(e));
         return;
       }
       const Schema& c = team_.schema(va.schema);
       if (info != c.send) {
-        fail(Rule::Edge, "link {} carries {}, but {} sends {}", label, type(info), c.name, type(c.send));
+        fail(Rule::Edge, "link {} carries {}, but {} sends {}", label(e), type(info), c.name, type(c.send));
         return;
       }
       const RobotId q = team_.isOther(c.send) ? va.about : va.robot;
       if (!team_.isOther(c.receive)) {
         if (q != vb.robot)
-          fail(Rule::Subject, "link {}: transmits information about {}, received as {}'s own {}", label, robot(q),
+          fail(Rule::Subject, "link {}: transmits information about {}, received as {}'s own {}", label(e), robot(q),
                robot(vb.robot), type(c.receive));
       } else if (vb.about != q || q == vb.robot) {
-        fail(Rule::Subject, "link {}: transmits information about {}, received as {} about {}", label, robot(q),
+        fail(Rule::Subject, "link {}: transmits information about {}, received as {} about {}", label(e), robot(q),
              type(c.receive), robot(vb.about));
       }
       return;
     }
     if (va.robot != vb.robot) {
-      fail(Rule::Edge, "edge {}: only links may cross robots", label);
+      fail(Rule::Edge, "edge {}: only links may cross robots", label(e));
       return;
     }
     const TypeId out = team_.outputOf(va.schema, va.role);
     if (info != out) {
-      fail(Rule::Edge, "edge {} carries {}, but {} outputs {}", label, type(info), node(a), type(out));
+      fail(Rule::Edge, "edge {} carries {}, but {} outputs {}", label(e), type(info), node(a), type(out));
       return;
     }
     const auto inputs = team_.inputsOf(vb.schema, vb.role);
     if (std::find(inputs.begin(), inputs.end(), info) == inputs.end()) {
-      fail(Rule::Edge, "edge {}: {} has no input {}", label, node(b), type(info));
+      fail(Rule::Edge, "edge {}: {} has no input {}", label(e), node(b), type(info));
       return;
     }
     const RobotId subject = outputSubject(a);
     const RobotId wanted = team_.isOther(info) ? vb.about : vb.robot;
     if (subject != wanted)
-      fail(Rule::Subject, "edge {}: {} is about {}, {} needs it about {}", label, type(info), robot(subject), node(b),
-           robot(wanted));
+      fail(Rule::Subject, "edge {}: {} is about {}, {} needs it about {}", label(e), type(info), robot(subject),
+           node(b), robot(wanted));
   }
 
   void checkFeeds() {
+    auto next = inputs_.begin();  // inputs_ is sorted by node, then type
     for (std::uint32_t b = 0; b < sol_.nodes.size(); ++b) {
+      const auto first = next;
+      while (next != inputs_.end() && next->first == b) ++next;
       if (!usable_[b]) continue;
       const SchemaInstance& v = at(b);
-      const auto& in = inCount_[b];
+      const auto fed = static_cast<std::size_t>(next - first);
       if (v.role == Role::Receive) {
-        if (in.size() != 1)
-          fail(Rule::Feed, "node {}: receive node fed by {} links", sol_.describe(team_, b), in.size());
+        if (fed != 1) fail(Rule::Feed, "node {}: receive node fed by {} links", sol_.describe(team_, b), fed);
         continue;
       }
       for (TypeId t : team_.inputsOf(v.schema, v.role)) {
-        const auto k = std::count(in.begin(), in.end(), t);
+        const auto k = std::count_if(first, next, [t](const auto& in) { return in.second == t; });
         if (k != 1) fail(Rule::Feed, "node {}: input {} fed {} times", sol_.describe(team_, b), type(t), k);
       }
     }
@@ -255,19 +291,19 @@ class Validator {
 
   /// Edges between in-range instances, as adjacency lists (both directions).
   void buildAdjacency() {
-    const auto n = sol_.nodes.size();
-    out_.assign(n, {});
-    in_.assign(n, {});
-    goalIn_.assign(team_.robotCount(), {});
+    const auto n = static_cast<std::uint32_t>(sol_.nodes.size());
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs, goalArcs;
     for (const SolutionEdge& e : sol_.edges) {
       if (e.from.isGoal() || e.from.index >= n) continue;
       if (e.to.isGoal()) {
-        if (e.to.index < team_.robotCount()) goalIn_[e.to.index].push_back(e.from.index);
+        if (e.to.index < team_.robotCount()) goalArcs.emplace_back(e.to.index, e.from.index);
       } else if (e.to.index < n) {
-        out_[e.from.index].push_back(e.to.index);
-        in_[e.to.index].push_back(e.from.index);
+        arcs.emplace_back(e.from.index, e.to.index);
       }
     }
+    out_.build(n, arcs, false);
+    in_.build(n, arcs, true);
+    goalIn_.build(static_cast<std::uint32_t>(team_.robotCount()), goalArcs, false);
   }
 
   void checkAcyclic() {
@@ -300,8 +336,8 @@ class Validator {
     const auto n = sol_.nodes.size();
     std::vector<bool> reaches(n, false);
     std::vector<std::uint32_t> stack;
-    for (const auto& sources : goalIn_)
-      for (auto v : sources)
+    for (RobotId r = 0; r < team_.robotCount(); ++r)
+      for (auto v : goalIn_[r])
         if (!reaches[v]) reaches[v] = true, stack.push_back(v);
     while (!stack.empty()) {
       const auto v = stack.back();
@@ -331,20 +367,25 @@ class Validator {
   void checkMaxSubteam() {
     const auto n = sol_.nodes.size();
     std::vector<std::uint32_t> stamp(n, kNoId);
+    std::vector<std::uint32_t> robotStamp(team_.robotCount(), kNoId);
     std::vector<std::uint32_t> stack;
+    std::vector<RobotId> robots;
     for (RobotId r = 0; r < team_.robotCount(); ++r) {
       if (goalIn_[r].empty()) continue;
-      std::set<RobotId> robots{r};
+      robots.assign(1, r);
+      robotStamp[r] = r;
       for (auto v : goalIn_[r])
         if (stamp[v] != r) stamp[v] = r, stack.push_back(v);
       while (!stack.empty()) {
         const auto v = stack.back();
         stack.pop_back();
-        if (at(v).robot < team_.robotCount()) robots.insert(at(v).robot);
+        const RobotId owner = at(v).robot;
+        if (owner < team_.robotCount() && robotStamp[owner] != r) robotStamp[owner] = r, robots.push_back(owner);
         for (auto u : in_[v])
           if (stamp[u] != r) stamp[u] = r, stack.push_back(u);
       }
       if (static_cast<long>(robots.size()) > team_.limits().maxSubteam) {
+        std::sort(robots.begin(), robots.end());
         std::string names;
         for (RobotId x : robots) names += (names.empty() ? "" : ", ") + robot(x);
         fail(Rule::Mss, "goal:{} draws on {} robots ({}) > max_subteam {}", robot(r), robots.size(), names,
@@ -359,10 +400,10 @@ class Validator {
   const TeamSolution& sol_;
   ValidationReport report_;
   std::vector<bool> usable_;
-  std::vector<std::vector<TypeId>> inCount_;
+  std::vector<std::pair<std::uint32_t, TypeId>> inputs_;  ///< (node, type) of every edge into a node
   std::vector<std::pair<RobotId, TypeId>> goalEdges_;
   std::vector<std::pair<RobotId, RobotId>> links_;
-  std::vector<std::vector<std::uint32_t>> out_, in_, goalIn_;
+  Adjacency out_, in_, goalIn_;
 };
 
 }  // namespace

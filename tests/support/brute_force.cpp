@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
@@ -158,9 +157,10 @@ class Search {
 
   std::uint32_t addNode(const SchemaInstance& v) {
     const auto id = sol_.add(v);
-    keys_.emplace(Key{v.robot, v.schema, v.role, v.about}, id);
-    out_.emplace_back();
-    in_.emplace_back();
+    // Lists of undone nodes are kept, emptied, for the next node: no allocation per step.
+    if (out_.size() <= id) out_.resize(id + 1), in_.resize(id + 1);
+    out_[id].clear();
+    in_[id].clear();
     const Schema& s = team_.schema(v.schema);
     cost_ += s.cost;
     for (SensorId x : s.sensors)
@@ -200,9 +200,6 @@ class Search {
     while (sol_.nodes.size() > m.nodes) {
       const SchemaInstance v = sol_.nodes.back();
       sol_.nodes.pop_back();
-      keys_.erase(Key{v.robot, v.schema, v.role, v.about});
-      out_.pop_back();
-      in_.pop_back();
       for (SensorId x : team_.schema(v.schema).sensors) --sensorCount_[v.robot][x];
     }
     open_.resize(m.open);
@@ -210,8 +207,12 @@ class Search {
   }
 
   std::uint32_t existing(const Key& k) const {
-    auto it = keys_.find(k);
-    return it == keys_.end() ? kNoId : it->second;
+    // A graph holds a few dozen nodes: a scan beats a tree's allocations.
+    for (std::uint32_t i = 0; i < sol_.nodes.size(); ++i) {
+      const SchemaInstance& v = sol_.nodes[i];
+      if (Key{v.robot, v.schema, v.role, v.about} == k) return i;
+    }
+    return kNoId;
   }
 
   // ---- the ways to feed a demand
@@ -394,7 +395,6 @@ class Search {
   std::vector<char> prod_;
 
   TeamSolution sol_;
-  std::map<Key, std::uint32_t> keys_;
   std::vector<std::vector<std::uint32_t>> out_, in_, goalIn_;
   std::vector<std::vector<int>> sensorCount_, linkCount_;
   std::vector<int> targets_;
