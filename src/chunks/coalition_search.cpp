@@ -253,6 +253,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   RolePlayers players(team, representative);
   std::set<std::string> required;
   for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
+  double opened = 0.0;
   if (!templates_ && std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
     CoalitionStore::Filter filter;
     for (TypeId t : problem.task.required) filter.required.push_back(team.infoType(t).name);
@@ -263,6 +264,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     // (C: 577 of 577, each set's texts hashed); a template that fails is dropped then, and only
     // the robots' urgencies of that packing counted it.
     store = std::make_unique<CoalitionStore>(params_.repository, ChunkRepository::Access::ReadOnly);
+    opened = termination.elapsed();
     const auto found = store->visitServing(filter, [&](const CoalitionStore::Candidate& c) {
       if (auto u = usable(team, c, players)) {
         u->row = c.id;
@@ -408,6 +410,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
                         {"packings", packings},
                         {"template_assigned", templateAssigned},
                         {"best_from", from},
+                        {"open_s", opened},
                         {"load_s", loaded},
                         {"prepare_s", prepared - loaded}};
   result.stats.extra["seed"] = params_.seed;

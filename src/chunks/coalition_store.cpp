@@ -185,8 +185,6 @@ CoalitionStore::CoalitionStore(const std::filesystem::path& file, ChunkRepositor
       t.commit();
     }
   }
-  // Memory-mapped reads: byId() reads rows spread over the file.
-  db_->exec("PRAGMA mmap_size=268435456");
   table_ = hasTable(*db_, "coalitions");
   cheapest_ = table_ && hasTable(*db_, "coalition_cheapest");
 }
