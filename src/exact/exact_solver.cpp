@@ -82,9 +82,6 @@ constexpr std::size_t kLpOutOfReach = 400000;
 /// is out of reach (CBC would add nothing).
 constexpr double kLagrangianShareOutOfReach = 0.9;
 constexpr double kRestrictedShareOutOfReach = 0.95;
-/// Loading a model into CBC and starting its root cannot be interrupted: about this many
-/// seconds per nonzero (docs/exact.md), so a run without that much time left does not start it.
-constexpr double kCbcSecondsPerNonzero = 2e-6;
 /// Relative tolerances: a cutoff or a reduced-cost limit is moved by this much so that a
 /// solution at the incumbent's objective is not cut off by rounding.
 constexpr double kCutoffTolerance = 1e-7;
@@ -144,8 +141,7 @@ class ExactRun {
   [[nodiscard]] double secondsLeft() const { return termination_.remainingSeconds().value_or(kUnlimitedSeconds); }
   /// Whether there is time to load a model of `nonzeros` into CBC.
   [[nodiscard]] bool timeToLoad(std::size_t nonzeros) const {
-    const auto left = termination_.remainingSeconds();
-    return !left || *left > kCbcSecondsPerNonzero * static_cast<double>(nonzeros);
+    return detail::timeToLoad(termination_.remainingSeconds(), nonzeros);
   }
 
   /// Whether every instance of `flow` together meets the task's min_success (if any).

@@ -2,6 +2,7 @@
 // A small sparse binary MILP and its solution by CBC (CbcMain0/CbcMain1, with CBC's
 // preprocessing, cuts and heuristics), stopped by a Termination through an event handler.
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -31,6 +32,15 @@ struct Milp {
   }
   [[nodiscard]] std::size_t nonzeros() const;
 };
+
+/// Seconds CBC needs per nonzero to load a model and presolve its root LP, steps that do not
+/// look at the clock (docs/exact.md): a model is not started with less time left than that.
+inline constexpr double kCbcSecondsPerNonzero = 2e-6;
+
+/// Whether `seconds` left (none: no limit) are enough to start a model of `nonzeros`.
+[[nodiscard]] inline bool timeToLoad(std::optional<double> seconds, std::size_t nonzeros) {
+  return !seconds || *seconds > kCbcSecondsPerNonzero * static_cast<double>(nonzeros);
+}
 
 struct MilpOptions {
   double seconds = 1e7;

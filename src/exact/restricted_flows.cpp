@@ -10,7 +10,7 @@
 namespace sbcorla::detail {
 
 FlowSet restrictFlows(const FlowSet& flows, const FlowModel& model, const std::vector<double>& penalty,
-                      std::size_t perDemand) {
+                      std::size_t perDemand, const Termination* stop) {
   struct Ranked {
     double reduced;
     RobotId robot;
@@ -28,6 +28,10 @@ FlowSet restrictFlows(const FlowSet& flows, const FlowModel& model, const std::v
   kept.flows.resize(flows.flows.size());
   std::vector<std::vector<std::vector<char>>> keep(flows.flows.size());
   for (RobotId r = 0; r < flows.flows.size(); ++r) {
+    if (stop && stop->shouldStop(0)) {
+      kept.complete = false;
+      return kept;
+    }
     kept.flows[r].resize(flows.flows[r].size());
     keep[r].resize(flows.flows[r].size());
     for (std::size_t k = 0; k < flows.flows[r].size(); ++k) {
@@ -78,10 +82,13 @@ RestrictedRuns solveRestricted(const Problem& problem, const FlowSet& flows, con
     // which CBC solves next (B at 3 robots: 4.3 s without restricted models, 26 s with
     // models up to 1,024 flows per demand of its 1,184).
     if (runs.models > 0 && static_cast<double>(k * demands) > mostFlows * static_cast<double>(total)) break;
-    FlowSet sub = restrictFlows(flows, model, penalty, k);
+    FlowSet sub = restrictFlows(flows, model, penalty, k, &stop);
+    if (stop.shouldStop(0)) break;
     const bool whole = sub.complete;
     const auto chosen = addSolutionFlows(sub, problem, incumbent);
     const FlowModel restricted(problem, sub);
+    // Loading and presolving it do not look at the clock.
+    if (stop.shouldStop(0) || !timeToLoad(stop.remainingSeconds(), restricted.milp().nonzeros())) break;
     // Half the time left to each model (a larger one follows), all of it to one that holds
     // every flow, but no more than 2 s and four times what the previous one took: a model
     // CBC cannot solve soon is as hard as the whole.

@@ -14,9 +14,11 @@ namespace sbcorla::detail {
 /// The flow set with `perDemand` times as many flows as there are demands: those of least
 /// reduced cost over all demands (the sum of `penalty`, by column of `model` built on
 /// `flows`, over the columns the flow forces to 1), and each demand's best. Instances and
-/// placed nodes are kept; `complete` tells whether every flow was kept.
+/// placed nodes are kept; `complete` tells whether every flow was kept. `stop`, when given,
+/// is asked between robots (ranking D-100's 83,121 flows takes a quarter of a second): once
+/// it says stop, the set returned is cut short and of no use.
 FlowSet restrictFlows(const FlowSet& flows, const FlowModel& model, const std::vector<double>& penalty,
-                      std::size_t perDemand);
+                      std::size_t perDemand, const Termination* stop = nullptr);
 
 struct RestrictedRuns {
   bool improved = false;             ///< some restricted model beat the incumbent
