@@ -48,11 +48,7 @@ class LpStopHandler final : public ClpEventHandler {
 
 }  // namespace
 
-std::size_t Milp::nonzeros() const {
-  std::size_t n = 0;
-  for (const auto& r : rows) n += r.size();
-  return n;
-}
+std::size_t Milp::nonzeros() const { return rows.nonzeros(); }
 
 MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   // The budget counts from here: loading a large model takes a good part of a second.
@@ -67,7 +63,8 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
   std::vector<int> length, index;
   std::vector<double> element;
   start.reserve(m.rows.size());
-  for (const auto& r : m.rows) {
+  for (std::size_t i = 0; i < m.rows.size(); ++i) {
+    const auto r = m.rows[i];
     start.push_back(static_cast<CoinBigIndex>(index.size()));
     length.push_back(static_cast<int>(r.size()));
     for (const auto& [c, v] : r) {

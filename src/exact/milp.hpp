@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -13,10 +14,33 @@
 
 namespace sbcorla::detail {
 
+/// A MILP's rows in one array (compressed rows): a model of half a million rows is three
+/// allocations, so it is freed at once (freeing D-100's 496,193 row vectors took 0.1 s,
+/// past the time limit).
+class MilpRows {
+ public:
+  using Term = std::pair<int, double>;
+  void push_back(const std::vector<Term>& terms) {
+    terms_.insert(terms_.end(), terms.begin(), terms.end());
+    start_.push_back(terms_.size());
+  }
+  [[nodiscard]] std::size_t size() const { return start_.size() - 1; }
+  [[nodiscard]] bool empty() const { return size() == 0; }
+  /// The terms of row i.
+  [[nodiscard]] std::span<const Term> operator[](std::size_t i) const {
+    return {terms_.data() + start_[i], terms_.data() + start_[i + 1]};
+  }
+  [[nodiscard]] std::size_t nonzeros() const { return terms_.size(); }
+
+ private:
+  std::vector<Term> terms_;
+  std::vector<std::size_t> start_{0};
+};
+
 /// Binary columns, rows `lower <= a.x <= upper`.
 struct Milp {
   std::vector<double> objective;
-  std::vector<std::vector<std::pair<int, double>>> rows;
+  MilpRows rows;
   std::vector<double> rowLower, rowUpper;
   /// Branching priorities by column (lower first; empty: CBC's own order).
   std::vector<int> priority;
@@ -25,8 +49,8 @@ struct Milp {
     objective.push_back(cost);
     return static_cast<int>(objective.size()) - 1;
   }
-  void row(std::vector<std::pair<int, double>> terms, double lower, double upper) {
-    rows.push_back(std::move(terms));
+  void row(const std::vector<std::pair<int, double>>& terms, double lower, double upper) {
+    rows.push_back(terms);
     rowLower.push_back(lower);
     rowUpper.push_back(upper);
   }
