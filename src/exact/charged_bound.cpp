@@ -194,7 +194,7 @@ double robotBound(const Problem& p, const Candidates& c, RobotId j, const Termin
     if (satisfied(goal)) continue;
     std::vector<std::pair<int, double>> terms;
     for (std::size_t u : goal) terms.emplace_back(columnOf(u), 1);
-    m.row(std::move(terms), 1, kInf);
+    m.row(terms, 1, kInf);
   }
   while (!queue.empty()) {
     const std::size_t v = queue.back();
@@ -204,7 +204,7 @@ double robotBound(const Problem& p, const Candidates& c, RobotId j, const Termin
       if (satisfied(producers)) continue;
       std::vector<std::pair<int, double>> terms{{x, -1}};
       for (std::size_t u : producers) terms.emplace_back(columnOf(u), 1);
-      m.row(std::move(terms), 0, kInf);
+      m.row(terms, 0, kInf);
     }
   }
   if (m.objective.empty()) return 0;
