@@ -1,16 +1,17 @@
 #include "sbcorla/search/team_assembler.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <map>
 #include <stdexcept>
 
+#include "assembler_constants.hpp"
+
+// The graph, its undo log, materialising a potential solution, and assign().
+
 namespace sbcorla {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kHelperDepth = 4;  // how deep a helper may derive what it sends
-}  // namespace
+using detail::kInf;
+using detail::kMemoEntries;
 
 TeamAssembler::TeamAssembler(const Problem& problem)
     : team_(problem.team),
@@ -19,12 +20,18 @@ TeamAssembler::TeamAssembler(const Problem& problem)
       sensorUse_(problem.team.robotCount() * problem.team.sensors().size(), 0),
       served_(problem.team.robotCount(), false),
       sensorClass_(problem.team.robotCount()),
+      aboutCount_(problem.team.robotCount(), 0),
+      cheapestProducer_(problem.team.infoTypes().size(), kInf),
+      robotStamp_(problem.team.robotCount(), 0),
       minSuccess_(problem.task.minSuccess),
       estimates_(problem.estimates) {
   std::map<std::vector<SensorId>, std::uint32_t> classes;
   for (RobotId r = 0; r < team_.robotCount(); ++r)
     sensorClass_[r] =
         classes.try_emplace(team_.robot(r).sensors, static_cast<std::uint32_t>(classes.size())).first->second;
+  for (const Schema& s : team_.schemas())
+    if (!s.isCommunication() && s.output < cheapestProducer_.size())
+      cheapestProducer_[s.output] = std::min(cheapestProducer_[s.output], s.cost);
   // A robot with estimates of its own is not interchangeable with its sensor twins.
   auto next = static_cast<std::uint32_t>(classes.size());
   RobotId last = kNoId;
@@ -35,7 +42,15 @@ TeamAssembler::TeamAssembler(const Problem& problem)
 std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
   const auto id = solution_.add(n);
   byRobot_[n.robot].push_back(id);
+  if (n.about != kNoId) ++aboutCount_[n.about];
+  touch(n.robot);
   inHead_.push_back(kNoId);
+  if (n.role == Role::Send) {
+    nodeOutput_.push_back({kNoId, kNoId});
+  } else {
+    const TypeId out = team_.outputOf(n.schema, n.role);
+    nodeOutput_.push_back({out, team_.isOther(out) ? n.about : n.robot});
+  }
   const Schema& s = team_.schema(n.schema);
   cost_ += s.cost;
   for (SensorId x : s.sensors)
@@ -51,6 +66,7 @@ void TeamAssembler::addEdge(NodeRef from, NodeRef to, TypeId info) {
   if (!to.isGoal()) {
     inNext_.push_back(inHead_[to.index]);
     inHead_[to.index] = e;
+    touch(solution_.nodes[to.index].robot);
   } else {
     inNext_.push_back(kNoId);
   }
@@ -81,7 +97,10 @@ void TeamAssembler::rollback(Mark m) {
       case Op::Node: {
         const SchemaInstance n = solution_.nodes.back();
         byRobot_[n.robot].pop_back();
+        if (n.about != kNoId) --aboutCount_[n.about];
+        untouch(n.robot);
         inHead_.pop_back();
+        nodeOutput_.pop_back();
         const Schema& s = team_.schema(n.schema);
         cost_ -= s.cost;
         for (SensorId x : s.sensors)
@@ -91,7 +110,7 @@ void TeamAssembler::rollback(Mark m) {
       }
       case Op::Edge: {
         const SolutionEdge ed = solution_.edges.back();
-        if (!ed.to.isGoal()) inHead_[ed.to.index] = inNext_.back();
+        if (!ed.to.isGoal()) inHead_[ed.to.index] = inNext_.back(), untouch(solution_.nodes[ed.to.index].robot);
         inNext_.pop_back();
         solution_.edges.pop_back();
         break;
@@ -102,125 +121,6 @@ void TeamAssembler::rollback(Mark m) {
   }
   if (solution_.nodes.empty()) cost_ = 0;  // no drift from repeated sums
   version_ = m.version;
-}
-
-double TeamAssembler::sendCost(RobotId sender, SchemaId channel, RobotId subject) const {
-  if (sendCostVersion_ != version_) sendCost_.clear(), sendCostVersion_ = version_;
-  const std::uint64_t key =
-      (static_cast<std::uint64_t>(sender) * team_.schemas().size() + channel) * (team_.robotCount() + 1) + subject;
-  if (auto it = sendCost_.find(key); it != sendCost_.end()) return it->second;
-  const Schema& c = team_.schema(channel);
-  const RobotId about = team_.isOther(c.send) ? subject : kNoId;
-  const double cost = find({sender, channel, Role::Send, about}) ? 0 : planCost(sender, c.send, subject, kHelperDepth);
-  sendCost_.emplace(key, cost);
-  return cost;
-}
-
-std::optional<std::uint32_t> TeamAssembler::find(const SchemaInstance& n) const {
-  for (auto id : byRobot_[n.robot])
-    if (solution_.nodes[id] == n) return id;
-  return std::nullopt;
-}
-
-RobotId TeamAssembler::outputSubject(std::uint32_t node) const {
-  const auto& n = solution_.nodes[node];
-  return team_.isOther(team_.outputOf(n.schema, n.role)) ? n.about : n.robot;
-}
-
-std::optional<std::uint32_t> TeamAssembler::existingProducer(RobotId robot, TypeId type, RobotId subject) const {
-  for (auto id : byRobot_[robot]) {
-    const auto& n = solution_.nodes[id];
-    if (n.role != Role::Send && team_.outputOf(n.schema, n.role) == type && outputSubject(id) == subject) return id;
-  }
-  return std::nullopt;
-}
-
-std::size_t TeamAssembler::memoSlot(TypeId type, RobotId subject, int depth) const {
-  const std::size_t who = subject == kNoId ? team_.robotCount() : subject;
-  return (type * (team_.robotCount() + 1) + who) * (kHelperDepth + 1) + static_cast<std::size_t>(depth);
-}
-
-void TeamAssembler::newPlan() const {
-  const std::size_t size = team_.infoTypes().size() * (team_.robotCount() + 1) * (kHelperDepth + 1);
-  if (memoStamp_.size() != size)
-    memoStamp_.assign(size, 0), memoValue_.assign(size, 0), memoChoice_.assign(size, kNoId), memoGeneration_ = 0;
-  if (++memoGeneration_ == 0) std::fill(memoStamp_.begin(), memoStamp_.end(), 0), memoGeneration_ = 1;
-}
-
-double TeamAssembler::planCost(RobotId robot, TypeId type, RobotId subject, int depth) const {
-  newPlan();
-  return planCostMemo(robot, type, subject, depth);
-}
-
-double TeamAssembler::planCostMemo(RobotId robot, TypeId type, RobotId subject, int depth) const {
-  if (existingProducer(robot, type, subject)) return 0;
-  if (depth <= 0) return kInf;
-  const std::size_t slot = memoSlot(type, subject, depth);
-  if (memoStamp_[slot] == memoGeneration_) return memoValue_[slot];
-  SchemaId choice = kNoId;
-  double best = kInf;
-  for (SchemaId sc : team_.schemasOf(robot)) {
-    const Schema& s = team_.schema(sc);
-    if (s.isCommunication() || s.output != type) continue;
-    RobotId about = kNoId;
-    if (team_.isOther(type)) {
-      if (subject == robot) continue;
-      about = subject;
-    } else if (subject != robot || team_.isRelational(sc, Role::None)) {
-      continue;  // a helper chooses no partners of its own
-    }
-    double c = s.cost;
-    for (SensorId x : s.sensors)
-      if (!sensorActive(robot, x)) c += team_.sensor(x).cost;
-    for (TypeId in : s.inputs) {
-      c += planCostMemo(robot, in, team_.isOther(in) ? about : robot, depth - 1);
-      if (c >= best) break;
-    }
-    if (c < best) best = c, choice = sc;
-  }
-  memoStamp_[slot] = memoGeneration_;
-  memoValue_[slot] = best;
-  memoChoice_[slot] = choice;
-  return best;
-}
-
-std::optional<std::uint32_t> TeamAssembler::produce(RobotId robot, TypeId type, RobotId subject, int depth) {
-  // Plan once (memoised argmin over the helper's schemas), then build the plan.
-  if (planCost(robot, type, subject, depth) == kInf) return std::nullopt;
-  return build(robot, type, subject, depth);
-}
-
-std::optional<std::uint32_t> TeamAssembler::build(RobotId robot, TypeId type, RobotId subject, int depth) {
-  if (auto e = existingProducer(robot, type, subject)) return e;
-  const SchemaId choice = memoChoice_[memoSlot(type, subject, depth)];
-  if (depth <= 0 || choice == kNoId) return std::nullopt;
-  const Schema& s = team_.schema(choice);
-  const RobotId about = team_.isOther(type) ? subject : kNoId;
-  std::vector<std::uint32_t> feeds;
-  for (TypeId in : s.inputs) {
-    auto f = build(robot, in, team_.isOther(in) ? about : robot, depth - 1);
-    if (!f) return std::nullopt;
-    feeds.push_back(*f);
-  }
-  if (find({robot, choice, Role::None, about})) return std::nullopt;  // built meanwhile: inconsistent
-  const auto id = addNode({robot, choice, Role::None, about});
-  for (std::size_t i = 0; i < feeds.size(); ++i)
-    addEdge(NodeRef::instance(feeds[i]), NodeRef::instance(id), s.inputs[i]);
-  return id;
-}
-
-std::optional<std::uint32_t> TeamAssembler::ensureSend(RobotId sender, SchemaId channel, RobotId subject) {
-  const Schema& c = team_.schema(channel);
-  if (!team_.hasSchema(sender, channel)) return std::nullopt;
-  const RobotId about = team_.isOther(c.send) ? subject : kNoId;
-  if (about == sender) return std::nullopt;
-  if (!team_.isOther(c.send) && subject != sender) return std::nullopt;
-  if (auto s = find({sender, channel, Role::Send, about})) return s;
-  auto producer = produce(sender, c.send, subject, kHelperDepth);
-  if (!producer) return std::nullopt;
-  const auto id = addNode({sender, channel, Role::Send, about});
-  addEdge(NodeRef::instance(*producer), NodeRef::instance(id), c.send);
-  return id;
 }
 
 std::optional<std::uint32_t> TeamAssembler::materialize(std::uint16_t k) {
@@ -271,263 +171,27 @@ double TeamAssembler::lowerBound(RobotId robot, const PotentialSolution& ps) con
       }
     }
   }
-  return lb;
-}
-
-bool TeamAssembler::withinSubteam(RobotId robot, const std::vector<std::uint32_t>& goalFeeders) const {
-  auto robots = closureOwners(goalFeeders);
-  if (std::find(robots.begin(), robots.end(), robot) == robots.end()) robots.push_back(robot);
-  return static_cast<int>(robots.size()) <= team_.limits().maxSubteam;
-}
-
-const std::vector<RobotId>* TeamAssembler::sendOwners(RobotId sender, const std::vector<std::uint16_t>& demands) {
-  if (sendOwnersVersion_ != version_) sendOwners_.clear(), sendOwnersVersion_ = version_;
-  std::vector<std::uint32_t>& key = ownersKey_;
-  key.assign(1, sender);
-  for (auto k : demands) {
-    const auto& d = ps_->demands[k];
-    key.push_back(ps_->nodes[d.receiveNode].schema);
-    key.push_back(binding_[d.subject]);
-  }
-  auto it = sendOwners_.find(key);
-  if (it == sendOwners_.end()) {
-    // A trial: build the sends in the order assigning builds them, see whom they draw on, undo.
-    const Mark m = mark();
-    std::vector<std::uint32_t> sends;
-    for (std::size_t i = 1; i < key.size(); i += 2) {
-      const auto node = ensureSend(sender, key[i], key[i + 1]);
-      if (!node) break;
-      sends.push_back(*node);
-    }
-    std::optional<std::vector<RobotId>> owners;
-    if (sends.size() == demands.size()) owners = closureOwners(sends);
-    rollback(m);
-    it = sendOwners_.emplace(key, std::move(owners)).first;
-  }
-  return it->second ? &*it->second : nullptr;
-}
-
-void TeamAssembler::orderDemands() {
-  // The order in which materialize() reaches the receive nodes (post-order from the goals)
-  // and so builds each helper's sends.
-  demandOrder_.assign(ps_->roles, {});
-  demandsReady_.assign(ps_->roles, 0);
-  std::vector<bool> seen(ps_->nodes.size(), false);
-  const auto visit = [&](auto&& self, std::uint16_t k) -> void {
-    if (seen[k]) return;
-    seen[k] = true;
-    for (const auto& e : ps_->edges)
-      if (e.to == k) self(self, e.from);
-    for (std::size_t i = 0; i < ps_->demands.size(); ++i) {
-      const auto& d = ps_->demands[i];
-      if (d.receiveNode != k) continue;
-      demandOrder_[d.sender].push_back(static_cast<std::uint16_t>(i));
-      demandsReady_[d.sender] = std::max({demandsReady_[d.sender], d.sender, d.subject});
-    }
-  };
-  for (const auto& g : ps_->goals) visit(visit, g.node);
-  // A receive instance the served robot already has is reused without its demands: the
-  // order above would then claim sends that are never built.
-  trialsExact_ = std::none_of(byRobot_[self_].begin(), byRobot_[self_].end(),
-                              [&](std::uint32_t id) { return solution_.nodes[id].role == Role::Receive; });
-}
-
-template <class Visit>
-void TeamAssembler::visitUpstream(const std::vector<std::uint32_t>& from, Visit&& visit) const {
-  std::vector<bool> seen(solution_.nodes.size(), false);
-  std::vector<std::uint32_t> stack;
-  for (auto v : from)
-    if (!seen[v]) seen[v] = true, stack.push_back(v);
-  while (!stack.empty()) {
-    const auto v = stack.back();
-    stack.pop_back();
-    visit(solution_.nodes[v]);
-    for (auto e = inHead_[v]; e != kNoId; e = inNext_[e]) {
-      const auto u = solution_.edges[e].from.index;
-      if (!seen[u]) seen[u] = true, stack.push_back(u);
-    }
-  }
-}
-
-std::vector<RobotId> TeamAssembler::closureOwners(const std::vector<std::uint32_t>& from) const {
-  std::vector<RobotId> robots;
-  visitUpstream(from, [&](const SchemaInstance& n) {
-    if (std::find(robots.begin(), robots.end(), n.robot) == robots.end()) robots.push_back(n.robot);
-  });
-  return robots;
-}
-
-bool TeamAssembler::reliableEnough(const std::vector<std::uint32_t>& goalFeeders) const {
-  if (!minSuccess_) return true;
-  double p = 1.0;
-  visitUpstream(goalFeeders, [&](const SchemaInstance& n) { p *= estimates_.of(team_, n.robot, n.schema); });
-  return p >= *minSuccess_ - 1e-12;
-}
-
-bool TeamAssembler::subteamStaysWithin(std::size_t role) {
-  // Robots certainly in the served robot's subteam once `role` is bound: the senders of the
-  // demands now bound and the owners of what each helper's sends draw on, once all of them
-  // are bound. A helper builds its sends from the state this search started from and its
-  // own earlier sends (the served robot's nodes do not change what it derives), so a
-  // trial in that state and in the same order is exact.
-  const auto add = [&](RobotId r) {
-    if (std::find(subteam_.begin(), subteam_.end(), r) == subteam_.end()) subteam_.push_back(r);
-  };
-  for (const auto& d : ps_->demands)
-    if (d.sender == role) add(binding_[d.sender]);
-  if (trialsExact_) {
-    for (RoleIndex sender = 1; sender < ps_->roles; ++sender) {
-      if (demandsReady_[sender] != role || demandOrder_[sender].empty()) continue;
-      const auto* owners = sendOwners(binding_[sender], demandOrder_[sender]);
-      if (!owners) return false;
-      for (RobotId r : *owners) add(r);
-    }
-  }
-  return static_cast<int>(subteam_.size()) <= team_.limits().maxSubteam;
-}
-
-std::vector<std::uint8_t>* TeamAssembler::firstRoleVerdicts() {
-  if (verdictsVersion_ != version_ || verdictsSelf_ != self_)
-    verdicts_.clear(), verdictsVersion_ = version_, verdictsSelf_ = self_;
-  // Everything binding role 1 (whose subteam so far is the served robot alone) checks: the
-  // demands "fits" reads and, when its sends are tried, what they send about whom. A demand
-  // about another helper role makes the verdict depend on that role's binding: none then.
-  std::vector<std::uint32_t>& key = verdictsKey_;
-  key.assign(1, trialsExact_ && demandsReady_[1] == 1 ? 1U : 0U);
-  for (const auto& d : ps_->demands)
-    if (d.sender == 1 || (d.subject == 1 && d.sender < 1)) {
-      if (d.sender > 1 || d.subject > 1) return nullptr;
-      key.insert(key.end(), {d.sender, d.subject, ps_->nodes[d.receiveNode].schema});
-    }
-  key.push_back(kNoId);
-  if (key[0] == 1)
-    for (auto k : demandOrder_[1]) {
-      const auto& d = ps_->demands[k];
-      key.insert(key.end(), {ps_->nodes[d.receiveNode].schema, d.subject});
-    }
-  auto& verdicts = verdicts_[key];
-  verdicts.resize(team_.robotCount(), 0);
-  return &verdicts;
-}
-
-bool TeamAssembler::poll() {
-  constexpr std::uint32_t kPollEvery = 256;  // a clock read per this many bindings tried
-  if (!interrupted_ && watch_ && ++polls_ % kPollEvery == 0 && watch_->checkInherited()) interrupted_ = true;
-  return interrupted_;
-}
-
-bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& helperOrder) {
-  if (poll()) return false;
-  if (role == binding_.size()) {
-    const Mark m = mark();
-    memo_.assign(ps_->nodes.size(), std::nullopt);
-    bool ok = true;
-    std::vector<std::uint32_t> feeders;
-    for (const auto& g : ps_->goals) {
-      auto n = materialize(g.node);
-      if (!n) {
-        ok = false;
-        break;
+  // While nothing in the graph is about `robot`, information about it sent by a helper
+  // needs a new send and a new producer there: one per sender and channel, and per sender
+  // and type sent.
+  if (aboutCount_[robot] == 0) {
+    std::vector<std::pair<RoleIndex, SchemaId>> sends;
+    std::vector<std::pair<RoleIndex, TypeId>> produced;
+    for (const auto& d : ps.demands) {
+      const SchemaId channel = ps.nodes[d.receiveNode].schema;
+      const Schema& c = team_.schema(channel);
+      if (d.subject != kSelfRole || !team_.isOther(c.send)) continue;
+      if (std::find(sends.begin(), sends.end(), std::pair{d.sender, channel}) == sends.end()) {
+        sends.emplace_back(d.sender, channel);
+        lb += c.cost;
       }
-      addEdge(NodeRef::instance(*n), NodeRef::goal(self_), g.info);
-      feeders.push_back(*n);
+      if (std::find(produced.begin(), produced.end(), std::pair{d.sender, c.send}) == produced.end()) {
+        produced.emplace_back(d.sender, c.send);
+        lb += cheapestProducer_[c.send];
+      }
     }
-    if (ok && withinSubteam(self_, feeders) && reliableEnough(feeders)) return true;
-    rollback(m);
-    return false;
   }
-  // Robots that take no part in the plan yet and have the same sensors are interchangeable
-  // here (swapping them maps every completion to one of the same cost and validity): once
-  // one has failed in this role, the others of its class would too. At a thousand robots
-  // of application B this spares millions of failing bindings, with the same answer.
-  std::vector<std::uint32_t> failedClasses;
-  const auto bound = [&](RobotId r) {
-    const auto end = binding_.begin() + static_cast<std::ptrdiff_t>(role);
-    return r == self_ || std::find(binding_.begin(), end, r) != end;
-  };
-  const auto fresh = [&](RobotId r) { return byRobot_[r].empty() && targets_[r].empty(); };
-  const auto classFailed = [&](RobotId r) {
-    return std::find(failedClasses.begin(), failedClasses.end(), sensorClass_[r]) != failedClasses.end();
-  };
-  // Whether robot r binds the role and the rest completes; false for a failure (and its
-  // class is marked, when it is fresh) or an interruption.
-  // For role 1, what is known of each robot: 2 when it fails to fit or to keep within the
-  // subteam, 1 when it passes both, 0 not yet known. Deeper roles are entered once per
-  // binding of the ones before, too often with too little in common to pay for a lookup
-  // (measured on B-1000).
-  std::vector<std::uint8_t>* verdicts = role == 1 ? firstRoleVerdicts() : nullptr;
-  const auto attempt = [&](RobotId r, bool isFresh) {
-    if (verdicts && (*verdicts)[r] == 2) {
-      if (isFresh) failedClasses.push_back(sensorClass_[r]);
-      return false;
-    }
-    binding_[role] = r;
-    // A sender must have the channel and be able to produce what it sends (checked as
-    // soon as the subject is bound).
-    bool fits = true;
-    for (const auto& d : ps_->demands) {
-      if (d.sender != role && !(d.subject == role && d.sender < role)) continue;
-      const RobotId sender = binding_[d.sender];
-      const SchemaId channel = ps_->nodes[d.receiveNode].schema;
-      if (!team_.hasSchema(sender, channel) || !canTarget(sender, self_)) fits = false;
-      if (!fits || d.subject > role) continue;
-      if (sendCost(sender, channel, binding_[d.subject]) == kInf) fits = false;
-    }
-    if (verdicts && !fits) (*verdicts)[r] = 2;
-    if (fits) {
-      const std::size_t subteamSize = subteam_.size();
-      const bool within = subteamStaysWithin(role);
-      if (verdicts) (*verdicts)[r] = within ? 1 : 2;
-      if (within && bindRoles(role + 1, helperOrder)) return true;
-      subteam_.resize(subteamSize);
-    }
-    if (isFresh && !interrupted_) failedClasses.push_back(sensorClass_[r]);
-    return false;
-  };
-  // A full subteam admits no one new: a robot outside it would fail subteamStaysWithin, so
-  // only its members are tried, in the helper order. A robot outside it fails (marking its
-  // class): a fresh member is passed over when a fresh robot of its class comes before it.
-  const bool full = static_cast<int>(subteam_.size()) >= team_.limits().maxSubteam &&
-                    std::any_of(ps_->demands.begin(), ps_->demands.end(),
-                                [&](const PotentialSolution::Demand& d) { return d.sender == role; });
-  if (full) {
-    const std::vector<std::size_t>& pos = orderPositions(helperOrder);
-    std::vector<RobotId> members = subteam_;
-    std::sort(members.begin(), members.end(), [&](RobotId a, RobotId b) { return pos[a] < pos[b]; });
-    for (RobotId r : members) {
-      if (bound(r)) continue;
-      const bool isFresh = fresh(r);
-      if (isFresh && classFailed(r)) continue;
-      if (isFresh &&
-          std::any_of(helperOrder.begin(), helperOrder.begin() + static_cast<std::ptrdiff_t>(pos[r]), [&](RobotId o) {
-            return sensorClass_[o] == sensorClass_[r] && fresh(o) && !bound(o) &&
-                   std::find(members.begin(), members.end(), o) == members.end();
-          }))
-        continue;
-      if (poll()) return false;
-      if (attempt(r, isFresh)) return true;
-      if (interrupted_) return false;
-    }
-    return false;
-  }
-  for (RobotId r : helperOrder) {
-    if (bound(r)) continue;
-    const bool isFresh = fresh(r);
-    if (isFresh && classFailed(r)) continue;
-    if (poll()) return false;
-    if (attempt(r, isFresh)) return true;
-    if (interrupted_) return false;
-  }
-  return false;
-}
-
-const std::vector<std::size_t>& TeamAssembler::orderPositions(const std::vector<RobotId>& helperOrder) {
-  if (!orderPositionsValid_) {
-    orderPositions_.assign(team_.robotCount(), helperOrder.size());
-    for (std::size_t i = 0; i < helperOrder.size(); ++i) orderPositions_[helperOrder[i]] = i;
-    orderPositionsValid_ = true;
-  }
-  return orderPositions_;
+  return lb;
 }
 
 void TeamAssembler::adopt(const TeamSolution& base, const std::vector<RobotId>& served) {
@@ -558,6 +222,11 @@ bool TeamAssembler::assign(RobotId robot, const PotentialSolution& ps, const std
   subteam_.assign(1, robot);
   orderPositionsValid_ = false;
   orderDemands();
+  if (sendOwners_.size() > kMemoEntries)  // verdicts point into it
+    sendOwners_.clear(), verdicts_.clear(), verdictsVersion_ = ~std::uint64_t{0};
+  if (sendCost_.size() > kMemoEntries) sendCost_.clear();
+  roleVerdicts_.assign(ps.roles, nullptr);
+  for (RoleIndex role = 1; role < ps.roles; ++role) roleVerdicts_[role] = verdictsFor(role);
   if (!bindRoles(1, helperOrder)) return false;
   served_[robot] = true;
   log_.push_back({Op::Served, robot, 0});

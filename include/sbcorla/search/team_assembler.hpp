@@ -73,7 +73,6 @@ class TeamAssembler {
   [[nodiscard]] bool sensorActive(RobotId robot, SensorId sensor) const {
     return sensorUse_[robot * team_.sensors().size() + sensor] > 0;
   }
-  RobotId outputSubject(std::uint32_t node) const;
 
   // Materialising a potential solution on robot `self_` under `binding_`.
   std::optional<std::uint32_t> materialize(std::uint16_t templateNode);
@@ -94,10 +93,12 @@ class TeamAssembler {
   /// Adds the robots the demands completed by binding `role` certainly bring into the
   /// subteam; false when it would pass MSS (no binding of the later roles can succeed).
   bool subteamStaysWithin(std::size_t role);
-  /// Calls `visit` once on every instance `from` draw on, themselves included.
+  /// Calls `visit` once on every instance `from` draw on, themselves included, until it
+  /// returns false.
   template <class Visit>
   void visitUpstream(const std::vector<std::uint32_t>& from, Visit&& visit) const;
-  /// Owners of the nodes that `from` draw on, themselves included.
+  /// Owners of the nodes that `from` draw on, themselves included; only the first
+  /// max_subteam + 1 found when there are more (every subteam check then fails).
   [[nodiscard]] std::vector<RobotId> closureOwners(const std::vector<std::uint32_t>& from) const;
   /// Owners of what `sender`'s sends for `demands` (indices into the potential solution's,
   /// in this order) draw on, from the current state, or nullptr when it cannot send them.
@@ -110,10 +111,22 @@ class TeamAssembler {
   // Incoming edges per node as intrusive lists (no allocation per node): inHead_[node] is
   // its last incoming edge, inNext_[edge] the one before.
   std::vector<std::uint32_t> inHead_, inNext_;
+  /// Per node, what it makes available to its robot's other nodes: its output type (kNoId
+  /// for a send) and whom that is about.
+  struct NodeOutput {
+    TypeId type;
+    RobotId subject;
+  };
+  std::vector<NodeOutput> nodeOutput_;
+  std::vector<std::uint32_t> buildFeeds_;  ///< build()'s feeders, a stack shared by its recursion
+  mutable std::vector<std::uint32_t> visitStamp_, visitStack_;
+  mutable std::uint32_t visitGeneration_ = 0;
   std::vector<std::set<RobotId>> targets_;
   std::vector<int> sensorUse_;  ///< nodes using each (robot, sensor), robot * sensors + sensor
   std::vector<bool> served_;
   std::vector<std::uint32_t> sensorClass_;  ///< robots with the same sensors share a class
+  std::vector<std::uint32_t> aboutCount_;   ///< per robot, the instances about it
+  std::vector<double> cheapestProducer_;    ///< per type, the cheapest schema (not a channel) making it
   std::vector<LogEntry> log_;
   double cost_ = 0;
   // Memo of planCost within one planning step, reset by bumping the generation.
@@ -124,8 +137,16 @@ class TeamAssembler {
   // Every state of the graph has its own version (a rollback returns to the version it had),
   // so what a helper can send is computed once per state, not once per candidate.
   std::uint64_t version_ = 0, versions_ = 0;
-  mutable std::unordered_map<std::uint64_t, double> sendCost_;
-  mutable std::uint64_t sendCostVersion_ = ~std::uint64_t{0};
+  // What a helper can send, kept while its instances stay as they are: each robot's stamp
+  // changes when an instance or an input is added to it (a rollback restores it).
+  std::vector<std::uint64_t> robotStamp_, stampLog_;
+  std::uint64_t stamps_ = 0;
+  void touch(RobotId r);    ///< robot r changes: a new stamp (the old one logged)
+  void untouch(RobotId r);  ///< undoes the last touch of r
+  /// A send's subject as a memo key (see the definition).
+  std::uint32_t subjectKey(RobotId sender, SchemaId channel, RobotId subject, std::vector<RobotId>& fresh) const;
+  mutable std::vector<RobotId> freshSubjects_;
+  mutable std::unordered_map<std::uint64_t, std::pair<double, std::uint64_t>> sendCost_;  ///< cost, sender's stamp
   double sendCost(RobotId sender, SchemaId channel, RobotId subject) const;
   struct KeyHash {
     std::size_t operator()(const std::vector<std::uint32_t>& k) const noexcept {
@@ -134,16 +155,33 @@ class TeamAssembler {
       return static_cast<std::size_t>(h);
     }
   };
-  std::unordered_map<std::vector<std::uint32_t>, std::optional<std::vector<RobotId>>, KeyHash> sendOwners_;
+  struct SendTrial {
+    std::uint64_t stamp = 0;                     ///< the sender's when tried
+    std::optional<std::vector<RobotId>> owners;  ///< none: it cannot send them
+  };
+  std::unordered_map<std::vector<std::uint32_t>, SendTrial, KeyHash> sendOwners_;
   std::vector<std::uint32_t> ownersKey_;
-  std::uint64_t sendOwnersVersion_ = ~std::uint64_t{0};
-  // Whether each robot can take helper role 1, per state, served robot and what the role
-  // asks (its demands and the sends they need): many potential solutions ask the same of it.
-  std::unordered_map<std::vector<std::uint32_t>, std::vector<std::uint8_t>, KeyHash> verdicts_;
+  // What each robot brings to a helper role whose checks involve no other helper role, per
+  // state, served robot and what the role asks (its demands and the sends they need): many
+  // potential solutions, and every binding of the roles before it, ask the same of it.
+  struct RoleVerdict {
+    std::uint8_t state =
+        0;  ///< 0 not yet known; 1 fits; 2 fails (does not fit, or passes MSS with the served robot alone)
+    const std::vector<RobotId>* owners = nullptr;  ///< whom its sends draw on (null: not tried)
+  };
+  std::unordered_map<std::vector<std::uint32_t>, std::vector<RoleVerdict>, KeyHash> verdicts_;
   std::vector<std::uint32_t> verdictsKey_;
   std::uint64_t verdictsVersion_ = ~std::uint64_t{0};
   RobotId verdictsSelf_ = kNoId;
-  std::vector<std::uint8_t>* firstRoleVerdicts();  ///< nullptr when role 1's checks involve another role
+  std::vector<std::vector<RoleVerdict>*> roleVerdicts_;  ///< per role of the assign in progress; null: not kept
+  /// nullptr when the role's checks involve another helper role
+  std::vector<RoleVerdict>* verdictsFor(RoleIndex role);
+  /// Whether robot `r` fits `role` (channels, MTH, what it can send); the demands it checks
+  /// are those completed by binding `role`.
+  bool fitsRole(std::size_t role);
+  void joinSubteam(RobotId r);
+  /// Fills `verdict` for the robot bound to `role` (`sends`: the role sends something).
+  void judge(std::size_t role, bool sends, RoleVerdict& verdict);
 
   std::optional<double> minSuccess_;
   SuccessEstimates estimates_;
