@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "adjacency.hpp"
+
 namespace sbcorla {
 
 bool nearlyEqual(double a, double b, double tol) {
@@ -18,17 +20,15 @@ namespace {
 class Feeders {
  public:
   explicit Feeders(const TeamSolution& solution) : n_(static_cast<std::uint32_t>(solution.nodes.size())) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;  // (to, from)
     for (const SolutionEdge& e : solution.edges) {
       if (e.from.isGoal() || e.from.index >= n_) continue;
       if (e.to.isGoal())
         goalArcs_.emplace_back(e.to.index, e.from.index);
       else if (e.to.index < n_)
-        arcs_.emplace_back(e.to.index, e.from.index);
+        arcs.emplace_back(e.to.index, e.from.index);
     }
-    std::stable_sort(arcs_.begin(), arcs_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    start_.assign(n_ + 1, 0);
-    for (const auto& arc : arcs_) ++start_[arc.first + 1];
-    for (std::uint32_t v = 0; v < n_; ++v) start_[v + 1] += start_[v];
+    feeders_.build(n_, arcs, false);
     seen_.assign(n_, kNoId);
   }
 
@@ -44,7 +44,7 @@ class Feeders {
       if (seen_[v] == round_) continue;
       seen_[v] = round_;
       out.push_back(v);
-      for (std::uint32_t k = start_[v]; k < start_[v + 1]; ++k) stack.push_back(arcs_[k].second);
+      for (std::uint32_t u : feeders_[v]) stack.push_back(u);
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -52,8 +52,9 @@ class Feeders {
 
  private:
   std::uint32_t n_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs_, goalArcs_;  ///< (to, from)
-  std::vector<std::uint32_t> start_, seen_;
+  detail::Adjacency feeders_;                                      ///< per node, its feeders
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> goalArcs_;  ///< (goal robot, feeder)
+  std::vector<std::uint32_t> seen_;
   std::uint32_t round_ = 0;
 };
 
