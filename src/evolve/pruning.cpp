@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <deque>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "eval_memo.hpp"
+#include "feed_queue.hpp"
 #include "pruning_state.hpp"
 #include "pruning_tables.hpp"
 #include "sbcorla/model/growing_solution.hpp"
@@ -35,14 +37,6 @@ using detail::stateKey;
 
 using detail::Deps;
 using detail::Eval;
-
-struct Candidate {
-  std::uint32_t connection;
-  State state;
-  double cost;
-  bool exists;
-  std::uint32_t order;
-};
 
 }  // namespace
 
@@ -74,7 +68,9 @@ struct Pruner::Impl {
     std::uint8_t budget;
     Partners partners;
   };
-  std::vector<Run> runs;  // candidate stack shared by nested calls
+  std::vector<Run> runs;                 // candidate stack shared by nested calls
+  std::deque<detail::FeedQueue> queues;  // build's feed queues, one per depth (references stay put)
+  std::size_t queuesTaken = 0;
 
   Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l) {
     stateMemo.resize(tables.stateSlots());
@@ -244,6 +240,8 @@ struct Pruner::Impl {
       cut.deps.add(item);
       return cut;
     }
+    // A node without inputs costs what it costs, without a memo entry (A-100: a tenth of the derivations).
+    if (inputsOf(s.node).empty() && space.node(s.node).role != Role::Receive) return {space.standaloneCost(s.node), {}};
     return memoised(stateMemo, tables.stateIndex(s), stateKey(s), [&] {
       inProgress.push_back(item);
       Eval total{space.standaloneCost(s.node), {}};
@@ -293,22 +291,26 @@ struct Pruner::Impl {
     return true;
   }
 
-  /// Ranks feeds: existing instances first (they cost nothing more), then by derivation
-  /// cost, then in connection order.
+  /// The feeds `forEach` offers, in the order they are tried (see FeedQueue), in a queue
+  /// of the pool that stays taken until `releaseQueue` (queues nest as build recurses).
   template <class ForEach>
-  std::vector<Candidate> rank(ForEach&& forEach) {
-    std::vector<Candidate> out;
+  detail::FeedQueue& rank(ForEach&& forEach) {
+    if (queuesTaken == queues.size()) queues.emplace_back();
+    detail::FeedQueue& queue = queues[queuesTaken++];
+    queue.clear();
     forEach([&](std::uint32_t conn, const State& s) {
-      const bool exists = grown.find(instanceKey(s)).has_value();
-      const double cost = exists ? 0.0 : evalState(s).cost;
-      if (exists || cost < kInf) out.push_back({conn, s, cost, exists, static_cast<std::uint32_t>(out.size())});
+      if (grown.find(instanceKey(s)).has_value())
+        queue.addExisting({conn, s});
+      else
+        queue.addPending({conn, s}, tables.lowerBound(s.node, s.budget));
     });
-    std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
-      if (a.exists != b.exists) return a.exists;
-      if (a.cost != b.cost) return a.cost < b.cost;
-      return a.order < b.order;
-    });
-    return out;
+    return queue;
+  }
+  void releaseQueue() { --queuesTaken; }
+
+  /// The next feed of `queue` to try, or none.
+  std::optional<detail::Feed> nextFeed(detail::FeedQueue& queue) {
+    return queue.next([&](const State& s) { return evalState(s).cost; });
   }
 
   /// Creates (or reuses) the instance of `s` with all its inputs fed; on failure the
@@ -324,17 +326,21 @@ struct Pruner::Impl {
     const GenomeNode& g = space.node(s.node);
     std::vector<std::pair<std::uint32_t, TypeId>> fed;  // (instance, type) per input
     bool ok = true;
-    const auto feedFrom = [&](const std::vector<Candidate>& candidates, TypeId type, bool link) {
-      for (const Candidate& c : candidates) {
+    const auto feedFrom = [&](detail::FeedQueue& candidates, TypeId type, bool link) {
+      const auto release = [&](bool fedIt) {
+        releaseQueue();
+        return fedIt;
+      };
+      while (const auto c = nextFeed(candidates)) {
         const Checkpoint cp = mark();
-        const auto inst = build(c.state);
-        if (inst && (!link || grown.links().allow(robotOf(c.state.node), g.robot))) {
+        const auto inst = build(c->state);
+        if (inst && (!link || grown.links().allow(robotOf(c->state.node), g.robot))) {
           fed.emplace_back(*inst, type);
-          return true;
+          return release(true);
         }
         rollback(cp);
       }
-      return false;
+      return release(false);
     };
     if (g.role == Role::Receive) {
       ok = s.budget > 0 && feedFrom(rank([&](auto&& f) { forEachLinkFeed(s, f); }), team.schema(g.schema).send, true);
@@ -364,9 +370,12 @@ struct Pruner::Impl {
     evaluations = 0;
     inProgress.clear();
     runs.clear();
-    senders.assign(n, {});
-    for (std::uint32_t c = space.linkBegin(); c < space.connectionCount(); ++c)
-      if (g.has(c)) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
+    queuesTaken = 0;
+    senders.resize(n);
+    for (auto& list : senders) list.clear();  // keeps their memory for the next genome
+    g.forEach([&](std::uint32_t c) {
+      if (c >= space.linkBegin()) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
+    });
     for (auto& list : senders) list.erase(std::unique(list.begin(), list.end()), list.end());  // links run by sender
 
     grown.reset(n, limits.maxHelp);
@@ -391,10 +400,11 @@ struct Pruner::Impl {
           if (served[r * required.size() + slot]) continue;
           const TypeId type = required[slot];
           const RobotId subject = isOther(type) ? kAny : r;
-          for (const Candidate& c : rank([&](auto&& f) { forEachLocalFeed(goal, type, subject, budget, f); })) {
+          detail::FeedQueue& candidates = rank([&](auto&& f) { forEachLocalFeed(goal, type, subject, budget, f); });
+          while (const auto c = nextFeed(candidates)) {
             const Checkpoint cp = mark();
             buildSteps = 0;
-            if (const auto inst = build(c.state)) {
+            if (const auto inst = build(c->state)) {
               grown.connectGoal(*inst, r, type);
               served[r * required.size() + slot] = 1;
               ++out.fulfilledTypes;
@@ -402,6 +412,7 @@ struct Pruner::Impl {
             }
             rollback(cp);
           }
+          releaseQueue();
         }
       }
     }
