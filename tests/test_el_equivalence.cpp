@@ -14,6 +14,7 @@
 #include "duplicate_genomes.hpp"
 #include "eval_memo.hpp"
 #include "feed_queue.hpp"
+#include "pruning_tables.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/genome.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
@@ -120,6 +121,104 @@ TEST(FeedQueue, HandsOutFeedsAsAFullSortWouldAndDerivesOnlyWhatTheOrderNeeds) {
     EXPECT_TRUE(std::adjacent_find(derived.begin(), derived.end()) == derived.end())
         << "derived twice, round " << round;
   }
+}
+
+/// The cheapest derivation tree of every state (node, partner, budget) with every
+/// connection present, by value iteration to the least fixpoint: the feeds of a state are
+/// those spec section 3 allows (a teammate's own information only from its own send, an
+/// input about the partner from a node about the partner, any partner where it is free).
+std::vector<double> cheapestTrees(const GenomeSpace& space, const detail::PruningTables& tables, std::size_t budgets) {
+  const Team& team = space.problem().team;
+  const auto n = static_cast<RobotId>(team.robotCount());
+  std::vector<double> value(tables.stateSlots(), kInfCost);
+  const auto at = [&](std::uint32_t node, RobotId partner, std::size_t b) {
+    if (!space.isRelational(node)) partner = kNoId;
+    return value[tables.stateIndex({node, partner, static_cast<std::uint8_t>(b)})];
+  };
+  const auto anyPartner = [&](std::uint32_t node, std::size_t b) {
+    double best = at(node, kNoId, b);
+    for (RobotId q = 0; q < n; ++q) best = std::min(best, at(node, q, b));
+    return best;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
+      const GenomeNode& g = space.node(node);
+      const Schema& schema = team.schema(g.schema);
+      for (RobotId p = kNoId; p == kNoId || p < n; p = p == kNoId ? 0 : p + 1) {
+        if (p != kNoId && !space.isRelational(node)) break;
+        for (std::size_t b = 0; b < budgets; ++b) {
+          double total = space.standaloneCost(node);
+          if (g.role == Role::Receive) {
+            double best = kInfCost;
+            for (std::uint32_t c : space.incoming(node)) {
+              if (b == 0) break;
+              const std::uint32_t from = space.connection(c).from;
+              const RobotId sender = space.node(from).robot;
+              if (!team.isOther(schema.receive)) {
+                if (team.isOther(schema.send)) best = std::min(best, at(from, g.robot, b - 1));
+              } else if (!team.isOther(schema.send)) {
+                if (sender == p) best = std::min(best, at(from, kNoId, b - 1));
+              } else if (sender != p) {
+                best = std::min(best, at(from, p, b - 1));
+              }
+            }
+            total += best;
+          } else {
+            for (TypeId type : space.inputsOf(node)) {
+              double best = kInfCost;
+              for (std::uint32_t c : space.incoming(node)) {
+                const Connection& conn = space.connection(c);
+                if (conn.type != type) continue;
+                best = std::min(best, team.isOther(type) ? at(conn.from, p, b) : anyPartner(conn.from, b));
+              }
+              total += best;
+            }
+          }
+          double& v = value[tables.stateIndex({node, p, static_cast<std::uint8_t>(b)})];
+          if (total < v) {
+            v = total;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  return value;
+}
+
+TEST(PruningTables, StateBoundsNeverExceedTheCheapestDerivationTree) {
+  std::vector<Problem> problems;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) problems.push_back(test::randomProblem(seed, 3, 7));
+  for (Application app : {Application::A, Application::B, Application::C, Application::D})
+    problems.push_back(generateApplication(app, 10, 1));
+  std::size_t tighter = 0, tighterOnA = 0;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const Problem& p = problems[k];
+    const GenomeSpace space(p);
+    const detail::PruningTables tables(space, p.team.limits());
+    ASSERT_GT(tables.stateSlots(), 0u);
+    const std::size_t budgets = static_cast<std::size_t>(std::clamp(p.team.limits().maxSubteam, 1, 256));
+    const std::vector<double> cheapest = cheapestTrees(space, tables, budgets);
+    for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node)
+      for (RobotId q = kNoId; q == kNoId || q < p.team.robotCount(); q = q == kNoId ? 0 : q + 1) {
+        if (q != kNoId && !space.isRelational(node)) break;
+        for (std::size_t b = 0; b < budgets; ++b) {
+          const detail::State s{node, q, static_cast<std::uint8_t>(b)};
+          const double bound = tables.lowerBound(s);
+          const double tree = cheapest[tables.stateIndex(s)];
+          EXPECT_LE(bound, tree) << "problem " << k << " node " << node << " partner " << q << " budget " << b;
+          EXPECT_GE(bound, tables.lowerBound(node, s.budget));
+          if (bound > tables.lowerBound(node, s.budget)) {
+            ++tighter;
+            if (k == 40) ++tighterOnA;
+          }
+        }
+      }
+  }
+  // Not the node bound everywhere: on A, a position from a teammate costs what its own does.
+  EXPECT_GT(tighterOnA, 0u);
+  EXPECT_GT(tighter, tighterOnA);
 }
 
 TEST(FlatMemo, StopsGrowingAtItsCapacityAndStillUpdatesWhatItHolds) {
@@ -290,11 +389,12 @@ TEST(ElSolver, GivesTheTracesOfTheImplementationBeforeTheSpeedUpsOnCAndD) {
                {0.740, 57.8, 30, 10, 10, 0.688048}});
 }
 
-/// On A and B, deriving feeds only as far as their order needs (FeedQueue) changed some
-/// rankings: the memo then holds other results when a later state is derived, and a
-/// derivation's cost depends on what the memo holds (docs/evolve.md, "Pruning"). These
-/// traces were recorded when that change was made; speed-ups that only change speed keep
-/// them. Before it: A's generation 3 reached fitness 0.732 (cost 48), B ended at 0.552.
+/// On A and B, deriving feeds only as far as their order needs (FeedQueue) and skipping
+/// states by their own bounds changed some rankings: the memo then holds other results
+/// when a later state is derived, and a derivation's cost depends on what the memo holds
+/// (docs/evolve.md, "Pruning"). These traces were recorded with those changes; speed-ups
+/// that only change speed keep them. Before them, A's generation 3 reached fitness 0.732
+/// (cost 48, 34 edges); B's trace had other means but the same final fitness, 0.552.
 TEST(ElSolver, GivesTheTracesRecordedWhenFeedCostsBecameLazyOnAAndB) {
   expectTrace(Application::A, 10, 1,
               {{0.726, 49.5, 37, 10, 10, 0.614901},
@@ -305,13 +405,13 @@ TEST(ElSolver, GivesTheTracesRecordedWhenFeedCostsBecameLazyOnAAndB) {
                {0.726, 49.5, 37, 10, 10, 0.635140},
                {0.726, 49.5, 37, 10, 10, 0.633293}});
   expectTrace(Application::B, 10, 2,
-              {{0.526, 94, 117, 9, 29, 0.380180},
-               {0.526, 94, 117, 9, 29, 0.394088},
-               {0.530, 86.9, 115, 9, 28, 0.413204},
-               {0.536, 92.2, 112, 9, 28, 0.424832},
-               {0.536, 92.2, 112, 9, 28, 0.435212},
-               {0.536, 92.2, 112, 9, 28, 0.433628},
-               {0.536, 92.2, 112, 9, 28, 0.444344}});
+              {{0.526, 94, 117, 9, 29, 0.379992},
+               {0.526, 94, 117, 9, 29, 0.397612},
+               {0.526, 94, 117, 9, 29, 0.416592},
+               {0.534, 90.2, 113, 9, 29, 0.426776},
+               {0.534, 90.2, 113, 9, 29, 0.441816},
+               {0.552, 98, 124, 10, 30, 0.448580},
+               {0.552, 98, 124, 10, 30, 0.455620}});
 }
 
 }  // namespace

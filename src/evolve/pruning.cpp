@@ -58,6 +58,8 @@ struct Pruner::Impl {
   // The solution under construction and what rollback needs.
   GrowingSolution<std::uint64_t> grown;
   std::unordered_set<std::uint64_t> building;  // instances on the build stack
+  std::vector<std::uint32_t> builtNodes;       // the genome node of each instance built
+  std::vector<std::uint32_t> builtOfNode;      // instances built per genome node: most have none
   std::vector<std::vector<RobotId>> subteam;   // MSS: robots feeding each goal
   RobotId current = kNoId;                     // robot whose goal is being served
   std::uint32_t buildSteps = 0;
@@ -68,7 +70,8 @@ struct Pruner::Impl {
     std::uint8_t budget;
     Partners partners;
   };
-  std::vector<Run> runs;                 // candidate stack shared by nested calls
+  std::vector<Run> runs;  // candidate stack shared by nested calls: [0, runTop)
+  std::size_t runTop = 0;
   std::deque<detail::FeedQueue> queues;  // build's feed queues, one per depth (references stay put)
   std::size_t queuesTaken = 0;
 
@@ -81,32 +84,39 @@ struct Pruner::Impl {
   /// bound and stopping at the first whose bound cannot beat the best found.
   template <class ForEachGroup>
   Eval cheapest(ForEachGroup&& forEachGroup) {
-    const std::size_t base = runs.size();
+    const std::size_t base = runTop;
     forEachGroup([&](std::uint32_t, std::uint32_t node, std::uint8_t budget, const Partners& partners) {
       const double lb = tables.lowerBound(node, budget);
-      if (lb < kInf && !partners.empty()) runs.push_back({lb, node, budget, partners});
+      if (lb < kInf && !partners.empty()) {
+        if (runTop == runs.size()) runs.resize(std::max<std::size_t>(64, 2 * runs.size()));
+        runs[runTop++] = {lb, node, budget, partners};
+      }
     });
     // The bound depends on the node and budget only, so a group's candidates share it:
     // ordering the groups stably orders the candidates as a stable sort of them would,
     // without expanding groups that are never reached.
-    if (runs.size() - base <= 16) {
-      for (std::size_t i = base + 1; i < runs.size(); ++i)
+    const std::size_t top = runTop;
+    if (top - base <= 16) {
+      for (std::size_t i = base + 1; i < top; ++i)
         for (std::size_t j = i; j > base && runs[j].bound < runs[j - 1].bound; --j) std::swap(runs[j], runs[j - 1]);
     } else {
-      std::stable_sort(runs.begin() + static_cast<std::ptrdiff_t>(base), runs.end(),
+      std::stable_sort(runs.begin() + static_cast<std::ptrdiff_t>(base),
+                       runs.begin() + static_cast<std::ptrdiff_t>(top),
                        [](const Run& a, const Run& b) { return a.bound < b.bound; });
     }
     Eval best{kInf, {}};
-    for (std::size_t r = base; r < runs.size(); ++r) {
+    for (std::size_t r = base; r < top; ++r) {
       const Run run = runs[r];  // evalState may grow (reallocate) the stack
       if (run.bound >= best.cost) break;
       run.partners.forEach([&](RobotId p) {
         if (!(run.bound < best.cost)) return false;
-        takeMin(best, evalState(State{run.node, p, run.budget}));
+        // The state's own bound skips partners that cannot win (A-100: most of ~80 that link in).
+        const State s{run.node, p, run.budget};
+        if (tables.lowerBound(s) < best.cost) takeMin(best, evalState(s));
         return true;
       });
     }
-    runs.resize(base);
+    runTop = base;
     return best;
   }
 
@@ -280,6 +290,8 @@ struct Pruner::Impl {
   Checkpoint mark() const { return {grown.mark(), subteam[current]}; }
 
   void rollback(const Checkpoint& cp) {
+    for (std::size_t i = cp.grown.nodes; i < builtNodes.size(); ++i) --builtOfNode[builtNodes[i]];
+    builtNodes.resize(cp.grown.nodes);
     grown.rollback(cp.grown);
     subteam[current] = cp.subteam;
   }
@@ -299,10 +311,10 @@ struct Pruner::Impl {
     detail::FeedQueue& queue = queues[queuesTaken++];
     queue.clear();
     forEach([&](std::uint32_t conn, const State& s) {
-      if (grown.find(instanceKey(s)).has_value())
+      if (builtOfNode[s.node] != 0 && grown.find(instanceKey(s)).has_value())
         queue.addExisting({conn, s});
       else
-        queue.addPending({conn, s}, tables.lowerBound(s.node, s.budget));
+        queue.addPending({conn, s}, tables.lowerBound(s));
     });
     return queue;
   }
@@ -356,6 +368,8 @@ struct Pruner::Impl {
     if (!ok) return std::nullopt;
 
     const auto index = grown.add(key, {g.robot, g.schema, g.role, space.isRelational(s.node) ? s.partner : kNoId}, fed);
+    builtNodes.push_back(s.node);
+    ++builtOfNode[s.node];
     if (!joinSubteam(grown.upstream(index))) return std::nullopt;
     return index;
   }
@@ -369,7 +383,7 @@ struct Pruner::Impl {
     demandMemo.clear();
     evaluations = 0;
     inProgress.clear();
-    runs.clear();
+    runTop = 0;
     queuesTaken = 0;
     senders.resize(n);
     for (auto& list : senders) list.clear();  // keeps their memory for the next genome
@@ -379,6 +393,8 @@ struct Pruner::Impl {
     for (auto& list : senders) list.erase(std::unique(list.begin(), list.end()), list.end());  // links run by sender
 
     grown.reset(n, limits.maxHelp);
+    builtNodes.clear();
+    builtOfNode.assign(space.nodeCount(), 0);
     building.clear();
     subteam.assign(n, {});
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sbcorla/model/team.hpp"
+
 namespace sbcorla::detail {
 
 namespace {
@@ -46,6 +48,47 @@ PruningTables::PruningTables(const GenomeSpace& space, TeamLimits limits) {
     partnerCodes_.assign(nodes, 0);  // no state has a dense index
     stateSlots_ = 0;
   }
+  stateBound_.assign(stateSlots_, kInf);
+  for (std::uint32_t node = 0; node < nodes && stateSlots_ > 0; ++node)
+    for (std::uint32_t code = 0; code < partnerCodes_[node]; ++code)
+      for (std::size_t b = 0; b < budgets_; ++b) {
+        const State s{node, code == 0 ? kNoId : code - 1, static_cast<std::uint8_t>(b)};
+        stateBound_[stateIndex(s)] = stateBound(space, s, 2);
+      }
+}
+
+// What evalState would add up for `s` with every connection present, subjects followed
+// where the partner fixes them, the node bounds below `depth` levels.
+double PruningTables::stateBound(const GenomeSpace& space, const State& s, int depth) const {
+  const double own = lowerBound(s.node, s.budget);
+  if (depth == 0 || own == kInf || !space.isRelational(s.node) || s.partner == kNoId) return own;
+  const Team& team = space.problem().team;
+  const GenomeNode& g = space.node(s.node);
+  double total = space.standaloneCost(s.node);
+  if (g.role == Role::Receive) {
+    const Schema& schema = team.schema(g.schema);
+    if (s.budget == 0) return kInf;
+    if (!isOther(schema.receive) || isOther(schema.send)) return own;  // any of several senders
+    // The partner's own information: only the partner's send can feed it.
+    const std::uint32_t send = space.find(s.partner, g.schema, Role::Send);
+    if (send == kNoId || space.findConnection(send, s.node) == kNoId) return kInf;
+    total += stateBound(space, State{send, kNoId, static_cast<std::uint8_t>(s.budget - 1)}, depth - 1);
+  } else {
+    const auto in = space.incoming(s.node);
+    for (TypeId type : inputsOf(s.node)) {
+      double best = kInf;
+      for (std::uint32_t c : in) {
+        const Connection& conn = space.connection(c);
+        if (conn.type != type) continue;
+        // An input about the partner fixes the feeding node's partner; others leave it free.
+        const bool followed = isOther(type) && space.isRelational(conn.from);
+        best = std::min(best, followed ? stateBound(space, State{conn.from, s.partner, s.budget}, depth - 1)
+                                       : lowerBound(conn.from, s.budget));
+      }
+      total += best;
+    }
+  }
+  return std::max(own, total);
 }
 
 void PruningTables::computeBounds(const GenomeSpace& space, TeamLimits limits) {

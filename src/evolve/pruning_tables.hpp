@@ -25,6 +25,15 @@ class PruningTables {
     return bound_[std::min<std::size_t>(budget, bound_.size() - 1)][node];
   }
 
+  /// A lower bound for the state itself, at least lowerBound(node, budget): where the
+  /// partner decides which feeds are possible (a teammate's own information comes only
+  /// from that teammate's send), those feeds' bounds, two levels down. Only for states
+  /// with a dense index; the others get the node's bound.
+  [[nodiscard]] double lowerBound(const State& s) const {
+    const std::size_t i = stateIndex(s);
+    return i == EvalMemo::kNoIndex ? lowerBound(s.node, s.budget) : stateBound_[i];
+  }
+
   /// The information a state produces: its robot, output type and subject; what a send
   /// node transmits is a separate item from what its robot holds.
   [[nodiscard]] std::uint64_t itemOf(const State& s) const {
@@ -53,6 +62,7 @@ class PruningTables {
 
  private:
   void computeBounds(const GenomeSpace& space, TeamLimits limits);
+  [[nodiscard]] double stateBound(const GenomeSpace& space, const State& s, int depth) const;
 
   std::vector<std::vector<double>> bound_;  // [budget][node]
   std::vector<RobotId> robot_;
@@ -62,6 +72,7 @@ class PruningTables {
   std::vector<std::size_t> stateBase_, demandBase_;
   std::vector<std::uint32_t> partnerCodes_;  // 1 + robots for a relational node, else 1
   std::size_t stateSlots_ = 0;
+  std::vector<double> stateBound_;  // per dense state index
   std::vector<std::span<const TypeId>> inputs_;
   std::vector<std::uint8_t> otherType_;
 };
