@@ -32,14 +32,20 @@ using detail::FlatMemo;
 constexpr double kInfCost = detail::kInf;
 
 Eval randomEval(Rng& rng) {
-  Eval e{static_cast<double>(rng.below(100)) / 4, {}};
+  Eval e{static_cast<double>(rng.below(100)) / 4, {}, {}};
   for (std::size_t k = rng.below(4); k > 0; --k) e.deps.add(rng.below(8));
+  for (std::size_t k = rng.below(6); k > 0; --k) e.support.add(rng.below(16));
   return e;
 }
 
+template <std::size_t K>
+bool sameItems(const detail::ItemSet<K>& a, const detail::ItemSet<K>& b) {
+  return a.count == b.count && a.overflow == b.overflow &&
+         std::equal(a.items.begin(), a.items.begin() + a.count, b.items.begin());
+}
+
 bool sameEval(const Eval& a, const Eval& b) {
-  if (a.cost != b.cost || a.deps.count != b.deps.count) return false;
-  return std::equal(a.deps.items.begin(), a.deps.items.begin() + a.deps.count, b.deps.items.begin());
+  return a.cost == b.cost && sameItems(a.deps, b.deps) && sameItems(a.support, b.support);
 }
 
 TEST(EvalMemo, DenseIndicesAndKeysAnswerAsAPlainMap) {
@@ -123,102 +129,189 @@ TEST(FeedQueue, HandsOutFeedsAsAFullSortWouldAndDerivesOnlyWhatTheOrderNeeds) {
   }
 }
 
-/// The cheapest derivation tree of every state (node, partner, budget) with every
-/// connection present, by value iteration to the least fixpoint: the feeds of a state are
-/// those spec section 3 allows (a teammate's own information only from its own send, an
-/// input about the partner from a node about the partner, any partner where it is free).
-std::vector<double> cheapestTrees(const GenomeSpace& space, const detail::PruningTables& tables, std::size_t budgets) {
-  const Team& team = space.problem().team;
-  const auto n = static_cast<RobotId>(team.robotCount());
-  std::vector<double> value(tables.stateSlots(), kInfCost);
-  const auto at = [&](std::uint32_t node, RobotId partner, std::size_t b) {
-    if (!space.isRelational(node)) partner = kNoId;
-    return value[tables.stateIndex({node, partner, static_cast<std::uint8_t>(b)})];
-  };
-  const auto anyPartner = [&](std::uint32_t node, std::size_t b) {
-    double best = at(node, kNoId, b);
-    for (RobotId q = 0; q < n; ++q) best = std::min(best, at(node, q, b));
-    return best;
-  };
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
-      const GenomeNode& g = space.node(node);
-      const Schema& schema = team.schema(g.schema);
-      for (RobotId p = kNoId; p == kNoId || p < n; p = p == kNoId ? 0 : p + 1) {
-        if (p != kNoId && !space.isRelational(node)) break;
-        for (std::size_t b = 0; b < budgets; ++b) {
-          double total = space.standaloneCost(node);
-          if (g.role == Role::Receive) {
-            double best = kInfCost;
-            for (std::uint32_t c : space.incoming(node)) {
-              if (b == 0) break;
-              const std::uint32_t from = space.connection(c).from;
-              const RobotId sender = space.node(from).robot;
-              if (!team.isOther(schema.receive)) {
-                if (team.isOther(schema.send)) best = std::min(best, at(from, g.robot, b - 1));
-              } else if (!team.isOther(schema.send)) {
-                if (sender == p) best = std::min(best, at(from, kNoId, b - 1));
-              } else if (sender != p) {
-                best = std::min(best, at(from, p, b - 1));
-              }
-            }
-            total += best;
+/// The cheapest derivation of a state by plain recursion that remembers every item on the
+/// path (no item derived from itself), with the feeds spec section 3 allows and the genome
+/// has: a teammate's own information only from that teammate's send, an input about the
+/// partner from a node about the partner, a free partner among the robots that link in.
+class ReferenceCosts {
+ public:
+  ReferenceCosts(const GenomeSpace& space, const detail::PruningTables& tables, const Genome& genome)
+      : space_(space), team_(space.problem().team), tables_(tables), genome_(genome), senders_(team_.robotCount()) {
+    genome.forEach([&](std::uint32_t c) {
+      if (c < space.linkBegin()) return;
+      auto& list = senders_[space.node(space.connection(c).to).robot];
+      const RobotId from = space.node(space.connection(c).from).robot;
+      if (std::find(list.begin(), list.end(), from) == list.end()) list.push_back(from);
+    });
+  }
+  double cost(const detail::State& s) {
+    std::vector<std::uint64_t> path;
+    return derive(s, path);
+  }
+
+ private:
+  double derive(const detail::State& s, std::vector<std::uint64_t>& path) {
+    const std::uint64_t item = tables_.itemOf(s);
+    if (std::find(path.begin(), path.end(), item) != path.end()) return kInfCost;
+    std::vector<std::uint64_t> sorted = path;
+    std::sort(sorted.begin(), sorted.end());
+    const auto key = std::make_pair(detail::stateKey(s), sorted);
+    if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+    path.push_back(item);
+    const GenomeNode& g = space_.node(s.node);
+    double total = space_.standaloneCost(s.node);
+    const auto below = static_cast<std::uint8_t>(s.budget - 1);
+    if (g.role == Role::Receive) {
+      const Schema& schema = team_.schema(g.schema);
+      double best = kInfCost;
+      for (std::uint32_t c : space_.incoming(s.node)) {
+        if (s.budget == 0 || !genome_.has(c)) continue;
+        const std::uint32_t from = space_.connection(c).from;
+        const RobotId sender = space_.node(from).robot;
+        if (!team_.isOther(schema.receive)) {
+          if (team_.isOther(schema.send)) best = std::min(best, derive({from, g.robot, below}, path));
+        } else if (!team_.isOther(schema.send)) {
+          if (sender == s.partner) best = std::min(best, derive({from, kNoId, below}, path));
+        } else if (sender != s.partner) {
+          best = std::min(best, derive({from, s.partner, below}, path));
+        }
+      }
+      total += best;
+    } else {
+      for (TypeId type : space_.inputsOf(s.node)) {
+        double best = kInfCost;
+        for (std::uint32_t c : space_.incoming(s.node)) {
+          const Connection& conn = space_.connection(c);
+          if (conn.type != type || !genome_.has(c)) continue;
+          if (!space_.isRelational(conn.from)) {
+            best = std::min(best, derive({conn.from, kNoId, s.budget}, path));
+          } else if (team_.isOther(type)) {
+            best = std::min(best, derive({conn.from, s.partner, s.budget}, path));
           } else {
-            for (TypeId type : space.inputsOf(node)) {
-              double best = kInfCost;
-              for (std::uint32_t c : space.incoming(node)) {
-                const Connection& conn = space.connection(c);
-                if (conn.type != type) continue;
-                best = std::min(best, team.isOther(type) ? at(conn.from, p, b) : anyPartner(conn.from, b));
-              }
-              total += best;
-            }
-          }
-          double& v = value[tables.stateIndex({node, p, static_cast<std::uint8_t>(b)})];
-          if (total < v) {
-            v = total;
-            changed = true;
+            for (RobotId q : senders_[g.robot]) best = std::min(best, derive({conn.from, q, s.budget}, path));
           }
         }
+        total += best;
+      }
+    }
+    path.pop_back();
+    memo_[key] = total;
+    return total;
+  }
+
+  const GenomeSpace& space_;
+  const Team& team_;
+  const detail::PruningTables& tables_;
+  const Genome& genome_;
+  std::vector<std::vector<RobotId>> senders_;
+  std::map<std::pair<std::uint64_t, std::vector<std::uint64_t>>, double> memo_;
+};
+
+/// Small problems where the brute force stays small: random teams of 3-5 robots and A-D.
+std::vector<Problem> smallProblems() {
+  std::vector<Problem> problems;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) problems.push_back(test::randomProblem(seed, 3, 5));
+  for (Application app : {Application::A, Application::B, Application::C, Application::D})
+    problems.push_back(generateApplication(app, 5, 1));
+  return problems;
+}
+
+/// Calls f(state) for every state the pruning can derive: each schema node, with each
+/// partner when it takes one, each budget below MSS.
+template <class F>
+void forEachState(const Problem& p, const GenomeSpace& space, F&& f) {
+  const int budgets = std::clamp(p.team.limits().maxSubteam, 1, 256);
+  for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node)
+    for (RobotId q = kNoId; q == kNoId || q < p.team.robotCount(); q = q == kNoId ? 0 : q + 1) {
+      if (q != kNoId && !space.isRelational(node)) break;
+      if (q == kNoId && space.isRelational(node)) continue;  // never derived without a partner
+      for (int b = 0; b < budgets; ++b) f(detail::State{node, q, static_cast<std::uint8_t>(b)});
+    }
+}
+
+TEST(Pruning, DerivationCostsAreTheCheapestDerivationsThatNeverUseTheirOwnItem) {
+  const std::vector<Problem> problems = smallProblems();
+  std::size_t finite = 0, compared = 0;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const Problem& p = problems[k];
+    const GenomeSpace space(p);
+    const detail::PruningTables tables(space, p.team.limits());
+    Pruner pruner(space, p.team.limits());
+    Rng rng(300 + k);
+    for (double rate : {0.5, 0.8, 1.0}) {
+      const Genome g = randomGenome(space, rate, rate, rng);
+      ReferenceCosts reference(space, tables, g);
+      std::vector<detail::State> states;
+      forEachState(p, space, [&](const detail::State& s) { states.push_back(s); });
+      // Asked in turn with one memo, as the pruning asks (whatever was derived before must
+      // not show), and in reverse order.
+      for (int pass = 0; pass < 2; ++pass) {
+        std::vector<Pruner::DerivationQuery> queries;
+        for (const detail::State& s : states) queries.push_back({s.node, s.partner, s.budget});
+        const std::vector<double> got = pruner.derivationCosts(g, queries);
+        for (std::size_t i = 0; i < states.size(); ++i) {
+          const detail::State& s = states[i];
+          const double expected = reference.cost(s);
+          ++compared;
+          if (expected < kInfCost) ++finite;
+          EXPECT_EQ(got[i], expected) << "problem " << k << " rate " << rate << " node " << s.node << " partner "
+                                      << s.partner << " budget " << int{s.budget} << " pass " << pass;
+        }
+        std::reverse(states.begin(), states.end());
       }
     }
   }
-  return value;
+  EXPECT_GT(finite, compared / 4);  // not a comparison of infinities
 }
 
-TEST(PruningTables, StateBoundsNeverExceedTheCheapestDerivationTree) {
-  std::vector<Problem> problems;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) problems.push_back(test::randomProblem(seed, 3, 7));
-  for (Application app : {Application::A, Application::B, Application::C, Application::D})
-    problems.push_back(generateApplication(app, 10, 1));
+TEST(PruningTables, BoundsNeverExceedTheCheapestDerivation) {
+  const std::vector<Problem> problems = smallProblems();
   std::size_t tighter = 0, tighterOnA = 0;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     const Problem& p = problems[k];
     const GenomeSpace space(p);
     const detail::PruningTables tables(space, p.team.limits());
     ASSERT_GT(tables.stateSlots(), 0u);
-    const std::size_t budgets = static_cast<std::size_t>(std::clamp(p.team.limits().maxSubteam, 1, 256));
-    const std::vector<double> cheapest = cheapestTrees(space, tables, budgets);
-    for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node)
-      for (RobotId q = kNoId; q == kNoId || q < p.team.robotCount(); q = q == kNoId ? 0 : q + 1) {
-        if (q != kNoId && !space.isRelational(node)) break;
-        for (std::size_t b = 0; b < budgets; ++b) {
-          const detail::State s{node, q, static_cast<std::uint8_t>(b)};
-          const double bound = tables.lowerBound(s);
-          const double tree = cheapest[tables.stateIndex(s)];
-          EXPECT_LE(bound, tree) << "problem " << k << " node " << node << " partner " << q << " budget " << b;
-          EXPECT_GE(bound, tables.lowerBound(node, s.budget));
-          if (bound > tables.lowerBound(node, s.budget)) {
-            ++tighter;
-            if (k == 40) ++tighterOnA;
-          }
-        }
+    Genome all(space.connectionCount());  // every connection: any genome costs at least this
+    for (std::uint32_t c = 0; c < space.connectionCount(); ++c) all.set(c);
+    ReferenceCosts reference(space, tables, all);
+    forEachState(p, space, [&](const detail::State& s) {
+      const double cheapest = reference.cost(s);
+      const double node = tables.lowerBound(s.node, s.budget);
+      const double state = tables.lowerBound(s);
+      EXPECT_LE(node, cheapest) << "problem " << k << " node " << s.node << " budget " << int{s.budget};
+      EXPECT_LE(state, cheapest) << "problem " << k << " node " << s.node << " partner " << s.partner << " budget "
+                                 << int{s.budget};
+      EXPECT_GE(state, node);
+      if (state > node) {
+        ++tighter;
+        if (k == problems.size() - 4) ++tighterOnA;
       }
+    });
   }
   // Not the node bound everywhere: on A, a position from a teammate costs what its own does.
   EXPECT_GT(tighterOnA, 0u);
   EXPECT_GT(tighter, tighterOnA);
+}
+
+TEST(PruningTables, AnOwnPositionNeverComesFromItselfOnA) {
+  // A's ps4 derives a robot's own position f1 from a teammate's (f2) and where that
+  // teammate is (f3). Without a link, f2 can only be computed by ps3 from the robot's own
+  // f1: so at budget 0, ps4 has no derivation at all, and with one link it has.
+  const Problem p = generateApplication(Application::A, 6, 1);
+  const GenomeSpace space(p);
+  const detail::PruningTables tables(space, p.team.limits());
+  const std::optional<SchemaId> ps4 = p.team.findSchema("ps4");
+  ASSERT_TRUE(ps4);
+  std::size_t seen = 0, withALink = 0;
+  for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
+    if (space.node(node).schema != *ps4) continue;
+    ++seen;
+    EXPECT_EQ(tables.lowerBound(node, 0), kInfCost) << "node " << node;
+    if (tables.lowerBound(node, 1) < kInfCost) ++withALink;
+  }
+  EXPECT_GT(seen, 0u);
+  EXPECT_GT(withALink, 0u);
 }
 
 TEST(FlatMemo, StopsGrowingAtItsCapacityAndStillUpdatesWhatItHolds) {
@@ -389,29 +482,28 @@ TEST(ElSolver, GivesTheTracesOfTheImplementationBeforeTheSpeedUpsOnCAndD) {
                {0.740, 57.8, 30, 10, 10, 0.688048}});
 }
 
-/// On A and B, deriving feeds only as far as their order needs (FeedQueue) and skipping
-/// states by their own bounds changed some rankings: the memo then holds other results
-/// when a later state is derived, and a derivation's cost depends on what the memo holds
-/// (docs/evolve.md, "Pruning"). These traces were recorded with those changes; speed-ups
-/// that only change speed keep them. Before them, A's generation 3 reached fitness 0.732
-/// (cost 48, 34 edges); B's trace had other means but the same final fitness, 0.552.
-TEST(ElSolver, GivesTheTracesRecordedWhenFeedCostsBecameLazyOnAAndB) {
+/// On A and B the traces changed when derivation costs became exact: a memoised result is
+/// no longer reused inside a derivation of an item it used itself (before, a state's cost
+/// could depend on what had been derived before it). These traces were recorded then;
+/// speed-ups that only change speed keep them. Before it, A reached fitness 0.732 at
+/// generation 3 (cost 48, 34 edges) and B ended at 0.552.
+TEST(ElSolver, GivesTheTracesOfExactDerivationCostsOnAAndB) {
   expectTrace(Application::A, 10, 1,
-              {{0.726, 49.5, 37, 10, 10, 0.614901},
-               {0.726, 49.5, 37, 10, 10, 0.616349},
-               {0.726, 49.5, 37, 10, 10, 0.625467},
-               {0.726, 49.5, 37, 10, 10, 0.631740},
-               {0.726, 49.5, 37, 10, 10, 0.631351},
-               {0.726, 49.5, 37, 10, 10, 0.635140},
-               {0.726, 49.5, 37, 10, 10, 0.633293}});
+              {{0.726, 49.5, 37, 10, 10, 0.614887},
+               {0.726, 49.5, 37, 10, 10, 0.616879},
+               {0.726, 49.5, 37, 10, 10, 0.624191},
+               {0.726, 49.5, 37, 10, 10, 0.631467},
+               {0.732, 50, 34, 10, 10, 0.636329},
+               {0.732, 50, 34, 10, 10, 0.637120},
+               {0.732, 50, 34, 10, 10, 0.645244}});
   expectTrace(Application::B, 10, 2,
-              {{0.526, 94, 117, 9, 29, 0.379992},
-               {0.526, 94, 117, 9, 29, 0.397612},
-               {0.526, 94, 117, 9, 29, 0.416592},
-               {0.534, 90.2, 113, 9, 29, 0.426776},
-               {0.534, 90.2, 113, 9, 29, 0.441816},
-               {0.552, 98, 124, 10, 30, 0.448580},
-               {0.552, 98, 124, 10, 30, 0.455620}});
+              {{0.526, 94, 117, 9, 29, 0.379968},
+               {0.526, 94, 117, 9, 29, 0.398580},
+               {0.526, 94, 117, 9, 29, 0.419012},
+               {0.552, 97.7, 124, 10, 30, 0.428940},
+               {0.558, 95.7, 121, 10, 30, 0.438272},
+               {0.558, 95.7, 121, 10, 30, 0.443264},
+               {0.564, 88.7, 118, 10, 30, 0.449280}});
 }
 
 }  // namespace

@@ -36,21 +36,29 @@ class EvalMemo {
       stamp_ = 1;
     }
   }
-  /// @brief A result found: its cost and its cuts (null: none), valid until the next put.
+  /// @brief A result found: its cost, cuts and support (null: none), valid until the next put.
   struct Hit {
     bool found = false;
     double cost = 0;
     const Deps* deps = nullptr;
-    [[nodiscard]] Eval eval() const { return deps ? Eval{cost, *deps} : Eval{cost, {}}; }
+    const Support* support = nullptr;
+    [[nodiscard]] Eval eval() const {
+      Eval e{cost, {}, {}};
+      if (deps) e.deps = *deps;
+      if (support) e.support = *support;
+      return e;
+    }
   };
   [[nodiscard]] Hit find(std::size_t index, std::uint64_t key) const {
     if (index == kNoIndex) {
       const Eval* e = fallback_.find(key);
-      return e ? Hit{true, e->cost, &e->deps} : Hit{};
+      return e ? Hit{true, e->cost, &e->deps, &e->support} : Hit{};
     }
     const Entry& e = entries_[index];
     if (e.stamp != stamp_) return Hit{};
-    return {true, e.cost, e.deps != 0 ? &pool_[e.deps - 1] : nullptr};
+    if (e.extra == 0) return {true, e.cost, nullptr, nullptr};
+    const Extra& x = pool_[e.extra - 1];
+    return {true, e.cost, &x.deps, &x.support};
   }
   void put(std::size_t index, std::uint64_t key, const Eval& value) {
     if (index == kNoIndex) {
@@ -60,11 +68,11 @@ class EvalMemo {
     Entry& e = entries_[index];
     e.cost = value.cost;
     e.stamp = stamp_;
-    if (value.deps.empty()) {
-      e.deps = 0;
+    if (value.deps.empty() && value.support.empty()) {
+      e.extra = 0;
     } else {
-      pool_.push_back(value.deps);
-      e.deps = static_cast<std::uint32_t>(pool_.size());
+      pool_.push_back({value.deps, value.support});
+      e.extra = static_cast<std::uint32_t>(pool_.size());
     }
   }
 
@@ -72,10 +80,14 @@ class EvalMemo {
   struct Entry {
     double cost = 0;
     std::uint32_t stamp = 0;
-    std::uint32_t deps = 0;  ///< 0: none, else 1 + index into pool_
+    std::uint32_t extra = 0;  ///< 0: no cuts and no support, else 1 + index into pool_
+  };
+  struct Extra {
+    Deps deps;
+    Support support;
   };
   std::vector<Entry> entries_;
-  std::vector<Deps> pool_;
+  std::vector<Extra> pool_;
   FlatMemo<Eval> fallback_;
   std::uint32_t stamp_ = 1;
 };

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -104,7 +105,7 @@ struct Pruner::Impl {
                        runs.begin() + static_cast<std::ptrdiff_t>(top),
                        [](const Run& a, const Run& b) { return a.bound < b.bound; });
     }
-    Eval best{kInf, {}};
+    Eval best{kInf, {}, {}};
     for (std::size_t r = base; r < top; ++r) {
       const Run run = runs[r];  // evalState may grow (reallocate) the stack
       if (run.bound >= best.cost) break;
@@ -200,32 +201,41 @@ struct Pruner::Impl {
     return std::find(inProgress.begin(), inProgress.end(), item) != inProgress.end();
   }
 
-  [[nodiscard]] bool valid(const Deps* deps) const {
-    if (!deps) return true;
-    if (deps->overflow) return false;
-    for (std::uint8_t i = 0; i < deps->count; ++i)
-      if (!deriving(deps->items[i])) return false;
+  /// Whether a memoised result holds here: every item it was cut at is being derived,
+  /// and no item its derivation uses is (that would derive an item from itself).
+  [[nodiscard]] bool valid(const detail::EvalMemo::Hit& hit) const {
+    if (hit.deps) {
+      if (hit.deps->overflow) return false;
+      for (std::uint8_t i = 0; i < hit.deps->count; ++i)
+        if (!deriving(hit.deps->items[i])) return false;
+    }
+    if (hit.support)
+      for (std::uint8_t i = 0; i < hit.support->count; ++i)
+        if (deriving(hit.support->items[i])) return false;
     return true;
   }
 
   template <class Compute>
   Eval memoised(detail::EvalMemo& memo, std::size_t index, std::uint64_t key, Compute&& compute) {
-    if (const auto hit = memo.find(index, key); hit.found && valid(hit.deps)) return hit.eval();
+    if (const auto hit = memo.find(index, key); hit.found && valid(hit)) return hit.eval();
     // The stop is asked every kStopCheckEvaluations too: one robot's derivations on B-1000
     // took more than a second.
     if (stop_ && !stopped_ && evaluations % kStopCheckEvaluations == 0 && (*stop_)()) stopped_ = true;
     if (stopped_ || ++evaluations > kMaxEvaluations) {
-      Eval none{kInf, {}};
+      Eval none{kInf, {}, {}};
       none.deps.overflow = true;
       return none;
     }
     Eval result = compute();
-    if (!result.deps.overflow) memo.put(index, key, result);
+    if (!result.deps.overflow && !result.support.overflow) memo.put(index, key, result);
     return result;
   }
 
   static void takeMin(Eval& best, const Eval& e) {
-    best.cost = std::min(best.cost, e.cost);
+    if (e.cost < best.cost) {
+      best.cost = e.cost;
+      best.support = e.support;
+    }
     best.deps.merge(e.deps);
   }
 
@@ -246,18 +256,24 @@ struct Pruner::Impl {
   Eval evalState(const State& s) {
     const std::uint64_t item = tables.itemOf(s);
     if (deriving(item)) {
-      Eval cut{kInf, {}};
+      Eval cut{kInf, {}, {}};
       cut.deps.add(item);
       return cut;
     }
     // A node without inputs costs what it costs, without a memo entry (A-100: a tenth of the derivations).
-    if (inputsOf(s.node).empty() && space.node(s.node).role != Role::Receive) return {space.standaloneCost(s.node), {}};
+    if (inputsOf(s.node).empty() && space.node(s.node).role != Role::Receive) {
+      Eval leaf{space.standaloneCost(s.node), {}, {}};
+      leaf.support.add(item);
+      return leaf;
+    }
     return memoised(stateMemo, tables.stateIndex(s), stateKey(s), [&] {
       inProgress.push_back(item);
-      Eval total{space.standaloneCost(s.node), {}};
+      Eval total{space.standaloneCost(s.node), {}, {}};
+      total.support.add(item);
       const auto add = [&](const Eval& e) {
         total.cost += e.cost;
         total.deps.merge(e.deps);
+        total.support.merge(e.support);
       };
       if (space.node(s.node).role == Role::Receive) {
         if (s.budget == 0) {
@@ -276,6 +292,7 @@ struct Pruner::Impl {
       }
       inProgress.pop_back();
       total.deps.remove(item);
+      if (total.cost == kInf) total.support.clear();  // no derivation: nothing it uses
       return total;
     });
   }
@@ -374,9 +391,10 @@ struct Pruner::Impl {
     return index;
   }
 
-  PrunedSolution run(const Genome& g, const std::function<bool()>& stop) {
+  /// Forgets the last genome's derivations and reads `g`'s links.
+  void begin(const Genome& g, const std::function<bool()>* stop) {
     genome = &g;
-    stop_ = stop ? &stop : nullptr;
+    stop_ = stop;
     stopped_ = false;
     const std::size_t n = team.robotCount();
     stateMemo.clear();
@@ -391,7 +409,19 @@ struct Pruner::Impl {
       if (c >= space.linkBegin()) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
     });
     for (auto& list : senders) list.erase(std::unique(list.begin(), list.end()), list.end());  // links run by sender
+  }
 
+  std::vector<double> derivationCosts(const Genome& g, const std::vector<State>& states) {
+    begin(g, nullptr);
+    std::vector<double> out;
+    for (const State& s : states) out.push_back(evalState(s).cost);
+    genome = nullptr;
+    return out;
+  }
+
+  PrunedSolution run(const Genome& g, const std::function<bool()>& stop) {
+    begin(g, stop ? &stop : nullptr);
+    const std::size_t n = team.robotCount();
     grown.reset(n, limits.maxHelp);
     builtNodes.clear();
     builtOfNode.assign(space.nodeCount(), 0);
@@ -447,6 +477,22 @@ Pruner& Pruner::operator=(Pruner&&) noexcept = default;
 
 PrunedSolution Pruner::prune(const Genome& genome, const std::function<bool()>& stop) {
   return impl_->run(genome, stop);
+}
+
+std::vector<double> Pruner::derivationCosts(const Genome& genome, const std::vector<DerivationQuery>& queries) {
+  const GenomeSpace& space = impl_->space;
+  std::vector<detail::State> states;
+  for (const DerivationQuery& q : queries) {
+    if (q.node >= space.schemaNodeCount()) throw std::out_of_range("derivationCosts: not a schema node");
+    if (q.budget < 0 || q.budget > 255) throw std::out_of_range("derivationCosts: budget must be in [0, 255]");
+    RobotId partner = q.partner;
+    if (!space.isRelational(q.node))
+      partner = kNoId;
+    else if (partner >= space.problem().team.robotCount())
+      throw std::out_of_range("derivationCosts: a relational node needs a partner in the team");
+    states.push_back({q.node, partner, static_cast<std::uint8_t>(q.budget)});
+  }
+  return impl_->derivationCosts(genome, states);
 }
 
 }  // namespace sbcorla

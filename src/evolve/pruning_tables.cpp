@@ -96,25 +96,12 @@ void PruningTables::computeBounds(const GenomeSpace& space, TeamLimits limits) {
   bound_.assign(static_cast<std::size_t>(budgets), std::vector<double>(space.nodeCount(), kInf));
   for (int b = 0; b < budgets; ++b) {
     auto& lb = bound_[static_cast<std::size_t>(b)];
+    const std::vector<double>* below = b > 0 ? &bound_[static_cast<std::size_t>(b - 1)] : nullptr;
+    const std::vector<double> floor = ownItemBounds(space, below);
     for (bool changed = true; changed;) {  // costs are >= 0: converges
       changed = false;
       for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
-        double total = space.standaloneCost(node);
-        if (space.node(node).role == Role::Receive) {
-          double best = kInf;
-          if (b > 0)
-            for (std::uint32_t c : space.incoming(node))
-              best = std::min(best, bound_[static_cast<std::size_t>(b - 1)][space.connection(c).from]);
-          total += best;
-        } else {
-          const auto in = space.incoming(node);
-          for (TypeId type : space.inputsOf(node)) {
-            double best = kInf;
-            for (std::uint32_t c : in)
-              if (space.connection(c).type == type) best = std::min(best, lb[space.connection(c).from]);
-            total += best;
-          }
-        }
+        const double total = std::max(floor[node], relaxed(space, node, lb, below));
         if (total < lb[node]) {
           lb[node] = total;
           changed = true;
@@ -122,6 +109,61 @@ void PruningTables::computeBounds(const GenomeSpace& space, TeamLimits limits) {
       }
     }
   }
+}
+
+// Standalone cost plus the cheapest feed of each input under `values` (receive nodes:
+// the cheapest send one link down, under `below`; none at budget 0).
+double PruningTables::relaxed(const GenomeSpace& space, std::uint32_t node, const std::vector<double>& values,
+                              const std::vector<double>* below) const {
+  double total = space.standaloneCost(node);
+  if (space.node(node).role == Role::Receive) {
+    double best = kInf;
+    if (below)
+      for (std::uint32_t c : space.incoming(node)) best = std::min(best, (*below)[space.connection(c).from]);
+    return total + best;
+  }
+  const auto in = space.incoming(node);
+  for (TypeId type : inputsOf(node)) {
+    double best = kInf;
+    for (std::uint32_t c : in)
+      if (space.connection(c).type == type) best = std::min(best, values[space.connection(c).from]);
+    total += best;
+  }
+  return total;
+}
+
+// A node whose output is its robot's own information may not use that information below
+// it (no item from itself): its bound with every producer of it on the robot removed.
+// Other robots' parts keep their ordinary bounds, so this stays a lower bound.
+std::vector<double> PruningTables::ownItemBounds(const GenomeSpace& space, const std::vector<double>* below) const {
+  std::vector<double> out(space.nodeCount(), 0.0);
+  std::vector<double> local(space.nodeCount(), kInf);
+  const std::size_t robots = space.problem().team.robotCount();
+  for (RobotId r = 0; r < robots; ++r) {
+    const auto [first, last] = space.nodesOf(r);
+    for (std::uint32_t n = first; n < last; ++n) {
+      const TypeId item = space.outputOf(n);
+      if (item == kNoId || isOther(item)) continue;
+      bool seen = false;  // one restricted fixpoint per (robot, type), at its first producer
+      for (std::uint32_t m = first; m < n && !seen; ++m) seen = space.outputOf(m) == item;
+      if (seen) continue;
+      for (std::uint32_t m = first; m < last; ++m) local[m] = kInf;
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (std::uint32_t m = first; m < last; ++m) {
+          if (space.outputOf(m) == item) continue;  // a producer of the item: never below it
+          const double v = relaxed(space, m, local, below);
+          if (v < local[m]) {
+            local[m] = v;
+            changed = true;
+          }
+        }
+      }
+      for (std::uint32_t m = n; m < last; ++m)
+        if (space.outputOf(m) == item) out[m] = relaxed(space, m, local, below);
+    }
+  }
+  return out;
 }
 
 }  // namespace sbcorla::detail

@@ -62,6 +62,9 @@ class PruningTables {
 
  private:
   void computeBounds(const GenomeSpace& space, TeamLimits limits);
+  [[nodiscard]] double relaxed(const GenomeSpace& space, std::uint32_t node, const std::vector<double>& values,
+                               const std::vector<double>* below) const;
+  [[nodiscard]] std::vector<double> ownItemBounds(const GenomeSpace& space, const std::vector<double>* below) const;
   [[nodiscard]] double stateBound(const GenomeSpace& space, const State& s, int depth) const;
 
   std::vector<std::vector<double>> bound_;  // [budget][node]

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "sbcorla/evolve/genome.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
@@ -48,6 +49,19 @@ class Pruner {
   /// is asked between robots (a thousand robots take seconds); once it says yes the pruning
   /// returns what it served so far, marked `cut`.
   PrunedSolution prune(const Genome& genome, const std::function<bool()>& stop = {});
+
+  /// @brief A state to derive: a schema node, its partner (ignored for a node that takes
+  /// none) and the links allowed on a path.
+  struct DerivationQuery {
+    std::uint32_t node = 0;
+    RobotId partner = kNoId;
+    int budget = 0;
+  };
+  /// @brief What the pruning ranks feeds by, for each query in turn with one memo, as the
+  /// pruning asks them: the cost of the cheapest derivation using only `genome`'s
+  /// connections in which no item (robot, type, subject) is derived from itself; infinity
+  /// where there is none. For tests and tools.
+  std::vector<double> derivationCosts(const Genome& genome, const std::vector<DerivationQuery>& queries);
 
  private:
   struct Impl;
