@@ -87,7 +87,10 @@ TEST(FeedQueue, HandsOutFeedsAsAFullSortWouldAndDerivesOnlyWhatTheOrderNeeds) {
     for (std::size_t i = 0; i < count; ++i) {
       exists[i] = rng.below(5) == 0;
       cost[i] = rng.below(6) == 0 ? kInfCost : static_cast<double>(rng.below(6));
-      bound[i] = cost[i] == kInfCost ? static_cast<double>(rng.below(8)) : cost[i] - static_cast<double>(rng.below(3));
+      if (cost[i] == kInfCost)  // a feed that cannot be fed may be known for one, or not
+        bound[i] = rng.below(2) ? kInfCost : static_cast<double>(rng.below(8));
+      else
+        bound[i] = cost[i] - static_cast<double>(rng.below(3));
       const detail::Feed feed{static_cast<std::uint32_t>(i), {static_cast<std::uint32_t>(i), kNoId, 0}};
       if (exists[i])
         queue.addExisting(feed);
@@ -123,6 +126,8 @@ TEST(FeedQueue, HandsOutFeedsAsAFullSortWouldAndDerivesOnlyWhatTheOrderNeeds) {
       }
     }
     EXPECT_EQ(got, expected) << "round " << round;
+    for (std::size_t i : derived)
+      EXPECT_LT(bound[i], kInfCost) << "derived a feed known to be unfeedable, round " << round;
     std::sort(derived.begin(), derived.end());
     EXPECT_TRUE(std::adjacent_find(derived.begin(), derived.end()) == derived.end())
         << "derived twice, round " << round;

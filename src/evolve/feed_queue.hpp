@@ -30,13 +30,17 @@ class FeedQueue {
     existing_.clear();
     pending_.clear();
     ready_.clear();
-    nextExisting_ = nextPending_ = 0;
+    nextExisting_ = nextPending_ = offered_ = 0;
     sorted_ = false;
   }
-  void addExisting(const Feed& f) { existing_.push_back(f); }
-  /// A feed not yet built, whose cost is at least `bound`.
+  void addExisting(const Feed& f) {
+    existing_.push_back(f);
+    ++offered_;
+  }
+  /// A feed not yet built, whose cost is at least `bound` (infinite: it is never fed).
   void addPending(const Feed& f, double bound) {
-    pending_.push_back({f, bound, static_cast<std::uint32_t>(existing_.size() + pending_.size())});
+    const auto order = static_cast<std::uint32_t>(offered_++);
+    if (bound < kInf) pending_.push_back({f, bound, order});
   }
 
   /// The next feed, or none; `cost(state)` derives a pending one (kInf: it cannot be fed).
@@ -76,7 +80,7 @@ class FeedQueue {
 
   std::vector<Feed> existing_;
   std::vector<Entry> pending_, ready_;
-  std::size_t nextExisting_ = 0, nextPending_ = 0;
+  std::size_t nextExisting_ = 0, nextPending_ = 0, offered_ = 0;
   bool sorted_ = false;
 };
 

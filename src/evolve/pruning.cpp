@@ -10,7 +10,6 @@
 #include <span>
 #include <stdexcept>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "eval_memo.hpp"
@@ -58,11 +57,11 @@ struct Pruner::Impl {
 
   // The solution under construction and what rollback needs.
   GrowingSolution<std::uint64_t> grown;
-  std::unordered_set<std::uint64_t> building;  // instances on the build stack
-  std::vector<std::uint32_t> builtNodes;       // the genome node of each instance built
-  std::vector<std::uint32_t> builtOfNode;      // instances built per genome node: most have none
-  std::vector<std::vector<RobotId>> subteam;   // MSS: robots feeding each goal
-  RobotId current = kNoId;                     // robot whose goal is being served
+  std::vector<std::uint64_t> building;        // instances on the build stack (a short one)
+  std::vector<std::uint32_t> builtNodes;      // the genome node of each instance built
+  std::vector<std::uint32_t> builtOfNode;     // instances built per genome node: most have none
+  std::vector<std::vector<RobotId>> subteam;  // MSS: robots feeding each goal
+  RobotId current = kNoId;                    // robot whose goal is being served
   std::uint32_t buildSteps = 0;
 
   struct Run {  // candidates of one feed: a node and budget, several partners
@@ -351,7 +350,8 @@ struct Pruner::Impl {
       if (!joinSubteam(grown.upstream(*existing))) return std::nullopt;
       return existing;
     }
-    if (!building.insert(key).second) return std::nullopt;  // would close a cycle
+    if (std::find(building.begin(), building.end(), key) != building.end()) return std::nullopt;  // a cycle
+    building.push_back(key);
     const GenomeNode& g = space.node(s.node);
     std::vector<std::pair<std::uint32_t, TypeId>> fed;  // (instance, type) per input
     bool ok = true;
@@ -381,7 +381,7 @@ struct Pruner::Impl {
         ok = feedFrom(rank([&](auto&& f) { forEachLocalFeed(s.node, type, subject, s.budget, f); }), type, false);
       }
     }
-    building.erase(key);
+    building.pop_back();
     if (!ok) return std::nullopt;
 
     const auto index = grown.add(key, {g.robot, g.schema, g.role, space.isRelational(s.node) ? s.partner : kNoId}, fed);
