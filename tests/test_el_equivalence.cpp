@@ -267,6 +267,23 @@ TEST(Pruning, DerivationCostsAreTheCheapestDerivationsThatNeverUseTheirOwnItem) 
     }
   }
   EXPECT_GT(finite, compared / 4);  // not a comparison of infinities
+
+  // Misuse is refused: a genome of another space, a node that is not a schema node, a
+  // relational node without a partner, a negative budget.
+  const Problem& p = problems.front();
+  const GenomeSpace space(p);
+  Pruner pruner(space, p.team.limits());
+  const Genome g(space.connectionCount());
+  EXPECT_THROW(pruner.prune(Genome(space.connectionCount() + 1)), std::invalid_argument);
+  EXPECT_THROW(pruner.derivationCosts(Genome(3), {}), std::invalid_argument);
+  EXPECT_THROW(pruner.derivationCosts(g, {{static_cast<std::uint32_t>(space.schemaNodeCount()), kNoId, 0}}),
+               std::out_of_range);
+  EXPECT_THROW(pruner.derivationCosts(g, {{0, kNoId, -1}}), std::out_of_range);
+  for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node)
+    if (space.isRelational(node)) {
+      EXPECT_THROW(pruner.derivationCosts(g, {{node, kNoId, 0}}), std::out_of_range);
+      break;
+    }
 }
 
 TEST(PruningTables, BoundsNeverExceedTheCheapestDerivation) {

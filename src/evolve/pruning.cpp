@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -475,12 +476,22 @@ Pruner::~Pruner() = default;
 Pruner::Pruner(Pruner&&) noexcept = default;
 Pruner& Pruner::operator=(Pruner&&) noexcept = default;
 
+namespace {
+void requireGenomeOf(const GenomeSpace& space, const Genome& genome) {
+  if (genome.size() != space.connectionCount())
+    throw std::invalid_argument("pruning: a genome of " + std::to_string(genome.size()) +
+                                " connections for a genome space of " + std::to_string(space.connectionCount()));
+}
+}  // namespace
+
 PrunedSolution Pruner::prune(const Genome& genome, const std::function<bool()>& stop) {
+  requireGenomeOf(impl_->space, genome);
   return impl_->run(genome, stop);
 }
 
 std::vector<double> Pruner::derivationCosts(const Genome& genome, const std::vector<DerivationQuery>& queries) {
   const GenomeSpace& space = impl_->space;
+  requireGenomeOf(space, genome);
   std::vector<detail::State> states;
   for (const DerivationQuery& q : queries) {
     if (q.node >= space.schemaNodeCount()) throw std::out_of_range("derivationCosts: not a schema node");
