@@ -10,7 +10,6 @@
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "eval_memo.hpp"
@@ -36,7 +35,6 @@ using detail::Partners;
 using detail::State;
 using detail::stateKey;
 
-using detail::Deps;
 using detail::Eval;
 
 }  // namespace
