@@ -149,10 +149,9 @@ class ReferenceCosts {
       if (std::find(list.begin(), list.end(), from) == list.end()) list.push_back(from);
     });
   }
-  double cost(const detail::State& s) {
-    std::vector<std::uint64_t> path;
-    return derive(s, path);
-  }
+  /// The cheapest derivation of `s` that uses none of the items of `path` (those being
+  /// derived around it) and never derives an item from itself.
+  double cost(const detail::State& s, std::vector<std::uint64_t> path = {}) { return derive(s, path); }
 
  private:
   double derive(const detail::State& s, std::vector<std::uint64_t>& path) {
@@ -314,6 +313,55 @@ TEST(PruningTables, BoundsNeverExceedTheCheapestDerivation) {
   // Not the node bound everywhere: on A, a position from a teammate costs what its own does.
   EXPECT_GT(tighterOnA, 0u);
   EXPECT_GT(tighter, tighterOnA);
+}
+
+TEST(PruningTables, BoundsForAConsumerNeverExceedTheCheapestDerivationForIt) {
+  // Derived for a consumer, a state may not use the consumer's item (it is in progress):
+  // a feed's bound into a node making its robot's own information, and a send's bound
+  // into a receive making the receiver's own, are bounds under that restriction.
+  const std::vector<Problem> problems = smallProblems();
+  std::size_t feedsTighterOnA = 0, sendsTighterOnA = 0, sends = 0;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const Problem& p = problems[k];
+    const GenomeSpace space(p);
+    const detail::PruningTables tables(space, p.team.limits());
+    Genome all(space.connectionCount());
+    for (std::uint32_t c = 0; c < space.connectionCount(); ++c) all.set(c);
+    ReferenceCosts reference(space, tables, all);
+    const bool onA = k == problems.size() - 4;
+    const auto budgets = static_cast<std::uint8_t>(std::clamp(p.team.limits().maxSubteam, 1, 256));
+    for (std::uint32_t c = 0; c < space.linkBegin(); ++c) {
+      const Connection& conn = space.connection(c);
+      if (conn.to >= space.schemaNodeCount()) continue;  // into a goal: no item in progress
+      for (std::uint8_t b = 0; b < budgets; ++b) {
+        const std::uint64_t consumer = tables.itemOf({conn.to, 0, b});
+        double cheapest = kInfCost;  // over the partners the source may take
+        for (RobotId q = 0; q < p.team.robotCount(); ++q)
+          cheapest =
+              std::min(cheapest, reference.cost({conn.from, space.isRelational(conn.from) ? q : kNoId, b}, {consumer}));
+        EXPECT_LE(tables.feedBound(c, b), cheapest) << "problem " << k << " connection " << c << " budget " << int{b};
+        EXPECT_GE(tables.feedBound(c, b), tables.lowerBound(conn.from, b));
+        if (onA && tables.feedBound(c, b) > tables.lowerBound(conn.from, b)) ++feedsTighterOnA;
+      }
+    }
+    forEachState(p, space, [&](const detail::State& s) {
+      const GenomeNode& g = space.node(s.node);
+      EXPECT_GE(tables.lowerBoundForConsumer(s), tables.lowerBound(s));
+      if (g.role != Role::Send || s.partner == kNoId || p.team.isOther(p.team.schema(g.schema).receive)) return;
+      const std::uint32_t receive = space.find(s.partner, g.schema, Role::Receive);
+      if (receive == kNoId || s.budget + 1 >= budgets) return;
+      ++sends;
+      const std::uint64_t receiver = tables.itemOf({receive, kNoId, static_cast<std::uint8_t>(s.budget + 1)});
+      EXPECT_LE(tables.lowerBoundForConsumer(s), reference.cost(s, {receiver}))
+          << "problem " << k << " node " << s.node << " partner " << s.partner << " budget " << int{s.budget};
+      if (onA && tables.lowerBoundForConsumer(s) > tables.lowerBound(s)) ++sendsTighterOnA;
+    });
+  }
+  // On A: ps3 feeding ps4 needs the position ps4 makes; a teammate's cs_other send may not
+  // relay the receiver's own position back to it.
+  EXPECT_GT(feedsTighterOnA, 0u);
+  EXPECT_GT(sendsTighterOnA, 0u);
+  EXPECT_GT(sends, 0u);
 }
 
 TEST(PruningTables, AnOwnPositionNeverComesFromItselfOnA) {

@@ -138,6 +138,74 @@ TEST(Crossover, RandomPointConservesConnections) {
   }
 }
 
+TEST(Crossover, ExchangesThePointAndEverythingDownstreamOfItOnA_D) {
+  // Reference: Figure 4.1's rule connection by connection (the operator works by words).
+  const auto reference = [](const GenomeSpace& space, const Genome& first, const Genome& second, std::uint32_t point) {
+    Genome a = first, b = second;
+    const auto swap = [&](std::uint32_t c) {
+      a.assign(c, second.has(c));
+      b.assign(c, first.has(c));
+    };
+    swap(point);
+    std::vector<char> seen(space.nodeCount(), 0);
+    std::vector<std::uint32_t> stack{space.connection(point).to};
+    seen[stack.back()] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t node = stack.back();
+      stack.pop_back();
+      for (std::uint32_t c : space.outgoing(node)) {
+        swap(c);
+        if (first.has(c) && !seen[space.connection(c).to]) {
+          seen[space.connection(c).to] = 1;
+          stack.push_back(space.connection(c).to);
+        }
+      }
+    }
+    return std::pair{a, b};
+  };
+  std::size_t changed = 0;
+  for (Application app : {Application::A, Application::B, Application::C, Application::D}) {
+    const Problem p = generateApplication(app, 9, 2);
+    const GenomeSpace space(p);
+    Rng rng(7);
+    for (int trial = 0; trial < 40; ++trial) {
+      const double rate = trial % 2 == 0 ? 0.3 : 0.8;
+      const Genome x = randomGenome(space, rate, rate, rng), y = randomGenome(space, rate, rate, rng);
+      const auto point = static_cast<std::uint32_t>(x.nth(rng.below(x.count())));
+      const auto got = crossover(space, x, y, point);
+      const auto want = reference(space, x, y, point);
+      ASSERT_EQ(got.first, want.first) << "trial " << trial;
+      ASSERT_EQ(got.second, want.second) << "trial " << trial;
+      if (!(got.first == x)) ++changed;
+    }
+  }
+  EXPECT_GT(changed, 100u);
+}
+
+TEST(Genome, RangeOperationsMatchBitByBit) {
+  Rng rng(11);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t size = 1 + rng.below(300);
+    Genome g(size), source(size);
+    for (std::uint32_t c = 0; c < size; ++c) {
+      if (rng.uniform() < 0.5) g.set(c);
+      if (rng.uniform() < 0.5) source.set(c);
+    }
+    auto first = static_cast<std::uint32_t>(rng.below(size + 1));
+    auto last = static_cast<std::uint32_t>(rng.below(size + 1));
+    if (first > last) std::swap(first, last);
+    std::vector<std::uint32_t> seen, want;
+    g.forEachIn(first, last, [&](std::uint32_t c) { seen.push_back(c); });
+    for (std::uint32_t c = first; c < last; ++c)
+      if (g.has(c)) want.push_back(c);
+    ASSERT_EQ(seen, want) << "size " << size << " [" << first << ", " << last << ")";
+    Genome copy = g;
+    copy.assignRange(source, first, last);
+    for (std::uint32_t c = 0; c < size; ++c)
+      ASSERT_EQ(copy.has(c), c >= first && c < last ? source.has(c) : g.has(c)) << "bit " << c;
+  }
+}
+
 TEST(Mutation, ChangesExactlyOneConnection) {
   const Problem p = generateApplication(Application::A, 8, 2);
   const GenomeSpace space(p);

@@ -48,8 +48,7 @@ class FeedQueue {
   std::optional<Feed> next(Cost&& cost) {
     if (nextExisting_ < existing_.size()) return existing_[nextExisting_++];
     if (!sorted_) {
-      std::stable_sort(pending_.begin(), pending_.end(),
-                       [](const Entry& a, const Entry& b) { return a.value < b.value; });
+      std::sort(pending_.begin(), pending_.end(), before);  // orders are distinct: a stable sort by bound
       sorted_ = true;
     }
     while (nextPending_ < pending_.size() && (ready_.empty() || before(pending_[nextPending_], ready_.front()))) {

@@ -25,6 +25,15 @@ std::uint32_t Genome::nth(std::size_t k) const {
   throw std::out_of_range("Genome::nth: index beyond the present connections");
 }
 
+void Genome::assignRange(const Genome& source, std::uint32_t first, std::uint32_t last) {
+  if (first >= last) return;
+  const std::size_t lastWord = (last - 1) >> 6;
+  for (std::size_t w = first >> 6; w <= lastWord; ++w) {
+    const std::uint64_t mask = rangeMask(w, first, last);
+    words_[w] = (words_[w] & ~mask) | (source.words_[w] & mask);
+  }
+}
+
 std::uint64_t Genome::hash() const {
   std::uint64_t h = 0x9E3779B97F4A7C15ull ^ size_;
   for (std::uint64_t w : words_) {
@@ -63,15 +72,26 @@ std::pair<Genome, Genome> crossover(const GenomeSpace& space, const Genome& firs
   std::vector<char> seen(space.nodeCount(), 0);
   std::vector<std::uint32_t> stack{space.connection(point).to};
   seen[stack.back()] = 1;
+  const auto visit = [&](std::uint32_t c) {
+    const std::uint32_t next = space.connection(c).to;
+    if (!seen[next]) {
+      seen[next] = 1;
+      stack.push_back(next);
+    }
+  };
   while (!stack.empty()) {
     const std::uint32_t node = stack.back();
     stack.pop_back();
-    for (std::uint32_t c : space.outgoing(node)) {
-      swap(c);
-      const std::uint32_t next = space.connection(c).to;
-      if (first.has(c) && !seen[next]) {
-        seen[next] = 1;
-        stack.push_back(next);
+    const auto out = space.outgoing(node);
+    if (out.empty()) continue;
+    if (out.back() - out.front() + 1 == out.size()) {  // consecutive ids, as the space numbers them: by words
+      a.assignRange(second, out.front(), out.back() + 1);
+      b.assignRange(first, out.front(), out.back() + 1);
+      first.forEachIn(out.front(), out.back() + 1, visit);
+    } else {
+      for (std::uint32_t c : out) {
+        swap(c);
+        if (first.has(c)) visit(c);
       }
     }
   }

@@ -52,7 +52,10 @@ struct Pruner::Impl {
   const detail::PruningTables tables;
   std::vector<std::uint64_t> inProgress;  // items being derived (a short stack)
   std::uint64_t evaluations = 0;
-  std::vector<std::vector<RobotId>> senders;  // robots with a present link into each robot
+  // Robots with a present link into each robot, ascending: robot r's are
+  // senders[r * n, r * n + senderCount[r]).
+  std::vector<RobotId> senders;
+  std::vector<std::uint32_t> senderCount;
 
   // The solution under construction and what rollback needs.
   GrowingSolution<std::uint64_t> grown;
@@ -66,6 +69,7 @@ struct Pruner::Impl {
   struct Run {  // candidates of one feed: a node and budget, several partners
     double bound;
     std::uint32_t node;
+    std::uint32_t order;  // offered as the order-th of its call
     std::uint8_t budget;
     Partners partners;
   };
@@ -74,7 +78,16 @@ struct Pruner::Impl {
   std::deque<detail::FeedQueue> queues;  // build's feed queues, one per depth (references stay put)
   std::size_t queuesTaken = 0;
 
+  // Per genome, each (node, budget)'s bound with this genome's feeds one level down,
+  // worked out when first asked: a node lacking every useful feed of an input is skipped
+  // with all its partners at once.
+  std::vector<double> genomeBounds;
+  std::vector<std::uint32_t> genomeBoundStamps;
+  std::uint32_t genomeStamp = 0;
+
   Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l) {
+    genomeBounds.assign(space.nodeCount() * tables.budgets(), kInf);
+    genomeBoundStamps.assign(genomeBounds.size(), 0);
     stateMemo.resize(tables.stateSlots());
     demandMemo.resize(tables.demandSlots());
   }
@@ -85,10 +98,11 @@ struct Pruner::Impl {
   Eval cheapest(ForEachGroup&& forEachGroup) {
     const std::size_t base = runTop;
     forEachGroup([&](std::uint32_t, std::uint32_t node, std::uint8_t budget, const Partners& partners) {
-      const double lb = tables.lowerBound(node, budget);
+      const double lb = genomeBound(node, budget);
       if (lb < kInf && !partners.empty()) {
         if (runTop == runs.size()) runs.resize(std::max<std::size_t>(64, 2 * runs.size()));
-        runs[runTop++] = {lb, node, budget, partners};
+        runs[runTop] = {lb, node, static_cast<std::uint32_t>(runTop - base), budget, partners};
+        ++runTop;
       }
     });
     // The bound depends on the node and budget only, so a group's candidates share it:
@@ -99,9 +113,9 @@ struct Pruner::Impl {
       for (std::size_t i = base + 1; i < top; ++i)
         for (std::size_t j = i; j > base && runs[j].bound < runs[j - 1].bound; --j) std::swap(runs[j], runs[j - 1]);
     } else {
-      std::stable_sort(runs.begin() + static_cast<std::ptrdiff_t>(base),
-                       runs.begin() + static_cast<std::ptrdiff_t>(top),
-                       [](const Run& a, const Run& b) { return a.bound < b.bound; });
+      std::sort(
+          runs.begin() + static_cast<std::ptrdiff_t>(base), runs.begin() + static_cast<std::ptrdiff_t>(top),
+          [](const Run& a, const Run& b) { return a.bound < b.bound || (a.bound == b.bound && a.order < b.order); });
     }
     Eval best{kInf, {}, {}};
     for (std::size_t r = base; r < top; ++r) {
@@ -112,12 +126,33 @@ struct Pruner::Impl {
         // The state's own bound skips partners that cannot win (A-100: 10,400 -> 5,700
         // derivations per individual).
         const State s{run.node, p, run.budget};
-        if (tables.lowerBound(s) < best.cost) takeMin(best, evalState(s));
+        if (tables.lowerBoundForConsumer(s) < best.cost) takeMin(best, evalState(s));
         return true;
       });
     }
     runTop = base;
     return best;
+  }
+
+  /// At least tables.lowerBound(node, budget), with the genome's present feeds in place
+  /// of every possible one.
+  double genomeBound(std::uint32_t node, std::uint8_t budget) {
+    const std::size_t i = std::size_t{node} * tables.budgets() + std::min<std::size_t>(budget, tables.budgets() - 1);
+    if (genomeBoundStamps[i] == genomeStamp) return genomeBounds[i];
+    double total = space.standaloneCost(node);
+    if (space.node(node).role == Role::Receive) {
+      total = 0;  // its links: the state's own bound and forEachLinkFeed look at them
+    } else {
+      const auto in = space.incoming(node);
+      for (TypeId type : inputsOf(node)) {
+        double best = kInf;
+        for (std::uint32_t c : in)
+          if (space.connection(c).type == type && genome->has(c)) best = std::min(best, tables.feedBound(c, budget));
+        total += best;
+      }
+    }
+    genomeBoundStamps[i] = genomeStamp;
+    return genomeBounds[i] = std::max(total, tables.lowerBound(node, budget));
   }
 
   [[nodiscard]] RobotId robotOf(std::uint32_t node) const { return space.node(node).robot; }
@@ -143,9 +178,9 @@ struct Pruner::Impl {
         // The partner is free: a node whose output is its own robot's takes a robot that
         // links to it; a goal asking for information about "another robot" likewise, or
         // any robot when none links to it.
-        const auto& from = senders[r];
-        if (!from.empty() || !space.node(consumer).isGoal()) {
-          g(c, conn.from, budget, Partners::list(from));
+        const std::uint32_t count = senderCount[r];
+        if (count > 0 || !space.node(consumer).isGoal()) {
+          g(c, conn.from, budget, Partners::list(senders.data() + std::size_t{r} * team.robotCount(), count));
         } else {
           g(c, conn.from, budget, Partners::allBut(r, static_cast<RobotId>(team.robotCount())));
         }
@@ -330,7 +365,7 @@ struct Pruner::Impl {
       if (builtOfNode[s.node] != 0 && grown.find(instanceKey(s)).has_value())
         queue.addExisting({conn, s});
       else
-        queue.addPending({conn, s}, tables.lowerBound(s));
+        queue.addPending({conn, s}, std::max(tables.lowerBound(s), genomeBound(s.node, s.budget)));
     });
     return queue;
   }
@@ -399,16 +434,24 @@ struct Pruner::Impl {
     const std::size_t n = team.robotCount();
     stateMemo.clear();
     demandMemo.clear();
+    if (++genomeStamp == 0) {  // wrapped: really forget
+      std::fill(genomeBoundStamps.begin(), genomeBoundStamps.end(), 0);
+      genomeStamp = 1;
+    }
     evaluations = 0;
     inProgress.clear();
     runTop = 0;
     queuesTaken = 0;
-    senders.resize(n);
-    for (auto& list : senders) list.clear();  // keeps their memory for the next genome
-    g.forEach([&](std::uint32_t c) {
-      if (c >= space.linkBegin()) senders[robotOf(space.connection(c).to)].push_back(robotOf(space.connection(c).from));
+    senders.resize(n * n);
+    senderCount.assign(n, 0);
+    // Links are numbered by sender, so a sender's links into a robot are met together.
+    g.forEachIn(space.linkBegin(), static_cast<std::uint32_t>(space.connectionCount()), [&](std::uint32_t c) {
+      const RobotId to = robotOf(space.connection(c).to);
+      const RobotId from = robotOf(space.connection(c).from);
+      std::uint32_t& count = senderCount[to];
+      RobotId* list = senders.data() + std::size_t{to} * n;
+      if (count == 0 || list[count - 1] != from) list[count++] = from;
     });
-    for (auto& list : senders) list.erase(std::unique(list.begin(), list.end()), list.end());  // links run by sender
   }
 
   std::vector<double> derivationCosts(const Genome& g, const std::vector<State>& states) {

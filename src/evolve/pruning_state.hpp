@@ -30,9 +30,7 @@ struct Partners {
   std::uint32_t count = 1;  ///< List: its length; AllBut: robots in the team
 
   static Partners one(RobotId p) { return {Kind::One, p, nullptr, 1}; }
-  static Partners list(const std::vector<RobotId>& l) {
-    return {Kind::List, kNoId, l.data(), static_cast<std::uint32_t>(l.size())};
-  }
+  static Partners list(const RobotId* robots, std::uint32_t count) { return {Kind::List, kNoId, robots, count}; }
   static Partners allBut(RobotId skip, RobotId robots) { return {Kind::AllBut, skip, nullptr, robots}; }
 
   [[nodiscard]] bool empty() const {

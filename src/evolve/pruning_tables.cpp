@@ -49,21 +49,41 @@ PruningTables::PruningTables(const GenomeSpace& space, TeamLimits limits) {
     stateSlots_ = 0;
   }
   stateBound_.assign(stateSlots_, kInf);
-  for (std::uint32_t node = 0; node < nodes && stateSlots_ > 0; ++node)
+  consumerBase_.assign(nodes, EvalMemo::kNoIndex);
+  for (std::uint32_t node = 0; node < nodes && stateSlots_ > 0; ++node) {
+    // A send whose receive makes the receiver's own information: its partner is the
+    // receiver, whose item is in progress wherever the send is derived for it.
+    const GenomeNode& g = space.node(node);
+    TypeId receiverItem = kNoId;
+    if (g.role == Role::Send && !isOther(team.schema(g.schema).receive)) receiverItem = team.schema(g.schema).receive;
+    if (receiverItem != kNoId) {
+      consumerBase_[node] = consumerBound_.size();
+      consumerBound_.resize(consumerBound_.size() + stateBase_[node + 1] - stateBase_[node], kInf);
+    }
     for (std::uint32_t code = 0; code < partnerCodes_[node]; ++code)
       for (std::size_t b = 0; b < budgets_; ++b) {
         const State s{node, code == 0 ? kNoId : code - 1, static_cast<std::uint8_t>(b)};
-        stateBound_[stateIndex(s)] = stateBound(space, s, 2);
+        const std::size_t i = stateIndex(s);
+        stateBound_[i] = stateBound(space, s, 2, {});
+        if (receiverItem != kNoId)
+          consumerBound_[consumerBase_[node] + i - stateBase_[node]] =
+              std::max(stateBound_[i], stateBound(space, s, 2, {s.partner, receiverItem}));
       }
+  }
 }
 
 // What evalState would add up for `s` with every connection present, subjects followed
 // where the partner fixes them, the node bounds below `depth` levels.
-double PruningTables::stateBound(const GenomeSpace& space, const State& s, int depth) const {
-  const double own = lowerBound(s.node, s.budget);
-  if (depth == 0 || own == kInf || !space.isRelational(s.node) || s.partner == kNoId) return own;
+double PruningTables::stateBound(const GenomeSpace& space, const State& s, int depth, Forbidden forbidden) const {
   const Team& team = space.problem().team;
   const GenomeNode& g = space.node(s.node);
+  if (g.robot == forbidden.robot && forbidden.robot != kNoId) {
+    // The forbidden item is its robot's own information: made here, or sent from here.
+    const TypeId made = g.role == Role::Send ? team.schema(g.schema).send : space.outputOf(s.node);
+    if (made == forbidden.type) return kInf;
+  }
+  const double own = lowerBound(s.node, s.budget);
+  if (depth == 0 || own == kInf || !space.isRelational(s.node) || s.partner == kNoId) return own;
   double total = space.standaloneCost(s.node);
   if (g.role == Role::Receive) {
     const Schema& schema = team.schema(g.schema);
@@ -72,7 +92,7 @@ double PruningTables::stateBound(const GenomeSpace& space, const State& s, int d
     // The partner's own information: only the partner's send can feed it.
     const std::uint32_t send = space.find(s.partner, g.schema, Role::Send);
     if (send == kNoId || space.findConnection(send, s.node) == kNoId) return kInf;
-    total += stateBound(space, State{send, kNoId, static_cast<std::uint8_t>(s.budget - 1)}, depth - 1);
+    total += stateBound(space, State{send, kNoId, static_cast<std::uint8_t>(s.budget - 1)}, depth - 1, forbidden);
   } else {
     const auto in = space.incoming(s.node);
     for (TypeId type : inputsOf(s.node)) {
@@ -82,7 +102,7 @@ double PruningTables::stateBound(const GenomeSpace& space, const State& s, int d
         if (conn.type != type) continue;
         // An input about the partner fixes the feeding node's partner; others leave it free.
         const bool followed = isOther(type) && space.isRelational(conn.from);
-        best = std::min(best, followed ? stateBound(space, State{conn.from, s.partner, s.budget}, depth - 1)
+        best = std::min(best, followed ? stateBound(space, State{conn.from, s.partner, s.budget}, depth - 1, forbidden)
                                        : lowerBound(conn.from, s.budget));
       }
       total += best;
@@ -94,10 +114,12 @@ double PruningTables::stateBound(const GenomeSpace& space, const State& s, int d
 void PruningTables::computeBounds(const GenomeSpace& space, TeamLimits limits) {
   const int budgets = std::clamp(limits.maxSubteam, 1, 256);
   bound_.assign(static_cast<std::size_t>(budgets), std::vector<double>(space.nodeCount(), kInf));
+  feedBound_.assign(static_cast<std::size_t>(budgets), std::vector<double>(space.linkBegin(), 0.0));
   for (int b = 0; b < budgets; ++b) {
     auto& lb = bound_[static_cast<std::size_t>(b)];
     const std::vector<double>* below = b > 0 ? &bound_[static_cast<std::size_t>(b - 1)] : nullptr;
-    const std::vector<double> floor = ownItemBounds(space, below);
+    std::vector<double>& feed = feedBound_[static_cast<std::size_t>(b)];
+    const std::vector<double> floor = ownItemBounds(space, below, feed);
     for (bool changed = true; changed;) {  // costs are >= 0: converges
       changed = false;
       for (std::uint32_t node = 0; node < space.schemaNodeCount(); ++node) {
@@ -108,6 +130,7 @@ void PruningTables::computeBounds(const GenomeSpace& space, TeamLimits limits) {
         }
       }
     }
+    for (std::uint32_t c = 0; c < space.linkBegin(); ++c) feed[c] = std::max(feed[c], lb[space.connection(c).from]);
   }
 }
 
@@ -135,7 +158,10 @@ double PruningTables::relaxed(const GenomeSpace& space, std::uint32_t node, cons
 // A node whose output is its robot's own information may not use that information below
 // it (no item from itself): its bound with every producer of it on the robot removed.
 // Other robots' parts keep their ordinary bounds, so this stays a lower bound.
-std::vector<double> PruningTables::ownItemBounds(const GenomeSpace& space, const std::vector<double>* below) const {
+// `restrictedFeed` gets, for each local connection into such a node, its source's bound
+// under the same restriction.
+std::vector<double> PruningTables::ownItemBounds(const GenomeSpace& space, const std::vector<double>* below,
+                                                 std::vector<double>& restrictedFeed) const {
   std::vector<double> out(space.nodeCount(), 0.0);
   std::vector<double> local(space.nodeCount(), kInf);
   const std::size_t robots = space.problem().team.robotCount();
@@ -159,8 +185,12 @@ std::vector<double> PruningTables::ownItemBounds(const GenomeSpace& space, const
           }
         }
       }
-      for (std::uint32_t m = n; m < last; ++m)
-        if (space.outputOf(m) == item) out[m] = relaxed(space, m, local, below);
+      for (std::uint32_t m = n; m < last; ++m) {
+        if (space.outputOf(m) != item) continue;
+        out[m] = relaxed(space, m, local, below);
+        for (std::uint32_t c : space.incoming(m))
+          if (c < space.linkBegin()) restrictedFeed[c] = local[space.connection(c).from];
+      }
     }
   }
   return out;

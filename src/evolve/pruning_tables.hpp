@@ -25,6 +25,14 @@ class PruningTables {
     return bound_[std::min<std::size_t>(budget, bound_.size() - 1)][node];
   }
 
+  /// What feeding a consumer through local connection `c` costs at least: the source's
+  /// bound, or, where the consumer produces its robot's own information, the source's
+  /// bound without that information (a `ps3` feeding `ps4` needs the position `ps4` makes).
+  [[nodiscard]] double feedBound(std::uint32_t c, std::uint8_t budget) const {
+    return feedBound_[std::min<std::size_t>(budget, feedBound_.size() - 1)][c];
+  }
+  [[nodiscard]] std::size_t budgets() const { return budgets_; }
+
   /// A lower bound for the state itself, at least lowerBound(node, budget): where the
   /// partner decides which feeds are possible (a teammate's own information comes only
   /// from that teammate's send), those feeds' bounds, two levels down. Only for states
@@ -32,6 +40,17 @@ class PruningTables {
   [[nodiscard]] double lowerBound(const State& s) const {
     const std::size_t i = stateIndex(s);
     return i == EvalMemo::kNoIndex ? lowerBound(s.node, s.budget) : stateBound_[i];
+  }
+
+  /// A lower bound for the state derived for its consumer, whose item is then being
+  /// derived: at least lowerBound(s). A send to a receive that makes the receiver's own
+  /// information (A's `cs_other`) may not start from that information: relaying the
+  /// receiver's own position back to it is never a derivation of it.
+  [[nodiscard]] double lowerBoundForConsumer(const State& s) const {
+    const std::size_t i = stateIndex(s);
+    if (i == EvalMemo::kNoIndex) return lowerBound(s.node, s.budget);
+    const std::size_t base = consumerBase_[s.node];
+    return base == EvalMemo::kNoIndex ? stateBound_[i] : consumerBound_[base + (i - stateBase_[s.node])];
   }
 
   /// The information a state produces: its robot, output type and subject; what a send
@@ -64,10 +83,17 @@ class PruningTables {
   void computeBounds(const GenomeSpace& space, TeamLimits limits);
   [[nodiscard]] double relaxed(const GenomeSpace& space, std::uint32_t node, const std::vector<double>& values,
                                const std::vector<double>* below) const;
-  [[nodiscard]] std::vector<double> ownItemBounds(const GenomeSpace& space, const std::vector<double>* below) const;
-  [[nodiscard]] double stateBound(const GenomeSpace& space, const State& s, int depth) const;
+  [[nodiscard]] std::vector<double> ownItemBounds(const GenomeSpace& space, const std::vector<double>* below,
+                                                  std::vector<double>& restrictedFeed) const;
+  /// An item (robot, type of its own information) no derivation may use: none is kNoId.
+  struct Forbidden {
+    RobotId robot = kNoId;
+    TypeId type = kNoId;
+  };
+  [[nodiscard]] double stateBound(const GenomeSpace& space, const State& s, int depth, Forbidden forbidden) const;
 
-  std::vector<std::vector<double>> bound_;  // [budget][node]
+  std::vector<std::vector<double>> bound_;      // [budget][node]
+  std::vector<std::vector<double>> feedBound_;  // [budget][local connection]
   std::vector<RobotId> robot_;
   std::vector<std::uint64_t> itemBase_;  // (robot * types + type) * robots
   std::vector<std::uint8_t> itemSend_, itemAboutPartner_;
@@ -75,7 +101,9 @@ class PruningTables {
   std::vector<std::size_t> stateBase_, demandBase_;
   std::vector<std::uint32_t> partnerCodes_;  // 1 + robots for a relational node, else 1
   std::size_t stateSlots_ = 0;
-  std::vector<double> stateBound_;  // per dense state index
+  std::vector<double> stateBound_;         // per dense state index
+  std::vector<std::size_t> consumerBase_;  // per node: where its bounds for the consumer start, or kNoIndex
+  std::vector<double> consumerBound_;
   std::vector<std::span<const TypeId>> inputs_;
   std::vector<std::uint8_t> otherType_;
 };

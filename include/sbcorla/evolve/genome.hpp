@@ -38,11 +38,33 @@ class Genome {
       for (std::uint64_t bits = words_[w]; bits; bits &= bits - 1)
         f(static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(__builtin_ctzll(bits))));
   }
+  /// @brief Calls f(id) for every present connection in [first, last), ascending.
+  template <class F>
+  void forEachIn(std::uint32_t first, std::uint32_t last, F&& f) const {
+    if (first >= last) return;
+    const std::size_t lastWord = (last - 1) >> 6;
+    for (std::size_t w = first >> 6; w <= lastWord; ++w) {
+      std::uint64_t bits = words_[w] & rangeMask(w, first, last);
+      for (; bits; bits &= bits - 1)
+        f(static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(__builtin_ctzll(bits))));
+    }
+  }
+  /// @brief Makes connections [first, last) present exactly where they are in `source`
+  /// (a genome of the same size).
+  void assignRange(const Genome& source, std::uint32_t first, std::uint32_t last);
   /// @brief A hash of the present connections: equal genomes hash equal.
   [[nodiscard]] std::uint64_t hash() const;
   friend bool operator==(const Genome&, const Genome&) = default;
 
  private:
+  /// The bits of word w that lie in [first, last), which must overlap it.
+  static std::uint64_t rangeMask(std::size_t w, std::uint32_t first, std::uint32_t last) {
+    const std::size_t lo = w * 64;
+    std::uint64_t mask = ~std::uint64_t{0};
+    if (first > lo) mask &= ~std::uint64_t{0} << (first - lo);
+    if (last < lo + 64) mask &= ~(~std::uint64_t{0} << (last - lo));
+    return mask;
+  }
   std::vector<std::uint64_t> words_;
   std::size_t size_ = 0;
 };
