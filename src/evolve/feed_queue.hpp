@@ -30,8 +30,8 @@ class FeedQueue {
     existing_.clear();
     pending_.clear();
     ready_.clear();
-    nextExisting_ = nextPending_ = offered_ = 0;
-    sorted_ = false;
+    nextExisting_ = offered_ = 0;
+    heaped_ = false;
   }
   void addExisting(const Feed& f) {
     existing_.push_back(f);
@@ -47,20 +47,25 @@ class FeedQueue {
   template <class Cost>
   std::optional<Feed> next(Cost&& cost) {
     if (nextExisting_ < existing_.size()) return existing_[nextExisting_++];
-    if (!sorted_) {
-      std::sort(pending_.begin(), pending_.end(), before);  // orders are distinct: a stable sort by bound
-      sorted_ = true;
+    // Both are heaps by (value, order), the first first: orders are distinct, so pending
+    // feeds come out as a stable sort by bound would give them, and mostly only a few do.
+    const auto later = [](const Entry& a, const Entry& b) { return after(a, b); };
+    if (!heaped_) {
+      std::make_heap(pending_.begin(), pending_.end(), later);
+      heaped_ = true;
     }
-    while (nextPending_ < pending_.size() && (ready_.empty() || before(pending_[nextPending_], ready_.front()))) {
-      Entry e = pending_[nextPending_++];
+    while (!pending_.empty() && (ready_.empty() || before(pending_.front(), ready_.front()))) {
+      std::pop_heap(pending_.begin(), pending_.end(), later);
+      Entry e = pending_.back();
+      pending_.pop_back();
       e.value = cost(e.feed.state);
       if (e.value < kInf) {
         ready_.push_back(e);
-        std::push_heap(ready_.begin(), ready_.end(), after);
+        std::push_heap(ready_.begin(), ready_.end(), later);
       }
     }
     if (ready_.empty()) return std::nullopt;
-    std::pop_heap(ready_.begin(), ready_.end(), after);
+    std::pop_heap(ready_.begin(), ready_.end(), later);
     const Feed f = ready_.back().feed;
     ready_.pop_back();
     return f;
@@ -79,8 +84,8 @@ class FeedQueue {
 
   std::vector<Feed> existing_;
   std::vector<Entry> pending_, ready_;
-  std::size_t nextExisting_ = 0, nextPending_ = 0, offered_ = 0;
-  bool sorted_ = false;
+  std::size_t nextExisting_ = 0, offered_ = 0;
+  bool heaped_ = false;
 };
 
 }  // namespace sbcorla::detail

@@ -56,6 +56,7 @@ struct Pruner::Impl {
   // senders[r * n, r * n + senderCount[r]).
   std::vector<RobotId> senders;
   std::vector<std::uint32_t> senderCount;
+  std::vector<RobotId> linkEnds;  // per link: sender robot, receiver robot
 
   // The solution under construction and what rollback needs.
   GrowingSolution<std::uint64_t> grown;
@@ -86,6 +87,10 @@ struct Pruner::Impl {
   std::uint32_t genomeStamp = 0;
 
   Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l) {
+    for (std::uint32_t c = space.linkBegin(); c < space.connectionCount(); ++c) {
+      linkEnds.push_back(robotOf(space.connection(c).from));
+      linkEnds.push_back(robotOf(space.connection(c).to));
+    }
     genomeBounds.assign(space.nodeCount() * tables.budgets(), kInf);
     genomeBoundStamps.assign(genomeBounds.size(), 0);
     stateMemo.resize(tables.stateSlots());
@@ -98,28 +103,42 @@ struct Pruner::Impl {
   Eval cheapest(ForEachGroup&& forEachGroup) {
     const std::size_t base = runTop;
     forEachGroup([&](std::uint32_t, std::uint32_t node, std::uint8_t budget, const Partners& partners) {
-      const double lb = genomeBound(node, budget);
+      double lb = genomeBound(node, budget);
+      // One partner (a link's sender, an input about the partner): its state's own bound
+      // orders the candidates better.
+      if (partners.kind == Partners::Kind::One && lb < kInf)
+        lb = std::max(lb, tables.lowerBoundForConsumer(State{node, partners.robot, budget}));
       if (lb < kInf && !partners.empty()) {
         if (runTop == runs.size()) runs.resize(std::max<std::size_t>(64, 2 * runs.size()));
         runs[runTop] = {lb, node, static_cast<std::uint32_t>(runTop - base), budget, partners};
         ++runTop;
       }
     });
-    // The bound depends on the node and budget only, so a group's candidates share it:
-    // ordering the groups stably orders the candidates as a stable sort of them would,
-    // without expanding groups that are never reached.
+    // A group's candidates share its bound: visiting the groups by (bound, order) visits
+    // the candidates as a stable sort of them would, without expanding groups never
+    // reached. Few groups are sorted; many are a heap, since the visit mostly stops early.
     const std::size_t top = runTop;
-    if (top - base <= 16) {
+    const auto after = [](const Run& a, const Run& b) {
+      return b.bound < a.bound || (b.bound == a.bound && b.order < a.order);
+    };
+    const bool heap = top - base > 16;
+    if (heap) {
+      std::make_heap(runs.begin() + static_cast<std::ptrdiff_t>(base), runs.begin() + static_cast<std::ptrdiff_t>(top),
+                     after);
+    } else {
       for (std::size_t i = base + 1; i < top; ++i)
         for (std::size_t j = i; j > base && runs[j].bound < runs[j - 1].bound; --j) std::swap(runs[j], runs[j - 1]);
-    } else {
-      std::sort(
-          runs.begin() + static_cast<std::ptrdiff_t>(base), runs.begin() + static_cast<std::ptrdiff_t>(top),
-          [](const Run& a, const Run& b) { return a.bound < b.bound || (a.bound == b.bound && a.order < b.order); });
     }
     Eval best{kInf, {}, {}};
-    for (std::size_t r = base; r < top; ++r) {
-      const Run run = runs[r];  // evalState may grow (reallocate) the stack
+    for (std::size_t r = base, end = top; r < end;) {
+      Run run;  // a copy: evalState may grow (reallocate) the stack above `top`
+      if (heap) {
+        std::pop_heap(runs.begin() + static_cast<std::ptrdiff_t>(base), runs.begin() + static_cast<std::ptrdiff_t>(end),
+                      after);
+        run = runs[--end];
+      } else {
+        run = runs[r++];
+      }
       if (run.bound >= best.cost) break;
       run.partners.forEach([&](RobotId p) {
         if (!(run.bound < best.cost)) return false;
@@ -361,11 +380,18 @@ struct Pruner::Impl {
     if (queuesTaken == queues.size()) queues.emplace_back();
     detail::FeedQueue& queue = queues[queuesTaken++];
     queue.clear();
+    std::uint32_t boundNode = kNoId;  // a node's partners come in a row: its bound once
+    double nodeBound = kInf;
     forEach([&](std::uint32_t conn, const State& s) {
-      if (builtOfNode[s.node] != 0 && grown.find(instanceKey(s)).has_value())
+      if (builtOfNode[s.node] != 0 && grown.find(instanceKey(s)).has_value()) {
         queue.addExisting({conn, s});
-      else
-        queue.addPending({conn, s}, std::max(tables.lowerBound(s), genomeBound(s.node, s.budget)));
+        return;
+      }
+      if (s.node != boundNode) {
+        boundNode = s.node;
+        nodeBound = genomeBound(s.node, s.budget);  // one budget per call
+      }
+      queue.addPending({conn, s}, nodeBound < kInf ? std::max(tables.lowerBound(s), nodeBound) : kInf);
     });
     return queue;
   }
@@ -446,8 +472,8 @@ struct Pruner::Impl {
     senderCount.assign(n, 0);
     // Links are numbered by sender, so a sender's links into a robot are met together.
     g.forEachIn(space.linkBegin(), static_cast<std::uint32_t>(space.connectionCount()), [&](std::uint32_t c) {
-      const RobotId to = robotOf(space.connection(c).to);
-      const RobotId from = robotOf(space.connection(c).from);
+      const RobotId to = linkEnds[2 * (c - space.linkBegin()) + 1];
+      const RobotId from = linkEnds[2 * (c - space.linkBegin())];
       std::uint32_t& count = senderCount[to];
       RobotId* list = senders.data() + std::size_t{to} * n;
       if (count == 0 || list[count - 1] != from) list[count++] = from;
