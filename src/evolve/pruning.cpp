@@ -63,7 +63,7 @@ struct Pruner::Impl {
   std::vector<std::uint64_t> building;        // instances on the build stack (a short one)
   std::vector<std::uint32_t> builtNodes;      // the genome node of each instance built
   std::vector<std::uint32_t> builtOfNode;     // instances built per genome node: most have none
-  std::vector<std::vector<RobotId>> subteam;  // MSS: robots feeding each goal
+  std::vector<std::vector<RobotId>> subteam;  // MSS: robots feeding each goal, in the order they joined
   RobotId current = kNoId;                    // robot whose goal is being served
   std::uint32_t buildSteps = 0;
 
@@ -354,23 +354,25 @@ struct Pruner::Impl {
 
   struct Checkpoint {
     GrowingSolution<std::uint64_t>::Checkpoint grown;
-    std::vector<RobotId> subteam;
+    std::size_t subteam;  // the current goal's sub-team only grows between a mark and its rollback
   };
 
-  Checkpoint mark() const { return {grown.mark(), subteam[current]}; }
+  Checkpoint mark() const { return {grown.mark(), subteam[current].size()}; }
 
   void rollback(const Checkpoint& cp) {
     for (std::size_t i = cp.grown.nodes; i < builtNodes.size(); ++i) --builtOfNode[builtNodes[i]];
     builtNodes.resize(cp.grown.nodes);
     grown.rollback(cp.grown);
-    subteam[current] = cp.subteam;
+    subteam[current].resize(cp.subteam);
   }
 
-  bool joinSubteam(const std::vector<RobotId>& robots) {
-    std::vector<RobotId> merged = robotUnion(subteam[current], robots);
-    if (merged.size() > static_cast<std::size_t>(limits.maxSubteam)) return false;
-    subteam[current] = std::move(merged);
-    return true;
+  /// Adds `robots` to the current goal's sub-team; false beyond MSS (the caller then rolls
+  /// back what was added).
+  bool joinSubteam(std::span<const RobotId> robots) {
+    std::vector<RobotId>& members = subteam[current];
+    for (RobotId r : robots)
+      if (std::find(members.begin(), members.end(), r) == members.end()) members.push_back(r);
+    return members.size() <= static_cast<std::size_t>(limits.maxSubteam);
   }
 
   /// The feeds `forEach` offers, in the order they are tried (see FeedQueue), in a queue

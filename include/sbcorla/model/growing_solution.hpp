@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <iterator>
 #include <optional>
+#include <span>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -18,7 +19,7 @@
 namespace sbcorla {
 
 /// @brief The sorted union of two sorted robot lists.
-inline std::vector<RobotId> robotUnion(const std::vector<RobotId>& a, const std::vector<RobotId>& b) {
+inline std::vector<RobotId> robotUnion(std::span<const RobotId> a, std::span<const RobotId> b) {
   std::vector<RobotId> out;
   out.reserve(a.size() + b.size());
   std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -35,7 +36,8 @@ class GrowingSolution {
   void reset(std::size_t robots, int maxHelp) {
     solution_ = {};
     keys_.clear();
-    upstream_.clear();
+    upstreamPool_.clear();
+    upstreamBegin_.assign(1, 0);
     index_.clear();
     links_.reset(robots, maxHelp);
   }
@@ -53,12 +55,23 @@ class GrowingSolution {
     const auto index = solution_.add(instance);
     keys_.push_back(key);
     index_.emplace(key, index);
-    std::vector<RobotId> up{instance.robot};
+    // The sorted union of its robot and its feeders' upstream robots, at the pool's end.
+    const std::size_t first = upstreamPool_.size();
+    std::size_t room = first + 1;  // the feeders' lists are read from the pool while it grows
+    for (const auto& f : fed) room += upstream(f.first).size();
+    if (room > upstreamPool_.capacity()) upstreamPool_.reserve(std::max(room, 2 * upstreamPool_.capacity()));
+    upstreamPool_.push_back(instance.robot);
     for (const auto& [from, type] : fed) {
-      up = robotUnion(up, upstream_[from]);
+      const std::size_t mid = upstreamPool_.size();
+      for (RobotId r : upstream(from))
+        if (!std::binary_search(upstreamPool_.begin() + static_cast<std::ptrdiff_t>(first),
+                                upstreamPool_.begin() + static_cast<std::ptrdiff_t>(mid), r))
+          upstreamPool_.push_back(r);
+      std::inplace_merge(upstreamPool_.begin() + static_cast<std::ptrdiff_t>(first),
+                         upstreamPool_.begin() + static_cast<std::ptrdiff_t>(mid), upstreamPool_.end());
       solution_.connect(NodeRef::instance(from), NodeRef::instance(index), type);
     }
-    upstream_.push_back(std::move(up));
+    upstreamBegin_.push_back(static_cast<std::uint32_t>(upstreamPool_.size()));
     return index;
   }
 
@@ -71,19 +84,24 @@ class GrowingSolution {
     for (std::size_t i = cp.nodes; i < keys_.size(); ++i) index_.erase(keys_[i]);
     solution_.nodes.resize(cp.nodes);
     keys_.resize(cp.nodes);
-    upstream_.resize(cp.nodes);
+    upstreamBegin_.resize(cp.nodes + 1);
+    upstreamPool_.resize(upstreamBegin_.back());
     solution_.edges.resize(cp.edges);
     links_.rollback(cp.links);
   }
 
-  [[nodiscard]] const std::vector<RobotId>& upstream(std::uint32_t node) const { return upstream_[node]; }
+  /// @brief The robots upstream of `node`, itself included, ascending.
+  [[nodiscard]] std::span<const RobotId> upstream(std::uint32_t node) const {
+    return {upstreamPool_.data() + upstreamBegin_[node], upstreamBegin_[node + 1] - upstreamBegin_[node]};
+  }
   [[nodiscard]] const TeamSolution& solution() const { return solution_; }
   /// @brief Hands the solution over and starts empty (links kept until reset()).
   TeamSolution take() {
     TeamSolution s = std::move(solution_);
     solution_ = {};
     keys_.clear();
-    upstream_.clear();
+    upstreamPool_.clear();
+    upstreamBegin_.assign(1, 0);
     index_.clear();
     return s;
   }
@@ -93,7 +111,8 @@ class GrowingSolution {
  private:
   TeamSolution solution_;
   std::vector<Key> keys_;
-  std::vector<std::vector<RobotId>> upstream_;
+  std::vector<RobotId> upstreamPool_;            // every node's upstream robots, in node order
+  std::vector<std::uint32_t> upstreamBegin_{0};  // node i's are [upstreamBegin_[i], upstreamBegin_[i + 1])
   std::unordered_map<Key, std::uint32_t, Hash> index_;
   HelpLedger links_;
 };
