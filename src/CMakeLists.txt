@@ -61,7 +61,7 @@ sbcorla_layer(search
           search/team_assembler.cpp search/helper_sends.cpp search/role_binding.cpp search/asymtre.cpp search/sensor_search.cpp
   DEPENDS io model util)
 sbcorla_layer(evolve
-  SOURCES evolve/el_params.cpp evolve/genome_space.cpp evolve/genome.cpp evolve/fitness.cpp evolve/pruning_tables.cpp evolve/pruning.cpp
+  SOURCES evolve/el_params.cpp evolve/genome_space.cpp evolve/genome.cpp evolve/fitness.cpp evolve/pruning_tables.cpp evolve/link_senders.cpp evolve/pruning.cpp
           evolve/selection.cpp evolve/duplicate_genomes.cpp evolve/el_solver.cpp evolve/el_trace.cpp
   DEPENDS search
   PRIVATE_LIBS Threads::Threads)

@@ -14,6 +14,7 @@
 #include "duplicate_genomes.hpp"
 #include "eval_memo.hpp"
 #include "feed_queue.hpp"
+#include "link_senders.hpp"
 #include "pruning_tables.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/genome.hpp"
@@ -382,6 +383,45 @@ TEST(PruningTables, AnOwnPositionNeverComesFromItselfOnA) {
   }
   EXPECT_GT(seen, 0u);
   EXPECT_GT(withALink, 0u);
+}
+
+TEST(LinkSenders, AreTheRobotsWithAPresentLinkIntoEachRobot) {
+  // Reference: every present link, one by one. Teams of 3-5 random robots (some without a
+  // channel, so a send's links skip robots), A-D at 70 and 130 robots (several 64-robot
+  // blocks, a partial last one), densities from none to all.
+  std::vector<Problem> problems = smallProblems();
+  for (Application app : {Application::A, Application::B, Application::C, Application::D})
+    for (int n : {70, 130}) problems.push_back(generateApplication(app, n, 2));
+  std::size_t checked = 0, set = 0;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const Problem& p = problems[k];
+    const GenomeSpace space(p);
+    detail::LinkSenders senders(space);
+    Rng rng(900 + k);
+    for (double rate : {0.0, 0.3, 0.8, 1.0}) {
+      const Genome g = randomGenome(space, rate, rate, rng);
+      senders.read(g);
+      const std::size_t n = p.team.robotCount();
+      std::vector<std::vector<char>> want(n, std::vector<char>(n, 0));
+      g.forEach([&](std::uint32_t c) {
+        if (c >= space.linkBegin())
+          want[space.node(space.connection(c).to).robot][space.node(space.connection(c).from).robot] = 1;
+      });
+      for (RobotId r = 0; r < n; ++r) {
+        const auto row = senders.of(r);
+        ASSERT_EQ(row.size(), (n + 63) / 64);
+        for (RobotId j = 0; j < row.size() * 64; ++j) {
+          const bool got = (row[j / 64] >> (j % 64)) & 1;
+          ASSERT_EQ(got, j < n && want[r][j] != 0)
+              << "problem " << k << " rate " << rate << " robot " << r << " sender " << j;
+          set += got ? 1 : 0;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000u);
+  EXPECT_GT(set, 10000u);
 }
 
 TEST(FlatMemo, StopsGrowingAtItsCapacityAndStillUpdatesWhatItHolds) {

@@ -182,7 +182,7 @@ TEST(Crossover, ExchangesThePointAndEverythingDownstreamOfItOnA_D) {
   EXPECT_GT(changed, 100u);
 }
 
-TEST(Genome, RangeOperationsMatchBitByBit) {
+TEST(Genome, RangeOperationsMatchBitByBit) {  // forEachIn, bits, assignRange
   Rng rng(11);
   for (int trial = 0; trial < 300; ++trial) {
     const std::size_t size = 1 + rng.below(300);
@@ -199,6 +199,12 @@ TEST(Genome, RangeOperationsMatchBitByBit) {
     for (std::uint32_t c = first; c < last; ++c)
       if (g.has(c)) want.push_back(c);
     ASSERT_EQ(seen, want) << "size " << size << " [" << first << ", " << last << ")";
+    if (last > first) {
+      const unsigned count = std::min(64u, last - first);
+      std::uint64_t bits = 0;
+      for (unsigned k = 0; k < count; ++k) bits |= std::uint64_t{g.has(first + k)} << k;
+      ASSERT_EQ(g.bits(first, count), bits) << "size " << size << " first " << first << " count " << count;
+    }
     Genome copy = g;
     copy.assignRange(source, first, last);
     for (std::uint32_t c = 0; c < size; ++c)

@@ -14,6 +14,7 @@
 
 #include "eval_memo.hpp"
 #include "feed_queue.hpp"
+#include "link_senders.hpp"
 #include "pruning_state.hpp"
 #include "pruning_tables.hpp"
 #include "sbcorla/model/growing_solution.hpp"
@@ -52,11 +53,7 @@ struct Pruner::Impl {
   const detail::PruningTables tables;
   std::vector<std::uint64_t> inProgress;  // items being derived (a short stack)
   std::uint64_t evaluations = 0;
-  // Robots with a present link into each robot, ascending: robot r's are
-  // senders[r * n, r * n + senderCount[r]).
-  std::vector<RobotId> senders;
-  std::vector<std::uint32_t> senderCount;
-  std::vector<RobotId> linkEnds;  // per link: sender robot, receiver robot
+  detail::LinkSenders senders;  // robots with a present link into each robot
 
   // The solution under construction and what rollback needs.
   GrowingSolution<std::uint64_t> grown;
@@ -86,11 +83,7 @@ struct Pruner::Impl {
   std::vector<std::uint32_t> genomeBoundStamps;
   std::uint32_t genomeStamp = 0;
 
-  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l) {
-    for (std::uint32_t c = space.linkBegin(); c < space.connectionCount(); ++c) {
-      linkEnds.push_back(robotOf(space.connection(c).from));
-      linkEnds.push_back(robotOf(space.connection(c).to));
-    }
+  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l), senders(s) {
     genomeBounds.assign(space.nodeCount() * tables.budgets(), kInf);
     genomeBoundStamps.assign(genomeBounds.size(), 0);
     stateMemo.resize(tables.stateSlots());
@@ -197,9 +190,9 @@ struct Pruner::Impl {
         // The partner is free: a node whose output is its own robot's takes a robot that
         // links to it; a goal asking for information about "another robot" likewise, or
         // any robot when none links to it.
-        const std::uint32_t count = senderCount[r];
-        if (count > 0 || !space.node(consumer).isGoal()) {
-          g(c, conn.from, budget, Partners::list(senders.data() + std::size_t{r} * team.robotCount(), count));
+        const Partners from = Partners::set(senders.of(r));
+        if (!from.empty() || !space.node(consumer).isGoal()) {
+          g(c, conn.from, budget, from);
         } else {
           g(c, conn.from, budget, Partners::allBut(r, static_cast<RobotId>(team.robotCount())));
         }
@@ -459,7 +452,6 @@ struct Pruner::Impl {
     genome = &g;
     stop_ = stop;
     stopped_ = false;
-    const std::size_t n = team.robotCount();
     stateMemo.clear();
     demandMemo.clear();
     if (++genomeStamp == 0) {  // wrapped: really forget
@@ -470,16 +462,7 @@ struct Pruner::Impl {
     inProgress.clear();
     runTop = 0;
     queuesTaken = 0;
-    senders.resize(n * n);
-    senderCount.assign(n, 0);
-    // Links are numbered by sender, so a sender's links into a robot are met together.
-    g.forEachIn(space.linkBegin(), static_cast<std::uint32_t>(space.connectionCount()), [&](std::uint32_t c) {
-      const RobotId to = linkEnds[2 * (c - space.linkBegin()) + 1];
-      const RobotId from = linkEnds[2 * (c - space.linkBegin())];
-      std::uint32_t& count = senderCount[to];
-      RobotId* list = senders.data() + std::size_t{to} * n;
-      if (count == 0 || list[count - 1] != from) list[count++] = from;
-    });
+    senders.read(g);
   }
 
   std::vector<double> derivationCosts(const Genome& g, const std::vector<State>& states) {

@@ -2,9 +2,10 @@
 // The states EL's pruning derives, the partners of a group of them, and their keys
 // (private to src/evolve).
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
-#include <vector>
+#include <span>
 
 #include "sbcorla/model/ids.hpp"
 
@@ -21,31 +22,35 @@ struct State {
 };
 
 /// The partners of one feed's candidate states: one robot (kNoId for a node that takes
-/// none), a list of robots, or every robot of [0, count) but one.
+/// none), the robots set in a bit row, or every robot of [0, count) but one.
 struct Partners {
-  enum class Kind : std::uint8_t { One, List, AllBut };
+  enum class Kind : std::uint8_t { One, Bits, AllBut };
   Kind kind = Kind::One;
   RobotId robot = kNoId;  ///< One: the partner; AllBut: the robot left out
-  const RobotId* robots = nullptr;
-  std::uint32_t count = 1;  ///< List: its length; AllBut: robots in the team
+  const std::uint64_t* bits = nullptr;
+  std::uint32_t count = 1;  ///< Bits: words in the row; AllBut: robots in the team
 
   static Partners one(RobotId p) { return {Kind::One, p, nullptr, 1}; }
-  static Partners list(const RobotId* robots, std::uint32_t count) { return {Kind::List, kNoId, robots, count}; }
+  /// Robot j when bit j % 64 of words[j / 64] is set.
+  static Partners set(std::span<const std::uint64_t> words) {
+    return {Kind::Bits, kNoId, words.data(), static_cast<std::uint32_t>(words.size())};
+  }
   static Partners allBut(RobotId skip, RobotId robots) { return {Kind::AllBut, skip, nullptr, robots}; }
 
   [[nodiscard]] bool empty() const {
     if (kind == Kind::One) return false;
-    if (kind == Kind::List) return count == 0;
+    if (kind == Kind::Bits) return std::all_of(bits, bits + count, [](std::uint64_t w) { return w == 0; });
     return count == 0 || (count == 1 && robot == 0);
   }
-  /// Calls f(partner) in order while it returns true.
+  /// Calls f(partner) in ascending order while it returns true.
   template <class F>
   void forEach(F&& f) const {
     if (kind == Kind::One) {
       f(robot);
-    } else if (kind == Kind::List) {
-      for (std::uint32_t i = 0; i < count && f(robots[i]); ++i) {
-      }
+    } else if (kind == Kind::Bits) {
+      for (std::uint32_t w = 0; w < count; ++w)
+        for (std::uint64_t b = bits[w]; b; b &= b - 1)
+          if (!f(static_cast<RobotId>(w * 64 + static_cast<unsigned>(__builtin_ctzll(b))))) return;
     } else {
       for (RobotId p = 0; p < count; ++p)
         if (p != robot && !f(p)) return;

@@ -49,6 +49,15 @@ class Genome {
         f(static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(__builtin_ctzll(bits))));
     }
   }
+  /// @brief Connections [first, first + count) as bits, the first lowest (count in [1, 64],
+  /// first + count <= size()).
+  [[nodiscard]] std::uint64_t bits(std::uint32_t first, unsigned count) const {
+    const std::size_t w = first >> 6;
+    const unsigned shift = first & 63;
+    std::uint64_t v = words_[w] >> shift;
+    if (shift != 0 && shift + count > 64) v |= words_[w + 1] << (64 - shift);
+    return count == 64 ? v : v & ((std::uint64_t{1} << count) - 1);
+  }
   /// @brief Makes connections [first, last) present exactly where they are in `source`
   /// (a genome of the same size).
   void assignRange(const Genome& source, std::uint32_t first, std::uint32_t last);
