@@ -57,11 +57,12 @@ struct Pruner::Impl {
 
   // The solution under construction and what rollback needs.
   GrowingSolution<std::uint64_t> grown;
-  std::vector<std::uint64_t> building;        // instances on the build stack (a short one)
-  std::vector<std::uint32_t> builtNodes;      // the genome node of each instance built
-  std::vector<std::uint32_t> builtOfNode;     // instances built per genome node: most have none
-  std::vector<std::vector<RobotId>> subteam;  // MSS: robots feeding each goal, in the order they joined
-  RobotId current = kNoId;                    // robot whose goal is being served
+  std::vector<std::uint64_t> building;                     // instances on the build stack (a short one)
+  std::vector<std::pair<std::uint32_t, TypeId>> fedStack;  // the feeds of the instances being built
+  std::vector<std::uint32_t> builtNodes;                   // the genome node of each instance built
+  std::vector<std::uint32_t> builtOfNode;                  // instances built per genome node: most have none
+  std::vector<std::vector<RobotId>> subteam;               // MSS: robots feeding each goal, in the order they joined
+  RobotId current = kNoId;                                 // robot whose goal is being served
   std::uint32_t buildSteps = 0;
 
   struct Run {  // candidates of one feed: a node and budget, several partners
@@ -79,13 +80,15 @@ struct Pruner::Impl {
   // Per genome, each (node, budget)'s bound with this genome's feeds one level down,
   // worked out when first asked: a node lacking every useful feed of an input is skipped
   // with all its partners at once.
-  std::vector<double> genomeBounds;
-  std::vector<std::uint32_t> genomeBoundStamps;
+  struct GenomeBound {
+    double value;
+    std::uint32_t stamp;  // genomeStamp when value was worked out
+  };
+  std::vector<GenomeBound> genomeBounds;
   std::uint32_t genomeStamp = 0;
 
   Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l), senders(s) {
-    genomeBounds.assign(space.nodeCount() * tables.budgets(), kInf);
-    genomeBoundStamps.assign(genomeBounds.size(), 0);
+    genomeBounds.assign(space.nodeCount() * tables.budgets(), {kInf, 0});
     stateMemo.resize(tables.stateSlots());
     demandMemo.resize(tables.demandSlots());
   }
@@ -150,7 +153,7 @@ struct Pruner::Impl {
   /// of every possible one.
   double genomeBound(std::uint32_t node, std::uint8_t budget) {
     const std::size_t i = std::size_t{node} * tables.budgets() + std::min<std::size_t>(budget, tables.budgets() - 1);
-    if (genomeBoundStamps[i] == genomeStamp) return genomeBounds[i];
+    if (genomeBounds[i].stamp == genomeStamp) return genomeBounds[i].value;
     double total = space.standaloneCost(node);
     if (space.node(node).role == Role::Receive) {
       total = 0;  // its links: the state's own bound and forEachLinkFeed look at them
@@ -163,8 +166,8 @@ struct Pruner::Impl {
         total += best;
       }
     }
-    genomeBoundStamps[i] = genomeStamp;
-    return genomeBounds[i] = std::max(total, tables.lowerBound(node, budget));
+    genomeBounds[i] = {std::max(total, tables.lowerBound(node, budget)), genomeStamp};
+    return genomeBounds[i].value;
   }
 
   [[nodiscard]] RobotId robotOf(std::uint32_t node) const { return space.node(node).robot; }
@@ -200,18 +203,6 @@ struct Pruner::Impl {
     }
   }
 
-  /// The same feeds one by one, as f(connection, state).
-  template <class F>
-  void forEachLocalFeed(std::uint32_t consumer, TypeId type, RobotId subject, std::uint8_t budget, F&& f) const {
-    forEachLocalFeedGroup(consumer, type, subject, budget,
-                          [&](std::uint32_t c, std::uint32_t node, std::uint8_t b, const Partners& partners) {
-                            partners.forEach([&](RobotId p) {
-                              f(c, State{node, p, b});
-                              return true;
-                            });
-                          });
-  }
-
   /// Links into the receive instance `s` that deliver the right subject (spec section 3,
   /// link rule): a `self` receive type must carry information about the receiver, an
   /// `other` one information about the receive node's partner.
@@ -239,6 +230,12 @@ struct Pruner::Impl {
       const std::uint32_t send = space.connection(conn).from;
       if (genome->has(conn) && robotOf(send) != p) f(conn, State{send, p, below});
     }
+  }
+
+  /// The same links as groups of one partner, g(connection, node, budget, partners).
+  template <class G>
+  void linkFeedGroups(const State& s, G&& g) const {
+    forEachLinkFeed(s, [&](std::uint32_t c, const State& st) { g(c, st.node, st.budget, Partners::one(st.partner)); });
   }
 
   // ---- derivation costs ------------------------------------------------------------
@@ -325,10 +322,7 @@ struct Pruner::Impl {
         if (s.budget == 0) {
           total.cost = kInf;
         } else {
-          add(cheapest([&](auto&& g) {
-            forEachLinkFeed(
-                s, [&](std::uint32_t c, const State& st) { g(c, st.node, st.budget, Partners::one(st.partner)); });
-          }));
+          add(cheapest([&](auto&& g) { linkFeedGroups(s, g); }));
         }
       } else {
         const auto inputs = inputsOf(s.node);
@@ -368,25 +362,26 @@ struct Pruner::Impl {
     return members.size() <= static_cast<std::size_t>(limits.maxSubteam);
   }
 
-  /// The feeds `forEach` offers, in the order they are tried (see FeedQueue), in a queue
+  /// The feeds `forEachGroup` offers, in the order they are tried (see FeedQueue), in a queue
   /// of the pool that stays taken until `releaseQueue` (queues nest as build recurses).
-  template <class ForEach>
-  detail::FeedQueue& rank(ForEach&& forEach) {
+  template <class ForEachGroup>
+  detail::FeedQueue& rank(ForEachGroup&& forEachGroup) {
     if (queuesTaken == queues.size()) queues.emplace_back();
     detail::FeedQueue& queue = queues[queuesTaken++];
     queue.clear();
-    std::uint32_t boundNode = kNoId;  // a node's partners come in a row: its bound once
-    double nodeBound = kInf;
-    forEach([&](std::uint32_t conn, const State& s) {
-      if (builtOfNode[s.node] != 0 && grown.find(instanceKey(s)).has_value()) {
-        queue.addExisting({conn, s});
-        return;
-      }
-      if (s.node != boundNode) {
-        boundNode = s.node;
-        nodeBound = genomeBound(s.node, s.budget);  // one budget per call
-      }
-      queue.addPending({conn, s}, nodeBound < kInf ? std::max(tables.lowerBound(s), nodeBound) : kInf);
+    forEachGroup([&](std::uint32_t conn, std::uint32_t node, std::uint8_t budget, const Partners& partners) {
+      const double nodeBound = genomeBound(node, budget);
+      // A group that can never be fed and has no instance yet offers nothing: at A-100,
+      // every robot's ps4 at budget 0 with ~95 partners.
+      if (nodeBound == kInf && builtOfNode[node] == 0) return;
+      partners.forEach([&](RobotId p) {
+        const State s{node, p, budget};
+        if (builtOfNode[node] != 0 && grown.find(instanceKey(s)).has_value())
+          queue.addExisting({conn, s});
+        else
+          queue.addPending({conn, s}, nodeBound < kInf ? std::max(tables.lowerBound(s), nodeBound) : kInf);
+        return true;
+      });
     });
     return queue;
   }
@@ -409,7 +404,13 @@ struct Pruner::Impl {
     if (std::find(building.begin(), building.end(), key) != building.end()) return std::nullopt;  // a cycle
     building.push_back(key);
     const GenomeNode& g = space.node(s.node);
-    std::vector<std::pair<std::uint32_t, TypeId>> fed;  // (instance, type) per input
+    // (instance, type) per input, on a stack the nested builds share: each leaves it as it found it.
+    const std::size_t fedBase = fedStack.size();
+    struct Restore {
+      std::vector<std::pair<std::uint32_t, TypeId>>& stack;
+      std::size_t size;
+      ~Restore() { stack.resize(size); }
+    } restore{fedStack, fedBase};
     bool ok = true;
     const auto feedFrom = [&](detail::FeedQueue& candidates, TypeId type, bool link) {
       const auto release = [&](bool fedIt) {
@@ -420,7 +421,7 @@ struct Pruner::Impl {
         const Checkpoint cp = mark();
         const auto inst = build(c->state);
         if (inst && (!link || grown.links().allow(robotOf(c->state.node), g.robot))) {
-          fed.emplace_back(*inst, type);
+          fedStack.emplace_back(*inst, type);
           return release(true);
         }
         rollback(cp);
@@ -428,19 +429,21 @@ struct Pruner::Impl {
       return release(false);
     };
     if (g.role == Role::Receive) {
-      ok = s.budget > 0 && feedFrom(rank([&](auto&& f) { forEachLinkFeed(s, f); }), team.schema(g.schema).send, true);
+      ok = s.budget > 0 &&
+           feedFrom(rank([&](auto&& each) { linkFeedGroups(s, each); }), team.schema(g.schema).send, true);
     } else {
       const auto inputs = inputsOf(s.node);
       for (std::size_t slot = 0; slot < inputs.size() && ok; ++slot) {
         const TypeId type = inputs[slot];
         const RobotId subject = isOther(type) ? s.partner : g.robot;
-        ok = feedFrom(rank([&](auto&& f) { forEachLocalFeed(s.node, type, subject, s.budget, f); }), type, false);
+        ok = feedFrom(rank([&](auto&& f) { forEachLocalFeedGroup(s.node, type, subject, s.budget, f); }), type, false);
       }
     }
     building.pop_back();
     if (!ok) return std::nullopt;
 
-    const auto index = grown.add(key, {g.robot, g.schema, g.role, space.isRelational(s.node) ? s.partner : kNoId}, fed);
+    const auto index = grown.add(key, {g.robot, g.schema, g.role, space.isRelational(s.node) ? s.partner : kNoId},
+                                 std::span(fedStack).subspan(fedBase));
     builtNodes.push_back(s.node);
     ++builtOfNode[s.node];
     if (!joinSubteam(grown.upstream(index))) return std::nullopt;
@@ -455,7 +458,7 @@ struct Pruner::Impl {
     stateMemo.clear();
     demandMemo.clear();
     if (++genomeStamp == 0) {  // wrapped: really forget
-      std::fill(genomeBoundStamps.begin(), genomeBoundStamps.end(), 0);
+      for (GenomeBound& b : genomeBounds) b.stamp = 0;
       genomeStamp = 1;
     }
     evaluations = 0;
@@ -500,7 +503,8 @@ struct Pruner::Impl {
           if (served[r * required.size() + slot]) continue;
           const TypeId type = required[slot];
           const RobotId subject = isOther(type) ? kAny : r;
-          detail::FeedQueue& candidates = rank([&](auto&& f) { forEachLocalFeed(goal, type, subject, budget, f); });
+          detail::FeedQueue& candidates =
+              rank([&](auto&& each) { forEachLocalFeedGroup(goal, type, subject, budget, each); });
           while (const auto c = nextFeed(candidates)) {
             const Checkpoint cp = mark();
             buildSteps = 0;

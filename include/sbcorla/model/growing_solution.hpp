@@ -51,7 +51,7 @@ class GrowingSolution {
   /// @brief Adds `instance` under `key`, fed by (node, type) pairs in input order; its
   /// upstream robots are its own and its feeders'.
   std::uint32_t add(const Key& key, const SchemaInstance& instance,
-                    const std::vector<std::pair<std::uint32_t, TypeId>>& fed) {
+                    std::span<const std::pair<std::uint32_t, TypeId>> fed) {
     const auto index = solution_.add(instance);
     keys_.push_back(key);
     index_.emplace(key, index);
