@@ -14,6 +14,7 @@
 
 #include "eval_memo.hpp"
 #include "feed_queue.hpp"
+#include "genome_bounds.hpp"
 #include "link_senders.hpp"
 #include "pruning_state.hpp"
 #include "pruning_tables.hpp"
@@ -77,18 +78,10 @@ struct Pruner::Impl {
   std::deque<detail::FeedQueue> queues;  // build's feed queues, one per depth (references stay put)
   std::size_t queuesTaken = 0;
 
-  // Per genome, each (node, budget)'s bound with this genome's feeds one level down,
-  // worked out when first asked: a node lacking every useful feed of an input is skipped
-  // with all its partners at once.
-  struct GenomeBound {
-    double value;
-    std::uint32_t stamp;  // genomeStamp when value was worked out
-  };
-  std::vector<GenomeBound> genomeBounds;
-  std::uint32_t genomeStamp = 0;
+  detail::GenomeBounds genomeBound;  // per genome: see there
 
-  Impl(const GenomeSpace& s, TeamLimits l) : space(s), team(s.problem().team), limits(l), tables(s, l), senders(s) {
-    genomeBounds.assign(space.nodeCount() * tables.budgets(), {kInf, 0});
+  Impl(const GenomeSpace& s, TeamLimits l)
+      : space(s), team(s.problem().team), limits(l), tables(s, l), senders(s), genomeBound(s, tables) {
     stateMemo.resize(tables.stateSlots());
     demandMemo.resize(tables.demandSlots());
   }
@@ -147,27 +140,6 @@ struct Pruner::Impl {
     }
     runTop = base;
     return best;
-  }
-
-  /// At least tables.lowerBound(node, budget), with the genome's present feeds in place
-  /// of every possible one.
-  double genomeBound(std::uint32_t node, std::uint8_t budget) {
-    const std::size_t i = std::size_t{node} * tables.budgets() + std::min<std::size_t>(budget, tables.budgets() - 1);
-    if (genomeBounds[i].stamp == genomeStamp) return genomeBounds[i].value;
-    double total = space.standaloneCost(node);
-    if (space.node(node).role == Role::Receive) {
-      total = 0;  // its links: the state's own bound and forEachLinkFeed look at them
-    } else {
-      const auto in = space.incoming(node);
-      for (TypeId type : inputsOf(node)) {
-        double best = kInf;
-        for (std::uint32_t c : in)
-          if (space.connection(c).type == type && genome->has(c)) best = std::min(best, tables.feedBound(c, budget));
-        total += best;
-      }
-    }
-    genomeBounds[i] = {std::max(total, tables.lowerBound(node, budget)), genomeStamp};
-    return genomeBounds[i].value;
   }
 
   [[nodiscard]] RobotId robotOf(std::uint32_t node) const { return space.node(node).robot; }
@@ -457,10 +429,7 @@ struct Pruner::Impl {
     stopped_ = false;
     stateMemo.clear();
     demandMemo.clear();
-    if (++genomeStamp == 0) {  // wrapped: really forget
-      for (GenomeBound& b : genomeBounds) b.stamp = 0;
-      genomeStamp = 1;
-    }
+    genomeBound.begin(g);
     evaluations = 0;
     inProgress.clear();
     runTop = 0;
