@@ -9,8 +9,10 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
+#include "ascending_visit.hpp"
 #include "duplicate_genomes.hpp"
 #include "eval_memo.hpp"
 #include "feed_queue.hpp"
@@ -286,6 +288,44 @@ TEST(Pruning, DerivationCostsAreTheCheapestDerivationsThatNeverUseTheirOwnItem) 
     }
 }
 
+TEST(Pruning, DerivationCostsWithManySendersAreTheCheapestDerivations) {
+  // With more than 16 candidate groups (a receive fed by ~20 senders), the pruning visits
+  // them by tiers of equal bounds (AscendingVisit): the costs must still be the
+  // reference's. A-D at 18 robots, every state up to budget 1, ascending and descending.
+  std::size_t compared = 0, finite = 0;
+  for (Application app : {Application::A, Application::B, Application::C, Application::D}) {
+    const Problem p = generateApplication(app, 18, 3);
+    const int maxBudget = 1;  // the reference at budget 2 takes many seconds
+    const GenomeSpace space(p);
+    const detail::PruningTables tables(space, p.team.limits());
+    Pruner pruner(space, p.team.limits());
+    Rng rng(77);
+    // Every link present, so that a receive has all 17 senders; local connections thinned.
+    const Genome g = randomGenome(space, 0.9, 1.0, rng);
+    ReferenceCosts reference(space, tables, g);
+    std::vector<Pruner::DerivationQuery> queries;
+    std::vector<detail::State> states;
+    forEachState(p, space, [&](const detail::State& s) {
+      if (s.budget > maxBudget) return;
+      states.push_back(s);
+      queries.push_back({s.node, s.partner, s.budget});
+    });
+    for (int pass = 0; pass < 2; ++pass) {
+      const std::vector<double> got = pruner.derivationCosts(g, queries);
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        const double expected = reference.cost(states[i]);
+        ++compared;
+        if (expected < kInfCost) ++finite;
+        ASSERT_EQ(got[i], expected) << "app " << int(app) << " node " << states[i].node << " partner "
+                                    << states[i].partner << " budget " << int{states[i].budget} << " pass " << pass;
+      }
+      std::reverse(states.begin(), states.end());
+      std::reverse(queries.begin(), queries.end());
+    }
+  }
+  EXPECT_GT(finite, compared / 4);
+}
+
 TEST(PruningTables, BoundsNeverExceedTheCheapestDerivation) {
   const std::vector<Problem> problems = smallProblems();
   std::size_t tighter = 0, tighterOnA = 0;
@@ -383,6 +423,57 @@ TEST(PruningTables, AnOwnPositionNeverComesFromItselfOnA) {
   }
   EXPECT_GT(seen, 0u);
   EXPECT_GT(withALink, 0u);
+}
+
+TEST(AscendingVisit, VisitsAsAStableSortWouldUntilNoBoundLeftCanWin) {
+  // Items with a bound and a cost at least that bound; the visit keeps the cheapest cost
+  // seen and goes on while the next bound is below it, as the pruning's candidates do.
+  // Few items (insertion sort), many with few distinct bounds (tiers), many with many
+  // (tiers, then the rest sorted); the visit may grow the vector, as nested searches do.
+  struct Item {
+    double bound, cost;
+    std::uint32_t order;
+  };
+  Rng rng(5);
+  std::size_t tiersPassed = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::size_t n = trial % 3 == 0 ? rng.below(17) : 17 + rng.below(120);
+    const std::size_t distinct = trial % 2 == 0 ? 1 + rng.below(4) : 1 + rng.below(60);
+    std::vector<Item> items(3);  // [0, 3) belong to an enclosing visit
+    for (std::size_t i = 0; i < n; ++i) {
+      const double bound = static_cast<double>(rng.below(distinct));
+      // Mostly unfeedable in a third of the trials: the visit then goes deep.
+      const double cost =
+          rng.uniform() < (trial % 3 == 2 ? 0.95 : 0.3) ? kInfCost : bound + static_cast<double>(rng.below(3));
+      items.push_back({bound, cost, static_cast<std::uint32_t>(i)});
+    }
+    std::vector<Item> sorted(items.begin() + 3, items.end());
+    std::stable_sort(sorted.begin(), sorted.end(), [](const Item& a, const Item& b) { return a.bound < b.bound; });
+    std::vector<std::uint32_t> want;
+    double best = kInfCost;
+    for (const Item& it : sorted) {
+      if (!(it.bound < best)) break;
+      want.push_back(it.order);
+      best = std::min(best, it.cost);
+    }
+    std::vector<std::uint32_t> got;
+    std::vector<double> boundsSeen;
+    double found = kInfCost;
+    detail::visitAscending(
+        items, 3, items.size(), [&](double bound) { return bound < found; },
+        [&](std::size_t i) {
+          const Item it = items[i];
+          got.push_back(it.order);
+          boundsSeen.push_back(it.bound);
+          found = std::min(found, it.cost);
+          for (int k = 0; k < 40; ++k) items.push_back({0, 0, 0});  // a nested search's room
+          items.resize(items.size() - 40);
+        });
+    ASSERT_EQ(got, want) << "trial " << trial << " n " << n << " distinct " << distinct;
+    ASSERT_EQ(found, best);
+    if (std::set<double>(boundsSeen.begin(), boundsSeen.end()).size() > 8 && n > 16) ++tiersPassed;
+  }
+  EXPECT_GT(tiersPassed, 50u);  // the sorted rest after 8 tiers was reached
 }
 
 TEST(LinkSenders, AreTheRobotsWithAPresentLinkIntoEachRobot) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ascending_visit.hpp"
 #include "eval_memo.hpp"
 #include "feed_queue.hpp"
 #include "genome_bounds.hpp"
@@ -38,6 +39,7 @@ using detail::State;
 using detail::stateKey;
 
 using detail::Eval;
+using detail::visitAscending;
 
 }  // namespace
 
@@ -105,39 +107,21 @@ struct Pruner::Impl {
     });
     // A group's candidates share its bound: visiting the groups by (bound, order) visits
     // the candidates as a stable sort of them would, without expanding groups never
-    // reached. Few groups are sorted; many are a heap, since the visit mostly stops early.
-    const std::size_t top = runTop;
-    const auto after = [](const Run& a, const Run& b) {
-      return b.bound < a.bound || (b.bound == a.bound && b.order < a.order);
-    };
-    const bool heap = top - base > 16;
-    if (heap) {
-      std::make_heap(runs.begin() + static_cast<std::ptrdiff_t>(base), runs.begin() + static_cast<std::ptrdiff_t>(top),
-                     after);
-    } else {
-      for (std::size_t i = base + 1; i < top; ++i)
-        for (std::size_t j = i; j > base && runs[j].bound < runs[j - 1].bound; --j) std::swap(runs[j], runs[j - 1]);
-    }
+    // reached.
     Eval best{kInf, {}, {}};
-    for (std::size_t r = base, end = top; r < end;) {
-      Run run;  // a copy: evalState may grow (reallocate) the stack above `top`
-      if (heap) {
-        std::pop_heap(runs.begin() + static_cast<std::ptrdiff_t>(base), runs.begin() + static_cast<std::ptrdiff_t>(end),
-                      after);
-        run = runs[--end];
-      } else {
-        run = runs[r++];
-      }
-      if (run.bound >= best.cost) break;
-      run.partners.forEach([&](RobotId p) {
-        if (!(run.bound < best.cost)) return false;
-        // The state's own bound skips partners that cannot win (A-100: 10,400 -> 5,700
-        // derivations per individual).
-        const State s{run.node, p, run.budget};
-        if (tables.lowerBoundForConsumer(s) < best.cost) takeMin(best, evalState(s));
-        return true;
-      });
-    }
+    visitAscending(
+        runs, base, runTop, [&](double bound) { return bound < best.cost; },
+        [&](std::size_t r) {
+          const Run run = runs[r];  // a copy: evalState may grow (reallocate) the stack above it
+          run.partners.forEach([&](RobotId p) {
+            if (!(run.bound < best.cost)) return false;
+            // The state's own bound skips partners that cannot win (A-100: 10,400 -> 5,700
+            // derivations per individual).
+            const State s{run.node, p, run.budget};
+            if (tables.lowerBoundForConsumer(s) < best.cost) takeMin(best, evalState(s));
+            return true;
+          });
+        });
     runTop = base;
     return best;
   }
