@@ -31,7 +31,9 @@ class FeedQueue {
     pending_.clear();
     ready_.clear();
     nextExisting_ = offered_ = 0;
-    heaped_ = false;
+    cursor_ = 0;
+    tiers_ = 0;
+    inTier_ = visitedAny_ = sorted_ = false;
   }
   void addExisting(const Feed& f) {
     existing_.push_back(f);
@@ -47,17 +49,12 @@ class FeedQueue {
   template <class Cost>
   std::optional<Feed> next(Cost&& cost) {
     if (nextExisting_ < existing_.size()) return existing_[nextExisting_++];
-    // Both are heaps by (value, order), the first first: orders are distinct, so pending
-    // feeds come out as a stable sort by bound would give them, and mostly only a few do.
+    // Ready feeds are a heap by (cost, order), the first first; pending ones come out as
+    // a stable sort by bound would give them (orders are distinct and ascending).
     const auto later = [](const Entry& a, const Entry& b) { return after(a, b); };
-    if (!heaped_) {
-      std::make_heap(pending_.begin(), pending_.end(), later);
-      heaped_ = true;
-    }
-    while (!pending_.empty() && (ready_.empty() || before(pending_.front(), ready_.front()))) {
-      std::pop_heap(pending_.begin(), pending_.end(), later);
-      Entry e = pending_.back();
-      pending_.pop_back();
+    for (const Entry* p = nextPending(); p && (ready_.empty() || before(*p, ready_.front())); p = nextPending()) {
+      Entry e = *p;
+      ++cursor_;
       e.value = cost(e.feed.state);
       if (e.value < kInf) {
         ready_.push_back(e);
@@ -77,6 +74,42 @@ class FeedQueue {
     double value;  ///< pending: the lower bound; ready: the cost
     std::uint32_t order;
   };
+
+  /// The pending feed of least (bound, order) not derived yet, or null. Pending feeds are
+  /// visited tier by tier, a tier being those of the least bound left, in offer order: one
+  /// scan each, and the first feeds handed out mostly come from the first tier. After
+  /// kTiers tiers the rest is sorted once.
+  const Entry* nextPending() {
+    constexpr int kTiers = 8;
+    if (sorted_) return cursor_ < pending_.size() ? &pending_[cursor_] : nullptr;
+    for (;;) {
+      if (!inTier_) {
+        if (tiers_ == kTiers) {
+          std::sort(pending_.begin(), pending_.end(), [](const Entry& a, const Entry& b) { return before(a, b); });
+          cursor_ = static_cast<std::size_t>(std::upper_bound(pending_.begin(), pending_.end(), tier_,
+                                                              [](double v, const Entry& e) { return v < e.value; }) -
+                                             pending_.begin());
+          sorted_ = true;
+          return cursor_ < pending_.size() ? &pending_[cursor_] : nullptr;
+        }
+        bool found = false;
+        double least = 0;
+        for (const Entry& e : pending_)
+          if ((!visitedAny_ || e.value > tier_) && (!found || e.value < least)) {
+            least = e.value;
+            found = true;
+          }
+        if (!found) return nullptr;
+        tier_ = least;
+        visitedAny_ = inTier_ = true;
+        cursor_ = 0;
+        ++tiers_;
+      }
+      for (; cursor_ < pending_.size(); ++cursor_)
+        if (pending_[cursor_].value == tier_) return &pending_[cursor_];
+      inTier_ = false;
+    }
+  }
   static bool before(const Entry& a, const Entry& b) {
     return a.value < b.value || (a.value == b.value && a.order < b.order);
   }
@@ -85,7 +118,10 @@ class FeedQueue {
   std::vector<Feed> existing_;
   std::vector<Entry> pending_, ready_;
   std::size_t nextExisting_ = 0, offered_ = 0;
-  bool heaped_ = false;
+  std::size_t cursor_ = 0;  // into pending_: the next of the current tier (or of the sorted rest)
+  double tier_ = 0;         // the current tier's bound; every bound below it has been visited
+  int tiers_ = 0;
+  bool inTier_ = false, visitedAny_ = false, sorted_ = false;
 };
 
 }  // namespace sbcorla::detail
