@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "pruning_tables.hpp"
@@ -17,7 +18,27 @@ namespace sbcorla::detail {
 class GenomeBounds {
  public:
   GenomeBounds(const GenomeSpace& space, const PruningTables& tables)
-      : space_(space), tables_(tables), entries_(space.nodeCount() * tables.budgets(), {kInf, 0}) {}
+      : space_(space), tables_(tables), entries_(space.nodeCount() * tables.budgets(), {kInf, 0}) {
+    // Each input's feeds: incoming() runs by type, so one slice of it per input.
+    slotBegin_.push_back(0);
+    for (std::uint32_t node = 0; node < space.nodeCount(); ++node) {
+      const auto in = space.incoming(node);
+      if (space.node(node).role != Role::Receive)
+        for (TypeId type : tables.inputsOf(node)) {
+          Slice slice{in.size(), in.size()};
+          for (std::size_t i = 0; i < in.size(); ++i)
+            if (space.connection(in[i]).type == type) {
+              slice.first = std::min(slice.first, i);
+              slice.last = i + 1;
+            }
+          if (slice.first == in.size()) slice.last = slice.first;
+          for (std::size_t i = slice.first; i < slice.last; ++i)
+            if (space.connection(in[i]).type != type) throw std::logic_error("GenomeBounds: incoming() not by type");
+          slices_.push_back(slice);
+        }
+      slotBegin_.push_back(static_cast<std::uint32_t>(slices_.size()));
+    }
+  }
 
   /// @brief Forgets the last genome's bounds; `genome` must outlive the next calls.
   void begin(const Genome& genome) {
@@ -37,10 +58,10 @@ class GenomeBounds {
       total = 0;  // its links: the state's own bound and the link feeds look at them
     } else {
       const auto in = space_.incoming(node);
-      for (TypeId type : tables_.inputsOf(node)) {
+      for (std::uint32_t k = slotBegin_[node]; k < slotBegin_[node + 1] && total < kInf; ++k) {
         double best = kInf;
-        for (std::uint32_t c : in)
-          if (space_.connection(c).type == type && genome_->has(c)) best = std::min(best, tables_.feedBound(c, budget));
+        for (std::size_t i = slices_[k].first; i < slices_[k].last; ++i)
+          if (genome_->has(in[i])) best = std::min(best, tables_.feedBound(in[i], budget));
         total += best;
       }
     }
@@ -53,10 +74,15 @@ class GenomeBounds {
     double value;
     std::uint32_t stamp;  // the genome's stamp when value was worked out
   };
+  struct Slice {  // positions in a node's incoming() of one input's feeds
+    std::size_t first, last;
+  };
   const GenomeSpace& space_;
   const PruningTables& tables_;
   const Genome* genome_ = nullptr;
   std::vector<Entry> entries_;
+  std::vector<Slice> slices_;
+  std::vector<std::uint32_t> slotBegin_;  // node n's inputs are slices_[slotBegin_[n], slotBegin_[n + 1])
   std::uint32_t stamp_ = 0;
 };
 

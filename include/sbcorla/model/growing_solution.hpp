@@ -35,6 +35,11 @@ class GrowingSolution {
 
   void reset(std::size_t robots, int maxHelp) {
     solution_ = {};
+    // A solver grows one solution after another of about the same size (EL prunes a
+    // population): room for the last one's nodes and edges spares the regrowth.
+    solution_.nodes.reserve(lastNodes_);
+    solution_.edges.reserve(lastEdges_);
+    index_.reserve(lastNodes_);
     keys_.clear();
     upstreamPool_.clear();
     upstreamBegin_.assign(1, 0);
@@ -97,6 +102,8 @@ class GrowingSolution {
   [[nodiscard]] const TeamSolution& solution() const { return solution_; }
   /// @brief Hands the solution over and starts empty (links kept until reset()).
   TeamSolution take() {
+    lastNodes_ = solution_.nodes.size();
+    lastEdges_ = solution_.edges.size();
     TeamSolution s = std::move(solution_);
     solution_ = {};
     keys_.clear();
@@ -115,6 +122,7 @@ class GrowingSolution {
   std::vector<std::uint32_t> upstreamBegin_{0};  // node i's are [upstreamBegin_[i], upstreamBegin_[i + 1])
   std::unordered_map<Key, std::uint32_t, Hash> index_;
   HelpLedger links_;
+  std::size_t lastNodes_ = 0, lastEdges_ = 0;  // of the solution last taken
 };
 
 }  // namespace sbcorla
