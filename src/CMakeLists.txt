@@ -68,7 +68,7 @@ sbcorla_layer(evolve
 sbcorla_layer(chunks
   SOURCES chunks/harvest.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp chunks/repository.cpp
           chunks/repository_schema.cpp chunks/repository_relevant.cpp chunks/repository_prune.cpp
-          chunks/capability.cpp chunks/coalition.cpp chunks/coalition_text.cpp chunks/coalition_store.cpp
+          chunks/capability.cpp chunks/coalition.cpp chunks/coalition_parts.cpp chunks/coalition_text.cpp chunks/coalition_store.cpp
           chunks/coalition_search.cpp chunks/chunk_library.cpp chunks/chunk_assembler.cpp chunks/eca.cpp
           chunks/eca_v2.cpp chunks/learning.cpp
   DEPENDS search)

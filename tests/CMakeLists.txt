@@ -45,6 +45,8 @@ target_include_directories(test_el_equivalence PRIVATE ${PROJECT_SOURCE_DIR}/src
 sbcorla_test(test_eca test_eca.cpp)
 sbcorla_test(test_capability test_capability.cpp)
 sbcorla_test(test_coalitions test_coalitions.cpp)
+sbcorla_test(test_coalition_parts test_coalition_parts.cpp)
+target_include_directories(test_coalition_parts PRIVATE ${PROJECT_SOURCE_DIR}/src/chunks)
 sbcorla_test(test_hybrid test_hybrid.cpp)
 sbcorla_test(test_exact test_exact.cpp)
 sbcorla_test(test_min_success test_min_success.cpp)

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "chunk_graph.hpp"
+#include "coalition_parts.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -94,19 +95,35 @@ class CoalitionBuilder {
 /// Coalitions with more robots than this are built from their first member only (the
 /// search for the smallest key is quadratic in the members).
 constexpr std::size_t kCanonicalMembers = 64;
-/// Coalitions serving up to this many robots give a template for every subset of them;
-/// larger ones give the whole and every subset of up to kPartSize robots.
-constexpr std::size_t kAllPartsUpTo = 6;
-constexpr std::size_t kPartSize = 3;
+
+/// Whether a template's roles are joined by its nodes (robot and partner), edges and goals.
+bool isConnected(const CoalitionTemplate& t) {
+  const std::size_t roles = t.robotCount();
+  if (roles <= 1) return true;
+  RobotSets sets(roles);
+  const auto& nodes = t.graph.nodes;
+  for (const ChunkNode& n : nodes)
+    if (n.about != kChunkNoRole) sets.unite(n.robot, n.about);
+  for (const ChunkEdge& e : t.graph.edges) sets.unite(nodes[e.from].robot, nodes[e.to].robot);
+  for (const CoalitionGoal& g : t.goals) sets.unite(nodes[g.node].robot, g.robot);
+  for (std::uint32_t r = 1; r < roles; ++r)
+    if (sets.find(r) != sets.find(0)) return false;
+  return true;
+}
 
 }  // namespace
 
 std::vector<CoalitionTemplate> harvestCoalitions(const Problem& problem, const TeamSolution& solution) {
+  return detail::harvestCoalitions(problem, solution, detail::PartSearch::OnePerShape);
+}
+
+std::vector<CoalitionTemplate> detail::harvestCoalitions(const Problem& problem, const TeamSolution& solution,
+                                                         PartSearch search) {
   const auto report = validate(problem, solution);
   if (!report.valid())
     throw std::invalid_argument("cannot harvest an invalid solution: " + report.violations.front().message);
   const Team& team = problem.team;
-  std::vector<std::vector<std::pair<std::uint32_t, TypeId>>> feeders(solution.nodes.size()), goalsOf(team.robotCount());
+  detail::FeedLists feeders(solution.nodes.size()), goalsOf(team.robotCount());
   for (const SolutionEdge& e : solution.edges) {
     if (e.to.isGoal())
       goalsOf[e.to.index].push_back({e.from.index, e.info});
@@ -145,9 +162,9 @@ std::vector<CoalitionTemplate> harvestCoalitions(const Problem& problem, const T
   for (RobotId r = 0; r < team.robotCount(); ++r)
     if (member[r]) coalitions[sets.find(r)].push_back(r);
 
-  // Every coalition, and every part of it that keeps the goals of some of its served robots
-  // (with what those goals need): a part of a valid coalition is valid on its own, and
-  // parts let a new team with other numbers of each type reuse what fits.
+  // Every coalition, and every connected part of it that keeps the goals of some of its
+  // served robots (with what those goals need): a part of a valid coalition is valid on its
+  // own, and parts let a new team with other numbers of each type reuse what fits.
   CoalitionBuilder builder(problem, solution, feeders, goalsOf);
   std::map<std::string, CoalitionTemplate> distinct;
   const auto keep = [&](const std::vector<RobotId>& served) {
@@ -166,31 +183,20 @@ std::vector<CoalitionTemplate> harvestCoalitions(const Problem& problem, const T
     } catch (const std::invalid_argument&) {
       return;  // more robots than roles can number: not a reusable template
     }
-    if (best) distinct.emplace(std::move(bestKey), std::move(*best));
+    if (best && (search == detail::PartSearch::OnePerShape || isConnected(*best)))
+      distinct.emplace(std::move(bestKey), std::move(*best));
   };
   for (const auto& [root, members] : coalitions) {
     std::vector<RobotId> served;
     for (RobotId r : members)
       if (!goalsOf[r].empty()) served.push_back(r);
     if (served.empty()) continue;
-    // Every subset of the served robots, of at most kPartSize robots in large coalitions.
-    const std::size_t largest = served.size() <= kAllPartsUpTo ? served.size() : kPartSize;
-    if (served.size() > largest) keep(served);
-    std::vector<std::size_t> pick;  // indexes into served, ascending
-    const auto parts = [&](const auto& self, std::size_t next) -> void {
-      if (!pick.empty()) {
-        std::vector<RobotId> part;
-        for (std::size_t i : pick) part.push_back(served[i]);
-        keep(part);
-      }
-      if (pick.size() == largest) return;
-      for (std::size_t i = next; i < served.size(); ++i) {
-        pick.push_back(i);
-        self(self, i + 1);
-        pick.pop_back();
-      }
-    };
-    parts(parts, 0);
+    if (served.size() > detail::CoalitionParts::kAllPartsUpTo) keep(served);
+    const detail::CoalitionParts parts(problem, solution, feeders, goalsOf, std::move(served));
+    if (search == detail::PartSearch::OnePerShape)
+      parts.forEach(keep);
+    else
+      parts.forEachSubset(keep);
   }
   std::vector<CoalitionTemplate> out;
   for (auto& [k, t] : distinct) out.push_back(std::move(t));

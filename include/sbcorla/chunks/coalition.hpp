@@ -47,9 +47,11 @@ struct CoalitionTemplate {
 
 /// @brief The distinct coalition templates of a valid solution (throws
 /// std::invalid_argument for an invalid one), largest first, then by key: every coalition
-/// and its parts (the goals of a subset of its served robots with everything they need;
-/// every subset up to 6 served robots, else the whole and every subset of up to 3). Instances that
-/// feed no goal are left out.
+/// and its connected parts (the goals of a subset of its served robots with everything they
+/// need, whose robots are joined by it; every such subset of a coalition of up to 6 served
+/// robots, else the whole and every such subset of up to 3). A part that falls apart is left
+/// out: it is the union of smaller parts. Instances that feed no goal are left out. Alike
+/// subsets are built once, so the time grows with the distinct parts, not with the subsets.
 std::vector<CoalitionTemplate> harvestCoalitions(const Problem& problem, const TeamSolution& solution);
 
 /// @brief JSON of a template (`sbcorla-chunks/1`'s `coalitions` section) and back; throws
