@@ -1,7 +1,6 @@
 #include "coalition_parts.hpp"
 
 #include <algorithm>
-#include <array>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -215,28 +214,24 @@ void CoalitionParts::forEach(const std::function<void(const std::vector<RobotId>
   }
   static_assert(kPartSize == 3, "the connected class multisets below are those of up to three robots");
   const auto count = static_cast<std::uint32_t>(members_.size());
-  std::vector<std::array<std::uint32_t, 3>> triples;  // three classes, ascending, connected
+  const auto touch = [&](std::uint32_t a, std::uint32_t b) {
+    return std::binary_search(near_[a].begin(), near_[a].end(), b);
+  };
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::size_t size = members_[c].size();
     visitOrders({c}, visit);
     if (size >= 2 && selfNear_[c]) visitOrders({c, c}, visit);
     if (size >= 3 && selfNear_[c]) visitOrders({c, c, c}, visit);
-    for (std::uint32_t d : near_[c]) {
-      if (d > c) visitOrders({c, d}, visit);
-      if (size >= 2) visitOrders({c, c, d}, visit);  // both of c touch d
-    }
-    // Three classes are connected when one of them touches the other two.
     const auto& nc = near_[c];
-    for (std::size_t i = 0; i < nc.size(); ++i)
-      for (std::size_t j = i + 1; j < nc.size(); ++j) {
-        std::array<std::uint32_t, 3> t{c, nc[i], nc[j]};
-        std::sort(t.begin(), t.end());
-        triples.push_back(t);
-      }
+    for (std::size_t i = 0; i < nc.size(); ++i) {
+      if (nc[i] > c) visitOrders({c, nc[i]}, visit);
+      if (size >= 2) visitOrders({c, c, nc[i]}, visit);  // both of c touch it
+      // Three classes are connected when one of them (here c) touches the other two; a
+      // triangle is visited from its smallest class only.
+      for (std::size_t j = i + 1; j < nc.size(); ++j)
+        if (!touch(nc[i], nc[j]) || (c < nc[i] && c < nc[j])) visitOrders({c, nc[i], nc[j]}, visit);
+    }
   }
-  std::sort(triples.begin(), triples.end());
-  triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
-  for (const auto& t : triples) visitOrders({t[0], t[1], t[2]}, visit);
 }
 
 }  // namespace sbcorla::detail
