@@ -18,9 +18,13 @@ csvs=()
 for study in experiments/*.yaml; do
   name="$(basename "$study" .yaml)"
   csv="out/experiments/$name-$variant.csv"
+  # Wall time over every run that filled the CSV (a resumed study adds to it).
+  seconds="out/experiments/$name-$variant.seconds"
+  [[ -f "$csv" ]] || rm -f "$seconds"
   start=$SECONDS
   build/bin/sbcorla experiment --study "$study" --variant "$variant" --out "$csv" --jobs "$jobs"
-  echo "$name $((SECONDS - start))" >>"$timings"
+  echo $(($(cat "$seconds" 2>/dev/null || echo 0) + SECONDS - start)) >"$seconds"
+  echo "$name $(cat "$seconds")" >>"$timings"
   csvs+=("$csv")
 done
 rm -f docs/results/fig5_*.png docs/results/fig5_*.svg

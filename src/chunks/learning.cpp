@@ -12,10 +12,13 @@ LearnedPlan learnFrom(Solver& teacher, const Problem& problem, const Termination
   plan.result = teacher.solve(problem, termination, progress);
   plan.check = validate(problem, plan.result.solution);
   if (!plan.check.valid()) return plan;
-  const auto start = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   plan.chunks = harvestChunks(problem, plan.result.solution);
+  const auto chunksDone = Clock::now();
   plan.coalitions = harvestCoalitions(problem, plan.result.solution);
-  plan.harvestSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  plan.harvestSeconds = std::chrono::duration<double>(chunksDone - start).count();
+  plan.coalitionSeconds = std::chrono::duration<double>(Clock::now() - chunksDone).count();
   return plan;
 }
 

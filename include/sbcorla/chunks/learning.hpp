@@ -20,7 +20,8 @@ struct LearnedPlan {
   ValidationReport check;                     ///< the validator's verdict on its solution
   std::vector<FirstLevelChunk> chunks;        ///< harvested from it; none when it is invalid
   std::vector<CoalitionTemplate> coalitions;  ///< its coalitions (the third level), likewise
-  double harvestSeconds = 0;
+  double harvestSeconds = 0;                  ///< harvesting the first-level chunks (Algorithm 4)
+  double coalitionSeconds = 0;                ///< harvesting the coalition templates
 };
 
 /// @brief Runs `teacher` on `problem` under `termination`, validates its best solution and,
