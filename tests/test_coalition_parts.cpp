@@ -116,6 +116,13 @@ TEST(CoalitionParts, OnePerShapeGivesWhatEverySubsetGivesOnRandomSolutions) {
   EXPECT_GT(withTwins, 0u);
 }
 
+/// The robot lines of eight followers f1-f8 that have only a radio.
+std::string eightFollowers() {
+  std::string lines;
+  for (int i = 1; i <= 8; ++i) lines += fmt::format("    - {{id: f{}, sensors: [comm], type: follower}}\n", i);
+  return lines;
+}
+
 /// Two watchers that see each other and four followers each: a follower's plan is only
 /// instances about it (its watcher's camera and send, its receive), so followers of one
 /// watcher are twins and followers of different watchers differ only by that watcher.
@@ -132,15 +139,7 @@ Problem watchers() {
   robots:
     - {id: w1, sensors: [gps, camera, comm], type: leader}
     - {id: w2, sensors: [camera, comm], type: watcher}
-    - {id: f1, sensors: [comm], type: follower}
-    - {id: f2, sensors: [comm], type: follower}
-    - {id: f3, sensors: [comm], type: follower}
-    - {id: f4, sensors: [comm], type: follower}
-    - {id: f5, sensors: [comm], type: follower}
-    - {id: f6, sensors: [comm], type: follower}
-    - {id: f7, sensors: [comm], type: follower}
-    - {id: f8, sensors: [comm], type: follower}
-  limits: {max_subteam: 3, max_help: 5}
+)" + eightFollowers() + R"(  limits: {max_subteam: 3, max_help: 5}
 task: {requires: [pos]}
 )",
                               "watchers.yaml");
@@ -191,15 +190,7 @@ TEST(CoalitionParts, FollowersSeenFromDifferentFixesAreNotTwins) {
     - {name: cs_seen, kind: communication, sensors: [comm], send: seen, receive: pos, cost: 0.5}
   robots:
     - {id: w, sensors: [gps, laser, camera, comm], type: watcher}
-    - {id: f1, sensors: [comm], type: follower}
-    - {id: f2, sensors: [comm], type: follower}
-    - {id: f3, sensors: [comm], type: follower}
-    - {id: f4, sensors: [comm], type: follower}
-    - {id: f5, sensors: [comm], type: follower}
-    - {id: f6, sensors: [comm], type: follower}
-    - {id: f7, sensors: [comm], type: follower}
-    - {id: f8, sensors: [comm], type: follower}
-  limits: {max_subteam: 2, max_help: 8}
+)" + eightFollowers() + R"(  limits: {max_subteam: 2, max_help: 8}
 task: {requires: [pos]}
 )",
                               "one_watcher.yaml");

@@ -105,7 +105,7 @@ CoalitionParts::CoalitionParts(const Problem& problem, const TeamSolution& solut
         if (auto it = std::lower_bound(served_.begin(), served_.end(), q); it != served_.end() && *it == q)
           leaf[static_cast<std::size_t>(it - served_.begin())] = 0;
   std::unordered_map<std::string, std::uint32_t> classOfText;
-  classOf_.resize(n);
+  std::vector<std::uint32_t> classOf(n);  // per served robot
   for (std::size_t i = 0; i < n; ++i) {
     auto c = static_cast<std::uint32_t>(members_.size());
     if (leaf[i]) {
@@ -114,14 +114,14 @@ CoalitionParts::CoalitionParts(const Problem& problem, const TeamSolution& solut
     }
     if (c == members_.size()) members_.emplace_back();
     members_[c].push_back(served_[i]);
-    classOf_[i] = c;
+    classOf[i] = c;
   }
 
   // Classes overlap when parts of their members involve a common robot; by the twin
   // property this holds for every pair of members or none.
   std::unordered_map<RobotId, std::vector<std::uint32_t>> classesInvolving;
   for (std::size_t i = 0; i < n; ++i)
-    for (RobotId q : robotsOf_[i]) classesInvolving[q].push_back(classOf_[i]);
+    for (RobotId q : robotsOf_[i]) classesInvolving[q].push_back(classOf[i]);
   near_.resize(members_.size());
   selfNear_.assign(members_.size(), 0);
   for (auto& [robot, classes] : classesInvolving) {

@@ -56,7 +56,6 @@ class CoalitionParts {
 
   std::vector<RobotId> served_;
   std::vector<std::vector<RobotId>> robotsOf_;    ///< per served robot: every robot its part involves, ascending
-  std::vector<std::uint32_t> classOf_;            ///< per served robot
   std::vector<std::vector<RobotId>> members_;     ///< per class, ascending
   std::vector<std::vector<std::uint32_t>> near_;  ///< per class: the other classes it overlaps, ascending
   std::vector<char> selfNear_;                    ///< per class: two of its members overlap
