@@ -14,6 +14,8 @@
 #   portfolio  the registry of solvers, the hybrid portfolio, the exact solver's warm starts
 #   online     a team that changes while it works: repair, accommodation, the session
 #   experiment studies of chapter 5
+#   service    what every front end does around the library: solve requests, the online driver,
+#              the chunk exchange format
 function(sbcorla_layer name)
   cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
   set(tree ${CMAKE_BINARY_DIR}/layers/${name})
@@ -94,8 +96,13 @@ sbcorla_layer(experiment
   DEPENDS portfolio generators
   PRIVATE_LIBS yaml-cpp Threads::Threads)
 
+sbcorla_layer(service
+  SOURCES service/online_driver.cpp service/solve_request.cpp service/chunk_use.cpp service/chunk_exchange.cpp
+  DEPENDS online experiment io
+  PRIVATE_LIBS Threads::Threads)
+
 # What applications link: every layer, and the whole public include tree.
 add_library(sbcorla INTERFACE)
 add_library(sbcorla::sbcorla ALIAS sbcorla)
 target_include_directories(sbcorla INTERFACE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sbcorla INTERFACE sbcorla_experiment sbcorla_online)
+target_link_libraries(sbcorla INTERFACE sbcorla_service)

@@ -367,7 +367,7 @@ TEST(Optimism, IsValidatedWithAPreciseMessage) {
     p.validate();
     FAIL() << "accepted a negative optimism";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "optimism must be a finite number >= 0, got -0.5");
+    EXPECT_STREQ(e.what(), "optimism must be in [0, 100], got -0.5");
   }
   p.optimism = 0;
   EXPECT_NO_THROW(p.validate());
@@ -380,7 +380,7 @@ TEST(Forgetting, IsValidatedWithAPreciseMessage) {
     p.validate();
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "forgetting must be in (0,1], got 1.3");
+    EXPECT_STREQ(e.what(), "forgetting must be in (0, 1], got 1.3");
   }
   p.forgetting = 0;
   EXPECT_THROW(p.validate(), std::invalid_argument);

@@ -137,7 +137,7 @@ TEST(ElSolver, EveryGenerationsPrunedBestIsValidAndMatchesItsTraceRow) {
         params.connectRate = params.csConnectRate = seed == 1 ? 0.8 : 0.35;  // some runs must evolve
         params.noImprovement = 100;
         ElSolver el(params);
-        el.onGeneration([&](const ElGeneration& g, const TeamSolution& best) {
+        el.setHooks({.generation = [&](const ElGeneration& g, const TeamSolution& best) {
           const ValidationReport report = validate(p, best);
           ASSERT_TRUE(report.valid()) << applicationInfo(app).letter << robots << " seed " << seed << " generation "
                                       << g.generation << "\n"
@@ -146,7 +146,7 @@ TEST(ElSolver, EveryGenerationsPrunedBestIsValidAndMatchesItsTraceRow) {
           EXPECT_EQ(report.figures.assigned.size(), g.assigned);
           EXPECT_EQ(best.edges.size(), g.complexity);
           ++generations;
-        });
+        }});
         const SolveResult r = el.solve(p, Termination{});
         const ValidationReport report = validate(p, r.solution);
         ASSERT_TRUE(report.valid()) << dump(report);
@@ -233,7 +233,7 @@ TEST(ElSolver, WarnsOnceWhenANormalisingMaximumIsExceeded) {
   params.maxCost = 5;
   std::vector<std::string> warnings;
   ElSolver el(params);
-  el.onWarning([&](const std::string& w) { warnings.push_back(w); });
+  el.setHooks({.warning = [&](const std::string& w) { warnings.push_back(w); }});
   el.solve(p, Termination{});
   ASSERT_FALSE(warnings.empty());
   int cost = 0;

@@ -137,7 +137,7 @@ TEST(OnlineCli, WhatAccommodationLearnedSurvivesARestartThroughTheRepository) {
 TEST(OnlineCli, ForgettingIsCheckedWithAPreciseMessage) {
   const auto r = runCliWithInput(args({"--forgetting", "1.3"}), "");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("forgetting must be in (0,1], got 1.3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("forgetting must be in (0, 1], got 1.3"), std::string::npos) << r.err;
   EXPECT_EQ(runCliWithInput(args({"--brief", "--forgetting", "0.5"}), "").exitCode, 0);
 }
 

@@ -31,6 +31,7 @@
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
+#include "sbcorla/service/chunk_exchange.hpp"
 #include "sbcorla/util/atomic_file.hpp"
 
 namespace sbcorla::cli {
@@ -111,26 +112,6 @@ std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
   std::vector<FirstLevelChunk> out;
   for (StoredChunk& s : queriedStored(o)) out.push_back(std::move(s.chunk));
   return out;
-}
-
-nlohmann::ordered_json usageToJson(const ChunkUsage& u) {
-  return {{"harvested", u.harvested},
-          {"used", u.used},
-          {"last_used", u.lastUsed},
-          {"trials", u.trials},
-          {"successes", u.successes}};
-}
-
-/// The execution record of an imported chunk entry's "usage" (absent: none). Only trials and
-/// successes are imported: they are evidence, which adds up; an import is one harvest.
-ChunkRecord recordFromJson(const nlohmann::json& entry) {
-  if (!entry.contains("usage")) return {};
-  const auto& u = entry.at("usage");
-  ChunkRecord r{u.value("trials", std::int64_t{0}), u.value("successes", std::int64_t{0})};
-  if (r.trials < 0 || r.successes < 0 || r.successes > r.trials)
-    throw std::invalid_argument("chunk usage: need 0 <= successes <= trials, got " + std::to_string(r.successes) +
-                                " of " + std::to_string(r.trials));
-  return r;
 }
 
 std::string roleName(ChunkRole role) { return role == kChunkSelf ? "self" : fmt::format("helper{}", role); }
@@ -225,28 +206,9 @@ int runExport(const ChunksOptions& o) {
     files.repository("--repo", o.repo, false).output("--out", o.file);
   }
   const auto stored = queriedStored(o);
-  std::string text;
-  if (o.format == "text") {
-    std::vector<FirstLevelChunk> chunks;
-    for (const StoredChunk& s : stored) chunks.push_back(s.chunk);
-    const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
-    text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks) +
-           coalitionsToText(store.all());
-  } else {
-    nlohmann::ordered_json j;
-    j["format"] = "sbcorla-chunks/1";
-    j["chunks"] = nlohmann::ordered_json::array();
-    for (const StoredChunk& s : stored) {
-      nlohmann::ordered_json c = chunkToJson(s.chunk);
-      c["usage"] = usageToJson(s.usage);
-      j["chunks"].push_back(std::move(c));
-    }
-    // The third level, unfiltered (a template has no single output or receiving type).
-    const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
-    j["coalitions"] = nlohmann::ordered_json::array();
-    for (const auto& c : store.all()) j["coalitions"].push_back(coalitionToJson(c));
-    text = j.dump(1) + "\n";
-  }
+  const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
+  const std::string text = o.format == "text" ? service::chunkExchangeText(stored, store.all())
+                                              : service::chunkExchangeJson(stored, store.all());
   if (o.file.empty() || o.file == "-")
     fmt::print("{}", text);
   else
@@ -261,35 +223,8 @@ int runImport(const ChunksOptions& o) {
   if (!in) throw InputError(o.file, 0, 0, "cannot read file");
   std::stringstream ss;
   ss << in.rdbuf();
-  std::vector<FirstLevelChunk> chunks;
-  std::vector<ChunkOutcomes> records;
-  std::vector<CoalitionTemplate> templates;
-  const std::string content = ss.str();
-  const auto first = content.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
-    chunks = chunksFromText(content, o.file);  // InputError names the line
-    templates = coalitionsFromText(content, o.file);
-  } else
-    try {
-      const auto j = nlohmann::json::parse(content);
-      if (!j.is_object() || j.value("format", "") != "sbcorla-chunks/1")
-        throw InputError(o.file, 0, 0, "format must be 'sbcorla-chunks/1'");
-      for (const auto& c : j.at("chunks")) {
-        chunks.push_back(chunkFromJson(c));
-        const ChunkRecord r = recordFromJson(c);
-        if (r.trials > 0) records.push_back({chunks.back(), r.trials, r.successes});
-      }
-      if (j.contains("coalitions"))
-        for (const auto& c : j.at("coalitions")) templates.push_back(coalitionFromJson(c));
-    } catch (const nlohmann::json::parse_error& e) {
-      const auto upTo = content.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte, content.size()));
-      throw InputError(o.file, 1 + static_cast<int>(std::count(content.begin(), upTo, '\n')), 0,
-                       std::string("not valid chunk JSON: ") + e.what());
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(o.file, 0, 0, std::string("not valid chunk JSON: ") + e.what());
-    } catch (const std::invalid_argument& e) {
-      throw InputError(o.file, 0, 0, e.what());
-    }
+  const service::ChunkExchange exchange = service::parseChunkExchange(ss.str(), o.file);
+  const auto& [chunks, records, templates] = exchange;
   const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
   const auto r = onRepository(o.repo, [&] {
     const auto stored = repo->store(chunks);

@@ -12,7 +12,6 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "el_options.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
 #include "open_repository.hpp"
@@ -28,6 +27,7 @@
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/util/atomic_file.hpp"
+#include "solver_flags.hpp"
 #include "solver_options.hpp"
 #include "validators.hpp"
 
@@ -44,7 +44,7 @@ struct LearnOptions {
   std::optional<double> memoryLimitMb;
   std::optional<std::uint64_t> seed;
   bool progress = false;
-  ElOptions el;
+  SolverFlags el;
 };
 
 int runLearn(const LearnOptions& o) {
@@ -66,16 +66,19 @@ int runLearn(const LearnOptions& o) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
     return kBadInput;
   }
-  const bool el = o.algo == "el";
-  if (CLI::Option* given = firstElOptionGiven(o.el); given && !el) {
-    fmt::print(stderr, "error: {} applies to --algo el only (got --algo {})\n", given->get_name(), o.algo);
+  // A teacher with generations (EL) has a trace, reports each generation, and ends by its own
+  // budget; the others are stopped by a time limit.
+  const bool el = entry->can.reportsGenerations;
+  nlohmann::json params = nlohmann::json::object();
+  if (const auto error = applySolverFlags(*entry, o.el, params)) {
+    fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
   }
   if (!el && !o.trace.empty()) {
-    fmt::print(stderr, "error: --trace applies to --algo el only (got --algo {})\n", o.algo);
+    fmt::print(stderr, "error: --trace applies to --algo {} only (got --algo {})\n",
+               solversWith(&SolverCapabilities::reportsGenerations), o.algo);
     return kBadInput;
   }
-  nlohmann::json params = el ? toJson(o.el.params) : nlohmann::json::object();
   if (o.seed) {
     if (!entry->accepts("seed")) {
       fmt::print(stderr, "error: --seed: --algo {} takes no seed\n", o.algo);
@@ -97,7 +100,8 @@ int runLearn(const LearnOptions& o) {
     return kBadInput;
   }
   const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
-  attachElReporting(*solver, p.team, showProgress);
+  std::vector<GenerationReport> trace;
+  solver->setHooks(reportingHooks(p.team, showProgress, o.trace.empty() ? nullptr : &trace));
   const ProgressFn progress = showProgress && !el ? progressLines(p.team) : ProgressFn{};
   Termination termination;
   if (const auto limit = el ? o.timeLimit : o.timeLimit.value_or(kDefaultTeacherSeconds)) termination.timeLimit(*limit);
@@ -114,13 +118,14 @@ int runLearn(const LearnOptions& o) {
     return kFailure;
   }
   const SolveResult& result = plan.result;
-  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(dynamic_cast<ElSolver&>(solver->underlying()).trace()));
+  if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(trace));
   nlohmann::json stats = result.stats.toJson();
   stats["status"] = std::string(statusName(result.status));
   if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, o.algo, stats);
   // The fittest of a generation need not be the best solution (the order of solutions puts
   // more assigned robots first): the last progress line names the one that is kept.
   if (el) {
+    const EvolutionFigures evolution = result.stats.evolution.value_or(EvolutionFigures{0, "?", 0.0});
     if (showProgress)
       fmt::print(stderr, "[{:8.2f} s] best solution over all generations: assigned {}/{}, cost {}\n",
                  result.stats.elapsedSeconds, result.figures.assigned.size(), p.team.robotCount(),
@@ -128,8 +133,7 @@ int runLearn(const LearnOptions& o) {
     fmt::print(
         "el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution over all generations: {} of "
         "{} robots assigned, cost {:.10g}\n",
-        result.stats.extra.value("generations", 0), result.stats.elapsedSeconds,
-        result.stats.extra.value("stop", std::string("?")), result.stats.extra.value("best_fitness", 0.0),
+        evolution.generations, result.stats.elapsedSeconds, evolution.stop, evolution.bestFitness,
         result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
   } else {
     fmt::print("{}: {} in {:.3f} s (stopped: {}), {}\n", o.algo, statusName(result.status), result.stats.elapsedSeconds,
@@ -173,7 +177,7 @@ Command addLearnCommand(CLI::App& root) {
   app->add_option("--seed", o->seed, "Random seed (default 1)")->check(nonNegativeInteger());
   addMemoryLimitOption(app, o->memoryLimitMb);
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
-  addElOptions(app, o->el);
+  addSolverFlags(app, o->el);
   app->footer("Ctrl-C stops the teacher and harvests the best solution found so far.");
   return {app, [o] { return runLearn(*o); }};
 }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "sbcorla/online/online_session.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 
 namespace sbcorla::cli {
@@ -33,8 +34,19 @@ struct ParamsOptions {
 };
 
 int runParams(const ParamsOptions& o) {
+  const std::string onlineSummary =
+      "The online session (`sbcorla online`, its flags), with accommodation's parameters; `--algo` and `--set` "
+      "give the improving solver's";
   if (o.markdown) {
-    fmt::print("{}{}", kMarkdownHeader, parametersMarkdown());
+    fmt::print("{}{}{}", kMarkdownHeader, parametersMarkdown(),
+               parameterSectionMarkdown("online", onlineSummary, onlineParamTable().info()));
+    return kOk;
+  }
+  if (o.algo == "online") {
+    fmt::print("online: {}\n", onlineSummary);
+    for (const ParamInfo& p : onlineParamTable().info())
+      fmt::print("  {:<26} {}{}, default {}: {}\n", p.key, p.type, p.range.empty() ? "" : " " + p.range, p.defaultValue,
+                 p.help);
     return kOk;
   }
   bool found = false;

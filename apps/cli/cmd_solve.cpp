@@ -12,22 +12,21 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "el_options.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
-#include "open_repository.hpp"
 #include "run_guard.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/dot_export.hpp"
-#include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
-#include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/service/solve_request.hpp"
 #include "sbcorla/util/atomic_file.hpp"
+#include "solver_flags.hpp"
 #include "solver_options.hpp"
 #include "validators.hpp"
 
@@ -45,20 +44,8 @@ struct SolveOptionsCli {
   std::optional<int> maxLocalNodes;
   std::vector<std::string> settings;  // --set key=value
   bool progress = false;
-  ElOptions el;
+  SolverFlags el;
 };
-
-/// "exact, hybrid and sensors": the algorithms that take parameter `key`, in alphabetical order.
-std::string algorithmsTaking(std::string_view key) {
-  std::vector<std::string> names;
-  for (const SolverEntry& e : solverRegistry())
-    if (e.accepts(key)) names.emplace_back(e.name);
-  std::sort(names.begin(), names.end());
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : (i + 1 == names.size() ? " and " : ", ")) + names[i];
-  return out;
-}
 
 /// The default of `key` in the entry's table (as JSON), or null.
 nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
@@ -67,40 +54,10 @@ nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
   return nullptr;
 }
 
-/// Seconds kept from the search for validating and writing the solution: about 0.15 ms per
-/// robot (B at 1,000 robots: 0.16 s), at most 2% of the time limit.
-double writeReserve(const Problem& p, double timeLimit) {
-  constexpr double kSecondsPerRobot = 1.5e-4;
-  constexpr double kMostOfTheLimit = 0.02;
-  return std::min(kSecondsPerRobot * static_cast<double>(p.team.robotCount()), kMostOfTheLimit * timeLimit);
-}
-
-/// Which robots the solution leaves unserved, and what limited the search.
-void reportUnserved(const Problem& p, const SolveResult& result) {
-  const std::size_t n = p.team.robotCount(), served = result.figures.assigned.size();
-  if (served == n) return;
-  std::vector<bool> assigned(n, false);
-  for (RobotId r : result.figures.assigned) assigned[r] = true;
-  constexpr std::size_t kNamed = 8;
-  std::string names;
-  std::size_t named = 0;
-  for (RobotId r = 0; r < n && named < kNamed; ++r)
-    if (!assigned[r]) names += (named++ ? " " : "") + p.team.robot(r).id;
-  if (n - served > kNamed) names += " ...";
-  const StopReason why = result.stats.stoppedBy;
-  const std::string limit =
-      why == StopReason::Completed || why == StopReason::IterationLimit
-          ? fmt::format("no plan the search tried serves them within the team's limits (MSS {}, MTH {})",
-                        p.team.limits().maxSubteam, p.team.limits().maxHelp)
-          : fmt::format("the search stopped ({}) before serving them; more time, or --algo hybrid, may serve more",
-                        stopReasonName(why));
-  fmt::print(stderr, "note: {} of {} robots not served ({}): {}\n", n - served, n, names, limit);
-}
-
 int runSolve(const SolveOptionsCli& o) {
   // --time-limit bounds the whole command: reading a thousand robots of YAML takes a third
   // of a second, which the search then does not get.
-  const Termination sinceStart;
+  const auto started = Termination::Clock::now();
   FilePlan files;
   files.input("--team", o.team).input("--task", o.task).input("--start", o.start.value_or(""));
   const Problem input =
@@ -110,17 +67,12 @@ int runSolve(const SolveOptionsCli& o) {
                input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
     return kOk;
   }
-  if (CLI::Option* given = firstElOptionGiven(o.el); given && o.algo != "el") {
-    fmt::print(stderr, "error: {} applies to --algo el only (got --algo {})\n", given->get_name(), o.algo);
-    return kBadInput;
-  }
   if (o.out.empty()) {
     fmt::print(stderr, "error: --out is required\n");
     return kBadInput;
   }
   files.output("--out", o.out);
   if (!o.dot.empty()) files.output("--dot", o.dot).output("--dot's SVG", svgBeside(o.dot));
-  const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
@@ -135,9 +87,16 @@ int runSolve(const SolveOptionsCli& o) {
       fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag, algorithmsTaking(key), o.algo);
       return kBadInput;
     }
-  nlohmann::json params = o.algo == "el" ? toJson(o.el.params) : nlohmann::json::object();
+  service::SolveRequest request;
+  request.problem = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
+  request.algorithm = o.algo;
+  request.started = started;
+  nlohmann::json& params = request.parameters;
+  if (const auto error = applySolverFlags(*entry, o.el, params)) {
+    fmt::print(stderr, "error: {}\n", *error);
+    return kBadInput;
+  }
   if (o.gap) params["gap"] = *o.gap;
-  if (o.start) params["start"] = *o.start;
   if (o.trials) params["trials"] = *o.trials;
   if (o.seed) params["seed"] = *o.seed;
   if (o.maxLocalNodes) params["max_local_nodes"] = *o.maxLocalNodes;
@@ -145,92 +104,45 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
   }
-  std::string chunkRepo;  // the repository a chunk search reads, whose uses are counted after it
   if (entry->accepts("repo")) {
     const nlohmann::json fallback = defaultOf(*entry, "repo");
-    const std::string repo = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
-    if (!repo.empty() && !std::filesystem::exists(repo)) {
-      if (entry->needsRepository) {
-        fmt::print(stderr, "error: {}: --repo: no such repository (learn chunks first: sbcorla learn --repo {})\n",
-                   repo, repo);
-        return kBadInput;
-      }
-      fmt::print(stderr, "warning: {}: --repo: no such repository; {} runs without chunks\n", repo, o.algo);
-    }
-    if (!repo.empty() && std::filesystem::exists(repo)) {
-      files.repository("--repo", repo, false);
-      [[maybe_unused]] const auto opened = openRepository(repo, false);  // schema checked before the search
-      if (o.algo == "eca" || o.algo == "era" || o.algo == "eca2" || o.algo == "eca3") chunkRepo = repo;
-    }
-    if (!repo.empty()) params["repo"] = repo;
+    request.repository = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
+    if (params.contains("repo")) request.repository = params["repo"].get<std::string>();  // --set repo=R
+    params.erase("repo");
+    if (!request.repository.empty() && std::filesystem::exists(request.repository))
+      files.repository("--repo", request.repository, false);
   }
-  if (o.start) {
-    try {
-      const TeamSolution start = readStartSolution(p, *o.start);
-      if (const ValidationReport r = validate(p, start); !r.valid())
-        throw InputError(*o.start, 0, 0, "--start must be a valid solution, got: " + r.violations.front().message);
-    } catch (const std::invalid_argument& e) {
-      std::string why = e.what();
-      if (why.starts_with(*o.start + ": ")) why.erase(0, o.start->size() + 2);
-      throw InputError(*o.start, 0, 0, "--start must be a solution of this problem, got: " + why);
-    }
-  }
-  std::unique_ptr<Solver> solver;
+  request.startFile = o.start.value_or("");
+  request.timeLimitSeconds = o.timeLimit;
+  request.memoryLimitMb = o.memoryLimitMb;
+  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
+  request.hooks = reportingHooks(request.problem.team, showProgress);
+  if (showProgress && !entry->can.reportsGenerations) request.progress = progressLines(request.problem.team);
+  const StopOnSignal signals;
+  request.cancel = signals.flag();
+  std::optional<service::SolveJob> job;
   try {
-    solver = makeSolver(o.algo, params);
-  } catch (const std::invalid_argument& e) {
+    job.emplace(std::move(request));
+  } catch (const service::RequestError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
   }
-  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
-  ProgressFn show;
-  attachElReporting(*solver, p.team, showProgress);
-  if (showProgress && o.algo != "el") show = progressLines(p.team);
-  // The last improvement reported, kept for the case where memory runs out.
-  BestSoFar lastBest;
-  const ProgressFn progress = [&](const ProgressEvent& e) {
-    lastBest.record(e);
-    if (show) show(e);
-  };
-  SolveResult result;
-  {
-    const StopOnSignal signals;
-    Termination termination;
-    termination.timeLimit(std::max(0.0, o.timeLimit - sinceStart.elapsed() - writeReserve(p, o.timeLimit)))
-        .cancelOn(signals.flag())
-        .memoryLimit(memoryLimitBytes(o.memoryLimitMb));
-    try {
-      result = solver->solve(p, termination, progress);
-    } catch (const std::bad_alloc&) {
-      result = lastBest.result(p, termination);
-      fmt::print(stderr,
-                 "error: out of memory during --algo {} after {:.2f} s; writing the best solution found before it "
-                 "(set a lower --memory-limit to stop in time)\n",
-                 o.algo, termination.elapsed());
-    }
-  }
-
-  const ValidationReport check = validate(p, result.solution);
-  if (!check.valid()) {
-    fmt::print(stderr, "error: internal: {} produced an invalid solution ({})\n", o.algo,
-               check.violations.front().message);
+  for (const std::string& w : job->warnings()) fmt::print(stderr, "warning: {}\n", w);
+  service::SolveOutcome outcome;
+  try {
+    outcome = job->run();
+  } catch (const std::logic_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
     return kFailure;
   }
-  nlohmann::json stats = result.stats.toJson();
-  stats["status"] = std::string(statusName(result.status));
-  if (!chunkRepo.empty()) stats["chunk_use"] = recordChunkUse(chunkRepo, p, result.solution);
-  writeSolutionFile(o.out, p, result.solution, o.algo, stats);
+  if (outcome.outOfMemory) fmt::print(stderr, "error: {}\n", *outcome.outOfMemory);
+  const Problem& p = job->request().problem;
+  const SolveResult& result = outcome.result;
+  writeSolutionFile(o.out, p, result.solution, o.algo, outcome.stats);
   fmt::print("{}: {}, {}\n", o.algo, statusName(result.status), figuresLine(p.team, result.figures));
-  for (const auto& gap : result.stats.extra.value("uncovered", nlohmann::json::array())) {
-    std::string robots;
-    for (const auto& r : gap["robots"]) robots += (robots.empty() ? "" : " ") + r.get<std::string>();
-    std::string types;
-    for (const auto& t : gap["missing_types"]) types += (types.empty() ? "" : ", ") + t.get<std::string>();
-    fmt::print(stderr, "warning: no chunk gives robot type {} ({}) {}: those robots are not assigned\n",
-               gap["robot_type"].get<std::string>(), robots, types);
-  }
-  fmt::print("{}\n", solver->summary(result));
-  reportUnserved(p, result);
+  for (const std::string& w : outcome.warnings) fmt::print(stderr, "warning: {}\n", w);
+  fmt::print("{}\n", outcome.summary);
+  if (!outcome.unserved.empty()) fmt::print(stderr, "note: {}\n", outcome.unserved);
   std::fflush(stdout);
   if (!o.dot.empty()) {
     writeFileAtomically(o.dot, solutionToDot(p, result.solution));
@@ -274,7 +186,7 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--max-local-nodes", o->maxLocalNodes, "Bound on a robot's own nodes per potential solution (8)");
   addMemoryLimitOption(app, o->memoryLimitMb);
   app->add_flag("--progress", o->progress, "Show progress on stderr (default: only when stderr is a terminal)");
-  addElOptions(app, o->el);
+  addSolverFlags(app, o->el);
   app->footer(
       "Ctrl-C stops the search and writes the best solution found so far. A search that finds none "
       "writes the empty solution and exits 0.");

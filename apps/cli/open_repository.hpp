@@ -31,11 +31,4 @@ auto onRepository(const std::string& path, F&& f) -> decltype(f()) {
 /// for one that is not a repository, of a newer schema, read-only when written, or locked.
 [[nodiscard]] std::unique_ptr<ChunkRepository> openRepository(const std::string& path, bool written);
 
-/// After a chunk search returned `solution` (valid): counts one use of each stored chunk the
-/// plan is made of (the plan's harvested chunks whose keys are in the repository). Never
-/// throws: a repository that cannot be written is left alone and the answer says why. The
-/// answer goes into the solution's stats ("chunk_use").
-[[nodiscard]] nlohmann::json recordChunkUse(const std::string& path, const Problem& problem,
-                                            const TeamSolution& solution);
-
 }  // namespace sbcorla::cli

@@ -17,7 +17,7 @@ std::optional<std::string> applySettings(const SolverEntry& entry, const std::ve
       for (const ParamInfo& k : entry.parameters) keys += (keys.empty() ? "" : ", ") + k.key;
       return fmt::format("--set {}: --algo {} has no parameter '{}' (it has: {})", setting, entry.name, key, keys);
     }
-    params[key] = entry.valueFromText(key, std::string_view(setting).substr(eq + 1));
+    params[key] = settingValue(entry, key, std::string_view(setting).substr(eq + 1));
   }
   return std::nullopt;
 }

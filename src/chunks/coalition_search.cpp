@@ -414,6 +414,8 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
                         {"load_s", loaded},
                         {"prepare_s", prepared - loaded}};
   result.stats.extra["seed"] = params_.seed;
+  result.stats.bestFrom = from;
+  result.stats.preprocessSeconds = loaded;
   return result;
 }
 

@@ -150,10 +150,13 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
   SolveResult result = best.result(exhausted ? SolveStatus::Infeasible : SolveStatus::Timeout, stopped);
   nlohmann::json uncovered = nlohmann::json::array();
   for (const CoverageGap& g : library.gaps()) {
-    nlohmann::json robots = nlohmann::json::array();
-    for (RobotId r : g.robots) robots.push_back(team.robot(r).id);
-    uncovered.push_back({{"robot_type", g.robotType}, {"robots", robots}, {"missing_types", g.missingTypes}});
+    UncoveredRobots& u = result.stats.uncovered.emplace_back();
+    u.robotType = g.robotType;
+    for (RobotId r : g.robots) u.robots.push_back(team.robot(r).id);
+    u.missingTypes = g.missingTypes;
+    uncovered.push_back({{"robot_type", u.robotType}, {"robots", u.robots}, {"missing_types", u.missingTypes}});
   }
+  result.stats.preprocessSeconds = built;
   result.stats.extra = {{"chunks_offered", offered},
                         {"chunks_relevant", library.relevant().size()},
                         {"chunks_rejected_definitions", library.rejectedDefinitions()},

@@ -89,6 +89,7 @@ SolveResult EcaV2Solver::solve(const Problem& problem, const Termination& termin
                         {"eca", chunked.stats.extra}};
   if (chunked.stats.extra.contains("uncovered"))
     result.stats.extra["uncovered_by_chunks"] = chunked.stats.extra["uncovered"];
+  result.stats.bestFrom = from;
   return result;
 }
 

@@ -66,9 +66,9 @@ struct Evaluated {
 std::size_t schemaNodeCount(const Problem& problem) { return GenomeSpace(problem).schemaNodeCount(); }
 
 std::string ElSolver::summary(const SolveResult& r) const {
+  const EvolutionFigures e = r.stats.evolution.value_or(EvolutionFigures{0, "?", 0.0});
   return fmt::format("first solution {}, {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}",
-                     firstSolutionText(r.stats), r.stats.extra.value("generations", 0), r.stats.elapsedSeconds,
-                     r.stats.extra.value("stop", std::string("?")), r.stats.extra.value("best_fitness", 0.0));
+                     firstSolutionText(r.stats), e.generations, r.stats.elapsedSeconds, e.stop, e.bestFitness);
 }
 
 ElSolver::ElSolver(ElParams params) : params_(params) { params_.validate(); }
@@ -83,7 +83,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
   std::vector<Pruner> pruners;
   for (std::size_t w = 0; w < workers; ++w) pruners.emplace_back(space, problem.team.limits());
   const auto warn = [&](const std::string& message) {
-    if (onWarning_) onWarning_(message);
+    if (hooks_.warning) hooks_.warning(message);
   };
   for (const Sensor& s : problem.team.sensors())
     if (s.cost > P.maxSensorCost)
@@ -210,7 +210,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
     trace_.push_back({generation, best.fitness.value, best.pruned.figures.cost, best.pruned.complexity(),
                       best.pruned.figures.assigned.size(), best.pruned.fulfilledTypes, sum / static_cast<double>(pop),
                       elapsed});
-    if (onGeneration_) onGeneration_(trace_.back(), best.pruned.solution);
+    if (hooks_.generation) hooks_.generation(trace_.back(), best.pruned.solution);
 
     const bool improvedFitness = best.fitness.value > bestFitnessSoFar + 1e-12;
     if (improvedFitness) {
@@ -270,6 +270,8 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
                         {"threads", workers},
                         {"genome_nodes", space.nodeCount()},
                         {"genome_connections", space.connectionCount()}};
+  result.stats.evolution =
+      EvolutionFigures{trace_.empty() ? 0 : trace_.back().generation, stop, trace_.empty() ? 0.0 : bestFitnessSoFar};
   return result;
 }
 

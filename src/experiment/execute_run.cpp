@@ -97,18 +97,21 @@ ProgressFn firstSolutionStop(const RunSpec& spec, std::atomic<bool>* stop) {
 /// EL on `p`, harvesting, second-level chunks; the chunks harvested are returned.
 std::vector<FirstLevelChunk> learn(const RunSpec& spec, const RunContext& ctx, const Problem& p, RunRecord& rec,
                                    SolveResult& result) {
+  const std::string_view teacherName = spec.kind == RunKind::Learn ? std::string_view(spec.algorithm) : kStudyTeacher;
   nlohmann::json params = spec.params;
-  if (!params.contains("seed")) params["seed"] = spec.seed;
-  params["threads"] = 1;
-  ElSolver el(elParamsFromJson(params));
+  if (accepts(teacherName, "seed") && !params.contains("seed")) params["seed"] = spec.seed;
+  if (accepts(teacherName, "threads")) params["threads"] = 1;
+  const std::unique_ptr<Solver> teacher = makeSolver(teacherName, params);
+  std::vector<GenerationReport> trace;
+  teacher->setHooks({.generation = [&trace](const GenerationReport& g, const TeamSolution&) { trace.push_back(g); }});
   Termination termination = runTermination(ctx, spec.timeLimit);
-  LearnedPlan plan = learnFrom(el, p, termination);
+  LearnedPlan plan = learnFrom(*teacher, p, termination);
   result = plan.result;
   LearnFigures l;
-  const auto& trace = el.trace();
   l.totalSeconds = result.stats.elapsedSeconds;
-  l.generations = result.stats.extra.value("generations", 0);
-  l.stop = result.stats.extra.value("stop", std::string("?"));
+  const EvolutionFigures evolution = result.stats.evolution.value_or(EvolutionFigures{0, "?", 0.0});
+  l.generations = evolution.generations;
+  l.stop = evolution.stop;
   if (!trace.empty()) {
     l.preprocessSeconds = trace.front().elapsedSeconds;
     if (l.generations > 0)
@@ -123,7 +126,7 @@ std::vector<FirstLevelChunk> learn(const RunSpec& spec, const RunContext& ctx, c
     }
   }
   SolutionFigures figures;
-  rec.valid = checkSolution(p, result, "el", figures, rec.note);
+  rec.valid = checkSolution(p, result, std::string(teacherName), figures, rec.note);
   l.assigned = figures.assigned.size();
   l.cost = figures.cost;
   l.edges = result.solution.edges.size();
@@ -160,11 +163,7 @@ void record(const RunSpec& spec, const SolveResult& r, const SolutionFigures& f,
   rec.assigned = f.assigned.size();
   rec.complete = f.complete;
   rec.iterations = r.stats.iterations;
-  const nlohmann::json& x = r.stats.extra;
-  if (x.contains("preprocess_s"))
-    rec.preprocessSeconds = x["preprocess_s"].get<double>();
-  else if (x.contains("load_s"))
-    rec.preprocessSeconds = x.value("load_s", 0.0) + x.value("second_level_s", 0.0);
+  if (r.stats.preprocessSeconds) rec.preprocessSeconds = *r.stats.preprocessSeconds;
 }
 
 void runSolve(const RunSpec& spec, const RunContext& ctx, RunRecord& rec) {
@@ -229,15 +228,15 @@ void runLearnThenEca(const RunSpec& spec, const RunContext& ctx, RunRecord& rec)
   const Problem test =
       spec.ecaTeam == EcaTeam::Same ? train : readGenerated(spec.app, spec.robots, spec.testSeed(), nullptr);
   nlohmann::json params = {{"repo", repo.file().string()}};
-  if (spec.algorithm == "era") params["seed"] = spec.seed;
+  if (accepts(spec.algorithm, "seed")) params["seed"] = spec.seed;
   std::unique_ptr<Solver> solver = makeSolver(spec.algorithm, params);
   Termination termination = runTermination(ctx, spec.onlineTimeLimit.value_or(spec.timeLimit));
   const SolveResult r = solver->solve(test, termination, firstSolutionStop(spec, ctx.stop));
   SolutionFigures f;
   rec.valid = checkSolution(test, r, spec.algorithm, f, rec.note) && elValid;
   record(spec, r, f, *ctx.stop, rec);
-  const auto uncovered = r.stats.extra.value("uncovered", nlohmann::json::array());
-  if (!uncovered.empty()) appendNote(rec.note, fmt::format("{} robot types without chunks", uncovered.size()));
+  if (!r.stats.uncovered.empty())
+    appendNote(rec.note, fmt::format("{} robot types without chunks", r.stats.uncovered.size()));
 }
 
 }  // namespace

@@ -186,11 +186,15 @@ class Parser {
       y_.fail(node, "a solve block needs 'algorithms'");
     for (const auto& [name, at] : named) {
       if (!registered(name)) y_.fail(at, "unknown algorithm '" + name + "' (available: " + solverNames() + ")");
-      if (b.kind == RunKind::Solve && (name == "eca" || name == "era"))
+      const SolverEntry& entry = *findSolver(name);
+      if (b.kind == RunKind::Solve && entry.needsRepository)
         y_.fail(at, name + " needs learned chunks: use a learn_then_eca block");
-      if (b.kind == RunKind::Learn && name != "el") y_.fail(at, "a learn block runs el only, got '" + name + "'");
-      if (b.kind == RunKind::LearnThenEca && name != "eca" && name != "era")
-        y_.fail(at, "a learn_then_eca block runs eca or era after learning, got '" + name + "'");
+      if (b.kind == RunKind::Learn && !entry.can.reportsGenerations)
+        y_.fail(at, "a learn block runs a solver with generations (" +
+                        solversWith(&SolverCapabilities::reportsGenerations) + ") only, got '" + name + "'");
+      if (b.kind == RunKind::LearnThenEca && !entry.can.readsChunks)
+        y_.fail(at, "a learn_then_eca block runs a solver of first-level chunks (" +
+                        solversWith(&SolverCapabilities::readsChunks) + ") after learning, got '" + name + "'");
       if (std::find(b.algorithms.begin(), b.algorithms.end(), name) != b.algorithms.end())
         y_.fail(at, "algorithm '" + name + "' is listed twice");
       b.algorithms.push_back(name);

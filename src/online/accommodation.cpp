@@ -20,14 +20,34 @@ bool lists(const Schema& s, TypeId type) { return std::find(s.inputs.begin(), s.
 
 }  // namespace
 
-void AccommodationParams::validate() const {
-  if (!(std::isfinite(priorStrength) && priorStrength > 0))
-    throw std::invalid_argument(fmt::format("prior strength must be a finite number > 0, got {}", priorStrength));
-  if (!(forgetting > 0 && forgetting <= 1))
-    throw std::invalid_argument(fmt::format("forgetting must be in (0,1], got {}", forgetting));
-  if (!(std::isfinite(optimism) && optimism >= 0))
-    throw std::invalid_argument(fmt::format("optimism must be a finite number >= 0, got {}", optimism));
+const ParamTable<AccommodationParams>& accommodationParamTable() {
+  static const ParamTable<AccommodationParams> table = [] {
+    ParamTable<AccommodationParams> t("accommodation");
+    t.addFlag("accommodation", SBCORLA_FIELD(enabled),
+              "plan with the success estimates outcomes give (false: count outcomes, plan with the declared success)")
+        .flag("--no-accommodation", FlagKind::SetsFalse, "Count outcomes but plan with the declared success");
+    t.add("prior_strength", SBCORLA_FIELD(priorStrength), above(0.0),
+          "pseudo-observations of each schema's declared success", "prior strength")
+        .flag("--prior-strength", FlagKind::Value,
+              "Accommodation: pseudo-observations of each schema's declared success");
+    t.add("forgetting", SBCORLA_FIELD(forgetting), between(0.0, 1.0, true, false),
+          "weight old evidence keeps at each outcomes event (1: none forgotten)")
+        .flag("--forgetting", FlagKind::Value,
+              "Accommodation: weight old evidence keeps at each outcomes event, in (0,1] (1: none), so that a "
+              "distrusted robot is tried again");
+    t.add("optimism", SBCORLA_FIELD(optimism), between(0.0, 100.0),
+          "benefit of the doubt in standard deviations: an estimate under the declared success is planned as "
+          "min(declared, mean + optimism * sd)")
+        .flag("--optimism", FlagKind::Value,
+              "Accommodation: benefit of the doubt in standard deviations; an estimate under the declared success "
+              "is planned as min(declared, mean + optimism * sd), so that a robot distrusted on few outcomes is "
+              "tried again (0: the posterior mean)");
+    return t;
+  }();
+  return table;
 }
+
+void AccommodationParams::validate() const { accommodationParamTable().check(*this); }
 
 Accommodation::Accommodation(AccommodationParams params) : params_(params) { params_.validate(); }
 

@@ -26,16 +26,33 @@ double secondsSince(Termination::Clock::time_point t) {
 
 }  // namespace
 
-void OnlineParams::validate() const {
-  if (!(std::isfinite(repairSeconds) && repairSeconds > 0))
-    throw std::invalid_argument(fmt::format("repair time limit must be a finite number > 0, got {}", repairSeconds));
-  if (!(std::isfinite(changeWeight) && changeWeight >= 0))
-    throw std::invalid_argument(fmt::format("change weight must be a finite number >= 0, got {}", changeWeight));
-  if (!findSolver(improveAlgo))
-    throw std::invalid_argument("unknown improvement algorithm '" + improveAlgo + "' (available: " + solverNames() +
-                                ")");
-  accommodation.validate();
+const ParamTable<OnlineParams>& onlineParamTable() {
+  static const ParamTable<OnlineParams> table = [] {
+    ParamTable<OnlineParams> t("online");
+    t.add("repair_seconds", SBCORLA_FIELD(repairSeconds), above(0.0), "time limit of one repair", "repair time limit")
+        .flag("--repair-seconds", FlagKind::Value, "Time limit of one repair");
+    t.addText("improve_algo", SBCORLA_FIELD(improveAlgo), "what improves each repaired plan (a registered algorithm)");
+    t.add("change_weight", SBCORLA_FIELD(changeWeight), atLeast(0.0),
+          "cost units one changed robot weighs against cost", "change weight")
+        .flag("--change-weight", FlagKind::Value, "Cost units one changed robot weighs against cost");
+    t.addFlag("fewest_changes", SBCORLA_FIELD(fewestChanges),
+              "among plans of the same rank, prefer the one that changes fewer robots")
+        .flag("--any-changes", FlagKind::SetsFalse,
+              "Do not prefer, among plans of the same rank, the one that changes fewer robots");
+    t.addFlag("cache_potentials", SBCORLA_FIELD(cachePotentials),
+              "keep the potential solutions across repairs (the same plans, sooner)");
+    t.embed(accommodationParamTable(), SBCORLA_FIELD(accommodation));
+    t.rule([](const OnlineParams& p) {
+      if (!findSolver(p.improveAlgo))
+        throw std::invalid_argument("unknown improvement algorithm '" + p.improveAlgo +
+                                    "' (available: " + solverNames() + ")");
+    });
+    return t;
+  }();
+  return table;
 }
+
+void OnlineParams::validate() const { onlineParamTable().check(*this); }
 
 OnlineSession::OnlineSession(const Problem& initial, OnlineParams params)
     : params_(std::move(params)), state_(initial), accommodation_(params_.accommodation) {
@@ -270,7 +287,7 @@ std::size_t OnlineSession::improve(const Termination& termination,
   SolveResult r = solver->solve(problem, termination, [&](const ProgressEvent& e) {
     if (e.improved && e.solution && e.source != "start") consider(*e.solution, e.source);
   });
-  consider(r.solution, r.stats.extra.value("best_from", std::string(solver->name())));
+  consider(r.solution, r.stats.bestFrom.empty() ? std::string(solver->name()) : r.stats.bestFrom);
   return published;
 }
 

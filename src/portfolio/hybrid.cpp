@@ -10,6 +10,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
@@ -33,9 +34,15 @@ const ParamTable<HybridParams>& hybridParamTable() {
     t.rule([](const HybridParams& p) {
       if (p.members.empty()) throw std::invalid_argument("hybrid: at least one member is needed");
       for (const std::string& m : p.members) {
-        if (m == "hybrid") throw std::invalid_argument("hybrid: cannot be its own member");
-        if (!findSolver(m)) throw std::invalid_argument("hybrid: unknown member '" + m + "'");
+        const SolverEntry* e = findSolver(m);
+        if (!e) throw std::invalid_argument("hybrid: unknown member '" + m + "'");
+        if (!e->can.portfolioMember) throw std::invalid_argument("hybrid: " + m + " cannot be a member");
       }
+      if (!p.memberParams.is_object()) throw std::invalid_argument("hybrid: member parameters must be a JSON object");
+      for (const auto& [name, keys] : p.memberParams.items())
+        if (std::find(p.members.begin(), p.members.end(), name) == p.members.end())
+          throw std::invalid_argument("hybrid: parameters given for " + name + ", which is not a member (members: " +
+                                      fmt::format("{}", fmt::join(p.members, ", ")) + ")");
     });
     return t;
   }();
@@ -54,7 +61,7 @@ std::string HybridSolver::summary(const SolveResult& r) const {
           ? fmt::format(", cost bound {:.10g}, gap {:.4g}%", *r.bound->costLower, 100 * r.stats.extra.value("gap", 1.0))
           : std::string();
   return fmt::format("best from {} (first solution {}, {:.3f} s in all{}); members: {}",
-                     r.stats.extra.value("best_from", std::string("none")), firstSolutionText(r.stats),
+                     r.stats.bestFrom.empty() ? std::string("none") : r.stats.bestFrom, firstSolutionText(r.stats),
                      r.stats.elapsedSeconds, bound, members);
 }
 
@@ -125,6 +132,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     if (entry.accepts("gap") && params_.gap > 0) p["gap"] = params_.gap;
     if (entry.accepts("start") && !params_.startFile.empty()) p["start"] = params_.startFile;
     if (entry.accepts("prior_strength")) p["prior_strength"] = params_.priorStrength;
+    if (const auto own = params_.memberParams.find(name); own != params_.memberParams.end()) p.update(*own);
     members.push_back({name, entry.make(p), {}, nullptr});
   }
 
@@ -204,6 +212,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
   if (std::any_of(members.begin(), members.end(), [](const Member& m) { return m.outOfMemory; }))
     best.stats.stoppedBy = StopReason::MemoryLimit;
   best.stats.extra = {{"best_from", from}, {"improvement_log", log}, {"members", summary}};
+  best.stats.bestFrom = from;
   // A member's bound holds for every solution: the strongest on the best's robots gives the gap.
   for (const Member& m : members) {
     const auto& b = m.result.bound;

@@ -177,6 +177,7 @@ class AsymtreRun {
                                       stop.value_or(StopReason::Completed));
     r.stats.extra["potential_solutions"] = all_.size();
     r.stats.extra["preprocess_s"] = preprocessSeconds_;
+    r.stats.preprocessSeconds = preprocessSeconds_;
     return r;
   }
 

@@ -27,16 +27,7 @@
 namespace sbcorla {
 
 /// @brief One row of the trace: the fittest pruned individual of a generation.
-struct ElGeneration {
-  int generation = 0;              ///< 0 is the initial population
-  double bestFitness = 0;          ///< fitness of the generation's fittest pruned individual
-  double cost = 0;                 ///< its cost
-  std::size_t complexity = 0;      ///< its number of edges
-  std::size_t assigned = 0;        ///< its assigned robots
-  std::size_t fulfilledTypes = 0;  ///< its goal edges
-  double meanFitness = 0;          ///< mean over the population
-  double elapsedSeconds = 0;
-};
+using ElGeneration = GenerationReport;
 
 /// @brief The EL search. Parameters are validated at construction (std::invalid_argument).
 class ElSolver final : public Solver {
@@ -47,13 +38,11 @@ class ElSolver final : public Solver {
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
   [[nodiscard]] const ElParams& params() const { return params_; }
 
-  /// @brief Called after every generation (including the initial population) with its
-  /// trace row and the fittest pruned individual's solution.
-  using GenerationFn = std::function<void(const ElGeneration&, const TeamSolution&)>;
-  void onGeneration(GenerationFn f) { onGeneration_ = std::move(f); }
-  /// @brief Receives warnings: a normalising maximum (-d, -y, -t) exceeded, once each per
-  /// run, with the largest value seen in that generation; a sensor dearer than -e.
-  void onWarning(std::function<void(const std::string&)> f) { onWarning_ = std::move(f); }
+  /// @brief `generation` is called after every generation (including the initial
+  /// population) with its trace row and the fittest pruned individual's solution; `warning`
+  /// receives warnings: a normalising maximum (-d, -y, -t) exceeded, once each per run, with
+  /// the largest value seen in that generation; a sensor dearer than -e.
+  void setHooks(SearchHooks hooks) override { hooks_ = std::move(hooks); }
 
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
@@ -62,8 +51,7 @@ class ElSolver final : public Solver {
 
  private:
   ElParams params_;
-  GenerationFn onGeneration_;
-  std::function<void(const std::string&)> onWarning_;
+  SearchHooks hooks_;
   std::vector<ElGeneration> trace_;
 };
 

@@ -26,6 +26,10 @@ std::string_view runKindName(RunKind kind);
 /// @brief "solve", "learn", "learn_then_eca"; nullopt otherwise.
 std::optional<RunKind> parseRunKind(std::string_view text);
 
+/// @brief The teacher of learn_then_eca runs, and of learn runs that name none: EL
+/// (Algorithm 3), as in chapter 5.
+inline constexpr std::string_view kStudyTeacher = "el";
+
 /// @brief Which team ECA solves after learning (learn_then_eca).
 enum class EcaTeam : unsigned char {
   Same,   ///< the team EL learned on (the dissertation's Figures 5.18-5.24)

@@ -43,6 +43,7 @@
 #include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/model/success_estimates.hpp"
 #include "sbcorla/model/task.hpp"
+#include "sbcorla/util/param_table.hpp"
 
 namespace sbcorla {
 
@@ -57,6 +58,9 @@ struct AccommodationParams {
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
+
+/// @brief The parameter table of accommodation (`sbcorla params`, the online command's flags).
+const ParamTable<AccommodationParams>& accommodationParamTable();
 
 /// @brief Trials and successes.
 struct Evidence {

@@ -23,6 +23,7 @@
 #include "sbcorla/online/plan_repair.hpp"
 #include "sbcorla/online/team_state.hpp"
 #include "sbcorla/search/termination.hpp"
+#include "sbcorla/util/param_table.hpp"
 
 namespace sbcorla {
 
@@ -41,6 +42,10 @@ struct OnlineParams {
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
+
+/// @brief The parameter table of a session (with accommodation's embedded): `sbcorla params`,
+/// the online command's flags. `improveParams` is the improving solver's, read by its table.
+const ParamTable<OnlineParams>& onlineParamTable();
 
 /// @brief The flow of one goal edge of a plan, as outcomes find it: its nodes (index, robot
 /// id, schema name) and its first-level chunk.

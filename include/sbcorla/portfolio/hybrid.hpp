@@ -6,8 +6,9 @@
 /// answer is the best of the members' answers in the order of solutions, so it is never
 /// worse than any member's. A member that proves optimality stops the others. Members are
 /// built from the registry and reached only through the Solver interface: each gets the
-/// portfolio's parameters that its table has (seed, repo, gap, start) and its entry's
-/// member parameters, and the portfolio's best solution as its incumbent source.
+/// portfolio's parameters that its table has (seed, repo, gap, start, prior_strength), its
+/// entry's member parameters, then its own (`NAME.KEY`), and the portfolio's best solution
+/// as its incumbent source.
 
 #include <cstdint>
 #include <string>
@@ -31,6 +32,9 @@ struct HybridParams {
   double gap = 0;             ///< the exact member's relative gap
   std::string startFile;      ///< a solution file the exact member starts from (empty: none)
   double priorStrength = 10;  ///< the chunk searches' prior strength against chunk records
+  /// Each member's own parameters by member name (`--set ra.unserved_first=0.3`: {"ra":
+  /// {"unserved_first": 0.3}}), applied over what the portfolio passes it.
+  nlohmann::json memberParams = nlohmann::json::object();
   void validate() const;
 };
 

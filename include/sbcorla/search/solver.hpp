@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,7 +31,22 @@ std::string_view statusName(SolveStatus status);
 /// @brief "completed", "time_limit", "iteration_limit", "cancelled" or "memory_limit".
 std::string_view stopReasonName(StopReason reason);
 
-/// @brief What every solver reports; `extra` holds solver-specific figures.
+/// @brief Robots of one type that no learned chunk gives what the task requires.
+struct UncoveredRobots {
+  std::string robotType;
+  std::vector<std::string> robots;        ///< their ids
+  std::vector<std::string> missingTypes;  ///< the required types no chunk gives them
+};
+
+/// @brief What an evolutionary search reports of its run.
+struct EvolutionFigures {
+  int generations = 0;     ///< the last generation evolved (0: the initial population only)
+  std::string stop;        ///< why it stopped ("generations", "no_improvement", "complete", ...)
+  double bestFitness = 0;  ///< the fittest individual's fitness over all generations
+};
+
+/// @brief What every solver reports. `extra` holds solver-specific figures as the solution
+/// file shows them; the typed fields beside it are those that other code reads.
 struct SolveStats {
   double firstSolutionSeconds = -1;  ///< -1 when none was found
   double bestSolutionSeconds = -1;
@@ -39,6 +55,15 @@ struct SolveStats {
   std::uint64_t improvements = 0;
   StopReason stoppedBy = StopReason::Completed;
   nlohmann::json extra = nlohmann::json::object();
+  /// Seconds spent before the search proper (CA/RA: potential solutions; the chunk
+  /// searches: reading and building chunks); nullopt where a solver does not say.
+  std::optional<double> preprocessSeconds;
+  /// ECA and ERA: the robots of each type that no chunk covers (left unassigned).
+  std::vector<UncoveredRobots> uncovered;
+  /// EL: its generations and best fitness.
+  std::optional<EvolutionFigures> evolution;
+  /// The portfolios: the member whose solution was returned (empty: none, or not a portfolio).
+  std::string bestFrom;
 
   /// @brief All of it as JSON (the solution file's `stats`).
   [[nodiscard]] nlohmann::json toJson() const;
@@ -83,6 +108,28 @@ using ProgressFn = std::function<void(const ProgressEvent&)>;
 /// from the search's thread at any time during `solve`, so it must be thread-safe.
 using IncumbentSource = std::function<std::optional<TeamSolution>()>;
 
+/// @brief One generation of an evolutionary search: the fittest pruned individual.
+struct GenerationReport {
+  int generation = 0;              ///< 0 is the initial population
+  double bestFitness = 0;          ///< fitness of the generation's fittest pruned individual
+  double cost = 0;                 ///< its cost
+  std::size_t complexity = 0;      ///< its number of edges
+  std::size_t assigned = 0;        ///< its assigned robots
+  std::size_t fulfilledTypes = 0;  ///< its goal edges
+  double meanFitness = 0;          ///< mean over the population
+  double elapsedSeconds = 0;
+};
+
+/// @brief What a caller may hear of a search besides its progress events. A search calls
+/// the hooks it has reasons to (EL: both); unset hooks are not called. They are called from
+/// the search's thread.
+struct SearchHooks {
+  /// A warning for people (a normalising maximum exceeded, a sensor dearer than allowed).
+  std::function<void(const std::string&)> warning;
+  /// After each generation (including the initial population), with the fittest's solution.
+  std::function<void(const GenerationReport&, const TeamSolution&)> generation;
+};
+
 /// @brief A search. Parameters are given (and validated) at construction.
 class Solver {
  public:
@@ -97,9 +144,11 @@ class Solver {
   virtual void setIncumbentSource(IncumbentSource source) {  // NOLINT(performance-unnecessary-value-param)
     static_cast<void>(source);
   }
-  /// @brief The search itself when this object wraps one (a registry guard), else *this:
-  /// what to cast to reach a solver's own interface (EL's trace, its callbacks).
-  [[nodiscard]] virtual Solver& underlying() { return *this; }
+  /// @brief Hooks for what the search reports besides progress (the default ignores them:
+  /// a search with no warnings and no generations).
+  virtual void setHooks(SearchHooks hooks) {  // NOLINT(performance-unnecessary-value-param)
+    static_cast<void>(hooks);
+  }
   /// @brief Whether the status and bound of this search stay honest under a task's
   /// min_success (its proofs account for the floor). The registry's guard turns the
   /// others' Optimal into Feasible there and drops their bounds.

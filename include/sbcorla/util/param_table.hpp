@@ -28,6 +28,13 @@
 
 namespace sbcorla {
 
+/// @brief How a parameter's command-line flag sets it.
+enum class FlagKind : unsigned char {
+  Value,     ///< the flag takes the value (`-p 500`)
+  SetsTrue,  ///< a boolean set to true by the flag alone (`--delete-alternate-ways`)
+  SetsFalse  ///< a boolean set to false by the flag alone (`--keep-going` for stop_when_complete)
+};
+
 /// @brief What the documentation says of one parameter.
 struct ParamInfo {
   std::string key;           ///< JSON key and `--set` name
@@ -35,6 +42,11 @@ struct ParamInfo {
   std::string range;         ///< e.g. "[0, 1]", ">= 1", "" when any value of the type is fine
   std::string defaultValue;  ///< as JSON
   std::string help;
+  /// The command-line option of its own that sets it, in CLI11's form ("-p,--population");
+  /// empty: only `--set KEY=VALUE` sets it.
+  std::string flag;
+  FlagKind flagKind = FlagKind::Value;
+  std::string flagHelp;  ///< the flag's help text (empty: `help`)
 };
 
 /// @brief A number as written in messages and docs: the shortest text that reads back
@@ -104,8 +116,14 @@ class ParamTable {
                                                 std::string label = {}) {
     Entry e;
     e.label = label.empty() ? key : std::move(label);
-    e.info = {key, std::is_integral_v<T> ? "integer" : "number", range.text(), numberText(access(defaults_)),
-              std::move(help)};
+    e.info = {key,
+              std::is_integral_v<T> ? "integer" : "number",
+              range.text(),
+              numberText(access(defaults_)),
+              std::move(help),
+              {},
+              FlagKind::Value,
+              {}};
     const std::string l = e.label, k = key;
     e.check = [=](const P& p) {
       const T v = access(p);
@@ -122,7 +140,7 @@ class ParamTable {
   ParamTable& addOptional(std::string key, Access access, Range<int> range, std::string help, std::string label = {}) {
     Entry e;
     e.label = label.empty() ? key : std::move(label);
-    e.info = {key, "integer", range.text(), "unset", std::move(help)};
+    e.info = {key, "integer", range.text(), "unset", std::move(help), {}, FlagKind::Value, {}};
     const std::string l = e.label, k = key;
     e.check = [=](const P& p) {
       const std::optional<int>& v = access(p);
@@ -142,7 +160,8 @@ class ParamTable {
   ParamTable& addFlag(std::string key, Access access, std::string help) {
     Entry e;
     e.label = key;
-    e.info = {key, "boolean", "", nlohmann::json(static_cast<bool>(access(defaults_))).dump(), std::move(help)};
+    e.info = {key, "boolean",       "", nlohmann::json(static_cast<bool>(access(defaults_))).dump(), std::move(help),
+              {},  FlagKind::Value, {}};
     const std::string k = key;
     e.read = [=, owner = owner_](P& p, const nlohmann::json& j) {
       if (j.is_boolean())
@@ -162,7 +181,7 @@ class ParamTable {
   ParamTable& addText(std::string key, Access access, std::string help) {
     Entry e;
     e.label = key;
-    e.info = {key, "text", "", nlohmann::json(access(defaults_)).dump(), std::move(help)};
+    e.info = {key, "text", "", nlohmann::json(access(defaults_)).dump(), std::move(help), {}, FlagKind::Value, {}};
     const std::string k = key;
     e.read = [=, owner = owner_](P& p, const nlohmann::json& j) {
       if (!j.is_string()) throw std::invalid_argument(owner + ": " + k + " must be a string, got " + j.dump());
@@ -179,7 +198,8 @@ class ParamTable {
   ParamTable& addNames(std::string key, Access access, std::string help) {
     Entry e;
     e.label = key;
-    e.info = {key, "list of names", "", nlohmann::json(access(defaults_)).dump(), std::move(help)};
+    e.info = {key, "list of names", "", nlohmann::json(access(defaults_)).dump(), std::move(help),
+              {},  FlagKind::Value, {}};
     const std::string k = key;
     e.read = [=, owner = owner_](P& p, const nlohmann::json& j) {
       if (!j.is_array()) throw std::invalid_argument(owner + ": " + k + " must be a list of names, got " + j.dump());
@@ -222,6 +242,19 @@ class ParamTable {
       entries_.push_back(std::move(e));
     }
     for (const auto& r : inner.rules_) rules_.push_back([r, access](const P& p) { r(access(p)); });
+    return *this;
+  }
+
+  /// @brief Gives the parameter added last a command-line option of its own (`names` in
+  /// CLI11's form, "-p,--population"), which the command generates from the table.
+  ParamTable& flag(std::string names, FlagKind kind = FlagKind::Value, std::string help = {}) {
+    if (entries_.empty()) throw std::logic_error(owner_ + ": flag() before any parameter");
+    ParamInfo& info = entries_.back().info;
+    if ((kind != FlagKind::Value) && info.type != "boolean")
+      throw std::logic_error(owner_ + ": " + info.key + ": only a boolean can be set by a flag alone");
+    info.flag = std::move(names);
+    info.flagKind = kind;
+    info.flagHelp = std::move(help);
     return *this;
   }
 

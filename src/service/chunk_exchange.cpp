@@ -1,0 +1,93 @@
+#include "sbcorla/service/chunk_exchange.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/chunk_text.hpp"
+#include "sbcorla/chunks/coalition_text.hpp"
+#include "sbcorla/io/input_error.hpp"
+
+namespace sbcorla::service {
+
+namespace {
+
+/// The execution record of an imported chunk entry's "usage" (absent: none). Only trials and
+/// successes are imported: they are evidence, which adds up; an import is one harvest.
+ChunkRecord recordFromJson(const nlohmann::json& entry) {
+  if (!entry.contains("usage")) return {};
+  const auto& u = entry.at("usage");
+  ChunkRecord r{u.value("trials", std::int64_t{0}), u.value("successes", std::int64_t{0})};
+  if (r.trials < 0 || r.successes < 0 || r.successes > r.trials)
+    throw std::invalid_argument("chunk usage: need 0 <= successes <= trials, got " + std::to_string(r.successes) +
+                                " of " + std::to_string(r.trials));
+  return r;
+}
+
+}  // namespace
+
+nlohmann::ordered_json usageToJson(const ChunkUsage& u) {
+  return {{"harvested", u.harvested},
+          {"used", u.used},
+          {"last_used", u.lastUsed},
+          {"trials", u.trials},
+          {"successes", u.successes}};
+}
+
+std::string chunkExchangeJson(const std::vector<StoredChunk>& chunks,
+                              const std::vector<CoalitionTemplate>& coalitions) {
+  nlohmann::ordered_json j;
+  j["format"] = kChunkExchangeFormat;
+  j["chunks"] = nlohmann::ordered_json::array();
+  for (const StoredChunk& s : chunks) {
+    nlohmann::ordered_json c = chunkToJson(s.chunk);
+    c["usage"] = usageToJson(s.usage);
+    j["chunks"].push_back(std::move(c));
+  }
+  // The third level, unfiltered (a template has no single output or receiving type).
+  j["coalitions"] = nlohmann::ordered_json::array();
+  for (const auto& c : coalitions) j["coalitions"].push_back(coalitionToJson(c));
+  return j.dump(1) + "\n";
+}
+
+std::string chunkExchangeText(const std::vector<StoredChunk>& chunks,
+                              const std::vector<CoalitionTemplate>& coalitions) {
+  std::vector<FirstLevelChunk> plain;
+  for (const StoredChunk& s : chunks) plain.push_back(s.chunk);
+  return "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(plain) +
+         coalitionsToText(coalitions);
+}
+
+ChunkExchange parseChunkExchange(const std::string& content, const std::string& source) {
+  ChunkExchange out;
+  const auto first = content.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
+    out.chunks = chunksFromText(content, source);  // InputError names the line
+    out.coalitions = coalitionsFromText(content, source);
+    return out;
+  }
+  try {
+    const auto j = nlohmann::json::parse(content);
+    if (!j.is_object() || j.value("format", "") != kChunkExchangeFormat)
+      throw InputError(source, 0, 0, std::string("format must be '") + kChunkExchangeFormat + "'");
+    for (const auto& c : j.at("chunks")) {
+      out.chunks.push_back(chunkFromJson(c));
+      const ChunkRecord r = recordFromJson(c);
+      if (r.trials > 0) out.records.push_back({out.chunks.back(), r.trials, r.successes});
+    }
+    if (j.contains("coalitions"))
+      for (const auto& c : j.at("coalitions")) out.coalitions.push_back(coalitionFromJson(c));
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto upTo = content.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte, content.size()));
+    throw InputError(source, 1 + static_cast<int>(std::count(content.begin(), upTo, '\n')), 0,
+                     std::string("not valid chunk JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, 0, 0, std::string("not valid chunk JSON: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source, 0, 0, e.what());
+  }
+  return out;
+}
+
+}  // namespace sbcorla::service

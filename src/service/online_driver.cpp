@@ -1,0 +1,115 @@
+#include "sbcorla/service/online_driver.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/online/evidence_store.hpp"
+
+namespace sbcorla::service {
+
+nlohmann::ordered_json planJson(const OnlineSession& s, const PlanVersion& v, bool brief) {
+  const Problem& p = s.problem();
+  nlohmann::ordered_json j;
+  j["type"] = "plan";
+  j["version"] = v.version;
+  j["cause"] = v.cause;
+  j["source"] = v.source;
+  j["robots"] = p.team.robotCount();
+  j["served"] = v.figures.assigned.size();
+  auto assigned = nlohmann::ordered_json::array();
+  for (RobotId r : v.figures.assigned) assigned.push_back(p.team.robot(r).id);
+  j["assigned"] = std::move(assigned);
+  j["cost"] = v.figures.cost;
+  j["success_probability"] = v.figures.successProbability;
+  j["latency_ms"] = v.latencySeconds * 1000.0;
+  j["robots_kept"] = v.robotsKept;
+  const auto links = [](const std::vector<PlanLink>& list) {
+    auto a = nlohmann::ordered_json::array();
+    for (const auto& l : list) a.push_back({{"from", l.from}, {"to", l.to}, {"info", l.info}});
+    return a;
+  };
+  j["change"] = {{"robots", v.change.robotsChanged},
+                 {"links_added", links(v.change.linksAdded)},
+                 {"links_removed", links(v.change.linksRemoved)}};
+  if (!brief) j["solution"] = solutionToJson(p, v.solution, v.source);
+  return j;
+}
+
+OnlineDriver::OnlineDriver(const Problem& problem, OnlineParams params, OnlineDriverOptions options, Sink sink)
+    : options_(std::move(options)), sink_(std::move(sink)) {
+  session_ = std::make_unique<OnlineSession>(problem, std::move(params));
+  send(planJson(*session_, session_->plan(), options_.brief));
+  if (!options_.repository.empty()) {
+    loadEvidence(options_.repository, session_->accommodation());
+    const std::uint64_t before = session_->plan().version;
+    if (!session_->accommodation().evidence().empty())
+      session_->refreshEstimates("evidence from " + options_.repository);
+    if (session_->plan().version != before) send(planJson(*session_, session_->plan(), options_.brief));
+  }
+  startImprover();
+}
+
+OnlineDriver::~OnlineDriver() { stopImprover(); }
+
+void OnlineDriver::send(const nlohmann::ordered_json& j) {
+  const std::lock_guard lock(sinkMutex_);
+  if (sink_) sink_(j);
+}
+
+void OnlineDriver::stopImprover() {
+  if (!improver_.joinable()) return;
+  stopImproving_.store(true);
+  improver_.join();
+}
+
+void OnlineDriver::startImprover() {
+  if (options_.improveSeconds <= 0) return;
+  stopImproving_.store(false);
+  improver_ = std::jthread([this] {
+    Termination t;
+    t.timeLimit(options_.improveSeconds).cancelOn(&stopImproving_);
+    if (options_.cancel) t.cancelOn(options_.cancel);
+    try {
+      session_->improve(t, [&](const PlanVersion& v) { send(planJson(*session_, v, options_.brief)); });
+    } catch (const std::exception& e) {
+      send({{"type", "error"}, {"message", std::string("improvement failed: ") + e.what()}});
+    }
+  });
+}
+
+std::optional<std::string> OnlineDriver::submit(std::string_view text, std::size_t line, std::string_view source) {
+  stopImprover();
+  std::string why;
+  try {
+    const OnlineEvent event = eventFromJson(nlohmann::json::parse(text));
+    const std::uint64_t before = session_->plan().version;
+    const PlanVersion& v = session_->apply(event);
+    // Saved before the improvement starts, so that its chunk searches rank by it.
+    if (!options_.repository.empty() && event.kind == OnlineEvent::Kind::Outcomes)
+      saveLearned(options_.repository, session_->accommodation());
+    if (v.version != before) {
+      send(planJson(*session_, v, options_.brief));
+      startImprover();
+    } else {
+      send({{"type", "unchanged"}, {"version", v.version}, {"cause", describe(event)}});
+    }
+    return std::nullopt;
+  } catch (const nlohmann::json::parse_error& e) {
+    why = fmt::format("{}:{}: not JSON: {}", source, line, e.what());
+  } catch (const std::invalid_argument& e) {
+    why = fmt::format("{}:{}: {}", source, line, e.what());
+  }
+  ++refused_;
+  send({{"type", "error"}, {"line", line}, {"message", why}});
+  return why;
+}
+
+void OnlineDriver::finish() {
+  if (improver_.joinable()) improver_.join();
+  if (!options_.repository.empty()) saveLearned(options_.repository, session_->accommodation());
+}
+
+}  // namespace sbcorla::service

@@ -1,0 +1,178 @@
+#include "sbcorla/service/solve_request.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <new>
+#include <utility>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/service/chunk_use.hpp"
+#include "sbcorla/util/memory.hpp"
+
+namespace sbcorla::service {
+
+namespace {
+
+/// Seconds kept from the search for validating and writing the solution: about 0.15 ms per
+/// robot (B at 1,000 robots: 0.16 s), at most 2% of the time limit.
+double writeReserve(const Problem& p, double timeLimit) {
+  constexpr double kSecondsPerRobot = 1.5e-4;
+  constexpr double kMostOfTheLimit = 0.02;
+  return std::min(kSecondsPerRobot * static_cast<double>(p.team.robotCount()), kMostOfTheLimit * timeLimit);
+}
+
+/// The last improvement a search reported through its progress events (thread-safe), kept
+/// for the case where memory runs out anyway (std::bad_alloc).
+class BestSoFar {
+ public:
+  void record(const ProgressEvent& event) {
+    if (!event.improved || !event.solution) return;
+    const std::lock_guard lock(mutex_);
+    solution_ = *event.solution;
+  }
+  /// A result holding it (Feasible, stopped by the memory limit), or the empty solution.
+  SolveResult result(const Problem& problem, const Termination& termination) const {
+    const std::lock_guard lock(mutex_);
+    SolveResult r;
+    if (solution_) r.solution = *solution_;
+    r.figures = computeFigures(problem, r.solution);
+    r.status = r.figures.assigned.empty() ? SolveStatus::Timeout : SolveStatus::Feasible;
+    r.stats.elapsedSeconds = termination.elapsed();
+    r.stats.stoppedBy = StopReason::MemoryLimit;
+    return r;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::optional<TeamSolution> solution_;
+};
+
+/// Which robots the solution leaves unserved, and what limited the search ("" when none).
+std::string unservedText(const Problem& p, const SolveResult& result) {
+  const std::size_t n = p.team.robotCount(), served = result.figures.assigned.size();
+  if (served == n) return {};
+  std::vector<bool> assigned(n, false);
+  for (RobotId r : result.figures.assigned) assigned[r] = true;
+  constexpr std::size_t kNamed = 8;
+  std::string names;
+  std::size_t named = 0;
+  for (RobotId r = 0; r < n && named < kNamed; ++r)
+    if (!assigned[r]) names += (named++ ? " " : "") + p.team.robot(r).id;
+  if (n - served > kNamed) names += " ...";
+  const StopReason why = result.stats.stoppedBy;
+  const std::string limit =
+      why == StopReason::Completed || why == StopReason::IterationLimit
+          ? fmt::format("no plan the search tried serves them within the team's limits (MSS {}, MTH {})",
+                        p.team.limits().maxSubteam, p.team.limits().maxHelp)
+          : fmt::format("the search stopped ({}) before serving them; more time, or --algo hybrid, may serve more",
+                        stopReasonName(why));
+  return fmt::format("{} of {} robots not served ({}): {}", n - served, n, names, limit);
+}
+
+}  // namespace
+
+std::uint64_t memoryLimitBytes(const std::optional<double>& megabytes) {
+  if (megabytes) return static_cast<std::uint64_t>(*megabytes * 1024.0 * 1024.0);
+  return static_cast<std::uint64_t>(kDefaultMemoryShare * static_cast<double>(physicalMemoryBytes()));
+}
+
+SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
+  entry_ = findSolver(request_.algorithm);
+  if (!entry_)
+    throw RequestError(fmt::format("unknown algorithm '{}' (available: {})", request_.algorithm, solverNames()));
+  const SolveRequest& r = request_;
+  nlohmann::json params = r.parameters.is_null() ? nlohmann::json::object() : r.parameters;
+  if (!r.repository.empty() && !entry_->accepts("repo"))
+    throw RequestError(fmt::format("--algo {} reads no repository", entry_->name));
+  if (r.repository.empty() && entry_->needsRepository)
+    throw RequestError(
+        fmt::format("--algo {} needs a chunk repository (learn chunks first: sbcorla learn --repo R)", entry_->name));
+  if (!r.repository.empty()) {
+    if (!std::filesystem::exists(r.repository)) {
+      if (entry_->needsRepository)
+        throw RequestError(fmt::format("{}: --repo: no such repository (learn chunks first: sbcorla learn --repo {})",
+                                       r.repository, r.repository));
+      warnings_.push_back(
+          fmt::format("{}: --repo: no such repository; {} runs without chunks", r.repository, entry_->name));
+    } else {
+      checkRepository(r.repository);  // its schema, before the search
+      if (entry_->can.recordsChunkUse) chunkRepository_ = r.repository;
+    }
+    params["repo"] = r.repository;
+  }
+  if (!r.startFile.empty()) {
+    if (!entry_->can.startable) throw RequestError(fmt::format("--algo {} takes no start solution", entry_->name));
+    try {
+      const TeamSolution start = readStartSolution(r.problem, r.startFile);
+      if (const ValidationReport report = validate(r.problem, start); !report.valid())
+        throw InputError(r.startFile, 0, 0,
+                         "--start must be a valid solution, got: " + report.violations.front().message);
+    } catch (const std::invalid_argument& e) {
+      std::string why = e.what();
+      if (why.starts_with(r.startFile + ": ")) why.erase(0, r.startFile.size() + 2);
+      throw InputError(r.startFile, 0, 0, "--start must be a solution of this problem, got: " + why);
+    }
+    params["start"] = r.startFile;
+  }
+  try {
+    solver_ = makeSolver(entry_->name, params);
+  } catch (const std::invalid_argument& e) {
+    throw RequestError(e.what());
+  }
+  solver_->setHooks(r.hooks);
+}
+
+SolveJob::~SolveJob() = default;
+SolveJob::SolveJob(SolveJob&&) noexcept = default;
+
+SolveOutcome SolveJob::run() {
+  const SolveRequest& r = request_;
+  const Problem& p = r.problem;
+  SolveOutcome out;
+  BestSoFar lastBest;
+  const ProgressFn progress = [&](const ProgressEvent& e) {
+    lastBest.record(e);
+    if (r.progress) r.progress(e);
+  };
+  {
+    const double spent = std::chrono::duration<double>(Termination::Clock::now() - r.started).count();
+    Termination termination;
+    termination.timeLimit(std::max(0.0, r.timeLimitSeconds - spent - writeReserve(p, r.timeLimitSeconds)))
+        .memoryLimit(memoryLimitBytes(r.memoryLimitMb));
+    if (r.cancel) termination.cancelOn(r.cancel);
+    try {
+      out.result = solver_->solve(p, termination, progress);
+    } catch (const std::bad_alloc&) {
+      out.result = lastBest.result(p, termination);
+      out.outOfMemory = fmt::format(
+          "out of memory during --algo {} after {:.2f} s; writing the best solution found before it (set a lower "
+          "--memory-limit to stop in time)",
+          entry_->name, termination.elapsed());
+    }
+  }
+  const SolveResult& result = out.result;
+  if (const ValidationReport check = validate(p, result.solution); !check.valid())
+    throw std::logic_error(
+        fmt::format("internal: {} produced an invalid solution ({})", entry_->name, check.violations.front().message));
+  out.stats = result.stats.toJson();
+  out.stats["status"] = std::string(statusName(result.status));
+  if (!chunkRepository_.empty() && r.countChunkUse)
+    out.stats["chunk_use"] = recordChunkUse(chunkRepository_, p, result.solution);
+  out.summary = solver_->summary(result);
+  for (const UncoveredRobots& gap : result.stats.uncovered)
+    out.warnings.push_back(fmt::format("no chunk gives robot type {} ({}) {}: those robots are not assigned",
+                                       gap.robotType, fmt::join(gap.robots, " "), fmt::join(gap.missingTypes, ", ")));
+  out.unserved = unservedText(p, result);
+  return out;
+}
+
+SolveOutcome solve(SolveRequest request) { return SolveJob(std::move(request)).run(); }
+
+}  // namespace sbcorla::service

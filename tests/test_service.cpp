@@ -1,0 +1,240 @@
+// The service layer: a solve request does what `sbcorla solve` does around the search (its
+// checks before any work, the validation after it, the statistics), the online driver turns
+// events into plans that each pass the validator, and the chunk exchange format reads back
+// what it writes.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+#include <vector>
+
+#include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/generators/application.hpp"
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
+#include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/service/chunk_exchange.hpp"
+#include "sbcorla/service/online_driver.hpp"
+#include "sbcorla/service/solve_request.hpp"
+#include "support/fixtures.hpp"
+#include "support/paths.hpp"
+
+namespace sbcorla {
+namespace {
+
+using test::dissertation;
+using ::testing::HasSubstr;
+
+service::SolveRequest request(const Problem& p, const std::string& algo, nlohmann::json params = {}) {
+  service::SolveRequest r;
+  r.problem = p;
+  r.algorithm = algo;
+  r.parameters = params.is_null() ? nlohmann::json::object() : std::move(params);
+  r.timeLimitSeconds = 30;
+  return r;
+}
+
+TEST(SolveRequest, GivesWhatTheSolverGivesForTheSameSeedValidatedWithItsStatus) {
+  const Problem p = generateApplication(Application::A, 8, 3);
+  const service::SolveOutcome out = service::solve(request(p, "ra", {{"seed", 5}, {"trials", 50}}));
+  const SolveResult direct = makeSolver("ra", {{"seed", 5}, {"trials", 50}})->solve(p, Termination{});
+  EXPECT_EQ(solutionToJson(p, out.result.solution, "ra"), solutionToJson(p, direct.solution, "ra"));
+  EXPECT_TRUE(validate(p, out.result.solution).valid());
+  EXPECT_EQ(out.stats["status"], std::string(statusName(out.result.status)));
+  EXPECT_EQ(out.stats["iterations"], 50);
+  EXPECT_THAT(out.summary, HasSubstr("50 orderings"));
+}
+
+TEST(SolveRequest, RefusesWhatCannotRunBeforeAnyWork) {
+  const Problem p = dissertation();
+  EXPECT_THROW(service::SolveJob(request(p, "simplex")), service::RequestError);
+  try {
+    service::SolveJob job(request(p, "ra", {{"unserved_first", 1.5}}));
+    FAIL() << "an out-of-range parameter ran";
+  } catch (const service::RequestError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("1.5"));
+  }
+  EXPECT_THROW(service::SolveJob(request(p, "ca", {{"seed", 1}})), service::RequestError) << "ca takes no seed";
+  EXPECT_THROW(service::SolveJob(request(p, "eca")), service::RequestError) << "eca needs a repository";
+  service::SolveRequest missing = request(p, "eca");
+  missing.repository = (test::TempDir().path() / "none.db").string();
+  try {
+    service::SolveJob job(std::move(missing));
+    FAIL() << "a missing repository was accepted";
+  } catch (const service::RequestError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no such repository"));
+  }
+  service::SolveRequest startless = request(p, "ca");
+  startless.startFile = (test::sourceDir() / "examples" / "dissertation" / "solution.json").string();
+  EXPECT_THROW(service::SolveJob(std::move(startless)), service::RequestError) << "ca takes no start";
+}
+
+TEST(SolveRequest, AnOptionalRepositoryThatIsMissingIsAWarningNotAnError) {
+  const test::TempDir dir;
+  service::SolveRequest r = request(dissertation(), "eca2");
+  r.repository = (dir.path() / "none.db").string();
+  service::SolveJob job(std::move(r));
+  ASSERT_EQ(job.warnings().size(), 1U);
+  EXPECT_THAT(job.warnings()[0], HasSubstr("runs without chunks"));
+  const service::SolveOutcome out = job.run();
+  EXPECT_TRUE(validate(job.request().problem, out.result.solution).valid());
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "none.db")) << "a read never creates a repository";
+}
+
+TEST(SolveRequest, AStartThatIsNotASolutionOfTheProblemIsBadInputNamingTheFile) {
+  const test::TempDir dir;
+  // The dissertation's solution with one of its robots renamed to one the team does not have.
+  std::string text = test::readText(test::sourceDir() / "examples" / "dissertation" / "solution.json");
+  const auto at = text.find("\"r3\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 4, "\"nobody\"");
+  const auto file = dir.write("start.json", text);
+  service::SolveRequest r = request(dissertation(), "exact");
+  r.startFile = file.string();
+  try {
+    service::SolveJob job(std::move(r));
+    FAIL() << "a start naming an unknown robot was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(file.string()));
+    EXPECT_THAT(e.what(), HasSubstr("--start must be a solution of this problem"));
+  }
+}
+
+TEST(SolveRequest, ACancelledRequestEndsWithItsBestValidSolution) {
+  const Problem p = generateApplication(Application::B, 30, 2);
+  std::atomic<bool> cancel{false};
+  service::SolveRequest r = request(p, "ra", {{"trials", 1000000}});
+  r.cancel = &cancel;
+  r.progress = [&](const ProgressEvent& e) {
+    if (e.improved) cancel.store(true);  // at the first solution
+  };
+  const service::SolveOutcome out = service::solve(std::move(r));
+  EXPECT_EQ(out.result.stats.stoppedBy, StopReason::Cancelled);
+  EXPECT_FALSE(out.result.figures.assigned.empty());
+  EXPECT_LT(out.result.stats.iterations, 1000000U);
+  EXPECT_TRUE(validate(p, out.result.solution).valid());
+}
+
+TEST(SolveRequest, SaysWhichRobotsAreLeftAndWhy) {
+  const Problem p = generateApplication(Application::B, 10, 1);
+  service::SolveRequest r = request(p, "ca", {{"trials", 1}});
+  r.timeLimitSeconds = 0;  // stopped before serving anyone
+  const service::SolveOutcome out = service::solve(std::move(r));
+  if (out.result.figures.assigned.size() < p.team.robotCount())
+    EXPECT_THAT(out.unserved, HasSubstr("robots not served"));
+  else
+    EXPECT_TRUE(out.unserved.empty());
+}
+
+/// What a driver sent, in order.
+struct Sent {
+  std::mutex mutex;
+  std::vector<nlohmann::json> objects;
+  service::OnlineDriver::Sink sink() {
+    return [this](const nlohmann::ordered_json& j) {
+      const std::lock_guard lock(mutex);
+      objects.push_back(nlohmann::json::parse(j.dump()));
+    };
+  }
+};
+
+OnlineParams quiet() {
+  OnlineParams p;
+  p.improveAlgo = "ca";
+  p.improveParams = {{"trials", 50}};
+  return p;
+}
+
+TEST(OnlineDriver, EveryPlanItSendsIsAValidSolutionOfTheTeamAtThatTime) {
+  Sent sent;
+  service::OnlineDriverOptions options;
+  options.improveSeconds = 0;
+  service::OnlineDriver driver(dissertation(), quiet(), options, sent.sink());
+  ASSERT_EQ(sent.objects.size(), 1U);
+  EXPECT_EQ(sent.objects[0]["type"], "plan");
+  EXPECT_EQ(sent.objects[0]["version"], 1);
+  EXPECT_EQ(driver.submit(R"({"event":"leave","robot":"r3"})", 1), std::nullopt);
+  const auto refused = driver.submit("{not json", 2);
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_THAT(*refused, HasSubstr("<stdin>:2: not JSON"));
+  EXPECT_TRUE(driver.submit(R"({"event":"leave","robot":"nobody"})", 3).has_value());
+  driver.finish();
+  EXPECT_EQ(driver.refused(), 2U);
+  ASSERT_GE(sent.objects.size(), 4U);
+  EXPECT_EQ(sent.objects[2]["type"], "error");
+  EXPECT_EQ(sent.objects[2]["line"], 2);
+  EXPECT_EQ(sent.objects[3]["line"], 3);
+  // The last plan is the session's, a valid solution of the team without r3.
+  const Problem now = driver.session().problem();
+  for (const auto& j : sent.objects)
+    if (j["type"] == "plan" && j["version"] == driver.session().plan().version) {
+      const SolutionDocument doc = parseSolutionText(j["solution"].dump(), "plan");
+      EXPECT_TRUE(checkSolution(now, doc).valid());
+      for (const auto& r : j["assigned"]) EXPECT_NE(r, "r3");
+    }
+}
+
+TEST(OnlineDriver, ImprovesAfterAnEventAndStopsWhenCancelled) {
+  Sent sent;
+  std::atomic<bool> cancel{false};
+  service::OnlineDriverOptions options;
+  options.improveSeconds = 30;  // cut short by the cancellation
+  options.cancel = &cancel;
+  OnlineParams params = quiet();
+  params.improveAlgo = "ra";
+  params.improveParams = {{"trials", 100000000}};
+  service::OnlineDriver driver(generateApplication(Application::A, 10, 1), params, options, sent.sink());
+  cancel.store(true);
+  driver.finish();  // returns once the improver has seen the cancellation
+  for (const auto& j : sent.objects) EXPECT_NE(j["type"], "error") << j.dump();
+}
+
+TEST(ChunkExchange, ReadsBackWhatItWritesInBothFormats) {
+  const Problem p = dissertation();
+  const SolveResult r = makeSolver("ca")->solve(p, Termination{});
+  std::vector<StoredChunk> stored;
+  for (FirstLevelChunk& c : harvestChunks(p, r.solution)) {
+    StoredChunk s;
+    s.id = static_cast<std::int64_t>(stored.size()) + 1;
+    s.chunk = std::move(c);
+    s.usage.trials = 4;
+    s.usage.successes = 3;
+    stored.push_back(std::move(s));
+  }
+  ASSERT_FALSE(stored.empty());
+  const auto coalitions = harvestCoalitions(p, r.solution);
+  const service::ChunkExchange json = service::parseChunkExchange(service::chunkExchangeJson(stored, coalitions), "x");
+  ASSERT_EQ(json.chunks.size(), stored.size());
+  ASSERT_EQ(json.records.size(), stored.size()) << "the evidence travels with the JSON";
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    EXPECT_EQ(json.chunks[i].key(), stored[i].chunk.key());
+    EXPECT_EQ(json.records[i].trials, 4);
+    EXPECT_EQ(json.records[i].successes, 3);
+  }
+  ASSERT_EQ(json.coalitions.size(), coalitions.size());
+  for (std::size_t i = 0; i < coalitions.size(); ++i) EXPECT_EQ(json.coalitions[i].key(), coalitions[i].key());
+  const service::ChunkExchange text = service::parseChunkExchange(service::chunkExchangeText(stored, coalitions), "x");
+  ASSERT_EQ(text.chunks.size(), stored.size());
+  for (std::size_t i = 0; i < stored.size(); ++i) EXPECT_EQ(text.chunks[i].key(), stored[i].chunk.key());
+  EXPECT_EQ(text.coalitions.size(), coalitions.size());
+}
+
+TEST(ChunkExchange, BadDocumentsNameTheSourceAndLine) {
+  try {
+    static_cast<void>(
+        service::parseChunkExchange("{\n \"format\": \"sbcorla-chunks/1\",\n \"chunks\": [\n", "in.json"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("in.json:4"));
+  }
+  EXPECT_THROW(static_cast<void>(service::parseChunkExchange(R"({"format":"other"})", "in.json")), InputError);
+  EXPECT_THROW(static_cast<void>(service::parseChunkExchange(
+                   R"({"format":"sbcorla-chunks/1","chunks":[],"x":1,"coalitions":[{"roles":1}]})", "in.json")),
+               InputError);
+}
+
+}  // namespace
+}  // namespace sbcorla
