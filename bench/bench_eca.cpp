@@ -19,7 +19,7 @@
 
 #include "bench_options.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     const auto repoFile = dir / fmt::format("{}.db", letter);
     std::filesystem::remove(repoFile);
     {
-      ChunkRepository repo(repoFile);
+      const auto repo = openStore(repoFile);
       for (int robots : {10, 25})
         for (std::uint64_t seed : {1, 2}) {
           const Problem p = generateApplication(*app, robots, seed);
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
           const auto t0 = std::chrono::steady_clock::now();
           const auto chunks = harvestChunks(p, r.solution);
           const double harvest = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          const auto stored = repo.store(chunks);
+          const auto stored = repo->storeChunks(chunks);
           row(fmt::format("{},{},learn,el,{:.4f},,,{},{},{:.10g},{}", letter, robots, r.stats.elapsedSeconds,
                           r.figures.assigned.size(), r.figures.complete, r.figures.cost, stored.added));
           row(fmt::format("{},{},harvest,harvest,{:.6f},,,,,,{}", letter, robots, harvest, chunks.size()));
@@ -67,9 +67,9 @@ int main(int argc, char** argv) {
       const Problem p = generateApplication(*app, robots, 100 + static_cast<std::uint64_t>(robots));
       for (const char* algo : {"eca", "ca", "ra"}) {
         if (robots > 25 && std::string(algo) != "eca") continue;
-        nlohmann::json params = nlohmann::json::object();
-        if (std::string(algo) == "eca") params["repo"] = repoFile.string();
-        auto solver = makeSolver(algo, params);
+        SolverContext context;
+        if (std::string(algo) == "eca") context.store = openStore(repoFile, StoreAccess::ReadOnly);
+        auto solver = makeSolver(algo, nlohmann::json::object(), context);
         Termination t;
         t.timeLimit(std::string(algo) == "eca" ? std::min(timeLimit, 1.0) : timeLimit);
         const SolveResult r = solver->solve(p, t);

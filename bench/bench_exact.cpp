@@ -18,7 +18,7 @@
 
 #include "bench_options.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/model/validator.hpp"
@@ -45,8 +45,9 @@ int main(int argc, char** argv) {
     for (int robots : sizes) {
       const Problem p = generateApplication(*app, robots, 100 + static_cast<std::uint64_t>(robots));
       std::optional<SolutionFigures> exactBest;
-      const auto run = [&](const std::string& algo, const nlohmann::json& params, double budget) {
-        SolveResult r = makeSolver(algo, params)->solve(p, Termination{}.timeLimit(budget));
+      const auto run = [&](const std::string& algo, const nlohmann::json& params, double budget,
+                           const SolverContext& context = {}) {
+        SolveResult r = makeSolver(algo, params, context)->solve(p, Termination{}.timeLimit(budget));
         if (!validate(p, r.solution).valid()) {
           std::cerr << "invalid " << algo << " solution on " << letter << robots << "\n";
           std::exit(1);
@@ -84,10 +85,11 @@ int main(int argc, char** argv) {
         ElParams params;
         params.seed = 1;
         const SolveResult learned = ElSolver(params).solve(training, Termination{}.timeLimit(60));
-        ChunkRepository(repo).store(harvestChunks(training, learned.solution));
+        openStore(repo)->storeChunks(harvestChunks(training, learned.solution));
       }
-      run("eca", {{"repo", repo.string()}}, heuristicLimit);
-      run("hybrid", {{"repo", repo.string()}}, heuristicLimit);
+      const SolverContext withStore{openStore(repo, StoreAccess::ReadOnly)};
+      run("eca", nlohmann::json::object(), heuristicLimit, withStore);
+      run("hybrid", nlohmann::json::object(), heuristicLimit, withStore);
     }
   }
   std::filesystem::remove_all(dir);

@@ -19,7 +19,7 @@
 #include <random>
 #include <set>
 
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 
 namespace {
 
@@ -76,13 +76,13 @@ struct Files {
     std::filesystem::create_directories(dir);
     const auto file = dir / ("scs" + std::to_string(size) + ".db");
     World world;
-    ChunkRepository repo(file);
+    const auto repo = openStore(file);
     constexpr int kBatch = 10000;
     for (std::int64_t done = 0; done < size;) {
       std::vector<FirstLevelChunk> batch;
       for (; done < size && static_cast<int>(batch.size()) < kBatch; ++done)
         batch.push_back(world.chunk(static_cast<int>(done)));
-      repo.store(batch);
+      repo->storeChunks(batch);
     }
     return bySize.emplace(size, file).first->second;
   }
@@ -103,11 +103,11 @@ std::vector<std::vector<std::string>> teamSchemaSets() {
 }
 
 void BM_RelevantTo(benchmark::State& state) {
-  const ChunkRepository repo(files().of(state.range(0)), ChunkRepository::Access::ReadOnly);
+  const auto repo = openStore(files().of(state.range(0)), StoreAccess::ReadOnly);
   const auto robots = teamSchemaSets();
   std::size_t found = 0;
   for (auto _ : state) {
-    const auto chunks = repo.relevantTo(kRequired, robots);
+    const auto chunks = repo->relevantTo(kRequired, robots);
     found = chunks.size();
     benchmark::DoNotOptimize(chunks.data());
   }
@@ -116,12 +116,12 @@ void BM_RelevantTo(benchmark::State& state) {
 }
 
 void BM_FullScanQuery(benchmark::State& state) {
-  const ChunkRepository repo(files().of(state.range(0)), ChunkRepository::Access::ReadOnly);
+  const auto repo = openStore(files().of(state.range(0)), StoreAccess::ReadOnly);
   std::size_t found = 0;
   for (auto _ : state) {
     std::vector<FirstLevelChunk> chunks;
     for (const auto& t : kRequired) {
-      auto some = repo.query(t);
+      auto some = repo->query(t);
       std::move(some.begin(), some.end(), std::back_inserter(chunks));
     }
     found = chunks.size();

@@ -9,7 +9,7 @@
 #   generators the four applications of chapter 5
 #   search     the solver interface, termination, incumbent bookkeeping, CA, RA, sensor search
 #   evolve     EL (Algorithm 3)
-#   chunks     harvesting, the SCS repository, ECA/ERA, ECA v.2
+#   chunks     harvesting, the learned store and its SQLite backend, ECA/ERA, ECA v.2, ECA3
 #   exact      the flow model and CBC
 #   portfolio  the registry of solvers, the hybrid portfolio, the exact solver's warm starts
 #   online     a team that changes while it works: repair, accommodation, the session
@@ -66,9 +66,12 @@ sbcorla_layer(evolve
   DEPENDS search
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(chunks
-  SOURCES chunks/harvest.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp chunks/repository.cpp
-          chunks/repository_schema.cpp chunks/repository_relevant.cpp chunks/repository_prune.cpp
-          chunks/capability.cpp chunks/coalition.cpp chunks/coalition_parts.cpp chunks/coalition_text.cpp chunks/coalition_store.cpp
+  SOURCES chunks/harvest.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp
+          chunks/learned_store.cpp chunks/store_factory.cpp chunks/chunk_use.cpp
+          chunks/sqlite/sqlite_store.cpp chunks/sqlite/chunk_tables.cpp chunks/sqlite/chunk_schema.cpp
+          chunks/sqlite/chunk_relevant.cpp chunks/sqlite/chunk_prune.cpp chunks/sqlite/coalition_tables.cpp
+          chunks/sqlite/evidence_table.cpp
+          chunks/capability.cpp chunks/coalition.cpp chunks/coalition_parts.cpp chunks/coalition_text.cpp chunks/coalition_roles.cpp
           chunks/coalition_search.cpp chunks/chunk_library.cpp chunks/chunk_assembler.cpp chunks/eca.cpp
           chunks/eca_v2.cpp chunks/learning.cpp
   DEPENDS search)

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area keeps rebuilds small; every test gets the paths it reads.
-add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp support/brute_force.cpp support/fixtures.cpp)
+add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp support/brute_force.cpp support/fixtures.cpp
+            support/store_locations.cpp)
 target_link_libraries(sbcorla_test_support PUBLIC sbcorla GTest::gtest fmt::fmt)
 target_include_directories(sbcorla_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sbcorla_test_support PUBLIC
@@ -37,6 +38,7 @@ sbcorla_test(test_team_assembler test_team_assembler.cpp)
 sbcorla_test(test_el_params test_el_params.cpp)
 sbcorla_test(test_chunks test_chunks.cpp)
 sbcorla_test(test_repository test_repository.cpp)
+sbcorla_test(test_store_contract test_store_contract.cpp test_store_factory.cpp)
 sbcorla_test(test_repository_index test_repository_index.cpp test_repository_prune.cpp)
 sbcorla_test(test_evolve_operators test_evolve_operators.cpp)
 sbcorla_test(test_el test_el.cpp)

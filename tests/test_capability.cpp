@@ -10,7 +10,7 @@
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"

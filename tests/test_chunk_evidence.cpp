@@ -12,7 +12,7 @@
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/online/evidence_store.hpp"
@@ -165,16 +165,16 @@ TEST(ChunkEvidence, RecordsSurviveReopeningAndAreSharedBySessions) {
     OnlineSession s(p, quiet());
     key = chunkOf(s.problem(), schemaServing(s, "r1")).key();
     s.apply(outcomes({{0, "", "", false}, {1, "", "", run == 1}}));
-    saveLearned(file, s.accommodation());
+    saveLearned(*openStore(file), s.accommodation());
   }
-  const ChunkRepository repo(file, ChunkRepository::Access::ReadOnly);
-  const auto stored = repo.queryStored();
+  const auto repo = openStore(file, StoreAccess::ReadOnly);
+  const auto stored = repo->queryStored();
   ASSERT_EQ(stored.size(), 1u);  // stored when first learned about (it came from a repair, not a harvest)
   EXPECT_EQ(stored[0].chunk.key(), key);
   EXPECT_EQ(stored[0].usage.harvested, 1);
   EXPECT_EQ(stored[0].usage.trials, 4);
   EXPECT_EQ(stored[0].usage.successes, 1);
-  EXPECT_EQ(repo.records().at(key).trials, 4);
+  EXPECT_EQ(repo->records().at(key).trials, 4);
 }
 
 TEST(ChunkEvidence, AVersion3RepositoryIsUpgradedWithItsFiguresKept) {
@@ -183,10 +183,10 @@ TEST(ChunkEvidence, AVersion3RepositoryIsUpgradedWithItsFiguresKept) {
   const Problem p = twoWays();
   const FirstLevelChunk gps = chunkOf(p, "ps_gps");
   {
-    ChunkRepository repo(file);
-    repo.store({gps, chunkOf(p, "ps_laser")});
-    repo.store({gps});
-    repo.recordUse({gps.key()}, 20);
+    const auto repo = openStore(file);
+    repo->storeChunks({gps, chunkOf(p, "ps_laser")});
+    repo->storeChunks({gps});
+    repo->recordUse({gps.key()}, 20);
   }
   {  // back to version 3's layout, as sbcorla wrote it then
     SqliteDatabase db(file);
@@ -195,26 +195,26 @@ TEST(ChunkEvidence, AVersion3RepositoryIsUpgradedWithItsFiguresKept) {
     db.exec("UPDATE meta SET value = '3' WHERE key = 'schema_version'");
   }
   {
-    const ChunkRepository old(file, ChunkRepository::Access::ReadOnly);
-    EXPECT_EQ(old.fileVersion(), 3);
-    EXPECT_EQ(old.queryStored().front().usage.harvested, 2);
-    EXPECT_TRUE(old.records().empty());
+    const auto old = openStore(file, StoreAccess::ReadOnly);
+    EXPECT_EQ(old->schemaVersion(), 3);
+    EXPECT_EQ(old->queryStored().front().usage.harvested, 2);
+    EXPECT_TRUE(old->records().empty());
   }
-  ChunkRepository repo(file);
-  EXPECT_EQ(repo.fileVersion(), ChunkRepository::kSchemaVersion);
-  const auto stored = repo.queryStored();
+  const auto repo = openStore(file);
+  EXPECT_EQ(repo->schemaVersion(), LearnedStore::kSchemaVersion);
+  const auto stored = repo->queryStored();
   ASSERT_EQ(stored.size(), 2u);
   EXPECT_EQ(stored[0].usage.harvested, 2);
   EXPECT_EQ(stored[0].usage.used, 1);
   EXPECT_EQ(stored[0].usage.lastUsed, 20);
   EXPECT_EQ(stored[0].usage.trials, 0);
-  repo.recordOutcomes({{gps, 5, 2}});
-  EXPECT_EQ(repo.queryStored()[0].usage.trials, 5);
-  EXPECT_EQ(repo.queryStored()[0].usage.successes, 2);
-  EXPECT_EQ(repo.size(), 2u);
-  EXPECT_THROW(repo.recordOutcomes({{gps, 1, 2}}), std::invalid_argument);
-  EXPECT_EQ(repo.queryStored()[0].usage.trials, 5);  // all or none
-  EXPECT_TRUE(repo.integrityOk());
+  repo->recordOutcomes({{gps, 5, 2}});
+  EXPECT_EQ(repo->queryStored()[0].usage.trials, 5);
+  EXPECT_EQ(repo->queryStored()[0].usage.successes, 2);
+  EXPECT_EQ(repo->chunkCount(), 2u);
+  EXPECT_THROW(repo->recordOutcomes({{gps, 1, 2}}), std::invalid_argument);
+  EXPECT_EQ(repo->queryStored()[0].usage.trials, 5);  // all or none
+  EXPECT_TRUE(repo->integrityOk());
 }
 
 TEST(ChunkEvidence, EqualChunksAreOrderedByTheirRecordAndOneUnderTheFloorIsNotPlaced) {
@@ -259,9 +259,9 @@ TEST(ChunkEvidence, ExportShowsUsageAndImportAcceptsItOrNot) {
   const Problem p = twoWays();
   const FirstLevelChunk gps = chunkOf(p, "ps_gps");
   {
-    ChunkRepository repo(from);
-    repo.store({gps, chunkOf(p, "ps_laser")});
-    repo.recordOutcomes({{gps, 4, 3}});
+    const auto repo = openStore(from);
+    repo->storeChunks({gps, chunkOf(p, "ps_laser")});
+    repo->recordOutcomes({{gps, 4, 3}});
   }
   auto r = test::runCli({"chunks", "list", "--repo", from});
   EXPECT_NE(r.out.find("last used never, trials 4, successes 3"), std::string::npos) << r.out;
@@ -273,7 +273,7 @@ TEST(ChunkEvidence, ExportShowsUsageAndImportAcceptsItOrNot) {
   EXPECT_EQ(j.at("chunks").at(0).at("usage").at("harvested").get<int>(), 1);
   r = test::runCli({"chunks", "import", file, "--repo", to});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(ChunkRepository(to, ChunkRepository::Access::ReadOnly).records().at(gps.key()).successes, 3);
+  EXPECT_EQ(openStore(to, StoreAccess::ReadOnly)->records().at(gps.key()).successes, 3);
   auto bare = j;  // a file without usage figures, as older sbcorla wrote them
   for (auto& c : bare.at("chunks")) c.erase("usage");
   const auto bareFile = (dir.path() / "bare.json").string();

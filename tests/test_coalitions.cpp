@@ -11,12 +11,14 @@
 
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/coalition.hpp"
+#include "sbcorla/chunks/coalition_roles.hpp"
 #include "sbcorla/chunks/coalition_search.hpp"
-#include "sbcorla/chunks/coalition_store.hpp"
 #include "sbcorla/chunks/coalition_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/input_error.hpp"
+#include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/portfolio/warm_started_exact.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/util/sqlite.hpp"
@@ -102,12 +104,12 @@ TEST(Coalitions, JsonRoundTripAndStoredOnce) {
   EXPECT_THROW(coalitionFromJson(nlohmann::json::object()), std::invalid_argument);
   test::TempDir dir;
   const auto file = dir.path() / "scs.db";
-  CoalitionStore store(file);
-  EXPECT_EQ(store.store(templates).added, templates.size());
-  const auto again = store.store(templates);
+  const auto store = openStore(file);
+  EXPECT_EQ(store->storeCoalitions(templates).added, templates.size());
+  const auto again = store->storeCoalitions(templates);
   EXPECT_EQ(again.added, 0u);
   EXPECT_EQ(again.present, templates.size());
-  const auto back = CoalitionStore(file, ChunkRepository::Access::ReadOnly).all();
+  const auto back = openStore(file, StoreAccess::ReadOnly)->allCoalitions();
   ASSERT_EQ(back.size(), templates.size());
   for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i].key(), templates[i].key());
 }
@@ -124,23 +126,23 @@ TEST(Coalitions, OnlyTheCheapestOfAShapeIsReadAndPruneRemovesTheOthers) {
   ASSERT_NE(twin.key(), templates.front().key());
   test::TempDir dir;
   const auto file = dir.path() / "scs.db";
-  CoalitionStore store(file);
-  store.store({twin});
-  store.store(templates);
-  CoalitionStore::Filter all;
+  const auto store = openStore(file);
+  store->storeCoalitions({twin});
+  store->storeCoalitions(templates);
+  CoalitionFilter all;
   all.required = {"f1"};
   all.definitionsOk = [](const std::string&, const std::string&) { return true; };
   all.playable = [](std::string_view) { return true; };
-  const auto found = store.serving(all);
+  const auto found = store->serving(all);
   EXPECT_EQ(found.read, templates.size() + 1);
   EXPECT_EQ(found.sameShape, 1u);
   ASSERT_EQ(found.templates.size(), templates.size());
   for (const auto& t : found.templates) EXPECT_NE(t.key(), twin.key());
-  EXPECT_EQ(store.pruneSameShape(true), 1u);  // a dry run counts
-  EXPECT_EQ(store.size(), templates.size() + 1);
-  EXPECT_EQ(store.pruneSameShape(false), 1u);
-  EXPECT_EQ(store.size(), templates.size());
-  EXPECT_EQ(store.pruneSameShape(false), 0u);
+  EXPECT_EQ(store->pruneSameShape(true), 1u);  // a dry run counts
+  EXPECT_EQ(store->coalitionCount(), templates.size() + 1);
+  EXPECT_EQ(store->pruneSameShape(false), 1u);
+  EXPECT_EQ(store->coalitionCount(), templates.size());
+  EXPECT_EQ(store->pruneSameShape(false), 0u);
 }
 
 /// Another template of `of`'s shape costing `cost`: one more instance of a schema its first
@@ -154,8 +156,8 @@ CoalitionTemplate sameShapeTwin(const CoalitionTemplate& of, double cost) {
   return twin;
 }
 
-CoalitionStore::Filter acceptingAll() {
-  CoalitionStore::Filter all;
+CoalitionFilter acceptingAll() {
+  CoalitionFilter all;
   all.required = {"f1"};
   all.definitionsOk = [](const std::string&, const std::string&) { return true; };
   all.playable = [](std::string_view) { return true; };
@@ -174,6 +176,7 @@ constexpr const char* kOldColumns =
 /// A copy of `from`'s coalitions as sbcorla wrote them before the shape keys (that version's
 /// table and index, no shape_key column).
 void writeUnkeyedCopy(const std::filesystem::path& from, const std::filesystem::path& to) {
+  { const auto chunksOnly = openStore(to); }  // a repository's chunk tables: every sbcorla wrote them first
   SqliteDatabase db(to);
   db.exec(
       "CREATE TABLE coalitions (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, robots INTEGER NOT NULL, served "
@@ -216,10 +219,10 @@ TEST(CoalitionStore, ServesOnlyTheCheapestOfEachShapeInCostOrder) {
   const CoalitionTemplate cheaper = sameShapeTwin(templates[1], templates[1].cost() - 0.5);
   const CoalitionTemplate dearer = sameShapeTwin(templates[2], templates[2].cost() + 0.5);
   test::TempDir dir;
-  CoalitionStore store(dir.path() / "scs.db");
-  store.store(templates);
-  store.store({cheaper, dearer});
-  const auto found = store.serving(acceptingAll());
+  const auto store = openStore(dir.path() / "scs.db");
+  store->storeCoalitions(templates);
+  store->storeCoalitions({cheaper, dearer});
+  const auto found = store->serving(acceptingAll());
   EXPECT_EQ(found.read, templates.size() + 2);
   EXPECT_EQ(found.sameShape, 2u);
   ASSERT_EQ(found.templates.size(), templates.size());
@@ -232,8 +235,8 @@ TEST(CoalitionStore, ServesOnlyTheCheapestOfEachShapeInCostOrder) {
   // visitServing() tells of the same templates, unread, with what a search needs first;
   // byId() reads each.
   std::set<std::string> visited;
-  const auto counts = store.visitServing(acceptingAll(), [&](const CoalitionStore::Candidate& c) {
-    const auto t = store.byId(c.id);
+  const auto counts = store->visitServing(acceptingAll(), [&](const CoalitionCandidate& c) {
+    const auto t = store->coalitionById(c.id);
     ASSERT_TRUE(t.has_value());
     EXPECT_EQ(t->cost(), c.cost);
     EXPECT_EQ(t->servedCount(), c.served);
@@ -246,13 +249,13 @@ TEST(CoalitionStore, ServesOnlyTheCheapestOfEachShapeInCostOrder) {
   EXPECT_EQ(counts.read, found.read);
   EXPECT_EQ(counts.sameShape, found.sameShape);
   EXPECT_EQ(visited, std::set<std::string>(got.begin(), got.end()));
-  EXPECT_FALSE(store.byId(1'000'000).has_value());
+  EXPECT_FALSE(store->coalitionById(1'000'000).has_value());
   // A filter refusing a shape's cheapest drops the shape: a dearer one is no substitute.
   auto refusing = acceptingAll();
   refusing.definitionsOk = [&](const std::string&, const std::string& fingerprint) {
     return fingerprint != templates[2].graph.fingerprint;
   };
-  for (const auto& t : store.serving(refusing).templates)
+  for (const auto& t : store->serving(refusing).templates)
     EXPECT_NE(t.graph.fingerprint, templates[2].graph.fingerprint);
 }
 
@@ -261,30 +264,30 @@ TEST(CoalitionStore, AnOldFileIsReadAsItIsWhenReadOnlyAndUpgradedWhenWritten) {
   templates.push_back(sameShapeTwin(templates.front(), templates.front().cost() + 1));
   test::TempDir dir;
   const auto keyed = dir.path() / "keyed.db", old = dir.path() / "old.db";
-  CoalitionStore(keyed).store(templates);
-  const auto expected = CoalitionStore(keyed, ChunkRepository::Access::ReadOnly).serving(acceptingAll());
+  openStore(keyed)->storeCoalitions(templates);
+  const auto expected = openStore(keyed, StoreAccess::ReadOnly)->serving(acceptingAll());
   ASSERT_EQ(expected.sameShape, 1u);
   writeUnkeyedCopy(keyed, old);
   ASSERT_FALSE(hasShapeKeyColumn(old));
-  const auto same = [&](const CoalitionStore::Found& f) {
+  const auto same = [&](const CoalitionFound& f) {
     EXPECT_EQ(keysOf(f.templates), keysOf(expected.templates));
     EXPECT_EQ(f.read, expected.read);
     EXPECT_EQ(f.sameShape, expected.sameShape);
   };
-  same(CoalitionStore(old, ChunkRepository::Access::ReadOnly).serving(acceptingAll()));
+  same(openStore(old, StoreAccess::ReadOnly)->serving(acceptingAll()));
   EXPECT_FALSE(hasShapeKeyColumn(old)) << "a read-only open must never write";
   {
-    CoalitionStore upgraded(old);
+    const auto upgraded = openStore(old);
     EXPECT_TRUE(hasShapeKeyColumn(old));
     EXPECT_EQ(unkeyedRows(old), 0);
-    same(upgraded.serving(acceptingAll()));
-    EXPECT_EQ(keysOf(upgraded.all()), keysOf(CoalitionStore(keyed, ChunkRepository::Access::ReadOnly).all()));
-    EXPECT_EQ(upgraded.store(templates).present, templates.size());  // upgraded once: the keys are stable
+    same(upgraded->serving(acceptingAll()));
+    EXPECT_EQ(keysOf(upgraded->allCoalitions()), keysOf(openStore(keyed, StoreAccess::ReadOnly)->allCoalitions()));
+    EXPECT_EQ(upgraded->storeCoalitions(templates).present, templates.size());  // upgraded once: the keys are stable
   }
-  same(CoalitionStore(old, ChunkRepository::Access::ReadOnly).serving(acceptingAll()));
-  { const CoalitionStore again(old); }  // opening an upgraded file again changes nothing
+  same(openStore(old, StoreAccess::ReadOnly)->serving(acceptingAll()));
+  { const auto again = openStore(old); }  // opening an upgraded file again changes nothing
   EXPECT_EQ(unkeyedRows(old), 0);
-  same(CoalitionStore(old, ChunkRepository::Access::ReadOnly).serving(acceptingAll()));
+  same(openStore(old, StoreAccess::ReadOnly)->serving(acceptingAll()));
 }
 
 /// A copy of the repository file, through SQLite (the WAL included).
@@ -315,7 +318,7 @@ TEST(CoalitionStore, TheTableOfTheCheapestFollowsStoresPrunesAndOlderWriters) {
     for (const Stored* b : best) keys.insert(b->key);
     return keys;
   };
-  const auto check = [&](const CoalitionStore& store, std::size_t rows) {
+  const auto check = [&](const LearnedStore& store, std::size_t rows) {
     const auto found = store.serving(acceptingAll());
     const auto got = keysOf(found.templates);
     EXPECT_EQ(std::set<std::string>(got.begin(), got.end()), expectedKeys());
@@ -326,8 +329,8 @@ TEST(CoalitionStore, TheTableOfTheCheapestFollowsStoresPrunesAndOlderWriters) {
   };
   std::mt19937 rng(7);
   {
-    CoalitionStore store(file);
-    store.store(originals);
+    const auto store = openStore(file);
+    store->storeCoalitions(originals);
     for (std::size_t i = 0; i < originals.size(); ++i) stored.push_back({originals[i].key(), i, originals[i].cost()});
     for (int batch = 0; batch < 4; ++batch) {
       std::vector<CoalitionTemplate> twins;
@@ -338,16 +341,16 @@ TEST(CoalitionStore, TheTableOfTheCheapestFollowsStoresPrunesAndOlderWriters) {
           twins.push_back(last[i]);
           stored.push_back({last[i].key(), i, cost});
         }
-      store.store(twins);
-      check(store, stored.size());
+      store->storeCoalitions(twins);
+      check(*store, stored.size());
     }
   }
   ASSERT_GT(stored.size(), originals.size() + 4);
   const auto legacy = dir.path() / "legacy.db";
   copyRepository(file, legacy);
   SqliteDatabase(legacy).exec("DROP TABLE coalition_cheapest");
-  check(CoalitionStore(legacy, ChunkRepository::Access::ReadOnly), stored.size());
-  check(CoalitionStore(legacy), stored.size());  // rebuilt when opened for writing
+  check(*openStore(legacy, StoreAccess::ReadOnly), stored.size());
+  check(*openStore(legacy), stored.size());  // rebuilt when opened for writing
 
   // An older sbcorla deletes the cheapest row of shape 0 without the table: writing opens rebuild it.
   const std::set<std::string> before = expectedKeys();
@@ -360,13 +363,13 @@ TEST(CoalitionStore, TheTableOfTheCheapestFollowsStoresPrunesAndOlderWriters) {
     del.bind(1, gone->key).step();
   }
   stored.erase(gone);
-  check(CoalitionStore(file), stored.size());
+  check(*openStore(file), stored.size());
 
-  CoalitionStore store(file);
-  EXPECT_EQ(store.pruneSameShape(false), stored.size() - originals.size());
+  const auto store = openStore(file);
+  EXPECT_EQ(store->pruneSameShape(false), stored.size() - originals.size());
   const std::set<std::string> kept = expectedKeys();
   std::erase_if(stored, [&](const Stored& s) { return !kept.count(s.key); });
-  check(store, originals.size());
+  check(*store, originals.size());
 }
 
 TEST(CoalitionStore, RowsAnOlderSbcorlaAddsAfterTheUpgradeAreServedAndKeyedLater) {
@@ -374,18 +377,18 @@ TEST(CoalitionStore, RowsAnOlderSbcorlaAddsAfterTheUpgradeAreServedAndKeyedLater
   const CoalitionTemplate cheaper = sameShapeTwin(templates[1], templates[1].cost() - 0.5);
   test::TempDir dir;
   const auto file = dir.path() / "scs.db", extra = dir.path() / "extra.db", all = dir.path() / "all.db";
-  CoalitionStore(file).store(templates);
-  CoalitionStore(extra).store({cheaper});
-  CoalitionStore(all).store(templates);
-  CoalitionStore(all).store({cheaper});
-  const auto expected = CoalitionStore(all, ChunkRepository::Access::ReadOnly).serving(acceptingAll());
+  openStore(file)->storeCoalitions(templates);
+  openStore(extra)->storeCoalitions({cheaper});
+  openStore(all)->storeCoalitions(templates);
+  openStore(all)->storeCoalitions({cheaper});
+  const auto expected = openStore(all, StoreAccess::ReadOnly)->serving(acceptingAll());
   addRowsAsAnOlderSbcorla(extra, file);
   ASSERT_EQ(unkeyedRows(file), 1);
-  const auto readOnly = CoalitionStore(file, ChunkRepository::Access::ReadOnly).serving(acceptingAll());
+  const auto readOnly = openStore(file, StoreAccess::ReadOnly)->serving(acceptingAll());
   EXPECT_EQ(keysOf(readOnly.templates), keysOf(expected.templates));
   EXPECT_EQ(readOnly.sameShape, 1u);
   EXPECT_EQ(unkeyedRows(file), 1);
-  const auto written = CoalitionStore(file).serving(acceptingAll());
+  const auto written = openStore(file)->serving(acceptingAll());
   EXPECT_EQ(unkeyedRows(file), 0);
   EXPECT_EQ(keysOf(written.templates), keysOf(expected.templates));
   EXPECT_EQ(written.sameShape, 1u);
@@ -397,17 +400,16 @@ TEST(Eca3, AnOldRepositoryGivesTheSameSolutionBeforeAndAfterItsUpgrade) {
   templates.push_back(sameShapeTwin(templates.front(), templates.front().cost() + 1));
   test::TempDir dir;
   const auto keyed = dir.path() / "keyed.db", old = dir.path() / "old.db";
-  CoalitionStore(keyed).store(templates);
+  openStore(keyed)->storeCoalitions(templates);
   writeUnkeyedCopy(keyed, old);
   const auto solve = [&](const std::filesystem::path& repo) {
     Eca3Params params;
-    params.repository = repo.string();
     params.orderings = 64;
-    return CoalitionSearchSolver(params).solve(p, Termination{});
+    return CoalitionSearchSolver(params, openStore(repo, StoreAccess::ReadOnly)).solve(p, Termination{});
   };
   const SolveResult fromKeyed = solve(keyed), fromOld = solve(old);
   EXPECT_FALSE(hasShapeKeyColumn(old));
-  { const CoalitionStore upgrade(old); }
+  { const auto upgrade = openStore(old); }
   const SolveResult fromUpgraded = solve(old);
   for (const SolveResult* r : {&fromOld, &fromUpgraded}) {
     EXPECT_EQ(r->solution.nodes, fromKeyed.solution.nodes);
@@ -430,9 +432,7 @@ TEST(Eca3, BadParametersAreRejected) {
   Eca3Params p;
   p.caTrials = 0;
   EXPECT_THROW(CoalitionSearchSolver{p}, std::invalid_argument);
-  p = {};
-  p.repository.clear();
-  EXPECT_THROW(CoalitionSearchSolver{p}, std::invalid_argument);
+  EXPECT_THROW(makeSolver("eca3", {{"repo", "scs.db"}}), std::invalid_argument);  // a store is given, never named
 }
 
 TEST(Eca3, RebuildsTheDissertationOptimumFromItsOwnTemplates) {
@@ -503,16 +503,16 @@ TEST(Eca3Cli, LearnStoresCoalitionsAndSolveUsesThem) {
   ASSERT_EQ(test::runCli({"chunks", "export", "--repo", repo, "--out", exported}).exitCode, 0);
   r = test::runCli({"chunks", "import", "--repo", other, exported});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(CoalitionStore(other, ChunkRepository::Access::ReadOnly).size(),
-            CoalitionStore(repo, ChunkRepository::Access::ReadOnly).size());
-  EXPECT_GT(CoalitionStore(other, ChunkRepository::Access::ReadOnly).size(), 0u);
+  EXPECT_EQ(openStore(other, StoreAccess::ReadOnly)->coalitionCount(),
+            openStore(repo, StoreAccess::ReadOnly)->coalitionCount());
+  EXPECT_GT(openStore(other, StoreAccess::ReadOnly)->coalitionCount(), 0u);
   // The text format (Figure 4.2 with a coalition section) keeps them as well.
   const auto txt = (dir.path() / "chunks.txt").string(), fromText = (dir.path() / "text.db").string();
   ASSERT_EQ(test::runCli({"chunks", "export", "--repo", repo, "--format", "text", "--out", txt}).exitCode, 0);
   r = test::runCli({"chunks", "import", "--repo", fromText, txt});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(CoalitionStore(fromText, ChunkRepository::Access::ReadOnly).size(),
-            CoalitionStore(repo, ChunkRepository::Access::ReadOnly).size());
+  EXPECT_EQ(openStore(fromText, StoreAccess::ReadOnly)->coalitionCount(),
+            openStore(repo, StoreAccess::ReadOnly)->coalitionCount());
   // Harvesting a solution stores its templates too.
   const auto third = (dir.path() / "third.db").string();
   r = test::runCli({"chunks", "harvest", "--repo", third, "--team", team, "--task", task, "--solution",

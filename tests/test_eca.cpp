@@ -9,7 +9,7 @@
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/chunks/eca.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
@@ -50,10 +50,10 @@ SolveResult eca(const Problem& p, std::vector<FirstLevelChunk> chunks, bool rand
 TEST(Eca, BadParametersAreRejected) {
   EXPECT_THROW(makeSolver("eca", {{"seed", 3}}), std::invalid_argument);
   EXPECT_THROW(makeSolver("era", {{"trails", 3}}), std::invalid_argument);
-  EXPECT_THROW(makeSolver("eca", {{"repo", 5}}), std::invalid_argument);
+  EXPECT_THROW(makeSolver("eca", {{"repo", "scs.db"}}), std::invalid_argument);  // a store is given, never named
   EXPECT_THROW(makeSolver("eca", {{"max_bindings", 0}}), std::invalid_argument);
   EcaParams p;
-  p.repository.clear();
+  p.limits.perRobotType = 0;
   EXPECT_THROW((ChunkSearchSolver{p, false}), std::invalid_argument);
 }
 
@@ -113,7 +113,7 @@ TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
   test::TempDir dir;
   const auto repoFile = (dir.path() / "scs.db").string();
   const Problem learnedOn = generateApplication(Application::A, 25, 1);
-  { ChunkRepository(repoFile).store(learn(learnedOn, 1)); }
+  { openStore(repoFile)->storeChunks(learn(learnedOn, 1)); }
   // Another seed and another size: none of these robots was seen while learning, but
   // their robot types were (ECA needs that: the dissertation's section 4.3).
   const Problem target = generateApplication(Application::A, 12, 7);
@@ -121,9 +121,8 @@ TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
   for (const Robot& r : learnedOn.team.robots()) known.insert(r.type);
   for (const Robot& r : target.team.robots()) ASSERT_TRUE(known.count(r.type)) << r.type;
   EcaParams params;
-  params.repository = repoFile;
   params.trials = 200;
-  ChunkSearchSolver solver(params, false);
+  ChunkSearchSolver solver(params, false, openStore(repoFile, StoreAccess::ReadOnly));
   const SolveResult r = solver.solve(target, Termination{});
   const ValidationReport report = validate(target, r.solution);
   ASSERT_TRUE(report.valid()) << dump(report);
@@ -255,12 +254,12 @@ TEST(LearnCli, TwoLearnersIntoOneRepositoryAtOnceLoseNothing) {
   ASSERT_EQ(learn(1, (dir.path() / "two.db").string()).exitCode, 0);
   std::set<std::string> expected, got;
   for (const char* f : {"one.db", "two.db"})
-    for (const auto& c : ChunkRepository(dir.path() / f).query()) expected.insert(c.key());
-  ChunkRepository both(shared);
-  for (const auto& c : both.query()) got.insert(c.key());
+    for (const auto& c : openStore(dir.path() / f)->query()) expected.insert(c.key());
+  const auto both = openStore(shared);
+  for (const auto& c : both->query()) got.insert(c.key());
   EXPECT_EQ(got, expected);
   EXPECT_GT(expected.size(), 5u);
-  EXPECT_TRUE(both.integrityOk());
+  EXPECT_TRUE(both->integrityOk());
 }
 
 TEST(EcaCli, SolveReadsTheRepository) {

@@ -71,9 +71,8 @@ TEST(EcaV2, SolvesRobotTypesNoChunkCovers) {
 TEST(EcaV2, WithoutChunksItIsCa) {
   const Problem p = generateApplication(Application::D, 6, 4);
   EcaV2Params params;
-  params.eca.repository = "no-such-repository.db";
   params.ca.trials = 300;
-  const SolveResult r = EcaV2Solver(params).solve(p, Termination{}.timeLimit(30));
+  const SolveResult r = EcaV2Solver(params).solve(p, Termination{}.timeLimit(30));  // no store
   expectValid(p, r);
   EXPECT_FALSE(r.stats.extra["repository_found"].get<bool>());
   CaParams ca;

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
@@ -281,7 +281,7 @@ TEST(ElCli, SolveWritesAValidSolutionAndLearnStoresChunks) {
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_GE(rows, 1);
-  EXPECT_GT(ChunkRepository(repo).size(), 0u);
+  EXPECT_GT(openStore(repo)->chunkCount(), 0u);
 }
 
 TEST(ElCli, OptionsAreCheckedAndFPrintsTheSchemaCount) {

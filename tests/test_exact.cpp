@@ -343,7 +343,7 @@ TEST(Exact, HybridStopsAtTheExactMembersProof) {
   const Problem p = generateApplication(Application::D, 8, 2);
   const SolveResult exact = solveExact(p);
   ASSERT_EQ(exact.status, SolveStatus::Optimal);
-  HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, "", 1, 0, ""});
+  HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, 1, 0, ""});
   const SolveResult r = hybrid.solve(p, Termination{}.timeLimit(60));
   expectValid(p, r, "hybrid");
   EXPECT_EQ(r.status, SolveStatus::Optimal);

@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -46,7 +46,7 @@ TEST(Hybrid, ValidAndNoWorseThanAnyMember) {
   for (Application app : {Application::A, Application::B, Application::C, Application::D})
     problems.push_back(generateApplication(app, 6, 2));
   for (const Problem& p : problems) {
-    HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, "", 3, 0, ""});
+    HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, 3, 0, ""});
     Termination t;
     t.timeLimit(2);
     const SolveResult r = hybrid.solve(p, t);
@@ -64,7 +64,7 @@ TEST(Hybrid, ValidAndNoWorseThanAnyMember) {
 TEST(Hybrid, ReportsTheExactMembersBoundAndGap) {
   for (Application app : {Application::A, Application::D}) {
     const Problem p = generateApplication(app, 6, 2);
-    HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, "", 3, 0, ""});
+    HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, 3, 0, ""});
     const SolveResult r = hybrid.solve(p, Termination{}.timeLimit(5));
     ASSERT_TRUE(validate(p, r.solution).valid());
     ASSERT_TRUE(r.stats.extra.contains("cost_lower_bound")) << p.team.name();
@@ -86,8 +86,8 @@ TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
   test::TempDir dir;
   const Problem p = dissertation();
   const auto repo = (dir.path() / "scs.db").string();
-  ChunkRepository(repo).store(harvestChunks(p, test::dissertationSolution(p)));
-  HybridSolver hybrid(HybridParams{{"ca", "eca"}, repo, 1, 0, ""});
+  openStore(repo)->storeChunks(harvestChunks(p, test::dissertationSolution(p)));
+  HybridSolver hybrid(HybridParams{{"ca", "eca"}, 1, 0, ""}, openStore(repo, StoreAccess::ReadOnly));
   Termination t;
   t.timeLimit(2);
   const SolveResult r = hybrid.solve(p, t);
@@ -96,8 +96,8 @@ TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
   EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);  // ECA rebuilds the optimum from these chunks; CA gives 18.5
   EXPECT_EQ(r.stats.extra["best_from"], "eca");
   expectNoWorseThanEveryMember(r);
-  // Without the file ECA simply does not take part.
-  HybridSolver without(HybridParams{{"ca", "eca"}, (dir.path() / "missing.db").string(), 1, 0, ""});
+  // Without a store ECA simply does not take part.
+  HybridSolver without(HybridParams{{"ca", "eca"}, 1, 0, ""});
   const SolveResult w = without.solve(p, Termination{}.timeLimit(1));
   EXPECT_FALSE(w.stats.extra["members"].contains("eca"));
 }
@@ -107,7 +107,7 @@ TEST(Hybrid, EcaJoinsWhenARepositoryIsGiven) {
 TEST(Hybrid, CancellationFromAnotherThreadReturnsTheBestSoFar) {
   const Problem p = generateApplication(Application::A, 8, 1);
   std::atomic<bool> cancel{false};
-  HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, "", 1, 0, ""});
+  HybridSolver hybrid(HybridParams{{"ca", "ra", "el"}, 1, 0, ""});
   Termination t;  // no time limit: only the cancellation ends the members
   t.cancelOn(&cancel);
   std::mutex mutex;

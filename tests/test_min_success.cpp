@@ -332,7 +332,7 @@ std::vector<SolverRun> runAll(const Problem& p) {
   run("sensors", *makeSolver("sensors", {{"trials", 30}, {"random_trials", 30}, {"seed", 3}}));
   run("el", *makeSolver("el", {{"population", 60}, {"generations", 15}, {"seed", 3}, {"threads", 1}}));
   run("exact", *makeSolver("exact"));
-  HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, "", 1, 0, ""});
+  HybridSolver hybrid(HybridParams{{"ca", "ra", "exact"}, 1, 0, ""});
   run("hybrid", hybrid);
   // The chunk searches learn from a plan made without the floor: chunks it would serve
   // unreliably with must be refused.

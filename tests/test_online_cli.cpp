@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/online/accommodation.hpp"
 #include "sbcorla/online/evidence_store.hpp"
@@ -107,7 +107,7 @@ TEST(OnlineCli, WhatAccommodationLearnedSurvivesARestartThroughTheRepository) {
   ASSERT_EQ(runCliWithInput(args({"--brief", "--repo", repo}), events).exitCode, 0);
   ASSERT_EQ(runCliWithInput(args({"--brief", "--repo", repo}), events).exitCode, 0);
   Accommodation loaded;
-  loadEvidence(repo, loaded);
+  loadEvidence(*openStore(repo, StoreAccess::ReadOnly), loaded);
   ASSERT_EQ(loaded.evidence().size(), 1U);
   const auto& [key, e] = *loaded.evidence().begin();
   EXPECT_EQ(key, (Accommodation::Key{"ps1_gps", "5", "r3"}));
@@ -123,15 +123,15 @@ TEST(OnlineCli, WhatAccommodationLearnedSurvivesARestartThroughTheRepository) {
     EXPECT_FALSE(n["robot"] == "r3" && n["schema"] == "ps1_gps") << n.dump();
   // The chunks' records too: r3's flow is its GPS alone (the first plan), so each of the ten
   // events is one failed trial of that chunk; r4's flow (the same chunk) got no outcome.
-  const ChunkRepository chunks(repo, ChunkRepository::Access::ReadOnly);
+  const auto chunks = openStore(repo, StoreAccess::ReadOnly);
   std::int64_t trials = 0, successes = 0;
-  for (const StoredChunk& c : chunks.queryStored()) {
+  for (const StoredChunk& c : chunks->queryStored()) {
     trials += c.usage.trials;
     successes += c.usage.successes;
   }
   EXPECT_EQ(trials, 10);
   EXPECT_EQ(successes, 0);
-  EXPECT_EQ(chunks.records().size(), 1U);
+  EXPECT_EQ(chunks->records().size(), 1U);
 }
 
 TEST(OnlineCli, ForgettingIsCheckedWithAPreciseMessage) {

@@ -131,8 +131,8 @@ TEST(ParamTable, DocumentsRangesAndDefaults) {
 
 TEST(Registry, EveryEntryBuildsFromItsDefaultsAndRejectsUnknownKeys) {
   for (const SolverEntry& e : solverRegistry()) {
-    EXPECT_NO_THROW(static_cast<void>(e.make(nlohmann::json::object()))) << e.name;
-    EXPECT_THROW(static_cast<void>(e.make({{"no_such_parameter", 1}})), std::invalid_argument) << e.name;
+    EXPECT_NO_THROW(static_cast<void>(e.make(nlohmann::json::object(), {}))) << e.name;
+    EXPECT_THROW(static_cast<void>(e.make({{"no_such_parameter", 1}}, {})), std::invalid_argument) << e.name;
     EXPECT_FALSE(e.parameters.empty()) << e.name;
     for (const ParamInfo& p : e.parameters) EXPECT_FALSE(p.help.empty()) << e.name << " " << p.key;
     EXPECT_EQ(makeSolver(e.name)->name(), e.name);

@@ -12,7 +12,7 @@
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -101,36 +101,36 @@ TEST(Repository, StoresEachChunkOnceAndQueriesByTypes) {
   const auto file = dir.path() / "scs.db";
   const auto chunks = exampleChunks();
   {
-    ChunkRepository repo(file);
-    const auto first = repo.store(chunks);
+    const auto repo = openStore(file);
+    const auto first = repo->storeChunks(chunks);
     EXPECT_EQ(first.added, 3u);
     EXPECT_EQ(first.present, 0u);
-    const auto again = repo.store(chunks);
+    const auto again = repo->storeChunks(chunks);
     EXPECT_EQ(again.added, 0u);
     EXPECT_EQ(again.present, 3u);
   }
-  ChunkRepository repo(file);  // reopened: everything persisted
-  EXPECT_EQ(repo.size(), 3u);
-  EXPECT_TRUE(repo.integrityOk());
-  const auto all = repo.query();
+  const auto repo = openStore(file);  // reopened: everything persisted
+  EXPECT_EQ(repo->chunkCount(), 3u);
+  EXPECT_TRUE(repo->integrityOk());
+  const auto all = repo->query();
   ASSERT_EQ(all.size(), 3u);
   for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].key(), chunks[i].key());
-  EXPECT_EQ(repo.query("f1", "6").size(), 1u);
-  EXPECT_EQ(repo.query(std::nullopt, "4").size(), 1u);
-  EXPECT_EQ(repo.query("f1").size(), 3u);
-  EXPECT_TRUE(repo.query("f4").empty());
+  EXPECT_EQ(repo->query("f1", "6").size(), 1u);
+  EXPECT_EQ(repo->query(std::nullopt, "4").size(), 1u);
+  EXPECT_EQ(repo->query("f1").size(), 3u);
+  EXPECT_TRUE(repo->query("f4").empty());
 }
 
 TEST(Repository, RejectsAFileThatIsNotOne) {
   test::TempDir dir;
   const auto file = dir.write("not.db", "this is not a database, just text that is long enough to look like one\n");
-  EXPECT_THROW(ChunkRepository{file}, std::runtime_error);
+  EXPECT_THROW(openStore(file), std::runtime_error);
 }
 
 TEST(Repository, TwoProcessesWritingAtOnceLoseNothing) {
   test::TempDir dir;
   const auto file = dir.path() / "scs.db";
-  { ChunkRepository init(file); }
+  { const auto init = openStore(file); }
   constexpr int kPerWriter = 150;
   std::vector<pid_t> kids;
   for (int w = 0; w < 2; ++w) {
@@ -138,8 +138,8 @@ TEST(Repository, TwoProcessesWritingAtOnceLoseNothing) {
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       try {
-        ChunkRepository repo(file);
-        for (int i = 0; i < kPerWriter; ++i) repo.store({synthetic(w, i), synthetic(w, (i + 1) % kPerWriter)});
+        const auto repo = openStore(file);
+        for (int i = 0; i < kPerWriter; ++i) repo->storeChunks({synthetic(w, i), synthetic(w, (i + 1) % kPerWriter)});
         _exit(0);
       } catch (...) {
         _exit(1);
@@ -152,24 +152,24 @@ TEST(Repository, TwoProcessesWritingAtOnceLoseNothing) {
     waitpid(k, &status, 0);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   }
-  ChunkRepository repo(file);
-  EXPECT_EQ(repo.size(), 2u * kPerWriter);
-  EXPECT_TRUE(repo.integrityOk());
+  const auto repo = openStore(file);
+  EXPECT_EQ(repo->chunkCount(), 2u * kPerWriter);
+  EXPECT_TRUE(repo->integrityOk());
 }
 
 TEST(Repository, WriterKilledMidwayLeavesEveryCommittedChunk) {
   test::TempDir dir;
   const auto file = dir.path() / "scs.db";
-  { ChunkRepository init(file); }
+  { const auto init = openStore(file); }
   int fds[2];
   ASSERT_EQ(pipe(fds), 0);
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     close(fds[0]);
-    ChunkRepository repo(file);
+    const auto repo = openStore(file);
     for (int i = 0;; ++i) {
-      repo.store({synthetic(7, i)});
+      repo->storeChunks({synthetic(7, i)});
       const int committed = i + 1;
       if (write(fds[1], &committed, sizeof committed) != sizeof committed) _exit(1);
     }
@@ -183,10 +183,10 @@ TEST(Repository, WriterKilledMidwayLeavesEveryCommittedChunk) {
   while (read(fds[0], &committed, sizeof committed) == sizeof committed) last = committed;  // drain
   close(fds[0]);
   EXPECT_TRUE(WIFSIGNALED(status));
-  ChunkRepository repo(file);
-  EXPECT_TRUE(repo.integrityOk());
-  EXPECT_GE(repo.size(), static_cast<std::size_t>(last));      // every reported commit is there
-  EXPECT_LE(repo.size(), static_cast<std::size_t>(last) + 1);  // at most the one in flight
+  const auto repo = openStore(file);
+  EXPECT_TRUE(repo->integrityOk());
+  EXPECT_GE(repo->chunkCount(), static_cast<std::size_t>(last));      // every reported commit is there
+  EXPECT_LE(repo->chunkCount(), static_cast<std::size_t>(last) + 1);  // at most the one in flight
 }
 
 TEST(ChunksCommand, HarvestListExportImport) {
@@ -209,8 +209,8 @@ TEST(ChunksCommand, HarvestListExportImport) {
   const auto other = (dir.path() / "other.db").string();
   r = run({"chunks", "import", "--repo", other, file});
   EXPECT_NE(r.out.find("imported 3 chunks: 3 new"), std::string::npos) << r.out;
-  ChunkRepository a(repo), b(other);
-  const auto ca = a.query(), cb = b.query();
+  const auto a = openStore(repo), b = openStore(other);
+  const auto ca = a->query(), cb = b->query();
   ASSERT_EQ(ca.size(), cb.size());
   for (std::size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(ca[i].key(), cb[i].key());
   // The text format both ways, through the command.
@@ -219,7 +219,7 @@ TEST(ChunksCommand, HarvestListExportImport) {
   const auto third = (dir.path() / "third.db").string();
   r = run({"chunks", "import", "--repo", third, textFile});
   EXPECT_NE(r.out.find("imported 3 chunks: 3 new"), std::string::npos) << r.out << r.err;
-  expectSameChunks(ChunkRepository(third).query(), ca);
+  expectSameChunks(openStore(third)->query(), ca);
   // An invalid solution is refused, and nothing is stored.
   std::vector<std::string> bad{"chunks",     "harvest",
                                "--repo",     other,
@@ -227,7 +227,7 @@ TEST(ChunksCommand, HarvestListExportImport) {
                                "--task",     (test::conformanceDir() / "task.yaml").string(),
                                "--solution", (test::conformanceDir() / "cases/invalid_cycle.json").string()};
   EXPECT_EQ(run(bad).exitCode, 3);
-  EXPECT_EQ(b.size(), 3u);
+  EXPECT_EQ(b->chunkCount(), 3u);
 }
 
 }  // namespace

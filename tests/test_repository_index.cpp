@@ -9,7 +9,7 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -41,7 +41,7 @@ std::vector<std::string> keysOf(const std::vector<FirstLevelChunk>& chunks) {
 }
 
 /// The definition: a required output, and every role playable by some robot of the team.
-std::vector<std::string> bruteForceRelevant(const ChunkRepository& repo, const Problem& p) {
+std::vector<std::string> bruteForceRelevant(const LearnedStore& repo, const Problem& p) {
   std::set<std::string> required;
   for (TypeId t : p.task.required) required.insert(p.team.infoType(t).name);
   std::vector<FirstLevelChunk> out;
@@ -108,42 +108,42 @@ std::vector<FirstLevelChunk> severalApplications() {
 TEST(RepositoryIndex, RelevantToEqualsBruteForceOverApplications) {
   test::TempDir dir;
   const auto file = dir.path() / "scs.db";
-  ChunkRepository repo(file);
-  repo.store(severalApplications());
-  ASSERT_GT(repo.size(), 20u);
+  const auto repo = openStore(file);
+  repo->storeChunks(severalApplications());
+  ASSERT_GT(repo->chunkCount(), 20u);
   std::size_t nonEmpty = 0, proper = 0;
   for (Application app : {Application::A, Application::B, Application::C, Application::D})
     for (std::uint64_t seed : {3u, 4u}) {
       const Problem p = generateApplication(app, 7, seed);
-      const auto expected = bruteForceRelevant(repo, p);
-      EXPECT_EQ(keysOf(repo.relevantTo(p)), expected) << static_cast<int>(app) << " seed " << seed;
+      const auto expected = bruteForceRelevant(*repo, p);
+      EXPECT_EQ(keysOf(repo->relevantTo(p)), expected) << static_cast<int>(app) << " seed " << seed;
       nonEmpty += expected.empty() ? 0 : 1;
-      proper += expected.size() < repo.size() ? 1 : 0;
+      proper += expected.size() < repo->chunkCount() ? 1 : 0;
     }
   EXPECT_GE(nonEmpty, 6u);  // the comparisons are not vacuous: chunks found,
   EXPECT_EQ(proper, 8u);    // and others left out
   // The dissertation's team: a team of none of the applications.
   const auto ex = test::sourceDir() / "examples" / "dissertation";
   const Problem d = readProblem(ex / "team.yaml", ex / "task.yaml");
-  repo.store(exampleChunks());
-  EXPECT_EQ(keysOf(repo.relevantTo(d)), bruteForceRelevant(repo, d));
-  EXPECT_EQ(repo.relevantTo(d).size(), 3u);
+  repo->storeChunks(exampleChunks());
+  EXPECT_EQ(keysOf(repo->relevantTo(d)), bruteForceRelevant(*repo, d));
+  EXPECT_EQ(repo->relevantTo(d).size(), 3u);
 }
 
 TEST(RepositoryIndex, ARoleIsPlayedByOneRobotWithEverySchemaNotByAUnion) {
   test::TempDir dir;
-  ChunkRepository repo(dir.path() / "scs.db");
+  const auto repo = openStore(dir.path() / "scs.db");
   FirstLevelChunk c;
   c.outputType = "f1";
   c.robotTypes = {"t"};
   c.nodes = {{"a", Role::None, 0, kChunkNoRole}, {"b", Role::None, 0, kChunkNoRole}};
   c.edges = {{0, kChunkOutput, "f1"}, {1, 0, "x"}};
   c.fingerprint = "fp";
-  repo.store({c});
-  EXPECT_TRUE(repo.relevantTo({"f1"}, {{"a"}, {"b"}}).empty());  // a on one robot, b on another
-  EXPECT_EQ(repo.relevantTo({"f1"}, {{"b", "c", "a"}}).size(), 1u);
-  EXPECT_TRUE(repo.relevantTo({"f2"}, {{"a", "b"}}).empty());
-  EXPECT_TRUE(repo.relevantTo({"f1"}, {}).empty());  // no robot
+  repo->storeChunks({c});
+  EXPECT_TRUE(repo->relevantTo({"f1"}, {{"a"}, {"b"}}).empty());  // a on one robot, b on another
+  EXPECT_EQ(repo->relevantTo({"f1"}, {{"b", "c", "a"}}).size(), 1u);
+  EXPECT_TRUE(repo->relevantTo({"f2"}, {{"a", "b"}}).empty());
+  EXPECT_TRUE(repo->relevantTo({"f1"}, {}).empty());  // no robot
 }
 
 TEST(RepositoryIndex, UpgradesAVersion2FileInPlaceAndReadsItAsItIsReadOnly) {
@@ -156,23 +156,23 @@ TEST(RepositoryIndex, UpgradesAVersion2FileInPlaceAndReadsItAsItIsReadOnly) {
   const Problem p = generateApplication(Application::A, 7, 3);
   std::vector<std::string> readOnlyRelevant;
   {
-    const ChunkRepository old(file, ChunkRepository::Access::ReadOnly);
-    EXPECT_EQ(old.fileVersion(), 2);
-    EXPECT_EQ(keysOf(old.query()), keysOf(chunks));
-    readOnlyRelevant = keysOf(old.relevantTo(p));  // a scan of the bodies
-    EXPECT_EQ(readOnlyRelevant, bruteForceRelevant(old, p));
-    EXPECT_EQ(old.queryStored().front().usage.harvested, 0);
+    const auto old = openStore(file, StoreAccess::ReadOnly);
+    EXPECT_EQ(old->schemaVersion(), 2);
+    EXPECT_EQ(keysOf(old->query()), keysOf(chunks));
+    readOnlyRelevant = keysOf(old->relevantTo(p));  // a scan of the bodies
+    EXPECT_EQ(readOnlyRelevant, bruteForceRelevant(*old, p));
+    EXPECT_EQ(old->queryStored().front().usage.harvested, 0);
   }
   EXPECT_EQ(versionInFile(file), 2);  // untouched
-  ChunkRepository repo(file);
-  EXPECT_EQ(repo.fileVersion(), ChunkRepository::kSchemaVersion);
-  EXPECT_EQ(versionInFile(file), ChunkRepository::kSchemaVersion);
-  EXPECT_EQ(keysOf(repo.query()), keysOf(chunks));
-  EXPECT_EQ(keysOf(repo.relevantTo(p)), readOnlyRelevant);
-  EXPECT_EQ(repo.queryStored().front().usage.harvested, 1);  // counted once, never used
-  EXPECT_EQ(repo.queryStored().front().usage.used, 0);
-  EXPECT_EQ(repo.store(chunks).added, 0u);
-  EXPECT_TRUE(repo.integrityOk());
+  const auto repo = openStore(file);
+  EXPECT_EQ(repo->schemaVersion(), LearnedStore::kSchemaVersion);
+  EXPECT_EQ(versionInFile(file), LearnedStore::kSchemaVersion);
+  EXPECT_EQ(keysOf(repo->query()), keysOf(chunks));
+  EXPECT_EQ(keysOf(repo->relevantTo(p)), readOnlyRelevant);
+  EXPECT_EQ(repo->queryStored().front().usage.harvested, 1);  // counted once, never used
+  EXPECT_EQ(repo->queryStored().front().usage.used, 0);
+  EXPECT_EQ(repo->storeChunks(chunks).added, 0u);
+  EXPECT_TRUE(repo->integrityOk());
 }
 
 TEST(RepositoryIndex, UpgradesVersion1KeysAndDuplicates) {
@@ -182,31 +182,31 @@ TEST(RepositoryIndex, UpgradesVersion1KeysAndDuplicates) {
   auto twice = chunks;
   twice.push_back(chunks[1]);  // as could happen at version 1: one chunk under two keys
   writeOldRepository(file, twice, 1);
-  ChunkRepository repo(file);
-  EXPECT_EQ(repo.size(), chunks.size());
-  EXPECT_EQ(repo.store(chunks).added, 0u);  // the keys are today's again
+  const auto repo = openStore(file);
+  EXPECT_EQ(repo->chunkCount(), chunks.size());
+  EXPECT_EQ(repo->storeChunks(chunks).added, 0u);  // the keys are today's again
   const auto ex = test::sourceDir() / "examples" / "dissertation";
-  EXPECT_EQ(repo.relevantTo(readProblem(ex / "team.yaml", ex / "task.yaml")).size(), 3u);
-  EXPECT_TRUE(repo.integrityOk());
+  EXPECT_EQ(repo->relevantTo(readProblem(ex / "team.yaml", ex / "task.yaml")).size(), 3u);
+  EXPECT_TRUE(repo->integrityOk());
 }
 
 TEST(RepositoryIndex, RefusesANewerVersionEitherWay) {
   test::TempDir dir;
   const auto file = dir.path() / "new.db";
-  writeOldRepository(file, exampleChunks(), ChunkRepository::kSchemaVersion + 1);
-  EXPECT_THROW(ChunkRepository{file}, std::runtime_error);
-  EXPECT_THROW((ChunkRepository{file, ChunkRepository::Access::ReadOnly}), std::runtime_error);
+  writeOldRepository(file, exampleChunks(), LearnedStore::kSchemaVersion + 1);
+  EXPECT_THROW(openStore(file), std::runtime_error);
+  EXPECT_THROW((openStore(file, StoreAccess::ReadOnly)), std::runtime_error);
 }
 
 TEST(RepositoryIndex, CountsHarvestsAndUses) {
   test::TempDir dir;
-  ChunkRepository repo(dir.path() / "scs.db");
+  const auto repo = openStore(dir.path() / "scs.db");
   const auto chunks = exampleChunks();
-  repo.store(chunks);
-  repo.store({chunks[0]});
-  EXPECT_EQ(repo.recordUse({chunks[0].key(), chunks[2].key(), "no such key", chunks[0].key()}, 1700000000), 2u);
-  EXPECT_EQ(repo.recordUse({chunks[2].key()}, 1700000100), 1u);
-  const auto stored = repo.queryStored();
+  repo->storeChunks(chunks);
+  repo->storeChunks({chunks[0]});
+  EXPECT_EQ(repo->recordUse({chunks[0].key(), chunks[2].key(), "no such key", chunks[0].key()}, 1700000000), 2u);
+  EXPECT_EQ(repo->recordUse({chunks[2].key()}, 1700000100), 1u);
+  const auto stored = repo->queryStored();
   ASSERT_EQ(stored.size(), 3u);
   EXPECT_EQ(stored[0].usage.harvested, 2);
   EXPECT_EQ(stored[0].usage.used, 1);
@@ -216,8 +216,8 @@ TEST(RepositoryIndex, CountsHarvestsAndUses) {
   EXPECT_EQ(stored[1].usage.lastUsed, 0);
   EXPECT_EQ(stored[2].usage.used, 2);
   EXPECT_EQ(stored[2].usage.lastUsed, 1700000100);
-  ChunkRepository reader(dir.path() / "scs.db", ChunkRepository::Access::ReadOnly);
-  EXPECT_THROW(reader.recordUse({chunks[0].key()}), std::logic_error);
+  const auto reader = openStore(dir.path() / "scs.db", StoreAccess::ReadOnly);
+  EXPECT_THROW(reader->recordUse({chunks[0].key()}), std::logic_error);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "support/paths.hpp"
 
 namespace sbcorla {
@@ -33,7 +33,7 @@ FirstLevelChunk chunk(const std::string& output, std::vector<std::string> self, 
   return c;
 }
 
-std::set<std::string> keysIn(const ChunkRepository& repo) {
+std::set<std::string> keysIn(const LearnedStore& repo) {
   std::set<std::string> keys;
   for (const auto& c : repo.query()) keys.insert(c.key());
   return keys;
@@ -41,7 +41,7 @@ std::set<std::string> keysIn(const ChunkRepository& repo) {
 
 TEST(RepositoryPrune, RemovesDominatedChunksOnly) {
   test::TempDir dir;
-  ChunkRepository repo(dir.path() / "scs.db");
+  const auto repo = openStore(dir.path() / "scs.db");
   const auto cheap = chunk("f1", {"a"}, {"b"}, 3, "1");
   const auto dear = chunk("f1", {"a"}, {"b"}, 5, "2");     // same needs, higher cost: dominated
   const auto equal = chunk("f1", {"a"}, {"b"}, 3, "3");    // equal cost: a duplicate, kept
@@ -49,69 +49,69 @@ TEST(RepositoryPrune, RemovesDominatedChunksOnly) {
   const auto otherOut = chunk("f2", {"a"}, {"b"}, 9, "5");
   auto otherDefs = chunk("f1", {"a"}, {"b"}, 9, "6");  // other definitions: not comparable
   otherDefs.fingerprint = "fp2";
-  repo.store({cheap, dear, equal, swapped, otherOut, otherDefs});
-  const PruneResult r = repo.prune(std::nullopt, false);
+  repo->storeChunks({cheap, dear, equal, swapped, otherOut, otherDefs});
+  const PruneResult r = repo->prune(std::nullopt, false);
   EXPECT_EQ(r.dominated, std::vector<std::string>{dear.key()});
   EXPECT_TRUE(r.overflow.empty());
   EXPECT_EQ(r.kept, 5u);
   auto expected = std::set<std::string>{cheap.key(), equal.key(), swapped.key(), otherOut.key(), otherDefs.key()};
-  EXPECT_EQ(keysIn(repo), expected);
-  EXPECT_TRUE(repo.relevantTo({"f1"}, {{"a", "b"}}).size() == 4u);  // the index follows
-  EXPECT_TRUE(repo.integrityOk());
+  EXPECT_EQ(keysIn(*repo), expected);
+  EXPECT_TRUE(repo->relevantTo({"f1"}, {{"a", "b"}}).size() == 4u);  // the index follows
+  EXPECT_TRUE(repo->integrityOk());
 }
 
 TEST(RepositoryPrune, CapacityKeepsTheOnlyWayToServeAPair) {
   test::TempDir dir;
-  ChunkRepository repo(dir.path() / "scs.db");
+  const auto repo = openStore(dir.path() / "scs.db");
   const auto onlyWay = chunk("f1", {"gps"}, {}, 9);              // the only chunk of (f1, [gps])
   const auto usedOften = chunk("f1", {"odo"}, {"gps"}, 4, "1");  // (f1, [odo]) twice
   const auto neverUsed = chunk("f1", {"odo"}, {"cam"}, 2, "2");
-  repo.store({onlyWay, usedOften, neverUsed});
-  repo.recordUse({usedOften.key()}, 1700000000);
-  repo.recordUse({usedOften.key()}, 1700000001);
-  const PruneResult r = repo.prune(1, false);
+  repo->storeChunks({onlyWay, usedOften, neverUsed});
+  repo->recordUse({usedOften.key()}, 1700000000);
+  repo->recordUse({usedOften.key()}, 1700000001);
+  const PruneResult r = repo->prune(1, false);
   EXPECT_TRUE(r.dominated.empty());
   EXPECT_EQ(r.overflow, std::vector<std::string>{neverUsed.key()});  // the least used of a pair with two
   EXPECT_EQ(r.kept, 2u);
   EXPECT_EQ(r.protectedKept, 1u);
-  EXPECT_EQ(keysIn(repo), (std::set<std::string>{onlyWay.key(), usedOften.key()}));
+  EXPECT_EQ(keysIn(*repo), (std::set<std::string>{onlyWay.key(), usedOften.key()}));
   // Nothing more can go: each pair has one chunk left.
-  const PruneResult again = repo.prune(0, false);
+  const PruneResult again = repo->prune(0, false);
   EXPECT_TRUE(again.overflow.empty());
   EXPECT_EQ(again.protectedKept, 2u);
 }
 
 TEST(RepositoryPrune, CapacityOrderIsUsesThenHarvestsThenRecencyThenCost) {
   test::TempDir dir;
-  ChunkRepository repo(dir.path() / "scs.db");
+  const auto repo = openStore(dir.path() / "scs.db");
   std::vector<FirstLevelChunk> c;
   for (int i = 0; i < 5; ++i) c.push_back(chunk("f1", {"a"}, {"h" + std::to_string(i)}, 10 - i));
-  repo.store(c);
-  repo.store({c[1]});                         // harvested twice
-  repo.recordUse({c[2].key()}, 100);          // used, long ago
-  repo.recordUse({c[3].key()}, 200);          // used, lately
-  const PruneResult r = repo.prune(4, true);  // one goes: c0 (never used, harvested once, dearest of c0 and c4)
+  repo->storeChunks(c);
+  repo->storeChunks({c[1]});                   // harvested twice
+  repo->recordUse({c[2].key()}, 100);          // used, long ago
+  repo->recordUse({c[3].key()}, 200);          // used, lately
+  const PruneResult r = repo->prune(4, true);  // one goes: c0 (never used, harvested once, dearest of c0 and c4)
   EXPECT_EQ(r.overflow, std::vector<std::string>{c[0].key()});
-  EXPECT_EQ(repo.prune(3, true).overflow, (std::vector<std::string>{c[0].key(), c[4].key()}));
-  EXPECT_EQ(repo.prune(2, true).overflow, (std::vector<std::string>{c[0].key(), c[4].key(), c[1].key()}));
-  EXPECT_EQ(repo.prune(1, true).overflow.back(), c[2].key());  // the older use goes before the newer
-  EXPECT_EQ(repo.size(), 5u);
+  EXPECT_EQ(repo->prune(3, true).overflow, (std::vector<std::string>{c[0].key(), c[4].key()}));
+  EXPECT_EQ(repo->prune(2, true).overflow, (std::vector<std::string>{c[0].key(), c[4].key(), c[1].key()}));
+  EXPECT_EQ(repo->prune(1, true).overflow.back(), c[2].key());  // the older use goes before the newer
+  EXPECT_EQ(repo->chunkCount(), 5u);
 }
 
 TEST(RepositoryPrune, DryRunChangesNothing) {
   test::TempDir dir;
   const auto file = dir.path() / "scs.db";
-  ChunkRepository repo(file);
-  repo.store({chunk("f1", {"a"}, {}, 1, "1"), chunk("f1", {"a"}, {}, 2, "2"), chunk("f1", {"b"}, {}, 2)});
-  const auto before = keysIn(repo);
-  const PruneResult dry = repo.prune(1, true);
+  const auto repo = openStore(file);
+  repo->storeChunks({chunk("f1", {"a"}, {}, 1, "1"), chunk("f1", {"a"}, {}, 2, "2"), chunk("f1", {"b"}, {}, 2)});
+  const auto before = keysIn(*repo);
+  const PruneResult dry = repo->prune(1, true);
   EXPECT_EQ(dry.dominated.size(), 1u);
-  EXPECT_EQ(keysIn(repo), before);
-  ChunkRepository r(file, ChunkRepository::Access::ReadOnly);
-  EXPECT_EQ(r.prune(1, true).dominated, dry.dominated);  // read-only: a dry run works
-  EXPECT_THROW(r.prune(1, false), std::logic_error);
-  EXPECT_EQ(repo.prune(1, false).dominated, dry.dominated);  // and is what the real run does
-  EXPECT_EQ(repo.size(), 2u);
+  EXPECT_EQ(keysIn(*repo), before);
+  const auto r = openStore(file, StoreAccess::ReadOnly);
+  EXPECT_EQ(r->prune(1, true).dominated, dry.dominated);  // read-only: a dry run works
+  EXPECT_THROW(r->prune(1, false), std::logic_error);
+  EXPECT_EQ(repo->prune(1, false).dominated, dry.dominated);  // and is what the real run does
+  EXPECT_EQ(repo->chunkCount(), 2u);
 }
 
 /// (output, receiver's needs) of a hand-built chunk, and its domination group.
@@ -134,7 +134,7 @@ TEST(RepositoryPrune, NeverLosesAPairOverRandomRepositories) {
     std::mt19937_64 rng(seed);
     const auto draw = [&](std::uint64_t n) { return rng() % n; };
     test::TempDir dir;
-    ChunkRepository repo(dir.path() / "scs.db");
+    const auto repo = openStore(dir.path() / "scs.db");
     std::vector<FirstLevelChunk> chunks;
     const std::vector<std::string> names{"a", "b", "c", "d"};
     for (int i = 0; i < 40; ++i) {
@@ -145,15 +145,15 @@ TEST(RepositoryPrune, NeverLosesAPairOverRandomRepositories) {
       c.fingerprint = draw(4) ? "fp" : "fp2";
       chunks.push_back(c);
     }
-    repo.store(chunks);
+    repo->storeChunks(chunks);
     for (int u = 0; u < 30; ++u)
-      repo.recordUse({chunks[draw(chunks.size())].key()}, static_cast<std::int64_t>(1000 + draw(50)));
+      repo->recordUse({chunks[draw(chunks.size())].key()}, static_cast<std::int64_t>(1000 + draw(50)));
     const std::size_t capacity = draw(12);
-    const PruneResult r = repo.prune(capacity, false);
+    const PruneResult r = repo->prune(capacity, false);
     dominatedSeen += r.dominated.empty() ? 0 : 1;
     overflowSeen += r.overflow.empty() ? 0 : 1;
     protectedSeen += r.protectedKept > 0 ? 1 : 0;
-    const auto left = repo.query();
+    const auto left = repo->query();
     std::set<std::pair<std::string, std::string>> before, after;
     for (const auto& c : chunks) before.insert(pairOf(c));
     for (const auto& c : left) after.insert(pairOf(c));

@@ -23,10 +23,8 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
-#include "sbcorla/chunks/coalition_store.hpp"
 #include "sbcorla/chunks/coalition_text.hpp"
 #include "sbcorla/chunks/harvest.hpp"
-#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
@@ -71,10 +69,8 @@ std::string isoTime(std::int64_t unixSeconds) {
 
 int runHarvest(const ChunksOptions& o) {
   FilePlan files;
-  files.input("--team", o.team)
-      .input("--task", o.task)
-      .input("--solution", o.solution)
-      .repository("--repo", o.repo, true);
+  files.input("--team", o.team).input("--task", o.task).input("--solution", o.solution);
+  planRepository(files, "--repo", o.repo, true);
   const Problem p = readProblem(o.team, opt(o.task) ? std::optional<std::filesystem::path>(o.task) : std::nullopt);
   const auto doc = readSolutionFile(o.solution);
   const auto report = checkSolution(p, doc);
@@ -84,32 +80,34 @@ int runHarvest(const ChunksOptions& o) {
     return kSolverInput;
   }
   // Opened once the inputs are known good: a bad input leaves no new repository behind.
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
+  const std::shared_ptr<LearnedStore> repo = openRepository(o.repo, true);
   const TeamSolution solution = resolveSolution(p, doc).solution;
   const auto chunks = harvestChunks(p, solution);
   const auto templates = harvestCoalitions(p, solution);
-  const auto r = onRepository(o.repo, [&] { return repo->store(chunks); });
+  const auto r = onRepository(o.repo, [&] { return repo->storeChunks(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
-             o.repo, repo->size());
-  CoalitionStore coalitions(o.repo);
-  const auto c = onRepository(o.repo, [&] { return coalitions.store(templates); });
+             o.repo, repo->chunkCount());
+  const auto c = onRepository(o.repo, [&] { return repo->storeCoalitions(templates); });
   fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", templates.size(), c.added,
-             c.present, o.repo, coalitions.size());
+             c.present, o.repo, repo->coalitionCount());
   return kOk;
 }
 
-/// The chunks a read command shows, with their usage figures: the repository must exist, and
-/// is never written.
-std::vector<StoredChunk> queriedStored(const ChunksOptions& o) {
+/// The repository a read command shows: it must exist, and is never written.
+std::shared_ptr<LearnedStore> readRepository(const ChunksOptions& o) {
   FilePlan files;
-  files.repository("--repo", o.repo, false);
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, false);
-  return onRepository(o.repo, [&] { return repo->queryStored(opt(o.output), opt(o.robotType)); });
+  planRepository(files, "--repo", o.repo, false);
+  return openRepository(o.repo, false);
+}
+
+/// The chunks a read command shows, with their usage figures.
+std::vector<StoredChunk> queriedStored(const ChunksOptions& o, const LearnedStore& repo) {
+  return onRepository(o.repo, [&] { return repo.queryStored(opt(o.output), opt(o.robotType)); });
 }
 
 std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
   std::vector<FirstLevelChunk> out;
-  for (StoredChunk& s : queriedStored(o)) out.push_back(std::move(s.chunk));
+  for (StoredChunk& s : queriedStored(o, *readRepository(o))) out.push_back(std::move(s.chunk));
   return out;
 }
 
@@ -152,10 +150,8 @@ int runList(const ChunksOptions& o) {
       return kBadInput;
     }
   }
-  FilePlan files;
-  files.repository("--repo", o.repo, false);
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, false);
-  const auto chunks = onRepository(o.repo, [&] { return repo->queryStored(opt(o.output), opt(o.robotType)); });
+  const std::shared_ptr<LearnedStore> repo = readRepository(o);
+  const auto chunks = queriedStored(o, *repo);
   std::size_t shown = 0;
   for (std::size_t i = 0; i < chunks.size(); ++i) {
     std::string roles;
@@ -175,24 +171,25 @@ int runList(const ChunksOptions& o) {
                p->team.robot(*robot).type);
   else
     fmt::print("{} chunks\n", chunks.size());
-  if (repo->fileVersion() < ChunkRepository::kSchemaVersion)
+  if (repo->schemaVersion() < LearnedStore::kSchemaVersion)
     fmt::print(
         "note: {} has schema version {}, without some usage figures (shown as 0); any command that writes it "
         "upgrades it to version {}\n",
-        o.repo, repo->fileVersion(), ChunkRepository::kSchemaVersion);
+        o.repo, repo->schemaVersion(), LearnedStore::kSchemaVersion);
   return kOk;
 }
 
 int runPrune(const ChunksOptions& o) {
   FilePlan files;
-  files.repository("--repo", o.repo, false);  // it must exist: prune never creates a repository
-  const std::filesystem::path file(o.repo);
-  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  // SQLite writes the file and its -wal and -shm files beside it.
-  if (!o.dryRun && (::access(o.repo.c_str(), W_OK) != 0 || ::access(dir.c_str(), W_OK | X_OK) != 0))
-    throw InputError(o.repo, 0, 0,
-                     "--repo: the repository is read-only (prune removes chunks from it; --dry-run only reads it)");
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, !o.dryRun);  // a dry run never writes
+  planRepository(files, "--repo", o.repo, false);  // it must exist: prune never creates a repository
+  if (const auto file = onRepository(o.repo, [&] { return storeFile(o.repo); })) {
+    const std::filesystem::path dir = file->has_parent_path() ? file->parent_path() : std::filesystem::path(".");
+    // SQLite writes the file and its -wal and -shm files beside it.
+    if (!o.dryRun && (::access(file->c_str(), W_OK) != 0 || ::access(dir.c_str(), W_OK | X_OK) != 0))
+      throw InputError(o.repo, 0, 0,
+                       "--repo: the repository is read-only (prune removes chunks from it; --dry-run only reads it)");
+  }
+  const std::shared_ptr<LearnedStore> repo = openRepository(o.repo, !o.dryRun);  // a dry run never writes
   const PruneResult r = onRepository(o.repo, [&] { return repo->prune(o.capacity, o.dryRun); });
   const std::string capacity =
       o.capacity ? fmt::format(" beyond the capacity of {}", *o.capacity) : " beyond no capacity";
@@ -202,10 +199,9 @@ int runPrune(const ChunksOptions& o) {
                                            "receiver's signature)",
                                            r.protectedKept)
                              : std::string());
-  CoalitionStore coalitions(o.repo, o.dryRun ? ChunkRepository::Access::ReadOnly : ChunkRepository::Access::ReadWrite);
-  const std::size_t sameShape = onRepository(o.repo, [&] { return coalitions.pruneSameShape(o.dryRun); });
+  const std::size_t sameShape = onRepository(o.repo, [&] { return repo->pruneSameShape(o.dryRun); });
   fmt::print("{} {} coalition templates of a shape a cheaper one has, {} {}\n", o.dryRun ? "would remove" : "removed",
-             sameShape, o.dryRun ? "keeping" : "kept", coalitions.size() - (o.dryRun ? sameShape : 0));
+             sameShape, o.dryRun ? "keeping" : "kept", repo->coalitionCount() - (o.dryRun ? sameShape : 0));
   return kOk;
 }
 
@@ -222,16 +218,17 @@ int runShow(const ChunksOptions& o) {
 int runExport(const ChunksOptions& o) {
   if (!o.file.empty() && o.file != "-") {
     FilePlan files;
-    files.repository("--repo", o.repo, false).output("--out", o.file);
+    planRepository(files, "--repo", o.repo, false);
+    files.output("--out", o.file);
   }
-  const auto stored = queriedStored(o);
+  const std::shared_ptr<LearnedStore> repo = readRepository(o);
+  const auto stored = queriedStored(o, *repo);
   std::string text;
   if (o.format == "text") {
     std::vector<FirstLevelChunk> chunks;
     for (const StoredChunk& s : stored) chunks.push_back(s.chunk);
-    const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
     text = "# sbcorla chunks in the text format of the dissertation's Figure 4.2 (extended)\n" + chunksToText(chunks) +
-           coalitionsToText(store.all());
+           coalitionsToText(repo->allCoalitions());
   } else {
     nlohmann::ordered_json j;
     j["format"] = "sbcorla-chunks/1";
@@ -242,9 +239,8 @@ int runExport(const ChunksOptions& o) {
       j["chunks"].push_back(std::move(c));
     }
     // The third level, unfiltered (a template has no single output or receiving type).
-    const CoalitionStore store(o.repo, ChunkRepository::Access::ReadOnly);
     j["coalitions"] = nlohmann::ordered_json::array();
-    for (const auto& c : store.all()) j["coalitions"].push_back(coalitionToJson(c));
+    for (const auto& c : repo->allCoalitions()) j["coalitions"].push_back(coalitionToJson(c));
     text = j.dump(1) + "\n";
   }
   if (o.file.empty() || o.file == "-")
@@ -256,7 +252,8 @@ int runExport(const ChunksOptions& o) {
 
 int runImport(const ChunksOptions& o) {
   FilePlan files;
-  files.input("FILE", o.file).repository("--repo", o.repo, true);
+  files.input("FILE", o.file);
+  planRepository(files, "--repo", o.repo, true);
   std::ifstream in(o.file);
   if (!in) throw InputError(o.file, 0, 0, "cannot read file");
   std::stringstream ss;
@@ -290,19 +287,18 @@ int runImport(const ChunksOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw InputError(o.file, 0, 0, e.what());
     }
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
+  const std::shared_ptr<LearnedStore> repo = openRepository(o.repo, true);
   const auto r = onRepository(o.repo, [&] {
-    const auto stored = repo->store(chunks);
+    const auto stored = repo->storeChunks(chunks);
     repo->recordOutcomes(records);
     return stored;
   });
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
-             repo->size(), o.repo);
+             repo->chunkCount(), o.repo);
   if (!templates.empty()) {
-    CoalitionStore coalitions(o.repo);
-    const auto c = onRepository(o.repo, [&] { return coalitions.store(templates); });
+    const auto c = onRepository(o.repo, [&] { return repo->storeCoalitions(templates); });
     fmt::print("imported {} coalition templates: {} new, {} already present ({} in {})\n", templates.size(), c.added,
-               c.present, coalitions.size(), o.repo);
+               c.present, repo->coalitionCount(), o.repo);
   }
   return kOk;
 }

@@ -18,9 +18,7 @@
 #include "open_repository.hpp"
 #include "rounded.hpp"
 #include "run_guard.hpp"
-#include "sbcorla/chunks/coalition_store.hpp"
 #include "sbcorla/chunks/learning.hpp"
-#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/el_trace.hpp"
 #include "sbcorla/io/problem_reader.hpp"
@@ -57,9 +55,10 @@ int runLearn(const LearnOptions& o) {
                input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
     return kOk;
   }
-  files.repository("--repo", o.repo, true).output("--out", o.out).output("--trace", o.trace);
+  planRepository(files, "--repo", o.repo, true);
+  files.output("--out", o.out).output("--trace", o.trace);
   // Opened now, so that a repository that cannot take the chunks is known before EL runs.
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
+  const std::shared_ptr<LearnedStore> repo = openRepository(o.repo, true);
   const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
@@ -84,14 +83,15 @@ int runLearn(const LearnOptions& o) {
     params["seed"] = *o.seed;
   }
   // A teacher that reads chunks (ECA, the portfolio's ECA member) reads this repository.
-  if (entry->accepts("repo")) params["repo"] = o.repo;
+  SolverContext context;
+  if (entry->store != StoreUse::None) context.store = repo;
   if (const auto error = applySettings(*entry, o.settings, params)) {
     fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
   }
   std::unique_ptr<Solver> solver;
   try {
-    solver = makeSolver(o.algo, params);
+    solver = makeSolver(o.algo, params, context);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
@@ -137,13 +137,12 @@ int runLearn(const LearnOptions& o) {
   }
 
   const auto& chunks = plan.chunks;
-  const auto stored = onRepository(o.repo, [&] { return repo->store(chunks); });
+  const auto stored = onRepository(o.repo, [&] { return repo->storeChunks(chunks); });
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), stored.added,
-             stored.present, o.repo, repo->size());
-  CoalitionStore coalitions(o.repo);
-  const auto kept = onRepository(o.repo, [&] { return coalitions.store(plan.coalitions); });
+             stored.present, o.repo, repo->chunkCount());
+  const auto kept = onRepository(o.repo, [&] { return repo->storeCoalitions(plan.coalitions); });
   fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", plan.coalitions.size(),
-             kept.added, kept.present, o.repo, coalitions.size());
+             kept.added, kept.present, o.repo, repo->coalitionCount());
   return kOk;
 }
 

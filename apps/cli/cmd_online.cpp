@@ -144,10 +144,11 @@ int runOnline(const OnlineOptions& o) {
     fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
   }
+  std::shared_ptr<LearnedStore> store;
   if (o.repo) {
-    files.repository("--repo", *o.repo, true);
-    [[maybe_unused]] const auto opened = openRepository(*o.repo, true);  // a chunk repository, created if missing
-    params.repository = *o.repo;
+    planRepository(files, "--repo", *o.repo, true);
+    store = openRepository(*o.repo, true);  // a chunk repository, created if missing
+    params.store = store;
   }
   std::unique_ptr<OnlineSession> session;
   try {
@@ -159,7 +160,7 @@ int runOnline(const OnlineOptions& o) {
   Output out;
   out.line(planLine(*session, session->plan(), o.brief));
   if (o.repo) {
-    loadEvidence(*o.repo, session->accommodation());
+    loadEvidence(*store, session->accommodation());
     const std::uint64_t before = session->plan().version;
     if (!session->accommodation().evidence().empty()) session->refreshEstimates("evidence from " + *o.repo);
     if (session->plan().version != before) out.line(planLine(*session, session->plan(), o.brief));
@@ -199,7 +200,7 @@ int runOnline(const OnlineOptions& o) {
       const std::uint64_t before = session->plan().version;
       const PlanVersion& v = session->apply(event);
       // Saved before the improvement starts, so that its chunk searches rank by it.
-      if (o.repo && event.kind == OnlineEvent::Kind::Outcomes) saveLearned(*o.repo, session->accommodation());
+      if (o.repo && event.kind == OnlineEvent::Kind::Outcomes) saveLearned(*store, session->accommodation());
       if (v.version != before) {
         out.line(planLine(*session, v, o.brief));
         startImprover();
@@ -220,7 +221,7 @@ int runOnline(const OnlineOptions& o) {
   }
   // At the end of the input the last improvement runs out its time; a signal cuts it short.
   if (improver.joinable()) improver.join();
-  if (o.repo) saveLearned(*o.repo, session->accommodation());
+  if (store) saveLearned(*store, session->accommodation());
   if (signals.flag()->load()) fmt::print(stderr, "note: stopped by a signal after {} events\n", lineNo);
   return refused == 0 ? kOk : kBadInput;
 }

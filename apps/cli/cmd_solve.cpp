@@ -20,6 +20,7 @@
 #include "interrupt.hpp"
 #include "open_repository.hpp"
 #include "run_guard.hpp"
+#include "sbcorla/chunks/chunk_use.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/dot_export.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -48,11 +49,12 @@ struct SolveOptionsCli {
   ElOptions el;
 };
 
-/// "exact, hybrid and sensors": the algorithms that take parameter `key`, in alphabetical order.
-std::string algorithmsTaking(std::string_view key) {
+/// "exact, hybrid and sensors": the algorithms whose entry `has`, in alphabetical order.
+template <class Has>
+std::string algorithmsWhere(Has has) {
   std::vector<std::string> names;
   for (const SolverEntry& e : solverRegistry())
-    if (e.accepts(key)) names.emplace_back(e.name);
+    if (has(e)) names.emplace_back(e.name);
   std::sort(names.begin(), names.end());
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -60,11 +62,14 @@ std::string algorithmsTaking(std::string_view key) {
   return out;
 }
 
-/// The default of `key` in the entry's table (as JSON), or null.
-nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
-  for (const ParamInfo& p : entry.parameters)
-    if (p.key == key) return nlohmann::json::parse(p.defaultValue, nullptr, false);
-  return nullptr;
+/// The algorithms that take parameter `key`.
+std::string algorithmsTaking(std::string_view key) {
+  return algorithmsWhere([&](const SolverEntry& e) { return e.accepts(key); });
+}
+
+/// The algorithms that read a learned store (--repo).
+std::string algorithmsReadingStores() {
+  return algorithmsWhere([](const SolverEntry& e) { return e.store != StoreUse::None; });
 }
 
 /// Seconds kept from the search for validating and writing the solution: about 0.15 ms per
@@ -129,12 +134,15 @@ int runSolve(const SolveOptionsCli& o) {
   for (const auto& [flag, given, key] :
        {std::tuple{"--gap", o.gap.has_value(), "gap"}, std::tuple{"--start", o.start.has_value(), "start"},
         std::tuple{"--trials", o.trials.has_value(), "trials"}, std::tuple{"--seed", o.seed.has_value(), "seed"},
-        std::tuple{"--max-local-nodes", o.maxLocalNodes.has_value(), "max_local_nodes"},
-        std::tuple{"--repo", o.repo.has_value(), "repo"}})
+        std::tuple{"--max-local-nodes", o.maxLocalNodes.has_value(), "max_local_nodes"}})
     if (given && !entry->accepts(key)) {
       fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag, algorithmsTaking(key), o.algo);
       return kBadInput;
     }
+  if (o.repo && entry->store == StoreUse::None) {
+    fmt::print(stderr, "error: --repo applies to --algo {} only (got --algo {})\n", algorithmsReadingStores(), o.algo);
+    return kBadInput;
+  }
   nlohmann::json params = o.algo == "el" ? toJson(o.el.params) : nlohmann::json::object();
   if (o.gap) params["gap"] = *o.gap;
   if (o.start) params["start"] = *o.start;
@@ -146,23 +154,23 @@ int runSolve(const SolveOptionsCli& o) {
     return kBadInput;
   }
   std::string chunkRepo;  // the repository a chunk search reads, whose uses are counted after it
-  if (entry->accepts("repo")) {
-    const nlohmann::json fallback = defaultOf(*entry, "repo");
-    const std::string repo = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
-    if (!repo.empty() && !std::filesystem::exists(repo)) {
-      if (entry->needsRepository) {
+  SolverContext context;
+  if (entry->store != StoreUse::None) {
+    const std::string repo = o.repo.value_or(std::string(entry->defaultStore));
+    const bool exists = !repo.empty() && repositoryExists(repo);
+    if (!repo.empty() && !exists) {
+      if (entry->store == StoreUse::Requires) {
         fmt::print(stderr, "error: {}: --repo: no such repository (learn chunks first: sbcorla learn --repo {})\n",
                    repo, repo);
         return kBadInput;
       }
       fmt::print(stderr, "warning: {}: --repo: no such repository; {} runs without chunks\n", repo, o.algo);
     }
-    if (!repo.empty() && std::filesystem::exists(repo)) {
-      files.repository("--repo", repo, false);
-      [[maybe_unused]] const auto opened = openRepository(repo, false);  // schema checked before the search
-      if (o.algo == "eca" || o.algo == "era" || o.algo == "eca2" || o.algo == "eca3") chunkRepo = repo;
+    if (exists) {
+      planRepository(files, "--repo", repo, false);
+      context.store = openRepository(repo, false);  // schema checked before the search, which only reads
+      if (entry->recordsChunkUse) chunkRepo = repo;
     }
-    if (!repo.empty()) params["repo"] = repo;
   }
   if (o.start) {
     try {
@@ -177,7 +185,7 @@ int runSolve(const SolveOptionsCli& o) {
   }
   std::unique_ptr<Solver> solver;
   try {
-    solver = makeSolver(o.algo, params);
+    solver = makeSolver(o.algo, params, context);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;

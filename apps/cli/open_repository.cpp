@@ -1,30 +1,19 @@
 #include "open_repository.hpp"
 
-#include <unistd.h>
-
-#include "sbcorla/chunks/harvest.hpp"
-
 namespace sbcorla::cli {
 
-std::unique_ptr<ChunkRepository> openRepository(const std::string& path, bool written) {
-  return onRepository(path, [&] {
-    return std::make_unique<ChunkRepository>(
-        path, written ? ChunkRepository::Access::ReadWrite : ChunkRepository::Access::ReadOnly);
-  });
+std::shared_ptr<LearnedStore> openRepository(const std::string& location, bool written) {
+  return onRepository(location,
+                      [&] { return openStore(location, written ? StoreAccess::ReadWrite : StoreAccess::ReadOnly); });
 }
 
-nlohmann::json recordChunkUse(const std::string& path, const Problem& problem, const TeamSolution& solution) {
-  try {
-    std::vector<std::string> keys;
-    for (const FirstLevelChunk& c : harvestChunks(problem, solution)) keys.push_back(c.key());
-    if (keys.empty()) return {{"recorded", 0}, {"plan_chunks", 0}};
-    if (::access(path.c_str(), W_OK) != 0)
-      return {{"recorded", false}, {"why", path + ": the repository is read-only; uses not counted"}};
-    ChunkRepository repo(path, ChunkRepository::Access::ReadWrite);
-    return {{"recorded", repo.recordUse(keys)}, {"plan_chunks", keys.size()}};
-  } catch (const std::exception& e) {
-    return {{"recorded", false}, {"why", std::string("uses not counted: ") + e.what()}};
-  }
+bool repositoryExists(const std::string& location) {
+  return onRepository(location, [&] { return storeExists(location); });
+}
+
+void planRepository(FilePlan& files, std::string_view flag, const std::string& location, bool written) {
+  if (const auto file = onRepository(location, [&] { return storeFile(location); }))
+    files.repository(flag, file->string(), written);
 }
 
 }  // namespace sbcorla::cli

@@ -1,41 +1,42 @@
 #pragma once
-// Opening the SCS repository a command names, with every failure reported as bad input
-// that names the file.
+// Opening the learned store a command names with --repo (a location: a file path or
+// SCHEME:..., store_factory.hpp), with every failure reported as bad input that names it.
 
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
-#include <nlohmann/json.hpp>
-
-#include "sbcorla/chunks/repository.hpp"
+#include "file_plan.hpp"
+#include "sbcorla/chunks/learned_store.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/io/input_error.hpp"
-#include "sbcorla/model/task.hpp"
-#include "sbcorla/model/team_solution.hpp"
 
 namespace sbcorla::cli {
 
-/// Runs `f` (a repository operation), reporting its failure as InputError naming the file.
+/// Runs `f` (a store operation), reporting its failure as InputError naming the location.
 template <typename F>
-auto onRepository(const std::string& path, F&& f) -> decltype(f()) {
+auto onRepository(const std::string& location, F&& f) -> decltype(f()) {
   try {
     return std::forward<F>(f)();
   } catch (const InputError&) {
     throw;
+  } catch (const std::invalid_argument& e) {  // a location that names no store
+    throw InputError(redactedLocation(location), 0, 0, std::string("--repo: ") + e.what());
   } catch (const std::runtime_error& e) {
-    throw InputError(path, 0, 0, std::string("--repo: cannot use the repository: ") + e.what());
+    throw InputError(redactedLocation(location), 0, 0, std::string("--repo: cannot use the repository: ") + e.what());
   }
 }
 
-/// Opens `path` read-only, or for writing when `written`. Throws InputError naming the file
+/// Opens `location` read-only, or for writing when `written`. Throws InputError naming it
 /// for one that is not a repository, of a newer schema, read-only when written, or locked.
-[[nodiscard]] std::unique_ptr<ChunkRepository> openRepository(const std::string& path, bool written);
+[[nodiscard]] std::shared_ptr<LearnedStore> openRepository(const std::string& location, bool written);
 
-/// After a chunk search returned `solution` (valid): counts one use of each stored chunk the
-/// plan is made of (the plan's harvested chunks whose keys are in the repository). Never
-/// throws: a repository that cannot be written is left alone and the answer says why. The
-/// answer goes into the solution's stats ("chunk_use").
-[[nodiscard]] nlohmann::json recordChunkUse(const std::string& path, const Problem& problem,
-                                            const TeamSolution& solution);
+/// Whether a store exists at `location`; InputError for a location that names no store.
+[[nodiscard]] bool repositoryExists(const std::string& location);
+
+/// The checks of FilePlan::repository on the file of a store kept in one (nothing for a
+/// store that is not a file: its backend checks it when it opens).
+void planRepository(FilePlan& files, std::string_view flag, const std::string& location, bool written);
 
 }  // namespace sbcorla::cli

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -12,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "sbcorla/chunks/capability.hpp"
-#include "sbcorla/chunks/coalition_store.hpp"
+#include "sbcorla/chunks/coalition_roles.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/incumbent.hpp"
@@ -23,15 +22,11 @@ namespace sbcorla {
 const ParamTable<Eca3Params>& eca3ParamTable() {
   static const ParamTable<Eca3Params> table = [] {
     ParamTable<Eca3Params> t("eca3");
-    t.addText("repo", SBCORLA_FIELD(repository), "SQLite repository holding coalition templates");
     t.add("orderings", SBCORLA_FIELD(orderings), anyValue<std::uint64_t>(),
           "template orders packed (0: until the time limit; without one, 4096)");
     t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed of the perturbed orders");
     t.add("ca_trials", SBCORLA_FIELD(caTrials), atLeast<std::uint64_t>(1),
           "CA orderings for the robots a packing leaves", "ca trials");
-    t.rule([](const Eca3Params& p) {
-      if (p.repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
-    });
     return t;
   }();
   return table;
@@ -39,7 +34,10 @@ const ParamTable<Eca3Params>& eca3ParamTable() {
 
 void Eca3Params::validate() const { eca3ParamTable().check(*this); }
 
-CoalitionSearchSolver::CoalitionSearchSolver(Eca3Params params) : params_(std::move(params)) { params_.validate(); }
+CoalitionSearchSolver::CoalitionSearchSolver(Eca3Params params, std::shared_ptr<const LearnedStore> store)
+    : params_(std::move(params)), store_(std::move(store)) {
+  params_.validate();
+}
 
 CoalitionSearchSolver::CoalitionSearchSolver(Eca3Params params, std::vector<CoalitionTemplate> templates)
     : params_(std::move(params)), templates_(std::move(templates)) {
@@ -113,7 +111,7 @@ class RolePlayers {
 
 /// The template of a candidate, from its roles' needs and robot types alone (the body is read
 /// when first laid); nullopt when it serves nobody or some role has no player in the team.
-std::optional<Usable> usable(const Team& team, const CoalitionStore::Candidate& c, RolePlayers& players) {
+std::optional<Usable> usable(const Team& team, const CoalitionCandidate& c, RolePlayers& players) {
   if (c.served == 0) return std::nullopt;
   Usable u;
   std::vector<std::string_view> own;  // the template's robot types, by role
@@ -243,8 +241,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   if (templates_) templates = *templates_;
   std::size_t read = 0, sameShape = 0, offered = templates.size();
   std::vector<Usable> usables;
-  std::unique_ptr<CoalitionStore> store;  // kept open: templates are parsed when first laid
-  std::deque<CoalitionTemplate> parsed;   // those, at stable addresses
+  std::deque<CoalitionTemplate> parsed;  // those, at stable addresses
   std::vector<RobotId> representative(team.robotTypes().size(), kNoId);
   for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;)
     representative[static_cast<std::size_t>(
@@ -254,8 +251,8 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   std::set<std::string> required;
   for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
   double opened = 0.0;
-  if (!templates_ && std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
-    CoalitionStore::Filter filter;
+  if (!templates_ && store_) {  // templates are parsed when first laid
+    CoalitionFilter filter;
     for (TypeId t : problem.task.required) filter.required.push_back(team.infoType(t).name);
     filter.playable = [&](std::string_view signature) { return !players(signature).empty(); };
     // Only what the packings need is read and checked: a packing lays few distinct templates
@@ -263,9 +260,8 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     // first laid. Checking all first was most of the time where schema sets are all distinct
     // (C: 577 of 577, each set's texts hashed); a template that fails is dropped then, and only
     // the robots' urgencies of that packing counted it.
-    store = std::make_unique<CoalitionStore>(params_.repository, ChunkRepository::Access::ReadOnly);
     opened = termination.elapsed();
-    const auto found = store->visitServing(filter, [&](const CoalitionStore::Candidate& c) {
+    const auto found = store_->visitServing(filter, [&](const CoalitionCandidate& c) {
       if (auto u = usable(team, c, players)) {
         u->row = c.id;
         u->order = c.cost;
@@ -353,7 +349,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
         if (!bound) continue;
         if (!u.checked) {  // the team's limits may be tighter than the learned team's
           if (!u.t) {
-            auto t = store->byId(u.row);
+            auto t = store_->coalitionById(u.row);
             if (!t) {  // pruned by another process since it was read
               free.untake(*bound);
               u.dropped = true;

@@ -1,13 +1,11 @@
 #include "sbcorla/chunks/eca.hpp"
 
 #include <algorithm>
-#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "sbcorla/chunks/chunk_assembler.hpp"
-#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/search/incumbent.hpp"
 #include "sbcorla/util/random.hpp"
 
@@ -20,7 +18,6 @@ constexpr std::uint64_t kReportEveryOrderings = 1000;
 namespace {
 ParamTable<EcaParams> chunkSearchTable(const char* owner, bool randomised) {
   ParamTable<EcaParams> t(owner);
-  t.addText("repo", SBCORLA_FIELD(repository), "SQLite repository of first-level chunks");
   t.add("trials", SBCORLA_FIELD(trials), anyValue<std::uint64_t>(),
         randomised ? "random robot-type orderings (0: 10000)" : "robot-type orderings (0: all)");
   if (randomised) t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "random seed");
@@ -29,7 +26,6 @@ ParamTable<EcaParams> chunkSearchTable(const char* owner, bool randomised) {
   t.add("prior_strength", SBCORLA_FIELD(priorStrength), above(0.0),
         "pseudo-observations of a chunk's declared success against its execution record", "prior strength");
   t.rule([](const EcaParams& p) {
-    if (p.repository.empty()) throw std::invalid_argument("repository (--repo) must name a file");
     if (p.limits.perTypeAndOutput < 1 || p.limits.perRobotType < 1)
       throw std::invalid_argument("chunk library limits must be >= 1");
   });
@@ -49,8 +45,8 @@ const ParamTable<EcaParams>& eraParamTable() {
 
 void EcaParams::validate() const { eraParamTable().check(*this); }
 
-ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised)
-    : params_(std::move(params)), randomised_(randomised) {
+ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised, std::shared_ptr<const LearnedStore> store)
+    : params_(std::move(params)), randomised_(randomised), store_(std::move(store)) {
   params_.validate();
 }
 
@@ -77,10 +73,9 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
   ChunkRanking ranking{records_, params_.priorStrength};
   if (chunks_) {
     chunks = *chunks_;
-  } else if (std::filesystem::exists(params_.repository)) {  // a search only reads: never create one
-    const ChunkRepository repo(params_.repository, ChunkRepository::Access::ReadOnly);
-    chunks = repo.relevantTo(problem);  // through the indexes: required outputs, roles the team can play
-    ranking.records = repo.records();
+  } else if (store_) {
+    chunks = store_->relevantTo(problem);  // through the indexes: required outputs, roles the team can play
+    ranking.records = store_->records();
   }
   const double loaded = termination.elapsed();
   const std::size_t offered = chunks.size();

@@ -1,6 +1,5 @@
 #include "sbcorla/chunks/eca_v2.hpp"
 
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -29,7 +28,10 @@ const ParamTable<EcaV2Params>& ecaV2ParamTable() {
 
 void EcaV2Params::validate() const { ecaV2ParamTable().check(*this); }
 
-EcaV2Solver::EcaV2Solver(EcaV2Params params) : params_(std::move(params)) { params_.validate(); }
+EcaV2Solver::EcaV2Solver(EcaV2Params params, std::shared_ptr<const LearnedStore> store)
+    : params_(std::move(params)), store_(std::move(store)) {
+  params_.validate();
+}
 
 EcaV2Solver::EcaV2Solver(EcaV2Params params, std::vector<FirstLevelChunk> chunks)
     : params_(std::move(params)), chunks_(std::move(chunks)) {
@@ -47,11 +49,11 @@ SolveResult EcaV2Solver::solve(const Problem& problem, const Termination& termin
   // Phase 1: the chunks, within their share of the time.
   SolveResult chunked;
   chunked.figures = computeFigures(problem, chunked.solution);
-  const bool haveChunks = chunks_ || std::filesystem::exists(params_.eca.repository);
+  const bool haveChunks = chunks_ || store_;
   if (haveChunks) {
     const Termination chunkStop = termination.child(params_.chunkShare);
     const auto eca = chunks_ ? std::make_unique<ChunkSearchSolver>(params_.eca, false, *chunks_)
-                             : std::make_unique<ChunkSearchSolver>(params_.eca, false);
+                             : std::make_unique<ChunkSearchSolver>(params_.eca, false, store_);
     chunked = eca->solve(problem, chunkStop, progress);
   }
   // The phases report their own progress; the incumbent keeps the best of them.

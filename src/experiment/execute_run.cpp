@@ -14,7 +14,7 @@
 #include "sbcorla/chunks/chunk_library.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/learning.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/el_trace.hpp"
 #include "sbcorla/experiment/runner.hpp"
@@ -222,15 +222,14 @@ void runLearnThenEca(const RunSpec& spec, const RunContext& ctx, RunRecord& rec)
   rec.testSeed = spec.testSeed();
   const bool elValid = rec.valid;
   const ScratchRepository repo(ctx.scratchDir);
-  {
-    ChunkRepository store(repo.file());
-    store.store(chunks);
-  }
+  // Through the factory, as any store: `sqlite:` names the backend whatever the file's name.
+  const std::shared_ptr<LearnedStore> store = openStore("sqlite:" + repo.file().string(), StoreAccess::ReadWrite);
+  store->storeChunks(chunks);
   const Problem test =
       spec.ecaTeam == EcaTeam::Same ? train : readGenerated(spec.app, spec.robots, spec.testSeed(), nullptr);
-  nlohmann::json params = {{"repo", repo.file().string()}};
+  nlohmann::json params = nlohmann::json::object();
   if (spec.algorithm == "era") params["seed"] = spec.seed;
-  std::unique_ptr<Solver> solver = makeSolver(spec.algorithm, params);
+  std::unique_ptr<Solver> solver = makeSolver(spec.algorithm, params, {store});
   Termination termination = runTermination(ctx, spec.onlineTimeLimit.value_or(spec.timeLimit));
   const SolveResult r = solver->solve(test, termination, firstSolutionStop(spec, ctx.stop));
   SolutionFigures f;

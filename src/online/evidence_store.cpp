@@ -1,56 +1,28 @@
 #include "sbcorla/online/evidence_store.hpp"
 
-#include "sbcorla/chunks/repository.hpp"
-#include "sbcorla/util/sqlite.hpp"
+#include <cstdint>
+#include <vector>
 
 namespace sbcorla {
-namespace {
 
-constexpr const char* kTable =
-    "CREATE TABLE IF NOT EXISTS online_evidence (schema TEXT NOT NULL, robot_type TEXT NOT NULL, robot TEXT NOT NULL,"
-    " trials INTEGER NOT NULL, successes INTEGER NOT NULL, PRIMARY KEY (schema, robot_type, robot))";
-
-}  // namespace
-
-void loadEvidence(const std::filesystem::path& file, Accommodation& into) {
-  if (!std::filesystem::exists(file)) return;
-  SqliteDatabase db(file, 30000, true);
-  SqliteStatement has(db.handle(), "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'online_evidence'");
-  if (!has.step()) return;
-  SqliteStatement rows(db.handle(), "SELECT schema, robot_type, robot, trials, successes FROM online_evidence");
-  while (rows.step())
-    into.add({rows.text(0), rows.text(1), rows.text(2)},
-             {static_cast<std::uint64_t>(rows.integer(3)), static_cast<std::uint64_t>(rows.integer(4))});
+void loadEvidence(const LearnedStore& store, Accommodation& into) {
+  for (const EvidenceRow& row : store.evidence())
+    into.add({row.schema, row.robotType, row.robot},
+             {static_cast<std::uint64_t>(row.trials), static_cast<std::uint64_t>(row.successes)});
 }
 
-void saveEvidence(const std::filesystem::path& file, const std::map<Accommodation::Key, Evidence>& delta) {
-  SqliteDatabase db(file);
-  db.exec(kTable);
-  SqliteTransaction tx(db);
-  SqliteStatement upsert(
-      db.handle(),
-      "INSERT INTO online_evidence (schema, robot_type, robot, trials, successes) VALUES (?, ?, ?, ?, ?)"
-      " ON CONFLICT (schema, robot_type, robot) DO UPDATE SET trials = trials + excluded.trials,"
-      " successes = successes + excluded.successes");
-  for (const auto& [key, e] : delta) {
-    if (e.trials == 0) continue;
-    upsert.bind(1, std::get<0>(key))
-        .bind(2, std::get<1>(key))
-        .bind(3, std::get<2>(key))
-        .bind(4, static_cast<std::int64_t>(e.trials))
-        .bind(5, static_cast<std::int64_t>(e.successes));
-    upsert.step();
-    upsert.reset();
-  }
-  tx.commit();
+void saveEvidence(LearnedStore& store, const std::map<Accommodation::Key, Evidence>& delta) {
+  std::vector<EvidenceRow> rows;
+  for (const auto& [key, e] : delta)
+    rows.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), static_cast<std::int64_t>(e.trials),
+                    static_cast<std::int64_t>(e.successes)});
+  store.addEvidence(rows);
 }
 
-void saveLearned(const std::filesystem::path& file, Accommodation& from) {
-  saveEvidence(file, from.takeNew());
+void saveLearned(LearnedStore& store, Accommodation& from) {
+  saveEvidence(store, from.takeNew());
   const std::vector<ChunkOutcomes> chunks = from.takeNewChunks();
-  if (chunks.empty()) return;
-  ChunkRepository repo(file);
-  repo.recordOutcomes(chunks);
+  if (!chunks.empty()) store.recordOutcomes(chunks);
 }
 
 }  // namespace sbcorla

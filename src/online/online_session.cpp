@@ -235,12 +235,11 @@ std::size_t OnlineSession::improve(const Termination& termination,
                                    const std::function<void(const PlanVersion&)>& publishFn) {
   nlohmann::json p = params_.improveParams;
   const SolverEntry* entry = findSolver(params_.improveAlgo);
-  if (entry->needsRepository && params_.repository.empty()) return 0;
-  if (entry->accepts("repo") && !params_.repository.empty() && !p.contains("repo")) p["repo"] = params_.repository;
+  if (entry->store == StoreUse::Requires && !params_.store) return 0;
   // The chunk searches weigh chunk records with accommodation's prior strength.
   if (entry->accepts("prior_strength") && !p.contains("prior_strength"))
     p["prior_strength"] = params_.accommodation.priorStrength;
-  auto solver = entry->make(p);
+  auto solver = entry->make(p, {entry->store != StoreUse::None ? params_.store : nullptr});
   const Problem problem = problem_;
   const TeamSolution start = plan().solution;
   const PlanVersion base = plan();

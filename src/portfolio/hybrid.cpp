@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -19,8 +18,6 @@ namespace sbcorla {
 const ParamTable<HybridParams>& hybridParamTable() {
   static const ParamTable<HybridParams> table = [] {
     ParamTable<HybridParams> t("hybrid");
-    t.addText("repo", SBCORLA_FIELD(repository),
-              "SQLite chunk repository for the chunk searches (empty: they do not take part)");
     t.add("seed", SBCORLA_FIELD(seed), anyValue<std::uint64_t>(), "seed of the stochastic members");
     t.addNames("members", SBCORLA_FIELD(members), "members by algorithm name");
     t.add("gap", SBCORLA_FIELD(gap), between(0.0, 1.0, false, true), "relative gap at which the exact member may stop",
@@ -58,7 +55,10 @@ std::string HybridSolver::summary(const SolveResult& r) const {
                      r.stats.elapsedSeconds, bound, members);
 }
 
-HybridSolver::HybridSolver(HybridParams params) : params_(std::move(params)) { params_.validate(); }
+HybridSolver::HybridSolver(HybridParams params, std::shared_ptr<LearnedStore> store)
+    : params_(std::move(params)), store_(std::move(store)) {
+  params_.validate();
+}
 
 namespace {
 
@@ -114,18 +114,17 @@ class SharedBest {
 }  // namespace
 
 SolveResult HybridSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
-  const bool haveRepository = !params_.repository.empty() && std::filesystem::exists(params_.repository);
   std::vector<Member> members;
   for (const std::string& name : params_.members) {
     const SolverEntry& entry = *findSolver(name);
-    if (entry.needsRepository && !haveRepository) continue;
+    if (entry.store == StoreUse::Requires && !store_) continue;
     nlohmann::json p = entry.asMember;
-    if (entry.accepts("repo") && haveRepository) p["repo"] = params_.repository;
     if (entry.accepts("seed")) p["seed"] = params_.seed;
     if (entry.accepts("gap") && params_.gap > 0) p["gap"] = params_.gap;
     if (entry.accepts("start") && !params_.startFile.empty()) p["start"] = params_.startFile;
     if (entry.accepts("prior_strength")) p["prior_strength"] = params_.priorStrength;
-    members.push_back({name, entry.make(p), {}, nullptr});
+    const SolverContext context{entry.store != StoreUse::None ? store_ : nullptr};
+    members.push_back({name, entry.make(p, context), {}, nullptr});
   }
 
   SharedBest shared(termination, progress);

@@ -53,58 +53,77 @@ std::unique_ptr<Solver> guardMinSuccess(std::unique_ptr<Solver> solver) {
 
 namespace {
 
-/// An entry whose parameters are those of `table` and whose solver is `build(params)`.
+/// An entry whose parameters are those of `table` and whose solver is `build(params, context)`.
 template <class P, class Build>
 SolverEntry entry(std::string_view name, std::string summary, const ParamTable<P>& table, Build build) {
   SolverEntry e;
   e.name = name;
   e.summary = std::move(summary);
   e.parameters = table.info();
-  e.make = [&table, build](const nlohmann::json& params) -> std::unique_ptr<Solver> {
-    return guardMinSuccess(build(table.fromJson(params)));
+  e.make = [&table, build](const nlohmann::json& params, const SolverContext& context) -> std::unique_ptr<Solver> {
+    return guardMinSuccess(build(table.fromJson(params), context));
   };
   e.valueFromText = [&table](const std::string& key, std::string_view text) { return table.valueFromText(key, text); };
   return e;
 }
 
+/// The repository a front end opens for a chunk search when none is named.
+constexpr std::string_view kDefaultStore = "scs.db";
+
 std::vector<SolverEntry> buildRegistry() {
   std::vector<SolverEntry> all;
   all.push_back(entry("ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime", caParamTable(),
-                      [](const CaParams& p) { return std::make_unique<CaSolver>(p); }));
+                      [](const CaParams& p, const SolverContext&) { return std::make_unique<CaSolver>(p); }));
   all.push_back(entry("ra", "Randomized ASyMTRe (Algorithm 2): random orderings and choices, seeded", raParamTable(),
-                      [](const RaParams& p) { return std::make_unique<RaSolver>(p); }));
+                      [](const RaParams& p, const SolverContext&) { return std::make_unique<RaSolver>(p); }));
   all.push_back(entry("sensors",
                       "Sensor-set local search: drops, swaps or adds one sensor at a time; CA and RA serve the team "
                       "with only those sensors; seeded",
-                      sensorSearchParamTable(),
-                      [](const SensorSearchParams& p) { return std::make_unique<SensorSearchSolver>(p); }));
+                      sensorSearchParamTable(), [](const SensorSearchParams& p, const SolverContext&) {
+                        return std::make_unique<SensorSearchSolver>(p);
+                      }));
   all.push_back(entry("el",
                       "Evolutionary learning (Algorithm 3): genetic algorithm over schema connections, seeded; may be "
                       "partial",
-                      elParamTable(), [](const ElParams& p) { return std::make_unique<ElSolver>(p); }));
+                      elParamTable(),
+                      [](const ElParams& p, const SolverContext&) { return std::make_unique<ElSolver>(p); }));
   // In a portfolio, the portfolio's threads are the parallelism, and EL keeps evolving
   // after a complete solution, for cheaper ones.
   all.back().asMember = {{"threads", 1}, {"stop_when_complete", false}};
   all.push_back(entry("eca",
                       "Chunk-based online search (Algorithm 5): second-level chunks from the repository, robot-type "
                       "orderings",
-                      ecaParamTable(),
-                      [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, false); }));
-  all.back().needsRepository = true;
+                      ecaParamTable(), [](const EcaParams& p, const SolverContext& c) {
+                        return std::make_unique<ChunkSearchSolver>(p, false, c.store);
+                      }));
+  all.back().store = StoreUse::Requires;
+  all.back().defaultStore = kDefaultStore;
+  all.back().recordsChunkUse = true;
   all.push_back(entry("era", "Randomised chunk-based search: random robot-type orderings and chunk choices, seeded",
-                      eraParamTable(),
-                      [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, true); }));
-  all.back().needsRepository = true;
+                      eraParamTable(), [](const EcaParams& p, const SolverContext& c) {
+                        return std::make_unique<ChunkSearchSolver>(p, true, c.store);
+                      }));
+  all.back().store = StoreUse::Requires;
+  all.back().defaultStore = kDefaultStore;
+  all.back().recordsChunkUse = true;
   all.push_back(entry("eca2",
                       "ECA v.2 (Appendix A.4): chunks serve whom they can, CA's schemas serve the rest; solves teams "
                       "no chunk covers",
-                      ecaV2ParamTable(), [](const EcaV2Params& p) { return std::make_unique<EcaV2Solver>(p); }));
+                      ecaV2ParamTable(), [](const EcaV2Params& p, const SolverContext& c) {
+                        return std::make_unique<EcaV2Solver>(p, c.store);
+                      }));
+  all.back().store = StoreUse::Reads;
+  all.back().defaultStore = kDefaultStore;
+  all.back().recordsChunkUse = true;
   all.push_back(entry("eca3",
                       "Coalition chunks (the third level): learned coalitions laid onto robots that can play their "
                       "roles, CA's schemas serve the rest; anytime over template orders, seeded",
-                      eca3ParamTable(),
-                      [](const Eca3Params& p) { return std::make_unique<CoalitionSearchSolver>(p); }));
-  all.back().needsRepository = true;
+                      eca3ParamTable(), [](const Eca3Params& p, const SolverContext& c) {
+                        return std::make_unique<CoalitionSearchSolver>(p, c.store);
+                      }));
+  all.back().store = StoreUse::Requires;
+  all.back().defaultStore = kDefaultStore;
+  all.back().recordsChunkUse = true;
   // In a portfolio its first packings are what it adds; the other members get the cores.
   all.back().asMember = {{"orderings", 256}};
   std::string members;
@@ -115,12 +134,16 @@ std::vector<SolverEntry> buildRegistry() {
                       "Portfolio (Figure 4.6): " + members +
                           " in parallel (the chunk searches when a repository is given), sharing the best solution; "
                           "anytime",
-                      hybridParamTable(), [](const HybridParams& p) { return std::make_unique<HybridSolver>(p); }));
+                      hybridParamTable(), [](const HybridParams& p, const SolverContext& c) {
+                        return std::make_unique<HybridSolver>(p, c.store);
+                      }));
+  all.back().store = StoreUse::Reads;  // its chunk searches join when it has a store
   all.push_back(entry("exact",
                       "Exact optimiser: every flow of every robot and type, chosen by a MILP (CBC), from CA, RA and "
                       "sensor-search starts; proves optimality, anytime",
-                      warmStartParamTable(),
-                      [](const WarmStartParams& p) { return std::make_unique<WarmStartedExactSolver>(p); }));
+                      warmStartParamTable(), [](const WarmStartParams& p, const SolverContext&) {
+                        return std::make_unique<WarmStartedExactSolver>(p);
+                      }));
   return all;
 }
 
@@ -149,8 +172,8 @@ std::string solverNames() {
   return names;
 }
 
-std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params) {
-  if (const SolverEntry* e = findSolver(name)) return e->make(params);
+std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params, const SolverContext& context) {
+  if (const SolverEntry* e = findSolver(name)) return e->make(params, context);
   throw std::invalid_argument("unknown algorithm '" + std::string(name) + "' (available: " + solverNames() + ")");
 }
 

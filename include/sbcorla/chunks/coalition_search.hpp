@@ -9,11 +9,13 @@
 /// solutions.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sbcorla/chunks/coalition.hpp"
+#include "sbcorla/chunks/learned_store.hpp"
 #include "sbcorla/search/solver.hpp"
 #include "sbcorla/util/param_table.hpp"
 
@@ -21,20 +23,20 @@ namespace sbcorla {
 
 /// @brief Parameters of ECA3.
 struct Eca3Params {
-  std::string repository = "scs.db";  ///< SQLite file holding coalition templates
-  std::uint64_t orderings = 0;        ///< template orders packed (0: until the time limit; without one, 4096)
-  std::uint64_t seed = 1;             ///< for the perturbed orders
-  std::uint64_t caTrials = 1;         ///< CA orderings for the robots a packing leaves (>= 1)
+  std::uint64_t orderings = 0;  ///< template orders packed (0: until the time limit; without one, 4096)
+  std::uint64_t seed = 1;       ///< for the perturbed orders
+  std::uint64_t caTrials = 1;   ///< CA orderings for the robots a packing leaves (>= 1)
   /// @brief Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
 
-/// @brief The parameter table of ECA3 (`repo`, `orderings`, `seed`, `ca_trials`).
+/// @brief The parameter table of ECA3 (`orderings`, `seed`, `ca_trials`).
 const ParamTable<Eca3Params>& eca3ParamTable();
 
 class CoalitionSearchSolver final : public Solver {
  public:
-  explicit CoalitionSearchSolver(Eca3Params params);
+  /// @brief Reads its templates from `store` when it solves (only reads; no store: none).
+  explicit CoalitionSearchSolver(Eca3Params params, std::shared_ptr<const LearnedStore> store = nullptr);
   /// @brief Uses these templates instead of reading the repository (tests, embedding).
   CoalitionSearchSolver(Eca3Params params, std::vector<CoalitionTemplate> templates);
   [[nodiscard]] std::string_view name() const override { return "eca3"; }
@@ -46,6 +48,7 @@ class CoalitionSearchSolver final : public Solver {
 
  private:
   Eca3Params params_;
+  std::shared_ptr<const LearnedStore> store_;
   std::optional<std::vector<CoalitionTemplate>> templates_;
 };
 

@@ -7,6 +7,7 @@
 /// chunks put in place; when that cannot complete the team, CA alone tries from scratch.
 /// The answer is the best of these in the order of solutions.
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -30,18 +31,21 @@ const ParamTable<EcaV2Params>& ecaV2ParamTable();
 
 class EcaV2Solver final : public Solver {
  public:
-  explicit EcaV2Solver(EcaV2Params params);
+  /// @brief Reads its chunks from `store` (none: the schemas serve every robot).
+  explicit EcaV2Solver(EcaV2Params params, std::shared_ptr<const LearnedStore> store = nullptr);
   /// @brief Uses these chunks instead of reading the repository (tests, embedding).
   EcaV2Solver(EcaV2Params params, std::vector<FirstLevelChunk> chunks);
   [[nodiscard]] std::string_view name() const override { return "eca2"; }
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
   /// @brief Stats: `chunk_assigned` (robots ECA served), `schema_assigned` (robots then
   /// served from schemas), `best_from` ("chunks", "chunks+schemas" or "schemas"), and
-  /// ECA's own figures under `eca`. A missing repository means no chunks, not an error.
+  /// ECA's own figures under `eca`, `repository_found` (whether it had chunks or a store).
+  /// No store means no chunks, not an error.
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
 
  private:
   EcaV2Params params_;
+  std::shared_ptr<const LearnedStore> store_;
   std::optional<std::vector<FirstLevelChunk>> chunks_;
 };
 

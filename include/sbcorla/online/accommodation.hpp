@@ -40,7 +40,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_types.hpp"
 #include "sbcorla/model/success_estimates.hpp"
 #include "sbcorla/model/task.hpp"
 

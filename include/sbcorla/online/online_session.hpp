@@ -10,12 +10,14 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "sbcorla/chunks/chunk.hpp"
+#include "sbcorla/chunks/learned_store.hpp"
 #include "sbcorla/model/solution_figures.hpp"
 #include "sbcorla/online/accommodation.hpp"
 #include "sbcorla/online/online_event.hpp"
@@ -31,9 +33,9 @@ struct OnlineParams {
   double repairSeconds = 1.0;          ///< time limit of a repair's fill (> 0)
   std::string improveAlgo = "hybrid";  ///< what improve() runs (a registered --algo)
   nlohmann::json improveParams = nlohmann::json::object();
-  std::string repository;     ///< a chunk repository for the chunk searches ("": none)
-  bool fewestChanges = true;  ///< among plans of the same rank, fewer robots changed first
-  double changeWeight = 0;    ///< cost units one changed robot weighs against cost (>= 0)
+  std::shared_ptr<LearnedStore> store;  ///< the learned store the chunk searches read (null: none)
+  bool fewestChanges = true;            ///< among plans of the same rank, fewer robots changed first
+  double changeWeight = 0;              ///< cost units one changed robot weighs against cost (>= 0)
   /// Keep the potential solutions across repairs (they change only with the task): the
   /// same plans, sooner. Off only to check that.
   bool cachePotentials = true;

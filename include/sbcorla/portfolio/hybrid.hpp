@@ -6,13 +6,16 @@
 /// answer is the best of the members' answers in the order of solutions, so it is never
 /// worse than any member's. A member that proves optimality stops the others. Members are
 /// built from the registry and reached only through the Solver interface: each gets the
-/// portfolio's parameters that its table has (seed, repo, gap, start) and its entry's
-/// member parameters, and the portfolio's best solution as its incumbent source.
+/// portfolio's parameters that its table has (seed, gap, start, prior_strength), its entry's
+/// member parameters, the portfolio's store when it uses one, and the portfolio's best
+/// solution as its incumbent source.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sbcorla/chunks/learned_store.hpp"
 #include "sbcorla/search/solver.hpp"
 #include "sbcorla/util/param_table.hpp"
 
@@ -20,13 +23,11 @@ namespace sbcorla {
 
 /// @brief Parameters of the portfolio.
 struct HybridParams {
-  /// Members by registry name; a member that needs a repository (ECA, ERA, ECA3) takes
-  /// part only when `repository` names an existing file. Default: CA, RA, the sensor-set
-  /// local search, EL (one evaluation thread), ECA and ECA3 when a repository is given, and
-  /// the exact solver (which takes the others' best solution as its start once its flows
-  /// are enumerated).
+  /// Members by registry name; a member that requires a store (ECA, ERA, ECA3) takes part
+  /// only when the portfolio has one. Default: CA, RA, the sensor-set local search, EL (one
+  /// evaluation thread), ECA and ECA3 when a store is given, and the exact solver (which
+  /// takes the others' best solution as its start once its flows are enumerated).
   std::vector<std::string> members{"ca", "ra", "sensors", "el", "eca", "eca3", "exact"};
-  std::string repository;     ///< SQLite repository for ECA (empty: no ECA)
   std::uint64_t seed = 1;     ///< for the stochastic members
   double gap = 0;             ///< the exact member's relative gap
   std::string startFile;      ///< a solution file the exact member starts from (empty: none)
@@ -39,7 +40,8 @@ const ParamTable<HybridParams>& hybridParamTable();
 
 class HybridSolver final : public Solver {
  public:
-  explicit HybridSolver(HybridParams params = {});
+  /// @brief `store` (may be null) goes to the members that use one.
+  explicit HybridSolver(HybridParams params = {}, std::shared_ptr<LearnedStore> store = nullptr);
   [[nodiscard]] std::string_view name() const override { return "hybrid"; }
   /// @brief Its proofs and bounds are its members', each guarded by the registry.
   [[nodiscard]] bool provesUnderMinSuccess() const override { return true; }
@@ -54,6 +56,7 @@ class HybridSolver final : public Solver {
 
  private:
   HybridParams params_;
+  std::shared_ptr<LearnedStore> store_;
   IncumbentSource start_;
 };
 

@@ -1,4 +1,4 @@
-#include "repository_schema.hpp"
+#include "sqlite/chunk_schema.hpp"
 
 #include <stdexcept>
 
@@ -6,6 +6,7 @@
 
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/learned_store.hpp"
 
 namespace sbcorla::repository_detail {
 
@@ -81,16 +82,16 @@ int schemaVersionOf(SqliteDatabase& db) {
   return version.step() ? std::stoi(version.text(0)) : 0;
 }
 
-void refuseNewer(const std::filesystem::path& file, int version) {
-  if (version > ChunkRepository::kSchemaVersion)
-    throw std::runtime_error(file.string() + ": repository schema version " + std::to_string(version) +
-                             " is newer than this sbcorla's (" + std::to_string(ChunkRepository::kSchemaVersion) + ")");
+void refuseNewer(const std::string& location, int version) {
+  if (version > LearnedStore::kSchemaVersion)
+    throw std::runtime_error(location + ": repository schema version " + std::to_string(version) +
+                             " is newer than this sbcorla's (" + std::to_string(LearnedStore::kSchemaVersion) + ")");
 }
 
-void createOrUpgrade(SqliteDatabase& db, const std::filesystem::path& file) {
+void createOrUpgrade(SqliteDatabase& db, const std::string& location) {
   db.exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   const int version = schemaVersionOf(db);
-  refuseNewer(file, version);
+  refuseNewer(location, version);
   if (version == 0) {
     db.exec(
         "CREATE TABLE IF NOT EXISTS chunks (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, output_type TEXT NOT "
@@ -105,7 +106,7 @@ void createOrUpgrade(SqliteDatabase& db, const std::filesystem::path& file) {
   if (version >= 1 && version <= 3) upgradeFromVersion3(db);
   db.exec("CREATE INDEX IF NOT EXISTS chunks_by_output_and_type ON chunks (output_type, robot_type)");
   db.exec("CREATE INDEX IF NOT EXISTS chunks_by_output_and_robots ON chunks (output_type, robots)");
-  if (version != ChunkRepository::kSchemaVersion) setVersion(db, ChunkRepository::kSchemaVersion);
+  if (version != LearnedStore::kSchemaVersion) setVersion(db, LearnedStore::kSchemaVersion);
 }
 
 std::string needsText(const std::vector<std::string>& needs) { return nlohmann::json(needs).dump(); }

@@ -1,32 +1,32 @@
-#include "sbcorla/chunks/repository.hpp"
+#include "sqlite/chunk_tables.hpp"
 
-#include <chrono>
 #include <set>
 #include <stdexcept>
 
-#include "repository_schema.hpp"
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
+#include "sbcorla/chunks/learned_store.hpp"
+#include "sqlite/chunk_schema.hpp"
 
 namespace sbcorla {
 
 using repository_detail::needsText;
 
-ChunkRepository::ChunkRepository(const std::filesystem::path& file, Access access)
-    : db_(std::make_unique<SqliteDatabase>(file, 30000, access == Access::ReadOnly)) {
-  if (access == Access::ReadOnly) {
+SqliteChunkTables::SqliteChunkTables(SqliteDatabase& db, const std::string& location, StoreAccess access) : db_(&db) {
+  if (access == StoreAccess::ReadOnly) {
     SqliteStatement tables(db_->handle(),
                            "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('meta', 'chunks')");
     tables.step();
-    if (tables.integer(0) != 2) throw std::runtime_error(file.string() + ": not an sbcorla chunk repository");
+    if (tables.integer(0) != 2) throw std::runtime_error(location + ": not an sbcorla chunk repository");
     version_ = repository_detail::schemaVersionOf(*db_);
-    repository_detail::refuseNewer(file, version_);
+    repository_detail::refuseNewer(location, version_);
     return;
   }
-  if (db_->readOnly()) throw std::runtime_error(file.string() + ": the repository is read-only");
+  if (db_->readOnly()) throw std::runtime_error(location + ": the repository is read-only");
   SqliteTransaction t(*db_);
-  repository_detail::createOrUpgrade(*db_, file);
+  repository_detail::createOrUpgrade(*db_, location);
   t.commit();
+  version_ = LearnedStore::kSchemaVersion;
   insert_ = std::make_unique<SqliteStatement>(
       db_->handle(),
       "INSERT OR IGNORE INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body, "
@@ -35,9 +35,9 @@ ChunkRepository::ChunkRepository(const std::filesystem::path& file, Access acces
       std::make_unique<SqliteStatement>(db_->handle(), "UPDATE chunks SET harvested = harvested + 1 WHERE key = ?");
 }
 
-ChunkRepository::~ChunkRepository() = default;
+SqliteChunkTables::~SqliteChunkTables() = default;
 
-ChunkRepository::StoreResult ChunkRepository::store(const std::vector<FirstLevelChunk>& chunks) {
+StoreResult SqliteChunkTables::store(const std::vector<FirstLevelChunk>& chunks) {
   if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
   StoreResult r;
   SqliteTransaction t(*db_);
@@ -67,8 +67,8 @@ ChunkRepository::StoreResult ChunkRepository::store(const std::vector<FirstLevel
   return r;
 }
 
-std::vector<StoredChunk> ChunkRepository::queryStored(const std::optional<std::string>& outputType,
-                                                      const std::optional<std::string>& robotType) const {
+std::vector<StoredChunk> SqliteChunkTables::queryStored(const std::optional<std::string>& outputType,
+                                                        const std::optional<std::string>& robotType) const {
   const bool recorded = version_ >= 4;
   std::string sql = recorded    ? "SELECT id, body, harvested, used, last_used, trials, successes FROM chunks"
                     : indexed() ? "SELECT id, body, harvested, used, last_used FROM chunks"
@@ -94,14 +94,7 @@ std::vector<StoredChunk> ChunkRepository::queryStored(const std::optional<std::s
   return out;
 }
 
-std::vector<FirstLevelChunk> ChunkRepository::query(const std::optional<std::string>& outputType,
-                                                    const std::optional<std::string>& robotType) const {
-  std::vector<FirstLevelChunk> out;
-  for (StoredChunk& s : queryStored(outputType, robotType)) out.push_back(std::move(s.chunk));
-  return out;
-}
-
-std::vector<ChunkRepository::Row> ChunkRepository::rows() const {
+std::vector<SqliteChunkTables::Row> SqliteChunkTables::rows() const {
   std::vector<Row> out;
   if (!indexed()) {  // an older file opened read-only: the roles come from the bodies
     for (const StoredChunk& s : queryStored()) {
@@ -133,13 +126,7 @@ std::vector<ChunkRepository::Row> ChunkRepository::rows() const {
   return out;
 }
 
-std::size_t ChunkRepository::recordUse(const std::vector<std::string>& keys) {
-  const auto now =
-      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch());
-  return recordUse(keys, now.count());
-}
-
-std::size_t ChunkRepository::recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds) {
+std::size_t SqliteChunkTables::recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds) {
   if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
   SqliteTransaction t(*db_);
   SqliteStatement use(db_->handle(), "UPDATE chunks SET used = used + 1, last_used = ? WHERE key = ?");
@@ -153,7 +140,7 @@ std::size_t ChunkRepository::recordUse(const std::vector<std::string>& keys, std
   return counted;
 }
 
-void ChunkRepository::recordOutcomes(const std::vector<ChunkOutcomes>& outcomes) {
+void SqliteChunkTables::recordOutcomes(const std::vector<ChunkOutcomes>& outcomes) {
   if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
   SqliteTransaction t(*db_);
   repository_detail::RoleIndexer roles(*db_);
@@ -183,7 +170,7 @@ void ChunkRepository::recordOutcomes(const std::vector<ChunkOutcomes>& outcomes)
   t.commit();
 }
 
-ChunkRecords ChunkRepository::records() const {
+ChunkRecords SqliteChunkTables::records() const {
   ChunkRecords out;
   if (version_ < 4) return out;
   SqliteStatement q(db_->handle(), "SELECT key, trials, successes FROM chunks WHERE trials > 0");
@@ -191,13 +178,13 @@ ChunkRecords ChunkRepository::records() const {
   return out;
 }
 
-std::size_t ChunkRepository::size() const {
+std::size_t SqliteChunkTables::size() const {
   SqliteStatement q(db_->handle(), "SELECT COUNT(*) FROM chunks");
   q.step();
   return static_cast<std::size_t>(q.integer(0));
 }
 
-bool ChunkRepository::integrityOk() const {
+bool SqliteChunkTables::integrityOk() const {
   SqliteStatement q(db_->handle(), "PRAGMA integrity_check");
   return q.step() && q.text(0) == "ok";
 }

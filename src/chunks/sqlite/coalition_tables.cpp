@@ -1,10 +1,11 @@
-#include "sbcorla/chunks/coalition_store.hpp"
+#include "sqlite/coalition_tables.hpp"
 
 #include <algorithm>
 #include <set>
 #include <stdexcept>
 
 #include "sbcorla/chunks/capability.hpp"
+#include "sbcorla/chunks/coalition_roles.hpp"
 #include "sbcorla/util/sqlite.hpp"
 
 namespace sbcorla {
@@ -20,32 +21,6 @@ std::string outputsText(const CoalitionTemplate& c) {
 }
 
 }  // namespace
-
-std::string coalitionRolesText(const CoalitionTemplate& c) {
-  std::vector<char> served(c.robotCount(), 0);
-  for (const CoalitionGoal& g : c.goals) served[g.robot] = 1;
-  std::string text;
-  for (std::size_t r = 0; r < c.robotCount(); ++r)
-    text +=
-        (r ? ";" : "") + std::string(served[r] ? "*" : "") + capabilitySignature(c.graph, static_cast<ChunkRole>(r));
-  return text;
-}
-
-std::string coalitionTypesText(const CoalitionTemplate& c) {
-  std::string text;
-  for (const auto& type : c.graph.robotTypes) text += (text.empty() ? "" : " ") + type;
-  return text;
-}
-
-bool everyServedRoleGetsAll(const CoalitionTemplate& c) {
-  std::set<std::string> all;
-  std::vector<std::set<std::string>> got(c.robotCount());
-  for (const CoalitionGoal& g : c.goals) {
-    all.insert(g.info);
-    got[g.robot].insert(g.info);
-  }
-  return std::all_of(got.begin(), got.end(), [&](const auto& types) { return types.empty() || types == all; });
-}
 
 namespace {
 /// The fingerprint and the roles' texts (coalitionRolesText) sorted: templates of one shape need the
@@ -64,7 +39,7 @@ std::string shapeText(const CoalitionTemplate& c) {
   return text;
 }
 
-bool hasTable(SqliteDatabase& db, const char* name) {
+bool hasTable(const SqliteDatabase& db, const char* name) {
   SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
   q.bind(1, std::string(name));
   q.step();
@@ -167,33 +142,43 @@ bool cheapestInStep(SqliteDatabase& db) {
 }
 }  // namespace
 
-CoalitionStore::CoalitionStore(const std::filesystem::path& file, ChunkRepository::Access access)
-    : db_(std::make_unique<SqliteDatabase>(file, 30000, access == ChunkRepository::Access::ReadOnly)) {
-  if (access == ChunkRepository::Access::ReadWrite) {
-    if (db_->readOnly()) throw std::runtime_error(file.string() + ": the repository is read-only");
-    db_->exec(
-        "CREATE TABLE IF NOT EXISTS coalitions (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, robots INTEGER NOT "
-        "NULL, served INTEGER NOT NULL, cost REAL NOT NULL, fingerprint TEXT NOT NULL, outputs TEXT NOT NULL, schemas "
-        "TEXT NOT NULL, roles TEXT NOT NULL, shape TEXT NOT NULL, harvested INTEGER NOT NULL DEFAULT 1, body TEXT NOT "
-        "NULL, shape_key INTEGER)");
-    // Still used by pruneSameShape, by reads of files with unkeyed rows and by older sbcorla.
-    db_->exec("CREATE INDEX IF NOT EXISTS coalitions_by_shape ON coalitions (outputs, shape, cost, id)");
-    if (needsKeys(*db_) || !cheapestInStep(*db_)) {
-      SqliteTransaction t(*db_);  // each step checks again: another process may have upgraded it meanwhile
-      keyShapes(*db_);
-      if (!cheapestInStep(*db_)) rebuildCheapest(*db_);
-      t.commit();
-    }
-  }
-  table_ = hasTable(*db_, "coalitions");
-  cheapest_ = table_ && hasTable(*db_, "coalition_cheapest");
+SqliteCoalitionTables::SqliteCoalitionTables(SqliteDatabase& db, StoreAccess access) : db_(&db), access_(access) {
+  if (access_ == StoreAccess::ReadWrite && hasTable(*db_, "coalitions")) prepare();
+  haveTable();
 }
 
-CoalitionStore::~CoalitionStore() = default;
+void SqliteCoalitionTables::prepare() {
+  db_->exec(
+      "CREATE TABLE IF NOT EXISTS coalitions (id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, robots INTEGER NOT "
+      "NULL, served INTEGER NOT NULL, cost REAL NOT NULL, fingerprint TEXT NOT NULL, outputs TEXT NOT NULL, schemas "
+      "TEXT NOT NULL, roles TEXT NOT NULL, shape TEXT NOT NULL, harvested INTEGER NOT NULL DEFAULT 1, body TEXT NOT "
+      "NULL, shape_key INTEGER)");
+  // Still used by pruneSameShape, by reads of files with unkeyed rows and by older sbcorla.
+  db_->exec("CREATE INDEX IF NOT EXISTS coalitions_by_shape ON coalitions (outputs, shape, cost, id)");
+  if (needsKeys(*db_) || !cheapestInStep(*db_)) {
+    SqliteTransaction t(*db_);  // each step checks again: another process may have upgraded it meanwhile
+    keyShapes(*db_);
+    if (!cheapestInStep(*db_)) rebuildCheapest(*db_);
+    t.commit();
+  }
+  table_ = false;
+  haveTable();
+}
 
-ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTemplate>& templates) {
-  if (!table_) throw std::logic_error("the coalition store was opened read-only");
-  ChunkRepository::StoreResult r;
+bool SqliteCoalitionTables::haveTable() const {
+  if (!table_) {
+    table_ = hasTable(*db_, "coalitions");
+    cheapest_ = table_ && hasTable(*db_, "coalition_cheapest");
+  }
+  return table_;
+}
+
+SqliteCoalitionTables::~SqliteCoalitionTables() = default;
+
+StoreResult SqliteCoalitionTables::store(const std::vector<CoalitionTemplate>& templates) {
+  if (access_ == StoreAccess::ReadOnly) throw std::logic_error("the coalition store was opened read-only");
+  if (!haveTable() || !cheapest_) prepare();  // the first templates: the tables are created now
+  StoreResult r;
   SqliteTransaction t(*db_);
   SqliteStatement insert(
       db_->handle(),
@@ -260,9 +245,9 @@ ChunkRepository::StoreResult CoalitionStore::store(const std::vector<CoalitionTe
   return r;
 }
 
-std::vector<CoalitionTemplate> CoalitionStore::all() const {
+std::vector<CoalitionTemplate> SqliteCoalitionTables::all() const {
   std::vector<CoalitionTemplate> out;
-  if (!table_) return out;
+  if (!haveTable()) return out;
   SqliteStatement q(db_->handle(), "SELECT body FROM coalitions ORDER BY id");
   while (q.step()) out.push_back(coalitionFromText(q.text(0)));
   return out;
@@ -289,7 +274,7 @@ class ReadSnapshot {
 };
 
 /// Whether some robot type can play each role of `roles` (rolesText), served or not.
-bool everyRolePlayable(const CoalitionStore::Filter& filter, std::string_view roles) {
+bool everyRolePlayable(const CoalitionFilter& filter, std::string_view roles) {
   for (std::size_t at = 0; at <= roles.size();) {
     const std::size_t end = std::min(roles.find(';', at), roles.size());
     const std::size_t from = at < roles.size() && roles[at] == '*' ? at + 1 : at;
@@ -316,16 +301,16 @@ std::string schemasOfRoles(std::string_view roles) {
 }
 }  // namespace
 
-CoalitionStore::Found CoalitionStore::visitServing(const Filter& filter, const Visit& visit) const {
-  Found found;
-  if (!table_) return found;
+CoalitionFound SqliteCoalitionTables::visitServing(const CoalitionFilter& filter, const CoalitionVisit& visit) const {
+  CoalitionFound found;
+  if (!haveTable()) return found;
   std::vector<std::string> sorted = filter.required;
   std::sort(sorted.begin(), sorted.end());
   std::string outputs;
   for (const auto& t : sorted) outputs += (outputs.empty() ? "" : ",") + t;
   std::size_t shapes = 0;
   const ReadSnapshot snapshot(*db_);
-  const auto offer = [&](const Candidate& c, bool whole, std::string_view fingerprint) {
+  const auto offer = [&](const CoalitionCandidate& c, bool whole, std::string_view fingerprint) {
     // Playability first: it is cached per role's needs, while a definitions check hashes the
     // texts of a schema set, and sets are often all distinct (C-100: 577 of 577).
     if (whole && everyRolePlayable(filter, c.roles) &&
@@ -375,18 +360,8 @@ CoalitionStore::Found CoalitionStore::visitServing(const Filter& filter, const V
   return found;
 }
 
-CoalitionStore::Found CoalitionStore::serving(const Filter& filter) const {
-  std::vector<std::pair<double, std::int64_t>> kept;
-  Found found = visitServing(filter, [&](const Candidate& c) { kept.emplace_back(c.cost, c.id); });
-  std::sort(kept.begin(), kept.end());
-  found.templates.reserve(kept.size());
-  for (const auto& [cost, id] : kept)
-    if (auto t = byId(id)) found.templates.push_back(std::move(*t));
-  return found;
-}
-
-std::optional<CoalitionTemplate> CoalitionStore::byId(std::int64_t id) const {
-  if (!table_) return std::nullopt;
+std::optional<CoalitionTemplate> SqliteCoalitionTables::byId(std::int64_t id) const {
+  if (!haveTable()) return std::nullopt;
   if (!byId_) byId_ = std::make_unique<SqliteStatement>(db_->handle(), "SELECT body FROM coalitions WHERE id = ?");
   byId_->bind(1, id);
   std::optional<CoalitionTemplate> t;
@@ -395,8 +370,8 @@ std::optional<CoalitionTemplate> CoalitionStore::byId(std::int64_t id) const {
   return t;
 }
 
-std::size_t CoalitionStore::pruneSameShape(bool dryRun) {
-  if (!table_) return 0;
+std::size_t SqliteCoalitionTables::pruneSameShape(bool dryRun) {
+  if (!haveTable()) return 0;
   const char* dearer =
       "SELECT id FROM (SELECT id, ROW_NUMBER() OVER (PARTITION BY outputs, shape ORDER BY cost, id) AS rank FROM "
       "coalitions) WHERE rank > 1";
@@ -412,8 +387,8 @@ std::size_t CoalitionStore::pruneSameShape(bool dryRun) {
   return n;
 }
 
-std::size_t CoalitionStore::size() const {
-  if (!table_) return 0;
+std::size_t SqliteCoalitionTables::size() const {
+  if (!haveTable()) return 0;
   SqliteStatement q(db_->handle(), "SELECT COUNT(*) FROM coalitions");
   q.step();
   return static_cast<std::size_t>(q.integer(0));

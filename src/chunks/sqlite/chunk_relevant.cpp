@@ -1,13 +1,13 @@
-// ChunkRepository::relevantTo: the chunks a team can play, found through the signature index.
+// SqliteChunkTables::relevantTo: the chunks a team can play, found through the signature index.
 
 #include <algorithm>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
 
-#include "repository_schema.hpp"
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
+#include "sqlite/chunk_schema.hpp"
 
 namespace sbcorla {
 
@@ -40,7 +40,7 @@ class ReadSnapshot {
 
 }  // namespace
 
-std::vector<FirstLevelChunk> ChunkRepository::relevantTo(
+std::vector<FirstLevelChunk> SqliteChunkTables::relevantTo(
     const std::vector<std::string>& outputTypes, const std::vector<std::vector<std::string>>& robotSchemaSets) const {
   std::set<std::vector<std::string>> distinct;
   for (std::vector<std::string> names : robotSchemaSets) {
@@ -115,20 +115,6 @@ std::vector<FirstLevelChunk> ChunkRepository::relevantTo(
     body.reset();
   }
   return out;
-}
-
-std::vector<FirstLevelChunk> ChunkRepository::relevantTo(const Problem& problem) const {
-  const Team& team = problem.team;
-  std::vector<std::string> outputs;
-  for (const TypeId t : problem.task.required) outputs.push_back(team.infoType(t).name);
-  std::set<std::vector<std::string>> sets;  // robots of one type share one set: few distinct
-  for (RobotId r = 0; r < team.robotCount(); ++r) {
-    std::vector<std::string> names;
-    for (const SchemaId s : team.schemasOf(r)) names.push_back(team.schema(s).name);
-    std::sort(names.begin(), names.end());
-    sets.insert(std::move(names));
-  }
-  return relevantTo(outputs, {sets.begin(), sets.end()});
 }
 
 }  // namespace sbcorla

@@ -1,4 +1,4 @@
-// ChunkRepository::prune: dominated chunks, then the least useful beyond a capacity, never
+// SqliteChunkTables::prune: dominated chunks, then the least useful beyond a capacity, never
 // the last chunk of an (output type, receiver's signature) pair.
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "repository_schema.hpp"
+#include "sqlite/chunk_schema.hpp"
 
 namespace sbcorla {
 
@@ -23,7 +23,7 @@ std::string joined(const std::vector<std::string>& signatures) {
 
 }  // namespace
 
-PruneResult ChunkRepository::prune(std::optional<std::size_t> capacity, bool dryRun) {
+PruneResult SqliteChunkTables::prune(std::optional<std::size_t> capacity, bool dryRun) {
   if (!insert_ && !dryRun) throw std::logic_error("the chunk repository was opened read-only");
   std::optional<SqliteTransaction> t;
   if (insert_) t.emplace(*db_);  // a dry run on a writable file reads what a real one would

@@ -1,19 +1,18 @@
 #pragma once
-// The repository's tables and their upgrades (repository_schema.cpp), shared by the parts of
-// ChunkRepository (repository.cpp, repository_relevant.cpp, repository_prune.cpp).
+// The chunk tables and their upgrades (chunk_schema.cpp), shared by the parts of
+// SqliteChunkTables (chunk_tables.cpp, chunk_relevant.cpp, chunk_prune.cpp).
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/util/sqlite.hpp"
+#include "sqlite/chunk_tables.hpp"
 
 namespace sbcorla {
 
 /// One stored chunk without its body: what pruning and the scans of old files need.
-struct ChunkRepository::Row {
+struct SqliteChunkTables::Row {
   std::int64_t id = 0;
   std::string key, outputType, fingerprint;
   double cost = 0;
@@ -25,11 +24,11 @@ namespace repository_detail {
 
 /// The schema version in `meta` (0 when there is none).
 int schemaVersionOf(SqliteDatabase& db);
-/// Throws std::runtime_error naming the file when `version` is newer than this sbcorla's.
-void refuseNewer(const std::filesystem::path& file, int version);
+/// Throws std::runtime_error naming the store when `version` is newer than this sbcorla's.
+void refuseNewer(const std::string& location, int version);
 /// Creates the tables of a new repository, or brings an older one to kSchemaVersion; the
 /// caller holds the transaction.
-void createOrUpgrade(SqliteDatabase& db, const std::filesystem::path& file);
+void createOrUpgrade(SqliteDatabase& db, const std::string& location);
 
 /// The canonical text of a role's needs in the signatures table: a JSON array of the sorted
 /// distinct schema names (exact for any name, unlike the comma-joined capabilitySignature).

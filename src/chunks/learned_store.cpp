@@ -1,0 +1,48 @@
+// What every LearnedStore does the same way, on top of the backend's calls.
+
+#include "sbcorla/chunks/learned_store.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+namespace sbcorla {
+
+std::vector<FirstLevelChunk> LearnedStore::query(const std::optional<std::string>& outputType,
+                                                 const std::optional<std::string>& robotType) const {
+  std::vector<FirstLevelChunk> out;
+  for (StoredChunk& s : queryStored(outputType, robotType)) out.push_back(std::move(s.chunk));
+  return out;
+}
+
+std::vector<FirstLevelChunk> LearnedStore::relevantTo(const Problem& problem) const {
+  const Team& team = problem.team;
+  std::vector<std::string> outputs;
+  for (const TypeId t : problem.task.required) outputs.push_back(team.infoType(t).name);
+  std::set<std::vector<std::string>> sets;  // robots of one type share one set: few distinct
+  for (RobotId r = 0; r < team.robotCount(); ++r) {
+    std::vector<std::string> names;
+    for (const SchemaId s : team.schemasOf(r)) names.push_back(team.schema(s).name);
+    std::sort(names.begin(), names.end());
+    sets.insert(std::move(names));
+  }
+  return relevantTo(outputs, {sets.begin(), sets.end()});
+}
+
+std::size_t LearnedStore::recordUse(const std::vector<std::string>& keys) {
+  const auto now =
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch());
+  return recordUse(keys, now.count());
+}
+
+CoalitionFound LearnedStore::serving(const CoalitionFilter& filter) const {
+  std::vector<std::pair<double, std::int64_t>> kept;
+  CoalitionFound found = visitServing(filter, [&](const CoalitionCandidate& c) { kept.emplace_back(c.cost, c.id); });
+  std::sort(kept.begin(), kept.end());
+  found.templates.reserve(kept.size());
+  for (const auto& [cost, id] : kept)
+    if (auto t = coalitionById(id)) found.templates.push_back(std::move(*t));
+  return found;
+}
+
+}  // namespace sbcorla
