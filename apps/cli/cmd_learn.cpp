@@ -17,15 +17,14 @@
 #include "open_repository.hpp"
 #include "rounded.hpp"
 #include "run_guard.hpp"
-#include "sbcorla/chunks/coalition_store.hpp"
 #include "sbcorla/chunks/learning.hpp"
-#include "sbcorla/chunks/repository.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/evolve/el_trace.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/service/learn_request.hpp"
 #include "sbcorla/util/atomic_file.hpp"
 #include "solver_flags.hpp"
 #include "solver_options.hpp"
@@ -57,10 +56,8 @@ int runLearn(const LearnOptions& o) {
                input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
     return kOk;
   }
-  files.repository("--repo", o.repo, true).output("--out", o.out).output("--trace", o.trace);
-  // Opened now, so that a repository that cannot take the chunks is known before EL runs.
-  const std::unique_ptr<ChunkRepository> repo = openRepository(o.repo, true);
-  const Problem p = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
+  planRepository(files, "--repo", o.repo, true);
+  files.output("--out", o.out).output("--trace", o.trace);
   const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
@@ -69,7 +66,12 @@ int runLearn(const LearnOptions& o) {
   // A teacher with generations (EL) has a trace, reports each generation, and ends by its own
   // budget; the others are stopped by a time limit.
   const bool el = entry->can.reportsGenerations;
-  nlohmann::json params = nlohmann::json::object();
+  service::LearnRequest request;
+  request.repository = o.repo;
+  service::SolveRequest& teacher = request.teacher;
+  teacher.problem = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
+  teacher.algorithm = o.algo;
+  nlohmann::json& params = teacher.parameters;
   if (const auto error = applySolverFlags(*entry, o.el, params)) {
     fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
@@ -86,68 +88,60 @@ int runLearn(const LearnOptions& o) {
     }
     params["seed"] = *o.seed;
   }
-  // A teacher that reads chunks (ECA, the portfolio's ECA member) reads this repository.
-  if (entry->accepts("repo")) params["repo"] = o.repo;
   if (const auto error = applySettings(*entry, o.settings, params)) {
     fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
   }
-  std::unique_ptr<Solver> solver;
+  const Problem& p = teacher.problem;
+  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
+  std::vector<GenerationReport> trace;
+  teacher.hooks = reportingHooks(p.team, showProgress, o.trace.empty() ? nullptr : &trace);
+  if (showProgress && !el) teacher.progress = progressLines(p.team);
+  teacher.timeLimitSeconds = el ? o.timeLimit : o.timeLimit.value_or(kDefaultTeacherSeconds);
+  teacher.memoryLimitMb = o.memoryLimitMb;
+  const StopOnSignal signals;
+  teacher.cancel = signals.flag();
+  // The repository is opened for writing now, so that one that cannot take the chunks is
+  // known before the teacher runs.
+  std::optional<service::LearnJob> job;
   try {
-    solver = makeSolver(o.algo, params);
-  } catch (const std::invalid_argument& e) {
+    job.emplace(std::move(request));
+  } catch (const service::RequestError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
   }
-  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
-  std::vector<GenerationReport> trace;
-  solver->setHooks(reportingHooks(p.team, showProgress, o.trace.empty() ? nullptr : &trace));
-  const ProgressFn progress = showProgress && !el ? progressLines(p.team) : ProgressFn{};
-  Termination termination;
-  if (const auto limit = el ? o.timeLimit : o.timeLimit.value_or(kDefaultTeacherSeconds)) termination.timeLimit(*limit);
-  termination.memoryLimit(memoryLimitBytes(o.memoryLimitMb));
-  LearnedPlan plan;
-  {
-    const StopOnSignal signals;
-    termination.cancelOn(signals.flag());
-    plan = learnFrom(*solver, p, termination, progress);
-  }
-  if (!plan.check.valid()) {
-    fmt::print(stderr, "error: internal: {} produced an invalid solution ({})\n", o.algo,
-               plan.check.violations.front().message);
+  service::LearnOutcome learned;
+  try {
+    learned = job->run();
+  } catch (const std::logic_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
     return kFailure;
   }
-  const SolveResult& result = plan.result;
+  const Problem& solved = job->teacher().request().problem;
+  const SolveResult& result = learned.teacher.result;
   if (!o.trace.empty()) writeFileAtomically(o.trace, elTraceCsv(trace));
-  nlohmann::json stats = result.stats.toJson();
-  stats["status"] = std::string(statusName(result.status));
-  if (!o.out.empty()) writeSolutionFile(o.out, p, result.solution, o.algo, stats);
+  if (!o.out.empty()) writeSolutionFile(o.out, solved, result.solution, o.algo, learned.teacher.stats);
   // The fittest of a generation need not be the best solution (the order of solutions puts
   // more assigned robots first): the last progress line names the one that is kept.
   if (el) {
     const EvolutionFigures evolution = result.stats.evolution.value_or(EvolutionFigures{0, "?", 0.0});
     if (showProgress)
       fmt::print(stderr, "[{:8.2f} s] best solution over all generations: assigned {}/{}, cost {}\n",
-                 result.stats.elapsedSeconds, result.figures.assigned.size(), p.team.robotCount(),
+                 result.stats.elapsedSeconds, result.figures.assigned.size(), solved.team.robotCount(),
                  roundedCost(result.figures.cost));
     fmt::print(
         "el: {} generations in {:.3f} s (stopped: {}), best fitness {:.4f}; best solution over all generations: {} of "
         "{} robots assigned, cost {:.10g}\n",
         evolution.generations, result.stats.elapsedSeconds, evolution.stop, evolution.bestFitness,
-        result.figures.assigned.size(), p.team.robotCount(), result.figures.cost);
+        result.figures.assigned.size(), solved.team.robotCount(), result.figures.cost);
   } else {
     fmt::print("{}: {} in {:.3f} s (stopped: {}), {}\n", o.algo, statusName(result.status), result.stats.elapsedSeconds,
-               stopReasonName(result.stats.stoppedBy), figuresLine(p.team, result.figures));
+               stopReasonName(result.stats.stoppedBy), figuresLine(solved.team, result.figures));
   }
-
-  const auto& chunks = plan.chunks;
-  const auto stored = onRepository(o.repo, [&] { return repo->store(chunks); });
-  fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), stored.added,
-             stored.present, o.repo, repo->size());
-  CoalitionStore coalitions(o.repo);
-  const auto kept = onRepository(o.repo, [&] { return coalitions.store(plan.coalitions); });
-  fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", plan.coalitions.size(),
-             kept.added, kept.present, o.repo, coalitions.size());
+  fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", learned.chunksHarvested,
+             learned.chunks.added, learned.chunks.present, o.repo, learned.chunkTotal);
+  fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", learned.coalitionsHarvested,
+             learned.coalitions.added, learned.coalitions.present, o.repo, learned.coalitionTotal);
   return kOk;
 }
 

@@ -107,16 +107,16 @@ int runOnline(const OnlineOptions& o) {
     fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
   }
+  std::shared_ptr<LearnedStore> store;
   if (o.repo) {
-    files.repository("--repo", *o.repo, true);
-    [[maybe_unused]] const auto opened = openRepository(*o.repo, true);  // a chunk repository, created if missing
-    params.repository = *o.repo;
+    planRepository(files, "--repo", *o.repo, true);
+    store = openRepository(*o.repo, true);  // a chunk repository, created if missing
+    params.store = store;
   }
   const StopOnSignal signals;
   service::OnlineDriverOptions options;
   options.improveSeconds = o.improveSeconds;
   options.brief = o.brief;
-  options.repository = o.repo.value_or("");
   options.cancel = signals.flag();
   std::unique_ptr<service::OnlineDriver> driver;
   try {

@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "open_repository.hpp"
 #include "run_guard.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
 #include "sbcorla/io/dot_export.hpp"
@@ -47,11 +48,16 @@ struct SolveOptionsCli {
   SolverFlags el;
 };
 
-/// The default of `key` in the entry's table (as JSON), or null.
-nlohmann::json defaultOf(const SolverEntry& entry, std::string_view key) {
-  for (const ParamInfo& p : entry.parameters)
-    if (p.key == key) return nlohmann::json::parse(p.defaultValue, nullptr, false);
-  return nullptr;
+/// The algorithms that read a learned store (--repo), in alphabetical order.
+std::string algorithmsReadingStores() {
+  std::vector<std::string> names;
+  for (const SolverEntry& e : solverRegistry())
+    if (e.store != StoreUse::None) names.emplace_back(e.name);
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : (i + 1 == names.size() ? " and " : ", ")) + names[i];
+  return out;
 }
 
 int runSolve(const SolveOptionsCli& o) {
@@ -81,12 +87,15 @@ int runSolve(const SolveOptionsCli& o) {
   for (const auto& [flag, given, key] :
        {std::tuple{"--gap", o.gap.has_value(), "gap"}, std::tuple{"--start", o.start.has_value(), "start"},
         std::tuple{"--trials", o.trials.has_value(), "trials"}, std::tuple{"--seed", o.seed.has_value(), "seed"},
-        std::tuple{"--max-local-nodes", o.maxLocalNodes.has_value(), "max_local_nodes"},
-        std::tuple{"--repo", o.repo.has_value(), "repo"}})
+        std::tuple{"--max-local-nodes", o.maxLocalNodes.has_value(), "max_local_nodes"}})
     if (given && !entry->accepts(key)) {
       fmt::print(stderr, "error: {} applies to --algo {} only (got --algo {})\n", flag, algorithmsTaking(key), o.algo);
       return kBadInput;
     }
+  if (o.repo && entry->store == StoreUse::None) {
+    fmt::print(stderr, "error: --repo applies to --algo {} only (got --algo {})\n", algorithmsReadingStores(), o.algo);
+    return kBadInput;
+  }
   service::SolveRequest request;
   request.problem = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   request.algorithm = o.algo;
@@ -104,13 +113,10 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "error: {}\n", *error);
     return kBadInput;
   }
-  if (entry->accepts("repo")) {
-    const nlohmann::json fallback = defaultOf(*entry, "repo");
-    request.repository = o.repo.value_or(fallback.is_string() ? fallback.get<std::string>() : std::string());
-    if (params.contains("repo")) request.repository = params["repo"].get<std::string>();  // --set repo=R
-    params.erase("repo");
-    if (!request.repository.empty() && std::filesystem::exists(request.repository))
-      files.repository("--repo", request.repository, false);
+  if (entry->store != StoreUse::None) {
+    request.repository = o.repo.value_or(entry->defaultStore);
+    if (!request.repository.empty() && repositoryExists(request.repository))
+      planRepository(files, "--repo", request.repository, false);
   }
   request.startFile = o.start.value_or("");
   request.timeLimitSeconds = o.timeLimit;

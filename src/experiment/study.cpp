@@ -187,7 +187,7 @@ class Parser {
     for (const auto& [name, at] : named) {
       if (!registered(name)) y_.fail(at, "unknown algorithm '" + name + "' (available: " + solverNames() + ")");
       const SolverEntry& entry = *findSolver(name);
-      if (b.kind == RunKind::Solve && entry.needsRepository)
+      if (b.kind == RunKind::Solve && entry.store == StoreUse::Requires)
         y_.fail(at, name + " needs learned chunks: use a learn_then_eca block");
       if (b.kind == RunKind::Learn && !entry.can.reportsGenerations)
         y_.fail(at, "a learn block runs a solver with generations (" +

@@ -56,6 +56,9 @@ std::unique_ptr<Solver> guardMinSuccess(std::unique_ptr<Solver> solver) {
 
 namespace {
 
+/// The repository a front end opens for a chunk search when none is named.
+constexpr std::string_view kDefaultStore = "scs.db";
+
 std::deque<SolverEntry> buildRegistry() {
   std::deque<SolverEntry> all;
   all.push_back(makeSolverEntry("ca", "Centralized ASyMTRe (Algorithm 1): greedy over robot orderings, anytime",
@@ -78,31 +81,39 @@ std::deque<SolverEntry> buildRegistry() {
   // In a portfolio, the portfolio's threads are the parallelism, and EL keeps evolving
   // after a complete solution, for cheaper ones.
   all.back().asMember = {{"threads", 1}, {"stop_when_complete", false}};
-  all.push_back(
-      makeSolverEntry("eca",
-                      "Chunk-based online search (Algorithm 5): second-level chunks from the repository, robot-type "
-                      "orderings",
-                      ecaParamTable(), [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, false); },
-                      {.recordsChunkUse = true, .readsChunks = true}));
-  all.back().needsRepository = true;
-  all.push_back(
-      makeSolverEntry("era", "Randomised chunk-based search: random robot-type orderings and chunk choices, seeded",
-                      eraParamTable(), [](const EcaParams& p) { return std::make_unique<ChunkSearchSolver>(p, true); },
-                      {.seeded = true, .recordsChunkUse = true, .readsChunks = true}));
-  all.back().needsRepository = true;
-  all.push_back(
-      makeSolverEntry("eca2",
-                      "ECA v.2 (Appendix A.4): chunks serve whom they can, CA's schemas serve the rest; solves teams "
-                      "no chunk covers",
-                      ecaV2ParamTable(), [](const EcaV2Params& p) { return std::make_unique<EcaV2Solver>(p); },
-                      {.recordsChunkUse = true, .readsChunks = true}));
-  all.push_back(
-      makeSolverEntry("eca3",
-                      "Coalition chunks (the third level): learned coalitions laid onto robots that can play their "
-                      "roles, CA's schemas serve the rest; anytime over template orders, seeded",
-                      eca3ParamTable(), [](const Eca3Params& p) { return std::make_unique<CoalitionSearchSolver>(p); },
-                      {.seeded = true, .recordsChunkUse = true}));
-  all.back().needsRepository = true;
+  all.push_back(makeSolverEntry(
+      "eca",
+      "Chunk-based online search (Algorithm 5): second-level chunks from the repository, robot-type "
+      "orderings",
+      ecaParamTable(),
+      [](const EcaParams& p, const SolverContext& c) { return std::make_unique<ChunkSearchSolver>(p, false, c.store); },
+      {.recordsChunkUse = true, .readsChunks = true}));
+  all.back().store = StoreUse::Requires;
+  all.back().defaultStore = kDefaultStore;
+  all.push_back(makeSolverEntry(
+      "era", "Randomised chunk-based search: random robot-type orderings and chunk choices, seeded", eraParamTable(),
+      [](const EcaParams& p, const SolverContext& c) { return std::make_unique<ChunkSearchSolver>(p, true, c.store); },
+      {.seeded = true, .recordsChunkUse = true, .readsChunks = true}));
+  all.back().store = StoreUse::Requires;
+  all.back().defaultStore = kDefaultStore;
+  all.push_back(makeSolverEntry(
+      "eca2",
+      "ECA v.2 (Appendix A.4): chunks serve whom they can, CA's schemas serve the rest; solves teams "
+      "no chunk covers",
+      ecaV2ParamTable(),
+      [](const EcaV2Params& p, const SolverContext& c) { return std::make_unique<EcaV2Solver>(p, c.store); },
+      {.recordsChunkUse = true, .readsChunks = true}));
+  all.back().store = StoreUse::Reads;
+  all.back().defaultStore = kDefaultStore;
+  all.push_back(makeSolverEntry(
+      "eca3",
+      "Coalition chunks (the third level): learned coalitions laid onto robots that can play their "
+      "roles, CA's schemas serve the rest; anytime over template orders, seeded",
+      eca3ParamTable(),
+      [](const Eca3Params& p, const SolverContext& c) { return std::make_unique<CoalitionSearchSolver>(p, c.store); },
+      {.seeded = true, .recordsChunkUse = true}));
+  all.back().store = StoreUse::Requires;
+  all.back().defaultStore = kDefaultStore;
   // In a portfolio its first packings are what it adds; the other members get the cores.
   all.back().asMember = {{"orderings", 256}};
   std::string members;
@@ -117,17 +128,18 @@ std::deque<SolverEntry> buildRegistry() {
       hybridParamTable(), [](const HybridParams& p) { return std::make_unique<HybridSolver>(p); },
       {.seeded = true, .startable = true, .provesBounds = true, .portfolioMember = false, .portfolio = true}));
   // The members' own parameters (`NAME.KEY`) go to them, not through the portfolio's table.
-  all.back().make = [](const nlohmann::json& params) -> std::unique_ptr<Solver> {
+  all.back().store = StoreUse::Reads;  // its chunk searches join when it has a store
+  all.back().make = [](const nlohmann::json& params, const SolverContext& context) -> std::unique_ptr<Solver> {
     auto [own, members] = splitMemberParams(*findSolver("hybrid"), params);
     HybridParams p = hybridParamTable().fromJson(own);
     for (const auto& [name, keys] : members.items()) try {
-        static_cast<void>(findSolver(name)->make(keys));  // its table checks them now, not when it starts
+        static_cast<void>(findSolver(name)->make(keys, {}));  // its table checks them now, not when it starts
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument("hybrid: " + name + ": " + e.what());
       }
     p.memberParams = std::move(members);
     p.validate();
-    return guardMinSuccess(std::make_unique<HybridSolver>(std::move(p)));
+    return guardMinSuccess(std::make_unique<HybridSolver>(std::move(p), context.store));
   };
   all.push_back(makeSolverEntry(
       "exact",
@@ -232,8 +244,8 @@ std::string solversWith(bool SolverCapabilities::*can) {
   return names;
 }
 
-std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params) {
-  if (const SolverEntry* e = findSolver(name)) return e->make(params);
+std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params, const SolverContext& context) {
+  if (const SolverEntry* e = findSolver(name)) return e->make(params, context);
   throw std::invalid_argument("unknown algorithm '" + std::string(name) + "' (available: " + solverNames() + ")");
 }
 

@@ -39,14 +39,14 @@ nlohmann::ordered_json planJson(const OnlineSession& s, const PlanVersion& v, bo
 }
 
 OnlineDriver::OnlineDriver(const Problem& problem, OnlineParams params, OnlineDriverOptions options, Sink sink)
-    : options_(std::move(options)), sink_(std::move(sink)) {
+    : options_(std::move(options)), sink_(std::move(sink)), store_(params.store) {
   session_ = std::make_unique<OnlineSession>(problem, std::move(params));
   send(planJson(*session_, session_->plan(), options_.brief));
-  if (!options_.repository.empty()) {
-    loadEvidence(options_.repository, session_->accommodation());
+  if (store_) {
+    loadEvidence(*store_, session_->accommodation());
     const std::uint64_t before = session_->plan().version;
     if (!session_->accommodation().evidence().empty())
-      session_->refreshEstimates("evidence from " + options_.repository);
+      session_->refreshEstimates("evidence from " + store_->location());
     if (session_->plan().version != before) send(planJson(*session_, session_->plan(), options_.brief));
   }
   startImprover();
@@ -88,8 +88,7 @@ std::optional<std::string> OnlineDriver::submit(std::string_view text, std::size
     const std::uint64_t before = session_->plan().version;
     const PlanVersion& v = session_->apply(event);
     // Saved before the improvement starts, so that its chunk searches rank by it.
-    if (!options_.repository.empty() && event.kind == OnlineEvent::Kind::Outcomes)
-      saveLearned(options_.repository, session_->accommodation());
+    if (store_ && event.kind == OnlineEvent::Kind::Outcomes) saveLearned(*store_, session_->accommodation());
     if (v.version != before) {
       send(planJson(*session_, v, options_.brief));
       startImprover();
@@ -109,7 +108,7 @@ std::optional<std::string> OnlineDriver::submit(std::string_view text, std::size
 
 void OnlineDriver::finish() {
   if (improver_.joinable()) improver_.join();
-  if (!options_.repository.empty()) saveLearned(options_.repository, session_->accommodation());
+  if (store_) saveLearned(*store_, session_->accommodation());
 }
 
 }  // namespace sbcorla::service

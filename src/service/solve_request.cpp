@@ -10,10 +10,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "sbcorla/chunks/chunk_use.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
-#include "sbcorla/service/chunk_use.hpp"
 #include "sbcorla/util/memory.hpp"
 
 namespace sbcorla::service {
@@ -89,24 +90,35 @@ SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
     throw RequestError(fmt::format("unknown algorithm '{}' (available: {})", request_.algorithm, solverNames()));
   const SolveRequest& r = request_;
   nlohmann::json params = r.parameters.is_null() ? nlohmann::json::object() : r.parameters;
-  if (!r.repository.empty() && !entry_->accepts("repo"))
+  SolverContext context;
+  if ((r.store || !r.repository.empty()) && entry_->store == StoreUse::None)
     throw RequestError(fmt::format("--algo {} reads no repository", entry_->name));
-  if (r.repository.empty() && entry_->needsRepository)
+  if (!r.store && r.repository.empty() && entry_->store == StoreUse::Requires)
     throw RequestError(
         fmt::format("--algo {} needs a chunk repository (learn chunks first: sbcorla learn --repo R)", entry_->name));
-  if (!r.repository.empty()) {
-    if (!std::filesystem::exists(r.repository)) {
-      if (entry_->needsRepository)
-        throw RequestError(fmt::format("{}: --repo: no such repository (learn chunks first: sbcorla learn --repo {})",
-                                       r.repository, r.repository));
-      warnings_.push_back(
-          fmt::format("{}: --repo: no such repository; {} runs without chunks", r.repository, entry_->name));
-    } else {
-      checkRepository(r.repository);  // its schema, before the search
-      if (entry_->can.recordsChunkUse) chunkRepository_ = r.repository;
+  context.store = r.store;
+  if (!context.store && !r.repository.empty()) {
+    const std::string shown = redactedLocation(r.repository);
+    bool exists = false;
+    try {
+      exists = storeExists(r.repository);
+    } catch (const std::invalid_argument& e) {
+      throw RequestError(e.what());
     }
-    params["repo"] = r.repository;
+    if (!exists) {
+      if (entry_->store == StoreUse::Requires)
+        throw RequestError(
+            fmt::format("{}: --repo: no such repository (learn chunks first: sbcorla learn --repo {})", shown, shown));
+      warnings_.push_back(fmt::format("{}: --repo: no such repository; {} runs without chunks", shown, entry_->name));
+    } else {
+      try {  // its schema checked before the search, which only reads
+        context.store = openStore(r.repository, StoreAccess::ReadOnly);
+      } catch (const std::runtime_error& e) {
+        throw InputError(shown, 0, 0, std::string("--repo: cannot use the repository: ") + e.what());
+      }
+    }
   }
+  if (context.store && entry_->can.recordsChunkUse) chunkRepository_ = r.store ? r.store->location() : r.repository;
   if (!r.startFile.empty()) {
     if (!entry_->can.startable) throw RequestError(fmt::format("--algo {} takes no start solution", entry_->name));
     try {
@@ -122,7 +134,7 @@ SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
     params["start"] = r.startFile;
   }
   try {
-    solver_ = makeSolver(entry_->name, params);
+    solver_ = makeSolver(entry_->name, params, context);
   } catch (const std::invalid_argument& e) {
     throw RequestError(e.what());
   }
@@ -144,8 +156,11 @@ SolveOutcome SolveJob::run() {
   {
     const double spent = std::chrono::duration<double>(Termination::Clock::now() - r.started).count();
     Termination termination;
-    termination.timeLimit(std::max(0.0, r.timeLimitSeconds - spent - writeReserve(p, r.timeLimitSeconds)))
-        .memoryLimit(memoryLimitBytes(r.memoryLimitMb));
+    if (r.timeLimitSeconds) {
+      const double reserve = r.reserveForWriting ? writeReserve(p, *r.timeLimitSeconds) : 0.0;
+      termination.timeLimit(std::max(0.0, *r.timeLimitSeconds - spent - reserve));
+    }
+    termination.memoryLimit(memoryLimitBytes(r.memoryLimitMb));
     if (r.cancel) termination.cancelOn(r.cancel);
     try {
       out.result = solver_->solve(p, termination, progress);

@@ -2,18 +2,21 @@
 /// @file registry.hpp
 /// @brief Maps `--algo` names to solvers. Each entry's parameters come from the solver's
 /// parameter table (util/param_table.hpp): a JSON object of its keys, unknown keys and
-/// bad values rejected with the parameter named.
+/// bad values rejected with the parameter named. A solver that learns from a store gets an
+/// opened one in its SolverContext: no solver knows where a store lives.
 
 #include <deque>
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/chunks/learned_store.hpp"
 #include "sbcorla/search/solver.hpp"
 #include "sbcorla/util/param_table.hpp"
 
@@ -33,17 +36,32 @@ struct SolverCapabilities {
   bool readsChunks = false;         ///< plans from first-level chunks (a repository learned from one plan serves it)
 };
 
+/// @brief What a solver is built with beside its parameters.
+struct SolverContext {
+  /// The learned store the solver reads (null: none). Shared: the portfolio's members read
+  /// one store from several threads (learned_store.hpp allows it).
+  std::shared_ptr<LearnedStore> store;
+};
+
+/// @brief How a solver uses a learned store.
+enum class StoreUse {
+  None,      ///< never
+  Reads,     ///< reads one when given, runs without
+  Requires,  ///< cannot do anything useful without one (a portfolio runs it only with one)
+};
+
 struct SolverEntry {
   std::string name;
   std::string summary;
   std::vector<ParamInfo> parameters;  ///< what `make` accepts, in the table's order
-  std::function<std::unique_ptr<Solver>(const nlohmann::json& params)> make;
+  std::function<std::unique_ptr<Solver>(const nlohmann::json& params, const SolverContext& context)> make;
   /// The JSON value of `--set KEY=VALUE` text, as the parameter's type wants.
   std::function<nlohmann::json(const std::string& key, std::string_view text)> valueFromText;
   /// Parameters a portfolio sets when it runs this solver as a member.
   nlohmann::json asMember = nlohmann::json::object();
-  /// The solver cannot run without a chunk repository (`repo`).
-  bool needsRepository = false;
+  StoreUse store = StoreUse::None;
+  /// The store a front end opens for it when none is named (empty: none).
+  std::string defaultStore;
   SolverCapabilities can;
 
   /// @brief Whether `make` takes `key`: a key of its table or, for a portfolio, `NAME.KEY`
@@ -51,8 +69,9 @@ struct SolverEntry {
   [[nodiscard]] bool accepts(std::string_view key) const;
 };
 
-/// @brief An entry whose parameters are those of `table` and whose solver is `build(P)`,
-/// wrapped by guardMinSuccess. The table must outlive the entry (a function-local static).
+/// @brief An entry whose parameters are those of `table` and whose solver is `build(P)` or
+/// `build(P, context)`, wrapped by guardMinSuccess. The table must outlive the entry (a
+/// function-local static).
 template <class P, class Build>
 SolverEntry makeSolverEntry(std::string name, std::string summary, const ParamTable<P>& table, Build build,
                             SolverCapabilities can = {});
@@ -77,7 +96,8 @@ std::string solversWith(bool SolverCapabilities::*can);
 
 /// @brief Builds solver `name` with `params` (e.g. {"trials": 100, "seed": 3}); throws
 /// std::invalid_argument for an unknown name, an unknown parameter or a bad value.
-std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params = nlohmann::json::object());
+std::unique_ptr<Solver> makeSolver(std::string_view name, const nlohmann::json& params = nlohmann::json::object(),
+                                   const SolverContext& context = {});
 
 /// @brief `solver` as the registry hands it out: under a task's min_success, unless the
 /// solver opts in (Solver::provesUnderMinSuccess), its Optimal becomes Feasible and its
@@ -105,8 +125,11 @@ SolverEntry makeSolverEntry(std::string name, std::string summary, const ParamTa
   e.name = std::move(name);
   e.summary = std::move(summary);
   e.parameters = table.info();
-  e.make = [&table, build](const nlohmann::json& params) -> std::unique_ptr<Solver> {
-    return guardMinSuccess(build(table.fromJson(params)));
+  e.make = [&table, build](const nlohmann::json& params, const SolverContext& context) -> std::unique_ptr<Solver> {
+    if constexpr (std::is_invocable_v<const Build&, const P&, const SolverContext&>)
+      return guardMinSuccess(build(table.fromJson(params), context));
+    else
+      return guardMinSuccess(build(table.fromJson(params)));
   };
   e.valueFromText = [&table](const std::string& key, std::string_view text) { return table.valueFromText(key, text); };
   e.can = can;

@@ -10,8 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/chunks/chunk_record.hpp"
 #include "sbcorla/chunks/coalition.hpp"
-#include "sbcorla/chunks/repository.hpp"
+#include "sbcorla/chunks/store_types.hpp"
 
 namespace sbcorla::service {
 

@@ -27,11 +27,8 @@ nlohmann::ordered_json planJson(const OnlineSession& session, const PlanVersion&
 
 /// @brief How the driver runs the session.
 struct OnlineDriverOptions {
-  double improveSeconds = 2;  ///< improvement after each event that changes the plan (0: repair only)
-  bool brief = false;         ///< plans without their solution graph
-  /// A chunk repository whose evidence is loaded at the start and to which what
-  /// accommodation learns is saved after each outcomes event and at the end ("": none).
-  std::string repository;
+  double improveSeconds = 2;                  ///< improvement after each event that changes the plan (0: repair only)
+  bool brief = false;                         ///< plans without their solution graph
   const std::atomic<bool>* cancel = nullptr;  ///< cuts an improvement short (a signal)
 };
 
@@ -41,9 +38,11 @@ class OnlineDriver {
  public:
   using Sink = std::function<void(const nlohmann::ordered_json&)>;
 
-  /// @brief Plans for `problem` at once and sends that plan (then, with a repository, the
-  /// plan its evidence gives), and starts improving. Throws std::invalid_argument for bad
-  /// parameters, std::runtime_error for a repository that cannot be read.
+  /// @brief Plans for `problem` at once and sends that plan (then, with a store in `params`,
+  /// the plan its evidence gives), and starts improving. With a store, what accommodation
+  /// learns is saved to it after each outcomes event and at the end. Throws
+  /// std::invalid_argument for bad parameters, std::runtime_error for a store that cannot be
+  /// read.
   OnlineDriver(const Problem& problem, OnlineParams params, OnlineDriverOptions options, Sink sink);
   /// @brief Stops the improver (not waiting for its time to run out).
   ~OnlineDriver();
@@ -70,6 +69,7 @@ class OnlineDriver {
   OnlineDriverOptions options_;
   Sink sink_;
   std::mutex sinkMutex_;
+  std::shared_ptr<LearnedStore> store_;
   std::unique_ptr<OnlineSession> session_;
   std::atomic<bool> stopImproving_{false};
   std::jthread improver_;

@@ -45,15 +45,19 @@ struct SolveRequest {
   std::string algorithm = "hybrid";
   /// The solver's parameters by key (`NAME.KEY` for a portfolio's member NAME).
   nlohmann::json parameters = nlohmann::json::object();
-  /// A chunk repository: required by the solvers that need one, read by those that can use
-  /// one ("": none).
+  /// A learned store's location (store_factory.hpp): required by the solvers that need one,
+  /// read by those that can use one ("": none). A missing one is an error for the first, a
+  /// warning for the others; it is never created.
   std::string repository;
+  /// An opened store, used instead of `repository` (a front end that keeps one open).
+  std::shared_ptr<LearnedStore> store;
   /// A solution file to start from (the startable solvers); it must be a valid solution of
   /// the problem ("": none).
   std::string startFile;
   /// Seconds for the whole request, counted from `started` (reading the problem included),
-  /// less a reserve for validating and writing the answer.
-  double timeLimitSeconds = 10;
+  /// less a reserve for validating and writing the answer (nullopt: no limit).
+  std::optional<double> timeLimitSeconds = 10;
+  bool reserveForWriting = true;  ///< keep the reserve from the search
   Termination::Clock::time_point started = Termination::Clock::now();
   std::optional<double> memoryLimitMb;        ///< nullopt: kDefaultMemoryShare of the machine
   const std::atomic<bool>* cancel = nullptr;  ///< raised: stop and return the best so far
