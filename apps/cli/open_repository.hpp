@@ -22,7 +22,10 @@ auto onRepository(const std::string& location, F&& f) -> decltype(f()) {
   } catch (const InputError&) {
     throw;
   } catch (const std::invalid_argument& e) {  // a location that names no store
-    throw InputError(redactedLocation(location), 0, 0, std::string("--repo: ") + e.what());
+    const std::string named = redactedLocation(location);
+    std::string why = e.what();
+    if (why.starts_with(named + ": ")) why.erase(0, named.size() + 2);  // named once, first
+    throw InputError(named, 0, 0, "--repo: " + why);
   } catch (const std::runtime_error& e) {
     throw InputError(redactedLocation(location), 0, 0, std::string("--repo: cannot use the repository: ") + e.what());
   }
