@@ -107,7 +107,7 @@ TEST(SolveRequest, ACancelledRequestEndsWithItsBestValidSolution) {
   const Problem p = generateApplication(Application::B, 30, 2);
   std::atomic<bool> cancel{false};
   service::SolveRequest r = request(p, "ra", {{"trials", 1000000}});
-  r.cancel = &cancel;
+  r.cancel = {&cancel};
   r.progress = [&](const ProgressEvent& e) {
     if (e.improved) cancel.store(true);  // at the first solution
   };

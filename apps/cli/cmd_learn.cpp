@@ -100,7 +100,7 @@ int runLearn(const LearnOptions& o) {
   teacher.timeLimitSeconds = el ? o.timeLimit : o.timeLimit.value_or(kDefaultTeacherSeconds);
   teacher.memoryLimitMb = o.memoryLimitMb;
   const StopOnSignal signals;
-  teacher.cancel = signals.flag();
+  teacher.cancel = {signals.flag()};
   // The repository is opened for writing now, so that one that cannot take the chunks is
   // known before the teacher runs.
   std::optional<service::LearnJob> job;

@@ -125,7 +125,7 @@ int runSolve(const SolveOptionsCli& o) {
   request.hooks = reportingHooks(request.problem.team, showProgress);
   if (showProgress && !entry->can.reportsGenerations) request.progress = progressLines(request.problem.team);
   const StopOnSignal signals;
-  request.cancel = signals.flag();
+  request.cancel = {signals.flag()};
   std::optional<service::SolveJob> job;
   try {
     job.emplace(std::move(request));

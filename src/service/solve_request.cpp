@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <mutex>
 #include <new>
@@ -155,13 +156,19 @@ SolveOutcome SolveJob::run() {
   };
   {
     const double spent = std::chrono::duration<double>(Termination::Clock::now() - r.started).count();
-    Termination termination;
+    // A termination watches one flag: one per flag, each the child of the one before; the
+    // search gets the last.
+    std::deque<Termination> chain(1);
     if (r.timeLimitSeconds) {
       const double reserve = r.reserveForWriting ? writeReserve(p, *r.timeLimitSeconds) : 0.0;
-      termination.timeLimit(std::max(0.0, *r.timeLimitSeconds - spent - reserve));
+      chain.front().timeLimit(std::max(0.0, *r.timeLimitSeconds - spent - reserve));
     }
+    for (std::size_t i = 0; i < r.cancel.size(); ++i) {
+      if (i > 0) chain.push_back(chain.back().child());
+      chain.back().cancelOn(r.cancel[i]);
+    }
+    Termination& termination = chain.back();
     termination.memoryLimit(memoryLimitBytes(r.memoryLimitMb));
-    if (r.cancel) termination.cancelOn(r.cancel);
     try {
       out.result = solver_->solve(p, termination, progress);
     } catch (const std::bad_alloc&) {

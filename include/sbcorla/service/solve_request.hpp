@@ -59,11 +59,13 @@ struct SolveRequest {
   std::optional<double> timeLimitSeconds = 10;
   bool reserveForWriting = true;  ///< keep the reserve from the search
   Termination::Clock::time_point started = Termination::Clock::now();
-  std::optional<double> memoryLimitMb;        ///< nullopt: kDefaultMemoryShare of the machine
-  const std::atomic<bool>* cancel = nullptr;  ///< raised: stop and return the best so far
-  ProgressFn progress;                        ///< improvements and periodic reports
-  SearchHooks hooks;                          ///< warnings, generations
-  bool countChunkUse = true;                  ///< count the uses of the stored chunks the plan is made of
+  std::optional<double> memoryLimitMb;  ///< nullopt: kDefaultMemoryShare of the machine
+  /// Any of these raised: stop and return the best so far (a signal, a caller's token). Each
+  /// must outlive the run.
+  std::vector<const std::atomic<bool>*> cancel;
+  ProgressFn progress;        ///< improvements and periodic reports
+  SearchHooks hooks;          ///< warnings, generations
+  bool countChunkUse = true;  ///< count the uses of the stored chunks the plan is made of
 };
 
 /// @brief What a request gave.
