@@ -5,6 +5,7 @@ project(sbcorla VERSION 0.1.0 LANGUAGES CXX
 option(SBCORLA_BUILD_TESTS "Build the unit tests" ON)
 option(SBCORLA_BUILD_BENCH "Build the benchmarks" ON)
 option(SBCORLA_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SBCORLA_BUILD_PYTHON "Build the Python module sbcorla (python/; needs pybind11 and Python 3's headers)" ON)
 set(SBCORLA_FUZZ_COVERAGE all CACHE STRING
     "What the fuzz targets see coverage of: all (every project target) or inputs (the readers and the command)")
 set_property(CACHE SBCORLA_FUZZ_COVERAGE PROPERTY STRINGS all inputs)
@@ -14,6 +15,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the static layers also link into the Python
+# module (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(yaml-cpp REQUIRED)
@@ -52,6 +56,27 @@ if(SBCORLA_BUILD_FUZZ AND SBCORLA_FUZZ_COVERAGE STREQUAL "inputs")
   # in the same tree run at the sanitizers' speed (CI's sanitizer tree holds both).
   target_compile_options(sbcorla_io PRIVATE -fsanitize=fuzzer-no-link)
   target_compile_options(sbcorla_cli_lib PRIVATE -fsanitize=fuzzer-no-link)
+endif()
+
+# The Python module, when pybind11 and Python's headers are there. Debian's python3 is the
+# one the tests and `pip install .` use; another python3 first on PATH (pyenv) is not. A
+# sanitizer or fuzzing build leaves it out: its runtime cannot load into a plain python3.
+if(SBCORLA_BUILD_PYTHON AND (SBCORLA_SANITIZE OR SBCORLA_BUILD_FUZZ))
+  message(STATUS "sbcorla: Python module off in a sanitizer or fuzzing build")
+elseif(SBCORLA_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 3.8 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    message(STATUS "sbcorla: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
+    set(SBCORLA_PYTHON_MODULE ON)  # tests/ adds the pytest suite
+    add_subdirectory(python)
+  else()
+    message(STATUS "sbcorla: Python module not built: needs pybind11 (Debian: pybind11-dev) and Python 3's "
+                   "headers (python3-dev); found Python3=${Python3_FOUND}, pybind11=${pybind11_FOUND}")
+  endif()
 endif()
 
 if(SBCORLA_BUILD_TESTS)

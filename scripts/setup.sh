@@ -18,6 +18,8 @@ packages=(
   clang-format clang-tidy                   # scripts/format.sh, scripts/tidy.sh
   graphviz                                  # SVG drawings of solutions
   python3-matplotlib                        # plots of benchmarks and EL traces (Debian python3)
+  pybind11-dev python3-dev                  # the Python module (python/, docs/python.md)
+  python3-pytest python3-networkx python3-pip  # its tests and drawings; pip install --no-build-isolation .
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -33,7 +35,8 @@ fi
 
 [ -n "${SBCORLA_NO_BUILD:-}" ] && exit 0
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# Debian's python3 for the Python module, whatever python3 comes first on PATH.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 targets=()
 for t in "$@"; do targets+=(--target "$t"); done
 cmake --build build -j"$jobs" "${targets[@]}"

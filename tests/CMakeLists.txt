@@ -81,3 +81,22 @@ if(EXISTS /usr/bin/python3)
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(plot_experiments PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The Python module's pytest suite (tests/python), one test per file, against the module in
+# the build tree and the command beside it (tests compare with it). Nothing is written to
+# the source tree (no .pytest_cache, no __pycache__).
+if(SBCORLA_PYTHON_MODULE)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(no_pytest)
+    message(STATUS "sbcorla: the Python tests need pytest for ${Python3_EXECUTABLE} (Debian: python3-pytest)")
+  else()
+    file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(file IN LISTS python_tests)
+      get_filename_component(name ${file} NAME_WE)
+      add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+      set_tests_properties(python.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SBCORLA_CLI=$<TARGET_FILE:sbcorla_cli>;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+  endif()
+endif()

@@ -269,20 +269,37 @@ Task readTaskFile(const std::filesystem::path& path, const Team& team) {
   return parseTaskText(readInputText(path), path.string(), team);
 }
 
-Problem readProblem(const std::filesystem::path& teamPath, const std::optional<std::filesystem::path>& taskPath) {
-  ParsedTeamFile parsed = readTeamFile(teamPath);
+namespace {
+
+/// The problem of a parsed team file and, when given, a separate task (read by `readTask`
+/// only then, after the team).
+template <class ReadTask>
+Problem combine(ParsedTeamFile parsed, const std::string& teamSource, bool haveTask, ReadTask readTask) {
   Problem problem{std::move(parsed.team), {}};
-  if (taskPath) {
+  if (haveTask) {
     if (parsed.task)
-      throw InputError(teamPath.string(), 0, 0,
+      throw InputError(teamSource, 0, 0,
                        "this file already holds a task; give either it alone or a team file with a separate task file");
-    problem.task = readTaskFile(*taskPath, problem.team);
+    problem.task = readTask(problem.team);
   } else if (parsed.task) {
     problem.task = std::move(*parsed.task);
   } else {
-    throw InputError(teamPath.string(), 0, 0, "no task: give a task file, or a file holding both team: and task:");
+    throw InputError(teamSource, 0, 0, "no task: give a task file, or a file holding both team: and task:");
   }
   return problem;
+}
+
+}  // namespace
+
+Problem readProblem(const std::filesystem::path& teamPath, const std::optional<std::filesystem::path>& taskPath) {
+  return combine(readTeamFile(teamPath), teamPath.string(), taskPath.has_value(),
+                 [&](const Team& team) { return readTaskFile(*taskPath, team); });
+}
+
+Problem parseProblemText(const std::string& teamText, const std::string& teamSource,
+                         const std::optional<std::string>& taskText, const std::string& taskSource) {
+  return combine(parseTeamText(teamText, teamSource), teamSource, taskText.has_value(),
+                 [&](const Team& team) { return parseTaskText(*taskText, taskSource, team); });
 }
 
 }  // namespace sbcorla

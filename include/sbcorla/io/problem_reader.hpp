@@ -36,4 +36,10 @@ Task readTaskFile(const std::filesystem::path& path, const Team& team);
 /// ambiguous).
 Problem readProblem(const std::filesystem::path& teamPath, const std::optional<std::filesystem::path>& taskPath);
 
+/// @brief A problem from texts, by readProblem's rules: `teamText` is a team, or a combined
+/// team + task when `taskText` is absent. `teamSource` and `taskSource` name the texts in
+/// error messages (e.g. "<team>").
+Problem parseProblemText(const std::string& teamText, const std::string& teamSource,
+                         const std::optional<std::string>& taskText, const std::string& taskSource);
+
 }  // namespace sbcorla

@@ -1,0 +1,63 @@
+"""Builds the extension sbcorla._sbcorla with the project's CMake (pyproject.toml has the rest).
+
+    /usr/bin/python3 -m pip install --no-build-isolation .
+
+Environment:
+    SBCORLA_BUILD_DIR  the CMake tree to configure and build in (default build-pip/cmake;
+                       relative to the checkout); an existing tree is reused
+    CMAKE_ARGS         more arguments for the configure step, e.g.
+                       "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+    SBCORLA_JOBS       parallel compile jobs (default: the machine's cores)
+"""
+
+import os
+import pathlib
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+ROOT = pathlib.Path(__file__).resolve().parent
+
+
+def project_version():
+    text = (ROOT / "CMakeLists.txt").read_text()
+    return re.search(r"project\(sbcorla VERSION ([0-9.]+)", text).group(1)
+
+
+class CMakeExtension(Extension):
+    def __init__(self, name):
+        super().__init__(name, sources=[])
+
+
+class CMakeBuild(build_ext):
+    def build_extension(self, ext):
+        tree = pathlib.Path(os.environ.get("SBCORLA_BUILD_DIR", "build-pip/cmake"))
+        if not tree.is_absolute():
+            tree = ROOT / tree
+        configure = ["cmake", "-S", str(ROOT), "-B", str(tree), f"-DPython3_EXECUTABLE={sys.executable}",
+                     "-DSBCORLA_BUILD_PYTHON=ON", "-DSBCORLA_BUILD_TESTS=OFF", "-DSBCORLA_BUILD_BENCH=OFF"]
+        args = shlex.split(os.environ.get("CMAKE_ARGS", ""))
+        if not any(a.startswith("-DCMAKE_BUILD_TYPE=") for a in args) and not (tree / "CMakeCache.txt").exists():
+            args.append("-DCMAKE_BUILD_TYPE=Release")
+        subprocess.run(configure + args, check=True)
+        jobs = os.environ.get("SBCORLA_JOBS", str(os.cpu_count() or 2))
+        subprocess.run(["cmake", "--build", str(tree), "--target", "_sbcorla", "-j", jobs], check=True)
+        built = sorted((tree / "python" / "sbcorla").glob("_sbcorla*.so"))
+        if not built:
+            raise RuntimeError(f"CMake built no _sbcorla module in {tree}/python/sbcorla (is pybind11-dev installed?)")
+        target = pathlib.Path(self.get_ext_fullpath(ext.name))
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(built[-1], target)
+
+
+setup(
+    version=project_version(),
+    ext_modules=[CMakeExtension("sbcorla._sbcorla")],
+    cmdclass={"build_ext": CMakeBuild},
+    options={"build": {"build_base": "build-pip"}},
+)
