@@ -3,8 +3,9 @@
     /usr/bin/python3 -m pip install --no-build-isolation .
 
 Environment:
-    SBCORLA_BUILD_DIR  the CMake tree to configure and build in (default build-pip/cmake;
-                       relative to the checkout); an existing tree is reused
+    SBCORLA_BUILD_DIR  the CMake tree to build in (default build-pip/cmake, relative to the
+                       checkout); a new one is configured for the module alone (Release, no
+                       tests), an existing one (e.g. build) is built with its own options
     CMAKE_ARGS         more arguments for the configure step, e.g.
                        "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_BUILD_TYPE=RelWithDebInfo"
     SBCORLA_JOBS       parallel compile jobs (default: the machine's cores)
@@ -17,6 +18,7 @@ import shlex
 import shutil
 import subprocess
 import sys
+import sysconfig
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -39,20 +41,25 @@ class CMakeBuild(build_ext):
         tree = pathlib.Path(os.environ.get("SBCORLA_BUILD_DIR", "build-pip/cmake"))
         if not tree.is_absolute():
             tree = ROOT / tree
-        configure = ["cmake", "-S", str(ROOT), "-B", str(tree), f"-DPython3_EXECUTABLE={sys.executable}",
-                     "-DSBCORLA_BUILD_PYTHON=ON", "-DSBCORLA_BUILD_TESTS=OFF", "-DSBCORLA_BUILD_BENCH=OFF"]
         args = shlex.split(os.environ.get("CMAKE_ARGS", ""))
-        if not any(a.startswith("-DCMAKE_BUILD_TYPE=") for a in args) and not (tree / "CMakeCache.txt").exists():
-            args.append("-DCMAKE_BUILD_TYPE=Release")
-        subprocess.run(configure + args, check=True)
+        if not (tree / "CMakeCache.txt").exists():
+            # A tree of its own: the module only, optimised, for the python3 that runs pip.
+            args = [f"-DPython3_EXECUTABLE={sys.executable}", "-DSBCORLA_BUILD_PYTHON=ON",
+                    "-DSBCORLA_BUILD_TESTS=OFF", "-DSBCORLA_BUILD_BENCH=OFF"] + args
+            if not any(a.startswith("-DCMAKE_BUILD_TYPE=") for a in args):
+                args.append("-DCMAKE_BUILD_TYPE=Release")
+        # An existing tree (e.g. SBCORLA_BUILD_DIR=build) keeps its options; CMAKE_ARGS may add some.
+        subprocess.run(["cmake", "-S", str(ROOT), "-B", str(tree)] + args, check=True)
         jobs = os.environ.get("SBCORLA_JOBS", str(os.cpu_count() or 2))
         subprocess.run(["cmake", "--build", str(tree), "--target", "_sbcorla", "-j", jobs], check=True)
-        built = sorted((tree / "python" / "sbcorla").glob("_sbcorla*.so"))
-        if not built:
-            raise RuntimeError(f"CMake built no _sbcorla module in {tree}/python/sbcorla (is pybind11-dev installed?)")
+        built = tree / "python" / "sbcorla" / ("_sbcorla" + sysconfig.get_config_var("EXT_SUFFIX"))
+        if not built.exists():
+            others = [p.name for p in (tree / "python" / "sbcorla").glob("_sbcorla*")]
+            raise RuntimeError(f"CMake built no {built.name} in {built.parent} (found: {others or 'none'}): is "
+                               f"pybind11-dev installed, and is the tree configured for {sys.executable}?")
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(built[-1], target)
+        shutil.copyfile(built, target)
 
 
 setup(

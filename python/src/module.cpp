@@ -286,7 +286,8 @@ PYBIND11_MODULE(_sbcorla, m) {
 
   // InputError: a ValueError that also carries the file, line and column.
   static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
+  // pybind11 takes a function pointer of exactly this signature.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
