@@ -47,6 +47,8 @@ class Problem:
     def team_yaml(self, header: str = "") -> str:
         """The team file's text (the library's writer; reads back to an equal team)."""
     def task_yaml(self, header: str = "") -> str: ...
+    def to_yaml(self, header: str = "") -> tuple[str, str]:
+        """(team_yaml(), task_yaml()): the texts of the two files write() writes."""
     def write(self, directory: Union[str, PathLike[str]], header: str = "") -> None:
         """Writes DIRECTORY/team.yaml and DIRECTORY/task.yaml (atomically), as `sbcorla generate`."""
     def with_limits(self, max_subteam: Optional[int] = None, max_help: Optional[int] = None) -> Problem:

@@ -370,6 +370,12 @@ PYBIND11_MODULE(_sbcorla, m) {
           },
           py::arg("header") = "")
       .def(
+          "to_yaml",
+          [](const PyProblem& p, const std::string& header) {
+            return std::pair{teamToYaml(p.problem->team, header), taskToYaml(p.problem->team, p.problem->task, header)};
+          },
+          py::arg("header") = "")
+      .def(
           "write",
           [](const PyProblem& p, const std::filesystem::path& dir, const std::string& header) {
             writeProblemFiles(dir, *p.problem, header);

@@ -13,8 +13,7 @@ def test_load_problem_exposes_the_team_and_task(example):
     assert example.robot_count == 5 and len(example) == 5
     assert example.robot_types == ["6", "5", "4"]
     assert example.robot_type("r5") == "4"
-    assert example.robot_sensors("r5") == ["laser", "camera", "comm"] or sorted(example.robot_sensors("r5")) == [
-        "camera", "comm", "laser"]
+    assert example.robot_sensors("r5") == ["laser", "camera", "comm"]  # in the order the team declares them
     assert example.task_types == ["f1"]
     assert example.team_name == "dissertation-example"
     assert (example.max_subteam, example.max_help) == (3, 3)
@@ -30,7 +29,8 @@ def test_load_problem_takes_pathlike_and_str(example):
 
 
 def test_yaml_text_round_trip(example):
-    again = sbcorla.problem_from_yaml(example.team_yaml(), example.task_yaml())
+    assert example.to_yaml() == (example.team_yaml(), example.task_yaml())
+    again = sbcorla.problem_from_yaml(*example.to_yaml())
     assert again.team_yaml() == example.team_yaml()
     assert again.task_yaml() == example.task_yaml()
 

@@ -11,7 +11,6 @@ import time
 import pytest
 
 import sbcorla
-from conftest import REPO
 
 LONG = dict(algo="ra", trials=10**9, time_limit=60)  # runs until cancelled
 
@@ -67,16 +66,18 @@ def test_ctrl_c_in_a_script(tmp_path):
     script.write_text(
         "import sbcorla, sys\n"
         "p = sbcorla.generate('A', 20, 3)\n"
-        "print('solving', flush=True)\n"
+        "said = []\n"
+        "def progress(*_):\n"
+        "    if not said:\n"
+        "        said.append(print('solving', flush=True))\n"
         "try:\n"
-        "    sbcorla.solve(p, algo='ra', trials=10**9, time_limit=60)\n"
+        "    sbcorla.solve(p, algo='ra', trials=10**9, time_limit=60, progress=progress)\n"
         "except sbcorla.SolveInterrupted as e:\n"
         "    print('interrupted', e.result.stopped_by, sbcorla.check(p, e.result.solution).valid, flush=True)\n"
         "    sys.exit(3)\n")
-    env = dict(os.environ)
-    child = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True, env=env)
+    child = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
     assert child.stdout.readline().strip() == "solving"
-    time.sleep(0.5)
+    time.sleep(0.2)  # the search is running: it has reported
     child.send_signal(signal.SIGINT)
     out, _ = child.communicate(timeout=30)
     assert child.returncode == 3
