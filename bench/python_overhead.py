@@ -9,7 +9,8 @@ Problems: the dissertation's example and A-100 (generate('A', 100, 1)); RA with 
 and trial budget, so that every run does the same work. One CSV row per (problem, side):
 medians over the runs of the call's wall time, the search's elapsed_s, their difference (the
 overhead: checks, the solver's construction, the worker thread, validation, the result
-object), and, for Python, converting the result (to_dict, to_json)."""
+object; the least of the runs beside the median, since a loaded machine delays the wake-up of
+the waiting thread), and, for Python, converting the result (to_dict, to_json)."""
 
 import argparse
 import csv
@@ -20,6 +21,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 import sbcorla
@@ -78,7 +80,7 @@ def main():
             ("dissertation", ROOT / "examples" / "dissertation" / "team.yaml",
              ROOT / "examples" / "dissertation" / "task.yaml", {"seed": 5, "trials": 200}, o.runs),
             ("A-100", pathlib.Path(tmp) / "A100" / "team.yaml", pathlib.Path(tmp) / "A100" / "task.yaml",
-             {"seed": 1, "trials": 5}, max(3, o.runs // 4)),
+             {"seed": 1, "trials": 5}, max(5, o.runs // 2)),
         ]
         rows = []
         for name, team, task, settings, runs in cases:
@@ -87,15 +89,31 @@ def main():
                                                                        **settings)
             rows.append({"problem": name, "robots": problem.robot_count, "side": "python", "runs": runs,
                          "call_ms": ms(calls), "search_ms": ms(searches), "overhead_ms": ms(overheads),
-                         "to_dict_ms": ms(to_dict), "to_json_ms": ms(to_json)})
+                         "overhead_min_ms": round(1000 * min(overheads), 4), "to_dict_ms": ms(to_dict), "to_json_ms": ms(to_json)})
             if os.path.exists(o.cli):
                 args = ["--algo", "ra", "--time-limit", "600"] + [x for k, v in settings.items()
                                                                    for x in (f"--{k}", str(v))]
                 calls, searches = cli_side(o.cli, team, task, runs, args)
                 rows.append({"problem": name, "robots": problem.robot_count, "side": "command", "runs": runs,
                              "call_ms": ms(calls), "search_ms": ms(searches),
-                             "overhead_ms": ms([c - s for c, s in zip(calls, searches)]), "to_dict_ms": "",
+                             "overhead_ms": ms([c - s for c, s in zip(calls, searches)]),
+                             "overhead_min_ms": round(1000 * min(c - s for c, s in zip(calls, searches)), 4),
+                             "to_dict_ms": "",
                              "to_json_ms": ""})
+    # The machine's own hand-off between two threads (a Python thread started and joined), the
+    # floor of any call that waits for a worker: on a loaded machine its tail is the scheduler's.
+    handoffs = []
+    for _ in range(o.runs * 5):
+        event = threading.Event()
+        thread = threading.Thread(target=event.set)
+        began = time.perf_counter()
+        thread.start()
+        event.wait()
+        thread.join()
+        handoffs.append(time.perf_counter() - began)
+    rows.append({"problem": "(none)", "robots": 0, "side": "python thread hand-off", "runs": len(handoffs),
+                 "call_ms": ms(handoffs), "search_ms": 0, "overhead_ms": ms(handoffs),
+                 "overhead_min_ms": round(1000 * min(handoffs), 4), "to_dict_ms": "", "to_json_ms": ""})
     pathlib.Path(o.out).parent.mkdir(parents=True, exist_ok=True)
     with open(o.out, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
