@@ -4,8 +4,8 @@ by the portfolio, checked, and drawn with networkx and matplotlib.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/dissertation.py out/dissertation.png
 
-Each robot is a column of its schema instances above its goal node (filled when the robot is
-served); arrows carry information types, dashed between robots."""
+Each robot is a column of its schema instances (by depth in the graph) above its goal node (green
+when the robot is served); arrows carry information types, dashed and red between robots."""
 
 import pathlib
 import sys
@@ -22,18 +22,21 @@ EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "dissertation"
 
 
 def layout(problem, graph):
-    """Robots left to right; within a robot, instances top-down in the order of the graph, goal last."""
-    column = {robot: i for i, robot in enumerate(problem.robot_ids)}
-    rows = {robot: 0 for robot in problem.robot_ids}
-    pos = {}
+    """Robots left to right, 3 units apart; instances top-down by depth (the longest path from a
+    source), side by side within their robot's column when they share a depth; goals last."""
+    depth = {}
     for node in nx.topological_sort(graph):
-        data = graph.nodes[node]
-        if data["kind"] == "goal":
-            continue
-        robot = data["robot"]
-        pos[node] = (column[robot] * 3.0, -rows[robot])
-        rows[robot] += 1
-    deepest = max(rows.values(), default=0)
+        depth[node] = max((depth[p] + 1 for p in graph.predecessors(node)), default=0)
+    column = {robot: i for i, robot in enumerate(problem.robot_ids)}
+    rows = {}
+    for node, data in graph.nodes(data=True):
+        if data["kind"] == "instance":
+            rows.setdefault((data["robot"], depth[node]), []).append(node)
+    pos = {}
+    for (robot, row), nodes in rows.items():
+        for i, node in enumerate(sorted(nodes)):
+            pos[node] = (column[robot] * 3.0 + (i - (len(nodes) - 1) / 2) * 1.1, -row)
+    deepest = max(depth.values(), default=0)
     for robot in problem.robot_ids:
         pos["goal:" + robot] = (column[robot] * 3.0, -deepest - 1)
     return pos
@@ -42,7 +45,7 @@ def layout(problem, graph):
 def draw(problem, solution, path):
     graph = sbcorla.to_networkx(solution)
     pos = layout(problem, graph)
-    fig, ax = plt.subplots(figsize=(12, 7))
+    fig, ax = plt.subplots(figsize=(14, 8))
     instances = [n for n, d in graph.nodes(data=True) if d["kind"] == "instance"]
     served = [n for n, d in graph.nodes(data=True) if d["kind"] == "goal" and d["assigned"]]
     unserved = [n for n, d in graph.nodes(data=True) if d["kind"] == "goal" and not d["assigned"]]
@@ -56,17 +59,18 @@ def draw(problem, solution, path):
     nx.draw_networkx_labels(graph, pos, labels, font_size=7, ax=ax)
     local = [(a, b) for a, b, d in graph.edges(data=True) if not d["link"]]
     links = [(a, b) for a, b, d in graph.edges(data=True) if d["link"]]
-    nx.draw_networkx_edges(graph, pos, edgelist=local, node_size=1600, arrows=True, ax=ax)
+    nx.draw_networkx_edges(graph, pos, edgelist=local, node_size=1600, arrows=True, connectionstyle="arc3,rad=0.1",
+                           ax=ax)
     nx.draw_networkx_edges(graph, pos, edgelist=links, node_size=1600, arrows=True, style="dashed",
                            edge_color="#c0392b", connectionstyle="arc3,rad=0.15", ax=ax)
     nx.draw_networkx_edge_labels(graph, pos, {(a, b): d["info"] for a, b, d in graph.edges(data=True)},
-                                 font_size=7, ax=ax)
+                                 font_size=7, label_pos=0.4, ax=ax)
     for i, robot in enumerate(problem.robot_ids):
-        ax.text(i * 3.0, 1.0, f"{robot} (type {problem.robot_type(robot)})", ha="center", fontsize=9,
+        ax.text(i * 3.0, 0.6, f"{robot} (type {problem.robot_type(robot)})", ha="center", fontsize=9,
                 fontweight="bold")
     f = solution.figures
     ax.set_title(f"{solution.algorithm}: {len(f['assigned'])} of {problem.robot_count} robots served, "
-                 f"cost {f['cost']:.10g}, success probability {f['success_probability']:.6g}")
+                 f"cost {f['cost']:.10g}, success probability {f['success_probability']:.6g}", pad=18)
     ax.axis("off")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
