@@ -301,6 +301,34 @@ TEST(ProblemReader, TeamWithoutTaskNeedsATaskFile) {
   }
 }
 
+// Texts are read by the files' rules: a combined text, a team and a task text, each error
+// naming its source.
+TEST(ProblemReader, ProblemFromTextsFollowsTheFilesRules) {
+  std::string combined = "team:\n";
+  for (const auto& l : kBaseTeam) combined += "  " + l + "\n";
+  combined += "task:\n  name: go\n  requires: [f1]\n";
+  EXPECT_EQ(parseProblemText(combined, "<team>", std::nullopt, "<task>").task.name, "go");
+  const std::string team = render(kBaseTeam);
+  const Problem p = parseProblemText(team, "<team>", "name: t\nrequires: [f1]\n", "<task>");
+  EXPECT_EQ(p.task.name, "t");
+  test::TempDir dir;
+  const Problem fromFiles =
+      readProblem(dir.write("team.yaml", team), dir.write("task.yaml", "name: t\nrequires: [f1]\n"));
+  EXPECT_EQ(p.team.robotCount(), fromFiles.team.robotCount());
+  EXPECT_EQ(p.task.required, fromFiles.task.required);
+  const auto message = [&](const std::string& teamText, const std::optional<std::string>& taskText) {
+    try {
+      (void)parseProblemText(teamText, "<team>", taskText, "<task>");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(team, std::nullopt), "<team>: no task: give a task file, or a file holding both team: and task:");
+  EXPECT_EQ(message(combined, "requires: [f1]\n").rfind("<team>: this file already holds a task", 0), 0u);
+  EXPECT_EQ(message(team, "name: t\nrequires: [f9]\n").rfind("<task>:2:", 0), 0u);
+}
+
 struct BadTask {
   std::string name, text, message;
   int line;

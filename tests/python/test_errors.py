@@ -70,12 +70,14 @@ def test_unknown_algorithm_lists_the_names(example):
 
 
 def test_bad_parameter_value_gets_the_registrys_message(example):
-    with pytest.raises(ValueError, match=r"trials.*0"):
+    with pytest.raises(ValueError, match=r"^RA trials must be >= 1, got 0$"):
         sbcorla.solve(example, algo="ra", params={"trials": 0})
-    with pytest.raises(ValueError, match=r"unknown|no parameter"):
+    with pytest.raises(ValueError, match=r"^ra: unknown parameter 'no_such_key' \(it has: trials, seed, "):
         sbcorla.solve(example, algo="ra", params={"no_such_key": 1})
-    with pytest.raises(ValueError, match=r"mutation"):
+    with pytest.raises(ValueError, match=re.escape("mutation rate (-m) must be in [0, 1], got 1.3")):
         sbcorla.solve(example, algo="el", params={"mutation_rate": 1.3})
+    with pytest.raises(ValueError, match=r'^ra: trials must be an integer, got "x"$'):
+        sbcorla.solve(example, algo="ra", params={"trials": "x"})
 
 
 def test_option_the_algorithm_does_not_take(example):
