@@ -285,18 +285,19 @@ PYBIND11_MODULE(_sbcorla, m) {
   m.attr("__version__") = SBCORLA_VERSION;
 
   // InputError: a ValueError that also carries the file, line and column.
-  static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
+  // Never destroyed: a static py::object would be released after the interpreter is gone.
+  static const auto* inputError = new py::exception<InputError>(m, "InputError", PyExc_ValueError);
   // pybind11 takes a function pointer of exactly this signature.
   py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      py::object error = py::reinterpret_borrow<py::object>(inputError.ptr())(e.what());
+      py::object error = py::reinterpret_borrow<py::object>(inputError->ptr())(e.what());
       error.attr("file") = e.file();
       error.attr("line") = e.line();
       error.attr("column") = e.column();
       error.attr("message") = e.message();
-      PyErr_SetObject(inputError.ptr(), error.ptr());
+      PyErr_SetObject(inputError->ptr(), error.ptr());
     }
   });
 
