@@ -64,7 +64,10 @@ def test_ctrl_c_in_a_script(tmp_path):
     """The user's view: a script interrupted by SIGINT gets the result from the exception."""
     script = tmp_path / "interrupted.py"
     script.write_text(
-        "import sbcorla, sys\n"
+        "import signal, sbcorla, sys\n"
+        # A script's usual Ctrl-C, also when this test runs where SIGINT is ignored (a
+        # background job), which the child would inherit.
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
         "p = sbcorla.generate('A', 20, 3)\n"
         "said = []\n"
         "def progress(*_):\n"
