@@ -222,7 +222,11 @@ int runImport(const ChunksOptions& o) {
   std::stringstream ss;
   ss << in.rdbuf();
   const service::ChunkExchange exchange = service::parseChunkExchange(ss.str(), o.file);
-  const auto& [chunks, records, templates] = exchange;
+  // Named references, not a structured binding: the lambdas below capture them (clang 14
+  // cannot capture a structured binding).
+  const auto& chunks = exchange.chunks;
+  const auto& records = exchange.records;
+  const auto& templates = exchange.coalitions;
   const std::shared_ptr<LearnedStore> repo = openRepository(o.repo, true);
   const auto r = onRepository(o.repo, [&] {
     const auto stored = repo->storeChunks(chunks);

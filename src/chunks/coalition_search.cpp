@@ -35,12 +35,12 @@ const ParamTable<Eca3Params>& eca3ParamTable() {
 void Eca3Params::validate() const { eca3ParamTable().check(*this); }
 
 CoalitionSearchSolver::CoalitionSearchSolver(Eca3Params params, std::shared_ptr<const LearnedStore> store)
-    : params_(std::move(params)), store_(std::move(store)) {
+    : params_(params), store_(std::move(store)) {
   params_.validate();
 }
 
 CoalitionSearchSolver::CoalitionSearchSolver(Eca3Params params, std::vector<CoalitionTemplate> templates)
-    : params_(std::move(params)), templates_(std::move(templates)) {
+    : params_(params), templates_(std::move(templates)) {
   params_.validate();
 }
 

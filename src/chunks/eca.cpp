@@ -46,13 +46,13 @@ const ParamTable<EcaParams>& eraParamTable() {
 void EcaParams::validate() const { eraParamTable().check(*this); }
 
 ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised, std::shared_ptr<const LearnedStore> store)
-    : params_(std::move(params)), randomised_(randomised), store_(std::move(store)) {
+    : params_(params), randomised_(randomised), store_(std::move(store)) {
   params_.validate();
 }
 
 ChunkSearchSolver::ChunkSearchSolver(EcaParams params, bool randomised, std::vector<FirstLevelChunk> chunks,
                                      ChunkRecords records)
-    : params_(std::move(params)), randomised_(randomised), chunks_(std::move(chunks)), records_(std::move(records)) {
+    : params_(params), randomised_(randomised), chunks_(std::move(chunks)), records_(std::move(records)) {
   params_.validate();
 }
 

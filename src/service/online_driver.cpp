@@ -39,7 +39,7 @@ nlohmann::ordered_json planJson(const OnlineSession& s, const PlanVersion& v, bo
 }
 
 OnlineDriver::OnlineDriver(const Problem& problem, OnlineParams params, OnlineDriverOptions options, Sink sink)
-    : options_(std::move(options)), sink_(std::move(sink)), store_(params.store) {
+    : options_(options), sink_(std::move(sink)), store_(params.store) {
   session_ = std::make_unique<OnlineSession>(problem, std::move(params));
   send(planJson(*session_, session_->plan(), options_.brief));
   if (store_) {
