@@ -22,8 +22,6 @@
 namespace sbcorla {
 namespace {
 
-using ::testing::HasSubstr;
-
 /// The toy's parameters: RA's orderings and seed, and a weight that only its range checks.
 struct ToyParams {
   std::uint64_t seed = 1;
