@@ -15,7 +15,8 @@ std::optional<std::string> applySettings(const SolverEntry& entry, const std::ve
     if (!entry.accepts(key)) {
       std::string keys;
       for (const ParamInfo& k : entry.parameters) keys += (keys.empty() ? "" : ", ") + k.key;
-      return fmt::format("--set {}: --algo {} has no parameter '{}' (it has: {})", setting, entry.name, key, keys);
+      return fmt::format("--set {}: --algo {} has no parameter '{}' (it has: {}{})", setting, entry.name, key, keys,
+                         entry.can.portfolio ? "; and NAME.KEY, a parameter KEY of member NAME" : "");
     }
     params[key] = settingValue(entry, key, std::string_view(setting).substr(eq + 1));
   }
