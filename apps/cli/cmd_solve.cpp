@@ -48,18 +48,6 @@ struct SolveOptionsCli {
   SolverFlags el;
 };
 
-/// The algorithms that read a learned store (--repo), in alphabetical order.
-std::string algorithmsReadingStores() {
-  std::vector<std::string> names;
-  for (const SolverEntry& e : solverRegistry())
-    if (e.store != StoreUse::None) names.emplace_back(e.name);
-  std::sort(names.begin(), names.end());
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : (i + 1 == names.size() ? " and " : ", ")) + names[i];
-  return out;
-}
-
 int runSolve(const SolveOptionsCli& o) {
   // --time-limit bounds the whole command: reading a thousand robots of YAML takes a third
   // of a second, which the search then does not get.
@@ -93,7 +81,8 @@ int runSolve(const SolveOptionsCli& o) {
       return kBadInput;
     }
   if (o.repo && entry->store == StoreUse::None) {
-    fmt::print(stderr, "error: --repo applies to --algo {} only (got --algo {})\n", algorithmsReadingStores(), o.algo);
+    fmt::print(stderr, "error: --repo applies to --algo {} only (got --algo {})\n",
+               algorithmsWhere([](const SolverEntry& e) { return e.store != StoreUse::None; }), o.algo);
     return kBadInput;
   }
   service::SolveRequest request;

@@ -11,9 +11,13 @@
 namespace sbcorla::cli {
 
 std::string algorithmsTaking(std::string_view key) {
+  return algorithmsWhere([key](const SolverEntry& e) { return e.accepts(key); });
+}
+
+std::string algorithmsWhere(const std::function<bool(const SolverEntry&)>& has) {
   std::vector<std::string> names;
   for (const SolverEntry& e : solverRegistry())
-    if (e.accepts(key)) names.emplace_back(e.name);
+    if (has(e)) names.emplace_back(e.name);
   std::sort(names.begin(), names.end());
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i)

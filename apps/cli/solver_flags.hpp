@@ -53,7 +53,9 @@ std::optional<std::string> applySolverFlags(const SolverEntry& entry, const Solv
 /// also appended to `trace` when given.
 SearchHooks reportingHooks(const Team& team, bool showProgress, std::vector<GenerationReport>* trace = nullptr);
 
-/// "exact, hybrid and sensors": the algorithms that take parameter `key`, in alphabetical order.
+/// "exact, hybrid and sensors": the algorithms whose entry `has`, in alphabetical order.
+std::string algorithmsWhere(const std::function<bool(const SolverEntry&)>& has);
+/// The algorithms that take parameter `key`.
 std::string algorithmsTaking(std::string_view key);
 
 }  // namespace sbcorla::cli
