@@ -51,6 +51,7 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/cli)
+add_subdirectory(web)  # the page of `sbcorla serve`, bundled with esbuild when web/node_modules is there
 if(SBCORLA_BUILD_FUZZ AND SBCORLA_FUZZ_COVERAGE STREQUAL "inputs")
   # Only the code that reads what the fuzzers write is instrumented, so that the tests built
   # in the same tree run at the sanitizers' speed (CI's sanitizer tree holds both).
