@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages sbcorla needs (only those missing; apt-get as root, or
-# through sudo) and builds in build/: everything (the library, the `sbcorla` command, the
-# tests and the benchmarks), or only the targets named.
+# through sudo) and the web page's npm packages (web/, from its package-lock.json), and builds
+# in build/: everything (the library, the `sbcorla` command, the web page, the tests and the
+# benchmarks), or only the targets named.
 #   scripts/setup.sh                 install + build everything (RelWithDebInfo)
 #   scripts/setup.sh sbcorla_cli     install + build the library and the command only
 #   SBCORLA_NO_BUILD=1 ...           install only
@@ -20,7 +21,11 @@ packages=(
   python3-matplotlib                        # plots of benchmarks and EL traces (Debian python3)
   pybind11-dev python3-dev                  # the Python module (python/, docs/python.md)
   python3-pytest python3-networkx python3-pip  # its tests and drawings; pip install --no-build-isolation .
+  chromium                                  # the web page's browser tests (tests/browser), headless
 )
+# Node.js for the web page (web/, bundled by esbuild): Debian's nodejs and npm only when no
+# node is installed (a node from elsewhere brings its own npm, which Debian's npm conflicts with).
+command -v node >/dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -31,6 +36,12 @@ if ((${#missing[@]})); then
   [ "$(id -u)" -eq 0 ] || sudo=sudo
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The web page's packages, from web/package-lock.json, when missing or older than the lock.
+if [ ! -d web/node_modules ] || [ web/package-lock.json -nt web/node_modules ]; then
+  echo "setup: npm ci in web/" >&2
+  (cd web && npm ci --no-audit --no-fund --loglevel=error >/dev/null && touch node_modules)
 fi
 
 [ -n "${SBCORLA_NO_BUILD:-}" ] && exit 0
