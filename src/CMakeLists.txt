@@ -16,6 +16,7 @@
 #   experiment studies of chapter 5
 #   service    what every front end does around the library: solve requests, the online driver,
 #              the chunk exchange format
+#   server     the planning server (`sbcorla serve`): jobs, sessions and the HTTP routes on cpp-httplib
 function(sbcorla_layer name)
   cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
   set(tree ${CMAKE_BINARY_DIR}/layers/${name})
@@ -103,6 +104,15 @@ sbcorla_layer(service
   SOURCES service/online_driver.cpp service/solve_request.cpp service/chunk_exchange.cpp service/learn_request.cpp
   DEPENDS online experiment io
   PRIVATE_LIBS Threads::Threads)
+
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian: libcpp-httplib-dev
+sbcorla_layer(server
+  SOURCES server/event_log.cpp server/problem_store.cpp server/job_board.cpp server/session_board.cpp
+          server/http_json.cpp server/planning_server.cpp server/routes_page.cpp server/routes_problems.cpp
+          server/routes_jobs.cpp server/routes_sessions.cpp server/routes_repository.cpp
+  DEPENDS service
+  PRIVATE_LIBS PkgConfig::HTTPLIB Threads::Threads)
+target_compile_definitions(sbcorla_server PRIVATE SBCORLA_SERVER_VERSION="${PROJECT_VERSION}")
 
 # What applications link: every layer, and the whole public include tree.
 add_library(sbcorla INTERFACE)

@@ -97,6 +97,9 @@ class SolveJob {
   [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
   [[nodiscard]] const SolverEntry& entry() const { return *entry_; }
   [[nodiscard]] const SolveRequest& request() const { return request_; }
+  /// @brief Counts the time limit from `started` rather than the request's own start (a
+  /// job that waited in a queue before it ran).
+  void restartClock(Termination::Clock::time_point started) { request_.started = started; }
 
   /// @brief Runs the search once; throws std::logic_error when the solver returned an
   /// invalid solution (a bug).

@@ -1,0 +1,235 @@
+#include "http_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/solution_file.hpp"
+
+namespace sbcorla::server {
+
+HttpError::HttpError(int status, std::string message, std::string field, int line)
+    : std::runtime_error(std::move(message)), status_(status), field_(std::move(field)), line_(line) {}
+
+nlohmann::json HttpError::body() const { return errorBody(what(), field_, line_); }
+
+nlohmann::json errorBody(const std::string& message, const std::string& field, int line) {
+  nlohmann::json j = {{"error", message}};
+  if (!field.empty()) j["field"] = field;
+  if (line > 0) j["line"] = line;
+  return j;
+}
+
+void replyJson(httplib::Response& res, const nlohmann::json& body, int status) {
+  res.status = status;
+  // Replaced, not thrown: a message may quote a client's bytes that are not UTF-8.
+  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", "application/json");
+}
+
+std::size_t invalidUtf8At(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = 0;
+    if (c < 0x80) n = 0;
+    else if ((c >> 5) == 0x6 && c >= 0xc2) n = 1;
+    else if ((c >> 4) == 0xe) n = 2;
+    else if ((c >> 3) == 0x1e && c <= 0xf4) n = 3;
+    else return i;
+    for (std::size_t k = 1; k <= n; ++k)
+      if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
+    if (n == 2) {  // overlong forms and surrogates
+      const auto d = static_cast<unsigned char>(text[i + 1]);
+      if ((c == 0xe0 && d < 0xa0) || (c == 0xed && d >= 0xa0)) return i;
+    } else if (n == 3) {
+      const auto d = static_cast<unsigned char>(text[i + 1]);
+      if ((c == 0xf0 && d < 0x90) || (c == 0xf4 && d >= 0x90)) return i;
+    }
+    i += n + 1;
+  }
+  return std::string_view::npos;
+}
+
+int lineAt(std::string_view text, std::size_t offset) {
+  int line = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i)
+    if (text[i] == '\n') ++line;
+  return line;
+}
+
+namespace {
+
+/// JSON nested deeper than this is refused before parsing (the parser recurses).
+constexpr int kMaxJsonDepth = 256;
+
+/// The line where nesting passes kMaxJsonDepth, or 0.
+int tooDeepAt(std::string_view text) {
+  int depth = 0;
+  bool inString = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '{' || c == '[') {
+      if (++depth > kMaxJsonDepth) return lineAt(text, i);
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  return 0;
+}
+
+/// Refuses a text that is not UTF-8 or nests too deep for the parsers.
+void checkText(const std::string& text, const std::string& what, const std::string& field = {}) {
+  if (const std::size_t bad = invalidUtf8At(text); bad != std::string_view::npos)
+    throw HttpError(400, fmt::format("{} is not UTF-8 (byte {})", what, bad + 1), field, lineAt(text, bad));
+  if (const int line = tooDeepAt(text))
+    throw HttpError(400, fmt::format("{} nests deeper than {} levels", what, kMaxJsonDepth), field, line);
+}
+
+nlohmann::json parseJson(const std::string& text, const std::string& what) {
+  checkText(text, what);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw HttpError(400, fmt::format("{} is not JSON: {}", what, e.what()), {}, lineAt(text, e.byte - 1));
+  }
+}
+
+std::string kindOf(const nlohmann::json& v) { return v.type_name(); }
+
+}  // namespace
+
+JsonBody::JsonBody(const std::string& text)
+    : json_(text.find_first_not_of(" \t\r\n") == std::string::npos ? nlohmann::json::object()
+                                                                     : parseJson(text, "the body")) {
+  if (!json_.is_object()) throw HttpError(400, "the body must be a JSON object, got " + kindOf(json_));
+}
+
+JsonBody::JsonBody(nlohmann::json object, std::string prefix) : json_(std::move(object)), prefix_(std::move(prefix)) {
+  if (!json_.is_object())
+    throw HttpError(400, fmt::format("{} must be an object, got {}", prefix_.empty() ? "the body" : prefix_,
+                                     kindOf(json_)),
+                    prefix_);
+}
+
+bool JsonBody::has(const std::string& name) const { return json_.contains(name); }
+
+std::optional<nlohmann::json> JsonBody::value(const std::string& name) {
+  taken_.push_back(name);
+  if (!json_.contains(name) || json_[name].is_null()) return std::nullopt;
+  return json_[name];
+}
+
+std::optional<std::string> JsonBody::string(const std::string& name) {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  if (!v->is_string()) throw HttpError(400, fmt::format("{} must be a string, got {}", field(name), v->dump()), field(name));
+  return v->get<std::string>();
+}
+
+std::optional<double> JsonBody::number(const std::string& name, double min, double max) {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  if (!v->is_number())
+    throw HttpError(400, fmt::format("{} must be a number, got {}", field(name), v->dump()), field(name));
+  const double x = v->get<double>();
+  if (!(std::isfinite(x) && x >= min && x <= max))
+    throw HttpError(400, fmt::format("{} must be in [{}, {}], got {}", field(name), min, max, v->dump()), field(name));
+  return x;
+}
+
+std::optional<long long> JsonBody::integer(const std::string& name, long long min, long long max) {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  if (!v->is_number_integer())
+    throw HttpError(400, fmt::format("{} must be an integer, got {}", field(name), v->dump()), field(name));
+  const bool huge = v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(max);
+  if (huge || v->get<long long>() < min || v->get<long long>() > max)
+    throw HttpError(400, fmt::format("{} must be in [{}, {}], got {}", field(name), min, max, v->dump()), field(name));
+  return v->get<long long>();
+}
+
+std::optional<nlohmann::json> JsonBody::object(const std::string& name) {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  if (!v->is_object())
+    throw HttpError(400, fmt::format("{} must be an object, got {}", field(name), v->dump()), field(name));
+  return v;
+}
+
+void JsonBody::finish() const {
+  for (const auto& item : json_.items())
+    if (std::find(taken_.begin(), taken_.end(), item.key()) == taken_.end())
+      throw HttpError(400, fmt::format("unknown field '{}'", field(item.key())), field(item.key()));
+}
+
+namespace {
+
+HeldProblem addTexts(ProblemStore& store, const std::string& team, const std::optional<std::string>& task,
+                     const std::string& teamSource, const std::string& taskSource) {
+  checkText(team, teamSource, teamSource);
+  if (task) checkText(*task, taskSource, taskSource);
+  try {
+    return store.add(team, task, teamSource, taskSource);
+  } catch (const InputError& e) {
+    throw HttpError(400, e.what(), e.file(), e.line());
+  }
+}
+
+}  // namespace
+
+HeldProblem resolveProblem(ProblemStore& store, const nlohmann::json& value, const std::string& field) {
+  if (value.is_string()) {
+    if (auto held = store.find(value.get<std::string>())) return *held;
+    throw HttpError(404, fmt::format("{}: no problem '{}' (post it to /api/problems first)", field,
+                                     value.get<std::string>()),
+                    field);
+  }
+  JsonBody texts(value, field + ".");
+  const auto team = texts.string("team");
+  const auto task = texts.string("task");
+  texts.finish();
+  if (!team) throw HttpError(400, fmt::format("{}.team is required (a team file's text)", field), field + ".team");
+  return addTexts(store, *team, task, field + ".team", field + ".task");
+}
+
+HeldProblem problemFromBody(ProblemStore& store, const std::string& body) {
+  if (body.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw HttpError(400, "the body is empty: give a problem file's YAML or JSON, or {\"team\": TEXT, \"task\": TEXT}");
+  checkText(body, "the body");
+  const std::size_t first = body.find_first_not_of(" \t\r\n");
+  if (body[first] == '{') {
+    nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
+    if (!j.is_discarded() && j.is_object() && j.contains("team") && j["team"].is_string()) {
+      JsonBody texts(std::move(j));
+      const auto team = texts.string("team");
+      const auto task = texts.string("task");
+      texts.finish();
+      return addTexts(store, *team, task, "team", "task");
+    }
+  }
+  return addTexts(store, body, std::nullopt, "body", "task");
+}
+
+/// The solution document a request gives in `field`: a solution file as a JSON object, or its
+/// text (then messages name its lines).
+SolutionDocument solutionFromField(const nlohmann::json& value, const std::string& field) {
+  if (!value.is_object() && !value.is_string())
+    throw HttpError(400, fmt::format("{} must be a solution file (an object, or its text)", field), field);
+  const std::string text = value.is_string() ? value.get<std::string>() : value.dump(1);
+  try {
+    return parseSolutionText(text, field);
+  } catch (const InputError& e) {
+    throw HttpError(400, e.what(), field, e.line());
+  }
+}
+
+}  // namespace sbcorla::server
