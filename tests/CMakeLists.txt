@@ -105,3 +105,36 @@ if(SBCORLA_PYTHON_MODULE)
     endforeach()
   endif()
 endif()
+
+# The web page's browser tests (tests/browser, web/README.md), one test per file: node's test
+# runner drives Debian's Chromium, headless, through playwright-core (web/node_modules), each
+# file against a server of its own. The normal build only (not the sanitizer trees); skipped
+# without node, `npm ci` in web/, or /usr/bin/chromium.
+if(NOT SBCORLA_SANITIZE)
+  find_program(SBCORLA_NODE NAMES node nodejs)
+  set(browser_missing "")
+  if(NOT SBCORLA_NODE)
+    string(APPEND browser_missing " node")
+  endif()
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/playwright-core)
+    string(APPEND browser_missing " web/node_modules (npm ci in web/)")
+  endif()
+  if(NOT EXISTS /usr/bin/chromium)
+    string(APPEND browser_missing " /usr/bin/chromium (Debian: chromium)")
+  endif()
+  if(browser_missing)
+    message(STATUS "sbcorla: the browser tests are skipped: missing${browser_missing}")
+    add_test(NAME browser COMMAND sh -c "echo 'browser tests skipped: missing${browser_missing}'; exit 77")
+    set_tests_properties(browser PROPERTIES SKIP_RETURN_CODE 77)
+  else()
+    file(GLOB browser_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/browser/*.test.mjs)
+    foreach(file IN LISTS browser_tests)
+      get_filename_component(name ${file} NAME)
+      string(REGEX REPLACE "\\.test\\.mjs$" "" name ${name})
+      add_test(NAME browser_${name} COMMAND ${SBCORLA_NODE} --test ${file}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+      set_tests_properties(browser_${name} PROPERTIES TIMEOUT 120 RESOURCE_LOCK browser ENVIRONMENT
+        "SBCORLA_CLI=$<TARGET_FILE:sbcorla_cli>;SBCORLA_WEB_ROOT=${CMAKE_BINARY_DIR}/web;SBCORLA_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/browser")
+    endforeach()
+  endif()
+endif()

@@ -3,7 +3,7 @@
 # web/ (index.html, assets/app.js, assets/app.css), the server's default --web-root. Without
 # web/node_modules the target only says so, and the page is not built.
 file(GLOB_RECURSE sbcorla_web_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
-set(SBCORLA_WEB_ROOT ${CMAKE_BINARY_DIR}/web CACHE INTERNAL "Where the page is built")
+set(SBCORLA_WEB_ROOT ${CMAKE_BINARY_DIR}/web)  # the server's default --web-root
 if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/.bin/esbuild)
   message(STATUS "sbcorla: the web page needs `npm ci` in web/ (scripts/setup.sh runs it)")
 endif()
