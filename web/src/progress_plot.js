@@ -7,6 +7,7 @@ export class ProgressPlot {
   constructor(container) {
     this.container = container;
     this.data = [[], [], []];
+    this.now = null;
     this.plot = null;
     this.robots = 0;
     this.resizeObserver = new ResizeObserver(() => this.resize());
@@ -46,22 +47,41 @@ export class ProgressPlot {
   reset(robots) {
     this.robots = robots;
     this.data = [[], [], []];
+    this.now = null;
     this.plot?.destroy();
     this.plot = new uPlot(this.options(), this.data, this.container);
+  }
+
+  // What is drawn: the events, and the last figures held until `now` (the job's clock).
+  shown() {
+    const [x, cost, served] = this.data;
+    if (this.now === null || !x.length || this.now <= x[x.length - 1]) return this.data;
+    return [
+      [...x, this.now],
+      [...cost, cost[cost.length - 1]],
+      [...served, served[served.length - 1]],
+    ];
+  }
+
+  // Extends the curves to the job's elapsed time `seconds` (between improvements).
+  setNow(seconds) {
+    this.now = seconds;
+    if (this.data[0].length) this.plot.setData(this.shown());
   }
 
   // One ProgressEvent: {elapsed_s, cost, assigned, robots}.
   add(event) {
     if (typeof event?.elapsed_s !== 'number') return;
     if (event.robots && event.robots !== this.robots) {
-      const data = this.data;
+      const { data, now } = this;
       this.reset(event.robots);
       this.data = data;
+      this.now = now;
     }
     this.data[0].push(event.elapsed_s);
     this.data[1].push(event.cost ?? null);
     this.data[2].push(event.assigned ?? null);
-    this.plot.setData(this.data);
+    this.plot.setData(this.shown());
   }
 
   get points() {

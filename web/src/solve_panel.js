@@ -99,19 +99,31 @@ export class SolvePanel {
     const abort = new AbortController();
     this.abort = abort;
     let ended = null;
+    // The job's clock, from its events' elapsed times, extends the curves between them.
+    let zero = null;
+    const ticker = setInterval(() => {
+      if (zero !== null) this.host.plot.setNow((performance.now() - zero) / 1000);
+    }, 250);
     try {
       await api.stream(
         `/api/jobs/${encodeURIComponent(id)}/events`,
         (name, data) => {
-          if (name === 'state') this.state(data);
-          else if (name === 'progress') this.progress(data);
-          else if (name === 'end') ended = data;
+          if (name === 'state') {
+            this.state(data);
+            if (data.state === 'running' && zero === null) zero = performance.now();
+          } else if (name === 'progress') {
+            if (typeof data.elapsed_s === 'number') zero = performance.now() - data.elapsed_s * 1000;
+            this.progress(data);
+          } else if (name === 'end') {
+            ended = data;
+          }
         },
         abort.signal,
       );
     } catch (err) {
-      if (abort.signal.aborted) return;
-      say('#solve-status', `events: ${err.message}`, 'error');
+      if (!abort.signal.aborted) say('#solve-status', `events: ${err.message}`, 'error');
+    } finally {
+      clearInterval(ticker);
     }
     if (abort.signal.aborted) return;
     // The stream closed: the job has ended (or the connection was lost: ask).
@@ -140,6 +152,8 @@ export class SolvePanel {
   async finish(job, problem) {
     this.job = job;
     this.state(job);
+    const elapsed = job.stats?.elapsed_s ?? (job.ended_s ?? 0) - (job.started_s ?? 0);
+    if (job.cost !== null && job.cost !== undefined && elapsed > 0) this.host.plot.setNow(elapsed);
     $('#cancel-job').disabled = true;
     if (job.state === 'failed') return;
     let solution;
