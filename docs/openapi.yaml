@@ -33,8 +33,8 @@ components:
         sensors: {type: integer}
         schemas: {type: array, items: {type: object, properties: {name: {type: string}, kind: {type: string}}}}
         requires: {type: array, items: {type: string}}
-        team_yaml: {type: string, description: only from GET /api/problems/{id}}
-        task_yaml: {type: string, description: only from GET /api/problems/{id}}
+        team_yaml: {type: string, description: "only from GET /api/problems/{id}"}
+        task_yaml: {type: string, description: "only from GET /api/problems/{id}"}
     ProblemRef:
       description: a problem posted before (its id), or one given in the request
       oneOf:

@@ -13,6 +13,7 @@ packages=(
   build-essential cmake pkg-config          # compiler and build
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev   # library and CLI
   libsqlite3-dev                            # the chunk repository
+  libcpp-httplib-dev                        # the planning server (sbcorla serve)
   coinor-libcbc-dev                         # CBC, the MILP solver behind --algo exact
   libgtest-dev libgmock-dev libbenchmark-dev                   # tests and benchmarks
   clang libclang-rt-14-dev                  # libFuzzer targets

@@ -105,7 +105,6 @@ sbcorla_layer(service
   DEPENDS online experiment io
   PRIVATE_LIBS Threads::Threads)
 
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian: libcpp-httplib-dev
 sbcorla_layer(server
   SOURCES server/event_log.cpp server/problem_store.cpp server/job_board.cpp server/session_board.cpp
           server/http_json.cpp server/planning_server.cpp server/routes_page.cpp server/routes_problems.cpp

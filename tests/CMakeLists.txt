@@ -67,6 +67,10 @@ sbcorla_test(test_experiment test_experiment.cpp)
 sbcorla_test(test_online test_online.cpp test_online_cli.cpp)
 sbcorla_test(test_simulate test_simulate.cpp)
 sbcorla_test(test_chunk_evidence test_chunk_evidence.cpp)
+# The planning server, started in-process on a free loopback port and called over HTTP.
+sbcorla_test(test_server server/server_fixture.cpp server/test_server_safety.cpp server/test_server_jobs.cpp
+             server/test_server_sessions.cpp server/test_server_openapi.cpp)
+target_link_libraries(test_server PRIVATE sbcorla_server PkgConfig::HTTPLIB yaml-cpp)
 
 # The layers are enforced by the build (src/CMakeLists.txt): a higher layer's headers are
 # not on a lower layer's include path. Two probes compile a file with the search layer's

@@ -38,7 +38,7 @@ void addProblemRoutes(ServerState& s) {
       const HeldProblem h = s.problems.generate(*app, static_cast<int>(*robots), static_cast<std::uint64_t>(seed.value_or(1)));
       replyJson(res, problemSummary(h, false), 201);
     } catch (const std::invalid_argument& e) {
-      throw HttpError(400, e.what(), std::string(e.what()).starts_with("application") ? "application" : "robots");
+      throw HttpError(400, e.what(), std::string(e.what()).starts_with("application must be") ? "application" : "robots");
     }
   });
   s.add("GET", "/api/problems/{id}", [&s](const httplib::Request& req, httplib::Response& res) {
