@@ -110,6 +110,24 @@ if(SBCORLA_PYTHON_MODULE)
   endif()
 endif()
 
+# `sbcorla serve` as a process (tests/server/test_serve_process.py: signals, options, slow
+# clients) and a short round of the load test (bench/server_load.py), with Debian's python3.
+if(EXISTS /usr/bin/python3)
+  execute_process(COMMAND /usr/bin/python3 -c "import pytest" RESULT_VARIABLE no_system_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(no_system_pytest)
+    message(STATUS "sbcorla: the server's process tests need pytest for /usr/bin/python3 (Debian: python3-pytest)")
+  else()
+    add_test(NAME server.process COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/server/test_serve_process.py)
+    set_tests_properties(server.process PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "SBCORLA_CLI=$<TARGET_FILE:sbcorla_cli>;PYTHONDONTWRITEBYTECODE=1")
+  endif()
+  add_test(NAME server.load_quick COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/server_load.py
+           --cli $<TARGET_FILE:sbcorla_cli> --jobs 12 --clients 4 --limit 0.3 --bad 100 --drop 6 --rounds 2
+           --memory-tolerance 0.5)
+  set_tests_properties(server.load_quick PROPERTIES TIMEOUT 300)
+endif()
+
 # The web page's browser tests (tests/browser, web/README.md), one test per file: node's test
 # runner drives Debian's Chromium, headless, through playwright-core (web/node_modules), each
 # file against a server of its own. The normal build only (not the sanitizer trees); skipped
