@@ -81,9 +81,8 @@ int runServe(ServeOptions& o) {
   }
   const StopOnSignal signals;
   std::jthread serving([&] { planner->serve(); });
-  fmt::print("sbcorla serve: listening on http://{}:{}\n", s.host.find(':') == std::string::npos ? s.host
-                                                                : "[" + s.host + "]",
-             planner->port());
+  fmt::print("sbcorla serve: listening on http://{}:{}\n",
+             s.host.find(':') == std::string::npos ? s.host : "[" + s.host + "]", planner->port());
   std::fflush(stdout);
   if (!std::filesystem::exists(s.webRoot / "index.html"))
     fmt::print(stderr, "note: no web page in {} (run scripts/setup.sh to build it); the API is served\n",
@@ -107,8 +106,7 @@ Command addServeCommand(CLI::App& root) {
       "SIGINT or SIGTERM cancels the running jobs, lets each keep (and with --results write) its best solution, "
       "and exits 0.");
   server::ServerOptions& s = o->server;
-  app->add_option("--host", s.host,
-                  "Address to listen on; any other than loopback needs --token-file")
+  app->add_option("--host", s.host, "Address to listen on; any other than loopback needs --token-file")
       ->capture_default_str();
   app->add_option("--port", s.port, "Port (0: any free one; the line 'listening on' tells which)")
       ->check(CLI::Range(0, 65535))

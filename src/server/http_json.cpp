@@ -11,8 +11,8 @@
 
 namespace sbcorla::server {
 
-HttpError::HttpError(int status, std::string message, std::string field, int line)
-    : std::runtime_error(std::move(message)), status_(status), field_(std::move(field)), line_(line) {}
+HttpError::HttpError(int status, const std::string& message, std::string field, int line)
+    : std::runtime_error(message), status_(status), field_(std::move(field)), line_(line) {}
 
 nlohmann::json HttpError::body() const { return errorBody(what(), field_, line_); }
 
@@ -34,11 +34,16 @@ std::size_t invalidUtf8At(std::string_view text) {
   while (i < text.size()) {
     const auto c = static_cast<unsigned char>(text[i]);
     std::size_t n = 0;
-    if (c < 0x80) n = 0;
-    else if ((c >> 5) == 0x6 && c >= 0xc2) n = 1;
-    else if ((c >> 4) == 0xe) n = 2;
-    else if ((c >> 3) == 0x1e && c <= 0xf4) n = 3;
-    else return i;
+    if (c < 0x80)
+      n = 0;
+    else if ((c >> 5) == 0x6 && c >= 0xc2)
+      n = 1;
+    else if ((c >> 4) == 0xe)
+      n = 2;
+    else if ((c >> 3) == 0x1e && c <= 0xf4)
+      n = 3;
+    else
+      return i;
     for (std::size_t k = 1; k <= n; ++k)
       if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
     if (n == 2) {  // overlong forms and surrogates
@@ -72,9 +77,12 @@ int tooDeepAt(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
     } else if (c == '"') {
       inString = true;
     } else if (c == '{' || c == '[') {
@@ -109,14 +117,14 @@ std::string kindOf(const nlohmann::json& v) { return v.type_name(); }
 
 JsonBody::JsonBody(const std::string& text)
     : json_(text.find_first_not_of(" \t\r\n") == std::string::npos ? nlohmann::json::object()
-                                                                     : parseJson(text, "the body")) {
+                                                                   : parseJson(text, "the body")) {
   if (!json_.is_object()) throw HttpError(400, "the body must be a JSON object, got " + kindOf(json_));
 }
 
 JsonBody::JsonBody(nlohmann::json object, std::string prefix) : json_(std::move(object)), prefix_(std::move(prefix)) {
   if (!json_.is_object())
-    throw HttpError(400, fmt::format("{} must be an object, got {}", prefix_.empty() ? "the body" : prefix_,
-                                     kindOf(json_)),
+    throw HttpError(400,
+                    fmt::format("{} must be an object, got {}", prefix_.empty() ? "the body" : prefix_, kindOf(json_)),
                     prefix_);
 }
 
@@ -131,7 +139,8 @@ std::optional<nlohmann::json> JsonBody::value(const std::string& name) {
 std::optional<std::string> JsonBody::string(const std::string& name) {
   auto v = value(name);
   if (!v) return std::nullopt;
-  if (!v->is_string()) throw HttpError(400, fmt::format("{} must be a string, got {}", field(name), v->dump()), field(name));
+  if (!v->is_string())
+    throw HttpError(400, fmt::format("{} must be a string, got {}", field(name), v->dump()), field(name));
   return v->get<std::string>();
 }
 
@@ -189,9 +198,9 @@ HeldProblem addTexts(ProblemStore& store, const std::string& team, const std::op
 HeldProblem resolveProblem(ProblemStore& store, const nlohmann::json& value, const std::string& field) {
   if (value.is_string()) {
     if (auto held = store.find(value.get<std::string>())) return *held;
-    throw HttpError(404, fmt::format("{}: no problem '{}' (post it to /api/problems first)", field,
-                                     value.get<std::string>()),
-                    field);
+    throw HttpError(
+        404, fmt::format("{}: no problem '{}' (post it to /api/problems first)", field, value.get<std::string>()),
+        field);
   }
   JsonBody texts(value, field + ".");
   const auto team = texts.string("team");

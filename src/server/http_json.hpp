@@ -21,7 +21,7 @@ namespace sbcorla::server {
 /// A request the server refuses: its status and the error object's fields.
 class HttpError : public std::runtime_error {
  public:
-  HttpError(int status, std::string message, std::string field = {}, int line = 0);
+  HttpError(int status, const std::string& message, std::string field = {}, int line = 0);
   [[nodiscard]] int status() const { return status_; }
   [[nodiscard]] nlohmann::json body() const;
 

@@ -111,12 +111,9 @@ nlohmann::json JobBoard::submit(JobSpec spec) {
       }
       if (!e.improved && raw->lastReport >= 0 && e.elapsedSeconds - raw->lastReport < kReportInterval) return;
       raw->lastReport = e.elapsedSeconds;
-      data = {{"elapsed_s", e.elapsedSeconds},
-              {"iterations", e.iterations},
-              {"improved", e.improved},
-              {"cost", raw->cost ? nlohmann::json(*raw->cost) : nlohmann::json()},
-              {"assigned", raw->assigned},
-              {"robots", raw->spec.problem->team.robots().size()},
+      data = {{"elapsed_s", e.elapsedSeconds},  {"iterations", e.iterations},
+              {"improved", e.improved},         {"cost", raw->cost ? nlohmann::json(*raw->cost) : nlohmann::json()},
+              {"assigned", raw->assigned},      {"robots", raw->spec.problem->team.robots().size()},
               {"source", std::string(e.source)}};
     }
     raw->log->append("progress", data.dump());

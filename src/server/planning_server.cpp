@@ -17,9 +17,7 @@
 
 namespace sbcorla::server {
 
-bool isLoopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.starts_with("127.");
-}
+bool isLoopback(const std::string& host) { return host == "localhost" || host == "::1" || host.starts_with("127."); }
 
 bool constantTimeEqual(const std::string& a, const std::string& b) {
   unsigned char diff = a.size() == b.size() ? 0 : 1;
@@ -47,10 +45,11 @@ void ServerOptions::validate() const {
   atLeastOne(maxStreams, "--max-streams");
   atLeastOne(maxBodyBytes, "--max-body");
   atLeastOne(threads, "--threads");
-  if (!(maxTimeLimit > 0)) throw std::invalid_argument(fmt::format("--max-time-limit must be > 0, got {}", maxTimeLimit));
+  if (!(maxTimeLimit > 0))
+    throw std::invalid_argument(fmt::format("--max-time-limit must be > 0, got {}", maxTimeLimit));
   if (!(defaultTimeLimit > 0 && defaultTimeLimit <= maxTimeLimit))
-    throw std::invalid_argument(fmt::format("--time-limit must be in (0, {}] (--max-time-limit), got {}", maxTimeLimit,
-                                            defaultTimeLimit));
+    throw std::invalid_argument(
+        fmt::format("--time-limit must be in (0, {}] (--max-time-limit), got {}", maxTimeLimit, defaultTimeLimit));
   if (!(readTimeoutSeconds > 0))
     throw std::invalid_argument(fmt::format("--read-timeout must be > 0, got {}", readTimeoutSeconds));
   std::set<std::string> names;
@@ -97,10 +96,14 @@ void ServerState::add(const std::string& method, const std::string& path, Handle
       replyJson(res, errorBody(std::string("internal error: ") + e.what()), 500);
     }
   };
-  if (method == "GET") http.Get(pattern, wrapped);
-  else if (method == "POST") http.Post(pattern, wrapped);
-  else if (method == "DELETE") http.Delete(pattern, wrapped);
-  else throw std::logic_error("route method " + method);
+  if (method == "GET")
+    http.Get(pattern, wrapped);
+  else if (method == "POST")
+    http.Post(pattern, wrapped);
+  else if (method == "DELETE")
+    http.Delete(pattern, wrapped);
+  else
+    throw std::logic_error("route method " + method);
 }
 
 const NamedRepository& ServerState::repository(const std::string& name, const std::string& field) const {
@@ -114,7 +117,7 @@ const NamedRepository& ServerState::repository(const std::string& name, const st
                   field);
 }
 
-void ServerState::stream(httplib::Response& res, std::shared_ptr<const EventLog> log) {
+void ServerState::stream(httplib::Response& res, const std::shared_ptr<const EventLog>& log) {
   if (streams.fetch_add(1) >= options.maxStreams) {
     --streams;
     throw HttpError(503, fmt::format("{} event streams are open, the most the server holds", options.maxStreams));
@@ -154,9 +157,10 @@ PlanningServer::PlanningServer(ServerOptions options) {
     const std::string given = req.get_header_value("Authorization");
     if (constantTimeEqual(given, "Bearer " + s.options.token)) return httplib::Server::HandlerResponse::Unhandled;
     res.set_header("WWW-Authenticate", "Bearer");
-    replyJson(res, errorBody(given.empty() ? "this server needs Authorization: Bearer TOKEN" : "wrong token",
-                             "Authorization"),
-              401);
+    replyJson(
+        res,
+        errorBody(given.empty() ? "this server needs Authorization: Bearer TOKEN" : "wrong token", "Authorization"),
+        401);
     return httplib::Server::HandlerResponse::Handled;
   });
   s.http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
@@ -166,7 +170,7 @@ PlanningServer::PlanningServer(ServerOptions options) {
     if (res.status == 413) message = "the body is larger than the server takes (--max-body)";
     replyJson(res, errorBody(message), res.status);
   });
-  s.http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+  s.http.set_exception_handler([](const httplib::Request&, httplib::Response& res, const std::exception_ptr& ep) {
     std::string what = "unknown";
     try {
       std::rethrow_exception(ep);

@@ -54,8 +54,7 @@ HeldProblem ProblemStore::generate(const std::string& application, int robots, s
 
 HeldProblem ProblemStore::hold(Problem problem, std::string source) {
   const std::lock_guard lock(mutex_);
-  HeldProblem held{fmt::format("p{}", next_++), std::move(source),
-                   std::make_shared<const Problem>(std::move(problem))};
+  HeldProblem held{fmt::format("p{}", next_++), std::move(source), std::make_shared<const Problem>(std::move(problem))};
   held_.push_front(held);
   if (held_.size() > capacity_) held_.pop_back();
   return held;

@@ -56,17 +56,16 @@ void addJobRoutes(ServerState& s) {
     if (!solution.found) throw noSuchJob(jobId(req));
     if (!solution.ready) {
       const auto job = s.jobs.describe(jobId(req));
-      throw HttpError(409, fmt::format("job {} is {}: it has no solution{}", jobId(req), job->value("state", "?"),
-                                       job->value("state", "") == "running" || job->value("state", "") == "queued"
-                                           ? " yet"
-                                           : ""));
+      throw HttpError(
+          409, fmt::format("job {} is {}: it has no solution{}", jobId(req), job->value("state", "?"),
+                           job->value("state", "") == "running" || job->value("state", "") == "queued" ? " yet" : ""));
     }
     res.set_content(solution.text, "application/json");
   });
   s.add("GET", "/api/jobs/{id}/events", [&s](const httplib::Request& req, httplib::Response& res) {
     auto log = s.jobs.events(jobId(req));
     if (!log) throw noSuchJob(jobId(req));
-    s.stream(res, std::move(log));
+    s.stream(res, log);
   });
   s.add("POST", "/api/jobs/{id}/cancel", [&s](const httplib::Request& req, httplib::Response& res) {
     const auto job = s.jobs.cancel(jobId(req));

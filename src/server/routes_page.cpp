@@ -100,8 +100,8 @@ void addPageRoutes(ServerState& s) {
     for (const SolverEntry& e : solverRegistry()) {
       nlohmann::json params = nlohmann::json::array();
       for (const ParamInfo& p : e.parameters)
-        params.push_back({{"key", p.key}, {"type", p.type}, {"range", p.range}, {"default", p.defaultValue},
-                          {"help", p.help}});
+        params.push_back(
+            {{"key", p.key}, {"type", p.type}, {"range", p.range}, {"default", p.defaultValue}, {"help", p.help}});
       all.push_back({{"name", e.name},
                      {"summary", e.summary},
                      {"store", std::string(storeUseName(e.store))},

@@ -35,10 +35,12 @@ void addProblemRoutes(ServerState& s) {
     if (!app) throw HttpError(400, "application is required (A, B, C or D)", "application");
     if (!robots) throw HttpError(400, "robots is required (the team's size)", "robots");
     try {
-      const HeldProblem h = s.problems.generate(*app, static_cast<int>(*robots), static_cast<std::uint64_t>(seed.value_or(1)));
+      const HeldProblem h =
+          s.problems.generate(*app, static_cast<int>(*robots), static_cast<std::uint64_t>(seed.value_or(1)));
       replyJson(res, problemSummary(h, false), 201);
     } catch (const std::invalid_argument& e) {
-      throw HttpError(400, e.what(), std::string(e.what()).starts_with("application must be") ? "application" : "robots");
+      throw HttpError(400, e.what(),
+                      std::string(e.what()).starts_with("application must be") ? "application" : "robots");
     }
   });
   s.add("GET", "/api/problems/{id}", [&s](const httplib::Request& req, httplib::Response& res) {

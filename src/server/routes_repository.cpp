@@ -108,8 +108,9 @@ void addRepositoryRoutes(ServerState& s) {
     const SolutionDocument doc = solutionFromField(*solutionValue, "solution");
     const ValidationReport report = checkSolution(*held.problem, doc);
     if (!report.valid())
-      throw HttpError(400, fmt::format("the solution is not valid ({} problems; the first: {})",
-                                       report.violations.size(), report.violations.front().message),
+      throw HttpError(400,
+                      fmt::format("the solution is not valid ({} problems; the first: {})", report.violations.size(),
+                                  report.violations.front().message),
                       "solution");
     const TeamSolution solution = resolveSolution(*held.problem, doc).solution;
     const auto chunks = harvestChunks(*held.problem, solution);
@@ -122,10 +123,15 @@ void addRepositoryRoutes(ServerState& s) {
     }
     const StoreResult c = store->storeChunks(chunks);
     const StoreResult t = store->storeCoalitions(templates);
-    replyJson(res, {{"chunks", {{"harvested", chunks.size()}, {"added", c.added}, {"present", c.present},
-                                {"total", store->chunkCount()}}},
-                    {"coalitions", {{"harvested", templates.size()}, {"added", t.added}, {"present", t.present},
-                                    {"total", store->coalitionCount()}}}});
+    replyJson(
+        res,
+        {{"chunks",
+          {{"harvested", chunks.size()}, {"added", c.added}, {"present", c.present}, {"total", store->chunkCount()}}},
+         {"coalitions",
+          {{"harvested", templates.size()},
+           {"added", t.added},
+           {"present", t.present},
+           {"total", store->coalitionCount()}}}});
   });
   s.add("GET", "/api/repositories/{name}/export", [&s](const httplib::Request& req, httplib::Response& res) {
     const auto store = readable(s.repository(req.matches[1], "name"));

@@ -17,9 +17,8 @@ HttpError noSuchSession(const std::string& id) { return {404, fmt::format("no se
 }  // namespace
 
 void addSessionRoutes(ServerState& s) {
-  s.add("GET", "/api/sessions", [&s](const httplib::Request&, httplib::Response& res) {
-    replyJson(res, s.sessions.list());
-  });
+  s.add("GET", "/api/sessions",
+        [&s](const httplib::Request&, httplib::Response& res) { replyJson(res, s.sessions.list()); });
   s.add("POST", "/api/sessions", [&s](const httplib::Request& req, httplib::Response& res) {
     if (s.stopping) throw HttpError(503, "the server is stopping");
     JsonBody body(req.body);
@@ -75,7 +74,7 @@ void addSessionRoutes(ServerState& s) {
   s.add("GET", "/api/sessions/{id}/stream", [&s](const httplib::Request& req, httplib::Response& res) {
     auto log = s.sessions.outputs(sessionId(req));
     if (!log) throw noSuchSession(sessionId(req));
-    s.stream(res, std::move(log));
+    s.stream(res, log);
   });
 }
 

@@ -30,7 +30,7 @@ struct ServerState {
   [[nodiscard]] const NamedRepository& repository(const std::string& name, const std::string& field) const;
   /// Replies with `log` as Server-Sent Events from its first event, until it closes or the
   /// server stops (503 when too many streams are open).
-  void stream(httplib::Response& res, std::shared_ptr<const EventLog> log);
+  void stream(httplib::Response& res, const std::shared_ptr<const EventLog>& log);
 
   ServerOptions options;
   httplib::Server http;

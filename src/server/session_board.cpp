@@ -39,8 +39,8 @@ nlohmann::json SessionBoard::open(SessionSpec spec) {
   {
     const std::lock_guard lock(mutex_);
     if (sessions_.size() >= maxSessions_)
-      throw TooManySessions(fmt::format("{} sessions are open, the most the server holds; close one first",
-                                        sessions_.size()));
+      throw TooManySessions(
+          fmt::format("{} sessions are open, the most the server holds; close one first", sessions_.size()));
     session->id = fmt::format("s{}", next_++);
     sessions_.emplace(session->id, session);  // holds its place while the first plan is made
   }

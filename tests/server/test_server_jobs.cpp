@@ -143,8 +143,7 @@ TEST(ServerJobs, StoppingTheServerEndsRunningJobsWithTheirBestWritten) {
   s.stop();  // what SIGTERM does in `sbcorla serve`
   const auto file = results.path() / (id + ".json");
   ASSERT_TRUE(std::filesystem::exists(file));
-  const ValidationReport report =
-      checkSolution(generateApplication(Application::B, 25, 1), readSolutionFile(file));
+  const ValidationReport report = checkSolution(generateApplication(Application::B, 25, 1), readSolutionFile(file));
   EXPECT_TRUE(report.valid()) << dump(report);
 }
 

@@ -22,7 +22,8 @@ TEST(ServerOpenApi, DescribesExactlyTheRegisteredRoutes) {
       std::string method = operation.first.as<std::string>();
       for (char& ch : method) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
       described.emplace(method, path.first.as<std::string>());
-      EXPECT_TRUE(operation.second["responses"]) << method << " " << path.first.as<std::string>() << " has no responses";
+      EXPECT_TRUE(operation.second["responses"])
+          << method << " " << path.first.as<std::string>() << " has no responses";
     }
   const server::PlanningServer planner{server::ServerOptions{}};
   std::set<std::pair<std::string, std::string>> registered;

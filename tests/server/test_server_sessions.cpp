@@ -95,8 +95,8 @@ TEST(ServerCheck, GivesTheValidatorsVerdict) {
   ASSERT_FALSE(bad["violations"].empty());
   EXPECT_TRUE(bad["assigned"].empty());
   // A malformed file names its line.
-  const auto malformed =
-      postJson(*c, "/api/check", {{"problem", problem}, {"solution", "{\n\"format\": \"sbcorla-solution/1\",\n\"nodes\": [}"}});
+  const auto malformed = postJson(
+      *c, "/api/check", {{"problem", problem}, {"solution", "{\n\"format\": \"sbcorla-solution/1\",\n\"nodes\": [}"}});
   EXPECT_EQ(malformed->status, 400);
   EXPECT_EQ(bodyOf(malformed)["line"], 3) << malformed->body;
 }
@@ -115,7 +115,8 @@ TEST(ServerRepository, HarvestListShowExport) {
   const std::string problem = postedDissertation(*c);
   const Problem p = dissertation();
   const nlohmann::json solution = solutionToJson(p, dissertationSolution(p), "hand");
-  const auto harvested = postJson(*c, "/api/repositories/fleet/harvest", {{"problem", problem}, {"solution", solution}});
+  const auto harvested =
+      postJson(*c, "/api/repositories/fleet/harvest", {{"problem", problem}, {"solution", solution}});
   ASSERT_EQ(harvested->status, 200) << harvested->body;
   const nlohmann::json h = bodyOf(harvested);
   EXPECT_GT(h["chunks"]["added"].get<int>(), 0);

@@ -24,19 +24,19 @@ struct NamedRepository {
 /// @brief How the server runs; validate() checks it once.
 struct ServerOptions {
   std::string host = "127.0.0.1";
-  int port = 8080;                   ///< 0: any free port (port() tells which)
-  std::string token;                 ///< bearer token ("": none; required off loopback)
-  std::size_t maxJobs = 2;           ///< solve jobs that run at once
-  std::size_t maxQueued = 256;       ///< jobs that wait; beyond, 503
-  std::size_t keepJobs = 256;        ///< ended jobs kept for their results
-  std::size_t keepProblems = 256;    ///< problems kept
-  std::size_t maxSessions = 16;      ///< online sessions open at once
-  std::size_t maxStreams = 64;       ///< event streams open at once; beyond, 503
+  int port = 8080;                       ///< 0: any free port (port() tells which)
+  std::string token;                     ///< bearer token ("": none; required off loopback)
+  std::size_t maxJobs = 2;               ///< solve jobs that run at once
+  std::size_t maxQueued = 256;           ///< jobs that wait; beyond, 503
+  std::size_t keepJobs = 256;            ///< ended jobs kept for their results
+  std::size_t keepProblems = 256;        ///< problems kept
+  std::size_t maxSessions = 16;          ///< online sessions open at once
+  std::size_t maxStreams = 64;           ///< event streams open at once; beyond, 503
   std::size_t maxBodyBytes = 16u << 20;  ///< larger bodies get 413
-  double defaultTimeLimit = 10;      ///< a job's limit when the request gives none
-  double maxTimeLimit = 600;         ///< the largest limit a request may set
-  double readTimeoutSeconds = 10;    ///< a client that sends nothing for this long is dropped
-  std::size_t threads = 96;          ///< connections served at once
+  double defaultTimeLimit = 10;          ///< a job's limit when the request gives none
+  double maxTimeLimit = 600;             ///< the largest limit a request may set
+  double readTimeoutSeconds = 10;        ///< a client that sends nothing for this long is dropped
+  std::size_t threads = 96;              ///< connections served at once
   std::vector<NamedRepository> repositories;
   std::filesystem::path resultsDir;  ///< each ended job's solution as ID.json ("": kept in memory only)
   std::filesystem::path webRoot;     ///< index.html and assets/ ("": no page)
