@@ -51,6 +51,11 @@ export class GraphView {
       boxSelectionEnabled: false,
       autoungrabify: false,
     });
+    // The canvas follows its container (the bar above it may wrap); the drawing stays fitted.
+    new ResizeObserver(() => {
+      this.cy.resize();
+      if (this.cy.nodes().nonempty()) this.fit();
+    }).observe(container);
     this.cy.on('mouseover', 'node.robot, node.goal', (e) => {
       if (!this.pinned) this.highlight(e.target.data('robot'));
     });
@@ -105,6 +110,7 @@ export class GraphView {
     return new Promise((resolve) => {
       const layout = this.cy.layout({ name: 'elk', fit: true, padding: 12, animate: false, ...layouts[name]() });
       layout.one('layoutstop', () => {
+        this.capZoom();
         this.view.layout = name;
         this.onChange(this.view);
         resolve(this.view);
@@ -139,6 +145,15 @@ export class GraphView {
 
   fit() {
     this.cy.fit(undefined, 12);
+    this.capZoom();
+  }
+
+  // A small plan is not blown up to the whole canvas.
+  capZoom() {
+    if (this.cy.zoom() > 1.4) {
+      this.cy.zoom(1.4);
+      this.cy.center();
+    }
   }
 
   png(scale = 1) {

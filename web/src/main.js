@@ -27,10 +27,11 @@ const problems = new ProblemPanel(() => {
   showCaption('');
 });
 
-// Draws a solution and its figures; opts: {check, team, robots, cost, assigned,
+// Draws a solution and its figures; opts: {job, check, team, robots, cost, assigned,
 // success_probability, status, changedRobots, linksAdded, caption}.
 async function showPlan(solution, opts = {}) {
   const team = opts.team ?? problems.robotIds();
+  $('#plot').hidden = !opts.job; // the curves belong to a job's plan
   showVerdict(null);
   showCaption(opts.caption ?? '');
   const figures = {

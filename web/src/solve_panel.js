@@ -77,6 +77,7 @@ export class SolvePanel {
     this.abort?.abort();
     const problem = this.host.problem();
     $('#improvements').replaceChildren();
+    $('#plot').hidden = false;
     this.host.plot.reset(problem.robots?.length ?? 0);
     try {
       this.job = await api.startJob(request);
@@ -163,6 +164,7 @@ export class SolvePanel {
       return say('#solve-status', `${job.id}: ${job.state}, no solution (${err.message})`, 'error');
     }
     await this.host.showPlan(solution, {
+      job: job.id,
       check: true,
       robots: problem.robots?.length,
       status: job.status ?? solution.stats?.status,
