@@ -46,7 +46,12 @@ describe('cancelling a 25-robot solve', () => {
     assert.ok(solution.nodes.length > 0, 'a plan was found within the time');
     const view = await page.evaluate(() => window.sbcorlaView);
     assert.deepEqual(
-      { robots: view.robots, nodes: view.nodes, links: view.links, crossLinks: view.crossLinks },
+      {
+        robots: view.robots,
+        nodes: view.nodes,
+        links: view.links,
+        crossLinks: view.crossLinks,
+      },
       expectedCounts(solution, 25),
     );
     assert.equal(view.layout, 'compact');

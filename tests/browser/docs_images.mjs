@@ -10,7 +10,12 @@ mkdirSync(out, { recursive: true });
 const server = await startServer();
 const browser = await openBrowser({ width: 1600, height: 1000 });
 const { page } = browser;
-const ready = (id, re) => page.waitForFunction(([i, s]) => new RegExp(s).test(document.querySelector(`[data-testid=${i}]`).textContent), [id, re], { timeout: 60000 });
+const ready = (id, re) =>
+  page.waitForFunction(
+    ([i, s]) => new RegExp(s).test(document.querySelector(`[data-testid=${i}]`).textContent),
+    [id, re],
+    { timeout: 60000 },
+  );
 try {
   await page.goto(`${server.url}/`);
   await page.waitForFunction(() => document.querySelectorAll('#gen-app option').length > 0);
@@ -33,7 +38,8 @@ try {
   await ready('problem-status', '5 robots');
   await page.fill('[data-testid=improve-seconds]', '0');
   await page.click('[data-testid=open-session]');
-  const entries = (n) => page.waitForFunction((k) => document.querySelectorAll('[data-testid=timeline-entry]').length >= k, n);
+  const entries = (n) =>
+    page.waitForFunction((k) => document.querySelectorAll('[data-testid=timeline-entry]').length >= k, n);
   await entries(1);
   await page.fill('[data-testid=event-text]', '{"event":"sensor_failed","robot":"r5","sensor":"laser"}');
   await page.click('[data-testid=post-event]');

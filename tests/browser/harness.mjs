@@ -134,5 +134,10 @@ export function expectedCounts(solution, robots) {
   const robotOf = new Map(solution.nodes.map((n) => [n.id, n.robot]));
   const end = (id) => (id.startsWith('goal:') ? id.slice(5) : robotOf.get(id));
   const crossLinks = solution.edges.filter((e) => end(e.from) !== end(e.to)).length;
-  return { robots, nodes: solution.nodes.length, links: solution.edges.length, crossLinks };
+  return {
+    robots,
+    nodes: solution.nodes.length,
+    links: solution.edges.length,
+    crossLinks,
+  };
 }

@@ -40,7 +40,9 @@ describe('an online session', () => {
     await page.setInputFiles('[data-testid=team-file]', example('team.yaml'));
     await page.setInputFiles('[data-testid=task-file]', example('task.yaml'));
     await page.click('[data-testid=upload]');
-    await page.waitForFunction(() => /5 robots/.test(document.querySelector('[data-testid=problem-status]').textContent));
+    await page.waitForFunction(() =>
+      /5 robots/.test(document.querySelector('[data-testid=problem-status]').textContent),
+    );
 
     await page.fill('[data-testid=improve-seconds]', '0');
     await page.click('[data-testid=open-session]');
@@ -66,7 +68,9 @@ describe('an online session', () => {
     assert.equal(list[2].version, '3');
     assert.match(list[2].text, /join r6/);
     await page.waitForFunction(() => window.sbcorlaView.robots === 5);
-    const changed = await page.evaluate(() => window.sbcorlaDebug.graph.cy.$('node.robot.changed').map((n) => n.data('robot')));
+    const changed = await page.evaluate(() =>
+      window.sbcorlaDebug.graph.cy.$('node.robot.changed').map((n) => n.data('robot')),
+    );
     assert.deepEqual(changed, ['r6']);
 
     await page.fill('[data-testid=event-text]', '{"event":"leave","robot":"nobody"}');

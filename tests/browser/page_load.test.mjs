@@ -24,11 +24,16 @@ describe('the page', () => {
     const html = await response.text();
     assert.match(html, /src="\/assets\/app\.js"/);
     assert.match(html, /href="\/assets\/app\.css"/);
-    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, { timeout: 20000 });
+    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
+      timeout: 20000,
+    });
     await page.waitForFunction(() => document.querySelectorAll('#gen-app option').length > 0, null, { timeout: 20000 });
     const solvers = await getJson(`${server.url}/api/solvers`);
     const options = await page.locator('#algorithm option').evaluateAll((o) => o.map((x) => x.value));
-    assert.deepEqual(options, solvers.map((s) => s.name));
+    assert.deepEqual(
+      options,
+      solvers.map((s) => s.name),
+    );
     assert.equal(await page.locator('#algorithm').inputValue(), 'hybrid');
     const apps = await page.locator('#gen-app option').evaluateAll((o) => o.map((x) => x.value));
     assert.deepEqual(apps, ['A', 'B', 'C', 'D']);

@@ -14,7 +14,12 @@ describe('plan_model', () => {
   it('counts what it draws as the solution file has it', () => {
     const { elements, counts } = planElements(solution, { robots: team });
     assert.deepEqual(
-      { robots: counts.robots, nodes: counts.nodes, links: counts.links, crossLinks: counts.crossLinks },
+      {
+        robots: counts.robots,
+        nodes: counts.nodes,
+        links: counts.links,
+        crossLinks: counts.crossLinks,
+      },
       expectedCounts(solution, 5),
     );
     const nodes = elements.filter((e) => e.group === 'nodes');
@@ -34,9 +39,15 @@ describe('plan_model', () => {
     const cross = elements.filter((e) => e.group === 'edges' && e.classes.includes('cross'));
     assert.ok(cross.every((e) => e.data.from !== e.data.to));
     const added = elements.filter((e) => e.classes?.includes('added'));
-    assert.deepEqual(added.map((e) => [e.data.from, e.data.to, e.data.label]), [['r5', 'r1', 'f2']]);
+    assert.deepEqual(
+      added.map((e) => [e.data.from, e.data.to, e.data.label]),
+      [['r5', 'r1', 'f2']],
+    );
     const changed = elements.filter((e) => e.classes?.includes('changed'));
-    assert.deepEqual(changed.map((e) => e.data.id), ['robot:r1']);
+    assert.deepEqual(
+      changed.map((e) => e.data.id),
+      ['robot:r1'],
+    );
   });
 
   it('draws the robots a solution names beyond the team, and labels ends and partners', () => {

@@ -2,6 +2,9 @@
 // checked valid by the validator, and drawn: robots, instances, edges and links across robots
 // as in the job's solution file; a click on a robot's goal highlights its goal closure.
 import assert from 'node:assert/strict';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
 import { after, before, describe, it } from 'node:test';
 import { example, expectedCounts, getJson, openBrowser, screenshot, startServer, text, waitText } from './harness.mjs';
 
@@ -21,7 +24,9 @@ describe('solving the dissertation example', () => {
   it('uploads, solves with exact and draws the optimum', async () => {
     const { page, errors } = browser;
     await page.goto(`${server.url}/`);
-    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, { timeout: 20000 });
+    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
+      timeout: 20000,
+    });
     await page.setInputFiles('[data-testid=team-file]', example('team.yaml'));
     await page.setInputFiles('[data-testid=task-file]', example('task.yaml'));
     await page.click('[data-testid=upload]');
@@ -39,11 +44,18 @@ describe('solving the dissertation example', () => {
 
     const jobId = (await text(page, 'job-id')).trim();
     const solution = await getJson(`${server.url}/api/jobs/${jobId}/solution`);
-    const problem = await getJson(`${server.url}/api/problems/${(await page.locator('#problem-id').textContent()).trim()}`);
+    const problem = await getJson(
+      `${server.url}/api/problems/${(await page.locator('#problem-id').textContent()).trim()}`,
+    );
     const view = await page.evaluate(() => window.sbcorlaView);
     const expected = expectedCounts(solution, problem.robots.length);
     assert.deepEqual(
-      { robots: view.robots, nodes: view.nodes, links: view.links, crossLinks: view.crossLinks },
+      {
+        robots: view.robots,
+        nodes: view.nodes,
+        links: view.links,
+        crossLinks: view.crossLinks,
+      },
       expected,
     );
     assert.equal(view.goals, 5);
@@ -76,6 +88,26 @@ describe('solving the dissertation example', () => {
     const dimmed = await page.evaluate(() => window.sbcorlaDebug.graph.cy.$('node.instance.dim').length);
     assert.equal(dimmed, solution.nodes.length - closure.size);
     await screenshot(page, 'solve_dissertation_r1_path');
+
+    // A solution file of one's own, with an instance that feeds nothing: drawn, and checked
+    // invalid with the validator's message (its figures left out, so only the graph is judged).
+    const idle = {
+      format: solution.format,
+      nodes: [...solution.nodes, { id: 'idle', robot: 'r1', schema: 'ps2' }],
+      edges: solution.edges,
+    };
+    const dir = mkdtempSync(path.join(tmpdir(), 'sbcorla-browser-'));
+    try {
+      writeFileSync(path.join(dir, 'idle.json'), JSON.stringify(idle));
+      await page.setInputFiles('[data-testid=solution-file]', path.join(dir, 'idle.json'));
+      await waitText(page, 'verdict', /^invalid: 1 problems$/, 20000);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+    const messages = await page.locator('[data-testid=violation]').allTextContents();
+    assert.equal(messages.length, 1);
+    assert.match(messages[0], /^idle .*idle/);
+    assert.equal((await page.evaluate(() => window.sbcorlaView)).nodes, solution.nodes.length + 1);
     assert.deepEqual(errors, []);
   });
 });

@@ -32,7 +32,9 @@ describe('a server with a token', () => {
     const unauthorized = await fetch(`${server.url}/api/solvers`);
     assert.equal(unauthorized.status, 401);
     await page.goto(`${server.url}/`);
-    await page.waitForFunction(() => /401/.test(document.querySelector('#health').textContent), null, { timeout: 20000 });
+    await page.waitForFunction(() => /401/.test(document.querySelector('#health').textContent), null, {
+      timeout: 20000,
+    });
     assert.equal(await page.locator('#algorithm option').count(), 0);
 
     const seen = [];
@@ -41,13 +43,17 @@ describe('a server with a token', () => {
     });
     await page.fill('#token', token);
     await page.locator('#token').dispatchEvent('change');
-    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, { timeout: 20000 });
+    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
+      timeout: 20000,
+    });
     assert.match(await page.locator('#health').textContent(), /ok/);
     assert.ok(seen.length > 0 && seen.every((h) => h === `Bearer ${token}`), JSON.stringify(seen));
     assert.equal(await page.evaluate(() => sessionStorage.getItem('sbcorla.token')), token);
 
     await page.reload();
-    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, { timeout: 20000 });
+    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
+      timeout: 20000,
+    });
     assert.equal(await page.locator('#token').inputValue(), token);
     // The only errors are the 401s of the first load.
     assert.ok(errors.length > 0 && errors.every((e) => /401/.test(e)), JSON.stringify(errors));

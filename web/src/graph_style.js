@@ -45,7 +45,14 @@ export const graphStyle = [
   { selector: 'node.valuation, node.learning', style: { 'background-color': '#eee2f4', 'border-color': '#8c66a3' } },
   {
     selector: 'node.goal',
-    style: { shape: 'star', width: 26, height: 22, label: '', 'background-color': '#b5c2d3', 'border-color': '#7d8ca0' },
+    style: {
+      shape: 'star',
+      width: 26,
+      height: 22,
+      label: '',
+      'background-color': '#b5c2d3',
+      'border-color': '#7d8ca0',
+    },
   },
   { selector: 'node.goal.served', style: { 'background-color': '#f2c100', 'border-color': '#a07f00' } },
   {
@@ -66,7 +73,10 @@ export const graphStyle = [
       'min-zoomed-font-size': 6,
     },
   },
-  { selector: 'edge.goal-edge', style: { 'line-style': 'dashed', 'line-color': '#c3a300', 'target-arrow-color': '#c3a300' } },
+  {
+    selector: 'edge.goal-edge',
+    style: { 'line-style': 'dashed', 'line-color': '#c3a300', 'target-arrow-color': '#c3a300' },
+  },
   {
     selector: 'edge.cross',
     style: { width: 2.6, 'line-color': '#d1495b', 'target-arrow-color': '#d1495b', color: '#a0182b', 'z-index': 10 },

@@ -47,7 +47,9 @@ export class ProblemPanel {
       const select = $('#held-problems');
       select.replaceChildren(
         el('option', { value: '' }, problems.length ? 'problems held…' : 'no problem held'),
-        ...problems.map((p) => el('option', { value: p.id }, `${p.id}: ${p.source ?? ''} (${p.robots?.length ?? '?'} robots)`)),
+        ...problems.map((p) =>
+          el('option', { value: p.id }, `${p.id}: ${p.source ?? ''} (${p.robots?.length ?? '?'} robots)`),
+        ),
       );
     } catch (err) {
       say('#problem-status', `problems: ${err.message}`, 'error');
@@ -90,8 +92,11 @@ export class ProblemPanel {
   use(summary) {
     this.problem = summary;
     const robots = summary.robots?.length ?? 0;
-    const text = `${summary.id}: ${summary.source ?? ''}, ${robots} robots, ${summary.sensors ?? '?'} sensors, requires ${(summary.requires ?? []).join(', ')}`;
-    say('#problem-status', text);
+    const requires = (summary.requires ?? []).join(', ');
+    say(
+      '#problem-status',
+      `${summary.id}: ${summary.source ?? ''}, ${robots} robots, ${summary.sensors ?? '?'} sensors, requires ${requires}`,
+    );
     $('#problem-id').textContent = summary.id;
     this.refreshHeld();
     this.onProblem(summary);

@@ -30,7 +30,13 @@ export class ProgressPlot {
       ],
       series: [
         { label: 'elapsed s' },
-        { label: 'cost', stroke: '#1b4f9c', width: 2, paths: uPlot.paths.stepped({ align: 1 }), points: { show: true, size: 4 } },
+        {
+          label: 'cost',
+          stroke: '#1b4f9c',
+          width: 2,
+          paths: uPlot.paths.stepped({ align: 1 }),
+          points: { show: true, size: 4 },
+        },
         {
           label: 'served',
           scale: 'served',

@@ -61,7 +61,11 @@ export class SessionPanel {
     const abort = new AbortController();
     this.abort = abort;
     try {
-      await api.stream(`/api/sessions/${encodeURIComponent(id)}/stream`, (name, data) => this.output(name, data), abort.signal);
+      await api.stream(
+        `/api/sessions/${encodeURIComponent(id)}/stream`,
+        (name, data) => this.output(name, data),
+        abort.signal,
+      );
       if (!abort.signal.aborted) say('#session-status', `session ${id}: stream closed`);
     } catch (err) {
       if (!abort.signal.aborted) say('#session-status', `stream: ${err.message}`, 'error');
@@ -109,7 +113,12 @@ export class SessionPanel {
       status: `v${o.version} ${o.source ?? ''}`,
       changedRobots: change.robots ?? [],
       linksAdded: change.links_added ?? [],
-      caption: `session ${this.session?.id} v${o.version}: ${o.cause ?? ''}${removed.length ? `; links removed: ${removed.join(', ')}` : ''}`,
+      caption: [
+        `session ${this.session?.id} v${o.version}: ${o.cause ?? ''}`,
+        removed.length && `links removed: ${removed.join(', ')}`,
+      ]
+        .filter(Boolean)
+        .join('; '),
     });
   }
 

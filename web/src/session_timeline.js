@@ -58,7 +58,12 @@ export class SessionTimeline {
         (change.links_added ?? []).length ? `+${change.links_added.length} links` : '',
         (change.links_removed ?? []).length ? `−${change.links_removed.length} links` : '',
       ].filter(Boolean);
-      return [el('b', {}, `v${o.version}`), ' ', el('span', { class: 'cause' }, o.cause ?? ''), el('div', { class: 'meta' }, bits.join(' · '))];
+      return [
+        el('b', {}, `v${o.version}`),
+        ' ',
+        el('span', { class: 'cause' }, o.cause ?? ''),
+        el('div', { class: 'meta' }, bits.join(' · ')),
+      ];
     }
     if (type === 'unchanged') {
       return [el('b', {}, 'unchanged'), ` (v${o.version ?? '?'})`, o.event ? ` · line ${o.event}` : ''];

@@ -23,7 +23,9 @@ export class SolvePanel {
     try {
       this.solvers = await api.solvers();
       const select = $('#algorithm');
-      select.replaceChildren(...this.solvers.map((s) => el('option', { value: s.name, title: s.summary ?? '' }, s.name)));
+      select.replaceChildren(
+        ...this.solvers.map((s) => el('option', { value: s.name, title: s.summary ?? '' }, s.name)),
+      );
       if (this.solvers.some((s) => s.name === 'hybrid')) select.value = 'hybrid';
       this.describe();
     } catch (err) {
@@ -32,7 +34,10 @@ export class SolvePanel {
     try {
       const repos = await api.repositories();
       const select = $('#repository');
-      select.replaceChildren(el('option', { value: '' }, 'none'), ...repos.map((r) => el('option', { value: r.name }, r.name)));
+      select.replaceChildren(
+        el('option', { value: '' }, 'none'),
+        ...repos.map((r) => el('option', { value: r.name }, r.name)),
+      );
       $('#repository-row').hidden = repos.length === 0;
     } catch {
       $('#repository-row').hidden = true;
