@@ -151,15 +151,25 @@ def run_round(server, args, rng):
                 continue
             job = json.loads(data)["id"]
             end = wait_for_end(port, job)
+            elapsed = time.monotonic() - t0
+            # Fetched and checked at once: the server keeps only its last --keep-jobs ended jobs.
+            status, solution = request(port, "GET", f"/api/jobs/{job}/solution")
+            verdict = b"{}"
+            if status == 200:
+                status, verdict = request(port, "POST", "/api/check",
+                                          {"problem": problem, "solution": json.loads(solution)})
+            good = end is not None and end.get("valid") and status == 200 and json.loads(verdict).get("valid")
             with lock:
-                latencies.append(time.monotonic() - t0)
-                ends.append((job, end))
+                latencies.append(elapsed)
+                ends.append((job, end if good else None, verdict[:200]))
 
     started = time.monotonic()
     threads = [threading.Thread(target=client, args=(n,)) for n in per_client]
     for t in threads:
         t.start()
+    t_bad = time.monotonic()
     failures = bad_requests(port, problem, args.bad, rng)
+    bad_wall = time.monotonic() - t_bad
     # Streams dropped while jobs run.
     _, listing = request(port, "GET", "/api/jobs")
     running = [j["id"] for j in json.loads(listing) if j["state"] in ("running", "queued")]
@@ -169,20 +179,13 @@ def run_round(server, args, rng):
         t.join()
     wall = time.monotonic() - started
 
-    invalid = []
-    for job, end in ends:
-        if job == "refused" or end is None or not end.get("valid"):
-            invalid.append((job, end))
-            continue
-        status, solution = request(port, "GET", f"/api/jobs/{job}/solution")
-        status2, verdict = request(port, "POST", "/api/check", {"problem": problem, "solution": json.loads(solution)})
-        if status != 200 or status2 != 200 or not json.loads(verdict)["valid"]:
-            invalid.append((job, verdict[:200]))
+    invalid = [(job, verdict) for job, end, verdict in ends if job == "refused" or end is None]
     time.sleep(1.5)  # the dropped streams notice at their next write
     _, health = request(port, "GET", "/api/health")
     return {
         "jobs": len(ends), "invalid": invalid, "bad_failures": failures, "wall_s": wall,
         "requests_per_s": (len(ends) * 4 + args.bad + args.drop) / wall,
+        "bad_per_s": args.bad / bad_wall if bad_wall > 0 else float("nan"),
         "p50_s": statistics.median(latencies) if latencies else float("nan"),
         "p99_s": sorted(latencies)[max(0, int(len(latencies) * 0.99) - 1)] if latencies else float("nan"),
         "rss_mb": server.rss_kb() / 1024, "open_streams": json.loads(health)["streams"],
@@ -217,7 +220,7 @@ def main():
                 fig = run_round(server, args, rng)
                 rounds.append(fig)
                 print(f"round {r + 1}: {fig['jobs']} jobs in {fig['wall_s']:.1f} s, {fig['requests_per_s']:.1f} "
-                      f"requests/s, job end p50 {fig['p50_s']:.3f} s p99 {fig['p99_s']:.3f} s, "
+                      f"requests/s in all ({fig['bad_per_s']:.0f}/s of the bad ones, from one client while the jobs ran), job end p50 {fig['p50_s']:.3f} s p99 {fig['p99_s']:.3f} s, "
                       f"resident {fig['rss_mb']:.1f} MB, {len(fig['invalid'])} without a valid solution, "
                       f"{len(fig['bad_failures'])} bad requests not refused as they should be, "
                       f"{fig['open_streams']} streams left open", flush=True)
@@ -239,10 +242,10 @@ def main():
             new = not os.path.exists(args.csv)
             with open(args.csv, "a") as f:
                 if new:
-                    f.write("round,jobs,clients,limit_s,robots,bad,dropped,wall_s,requests_per_s,p50_s,p99_s,rss_mb\n")
+                    f.write("round,jobs,clients,limit_s,robots,bad,dropped,wall_s,requests_per_s,bad_per_s,p50_s,p99_s,rss_mb\n")
                 for i, fig in enumerate(rounds):
                     f.write(f"{i + 1},{fig['jobs']},{args.clients},{args.limit},{args.robots},{args.bad},{args.drop},"
-                            f"{fig['wall_s']:.2f},{fig['requests_per_s']:.1f},{fig['p50_s']:.3f},{fig['p99_s']:.3f},"
+                            f"{fig['wall_s']:.2f},{fig['requests_per_s']:.1f},{fig['bad_per_s']:.1f},{fig['p50_s']:.3f},{fig['p99_s']:.3f},"
                             f"{fig['rss_mb']:.1f}\n")
     print("load test:", "passed" if ok else "FAILED")
     return 0 if ok else 1

@@ -237,7 +237,7 @@ SolutionDocument solutionFromField(const nlohmann::json& value, const std::strin
   try {
     return parseSolutionText(text, field);
   } catch (const InputError& e) {
-    throw HttpError(400, e.what(), field, e.line());
+    throw HttpError(400, e.line() > 0 ? e.what() : e.message(), field, e.line());  // the field already names it
   }
 }
 

@@ -165,7 +165,7 @@ void JobBoard::run(Job& job) {
   try {
     job.solve->restartClock(Clock::now());  // the limit counts from here, not from the queue
     outcome = job.solve->run();
-    text = solutionToJson(*job.spec.problem, outcome.result.solution, job.spec.algorithm, outcome.stats).dump(1) + "\n";
+    text = solutionToJson(*job.spec.problem, outcome.result.solution, job.spec.algorithm, outcome.stats).dump() + "\n";
     if (!options_.resultsDir.empty()) writeFileAtomically(options_.resultsDir / (job.id + ".json"), text);
     ok = true;
   } catch (const std::exception& e) {

@@ -28,7 +28,7 @@ struct ServerOptions {
   std::string token;                     ///< bearer token ("": none; required off loopback)
   std::size_t maxJobs = 2;               ///< solve jobs that run at once
   std::size_t maxQueued = 256;           ///< jobs that wait; beyond, 503
-  std::size_t keepJobs = 256;            ///< ended jobs kept for their results
+  std::size_t keepJobs = 100;            ///< ended jobs kept for their results
   std::size_t keepProblems = 256;        ///< problems kept
   std::size_t maxSessions = 16;          ///< online sessions open at once
   std::size_t maxStreams = 64;           ///< event streams open at once; beyond, 503
