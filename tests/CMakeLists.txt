@@ -155,7 +155,7 @@ if(NOT SBCORLA_SANITIZE)
       string(REGEX REPLACE "\\.test\\.mjs$" "" name ${name})
       add_test(NAME browser_${name} COMMAND ${SBCORLA_NODE} --test ${file}
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
-      set_tests_properties(browser_${name} PROPERTIES TIMEOUT 120 RESOURCE_LOCK browser ENVIRONMENT
+      set_tests_properties(browser_${name} PROPERTIES TIMEOUT 180 RESOURCE_LOCK browser ENVIRONMENT
         "SBCORLA_CLI=$<TARGET_FILE:sbcorla_cli>;SBCORLA_WEB_ROOT=${CMAKE_BINARY_DIR}/web;SBCORLA_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts/browser")
     endforeach()
   endif()

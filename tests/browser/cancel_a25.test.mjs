@@ -3,7 +3,16 @@
 // and checked valid.
 import assert from 'node:assert/strict';
 import { after, before, describe, it } from 'node:test';
-import { expectedCounts, getJson, openBrowser, screenshot, startServer, text, waitText } from './harness.mjs';
+import {
+  diagnosed,
+  expectedCounts,
+  getJson,
+  openBrowser,
+  screenshot,
+  startServer,
+  text,
+  waitText,
+} from './harness.mjs';
 
 describe('cancelling a 25-robot solve', () => {
   let server;
@@ -20,45 +29,49 @@ describe('cancelling a 25-robot solve', () => {
 
   it('generates A-25, starts a 30 s solve, cancels it and draws the best plan', async () => {
     const { page, errors } = browser;
-    await page.goto(`${server.url}/`);
-    await page.waitForFunction(() => document.querySelectorAll('#gen-app option').length > 0, null, { timeout: 20000 });
-    await page.selectOption('[data-testid=gen-app]', 'A');
-    await page.fill('[data-testid=gen-robots]', '25');
-    await page.fill('[data-testid=gen-seed]', '1');
-    await page.click('[data-testid=generate]');
-    await waitText(page, 'problem-status', /25 robots/, 30000);
+    await diagnosed(page, 'cancel_a25', server, async () => {
+      await page.goto(`${server.url}/`);
+      await page.waitForFunction(() => document.querySelectorAll('#gen-app option').length > 0, null, {
+        timeout: 20000,
+      });
+      await page.selectOption('[data-testid=gen-app]', 'A');
+      await page.fill('[data-testid=gen-robots]', '25');
+      await page.fill('[data-testid=gen-seed]', '1');
+      await page.click('[data-testid=generate]');
+      await waitText(page, 'problem-status', /25 robots/, 30000);
 
-    await page.fill('[data-testid=time-limit]', '30');
-    const started = Date.now();
-    await page.click('[data-testid=solve]');
-    await waitText(page, 'job-state', /running|queued/, 10000);
-    await page.waitForTimeout(1500);
-    await page.click('[data-testid=cancel]');
-    await waitText(page, 'verdict', 'valid', 30000);
-    const seconds = (Date.now() - started) / 1000;
-    assert.ok(seconds < 25, `the cancelled job ended after ${seconds} s`);
-    assert.equal(await text(page, 'job-state'), 'cancelled');
+      await page.fill('[data-testid=time-limit]', '30');
+      const started = Date.now();
+      await page.click('[data-testid=solve]');
+      await waitText(page, 'job-state', /running|queued/, 10000);
+      await page.waitForTimeout(1500);
+      await page.click('[data-testid=cancel]');
+      await waitText(page, 'verdict', 'valid', 30000);
+      const seconds = (Date.now() - started) / 1000;
+      assert.ok(seconds < 25, `the cancelled job ended after ${seconds} s`);
+      assert.equal(await text(page, 'job-state'), 'cancelled');
 
-    const jobId = (await text(page, 'job-id')).trim();
-    const job = await getJson(`${server.url}/api/jobs/${jobId}`);
-    assert.equal(job.state, 'cancelled');
-    const solution = await getJson(`${server.url}/api/jobs/${jobId}/solution`);
-    assert.ok(solution.nodes.length > 0, 'a plan was found within the time');
-    const view = await page.evaluate(() => window.sbcorlaView);
-    assert.deepEqual(
-      {
-        robots: view.robots,
-        nodes: view.nodes,
-        links: view.links,
-        crossLinks: view.crossLinks,
-      },
-      expectedCounts(solution, 25),
-    );
-    assert.equal(view.layout, 'compact');
-    assert.equal(await text(page, 'assigned'), `${solution.assigned.length} of 25`);
-    const points = await page.evaluate(() => document.querySelectorAll('[data-testid=improvement]').length);
-    assert.ok(points > 0, 'the improvements are listed');
-    await screenshot(page, 'cancel_a25');
-    assert.deepEqual(errors, []);
+      const jobId = (await text(page, 'job-id')).trim();
+      const job = await getJson(`${server.url}/api/jobs/${jobId}`);
+      assert.equal(job.state, 'cancelled');
+      const solution = await getJson(`${server.url}/api/jobs/${jobId}/solution`);
+      assert.ok(solution.nodes.length > 0, 'a plan was found within the time');
+      const view = await page.evaluate(() => window.sbcorlaView);
+      assert.deepEqual(
+        {
+          robots: view.robots,
+          nodes: view.nodes,
+          links: view.links,
+          crossLinks: view.crossLinks,
+        },
+        expectedCounts(solution, 25),
+      );
+      assert.equal(view.layout, 'compact');
+      assert.equal(await text(page, 'assigned'), `${solution.assigned.length} of 25`);
+      const points = await page.evaluate(() => document.querySelectorAll('[data-testid=improvement]').length);
+      assert.ok(points > 0, 'the improvements are listed');
+      await screenshot(page, 'cancel_a25');
+      assert.deepEqual(errors, []);
+    });
   });
 });

@@ -24,14 +24,20 @@ export const example = (file) => path.join(repo, 'examples/dissertation', file);
 // Starts `sbcorla serve` on a free port; resolves {url, stop()} once it listens. stop()
 // sends SIGTERM and resolves the exit {code, signal}.
 export function startServer(extraArgs = []) {
+  const started = Date.now();
   const child = spawn(cli, ['serve', '--port', '0', '--web-root', webRoot, ...extraArgs], {
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   let stderr = '';
   child.stderr.on('data', (d) => {
-    stderr += d;
+    stderr += `[${((Date.now() - started) / 1000).toFixed(2)} s] ${d}`;
   });
-  const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal, stderr })));
+  const exited = new Promise((resolve) =>
+    child.on('exit', (code, signal) => {
+      stderr += `[${((Date.now() - started) / 1000).toFixed(2)} s] exited: ${code ?? signal}\n`;
+      resolve({ code, signal, stderr });
+    }),
+  );
   return new Promise((resolve, reject) => {
     let stdout = '';
     const timer = setTimeout(() => reject(new Error(`sbcorla serve did not listen within 30 s: ${stderr}`)), 30000);
@@ -51,6 +57,7 @@ export function startServer(extraArgs = []) {
         resolve({
           url: m[1].replace(/\/$/, ''),
           stop: () => {
+            stderr += `[${((Date.now() - started) / 1000).toFixed(2)} s] SIGTERM from the test\n`;
             child.kill('SIGTERM');
             return exited;
           },
@@ -82,6 +89,9 @@ export async function openBrowser(viewport = { width: 1400, height: 900 }) {
       '--disable-sync',
     ],
   });
+  // Generous: on a loaded machine the server's compression of the bundle takes seconds.
+  context.setDefaultNavigationTimeout(90000);
+  context.setDefaultTimeout(60000);
   const page = context.pages()[0] ?? (await context.newPage());
   const errors = [];
   page.on('console', (msg) => {
@@ -140,4 +150,23 @@ export function expectedCounts(solution, robots) {
     links: solution.edges.length,
     crossLinks,
   };
+}
+
+// Runs a test's steps; when one fails, saves NAME-failure.png and adds the page's status
+// lines and the server's standard error to the error.
+export async function diagnosed(page, name, server, steps) {
+  try {
+    await steps();
+  } catch (err) {
+    await screenshot(page, `${name}-failure`).catch(() => {});
+    const status = await page
+      .evaluate(() =>
+        [...document.querySelectorAll('[data-testid$=status], #health')].map(
+          (e) => `${e.id || e.dataset.testid}: ${e.textContent}`,
+        ),
+      )
+      .catch(() => []);
+    err.message += `\n  page: ${status.join('\n        ')}\n  server stderr: ${server?.stderr ?? ''}`;
+    throw err;
+  }
 }

@@ -6,7 +6,7 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, describe, it } from 'node:test';
-import { openBrowser, startServer } from './harness.mjs';
+import { diagnosed, openBrowser, startServer } from './harness.mjs';
 
 const token = 'browser-test-token-0123456789';
 
@@ -29,33 +29,35 @@ describe('a server with a token', () => {
 
   it('asks for the token, then works with it', async () => {
     const { page, errors } = browser;
-    const unauthorized = await fetch(`${server.url}/api/solvers`);
-    assert.equal(unauthorized.status, 401);
-    await page.goto(`${server.url}/`);
-    await page.waitForFunction(() => /401/.test(document.querySelector('#health').textContent), null, {
-      timeout: 20000,
-    });
-    assert.equal(await page.locator('#algorithm option').count(), 0);
+    await diagnosed(page, 'token', server, async () => {
+      const unauthorized = await fetch(`${server.url}/api/solvers`);
+      assert.equal(unauthorized.status, 401);
+      await page.goto(`${server.url}/`);
+      await page.waitForFunction(() => /401/.test(document.querySelector('#health').textContent), null, {
+        timeout: 20000,
+      });
+      assert.equal(await page.locator('#algorithm option').count(), 0);
 
-    const seen = [];
-    page.on('request', (r) => {
-      if (r.url().includes('/api/')) seen.push(r.headers().authorization ?? '');
-    });
-    await page.fill('#token', token);
-    await page.locator('#token').dispatchEvent('change');
-    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
-      timeout: 20000,
-    });
-    assert.match(await page.locator('#health').textContent(), /ok/);
-    assert.ok(seen.length > 0 && seen.every((h) => h === `Bearer ${token}`), JSON.stringify(seen));
-    assert.equal(await page.evaluate(() => sessionStorage.getItem('sbcorla.token')), token);
+      const seen = [];
+      page.on('request', (r) => {
+        if (r.url().includes('/api/')) seen.push(r.headers().authorization ?? '');
+      });
+      await page.fill('#token', token);
+      await page.locator('#token').dispatchEvent('change');
+      await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
+        timeout: 20000,
+      });
+      assert.match(await page.locator('#health').textContent(), /ok/);
+      assert.ok(seen.length > 0 && seen.every((h) => h === `Bearer ${token}`), JSON.stringify(seen));
+      assert.equal(await page.evaluate(() => sessionStorage.getItem('sbcorla.token')), token);
 
-    await page.reload();
-    await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
-      timeout: 20000,
+      await page.reload();
+      await page.waitForFunction(() => document.querySelectorAll('#algorithm option').length > 0, null, {
+        timeout: 20000,
+      });
+      assert.equal(await page.locator('#token').inputValue(), token);
+      // The only errors are the 401s of the first load.
+      assert.ok(errors.length > 0 && errors.every((e) => /401/.test(e)), JSON.stringify(errors));
     });
-    assert.equal(await page.locator('#token').inputValue(), token);
-    // The only errors are the 401s of the first load.
-    assert.ok(errors.length > 0 && errors.every((e) => /401/.test(e)), JSON.stringify(errors));
   });
 });
