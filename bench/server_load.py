@@ -44,10 +44,12 @@ class Server:
             raise SystemExit("the server did not start: " + line + self.proc.stderr.read())
         self.port = int(line.rsplit(":", 1)[1])
 
-    def rss_kb(self):
+    def rss_kb(self, field="VmRSS"):
+        """VmRSS: all resident memory; RssAnon: the part not backed by files (heap, stacks), where
+        a leak would show; RssFile: the program's own pages read in."""
         with open(f"/proc/{self.proc.pid}/status") as f:
             for line in f:
-                if line.startswith("VmRSS:"):
+                if line.startswith(field + ":"):
                     return int(line.split()[1])
         return 0
 
@@ -130,18 +132,16 @@ def drop_streams(port, job, count):
         s.close()
 
 
-def run_round(server, args, rng):
+def run_round(server, args, problem):
+    """One round; every round is the same (the same problem, the same algorithms per client)."""
+    rng = random.Random(args.seed)
     port = server.port
-    status, data = request(port, "POST", "/api/problems/generate",
-                           {"application": "A", "robots": args.robots, "seed": rng.randrange(1000)})
-    assert status == 201, data
-    problem = json.loads(data)["id"]
     latencies, ends, lock = [], [], threading.Lock()
-    per_client = [args.jobs // args.clients + (1 if i < args.jobs % args.clients else 0) for i in range(args.clients)]
+    drawn = [rng.choice(args.algorithms) for _ in range(args.jobs)]
+    plans = [drawn[i::args.clients] for i in range(args.clients)]
 
-    def client(n):
-        for _ in range(n):
-            algo = rng.choice(args.algorithms)
+    def client(algorithms):
+        for algo in algorithms:
             t0 = time.monotonic()
             status, data = request(port, "POST", "/api/jobs",
                                    {"problem": problem, "algorithm": algo, "time_limit": args.limit})
@@ -164,7 +164,7 @@ def run_round(server, args, rng):
                 ends.append((job, end if good else None, verdict[:200]))
 
     started = time.monotonic()
-    threads = [threading.Thread(target=client, args=(n,)) for n in per_client]
+    threads = [threading.Thread(target=client, args=(plan,)) for plan in plans]
     for t in threads:
         t.start()
     t_bad = time.monotonic()
@@ -188,7 +188,9 @@ def run_round(server, args, rng):
         "bad_per_s": args.bad / bad_wall if bad_wall > 0 else float("nan"),
         "p50_s": statistics.median(latencies) if latencies else float("nan"),
         "p99_s": sorted(latencies)[max(0, int(len(latencies) * 0.99) - 1)] if latencies else float("nan"),
-        "rss_mb": server.rss_kb() / 1024, "open_streams": json.loads(health)["streams"],
+        "rss_mb": server.rss_kb() / 1024, "anon_mb": server.rss_kb("RssAnon") / 1024,
+        "file_mb": server.rss_kb("RssFile") / 1024, "open_streams": json.loads(health)["streams"],
+        "heap_mb": json.loads(health)["memory"]["heap_in_use_mb"],
     }
 
 
@@ -210,18 +212,22 @@ def main():
     ap.add_argument("--csv", help="append one row per round to this CSV file")
     args = ap.parse_args()
     args.algorithms = args.algorithms.split(",")
-    rng = random.Random(args.seed)
     ok = True
     with tempfile.TemporaryDirectory(prefix="sbcorla-load-") as results:
         server = Server(args.cli, args.server_jobs, results, [])
         rounds = []
         try:
+            status, data = request(server.port, "POST", "/api/problems/generate",
+                                   {"application": "A", "robots": args.robots, "seed": args.seed})
+            assert status == 201, data
+            problem = json.loads(data)["id"]
             for r in range(args.rounds):
-                fig = run_round(server, args, rng)
+                fig = run_round(server, args, problem)
                 rounds.append(fig)
                 print(f"round {r + 1}: {fig['jobs']} jobs in {fig['wall_s']:.1f} s, {fig['requests_per_s']:.1f} "
                       f"requests/s in all ({fig['bad_per_s']:.0f}/s of the bad ones, from one client while the jobs ran), job end p50 {fig['p50_s']:.3f} s p99 {fig['p99_s']:.3f} s, "
-                      f"resident {fig['rss_mb']:.1f} MB, {len(fig['invalid'])} without a valid solution, "
+                      f"resident {fig['rss_mb']:.1f} MB (anonymous {fig['anon_mb']:.1f}, file-backed {fig['file_mb']:.1f}; "
+                      f"heap in use {fig['heap_mb']:.1f} MB), {len(fig['invalid'])} without a valid solution, "
                       f"{len(fig['bad_failures'])} bad requests not refused as they should be, "
                       f"{fig['open_streams']} streams left open", flush=True)
                 for item in fig["invalid"][:5] + fig["bad_failures"][:5]:

@@ -107,8 +107,9 @@ components:
         id: {type: string, example: s1}
         problem: {type: string}
         version: {type: integer, description: the current plan's version}
-        outputs: {type: array, description: "every object the session wrote, in order (plan, unchanged, error), each with `event`: the line that caused it (0 for the first plan)", items: {type: object}}
-        events: {type: array, description: "the event lines posted, in order", items: {type: object}}
+        events_posted: {type: integer, description: the event lines posted so far}
+        outputs: {type: array, description: "every object the session wrote, in order, as `sbcorla online` writes them (docs/online.md): plans (`type: plan`, with `version`, `cause`, `change`, `solution`), `unchanged`, and errors (`type: error`, with `line`: the event line refused, counted over the session)", items: {type: object}}
+        events: {type: array, description: "the event lines posted, in order: `[{line, text}]` (the last 1,000)", items: {type: object}}
         closed: {type: boolean}
 security:
   - {}
@@ -220,10 +221,11 @@ paths:
     get:
       summary: The job's progress as Server-Sent Events
       description: |
-        From the start: `event: state` (data: the Job), `event: progress` (data: a
-        ProgressEvent) for each improvement and at most 10 times a second otherwise, and once
-        it has ended `event: end` (data: the Job); then the stream closes. A comment line
-        is sent every second to a client that waits.
+        From the start: `event: state` (data: the Job) when it is queued and when it starts,
+        `event: progress` (data: a ProgressEvent) for each improvement and for the periodic
+        reports of the solvers that make them (at most 10 a second), and once it has ended
+        `event: end` (data: the Job); then the stream closes. A comment line is sent every
+        second to a client that waits.
       parameters: [{name: id, in: path, required: true, schema: {type: string}}]
       responses:
         "200": {description: the stream, content: {text/event-stream: {}}}

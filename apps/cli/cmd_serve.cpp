@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "interrupt.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/server/planning_server.hpp"
+#include "sbcorla/util/memory.hpp"
 #include "validators.hpp"
 
 namespace sbcorla::cli {
@@ -68,6 +70,8 @@ int runServe(ServeOptions& o) {
   s.maxBodyBytes = static_cast<std::size_t>(o.maxBodyMb * 1024 * 1024);
   s.webRoot = o.webRoot.empty() ? std::filesystem::path(SBCORLA_WEB_ROOT) : std::filesystem::path(o.webRoot);
   s.resultsDir = o.results;
+  // Jobs come and go on many threads; arenas per thread would keep what each freed.
+  limitAllocatorArenas(static_cast<int>(std::max(2u, std::thread::hardware_concurrency())));
   std::unique_ptr<server::PlanningServer> planner;
   try {
     planner = std::make_unique<server::PlanningServer>(s);

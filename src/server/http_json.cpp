@@ -26,7 +26,7 @@ nlohmann::json errorBody(const std::string& message, const std::string& field, i
 void replyJson(httplib::Response& res, const nlohmann::json& body, int status) {
   res.status = status;
   // Replaced, not thrown: a message may quote a client's bytes that are not UTF-8.
-  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", "application/json");
+  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", kJsonType);
 }
 
 std::size_t invalidUtf8At(std::string_view text) {

@@ -31,6 +31,11 @@ class HttpError : public std::runtime_error {
   int line_;
 };
 
+/// The Content-Type of JSON replies. With its charset it is not one of the types cpp-httplib
+/// compresses: Debian's build compresses with Brotli at its slowest setting for any client that
+/// accepts it (browsers do), which took 3 s for the page's 2 MB script.
+inline constexpr const char* kJsonType = "application/json; charset=utf-8";
+
 /// Writes `body` as the JSON reply with `status`.
 void replyJson(httplib::Response& res, const nlohmann::json& body, int status = 200);
 /// The JSON error object a status gets when nothing more precise was said.

@@ -10,6 +10,7 @@
 
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/util/atomic_file.hpp"
+#include "sbcorla/util/memory.hpp"
 
 namespace sbcorla::server {
 
@@ -172,6 +173,9 @@ void JobBoard::run(Job& job) {
     error = e.what();
   }
   job.solve.reset();  // its solver and store go now, not when the job is forgotten
+  // A search frees what it built (models, populations) at its end; without this the allocator
+  // keeps those pages, and a long-running server's size would follow its largest job ever.
+  releaseFreedMemory();
   const std::lock_guard lock(mutex_);
   job.ended = secondsBetween(born_, Clock::now());
   if (!ok) {

@@ -60,7 +60,7 @@ void addJobRoutes(ServerState& s) {
           409, fmt::format("job {} is {}: it has no solution{}", jobId(req), job->value("state", "?"),
                            job->value("state", "") == "running" || job->value("state", "") == "queued" ? " yet" : ""));
     }
-    res.set_content(solution.text, "application/json");
+    res.set_content(solution.text, kJsonType);
   });
   s.add("GET", "/api/jobs/{id}/events", [&s](const httplib::Request& req, httplib::Response& res) {
     auto log = s.jobs.events(jobId(req));

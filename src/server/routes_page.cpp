@@ -10,20 +10,23 @@
 #include "http_json.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/util/memory.hpp"
 #include "server_state.hpp"
 
 namespace sbcorla::server {
 
 namespace {
 
+/// The Content-Type of an asset. Scripts and JSON are given types cpp-httplib leaves
+/// uncompressed (kJsonType says why); the small text files may be compressed.
 std::string_view contentType(const std::string& file) {
   const auto ends = [&](std::string_view s) { return file.ends_with(s); };
   if (ends(".html")) return "text/html; charset=utf-8";
-  if (ends(".js") || ends(".mjs")) return "text/javascript; charset=utf-8";
+  if (ends(".js") || ends(".mjs")) return "application/javascript; charset=utf-8";
   if (ends(".css")) return "text/css; charset=utf-8";
   if (ends(".svg")) return "image/svg+xml";
   if (ends(".png")) return "image/png";
-  if (ends(".json") || ends(".map")) return "application/json";
+  if (ends(".json") || ends(".map")) return kJsonType;
   return "application/octet-stream";
 }
 
@@ -93,7 +96,10 @@ void addPageRoutes(ServerState& s) {
                     {"version", SBCORLA_SERVER_VERSION},
                     {"jobs", {{"queued", c.queued}, {"running", c.running}, {"ended", c.ended}, {"limit", c.limit}}},
                     {"sessions", s.sessions.count()},
-                    {"streams", s.streams.load()}});
+                    {"streams", s.streams.load()},
+                    {"memory",
+                     {{"resident_mb", static_cast<double>(residentMemoryBytes()) / 1048576.0},
+                      {"heap_in_use_mb", static_cast<double>(heapInUseBytes()) / 1048576.0}}}});
   });
   s.add("GET", "/api/solvers", [](const httplib::Request&, httplib::Response& res) {
     nlohmann::json all = nlohmann::json::array();

@@ -47,4 +47,21 @@ void releaseFreedMemory() {
 #endif
 }
 
+void limitAllocatorArenas(int arenas) {
+#if defined(__GLIBC__)
+  ::mallopt(M_ARENA_MAX, arenas);
+#else
+  static_cast<void>(arenas);
+#endif
+}
+
+std::uint64_t heapInUseBytes() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 m = ::mallinfo2();
+  return m.uordblks + m.hblkhd;
+#else
+  return 0;
+#endif
+}
+
 }  // namespace sbcorla

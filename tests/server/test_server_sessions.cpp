@@ -76,6 +76,38 @@ TEST(ServerSessions, TheLimitOfOpenSessionsIsKept) {
   EXPECT_EQ(postJson(*c, "/api/sessions", {{"problem", problem}, {"improve_seconds", 0}})->status, 503);
 }
 
+TEST(ServerProblems, ArePostedAsYamlAsJsonOrAsTwoTexts) {
+  RunningServer s;
+  auto c = s.client();
+  const std::string yaml =
+      "team:\n  sensors: {gps: {cost: 2.0}, comm: {}}\n  info_types: {f1: {about: self}}\n  schemas:\n"
+      "    - {name: ps1_gps, kind: perceptual, sensors: [gps], inputs: [], output: f1, cost: 1.0}\n"
+      "  robots:\n    - {id: r3, sensors: [gps, comm]}\ntask:\n  requires: [f1]\n";
+  const nlohmann::json json = {{"team",
+                                {{"sensors", {{"gps", {{"cost", 2.0}}}, {"comm", nlohmann::json::object()}}},
+                                 {"info_types", {{"f1", {{"about", "self"}}}}},
+                                 {"schemas",
+                                  {{{"name", "ps1_gps"},
+                                    {"kind", "perceptual"},
+                                    {"sensors", {"gps"}},
+                                    {"inputs", nlohmann::json::array()},
+                                    {"output", "f1"},
+                                    {"cost", 1.0}}}},
+                                 {"robots", {{{"id", "r3"}, {"sensors", {"gps", "comm"}}}}}}},
+                               {"task", {{"requires", {"f1"}}}}};
+  for (const auto& [body, type] : {std::pair{yaml, "application/yaml"}, std::pair{json.dump(), "application/json"},
+                                   std::pair{dissertationTexts().dump(), "application/json"}}) {
+    const auto res = c->Post("/api/problems", body, type);
+    ASSERT_EQ(res->status, 201) << res->body;
+    const nlohmann::json summary = bodyOf(res);
+    EXPECT_EQ(summary["requires"], nlohmann::json::array({"f1"}));
+    const nlohmann::json held = bodyOf(c->Get(("/api/problems/" + summary["id"].get<std::string>()).c_str()));
+    EXPECT_EQ(held["robots"], summary["robots"]);
+    EXPECT_TRUE(held["team_yaml"].get<std::string>().find("ps1_gps") != std::string::npos);
+  }
+  EXPECT_EQ(bodyOf(c->Get("/api/problems")).size(), 3u);
+}
+
 TEST(ServerCheck, GivesTheValidatorsVerdict) {
   RunningServer s;
   auto c = s.client();

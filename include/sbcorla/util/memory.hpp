@@ -18,4 +18,14 @@ std::uint64_t residentMemoryBytes();
 /// allocator keeps it (glibc), so that the resident size shows what is really in use.
 void releaseFreedMemory();
 
+/// @brief Caps the allocator's arenas (glibc; nothing elsewhere). Each thread that allocates
+/// may otherwise get an arena of its own, which keeps what it freed: a long-running process
+/// whose work comes and goes on many threads (a server's jobs) grows with them. Call it
+/// before the threads start.
+void limitAllocatorArenas(int arenas);
+
+/// @brief Bytes the allocator has handed out and not had back (glibc; 0 elsewhere): what the
+/// process really uses of its heap, against which its resident size shows what it keeps.
+std::uint64_t heapInUseBytes();
+
 }  // namespace sbcorla
