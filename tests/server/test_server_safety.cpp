@@ -78,6 +78,9 @@ struct BadRequest {
   int line = 0;       // 0 when the error names none
 };
 
+/// Its name in test listings (ctest shows the parameter), not its bytes.
+void PrintTo(const BadRequest& b, std::ostream* os) { *os << b.name; }
+
 class MalformedRequests : public testing::TestWithParam<BadRequest> {};
 
 TEST_P(MalformedRequests, GetA4xxWithAJsonErrorNamingTheField) {
