@@ -122,9 +122,14 @@ if(EXISTS /usr/bin/python3)
     set_tests_properties(server.process PROPERTIES TIMEOUT 300 ENVIRONMENT
       "SBCORLA_CLI=$<TARGET_FILE:sbcorla_cli>;PYTHONDONTWRITEBYTECODE=1")
   endif()
+  # Under AddressSanitizer resident memory is mostly its quarantine of freed blocks: not compared.
+  set(load_memory_tolerance 0.5)
+  if(SBCORLA_SANITIZE)
+    set(load_memory_tolerance 100)
+  endif()
   add_test(NAME server.load_quick COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/server_load.py
            --cli $<TARGET_FILE:sbcorla_cli> --jobs 12 --clients 4 --limit 0.3 --bad 100 --drop 6 --rounds 2
-           --memory-tolerance 0.5)
+           --memory-tolerance ${load_memory_tolerance})
   set_tests_properties(server.load_quick PROPERTIES TIMEOUT 300)
 endif()
 
