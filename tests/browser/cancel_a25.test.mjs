@@ -2,32 +2,14 @@
 // cancelled after a second or two: the job ends with its best plan so far, which is drawn
 // and checked valid.
 import assert from 'node:assert/strict';
-import { after, before, describe, it } from 'node:test';
-import {
-  diagnosed,
-  expectedCounts,
-  getJson,
-  openBrowser,
-  screenshot,
-  startServer,
-  text,
-  waitText,
-} from './harness.mjs';
+import { describe, it } from 'node:test';
+import { diagnosed, expectedCounts, getJson, screenshot, text, waitText, withServerAndBrowser } from './harness.mjs';
 
 describe('cancelling a 25-robot solve', () => {
-  let server;
-  let browser;
-  before(async () => {
-    server = await startServer();
-    browser = await openBrowser({ width: 1600, height: 1000 });
-  });
-  after(async () => {
-    await browser?.close();
-    const exit = await server?.stop();
-    assert.equal(exit?.code, 0, `sbcorla serve exited with ${exit?.code ?? exit?.signal}: ${exit?.stderr}`);
-  });
+  const ctx = withServerAndBrowser({ viewport: { width: 1600, height: 1000 } });
 
   it('generates A-25, starts a 30 s solve, cancels it and draws the best plan', async () => {
+    const { server, browser } = ctx;
     const { page, errors } = browser;
     await diagnosed(page, 'cancel_a25', server, async () => {
       await page.goto(`${server.url}/`);

@@ -5,12 +5,14 @@
 //   SBCORLA_WEB_ROOT   the built page (default build/web)
 //   SBCORLA_ARTIFACTS  where screenshots go (default build/test-artifacts/browser)
 //   SBCORLA_CHROMIUM   the browser (default /usr/bin/chromium)
+import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
+import { after, before } from 'node:test';
 
 export const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const require = createRequire(path.join(repo, 'web', 'package.json'));
@@ -169,4 +171,21 @@ export async function diagnosed(page, name, server, steps) {
     err.message += `\n  page: ${status.join('\n        ')}\n  server stderr: ${server?.stderr ?? ''}`;
     throw err;
   }
+}
+
+// Registers the enclosing describe's hooks: before its tests a server of its own (started
+// with the arguments `args()` gives) and a browser; after them the browser closed and the
+// server stopped, which must exit 0. The returned object holds `server` and `browser`.
+export function withServerAndBrowser({ viewport, args = () => [] } = {}) {
+  const ctx = {};
+  before(async () => {
+    ctx.server = await startServer(await args());
+    ctx.browser = await openBrowser(viewport);
+  });
+  after(async () => {
+    await ctx.browser?.close();
+    const exit = await ctx.server?.stop();
+    assert.equal(exit?.code, 0, `sbcorla serve exited with ${exit?.code ?? exit?.signal}: ${exit?.stderr}`);
+  });
+  return ctx;
 }

@@ -2,8 +2,8 @@
 // repairs only): its first plan, a leave, a join and a refused event each add their entry to
 // the timeline; a click on a version draws that plan with its change.
 import assert from 'node:assert/strict';
-import { after, before, describe, it } from 'node:test';
-import { diagnosed, example, getJson, openBrowser, screenshot, startServer } from './harness.mjs';
+import { describe, it } from 'node:test';
+import { diagnosed, example, getJson, screenshot, withServerAndBrowser } from './harness.mjs';
 
 const entries = (page) =>
   page.evaluate(() =>
@@ -22,19 +22,10 @@ async function waitEntries(page, n) {
 }
 
 describe('an online session', () => {
-  let server;
-  let browser;
-  before(async () => {
-    server = await startServer();
-    browser = await openBrowser({ width: 1500, height: 950 });
-  });
-  after(async () => {
-    await browser?.close();
-    const exit = await server?.stop();
-    assert.equal(exit?.code, 0, `sbcorla serve exited with ${exit?.code ?? exit?.signal}: ${exit?.stderr}`);
-  });
+  const ctx = withServerAndBrowser({ viewport: { width: 1500, height: 950 } });
 
   it('grows its timeline by one entry per output and draws each version', async () => {
+    const { server, browser } = ctx;
     const { page, errors } = browser;
     await diagnosed(page, 'online_session', server, async () => {
       await page.goto(`${server.url}/`);

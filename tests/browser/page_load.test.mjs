@@ -1,23 +1,14 @@
 // The page loads from the server with its assets, fills its selects from the API, and logs
 // no console error.
 import assert from 'node:assert/strict';
-import { after, before, describe, it } from 'node:test';
-import { diagnosed, getJson, openBrowser, screenshot, startServer, text } from './harness.mjs';
+import { describe, it } from 'node:test';
+import { diagnosed, getJson, screenshot, text, withServerAndBrowser } from './harness.mjs';
 
 describe('the page', () => {
-  let server;
-  let browser;
-  before(async () => {
-    server = await startServer();
-    browser = await openBrowser();
-  });
-  after(async () => {
-    await browser?.close();
-    const exit = await server?.stop();
-    assert.equal(exit?.code, 0, `sbcorla serve exited with ${exit?.code ?? exit?.signal}: ${exit?.stderr}`);
-  });
+  const ctx = withServerAndBrowser();
 
   it('loads without console errors and lists the solvers and applications', async () => {
+    const { server, browser } = ctx;
     const { page, errors } = browser;
     await diagnosed(page, 'page_load', server, async () => {
       const response = await page.goto(`${server.url}/`);
@@ -50,6 +41,7 @@ describe('the page', () => {
   });
 
   it('serves 404 for an asset that is not there', async () => {
+    const { server, browser } = ctx;
     const response = await fetch(`${server.url}/assets/nothing-here.js`);
     assert.equal(response.status, 404);
   });

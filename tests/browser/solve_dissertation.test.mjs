@@ -5,33 +5,23 @@ import assert from 'node:assert/strict';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { after, before, describe, it } from 'node:test';
+import { describe, it } from 'node:test';
 import {
   diagnosed,
   example,
   expectedCounts,
   getJson,
-  openBrowser,
   screenshot,
-  startServer,
   text,
   waitText,
+  withServerAndBrowser,
 } from './harness.mjs';
 
 describe('solving the dissertation example', () => {
-  let server;
-  let browser;
-  before(async () => {
-    server = await startServer();
-    browser = await openBrowser();
-  });
-  after(async () => {
-    await browser?.close();
-    const exit = await server?.stop();
-    assert.equal(exit?.code, 0, `sbcorla serve exited with ${exit?.code ?? exit?.signal}: ${exit?.stderr}`);
-  });
+  const ctx = withServerAndBrowser();
 
   it('uploads, solves with exact and draws the optimum', async () => {
+    const { server, browser } = ctx;
     const { page, errors } = browser;
     await diagnosed(page, 'solve_dissertation', server, async () => {
       await page.goto(`${server.url}/`);

@@ -5,29 +5,24 @@ import assert from 'node:assert/strict';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { after, before, describe, it } from 'node:test';
-import { diagnosed, openBrowser, startServer } from './harness.mjs';
+import { after, describe, it } from 'node:test';
+import { diagnosed, withServerAndBrowser } from './harness.mjs';
 
 const token = 'browser-test-token-0123456789';
 
 describe('a server with a token', () => {
-  let server;
-  let browser;
   let dir;
-  before(async () => {
-    dir = mkdtempSync(path.join(tmpdir(), 'sbcorla-token-'));
-    writeFileSync(path.join(dir, 'token'), `${token}\n`);
-    server = await startServer(['--token-file', path.join(dir, 'token')]);
-    browser = await openBrowser();
+  const ctx = withServerAndBrowser({
+    args: () => {
+      dir = mkdtempSync(path.join(tmpdir(), 'sbcorla-token-'));
+      writeFileSync(path.join(dir, 'token'), `${token}\n`);
+      return ['--token-file', path.join(dir, 'token')];
+    },
   });
-  after(async () => {
-    await browser?.close();
-    const exit = await server?.stop();
-    rmSync(dir, { recursive: true, force: true });
-    assert.equal(exit?.code, 0, `sbcorla serve exited with ${exit?.code ?? exit?.signal}: ${exit?.stderr}`);
-  });
+  after(() => rmSync(dir, { recursive: true, force: true }));
 
   it('asks for the token, then works with it', async () => {
+    const { server, browser } = ctx;
     const { page, errors } = browser;
     await diagnosed(page, 'token', server, async () => {
       const unauthorized = await fetch(`${server.url}/api/solvers`);
