@@ -87,7 +87,15 @@ JobBoard::~JobBoard() {
 }
 
 nlohmann::json JobBoard::submit(JobSpec spec) {
-  if (stopping_) throw QueueFull("the server is stopping");
+  const auto refuseWhenFull = [this] {  // the mutex held
+    if (stopping_) throw QueueFull("the server is stopping");
+    if (queued_.size() >= options_.maxQueued)
+      throw QueueFull(fmt::format("{} jobs are waiting already, the most the server queues", queued_.size()));
+  };
+  {
+    const std::lock_guard lock(mutex_);
+    refuseWhenFull();  // before building the solver; again below, when it is queued
+  }
   service::SolveRequest request;
   request.problem = *spec.problem;
   request.algorithm = spec.algorithm;
@@ -125,8 +133,7 @@ nlohmann::json JobBoard::submit(JobSpec spec) {
   nlohmann::json described;
   {
     const std::lock_guard lock(mutex_);
-    if (queued_.size() >= options_.maxQueued)
-      throw QueueFull(fmt::format("{} jobs are waiting already, the most the server queues", queued_.size()));
+    refuseWhenFull();
     job->id = fmt::format("j{}", next_++);
     job->submitted = secondsBetween(born_, Clock::now());
     queued_.push_back(job);
