@@ -51,7 +51,7 @@ sbcorla_layer(model
   SOURCES model/team.cpp model/success_estimates.cpp model/team_solution.cpp model/solution_figures.cpp model/validator.cpp
   DEPENDS util)
 sbcorla_layer(io
-  SOURCES io/input_error.cpp io/yaml_fields.cpp io/problem_reader.cpp io/problem_writer.cpp io/solution_file.cpp
+  SOURCES io/input_error.cpp io/yaml_fields.cpp io/json_text.cpp io/problem_reader.cpp io/problem_writer.cpp io/solution_file.cpp
           io/dot_export.cpp
   DEPENDS model util
   PRIVATE_LIBS yaml-cpp)

@@ -199,7 +199,7 @@ TEST(CliFiles, ABadImportLeavesNoRepositoryAndNamesItsLine) {
   const fs::path repo = f.at("new.db");
   const auto r = test::runCli({"chunks", "import", bad.string(), "--repo", repo.string()});
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("error: " + bad.string() + ":3: not valid chunk JSON"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: " + bad.string() + ":3: not valid JSON"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(repo));
 }
 

@@ -98,6 +98,24 @@ TEST(OnlineCli, BadLinesAreRefusedWithTheirLineAndTheSessionGoesOn) {
   EXPECT_NE(r.err.find("error: <stdin>:1: no robot 'r9' in the team"), std::string::npos);
 }
 
+TEST(OnlineCli, LinesThatAreNotUtf8OrNestTooDeepAreRefusedAndTheSessionGoesOn) {
+  // A robot id with the byte 0xff ended the session with a nlohmann type_error (exit 4).
+  const auto r =
+      runCliWithInput(args({"--brief"}), "{\"event\":\"leave\",\"robot\":\"r\xff\"}\n" + std::string(100000, '[') +
+                                             "\n{\"event\":\"leave\",\"robot\":\"r1\"}\n");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  const auto out = lines(r.out);
+  ASSERT_EQ(out.size(), 4U) << r.out;
+  EXPECT_EQ(out[1]["type"], "error");
+  EXPECT_EQ(out[1]["line"], 1);
+  EXPECT_NE(out[1]["message"].get<std::string>().find("not UTF-8"), std::string::npos);
+  EXPECT_EQ(out[2]["type"], "error");
+  EXPECT_EQ(out[2]["line"], 2);
+  EXPECT_NE(out[2]["message"].get<std::string>().find("nested deeper"), std::string::npos);
+  EXPECT_EQ(out[3]["type"], "plan");
+  EXPECT_EQ(out[3]["cause"], "leave r1");
+}
+
 TEST(OnlineCli, WhatAccommodationLearnedSurvivesARestartThroughTheRepository) {
   TempDir tmp;
   const auto repo = (tmp.path() / "r.db").string();

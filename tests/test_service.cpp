@@ -159,7 +159,7 @@ TEST(OnlineDriver, EveryPlanItSendsIsAValidSolutionOfTheTeamAtThatTime) {
   EXPECT_EQ(driver.submit(R"({"event":"leave","robot":"r3"})", 1), std::nullopt);
   const auto refused = driver.submit("{not json", 2);
   ASSERT_TRUE(refused.has_value());
-  EXPECT_THAT(*refused, HasSubstr("<stdin>:2: not JSON"));
+  EXPECT_THAT(*refused, HasSubstr("<stdin>:2: not valid JSON"));
   EXPECT_TRUE(driver.submit(R"({"event":"leave","robot":"nobody"})", 3).has_value());
   driver.finish();
   EXPECT_EQ(driver.refused(), 2U);
@@ -234,6 +234,16 @@ TEST(ChunkExchange, BadDocumentsNameTheSourceAndLine) {
   EXPECT_THROW(static_cast<void>(service::parseChunkExchange(
                    R"({"format":"sbcorla-chunks/1","chunks":[],"x":1,"coalitions":[{"roles":1}]})", "in.json")),
                InputError);
+  for (const std::string& bad : {"{\"format\": \"sbcorla-chunks/1\", \"chunks\": " + std::string(100000, '[') + "}",
+                                 std::string("{\"format\": \"sbcorla-\xc0\xaf"
+                                             "chunks/1\", \"chunks\": []}")}) {
+    try {
+      static_cast<void>(service::parseChunkExchange(bad, "in.json"));
+      FAIL();
+    } catch (const InputError& e) {  // the nesting limit, and an overlong form of '/'
+      EXPECT_THAT(e.what(), HasSubstr("in.json:1"));
+    }
+  }
 }
 
 }  // namespace

@@ -156,6 +156,45 @@ TEST(SolutionFile, NumberOverflowIsAnInputError) {
       InputError);
 }
 
+TEST(SolutionFile, DeepNestingAndInvalidUtf8AreInputErrorsNamingTheLine) {
+  // A `stats` nested 100,000 deep crashed `check`, `chunks harvest` and `--start` (SIGSEGV).
+  const std::string deep =
+      "{\"format\": \"sbcorla-solution/1\", \"nodes\": [], \"edges\": [],\n\"stats\": " + std::string(100000, '[') +
+      std::string(100000, ']') + "}";
+  try {
+    (void)parseSolutionText(deep, "deep.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 256 levels"), std::string::npos) << e.what();
+  }
+  // 256 levels are fine, as `stats` is free-form.
+  const std::string fine =
+      "{\"format\": \"sbcorla-solution/1\", \"nodes\": [], \"edges\": [], \"stats\": " + std::string(255, '[') +
+      std::string(255, ']') + "}";
+  EXPECT_NO_THROW((void)parseSolutionText(fine, "fine.json"));
+  try {
+    (void)parseSolutionText(
+        "{\"format\": \"sbcorla-solution/1\",\n\"algorithm\": \"r\xff\", \"nodes\": [], \"edges\": []}", "bytes.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not UTF-8"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SolutionFile, TheCommandsRefuseADeepSolutionWithExit2) {
+  test::TempDir dir;
+  const auto file =
+      dir.write("deep.json", "{\"format\": \"sbcorla-solution/1\", \"nodes\": [], \"edges\": [], \"stats\": " +
+                                 std::string(100000, '{') + "}");
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const test::CliResult r = test::runCli({"check", "--team", (ex / "team.yaml").string(), "--task",
+                                          (ex / "task.yaml").string(), "--solution", file.string()});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("deep.json:1"), std::string::npos) << r.err;
+}
+
 TEST(SolutionFile, UnknownNamesAreReferenceViolations) {
   const Problem p = specProblem();
   const auto doc = parseSolutionText(R"({"format": "sbcorla-solution/1",

@@ -121,7 +121,7 @@ int runOnline(const OnlineOptions& o) {
   std::unique_ptr<service::OnlineDriver> driver;
   try {
     driver = std::make_unique<service::OnlineDriver>(problem, params, options, [](const nlohmann::ordered_json& j) {
-      std::fputs((j.dump() + "\n").c_str(), stdout);
+      std::fputs((j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n").c_str(), stdout);
       std::fflush(stdout);
     });
   } catch (const std::invalid_argument& e) {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/json_text.hpp"
 #include "sbcorla/model/solution_figures.hpp"
 #include "sbcorla/util/atomic_file.hpp"
 
@@ -18,12 +19,6 @@ namespace sbcorla {
 namespace {
 
 using json = nlohmann::json;
-
-/// Line (1-based) of a byte offset in `text`.
-int lineOf(const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
 
 class DocReader {
  public:
@@ -65,19 +60,7 @@ class DocReader {
 }  // namespace
 
 SolutionDocument parseSolutionText(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const int line = e.byte > 0 ? lineOf(text, e.byte - 1) : 0;
-    std::string msg = e.what();
-    if (auto pos = msg.find("parse error"); pos != std::string::npos) msg = msg.substr(pos);
-    throw InputError(source, line, 0, "not valid JSON: " + msg);
-  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
-    std::string msg = e.what();
-    if (auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
-    throw InputError(source, 0, 0, "not valid JSON: " + msg);
-  }
+  const json j = parseJsonText(text, source);
   DocReader r(source);
   r.keys(j, "solution",
          {"format", "algorithm", "nodes", "edges", "assigned", "complete", "cost", "success_probability", "judged_with",

@@ -29,77 +29,15 @@ void replyJson(httplib::Response& res, const nlohmann::json& body, int status) {
   res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", kJsonType);
 }
 
-std::size_t invalidUtf8At(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t n = 0;
-    if (c < 0x80)
-      n = 0;
-    else if ((c >> 5) == 0x6 && c >= 0xc2)
-      n = 1;
-    else if ((c >> 4) == 0xe)
-      n = 2;
-    else if ((c >> 3) == 0x1e && c <= 0xf4)
-      n = 3;
-    else
-      return i;
-    for (std::size_t k = 1; k <= n; ++k)
-      if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
-    if (n == 2) {  // overlong forms and surrogates
-      const auto d = static_cast<unsigned char>(text[i + 1]);
-      if ((c == 0xe0 && d < 0xa0) || (c == 0xed && d >= 0xa0)) return i;
-    } else if (n == 3) {
-      const auto d = static_cast<unsigned char>(text[i + 1]);
-      if ((c == 0xf0 && d < 0x90) || (c == 0xf4 && d >= 0x90)) return i;
-    }
-    i += n + 1;
-  }
-  return std::string_view::npos;
-}
-
-int lineAt(std::string_view text, std::size_t offset) {
-  int line = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i)
-    if (text[i] == '\n') ++line;
-  return line;
-}
-
 namespace {
-
-/// JSON nested deeper than this is refused before parsing (the parser recurses).
-constexpr int kMaxJsonDepth = 256;
-
-/// The line where nesting passes kMaxJsonDepth, or 0.
-int tooDeepAt(std::string_view text) {
-  int depth = 0;
-  bool inString = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (inString) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        inString = false;
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '{' || c == '[') {
-      if (++depth > kMaxJsonDepth) return lineAt(text, i);
-    } else if (c == '}' || c == ']') {
-      --depth;
-    }
-  }
-  return 0;
-}
 
 /// Refuses a text that is not UTF-8 or nests too deep for the parsers.
 void checkText(const std::string& text, const std::string& what, const std::string& field = {}) {
   if (const std::size_t bad = invalidUtf8At(text); bad != std::string_view::npos)
-    throw HttpError(400, fmt::format("{} is not UTF-8 (byte {})", what, bad + 1), field, lineAt(text, bad));
-  if (const int line = tooDeepAt(text))
-    throw HttpError(400, fmt::format("{} nests deeper than {} levels", what, kMaxJsonDepth), field, line);
+    throw HttpError(400, fmt::format("{} is not UTF-8 (byte {})", what, bad + 1), field, lineOfOffset(text, bad));
+  if (const std::size_t deep = tooDeepAt(text); deep != std::string_view::npos)
+    throw HttpError(400, fmt::format("{} nests deeper than {} levels", what, kMaxJsonDepth), field,
+                    lineOfOffset(text, deep));
 }
 
 nlohmann::json parseJson(const std::string& text, const std::string& what) {
@@ -107,7 +45,7 @@ nlohmann::json parseJson(const std::string& text, const std::string& what) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw HttpError(400, fmt::format("{} is not JSON: {}", what, e.what()), {}, lineAt(text, e.byte - 1));
+    throw HttpError(400, fmt::format("{} is not JSON: {}", what, e.what()), {}, lineOfOffset(text, e.byte - 1));
   }
 }
 

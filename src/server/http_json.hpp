@@ -13,6 +13,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/io/json_text.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/server/problem_store.hpp"
 
@@ -40,11 +41,6 @@ inline constexpr const char* kJsonType = "application/json; charset=utf-8";
 void replyJson(httplib::Response& res, const nlohmann::json& body, int status = 200);
 /// The JSON error object a status gets when nothing more precise was said.
 nlohmann::json errorBody(const std::string& message, const std::string& field = {}, int line = 0);
-
-/// The first position of `text` that is not UTF-8, or npos.
-std::size_t invalidUtf8At(std::string_view text);
-/// The 1-based line of byte `offset` in `text`.
-int lineAt(std::string_view text, std::size_t offset);
 
 /// A JSON request body read field by field: every field is taken once, with its kind
 /// checked; whatever is left unknown is an error naming it (finish()).

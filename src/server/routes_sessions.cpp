@@ -61,7 +61,7 @@ void addSessionRoutes(ServerState& s) {
   });
   s.add("POST", "/api/sessions/{id}/events", [&s](const httplib::Request& req, httplib::Response& res) {
     if (const std::size_t bad = invalidUtf8At(req.body); bad != std::string_view::npos)
-      throw HttpError(400, fmt::format("the events are not UTF-8 (byte {})", bad + 1), {}, lineAt(req.body, bad));
+      throw HttpError(400, fmt::format("the events are not UTF-8 (byte {})", bad + 1), {}, lineOfOffset(req.body, bad));
     std::optional<nlohmann::json> answer;
     try {
       answer = s.sessions.post(sessionId(req), req.body);

@@ -8,6 +8,7 @@
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/coalition_text.hpp"
 #include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/json_text.hpp"
 
 namespace sbcorla::service {
 
@@ -67,8 +68,8 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
     out.coalitions = coalitionsFromText(content, source);
     return out;
   }
+  const nlohmann::json j = parseJsonText(content, source);  // InputError names the line
   try {
-    const auto j = nlohmann::json::parse(content);
     if (!j.is_object() || j.value("format", "") != kChunkExchangeFormat)
       throw InputError(source, 0, 0, std::string("format must be '") + kChunkExchangeFormat + "'");
     for (const auto& c : j.at("chunks")) {
@@ -78,10 +79,6 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
     }
     if (j.contains("coalitions"))
       for (const auto& c : j.at("coalitions")) out.coalitions.push_back(coalitionFromJson(c));
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto upTo = content.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte, content.size()));
-    throw InputError(source, 1 + static_cast<int>(std::count(content.begin(), upTo, '\n')), 0,
-                     std::string("not valid chunk JSON: ") + e.what());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, 0, 0, std::string("not valid chunk JSON: ") + e.what());
   } catch (const std::invalid_argument& e) {

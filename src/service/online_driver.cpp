@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/json_text.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/online/evidence_store.hpp"
 
@@ -84,7 +86,8 @@ std::optional<std::string> OnlineDriver::submit(std::string_view text, std::size
   stopImprover();
   std::string why;
   try {
-    const OnlineEvent event = eventFromJson(nlohmann::json::parse(text));
+    // Checked first: UTF-8 (a message may quote the line) and nesting (the parser recurses).
+    const OnlineEvent event = eventFromJson(parseJsonText(text, std::string(source)));
     const std::uint64_t before = session_->plan().version;
     const PlanVersion& v = session_->apply(event);
     // Saved before the improvement starts, so that its chunk searches rank by it.
@@ -96,8 +99,8 @@ std::optional<std::string> OnlineDriver::submit(std::string_view text, std::size
       send({{"type", "unchanged"}, {"version", v.version}, {"cause", describe(event)}});
     }
     return std::nullopt;
-  } catch (const nlohmann::json::parse_error& e) {
-    why = fmt::format("{}:{}: not JSON: {}", source, line, e.what());
+  } catch (const InputError& e) {  // not UTF-8, too deep, not JSON
+    why = fmt::format("{}:{}: {}", source, line, e.message());
   } catch (const std::invalid_argument& e) {
     why = fmt::format("{}:{}: {}", source, line, e.what());
   }
