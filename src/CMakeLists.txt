@@ -69,7 +69,7 @@ sbcorla_layer(evolve
   DEPENDS search
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(chunks
-  SOURCES chunks/harvest.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp
+  SOURCES chunks/harvest.cpp chunks/chunk_check.cpp chunks/chunk_json.cpp chunks/chunk_text.cpp
           chunks/learned_store.cpp chunks/store_factory.cpp chunks/chunk_use.cpp
           chunks/sqlite/sqlite_store.cpp chunks/sqlite/chunk_tables.cpp chunks/sqlite/chunk_schema.cpp
           chunks/sqlite/chunk_relevant.cpp chunks/sqlite/chunk_prune.cpp chunks/sqlite/coalition_tables.cpp

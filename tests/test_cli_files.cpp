@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "support/paths.hpp"
 #include "support/spec_example_files.hpp"
 
@@ -201,6 +203,39 @@ TEST(CliFiles, ABadImportLeavesNoRepositoryAndNamesItsLine) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("error: " + bad.string() + ":3: not valid JSON"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(repo));
+}
+
+TEST(CliFiles, ACyclicChunkIsRefusedAndTheRepositoryKeepsWhatItHad) {
+  // An exported chunk with an edge back into its flow was imported, and then ECA, the
+  // portfolio and online sessions on that robot type died with SIGSEGV.
+  Files f;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const fs::path repo = f.at("scs.db");
+  const std::vector<std::string> problem = {"--team", (ex / "team.yaml").string(), "--task",
+                                            (ex / "task.yaml").string()};
+  std::vector<std::string> harvest = {"chunks", "harvest",    "--solution", (ex / "solution.json").string(),
+                                      "--repo", repo.string()};
+  harvest.insert(harvest.end(), problem.begin(), problem.end());
+  ASSERT_EQ(test::runCli(harvest).exitCode, 0);
+  const fs::path exported = f.at("chunks.json");
+  ASSERT_EQ(test::runCli({"chunks", "export", "--repo", repo.string(), "--out", exported.string()}).exitCode, 0);
+  nlohmann::json doc = nlohmann::json::parse(bytes(exported));
+  for (auto& chunk : doc["chunks"])
+    if (chunk["edges"].size() >= 2) {
+      const nlohmann::json& e = chunk["edges"][0];
+      chunk["edges"].push_back({{"from", e["to"]}, {"to", e["from"]}, {"info", e["info"]}});
+      break;
+    }
+  const fs::path poisoned = f.dir.write("poisoned.json", doc.dump(1));
+  const std::string before = bytes(f.at("scs.db"));
+  const auto r = test::runCli({"chunks", "import", poisoned.string(), "--repo", repo.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("its edges form a cycle"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes(f.at("scs.db")), before);
+  std::vector<std::string> eca = {
+      "solve", "--algo", "eca", "--repo", repo.string(), "--out", f.at("eca.json").string()};
+  eca.insert(eca.end(), problem.begin(), problem.end());
+  EXPECT_EQ(test::runCli(eca).exitCode, 0);
 }
 
 TEST(CliFiles, AnOutputInAMissingDirectoryOrOnADirectoryIsRefusedBeforeTheSearch) {

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -220,6 +221,62 @@ TEST(ChunkExchange, ReadsBackWhatItWritesInBothFormats) {
   ASSERT_EQ(text.chunks.size(), stored.size());
   for (std::size_t i = 0; i < stored.size(); ++i) EXPECT_EQ(text.chunks[i].key(), stored[i].chunk.key());
   EXPECT_EQ(text.coalitions.size(), coalitions.size());
+}
+
+/// The first chunk of the dissertation's hand-built solution with two nodes or more, as the
+/// exchange's JSON writes it.
+nlohmann::json exportedChunks() {
+  const Problem p = dissertation();
+  std::vector<StoredChunk> stored;
+  for (FirstLevelChunk& c : harvestChunks(p, test::dissertationSolution(p)))
+    if (c.nodes.size() >= 2) stored.push_back({1, std::move(c), {}});
+  return nlohmann::json::parse(service::chunkExchangeJson(stored, {}));
+}
+
+TEST(ChunkExchange, AChunkHarvestingCouldNotHaveMadeIsRefusedNamingTheRule) {
+  const nlohmann::json good = exportedChunks();
+  ASSERT_FALSE(good["chunks"].empty());
+  EXPECT_NO_THROW(static_cast<void>(service::parseChunkExchange(good.dump(), "in.json")));
+  const auto refusal = [](const nlohmann::json& doc) {
+    try {
+      static_cast<void>(service::parseChunkExchange(doc.dump(), "in.json"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  nlohmann::json cyclic = good;  // the poison of the issue: an edge back into the flow
+  auto& edges = cyclic["chunks"][0]["edges"];
+  const nlohmann::json back = {{"from", edges[0]["to"]}, {"to", edges[0]["from"]}, {"info", edges[0]["info"]}};
+  edges.push_back(back);
+  EXPECT_THAT(refusal(cyclic), HasSubstr("chunk 0: its edges form a cycle"));
+  nlohmann::json loop = good;
+  loop["chunks"][0]["edges"].push_back({{"from", 0}, {"to", 0}, {"info", "f1"}});
+  EXPECT_THAT(refusal(loop), HasSubstr("chunk 0: node 0 feeds itself"));
+  nlohmann::json unnamed = good;
+  unnamed["chunks"][0]["nodes"][0]["schema"] = "";
+  EXPECT_THAT(refusal(unnamed), HasSubstr("chunk 0: node 0 has an empty schema name"));
+  nlohmann::json fingerprint = good;
+  fingerprint["chunks"][0]["fingerprint"] = "zz";
+  EXPECT_THAT(refusal(fingerprint), HasSubstr("chunk 0: its fingerprint must be 16 lower-case hex digits"));
+  nlohmann::json negative = good;
+  negative["chunks"][0]["cost"] = -1;
+  EXPECT_THAT(refusal(negative), HasSubstr("chunk 0: its cost must be finite and >= 0"));
+  nlohmann::json idle = good;
+  idle["chunks"][0]["nodes"].push_back({{"schema", "ps1_gps"}, {"robot", 0}});
+  EXPECT_THAT(refusal(idle), HasSubstr("has no path to the output"));
+  nlohmann::json twoOutputs = good;
+  twoOutputs["chunks"][0]["edges"].push_back({{"from", 0}, {"to", "output"}, {"info", good["chunks"][0]["output"]}});
+  EXPECT_THAT(refusal(twoOutputs), HasSubstr("one output edge, has 2"));
+  // The text format refuses the same chunk (its own reader, the same rules).
+  const auto chunk = chunkFromJson(cyclic["chunks"][0]);
+  std::vector<StoredChunk> stored{{1, chunk, {}}};
+  try {
+    static_cast<void>(service::parseChunkExchange(service::chunkExchangeText(stored, {}), "in.txt"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cycle"));
+  }
 }
 
 TEST(ChunkExchange, BadDocumentsNameTheSourceAndLine) {

@@ -140,6 +140,7 @@ std::vector<FirstLevelChunk> chunksFromText(const std::string& text, const std::
       }
       p.setLine(number);
       if (!output) p.fail("the chunk has no output edge (-> out:TYPE)");
+      if (const auto defect = chunkDefect(c)) p.fail("the chunk is not one harvesting makes: " + *defect);
       out.push_back(std::exchange(c, {}));
       state = Outside;
       continue;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
 #include "sbcorla/chunks/coalition_text.hpp"
@@ -73,7 +75,13 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
     if (!j.is_object() || j.value("format", "") != kChunkExchangeFormat)
       throw InputError(source, 0, 0, std::string("format must be '") + kChunkExchangeFormat + "'");
     for (const auto& c : j.at("chunks")) {
-      out.chunks.push_back(chunkFromJson(c));
+      try {
+        out.chunks.push_back(chunkFromJson(c));
+      } catch (const std::invalid_argument& e) {  // which chunk: "chunk 3: ..."
+        throw std::invalid_argument(fmt::format("chunk {}{}", out.chunks.size(), std::string(e.what()).substr(5)));
+      }
+      if (const auto defect = chunkDefect(out.chunks.back()))
+        throw std::invalid_argument(fmt::format("chunk {}: {}", out.chunks.size() - 1, *defect));
       const ChunkRecord r = recordFromJson(c);
       if (r.trials > 0) out.records.push_back({out.chunks.back(), r.trials, r.successes});
     }

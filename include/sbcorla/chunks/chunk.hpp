@@ -4,6 +4,7 @@
 /// one information type, in robot-independent form (robot types and roles, never ids).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,5 +50,13 @@ struct FirstLevelChunk {
   /// @brief A canonical text of everything above but the cost: equal keys, same chunk.
   [[nodiscard]] std::string key() const;
 };
+
+/// @brief The rule `c` breaks, as a message, or nullopt for a chunk harvesting could have
+/// made: names (output type, robot types, schemas, edge types) not empty; cost finite and
+/// >= 0; a fingerprint of 16 lower-case hex digits; at least one node; edges between nodes
+/// that exist, none from a node to itself, no cycle; one edge to the output, of the output
+/// type; every node on a path to the output. Every reader of chunks (JSON, the text format,
+/// a repository's rows) refuses a chunk that breaks one: the searches assume them.
+std::optional<std::string> chunkDefect(const FirstLevelChunk& c);
 
 }  // namespace sbcorla
