@@ -264,7 +264,20 @@ TEST(ChunkExchange, AChunkHarvestingCouldNotHaveMadeIsRefusedNamingTheRule) {
   EXPECT_THAT(refusal(negative), HasSubstr("chunk 0: its cost must be finite and >= 0"));
   nlohmann::json idle = good;
   idle["chunks"][0]["nodes"].push_back({{"schema", "ps1_gps"}, {"robot", 0}});
+  idle["chunks"][0]["schemas"] = idle["chunks"][0]["nodes"].size();
   EXPECT_THAT(refusal(idle), HasSubstr("has no path to the output"));
+  for (const auto& [path, what] : {std::pair{"/chunks/0/colour", "chunk 0: unknown key 'colour'"},
+                                   std::pair{"/chunks/0/nodes/0/colour", "chunk 0 node 0: unknown key 'colour'"},
+                                   std::pair{"/chunks/0/edges/0/colour", "chunk 0 edge 0: unknown key 'colour'"},
+                                   std::pair{"/chunks/0/usage/colour", "chunk 0 usage: unknown key 'colour'"},
+                                   std::pair{"/colour", "the document: unknown key 'colour'"}}) {
+    nlohmann::json extra = good;
+    extra[nlohmann::json::json_pointer(path)] = "red";
+    EXPECT_THAT(refusal(extra), HasSubstr(what));
+  }
+  nlohmann::json miscounted = good;
+  miscounted["chunks"][0]["schemas"] = 99;
+  EXPECT_THAT(refusal(miscounted), HasSubstr("'schemas' must be the number of its nodes"));
   nlohmann::json twoOutputs = good;
   twoOutputs["chunks"][0]["edges"].push_back({{"from", 0}, {"to", "output"}, {"info", good["chunks"][0]["output"]}});
   EXPECT_THAT(refusal(twoOutputs), HasSubstr("one output edge, has 2"));

@@ -1,8 +1,10 @@
 #include "sbcorla/service/chunk_exchange.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -26,6 +28,37 @@ ChunkRecord recordFromJson(const nlohmann::json& entry) {
     throw std::invalid_argument("chunk usage: need 0 <= successes <= trials, got " + std::to_string(r.successes) +
                                 " of " + std::to_string(r.trials));
   return r;
+}
+
+/// Refuses a key of `j` (an object) that is not in `allowed`, naming `where`.
+void onlyKeys(const nlohmann::json& j, std::initializer_list<std::string_view> allowed, const std::string& where) {
+  if (!j.is_object()) throw std::invalid_argument(where + " must be an object, got " + j.dump());
+  for (const auto& item : j.items())
+    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
+      throw std::invalid_argument(fmt::format("{}: unknown key '{}'", where, item.key()));
+}
+
+/// The keys of a first-level chunk as chunkExchangeJson writes it, at every level; the counts
+/// it writes (`schemas`, `robots`) must agree with the chunk.
+void checkChunkKeys(const nlohmann::json& c, std::size_t index) {
+  const std::string where = fmt::format("chunk {}", index);
+  onlyKeys(c, {"output", "robot_types", "nodes", "edges", "cost", "schemas", "robots", "fingerprint", "usage"}, where);
+  if (c.contains("nodes") && c.at("nodes").is_array())
+    for (std::size_t i = 0; i < c.at("nodes").size(); ++i)
+      onlyKeys(c.at("nodes")[i], {"schema", "robot", "role", "about"}, fmt::format("{} node {}", where, i));
+  if (c.contains("edges") && c.at("edges").is_array())
+    for (std::size_t i = 0; i < c.at("edges").size(); ++i)
+      onlyKeys(c.at("edges")[i], {"from", "to", "info"}, fmt::format("{} edge {}", where, i));
+  if (c.contains("usage"))
+    onlyKeys(c.at("usage"), {"harvested", "used", "last_used", "trials", "successes"}, where + " usage");
+  for (const char* count : {"schemas", "robots"}) {
+    if (!c.contains(count)) continue;
+    const char* of = count == std::string_view("schemas") ? "nodes" : "robot_types";
+    const auto& v = c.at(count);
+    if (!v.is_number_unsigned() || !c.contains(of) || !c.at(of).is_array() || v.get<std::size_t>() != c.at(of).size())
+      throw std::invalid_argument(
+          fmt::format("{}: '{}' must be the number of its {}, got {}", where, count, of, v.dump()));
+  }
 }
 
 }  // namespace
@@ -74,7 +107,9 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
   try {
     if (!j.is_object() || j.value("format", "") != kChunkExchangeFormat)
       throw InputError(source, 0, 0, std::string("format must be '") + kChunkExchangeFormat + "'");
+    onlyKeys(j, {"format", "chunks", "coalitions"}, "the document");
     for (const auto& c : j.at("chunks")) {
+      checkChunkKeys(c, out.chunks.size());
       try {
         out.chunks.push_back(chunkFromJson(c));
       } catch (const std::invalid_argument& e) {  // which chunk: "chunk 3: ..."
