@@ -109,6 +109,41 @@ TEST(Eca, UnderMinSuccessAChunkThatWouldServeTooRarelyIsNotPlaced) {
   }
 }
 
+TEST(Eca, SkipsWithAWarningTheChunksHarvestingCouldNotHaveMade) {
+  // A cyclic chunk stored by an earlier sbcorla's import (or another program) made ECA, the
+  // portfolio and online sessions die with SIGSEGV.
+  const Problem p = dissertation();
+  std::vector<FirstLevelChunk> chunks = harvestChunks(p, test::dissertationSolution(p));
+  FirstLevelChunk cyclic;
+  for (const FirstLevelChunk& c : chunks)
+    if (c.nodes.size() >= 2) cyclic = c;
+  ASSERT_GE(cyclic.nodes.size(), 2u);
+  const ChunkEdge first = cyclic.edges.front();
+  ASSERT_NE(first.to, kChunkOutput);
+  cyclic.edges.push_back({first.to, first.from, first.info});
+  cyclic.cost += 1;  // another key: stored beside the good chunk
+  ASSERT_TRUE(chunkDefect(cyclic).has_value());
+  test::TempDir dir;
+  const auto repoFile = (dir.path() / "scs.db").string();
+  {
+    auto store = openStore(repoFile);
+    store->storeChunks(chunks);
+    store->storeChunks({cyclic});  // the store keeps what it is given: the readers check
+  }
+  ChunkSearchSolver solver(EcaParams{}, false, openStore(repoFile, StoreAccess::ReadOnly));
+  std::vector<std::string> warnings;
+  SearchHooks hooks;
+  hooks.warning = [&](const std::string& m) { warnings.push_back(m); };
+  solver.setHooks(hooks);
+  const SolveResult r = solver.solve(p, Termination{});
+  const ValidationReport report = validate(p, r.solution);
+  ASSERT_TRUE(report.valid()) << dump(report);
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);  // the good chunks still rebuild the optimum
+  EXPECT_EQ(r.stats.extra.value("chunks_rejected_malformed", 0), 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("1 of the"), std::string::npos) << warnings[0];
+}
+
 TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
   test::TempDir dir;
   const auto repoFile = (dir.path() / "scs.db").string();

@@ -38,6 +38,11 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
   for (TypeId t : problem.task.required) required.insert(team.infoType(t).name);
 
   for (FirstLevelChunk& c : candidates) {
+    if (chunkDefect(c)) {  // the searches below rely on what harvesting guarantees
+      ++rejected_;
+      ++rejectedMalformed_;
+      continue;
+    }
     bool ok = required.count(c.outputType) != 0;
     std::vector<SchemaId> ids;
     for (const ChunkNode& n : c.nodes) {

@@ -81,6 +81,11 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
   const std::size_t offered = chunks.size();
   const ChunkLibrary library(problem, std::move(chunks), params_.limits, ranking);
   const double built = termination.elapsed();
+  if (library.rejectedMalformed() > 0 && hooks_.warning)
+    hooks_.warning(
+        fmt::format("{} of the {} chunks read are not chunks harvesting makes (a cycle, an edge out of "
+                    "range, ...; written by another program?) and were skipped",
+                    library.rejectedMalformed(), offered));
 
   // The ordering: one entry per robot that some chunk covers, its type's index; the k-th
   // occurrence of a type is the k-th robot of that type (ids ascending).
@@ -156,6 +161,7 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
                         {"chunks_relevant", library.relevant().size()},
                         {"chunks_rejected_definitions", library.rejectedDefinitions()},
                         {"chunks_rejected_by_record", library.rejectedByRecord()},
+                        {"chunks_rejected_malformed", library.rejectedMalformed()},
                         {"second_level_chunks", library.secondLevelCount()},
                         {"load_s", loaded},
                         {"second_level_s", built - loaded},

@@ -63,6 +63,9 @@ class ChunkLibrary {
   /// because their definitions changed (fingerprint mismatch).
   [[nodiscard]] std::size_t rejected() const { return rejected_; }
   [[nodiscard]] std::size_t rejectedDefinitions() const { return rejectedDefinitions_; }
+  /// @brief Chunks rejected because they are not chunks harvesting makes (chunkDefect: a
+  /// cycle, an edge out of range, ...): rows of a foreign or older writer, skipped.
+  [[nodiscard]] std::size_t rejectedMalformed() const { return rejectedMalformed_; }
   /// @brief Chunks rejected because their record puts them under the task's min_success.
   [[nodiscard]] std::size_t rejectedByRecord() const { return rejectedByRecord_; }
   /// @brief The posterior success of a relevant chunk.
@@ -92,7 +95,7 @@ class ChunkLibrary {
   std::vector<std::string> types_;                                 // robot types of the team, first appearance
   std::vector<std::vector<SecondLevelChunk>> byType_;
   std::vector<CoverageGap> gaps_;
-  std::size_t rejected_ = 0, rejectedDefinitions_ = 0, rejectedByRecord_ = 0, substituted_ = 0;
+  std::size_t rejected_ = 0, rejectedDefinitions_ = 0, rejectedByRecord_ = 0, rejectedMalformed_ = 0, substituted_ = 0;
 };
 
 }  // namespace sbcorla

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sbcorla/chunks/chunk.hpp"
@@ -55,10 +56,12 @@ class ChunkSearchSolver final : public Solver {
   [[nodiscard]] std::string_view name() const override { return randomised_ ? "era" : "eca"; }
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+  void setHooks(SearchHooks hooks) override { hooks_ = std::move(hooks); }
 
  private:
   EcaParams params_;
   bool randomised_;
+  SearchHooks hooks_;
   std::shared_ptr<const LearnedStore> store_;
   std::optional<std::vector<FirstLevelChunk>> chunks_;
   ChunkRecords records_;
