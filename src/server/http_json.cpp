@@ -179,4 +179,16 @@ SolutionDocument solutionFromField(const nlohmann::json& value, const std::strin
   }
 }
 
+CheckedSolution checkedSolutionFrom(ProblemStore& store, const std::string& body) {
+  JsonBody fields(body);
+  const auto problem = fields.value("problem");
+  const auto solution = fields.value("solution");
+  fields.finish();
+  if (!problem) throw HttpError(400, "problem is required (an id, or {team, task})", "problem");
+  if (!solution) throw HttpError(400, "solution is required (a solution file)", "solution");
+  CheckedSolution out{resolveProblem(store, *problem, "problem"), solutionFromField(*solution, "solution"), {}};
+  out.report = checkSolution(*out.problem.problem, out.document);
+  return out;
+}
+
 }  // namespace sbcorla::server

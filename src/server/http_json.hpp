@@ -15,6 +15,7 @@
 
 #include "sbcorla/io/json_text.hpp"
 #include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/model/validator.hpp"
 #include "sbcorla/server/problem_store.hpp"
 
 namespace sbcorla::server {
@@ -76,5 +77,14 @@ HeldProblem problemFromBody(ProblemStore& store, const std::string& body);
 /// The solution document a request gives in `field`: a solution file as a JSON object, or
 /// its text (then messages name its lines). A malformed one is a 400 naming the line.
 SolutionDocument solutionFromField(const nlohmann::json& value, const std::string& field);
+
+/// A body `{problem, solution}` (check, harvest): the problem resolved, the solution read and
+/// validated against it.
+struct CheckedSolution {
+  HeldProblem problem;
+  SolutionDocument document;
+  ValidationReport report;
+};
+CheckedSolution checkedSolutionFrom(ProblemStore& store, const std::string& body);
 
 }  // namespace sbcorla::server

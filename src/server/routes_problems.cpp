@@ -49,15 +49,9 @@ void addProblemRoutes(ServerState& s) {
     replyJson(res, problemSummary(*held, true));
   });
   s.add("POST", "/api/check", [&s](const httplib::Request& req, httplib::Response& res) {
-    JsonBody body(req.body);
-    const auto problemRef = body.value("problem");
-    const auto solution = body.value("solution");
-    body.finish();
-    if (!problemRef) throw HttpError(400, "problem is required (an id, or {team, task})", "problem");
-    if (!solution) throw HttpError(400, "solution is required (a solution file)", "solution");
-    const HeldProblem held = resolveProblem(s.problems, *problemRef, "problem");
-    const SolutionDocument doc = solutionFromField(*solution, "solution");
-    const ValidationReport report = checkSolution(*held.problem, doc);
+    const CheckedSolution checked = checkedSolutionFrom(s.problems, req.body);
+    const HeldProblem& held = checked.problem;
+    const ValidationReport& report = checked.report;
     nlohmann::json violations = nlohmann::json::array();
     for (const Violation& v : report.violations)
       violations.push_back({{"rule", std::string(ruleName(v.rule))}, {"message", v.message}});

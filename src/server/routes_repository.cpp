@@ -98,15 +98,10 @@ void addRepositoryRoutes(ServerState& s) {
   });
   s.add("POST", "/api/repositories/{name}/harvest", [&s](const httplib::Request& req, httplib::Response& res) {
     const NamedRepository& r = s.repository(req.matches[1], "name");
-    JsonBody body(req.body);
-    const auto problemRef = body.value("problem");
-    const auto solutionValue = body.value("solution");
-    body.finish();
-    if (!problemRef) throw HttpError(400, "problem is required (an id, or {team, task})", "problem");
-    if (!solutionValue) throw HttpError(400, "solution is required (a solution file)", "solution");
-    const HeldProblem held = resolveProblem(s.problems, *problemRef, "problem");
-    const SolutionDocument doc = solutionFromField(*solutionValue, "solution");
-    const ValidationReport report = checkSolution(*held.problem, doc);
+    const CheckedSolution checked = checkedSolutionFrom(s.problems, req.body);
+    const HeldProblem& held = checked.problem;
+    const SolutionDocument& doc = checked.document;
+    const ValidationReport& report = checked.report;
     if (!report.valid())
       throw HttpError(400,
                       fmt::format("the solution is not valid ({} problems; the first: {})", report.violations.size(),
