@@ -10,26 +10,26 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "draw_solution.hpp"
 #include "file_plan.hpp"
 #include "rounded.hpp"
-#include "sbcorla/io/dot_export.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
-#include "sbcorla/util/atomic_file.hpp"
 
 namespace sbcorla::cli {
 
 namespace {
 
 struct CheckOptions {
-  std::string team, task, solution, dot;
+  std::string team, task, solution;
+  DrawOptions draw;
   bool json = false;
 };
 
 int runCheck(const CheckOptions& o) {
   FilePlan files;
   files.input("--team", o.team).input("--task", o.task).input("--solution", o.solution);
-  if (!o.dot.empty()) files.output("--dot", o.dot).output("--dot's SVG", svgBeside(o.dot));
+  if (!o.draw.dot.empty()) files.output("--dot", o.draw.dot).output("--dot's SVG", svgBeside(o.draw.dot));
   const Problem problem =
       readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   const SolutionDocument doc = readSolutionFile(o.solution);
@@ -67,15 +67,8 @@ int runCheck(const CheckOptions& o) {
     }
   }
   std::fflush(stdout);  // keep the verdict before the messages about the drawing
-  if (!o.dot.empty() && !report.has(Rule::Reference)) {
-    const auto resolved = resolveSolution(problem, doc);
-    writeFileAtomically(o.dot, solutionToDot(problem, resolved.solution));
-    const std::string svg = svgBeside(o.dot);
-    if (renderDot(o.dot, svg))
-      fmt::print(stderr, "wrote {} and {}\n", o.dot, svg);
-    else
-      fmt::print(stderr, "wrote {} (graphviz 'dot' not available: no SVG)\n", o.dot);
-  }
+  if (!o.draw.dot.empty() && !report.has(Rule::Reference))
+    drawSolution(problem, resolveSolution(problem, doc).solution, o.draw);
   return report.valid() ? kOk : kInvalid;
 }
 
@@ -92,8 +85,7 @@ Command addCheckCommand(CLI::App& root) {
   app->add_option("--solution", o->solution, "Solution JSON file (spec section 4)")
       ->required()
       ->check(CLI::ExistingFile);
-  app->add_option("--dot", o->dot,
-                  "Also draw the solution as Graphviz DOT (and SVG beside it when 'dot' is installed)");
+  addDrawOptions(app, o->draw);
   app->add_flag("--json", o->json, "Print the verdict as JSON");
   app->footer("Exit status: 0 valid, 1 invalid (every broken rule listed), 2 unreadable or malformed input.");
   return {app, [o] { return runCheck(*o); }};

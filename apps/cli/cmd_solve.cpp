@@ -16,17 +16,16 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "draw_solution.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
 #include "open_repository.hpp"
 #include "run_guard.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
-#include "sbcorla/io/dot_export.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "sbcorla/service/solve_request.hpp"
-#include "sbcorla/util/atomic_file.hpp"
 #include "solver_flags.hpp"
 #include "solver_options.hpp"
 #include "validators.hpp"
@@ -36,7 +35,8 @@ namespace sbcorla::cli {
 namespace {
 
 struct SolveOptionsCli {
-  std::string team, task, algo = "hybrid", out, dot;
+  std::string team, task, algo = "hybrid", out;
+  DrawOptions draw;
   std::optional<std::string> repo, start;
   std::optional<double> gap;
   double timeLimit = 10;
@@ -66,7 +66,7 @@ int runSolve(const SolveOptionsCli& o) {
     return kBadInput;
   }
   files.output("--out", o.out);
-  if (!o.dot.empty()) files.output("--dot", o.dot).output("--dot's SVG", svgBeside(o.dot));
+  if (!o.draw.dot.empty()) files.output("--dot", o.draw.dot).output("--dot's SVG", svgBeside(o.draw.dot));
   const SolverEntry* entry = findSolver(o.algo);
   if (!entry) {
     fmt::print(stderr, "error: --algo must be one of {}, got '{}'\n", solverNames(), o.algo);
@@ -139,10 +139,7 @@ int runSolve(const SolveOptionsCli& o) {
   fmt::print("{}\n", outcome.summary);
   if (!outcome.unserved.empty()) fmt::print(stderr, "note: {}\n", outcome.unserved);
   std::fflush(stdout);
-  if (!o.dot.empty()) {
-    writeFileAtomically(o.dot, solutionToDot(p, result.solution));
-    if (!renderDot(o.dot, svgBeside(o.dot))) fmt::print(stderr, "graphviz 'dot' not available: wrote {} only\n", o.dot);
-  }
+  if (!o.draw.dot.empty()) drawSolution(p, result.solution, o.draw);
   return kOk;
 }
 
@@ -158,7 +155,7 @@ Command addSolveCommand(CLI::App& root) {
   app->add_option("--algo", o->algo, "Search algorithm (default: hybrid, the portfolio):" + algos)
       ->capture_default_str();
   app->add_option("--out", o->out, "Solution JSON to write");
-  app->add_option("--dot", o->dot, "Also draw the solution (DOT, and SVG beside it when graphviz is installed)");
+  addDrawOptions(app, o->draw);
   app->add_option("--time-limit", o->timeLimit, "Seconds; the best solution so far is returned when it runs out")
       ->check(nonNegativeFinite())
       ->capture_default_str();

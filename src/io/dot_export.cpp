@@ -5,13 +5,17 @@
 #include <vector>
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "sbcorla/model/solution_figures.hpp"
+#include <chrono>
+#include <cstdio>
+#include <thread>
 
-extern char** environ;
+#include "sbcorla/model/solution_figures.hpp"
+#include "sbcorla/util/atomic_file.hpp"
 
 namespace sbcorla {
 
@@ -30,22 +34,41 @@ std::string dotQuoted(const std::string& s) {
   return out + "\"";
 }
 
-/// Runs argv with stdout/stderr sent to /dev/null; returns the exit status (-1 on failure).
-int run(const std::vector<std::string>& args) {
+/// Runs argv with stdout/stderr sent to /dev/null; returns the exit status (-1 when it
+/// cannot start, -2 when killed past the time limit). The child is killed when this thread
+/// ends (PR_SET_PDEATHSIG): a command killed while drawing leaves no Graphviz behind.
+int run(const std::vector<std::string>& args, double timeLimitSeconds = 10) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {  // only async-signal-safe calls until exec
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+    }
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeLimitSeconds);
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  for (auto pause = std::chrono::milliseconds(1);; pause = std::min(pause * 2, std::chrono::milliseconds(50))) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0) return -1;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return -2;
+    }
+    std::this_thread::sleep_for(pause);
+  }
+  if (!WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status) == 127 ? -1 : WEXITSTATUS(status);
 }
 
 }  // namespace
@@ -92,15 +115,23 @@ std::string solutionToDot(const Problem& problem, const TeamSolution& solution) 
   return out;
 }
 
+std::size_t drawnNodeCount(const Problem& problem, const TeamSolution& solution) {
+  return solution.nodes.size() + problem.team.robotCount();
+}
+
 bool graphvizAvailable() { return run({"dot", "-V"}) == 0; }
 
-bool renderDot(const std::filesystem::path& dotFile, const std::filesystem::path& outFile, const std::string& format) {
-  const auto tmp = outFile.string() + ".tmp." + std::to_string(::getpid());
-  if (run({"dot", "-T" + format, dotFile.string(), "-o", tmp}) != 0) {
+RenderOutcome renderDot(const std::filesystem::path& dotFile, const std::filesystem::path& outFile,
+                        const std::string& format, double timeLimitSeconds) {
+  if (!graphvizAvailable()) return RenderOutcome::GraphvizMissing;
+  removeStaleTemporaries(outFile);
+  const std::filesystem::path tmp = temporaryPathFor(outFile);
+  const int rc = run({"dot", "-T" + format, dotFile.string(), "-o", tmp.string()}, timeLimitSeconds);
+  if (rc != 0 || std::rename(tmp.c_str(), outFile.c_str()) != 0) {
     ::unlink(tmp.c_str());
-    return false;
+    return rc == -2 ? RenderOutcome::TimedOut : RenderOutcome::Failed;
   }
-  return std::rename(tmp.c_str(), outFile.c_str()) == 0;
+  return RenderOutcome::Rendered;
 }
 
 }  // namespace sbcorla

@@ -1,6 +1,8 @@
 #include "sbcorla/util/atomic_file.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -78,7 +80,47 @@ void writeDirectly(const std::filesystem::path& target, int flags, std::string_v
   if (!writeAll(fd.get(), content) || !fd.close()) fail(shown, std::strerror(errno));
 }
 
+std::filesystem::path directoryOf(const std::filesystem::path& p) {
+  return p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+}
+
+std::atomic<unsigned> temporaryCounter{0};
+
+/// The PID in `name` when it reads `.BASE.tmp.PID.N`, else 0.
+pid_t writerOf(std::string_view name, std::string_view base) {
+  const std::string prefix = "." + std::string(base) + ".tmp.";
+  if (!name.starts_with(prefix)) return 0;
+  const std::string_view rest = name.substr(prefix.size());
+  const std::size_t dot = rest.find('.');
+  if (dot == 0 || dot == std::string_view::npos || dot > 9 || dot + 1 == rest.size()) return 0;
+  const std::string_view pid = rest.substr(0, dot), n = rest.substr(dot + 1);
+  const auto digits = [](std::string_view s) { return s.find_first_not_of("0123456789") == std::string_view::npos; };
+  if (!digits(pid) || !digits(n)) return 0;
+  return static_cast<pid_t>(std::stol(std::string(pid)));
+}
+
 }  // namespace
+
+std::filesystem::path temporaryPathFor(const std::filesystem::path& target) {
+  return directoryOf(target) / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                                std::to_string(temporaryCounter.fetch_add(1)));
+}
+
+std::size_t removeStaleTemporaries(const std::filesystem::path& target) {
+  const std::filesystem::path dir = directoryOf(target);
+  const std::string base = target.filename().string();
+  DIR* d = ::opendir(dir.c_str());
+  if (d == nullptr) return 0;
+  std::size_t removed = 0;
+  while (const dirent* entry = ::readdir(d)) {
+    const pid_t pid = writerOf(entry->d_name, base);
+    // A PID that runs (or that we may not signal: another user's) might be writing it now.
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    if (::unlinkat(::dirfd(d), entry->d_name, 0) == 0) ++removed;
+  }
+  ::closedir(d);
+  return removed;
+}
 
 std::filesystem::path resolveSymlinks(const std::filesystem::path& path) {
   std::filesystem::path p = path;
@@ -112,17 +154,15 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
   // Renaming over a file with other names would split them: write it in place instead.
   if (exists && st.st_nlink > 1) return writeDirectly(target, O_TRUNC, content, path);
 
-  static std::atomic<unsigned> counter{0};
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  removeStaleTemporaries(target);
   std::filesystem::path tmp;
   int raw = -1;
   for (int attempt = 0; raw < 0 && attempt < 100; ++attempt) {
-    tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                 std::to_string(counter.fetch_add(1)));
+    tmp = temporaryPathFor(target);
     raw = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);  // the umask applies
     if (raw < 0 && errno != EEXIST) fail(path, std::strerror(errno));
   }
-  if (raw < 0) fail(path, "no free temporary name in " + dir.string());
+  if (raw < 0) fail(path, "no free temporary name in " + directoryOf(target).string());
   Fd fd(raw);
   const auto discard = [&](const std::string& why) {
     std::error_code ignored;

@@ -22,7 +22,19 @@ namespace sbcorla {
 /// - Special files (FIFOs, devices, sockets) and other paths under /dev/ or /proc/ are
 ///   opened and written directly, never replaced (/dev/ and /proc/ paths appended to).
 /// - A directory is refused.
+///
+/// Temporary files that an earlier write to the same target left behind when its process
+/// was killed are removed first (see removeStaleTemporaries()).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
+
+/// @brief A fresh name for a temporary file beside `target` (`.NAME.tmp.PID.N`, in the same
+/// directory so that a rename replaces the target atomically). Not created.
+[[nodiscard]] std::filesystem::path temporaryPathFor(const std::filesystem::path& target);
+
+/// @brief Removes the temporary files of `target` (named as temporaryPathFor() names them)
+/// whose writing process no longer runs: what a write killed with SIGKILL leaves. Those of
+/// a live process, possibly writing now, are kept. Returns how many were removed.
+std::size_t removeStaleTemporaries(const std::filesystem::path& target);
 
 /// @brief The path that writing `path` writes: symbolic links followed (a dangling link
 /// gives its target), relative targets taken from the link's directory.
