@@ -90,9 +90,9 @@ struct SlowGraphviz {
   std::string oldPath;
   SlowGraphviz() : pidFile(bin.path() / "dot.pid"), oldPath(std::getenv("PATH") ? std::getenv("PATH") : "") {
     // `dot -V` answers at once; a drawing records the PID and sleeps in the same process.
-    const fs::path dot = bin.write("dot", "#!/bin/sh\n[ \"$1\" = -V ] && exit 0\necho $$ > '" + pidFile.string() +
-                                              ".tmp'\nmv '" + pidFile.string() + ".tmp' '" + pidFile.string() +
-                                              "'\nexec sleep 60\n");
+    const fs::path dot =
+        bin.write("dot", "#!/bin/sh\n[ \"$1\" = -V ] && exit 0\necho $$ > '" + pidFile.string() + ".tmp'\nmv '" +
+                             pidFile.string() + ".tmp' '" + pidFile.string() + "'\nexec sleep 60\n");
     fs::permissions(dot, fs::perms::owner_all);
     ::setenv("PATH", (bin.path().string() + ":" + oldPath).c_str(), 1);
   }
@@ -121,9 +121,16 @@ TEST(InterruptedWrites, ADrawingPastItsTimeLimitIsStoppedAndWritesNothing) {
 TEST(InterruptedWrites, ACheckKilledWhileDrawingLeavesNoGraphvizRunning) {
   SlowGraphviz slow;
   test::SpecExampleFiles f;
-  std::vector<std::string> args{test::cliPath().string(), "check",   "--team", f.team.string(),
-                                "--task",                 f.task.string(), "--solution", f.solution.string(),
-                                "--dot",                  f.at("s.dot").string()};
+  std::vector<std::string> args{test::cliPath().string(),
+                                "check",
+                                "--team",
+                                f.team.string(),
+                                "--task",
+                                f.task.string(),
+                                "--solution",
+                                f.solution.string(),
+                                "--dot",
+                                f.at("s.dot").string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -116,6 +116,20 @@ TEST(OnlineCli, LinesThatAreNotUtf8OrNestTooDeepAreRefusedAndTheSessionGoesOn) {
   EXPECT_EQ(out[3]["cause"], "leave r1");
 }
 
+TEST(OnlineCli, ALineThatRepeatsAKeyIsRefusedAndTheSessionGoesOn) {
+  // The parser kept the last robot, so the user's line meant what it said second.
+  const auto r = runCliWithInput(args({"--brief"}),
+                                 "{\"event\":\"leave\",\"robot\":\"r1\",\"robot\":\"r2\"}\n"
+                                 "{\"event\":\"leave\",\"robot\":\"r1\"}\n");
+  const auto out = lines(r.out);
+  ASSERT_EQ(out.size(), 3U) << r.out;
+  EXPECT_EQ(out[1]["type"], "error");
+  EXPECT_EQ(out[1]["line"], 1);
+  EXPECT_NE(out[1]["message"].get<std::string>().find("the key \"robot\" appears twice"), std::string::npos) << out[1];
+  EXPECT_EQ(out[2]["type"], "plan");
+  EXPECT_EQ(out[2]["cause"], "leave r1");
+}
+
 TEST(OnlineCli, WhatAccommodationLearnedSurvivesARestartThroughTheRepository) {
   TempDir tmp;
   const auto repo = (tmp.path() / "r.db").string();

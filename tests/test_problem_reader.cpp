@@ -184,6 +184,12 @@ const std::vector<BadTeam>& badTeams() {
       {"LimitZero", {{18, "  max_subteam: 0"}}, "max_subteam must be an integer >= 1, got 0", 18},
       {"LimitFraction", {{19, "  max_help: 1.5"}}, "must be an integer, got '1.5'", 19},
       {"UnknownLimitKey", {{19, "  max_helpers: 2"}}, "unknown key 'max_helpers'", 19},
+      // Quoted, a number is a string (as in JSON): it was read as the number silently.
+      {"QuotedCost",
+       {{11, "  - {name: ps1, kind: perceptual, output: f1, cost: \"1.0\"}"}},
+       "cost must be a number, got the quoted string \"1.0\"",
+       11},
+      {"QuotedLimit", {{18, "  max_subteam: '2'"}}, "must be an integer, got the quoted string \"2\"", 18},
   };
   return cases;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/json_text.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "support/paths.hpp"
@@ -154,6 +155,32 @@ TEST(SolutionFile, NumberOverflowIsAnInputError) {
   EXPECT_THROW(
       parseSolutionText(R"({"format": "sbcorla-solution/1", "nodes": [], "edges": [], "cost": 1e999})", "s.json"),
       InputError);
+}
+
+TEST(SolutionFile, ARepeatedKeyIsAnInputErrorNamingTheLine) {
+  // The parser kept the last of the two, silently.
+  try {
+    (void)parseSolutionText(
+        "{\"format\": \"sbcorla-solution/1\", \"nodes\": [], \"edges\": [],\n\"cost\": 1,\n\"cost\": 2}", "twice.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the key \"cost\" appears twice"), std::string::npos) << e.what();
+  }
+}
+
+TEST(JsonText, ARepeatedKeyIsFoundInItsOwnObjectOnly) {
+  const auto found = [](std::string_view text) { return duplicateKeyIn(text); };
+  EXPECT_EQ(found(R"({"a": 1, "b": {"a": 2}, "c": [{"a": 3}, {"a": 4}], "d": "a", "e": {"d": "e"}})").offset,
+            std::string_view::npos);
+  EXPECT_EQ(found(R"([{"a": 1}, {"a": 1}, [], {}, "x", 2])").offset, std::string_view::npos);
+  EXPECT_EQ(found(R"({"k\"ey": 1, "k\\ey": 2, "a,b": {"a": [1, {"a": 1}]}, "a": 0})").offset, std::string_view::npos);
+  const std::string nested = R"({"x": [{"y": 1, "z": {"y": 2, "y": 3}}]})";
+  const auto twice = found(nested);
+  EXPECT_EQ(twice.key, "y");
+  EXPECT_EQ(twice.offset, nested.rfind("\"y\""));
+  EXPECT_EQ(found(R"({"cost": 1, "\u0063ost": 2})").key, "cost");  // the same key, spelled with an escape
+  EXPECT_EQ(found(R"({"a": {}, "b": [], "a": null})").key, "a");   // after closed levels, in the outer object
 }
 
 TEST(SolutionFile, DeepNestingAndInvalidUtf8AreInputErrorsNamingTheLine) {

@@ -31,18 +31,14 @@ void drawSolution(const Problem& problem, const TeamSolution& solution, const Dr
     return;
   }
   switch (renderDot(o.dot, svg)) {
-    case RenderOutcome::Rendered:
-      fmt::print(stderr, "wrote {} and {}\n", o.dot, svg);
-      break;
+    case RenderOutcome::Rendered: fmt::print(stderr, "wrote {} and {}\n", o.dot, svg); break;
     case RenderOutcome::GraphvizMissing:
       fmt::print(stderr, "wrote {} (graphviz 'dot' not available: no SVG)\n", o.dot);
       break;
     case RenderOutcome::TimedOut:
       fmt::print(stderr, "wrote {} (no SVG: graphviz 'dot' ran past its time limit and was stopped)\n", o.dot);
       break;
-    case RenderOutcome::Failed:
-      fmt::print(stderr, "wrote {} (no SVG: graphviz 'dot' failed on it)\n", o.dot);
-      break;
+    case RenderOutcome::Failed: fmt::print(stderr, "wrote {} (no SVG: graphviz 'dot' failed on it)\n", o.dot); break;
   }
 }
 

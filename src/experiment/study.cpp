@@ -25,6 +25,7 @@ bool registered(std::string_view algo) { return findSolver(algo) != nullptr; }
 nlohmann::json scalarJson(const YamlFields& y, const YAML::Node& node, const std::string& what) {
   const std::string s = y.scalar(node, what);
   if (s.empty()) y.fail(node, what + " must not be empty");
+  if (node.Tag() == "!") return s;  // quoted: a string, as "2" is in JSON
   const bool integral = s.find_first_not_of("+-0123456789") == std::string::npos;
   try {
     if (integral) return node.as<long long>();

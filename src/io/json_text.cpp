@@ -1,5 +1,9 @@
 #include "sbcorla/io/json_text.hpp"
 
+#include <string>
+#include <unordered_set>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "sbcorla/io/input_error.hpp"
@@ -63,6 +67,51 @@ std::size_t tooDeepAt(std::string_view text) {
   return std::string_view::npos;
 }
 
+DuplicateKey duplicateKeyIn(std::string_view text) {
+  // The text is well-formed JSON: a string right after '{' or ',' inside an object is a key.
+  struct Level {
+    bool object = false;
+    std::unordered_set<std::string> keys;
+  };
+  std::vector<Level> stack;
+  std::size_t depth = 0;  // levels in use; the stack keeps the sets of closed levels for reuse
+  bool expectKey = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {
+      std::size_t end = i + 1;
+      bool escapes = false;
+      while (end < text.size() && text[end] != '"') {
+        if (text[end] == '\\') {
+          escapes = true;
+          ++end;
+        }
+        ++end;
+      }
+      if (expectKey && depth > 0) {
+        const std::string_view raw = text.substr(i, end + 1 - i);
+        std::string key =
+            escapes ? nlohmann::json::parse(raw).get<std::string>() : std::string(raw.substr(1, raw.size() - 2));
+        if (!stack[depth - 1].keys.insert(key).second) return {i, std::move(key)};
+        expectKey = false;
+      }
+      i = end;
+    } else if (c == '{' || c == '[') {
+      if (stack.size() == depth) stack.emplace_back();
+      stack[depth].object = c == '{';
+      stack[depth].keys.clear();
+      ++depth;
+      expectKey = c == '{';
+    } else if (c == '}' || c == ']') {
+      --depth;
+      expectKey = false;
+    } else if (c == ',') {
+      expectKey = depth > 0 && stack[depth - 1].object;
+    }
+  }
+  return {};
+}
+
 nlohmann::json parseJsonText(std::string_view text, const std::string& source) {
   if (const std::size_t bad = invalidUtf8At(text); bad != std::string_view::npos)
     throw InputError(source, lineOfOffset(text, bad), 0, fmt::format("not valid JSON: not UTF-8 (byte {})", bad + 1));
@@ -70,7 +119,11 @@ nlohmann::json parseJsonText(std::string_view text, const std::string& source) {
     throw InputError(source, lineOfOffset(text, deep), 0,
                      fmt::format("not valid JSON: nested deeper than {} levels", kMaxJsonDepth));
   try {
-    return nlohmann::json::parse(text);
+    nlohmann::json j = nlohmann::json::parse(text);
+    if (const DuplicateKey twice = duplicateKeyIn(text); twice.offset != std::string_view::npos)
+      throw InputError(source, lineOfOffset(text, twice.offset), 0,
+                       fmt::format("not valid JSON: the key \"{}\" appears twice in one object", twice.key));
+    return j;
   } catch (const nlohmann::json::parse_error& e) {
     std::string why = e.what();
     if (const auto pos = why.find("parse error"); pos != std::string::npos) why = why.substr(pos);

@@ -113,8 +113,16 @@ std::string YamlFields::name(const YAML::Node& node, std::string_view what) cons
   return s;
 }
 
+namespace {
+/// yaml-cpp tags a quoted scalar "!" (a plain one "?"): "2.0" is a string, as in JSON.
+bool quoted(const YAML::Node& node) { return node.Tag() == "!"; }
+}  // namespace
+
 double YamlFields::number(const YAML::Node& node, std::string_view what) const {
   if (!node.IsScalar()) fail(node, std::string(what) + " must be a number, got " + shown(node));
+  if (quoted(node))
+    fail(node, std::string(what) + " must be a number, got the quoted string \"" + node.Scalar() +
+                   "\" (write it without quotes)");
   double v = 0;
   try {
     v = node.as<double>();
@@ -127,6 +135,9 @@ double YamlFields::number(const YAML::Node& node, std::string_view what) const {
 
 long long YamlFields::integer(const YAML::Node& node, std::string_view what) const {
   if (!node.IsScalar()) fail(node, std::string(what) + " must be an integer, got " + shown(node));
+  if (quoted(node))
+    fail(node, std::string(what) + " must be an integer, got the quoted string \"" + node.Scalar() +
+                   "\" (write it without quotes)");
   try {
     return node.as<long long>();
   } catch (const YAML::Exception&) {

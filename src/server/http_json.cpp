@@ -42,11 +42,16 @@ void checkText(const std::string& text, const std::string& what, const std::stri
 
 nlohmann::json parseJson(const std::string& text, const std::string& what) {
   checkText(text, what);
+  nlohmann::json j;
   try {
-    return nlohmann::json::parse(text);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw HttpError(400, fmt::format("{} is not JSON: {}", what, e.what()), {}, lineOfOffset(text, e.byte - 1));
   }
+  if (const DuplicateKey twice = duplicateKeyIn(text); twice.offset != std::string_view::npos)
+    throw HttpError(400, fmt::format("{} has the key \"{}\" twice in one object", what, twice.key), {},
+                    lineOfOffset(text, twice.offset));
+  return j;
 }
 
 std::string kindOf(const nlohmann::json& v) { return v.type_name(); }
@@ -156,6 +161,9 @@ HeldProblem problemFromBody(ProblemStore& store, const std::string& body) {
   if (body[first] == '{') {
     nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
     if (!j.is_discarded() && j.is_object() && j.contains("team") && j["team"].is_string()) {
+      if (const DuplicateKey twice = duplicateKeyIn(body); twice.offset != std::string_view::npos)
+        throw HttpError(400, fmt::format("the body has the key \"{}\" twice in one object", twice.key), {},
+                        lineOfOffset(body, twice.offset));
       JsonBody texts(std::move(j));
       const auto team = texts.string("team");
       const auto task = texts.string("task");

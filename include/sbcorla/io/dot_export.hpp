@@ -27,10 +27,10 @@ inline constexpr std::size_t kDefaultMaxRenderedNodes = 2500;
 bool graphvizAvailable();
 
 enum class RenderOutcome {
-  Rendered,          ///< the output file was written
-  GraphvizMissing,   ///< no `dot` on PATH
-  Failed,            ///< dot exited with an error
-  TimedOut,          ///< dot ran past the time limit and was killed
+  Rendered,         ///< the output file was written
+  GraphvizMissing,  ///< no `dot` on PATH
+  Failed,           ///< dot exited with an error
+  TimedOut,         ///< dot ran past the time limit and was killed
 };
 
 /// @brief Renders `dotFile` to `outFile` with `dot -T<format>` (the output replaced

@@ -26,8 +26,17 @@ int lineOfOffset(std::string_view text, std::size_t offset);
 /// @brief The offset where nesting passes kMaxJsonDepth (outside strings), or npos.
 std::size_t tooDeepAt(std::string_view text);
 
+/// @brief A key that an object of well-formed JSON `text` holds twice: the offset of its
+/// second occurrence and the key (escapes decoded), or npos. JSON leaves the meaning of a
+/// repeated key open and the parser keeps the last; sbcorla refuses it.
+struct DuplicateKey {
+  std::size_t offset = std::string_view::npos;
+  std::string key;
+};
+DuplicateKey duplicateKeyIn(std::string_view text);
+
 /// @brief Parses `text`; InputError(source, line, 0, "not valid JSON: ...") for text that
-/// is not UTF-8, nests too deep, or is not JSON.
+/// is not UTF-8, nests too deep, is not JSON, or repeats a key in an object.
 nlohmann::json parseJsonText(std::string_view text, const std::string& source);
 
 }  // namespace sbcorla
