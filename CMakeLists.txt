@@ -58,6 +58,12 @@ if(SBCORLA_BUILD_FUZZ AND SBCORLA_FUZZ_COVERAGE STREQUAL "inputs")
   # in the same tree run at the sanitizers' speed (CI's sanitizer tree holds both).
   target_compile_options(sbcorla_io PRIVATE -fsanitize=fuzzer-no-link)
   target_compile_options(sbcorla_cli_lib PRIVATE -fsanitize=fuzzer-no-link)
+  # The chunk readers and the online events, file by file: their layers' searches stay at speed.
+  set(fuzzed_sources chunks/chunk_json.cpp chunks/chunk_text.cpp chunks/chunk_check.cpp chunks/coalition_text.cpp
+      online/online_event.cpp service/chunk_exchange.cpp service/online_driver.cpp)
+  list(TRANSFORM fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/src/)
+  set_source_files_properties(${fuzzed_sources} TARGET_DIRECTORY sbcorla_chunks
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 
 # The Python module, when pybind11 and Python's headers are there. Debian's python3 is the

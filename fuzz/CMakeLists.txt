@@ -3,7 +3,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SBCORLA_BUILD_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
 endif()
-foreach(target fuzz_problem_reader fuzz_solution_reader)
+foreach(target fuzz_problem_reader fuzz_solution_reader fuzz_chunk_import fuzz_online_events)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE sbcorla)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

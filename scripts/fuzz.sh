@@ -18,7 +18,7 @@ elif ! grep -q "^SBCORLA_BUILD_FUZZ:BOOL=ON" "$out/CMakeCache.txt" 2>/dev/null; 
   echo "fuzz: $out is not configured with -DSBCORLA_BUILD_FUZZ=ON" >&2
   exit 1
 fi
-cmake --build "$out" -j"$jobs" --target fuzz_problem_reader fuzz_solution_reader fuzz_cli
+cmake --build "$out" -j"$jobs" --target fuzz_problem_reader fuzz_solution_reader fuzz_chunk_import fuzz_online_events fuzz_cli
 mkdir -p "$out"/artifacts
 status=0
 run() {  # target seeds dict
@@ -40,5 +40,7 @@ run() {  # target seeds dict
 }
 run fuzz_problem_reader fuzz/seeds/team fuzz/problem.dict
 run fuzz_solution_reader fuzz/seeds/solution fuzz/solution.dict
+run fuzz_chunk_import fuzz/seeds/chunks fuzz/chunks.dict
+run fuzz_online_events fuzz/seeds/online fuzz/online.dict
 run fuzz_cli fuzz/seeds/cli fuzz/cli.dict
 exit $status

@@ -39,6 +39,6 @@ if [ -z "${SBCORLA_SKIP_SANITIZERS:-}" ]; then
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1:malloc_context_size=10 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j"$jobs")
   phase "fuzz targets: smoke run on the seed corpus"
-  scripts/fuzz.sh 20 build-asan
+  scripts/fuzz.sh 15 build-asan
 fi
 phase "done"

@@ -144,6 +144,36 @@ TEST(Eca, SkipsWithAWarningTheChunksHarvestingCouldNotHaveMade) {
   EXPECT_NE(warnings[0].find("1 of the"), std::string::npos) << warnings[0];
 }
 
+TEST(Eca, SkipsAChunkWhoseEdgesTheTeamsSchemasCannotCarry) {
+  // Found by fuzz_chunk_import: an edge retyped to another declared type (ps5 gives f3, the
+  // chunk said f4) kept the chunk's shape and fingerprint, and ECA built an invalid solution.
+  const Problem p = dissertation();
+  const std::vector<FirstLevelChunk> good = harvestChunks(p, test::dissertationSolution(p));
+  std::vector<FirstLevelChunk> chunks = good;
+  std::size_t mutated = 0;
+  for (const FirstLevelChunk& c : good)
+    for (std::size_t e = 0; e < c.edges.size(); ++e) {
+      if (c.edges[e].to == kChunkOutput) continue;
+      for (const InfoType& other : p.team.infoTypes()) {
+        if (other.name == c.edges[e].info) continue;
+        FirstLevelChunk bad = c;
+        bad.edges[e].info = other.name;
+        bad.cost = 0.001 * static_cast<double>(chunks.size());  // another key, ranked before the good ones
+        ASSERT_FALSE(chunkDefect(bad).has_value());             // nothing in the chunk alone tells
+        chunks.push_back(bad);
+        ++mutated;
+      }
+    }
+  ASSERT_GT(mutated, 0u);
+  ChunkSearchSolver solver(EcaParams{}, false, chunks);
+  const SolveResult r = solver.solve(p, Termination{});
+  const ValidationReport report = validate(p, r.solution);
+  ASSERT_TRUE(report.valid()) << dump(report);
+  EXPECT_NEAR(r.figures.cost, 17.0, 1e-9);
+  EXPECT_EQ(r.stats.extra.value("chunks_rejected_malformed", 0u), mutated);
+  EXPECT_EQ(r.stats.extra.value("chunks_relevant", 0u), good.size());
+}
+
 TEST(Eca, LearnedOnOneTeamSolvesAnotherTeamOfTheApplication) {
   test::TempDir dir;
   const auto repoFile = (dir.path() / "scs.db").string();

@@ -189,6 +189,7 @@ const std::vector<BadTeam>& badTeams() {
        {{11, "  - {name: ps1, kind: perceptual, output: f1, cost: \"1.0\"}"}},
        "cost must be a number, got the quoted string \"1.0\"",
        11},
+      {"NotUtf8", {{8, "  f2: {about: other, doc: a teammate\xe2\x80 position}"}}, "not UTF-8 (byte ", 8},
       {"QuotedLimit", {{18, "  max_subteam: '2'"}}, "must be an integer, got the quoted string \"2\"", 18},
   };
   return cases;

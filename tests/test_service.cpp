@@ -316,5 +316,20 @@ TEST(ChunkExchange, BadDocumentsNameTheSourceAndLine) {
   }
 }
 
+TEST(ChunkExchange, TheTextFormatRefusesBytesThatAreNotUtf8NamingTheLine) {
+  // Found by fuzz_chunk_import: a schema name with the byte 0x9c was read, and writing the
+  // chunks back as JSON threw nlohmann's type_error.
+  const std::string text =
+      "# chunks\n$ 0 4.5 1 1 f1 4 self fingerprint 3c9eca330d4ed9e4\nrobot 1 4 self\nn0 ps1_\x9c - 4 self 0 -> "
+      "out:f1\n$$\n";
+  try {
+    static_cast<void>(service::parseChunkExchange(text, "in.txt"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("in.txt:4"));
+    EXPECT_THAT(e.what(), HasSubstr("not UTF-8"));
+  }
+}
+
 }  // namespace
 }  // namespace sbcorla

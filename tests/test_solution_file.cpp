@@ -169,6 +169,21 @@ TEST(SolutionFile, ARepeatedKeyIsAnInputErrorNamingTheLine) {
   }
 }
 
+TEST(SolutionFile, TextAfterANulByteIsNotIgnored) {
+  // Found by fuzz_chunk_import: nlohmann's parser ends the input at a NUL, so "6\0{..." read as 6.
+  std::string text = "{\"format\": \"sbcorla-solution/1\", \"nodes\": [], \"edges\": []}\n";
+  text += '\0';
+  text += "garbage";
+  try {
+    (void)parseSolutionText(text, "nul.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2) << e.what();
+    EXPECT_NE(std::string(e.what()).find("NUL byte"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(duplicateKeyIn("}}]] {\"a\": 1, \"a\"").key, "a");  // any text, never out of bounds
+}
+
 TEST(JsonText, ARepeatedKeyIsFoundInItsOwnObjectOnly) {
   const auto found = [](std::string_view text) { return duplicateKeyIn(text); };
   EXPECT_EQ(found(R"({"a": 1, "b": {"a": 2}, "c": [{"a": 3}, {"a": 4}], "d": "a", "e": {"d": "e"}})").offset,

@@ -9,6 +9,7 @@
 
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/model/validator.hpp"
 
 namespace sbcorla {
 
@@ -21,6 +22,44 @@ bool ranksBefore(double ca, double pa, std::size_t sa, std::size_t ra, double cb
   if (ca != cb) return ca < cb;
   if (std::abs(pa - pb) > 1e-12) return pa > pb;
   return std::tie(sa, ra) < std::tie(sb, rb);
+}
+
+/// The team's definitions without robots: what a chunk is laid onto alone.
+Team definitionsOf(const Team& team) {
+  Team t;
+  for (const Sensor& x : team.sensors()) t.addSensor(x);
+  for (const InfoType& x : team.infoTypes()) t.addInfoType(x);
+  for (const Schema& x : team.schemas()) t.addSchema(x);
+  return t;
+}
+
+/// Whether the chunk, laid alone onto one robot per role (`players`), is a valid solution
+/// serving its own robot. Its structure was checked already (chunkDefect); this finds what
+/// only the team's definitions tell: an edge of a type its schemas do not produce or take,
+/// an input not fed, a role on a schema without one, information about the wrong robot.
+/// Limits are the team's business when the chunk is bound, not the chunk's.
+bool fitsDefinitions(const Team& definitions, const Team& team, const FirstLevelChunk& c,
+                     const std::vector<SchemaId>& ids, const std::vector<RobotId>& players) {
+  Problem alone{definitions, {}};
+  for (std::size_t role = 0; role < players.size(); ++role)
+    alone.team.addRobot({"role" + std::to_string(role), team.robot(players[role]).sensors, {}, {}});
+  const int roles = static_cast<int>(players.size());
+  alone.team.setLimits({roles, roles});
+  const auto output = team.findInfoType(c.outputType);
+  if (!output) return false;
+  alone.task.required = {*output};
+  TeamSolution s;
+  for (std::size_t n = 0; n < c.nodes.size(); ++n) {
+    const ChunkNode& node = c.nodes[n];
+    s.add({node.robot, ids[n], node.role, node.about == kChunkNoRole ? kNoId : RobotId{node.about}});
+  }
+  for (const ChunkEdge& e : c.edges) {
+    const auto info = team.findInfoType(e.info);
+    if (!info) return false;
+    s.connect(NodeRef::instance(e.from), e.to == kChunkOutput ? NodeRef::goal(kChunkSelf) : NodeRef::instance(e.to),
+              *info);
+  }
+  return validate(alone, s).valid();
 }
 
 }  // namespace
@@ -37,6 +76,7 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
   std::set<std::string> required;
   for (TypeId t : problem.task.required) required.insert(team.infoType(t).name);
 
+  Team definitions;  // built for the first chunk that needs it
   for (FirstLevelChunk& c : candidates) {
     if (chunkDefect(c)) {  // the searches below rely on what harvesting guarantees
       ++rejected_;
@@ -77,6 +117,14 @@ ChunkLibrary::ChunkLibrary(const Problem& problem, std::vector<FirstLevelChunk> 
     if (definitionFingerprint(team, distinct) != c.fingerprint) {
       ++rejected_;
       ++rejectedDefinitions_;
+      continue;
+    }
+    if (definitions.schemas().empty()) definitions = definitionsOf(team);
+    std::vector<RobotId> players;
+    for (const auto& played : roles) players.push_back(representative[played.front()]);
+    if (!fitsDefinitions(definitions, team, c, ids, players)) {  // a foreign writer's, or a mutated file's
+      ++rejected_;
+      ++rejectedMalformed_;
       continue;
     }
     double declared = 1;

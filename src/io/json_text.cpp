@@ -67,6 +67,14 @@ std::size_t tooDeepAt(std::string_view text) {
   return std::string_view::npos;
 }
 
+namespace {
+/// A key token's text with its escapes decoded (as it is, should it not be a JSON string).
+std::string decodedKey(std::string_view raw) {
+  const nlohmann::json j = nlohmann::json::parse(raw, nullptr, false);
+  return j.is_string() ? j.get<std::string>() : std::string(raw);
+}
+}  // namespace
+
 DuplicateKey duplicateKeyIn(std::string_view text) {
   // The text is well-formed JSON: a string right after '{' or ',' inside an object is a key.
   struct Level {
@@ -90,8 +98,7 @@ DuplicateKey duplicateKeyIn(std::string_view text) {
       }
       if (expectKey && depth > 0) {
         const std::string_view raw = text.substr(i, end + 1 - i);
-        std::string key =
-            escapes ? nlohmann::json::parse(raw).get<std::string>() : std::string(raw.substr(1, raw.size() - 2));
+        std::string key = escapes ? decodedKey(raw) : std::string(raw.substr(1, raw.size() - 2));
         if (!stack[depth - 1].keys.insert(key).second) return {i, std::move(key)};
         expectKey = false;
       }
@@ -103,7 +110,7 @@ DuplicateKey duplicateKeyIn(std::string_view text) {
       ++depth;
       expectKey = c == '{';
     } else if (c == '}' || c == ']') {
-      --depth;
+      if (depth > 0) --depth;
       expectKey = false;
     } else if (c == ',') {
       expectKey = depth > 0 && stack[depth - 1].object;
@@ -118,6 +125,9 @@ nlohmann::json parseJsonText(std::string_view text, const std::string& source) {
   if (const std::size_t deep = tooDeepAt(text); deep != std::string_view::npos)
     throw InputError(source, lineOfOffset(text, deep), 0,
                      fmt::format("not valid JSON: nested deeper than {} levels", kMaxJsonDepth));
+  // The parser takes a NUL byte for the end of the input and would ignore what follows.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw InputError(source, lineOfOffset(text, nul), 0, fmt::format("not valid JSON: a NUL byte (byte {})", nul + 1));
   try {
     nlohmann::json j = nlohmann::json::parse(text);
     if (const DuplicateKey twice = duplicateKeyIn(text); twice.offset != std::string_view::npos)

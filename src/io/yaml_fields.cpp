@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/depthguard.h>
 
+#include "sbcorla/io/json_text.hpp"
 #include "sbcorla/model/team.hpp"
 
 namespace sbcorla::detail {
@@ -28,6 +29,12 @@ YAML::Node YamlFields::load(const std::string& text) const {
     YAML::Mark at;
     at.line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
     fail(at, "a NUL byte: a YAML file is text, got binary data");
+  }
+  if (const auto bad = invalidUtf8At(text); bad != std::string::npos) {
+    YAML::Mark at;
+    at.line = lineOfOffset(text, bad) - 1;
+    at.column = static_cast<int>(bad - (text.rfind('\n', bad) == std::string::npos ? 0 : text.rfind('\n', bad) + 1));
+    fail(at, "not UTF-8 (byte " + std::to_string(bad + 1) + "): a YAML file is UTF-8 text");
   }
   bool content = false, ended = false;
   std::size_t line = 0;

@@ -38,6 +38,8 @@ void checkText(const std::string& text, const std::string& what, const std::stri
   if (const std::size_t deep = tooDeepAt(text); deep != std::string_view::npos)
     throw HttpError(400, fmt::format("{} nests deeper than {} levels", what, kMaxJsonDepth), field,
                     lineOfOffset(text, deep));
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)  // the parser would stop there
+    throw HttpError(400, fmt::format("{} holds a NUL byte (byte {})", what, nul + 1), field, lineOfOffset(text, nul));
 }
 
 nlohmann::json parseJson(const std::string& text, const std::string& what) {

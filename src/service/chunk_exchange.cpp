@@ -99,6 +99,8 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
   ChunkExchange out;
   const auto first = content.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (content[first] == '$' || content[first] == '#')) {
+    if (const std::size_t bad = invalidUtf8At(content); bad != std::string::npos)  // names go into JSON
+      throw InputError(source, lineOfOffset(content, bad), 0, fmt::format("not UTF-8 text (byte {})", bad + 1));
     out.chunks = chunksFromText(content, source);  // InputError names the line
     out.coalitions = coalitionsFromText(content, source);
     return out;
