@@ -13,7 +13,9 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "open_repository.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/server/planning_server.hpp"
 #include "sbcorla/util/memory.hpp"
@@ -63,10 +65,33 @@ std::vector<server::NamedRepository> namedRepositories(const std::vector<std::st
   return out;
 }
 
+/// Writes a line on stderr, which may be a pipe already closed (`| head`): a message that
+/// cannot be written must not stop the shutdown.
+void say(const std::string& line) noexcept {
+  std::fputs(line.c_str(), stderr);
+  std::fflush(stderr);
+}
+
+/// Stops the server on every way out of runServe, before the thread serving it is joined.
+struct StopOnExit {
+  server::PlanningServer& planner;
+  explicit StopOnExit(server::PlanningServer& p) : planner(p) {}
+  StopOnExit(const StopOnExit&) = delete;
+  StopOnExit& operator=(const StopOnExit&) = delete;
+  ~StopOnExit() { planner.stop(); }
+};
+
 int runServe(ServeOptions& o) {
   server::ServerOptions& s = o.server;
+  FilePlan files;
+  files.input("--token-file", o.tokenFile);
   if (!o.tokenFile.empty()) s.token = readToken(o.tokenFile);
   s.repositories = namedRepositories(o.repos);
+  for (const server::NamedRepository& r : s.repositories) {  // a bad one is told now, not at its first request
+    const bool exists = repositoryExists(r.location);
+    planRepository(files, "--repo", r.location, !exists);
+    if (exists) static_cast<void>(openRepository(r.location, false));
+  }
   s.maxBodyBytes = static_cast<std::size_t>(o.maxBodyMb * 1024 * 1024);
   s.webRoot = o.webRoot.empty() ? std::filesystem::path(SBCORLA_WEB_ROOT) : std::filesystem::path(o.webRoot);
   s.resultsDir = o.results;
@@ -85,17 +110,21 @@ int runServe(ServeOptions& o) {
   }
   const StopOnSignal signals;
   std::jthread serving([&] { planner->serve(); });
-  fmt::print("sbcorla serve: listening on http://{}:{}\n",
-             s.host.find(':') == std::string::npos ? s.host : "[" + s.host + "]", planner->port());
-  std::fflush(stdout);
-  if (!std::filesystem::exists(s.webRoot / "index.html"))
-    fmt::print(stderr, "note: no web page in {} (run scripts/setup.sh to build it); the API is served\n",
-               s.webRoot.string());
-  while (!signals.flag()->load()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  fmt::print(stderr, "sbcorla serve: stopping: the running jobs end with their best solutions\n");
-  planner->stop();
+  {
+    const StopOnExit stopping{*planner};
+    const std::string listening =
+        fmt::format("sbcorla serve: listening on http://{}:{}\n",
+                    s.host.find(':') == std::string::npos ? s.host : "[" + s.host + "]", planner->port());
+    std::fputs(listening.c_str(), stdout);
+    std::fflush(stdout);
+    if (!std::filesystem::exists(s.webRoot / "index.html"))
+      say(fmt::format("note: no web page in {} (run scripts/setup.sh to build it); the API is served\n",
+                      s.webRoot.string()));
+    while (!signals.flag()->load()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    say("sbcorla serve: stopping: the running jobs end with their best solutions\n");
+  }
   serving.join();
-  fmt::print(stderr, "sbcorla serve: stopped\n");
+  say("sbcorla serve: stopped\n");
   return kOk;
 }
 
@@ -117,8 +146,7 @@ Command addServeCommand(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--token-file", o->tokenFile,
                   "File whose first line is the bearer token every /api/ request must send "
-                  "(Authorization: Bearer TOKEN); at least 16 characters")
-      ->check(CLI::ExistingFile);
+                  "(Authorization: Bearer TOKEN); at least 16 characters");
   app->add_option("--jobs", s.maxJobs, "Solve jobs that run at once (the rest wait in the queue)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();

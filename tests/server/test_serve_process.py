@@ -136,3 +136,32 @@ def test_help_explains_the_safety_options():
     assert run.returncode == 0
     for option in ("--host", "--token-file", "--max-body-mb", "--jobs", "--results", "--repo"):
         assert option in run.stdout
+
+
+@pytest.mark.parametrize("flag,target,message", [
+    ("--token-file", "/dev/zero", "must be a regular file, got a character device"),  # was read without end
+    ("--token-file", "fifo", "must be a regular file, got a FIFO"),  # hung
+    ("--repo", ".", "must be a repository file, got a directory"),  # started, failing each request
+    ("--repo", "missing/r.db", "directory missing does not exist"),
+    ("--repo", "notes.txt", "file is not a database"),
+])
+def test_files_that_cannot_serve_are_refused_at_start(tmp_path, flag, target, message):
+    os.mkfifo(tmp_path / "fifo")
+    (tmp_path / "notes.txt").write_text("not a repository\n")
+    run = subprocess.run([os.path.abspath(CLI), "serve", "--port", "0", flag, target], capture_output=True, text=True,
+                         timeout=30, cwd=tmp_path)
+    assert run.returncode == 2, run.stderr
+    assert message in run.stderr
+    assert "listening" not in run.stdout
+
+
+def test_sigterm_stops_a_server_whose_output_pipe_is_closed():
+    # `sbcorla serve | head -2`: the message on stopping failed to write and the server hung.
+    proc = subprocess.Popen([CLI, "serve", "--port", "0", "--web-root", "/nonexistent"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    assert proc.stdout.readline().startswith(b"sbcorla serve: listening on")
+    assert b"no web page" in proc.stderr.readline()
+    proc.stdout.close()
+    proc.stderr.close()
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=10) == 0
