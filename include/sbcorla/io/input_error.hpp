@@ -26,7 +26,9 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
-/// @brief The whole content of an input file; throws InputError naming it when it cannot be read.
+/// @brief The whole content of an input file; throws InputError naming it when it cannot be
+/// read or is not a regular file (a directory, a FIFO, a device such as /dev/zero: checked
+/// before any read, so that none of them hangs or reads without end).
 std::string readInputText(const std::filesystem::path& path);
 
 }  // namespace sbcorla
