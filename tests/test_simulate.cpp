@@ -4,14 +4,20 @@
 // command's round trip.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <atomic>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/online/online_session.hpp"
 #include "sbcorla/online/scenario.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
+#include "support/stop_at_poll.hpp"
 
 namespace sbcorla {
 namespace {
@@ -91,6 +97,48 @@ TEST(Simulate, ScenarioErrorsNameTheFileAndTheLine) {
   // A team file that is not there is named with its path.
   const std::string missing = errorOf("team: nowhere.yaml\ntask: task.yaml\n");
   EXPECT_NE(missing.find("nowhere.yaml: cannot read file"), std::string::npos) << missing;
+}
+
+TEST(Simulate, TheFilesAScenarioNamesAreCheckedBeforeTheyAreRead) {
+  // `team: /dev/zero` read without end, a FIFO waited for a writer, and a directory was
+  // "file is empty": every file is opened without blocking and refused unless regular.
+  const test::TempDir dir;
+  const auto fifo = dir.path() / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& team : {std::string("/dev/zero"), fifo.string(), dir.path().string()}) {
+    const std::string e = errorOf("team: " + team + "\n");
+    EXPECT_EQ(e.rfind(team + ": must be a regular file, got ", 0), 0U) << e;
+  }
+  EXPECT_NE(errorOf("team: /dev/zero\n").find("got a character device"), std::string::npos);
+  EXPECT_NE(errorOf("team: " + fifo.string() + "\n").find("got a FIFO"), std::string::npos);
+  EXPECT_NE(errorOf("team: " + dir.path().string() + "\n").find("got a directory"), std::string::npos);
+  // The check sees each file, resolved against the scenario's folder, before it is read,
+  // and may refuse it.
+  const auto scenario = dir.write("s.yaml", "team: team.yaml\ntask: task.yaml\nepisodes: 2\n");
+  for (const char* name : {"team.yaml", "task.yaml"}) dir.write(name, test::readText(dissertationDir() / name));
+  std::vector<std::pair<std::string, std::filesystem::path>> seen;
+  const Scenario sc = readScenario(scenario, [&](std::string_view key, const std::filesystem::path& path) {
+    seen.emplace_back(key, path);
+    EXPECT_TRUE(std::filesystem::exists(path)) << path;
+  });
+  ASSERT_EQ(seen.size(), 2U);
+  EXPECT_EQ(seen[0], std::make_pair(std::string("team"), dir.path() / "team.yaml"));
+  EXPECT_EQ(seen[1], std::make_pair(std::string("task"), dir.path() / "task.yaml"));
+  EXPECT_EQ(sc.problem.team.robotCount(), 5U);
+  EXPECT_THROW(readScenario(scenario,
+                            [](std::string_view key, const std::filesystem::path& path) {
+                              if (key == "task") throw InputError(path.string(), 0, 0, "refused");
+                            }),
+               InputError);
+  for (const auto& bad : {dir.path(), fifo, std::filesystem::path("/dev/zero")}) {
+    try {
+      readScenario(bad);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), bad.string());
+      EXPECT_NE(e.message().find("must be a regular file"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Simulate, ScenarioFieldsAreRead) {
@@ -209,6 +257,27 @@ TEST(Simulate, TheSameSeedGivesTheSameRows) {
   const auto x = simulate(declared, SimulationMode::None), y = simulate(declared2, SimulationMode::None);
   for (std::size_t i = 0; i < x.size(); ++i) same += x[i].missionsSucceeded == y[i].missionsSucceeded ? 1 : 0;
   EXPECT_LT(same, x.size());
+}
+
+TEST(Simulate, ATerminationStopsTheRunBeforeAnEpisodeWithTheRowsSoFar) {
+  const Scenario sc = laserNeverWorks();
+  const auto whole = simulate(sc, SimulationMode::Accommodation);
+  ASSERT_EQ(whole.size(), 8U);
+  // Polled once before each episode: stopping at the 4th poll leaves the first three.
+  const test::PollCounter counter(4);
+  Termination stop;
+  stop.stopWhen(counter.predicate());
+  const auto part = simulate(sc, SimulationMode::Accommodation, 0, stop);
+  ASSERT_EQ(part.size(), 3U);
+  for (std::size_t i = 0; i < part.size(); ++i) {
+    EXPECT_EQ(part[i].episode, whole[i].episode);
+    EXPECT_EQ(part[i].missionsSucceeded, whole[i].missionsSucceeded);
+    EXPECT_EQ(part[i].planVersion, whole[i].planVersion);
+  }
+  const std::atomic<bool> cancelled{true};
+  Termination before;
+  before.cancelOn(&cancelled);
+  EXPECT_TRUE(simulate(sc, SimulationMode::Oracle, 0, before).empty());
 }
 
 TEST(Simulate, TheOracleNeverUsesTheSchemaThatNeverWorks) {

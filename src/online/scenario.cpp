@@ -76,7 +76,8 @@ double Scenario::trueSuccess(const Schema& schema, std::string_view robot, std::
   return p;
 }
 
-Scenario parseScenarioText(const std::string& text, const std::string& source, const std::filesystem::path& base) {
+Scenario parseScenarioText(const std::string& text, const std::string& source, const std::filesystem::path& base,
+                           const ScenarioFileCheck& check) {
   const YamlFields f(source);
   const YAML::Node root = f.load(text);
   f.checkMap(root, "scenario",
@@ -115,6 +116,10 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
     const auto teamPath = base / f.scalar(team, "team");
     std::optional<std::filesystem::path> taskPath;
     if (YamlFields::present(task)) taskPath = base / f.scalar(task, "task");
+    if (check) {
+      check("team", teamPath);
+      if (taskPath) check("task", *taskPath);
+    }
     sc.problem = readProblem(teamPath, taskPath);
   }
 
@@ -227,8 +232,8 @@ Scenario parseScenarioText(const std::string& text, const std::string& source, c
   return sc;
 }
 
-Scenario readScenario(const std::filesystem::path& path) {
-  return parseScenarioText(readInputText(path), path.string(), path.parent_path());
+Scenario readScenario(const std::filesystem::path& path, const ScenarioFileCheck& check) {
+  return parseScenarioText(readInputText(path), path.string(), path.parent_path(), check);
 }
 
 }  // namespace sbcorla

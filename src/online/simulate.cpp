@@ -54,7 +54,8 @@ std::optional<SimulationMode> parseMode(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, int episodes) {
+std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, int episodes,
+                                 const Termination& termination) {
   if (episodes <= 0) episodes = scenario.episodes;
   // Declared types by robot id: the initial team's and every robot that joins.
   std::map<std::string, std::string> types;
@@ -102,7 +103,7 @@ std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, 
   };
   note(session.plan(), 0);
 
-  for (int ep = 1; ep <= episodes; ++ep) {
+  for (int ep = 1; ep <= episodes && !termination.checkInherited(); ++ep) {
     const PlanVersion& plan = session.plan();
     const Problem& problem = session.problem();
     EpisodeRow row;
@@ -159,7 +160,7 @@ std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, 
     }
     if (scenario.improveSeconds > 0) {
       const std::uint64_t before = session.plan().version;
-      Termination t;
+      Termination t = termination.child();
       t.timeLimit(scenario.improveSeconds);
       session.improve(t);
       if (session.plan().version != before) {

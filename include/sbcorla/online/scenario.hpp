@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "sbcorla/model/task.hpp"
 #include "sbcorla/online/accommodation.hpp"
 #include "sbcorla/online/online_event.hpp"
+#include "sbcorla/search/termination.hpp"
 
 namespace sbcorla {
 
@@ -58,15 +60,22 @@ struct Scenario {
   [[nodiscard]] double trueSuccess(const Schema& schema, std::string_view robot, std::string_view type) const;
 };
 
+/// @brief Called with each file a scenario names (its key, `team` or `task`, and the path
+/// resolved against the scenario's folder) before that file is read; it may throw (e.g. an
+/// InputError for a file over a size limit, or one that a command also writes) to refuse it.
+using ScenarioFileCheck = std::function<void(std::string_view key, const std::filesystem::path& path)>;
+
 /// @brief Reads a scenario file. Keys: `team` (a team file, or a combined team + task
 /// file) and `task`, or `generate: {app, robots, seed}`; `min_success`, `episodes`,
 /// `seed`, `improve_seconds`, `repair_seconds`, `prior_strength`, `truth` (list of {schema, type | robot, success}) and
 /// `events` (list of {episode, event, ...} with the fields of the online events). Paths
-/// are relative to the scenario file's folder. Throws InputError naming the file and the
-/// line of every bad field.
-Scenario readScenario(const std::filesystem::path& path);
+/// are relative to the scenario file's folder; `check` (when given) sees each before it is
+/// read. Throws InputError naming the file and the line of every bad field, and naming any
+/// file that is not a regular file.
+Scenario readScenario(const std::filesystem::path& path, const ScenarioFileCheck& check = {});
 /// @brief The same from text; `source` names the file, `base` resolves relative paths.
-Scenario parseScenarioText(const std::string& text, const std::string& source, const std::filesystem::path& base);
+Scenario parseScenarioText(const std::string& text, const std::string& source, const std::filesystem::path& base,
+                           const ScenarioFileCheck& check = {});
 
 /// @brief How the planner of a simulation learns: from the outcomes (accommodation), not
 /// at all (declared success only), or not at all because it knows the truth (oracle).
@@ -91,8 +100,12 @@ struct EpisodeRow {
 /// @brief Runs `episodes` episodes (the scenario's when 0) in `mode`. Deterministic for a
 /// scenario except for the latencies (and with improve_seconds > 0, which is timed). Every
 /// instance's draw depends only on (seed, episode, robot, schema, role, partner), so every
-/// mode sees the same draw for the same instance. Throws std::invalid_argument when a
-/// scheduled event does not fit the team (naming the episode).
-std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, int episodes = 0);
+/// mode sees the same draw for the same instance. `termination` (its time limit or
+/// cancellation) is checked before each episode and ends an episode's improvement: the
+/// rows of the episodes done so far are returned, fewer than `episodes` when it stopped the
+/// run. Throws std::invalid_argument when a scheduled event does not fit the team (naming
+/// the episode).
+std::vector<EpisodeRow> simulate(const Scenario& scenario, SimulationMode mode, int episodes = 0,
+                                 const Termination& termination = {});
 
 }  // namespace sbcorla
