@@ -10,7 +10,12 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -135,7 +140,8 @@ INSTANTIATE_TEST_SUITE_P(AllApps, GenerateApp,
 // it runs (the wait is for the run to start, nothing is asserted about time).
 struct Running {
   pid_t pid = -1;
-  explicit Running(const std::vector<std::string>& args) {
+  /// `errors`: where the command's stderr goes (default: /dev/null).
+  explicit Running(const std::vector<std::string>& args, const std::filesystem::path& errors = "/dev/null") {
     pid = ::fork();
     if (pid == 0) {
       std::vector<char*> argv;
@@ -145,8 +151,9 @@ struct Running {
       for (auto& a : copy) argv.push_back(a.data());
       argv.push_back(nullptr);
       const int devnull = ::open("/dev/null", O_WRONLY);
+      const int err = ::open(errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       ::dup2(devnull, STDOUT_FILENO);
-      ::dup2(devnull, STDERR_FILENO);
+      ::dup2(err, STDERR_FILENO);
       ::execv(cli.c_str(), argv.data());
       ::_exit(127);
     }
@@ -157,6 +164,17 @@ struct Running {
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
 };
+
+/// Whether the process catches SIGINT and SIGTERM yet (/proc/PID/status, SigCgt).
+bool catchesStopSignals(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (SIGINT - 1) & 1U) && (mask >> (SIGTERM - 1) & 1U);
+    }
+  return false;
+}
 
 /// RA with no end but the signal on a generated team of `robots`: its final validation
 /// and file take long enough at 1,000 robots for a second signal to arrive before them.
@@ -213,6 +231,49 @@ TEST(Cli, ASecondSignalExitsAtOnceWithoutWriting) {
   if (code == 0) GTEST_SKIP() << "the run wrote its solution between the two signals";
   EXPECT_EQ(code, 128 + SIGINT);
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "s.json"));
+}
+
+TEST(Cli, SimulateInterruptedWritesTheEpisodesDoneSoFar) {
+  // SIGINT and SIGTERM killed it with no message and no CSV.
+  for (const int signal : {SIGTERM, SIGINT}) {
+    test::TempDir dir;
+    const auto scenario = dir.write("long.yaml", "generate: {app: A, robots: 10}\nepisodes: 1000000\n");
+    const auto csv = dir.path() / "episodes.csv", err = dir.path() / "err";
+    const Running run({"simulate", "--scenario", scenario.string(), "--out", csv.string()}, err);
+    const auto started = std::chrono::steady_clock::now();
+    while (!catchesStopSignals(run.pid) && std::chrono::steady_clock::now() - started < std::chrono::seconds(30))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // some episodes
+    ::kill(run.pid, signal);
+    EXPECT_EQ(run.waitExit(), 0) << "signal " << signal;  // as solve: the work done so far written, exit 0
+    const std::string message = test::readText(err);
+    EXPECT_NE(message.find("interrupted: "), std::string::npos) << message;
+    EXPECT_NE(message.find(" episodes done (accommodation "), std::string::npos) << message;
+    EXPECT_NE(message.find("their rows written to " + csv.string()), std::string::npos) << message;
+    ASSERT_TRUE(std::filesystem::exists(csv)) << "signal " << signal;
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line.rfind("mode,episode,robots,", 0), 0U) << line;
+    int rows = 0;
+    while (std::getline(in, line)) {
+      ++rows;
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      ASSERT_EQ(cells.size(), 10U) << line;
+      EXPECT_EQ(cells[0], "accommodation") << line;  // the modes run one after the other
+      EXPECT_EQ(cells[1], std::to_string(rows)) << line;
+      EXPECT_EQ(cells[2], "10") << line;
+      for (std::size_t i = 3; i < cells.size(); ++i) EXPECT_NO_THROW((void)std::stod(cells[i])) << line;
+    }
+    EXPECT_GT(rows, 0) << "signal " << signal;
+    EXPECT_LT(rows, 1000000);
+    EXPECT_NE(message.find(fmt::format(
+                  "interrupted: {} episodes done (accommodation {}, none 0, oracle 0 of 1000000 each)", rows, rows)),
+              std::string::npos)
+        << message;
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <future>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,7 +32,7 @@ struct Files : test::SpecExampleFiles {
   }
   /// A repository with the spec example's chunks in it.
   [[nodiscard]] fs::path repository() const {
-    const fs::path repo = at("r.db");
+    fs::path repo = at("r.db");
     const auto r = test::runCli({"chunks", "harvest", "--repo", repo.string(), "--team", team.string(), "--task",
                                  task.string(), "--solution", solution.string()});
     EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -247,6 +248,115 @@ TEST(CliFiles, AnOutputInAMissingDirectoryOrOnADirectoryIsRefusedBeforeTheSearch
   r = test::runCli(f.solve(f.dir.path()));
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("--out must name a file, got a directory"), std::string::npos) << r.err;
+}
+
+// simulate, experiment and generate check their files as solve does (issue 36).
+
+/// The spec example as a scenario in the same folder, naming its files relatively.
+struct Scenario : Files {
+  fs::path scenario = dir.write("s.yaml", "team: team.yaml\ntask: task.yaml\nepisodes: 2\n");
+  [[nodiscard]] std::vector<std::string> simulate(const fs::path& out) const {
+    return {"simulate", "--scenario", scenario.string(), "--out", out.string()};
+  }
+};
+
+TEST(CliFiles, SimulateOutNamingTheScenarioOrAFileItNamesIsRefusedAndEveryFileKept) {
+  // It overwrote the scenario (or its team file) with the CSV and exited 0.
+  Scenario f;
+  const std::string scenario = bytes(f.scenario), team = bytes(f.team), task = bytes(f.task);
+  const fs::path link = f.at("s-link.yaml"), hard = f.at("team-hard.yaml");
+  fs::create_symlink(f.scenario, link);
+  fs::create_hard_link(f.team, hard);
+  for (const auto& [out, message] : std::vector<std::pair<fs::path, std::string>>{
+           {f.scenario, "--out is the --scenario file"},
+           {link, "--out is the --scenario file"},
+           {f.dir.path() / "." / "team.yaml", "--out is the team of s.yaml file"},
+           {hard, "--out is the team of s.yaml file"},
+           {f.task, "--out is the task of s.yaml file"}}) {
+    const auto r = test::runCli(f.simulate(out));
+    EXPECT_EQ(r.exitCode, 2) << out;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0U) << r.err;
+    EXPECT_NE(r.err.find(message + "; refusing to overwrite an input"), std::string::npos) << out << ": " << r.err;
+    EXPECT_EQ(r.out, "") << out;
+    EXPECT_EQ(bytes(f.scenario), scenario);
+    EXPECT_EQ(bytes(f.team), team);
+    EXPECT_EQ(bytes(f.task), task);
+    EXPECT_TRUE(fs::is_symlink(link));
+  }
+  // A scenario in another folder names its files from there: they are still recognised.
+  const fs::path sub = f.at("sub");
+  fs::create_directory(sub);
+  const fs::path other = f.dir.write("sub/s.yaml", "team: ../team.yaml\ntask: ../task.yaml\nepisodes: 2\n");
+  const auto r = test::runCli({"simulate", "--scenario", other.string(), "--out", f.team.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out is the team of s.yaml file"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes(f.team), team);
+}
+
+TEST(CliFiles, SimulateOutInAMissingDirectoryOrOnADirectoryIsRefusedBeforeTheWork) {
+  // Exit 4 after the simulation; now 2 before it, nothing printed or written.
+  Scenario f;
+  auto r = test::runCli(f.simulate(f.at("missing") / "x.csv"));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out: directory " + f.at("missing").string() + " does not exist"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(f.at("missing")));
+  r = test::runCli(f.simulate(f.dir.path()));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out must name a file, got a directory"), std::string::npos) << r.err;
+  // /dev/ outputs are written directly, as for solve.
+  r = test::runCli(f.simulate("/dev/stdout"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("mode,episode,", 0), 0U) << r.out;
+}
+
+TEST(CliFiles, SimulateOutInAReadOnlyDirectoryIsRefusedBeforeTheWork) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
+  Scenario f;
+  const fs::path locked = f.at("locked");
+  fs::create_directory(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  const auto r = test::runCli(f.simulate(locked / "x.csv"));
+  fs::permissions(locked, fs::perms::owner_all);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--out: cannot create files in directory " + locked.string()), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(fs::is_empty(locked));
+}
+
+TEST(CliFiles, ScenarioFilesThatAreNotRegularFilesOrTooLargeAreRefused) {
+  // team: /dev/zero read 617 MB in 3 s, a FIFO hung, a directory was "file is empty".
+  Scenario f;
+  const fs::path fifo = f.at("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path csv = f.at("x.csv");
+  for (const auto& [team, kind] : std::vector<std::pair<std::string, std::string>>{
+           {"/dev/zero", "a character device"}, {fifo.string(), "a FIFO"}, {f.dir.path().string(), "a directory"}}) {
+    const fs::path bad = f.dir.write("bad.yaml", "team: " + team + "\nepisodes: 2\n");
+    const auto r = test::runCli({"simulate", "--scenario", bad.string(), "--out", csv.string()});
+    EXPECT_EQ(r.exitCode, 2) << team;
+    EXPECT_NE(r.err.find("error: " + team + ": team of bad.yaml must be a regular file, got " + kind),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(csv));
+  }
+  auto r = test::runCli({"--max-input-mb", "0.0001", "simulate", "--scenario", f.scenario.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find(f.team.string() + ": team of s.yaml is larger than --max-input-mb 0.0001"), std::string::npos)
+      << r.err;
+  // The scenario itself.
+  const fs::path empty = f.dir.write("empty.yaml", "");
+  for (const auto& [scenario, message] : std::vector<std::pair<std::string, std::string>>{
+           {"/dev/zero", "--scenario must be a regular file, got a character device"},
+           {fifo.string(), "--scenario must be a regular file, got a FIFO"},
+           {f.dir.path().string(), "--scenario must be a regular file, got a directory"},
+           {empty.string(), "file is empty"},
+           {f.at("nowhere.yaml").string(), "--scenario: cannot read: No such file or directory"}}) {
+    r = test::runCli({"simulate", "--scenario", scenario, "--out", csv.string()});
+    EXPECT_EQ(r.exitCode, 2) << scenario;
+    EXPECT_NE(r.err.find("error: " + scenario + ": " + message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(csv));
+  }
 }
 
 }  // namespace

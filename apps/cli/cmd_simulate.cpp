@@ -13,8 +13,11 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "commands.hpp"
+#include "file_plan.hpp"
+#include "interrupt.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/online/scenario.hpp"
 #include "sbcorla/util/atomic_file.hpp"
@@ -72,17 +75,29 @@ std::string csv(const std::vector<std::vector<EpisodeRow>>& all) {
 
 int runSimulate(const SimulateOptions& o) {
   const auto modes = parseModes(o.modes);
-  Scenario scenario = readScenario(o.scenario);
+  // Every file is checked before any work, the files the scenario names (as inputs, which
+  // --out may not name either) before they are read.
+  FilePlan files;
+  files.input("--scenario", o.scenario).output("--out", o.out);
+  const std::string of = std::filesystem::path(o.scenario).filename().string();
+  Scenario scenario = readScenario(o.scenario, [&](std::string_view key, const std::filesystem::path& path) {
+    files.input(fmt::format("{} of {}", key, of), path.string());
+  });
   if (o.seed) scenario.seed = *o.seed;
   const int episodes = o.episodes.value_or(scenario.episodes);
   std::vector<std::vector<EpisodeRow>> all;
+  const StopOnSignal signals;
+  Termination stop;
+  stop.cancelOn(signals.flag());
   for (auto m : modes) {
     try {
-      all.push_back(simulate(scenario, m, episodes));
+      all.push_back(simulate(scenario, m, episodes, stop));
     } catch (const std::invalid_argument& e) {
       throw InputError(o.scenario, 0, 0, e.what());
     }
+    if (stop.cancelled()) break;
   }
+  const bool interrupted = stop.cancelled();
   if (!o.out.empty()) writeFileAtomically(o.out, csv(all));
   constexpr std::size_t kWindow = 10;
   std::optional<double> acc, oracle;
@@ -95,10 +110,21 @@ int runSimulate(const SimulateOptions& o) {
                modeName(rows.front().mode), start, std::min<std::size_t>(5, rows.size()), end,
                std::min(kWindow, rows.size()));
   }
-  if (acc && oracle)
+  if (acc && oracle && !interrupted)
     fmt::print("{}: accommodation / oracle over the last {} episodes: {:.3f}\n", scenario.name, kWindow,
                *oracle > 0 ? *acc / *oracle : 0.0);
   if (!o.out.empty()) fmt::print("wrote {}\n", o.out);
+  if (interrupted) {
+    std::size_t total = 0;
+    std::vector<std::string> done;
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+      const std::size_t n = i < all.size() ? all[i].size() : 0;
+      total += n;
+      done.push_back(fmt::format("{} {}", modeName(modes[i]), n));
+    }
+    fmt::print(stderr, "interrupted: {} episodes done ({} of {} each){}\n", total, fmt::join(done, ", "), episodes,
+               o.out.empty() ? "" : ", their rows written to " + o.out);
+  }
   return kOk;
 }
 
@@ -126,7 +152,10 @@ Command addSimulateCommand(CLI::App& root) {
       "CSV columns: mode, episode, robots, served, missions_succeeded, success_rate (missions / robots),\n"
       "plan_cost, replan_latency_ms, robots_changed (since the previous episode), plan_version.\n"
       "Prints per mode the mean success rate of the first 5 and the last 10 episodes, and accommodation / oracle.\n"
-      "Plot the CSV with scripts/plot_simulation.py CSV PNG (scripts/simulation.sh runs the shipped scenarios).");
+      "Plot the CSV with scripts/plot_simulation.py CSV PNG (scripts/simulation.sh runs the shipped scenarios).\n"
+      "Files are checked before any episode: the scenario and the team and task files it names are inputs\n"
+      "(regular files within --max-input-mb), which --out may not name. Ctrl-C or SIGTERM stops before the\n"
+      "next episode and writes the rows of the episodes done so far (exit 0); a second one exits at once.");
   return {app, [o] { return runSimulate(*o); }};
 }
 
