@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -357,6 +359,120 @@ TEST(CliFiles, ScenarioFilesThatAreNotRegularFilesOrTooLargeAreRefused) {
     EXPECT_NE(r.err.find("error: " + scenario + ": " + message), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(csv));
   }
+}
+
+TEST(CliFiles, ExperimentOutNamingTheStudyOrAFileThatIsNotACsvIsRefused) {
+  Files f;
+  const fs::path study = f.dir.write("study.yaml", test::readText(test::sourceDir() / "experiments" / "costs.yaml"));
+  const std::string before = bytes(study);
+  const fs::path link = f.at("study-link.yaml"), fifo = f.at("pipe");
+  fs::create_symlink(study, link);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto experiment = [&](const fs::path& out, bool dryRun) {
+    std::vector<std::string> args{"experiment", "--study", study.string(), "--out", out.string(), "--jobs", "1"};
+    if (dryRun) args.emplace_back("--dry-run");
+    return test::runCli(args);
+  };
+  for (const auto& [out, message] : std::vector<std::pair<fs::path, std::string>>{
+           {study, "--out is the --study file"},
+           {link, "--out is the --study file"},
+           {fifo, "--out must be a regular file (the CSV is read back to resume the study), got a FIFO"},
+           {"/dev/null",
+            "--out must be a regular file (the CSV is read back to resume the study), got a character "
+            "device"},
+           {study / "x.csv", "--out's directory must be a directory, got a file"},
+           {f.dir.path(), "--out must name a file, got a directory"}})
+    for (const bool dryRun : {true, false}) {
+      const auto r = experiment(out, dryRun);  // the FIFO and /dev/null hung or failed after reading the study
+      EXPECT_EQ(r.exitCode, 2) << out;
+      EXPECT_NE(r.err.find(message), std::string::npos) << out << ": " << r.err;
+      EXPECT_EQ(r.out, "") << out;
+      EXPECT_EQ(bytes(study), before);
+    }
+  // A missing folder is created for a run, never for a dry run.
+  const auto r = experiment(f.at("new") / "deeper" / "x.csv", true);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_FALSE(fs::exists(f.at("new")));
+}
+
+TEST(CliFiles, ExperimentAndGenerateIntoAReadOnlyDirectoryAreRefusedBeforeTheWork) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
+  Files f;
+  const fs::path study = f.dir.write("study.yaml", test::readText(test::sourceDir() / "experiments" / "costs.yaml"));
+  const fs::path locked = f.at("locked");
+  fs::create_directory(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  const auto e = test::runCli({"experiment", "--study", study.string(), "--out", (locked / "x.csv").string()});
+  const auto eNew =
+      test::runCli({"experiment", "--study", study.string(), "--out", (locked / "new" / "x.csv").string()});
+  const auto g = test::runCli({"generate", "--app", "A", "--out", locked.string()});
+  const auto gNew = test::runCli({"generate", "--app", "A", "--out", (locked / "gen").string()});
+  fs::permissions(locked, fs::perms::owner_all);
+  EXPECT_EQ(e.exitCode, 2);
+  EXPECT_NE(e.err.find("cannot create files in directory " + locked.string()), std::string::npos) << e.err;
+  EXPECT_EQ(eNew.exitCode, 2);
+  EXPECT_NE(eNew.err.find("cannot create directory " + (locked / "new").string()), std::string::npos) << eNew.err;
+  EXPECT_EQ(g.exitCode, 2);  // was 4, after generating
+  EXPECT_NE(g.err.find("--out: cannot create files in directory " + locked.string()), std::string::npos) << g.err;
+  EXPECT_EQ(gNew.exitCode, 2);
+  EXPECT_NE(gNew.err.find("--out: cannot create directory " + (locked / "gen").string()), std::string::npos)
+      << gNew.err;
+  for (const auto& r : {e, eNew, g, gNew}) EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(fs::is_empty(locked));
+}
+
+TEST(CliFiles, GenerateRefusesAFolderWhoseFilesCannotBeWritten) {
+  Files f;
+  const fs::path out = f.at("gen");
+  fs::create_directories(out / "task.yaml");
+  const auto r = test::runCli({"generate", "--app", "A", "--out", out.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find((out / "task.yaml").string() + ": --out's task.yaml must name a file, got a directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out / "team.yaml"));
+}
+
+/// While it lives, writes past `bytes` fail with EFBIG (SIGXFSZ ignored) in this process
+/// and the commands it starts: a disk that is full for large files.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    ::getrlimit(RLIMIT_FSIZE, &previous_);
+    previousHandler_ = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit = previous_;
+    limit.rlim_cur = bytes;
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit() {
+    ::setrlimit(RLIMIT_FSIZE, &previous_);
+    std::signal(SIGXFSZ, previousHandler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit previous_{};
+  void (*previousHandler_)(int) = nullptr;
+};
+
+TEST(CliFiles, AFailedGenerateRemovesOnlyTheFoldersItCreated) {
+  // A generate that failed to write (a full disk) left its new, empty folder behind.
+  Files f;
+  const fs::path fresh = f.at("new") / "gen", existing = f.at("existing");
+  fs::create_directory(existing);
+  test::CliResult a, b;
+  {
+    const FileSizeLimit limit(4096);  // 200 robots of A take about 60 KB
+    a = test::runCli({"generate", "--app", "A", "--robots", "200", "--out", fresh.string()});
+    b = test::runCli({"generate", "--app", "A", "--robots", "200", "--out", existing.string()});
+  }
+  EXPECT_EQ(a.exitCode, 4);
+  EXPECT_NE(a.err.find("File too large"), std::string::npos) << a.err;
+  EXPECT_FALSE(fs::exists(f.at("new")));
+  EXPECT_EQ(b.exitCode, 4);
+  EXPECT_TRUE(fs::is_directory(existing));
+  EXPECT_TRUE(fs::is_empty(existing));
 }
 
 }  // namespace

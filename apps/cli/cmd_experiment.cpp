@@ -1,5 +1,6 @@
 // sbcorla experiment: run a study (experiments/*.yaml) into a CSV, resumably, in parallel.
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -18,6 +19,7 @@
 #include "interrupt.hpp"
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/study.hpp"
+#include "sbcorla/io/input_error.hpp"
 #include "validators.hpp"
 
 namespace sbcorla::cli {
@@ -68,17 +70,29 @@ class ProgressDisplay {
   double nextLine_ = 0;
 };
 
+/// The CSV, checked before any run (the default one too): it is read back to resume, so an
+/// existing one must be a regular file (not a FIFO or a device), and it is appended to, so
+/// it must be writable and not the study; its directory is created when missing, in a
+/// writable parent.
+void planLog(FilePlan& files, const std::filesystem::path& out) {
+  struct stat st {};
+  if (::stat(out.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+    throw InputError(
+        out.string(), 0, 0,
+        "--out must be a regular file (the CSV is read back to resume the study), got " + kindOf(st.st_mode));
+  const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
+  if (files.directory("--out's directory", dir.string()).empty()) files.output("--out", out.string());
+}
+
 int runExperiment(const ExperimentOptions& o) {
   FilePlan files;
   files.input("--study", o.study);
-  // The log's directory is created when missing; in an existing one it is checked like any output.
-  const std::filesystem::path logDir = std::filesystem::path(o.out).parent_path();
-  if (!o.out.empty() && (logDir.empty() || std::filesystem::is_directory(logDir))) files.output("--out", o.out);
   const Study study = loadStudy(o.study, o.variant);  // InputError: exit 2 (main)
   for (const auto& w : study.warnings) fmt::print(stderr, "warning: {}\n", w);
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("out/experiments") / fmt::format("{}-{}.csv", study.name, o.variant)
                     : std::filesystem::path(o.out);
+  planLog(files, out);
   if (o.dryRun) {
     const auto pending =
         pendingRuns(study, std::filesystem::exists(out) ? readCsv(out).rows : std::vector<std::vector<std::string>>{});

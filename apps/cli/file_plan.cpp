@@ -23,15 +23,6 @@ double maxInputMb = kDefaultMaxInputMb;
 
 [[noreturn]] void refuse(const std::string& path, const std::string& message) { throw InputError(path, 0, 0, message); }
 
-std::string kindOf(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 bool underDevOrProc(const std::string& path) {
   const std::string p = std::filesystem::path(path).lexically_normal().string();
   return p.starts_with("/dev/") || p.starts_with("/proc/");
@@ -42,6 +33,15 @@ std::filesystem::path directoryOf(const std::filesystem::path& p) {
 }
 
 }  // namespace
+
+std::string kindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
 
 void addMaxInputOption(CLI::App& root) {
   maxInputMb = kDefaultMaxInputMb;  // a new parse starts from the default (the fuzz target parses many)
@@ -105,6 +105,30 @@ FilePlan& FilePlan::output(std::string_view flag, const std::string& path) {
   if (!e.special) refuseClash(e, true);
   outputs_.push_back(std::move(e));
   return *this;
+}
+
+std::vector<std::string> FilePlan::directory(std::string_view flag, const std::string& path) {
+  if (path.empty()) refuse(std::string(flag), "must name a directory, got an empty path");
+  std::vector<std::string> missing;
+  std::filesystem::path dir = std::filesystem::path(path).lexically_normal();
+  if (!dir.has_filename() && dir != dir.root_path()) dir = dir.parent_path();  // "a/b/" names a/b
+  struct stat st {};
+  while (::stat(dir.c_str(), &st) != 0) {
+    if (errno != ENOENT || directoryOf(dir) == dir)
+      refuse(path, fmt::format("{}: cannot use {}: {}", flag, dir.string(), std::strerror(errno)));
+    missing.insert(missing.begin(), dir.string());
+    dir = directoryOf(dir);
+  }
+  if (!S_ISDIR(st.st_mode))
+    refuse(path, missing.empty() ? fmt::format("{} must be a directory, got {}", flag,
+                                               S_ISREG(st.st_mode) ? "a file" : kindOf(st.st_mode))
+                                 : fmt::format("{}: {} is not a directory", flag, dir.string()));
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    refuse(path, missing.empty() ? fmt::format("{}: cannot create files in directory {}: {}", flag, dir.string(),
+                                               std::strerror(errno))
+                                 : fmt::format("{}: cannot create directory {} in {}: {}", flag, missing.front(),
+                                               dir.string(), std::strerror(errno)));
+  return missing;
 }
 
 FilePlan& FilePlan::repository(std::string_view flag, const std::string& path, bool written) {

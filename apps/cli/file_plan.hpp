@@ -13,6 +13,9 @@
 
 namespace sbcorla::cli {
 
+/// What a file of this mode is, for a message: "a directory", "a FIFO", "a character device"...
+[[nodiscard]] std::string kindOf(mode_t mode);
+
 /// The input size limit (--max-input-mb), shared by every command.
 void addMaxInputOption(CLI::App& root);
 [[nodiscard]] std::uint64_t maxInputBytes();
@@ -26,6 +29,11 @@ class FilePlan {
   /// and it is neither an input nor another output (compared by device and inode, so that
   /// two spellings or a link of one file are the same file).
   FilePlan& output(std::string_view flag, const std::string& path);
+  /// A directory the command writes into, created with its missing parents when missing:
+  /// an existing one must be a writable directory, and so must the nearest existing parent
+  /// of a missing one. Returns the directories still to be created, outermost first (none
+  /// when it exists), so that a command that fails can remove what it created.
+  std::vector<std::string> directory(std::string_view flag, const std::string& path);
   /// A repository the command reads (must exist) or also writes (may be created).
   FilePlan& repository(std::string_view flag, const std::string& path, bool written);
 

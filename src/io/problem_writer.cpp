@@ -100,10 +100,11 @@ std::string taskToYaml(const Team& team, const Task& task, const std::string& he
 }
 
 void writeProblemFiles(const std::filesystem::path& dir, const Problem& problem, const std::string& header) {
-  std::filesystem::create_directories(dir);
-  // Render both before writing either, so a failure leaves no half-written pair.
+  // Render both before writing either (or creating the folder), so a failure leaves no
+  // half-written pair.
   const std::string team = teamToYaml(problem.team, header);
   const std::string task = taskToYaml(problem.team, problem.task, header);
+  std::filesystem::create_directories(dir);
   writeFileAtomically(dir / "team.yaml", team);
   writeFileAtomically(dir / "task.yaml", task);
 }
