@@ -9,6 +9,7 @@
 
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/incumbent.hpp"
+#include "sbcorla/search/solver.hpp"
 #include "sbcorla/search/termination.hpp"
 #include "support/fixtures.hpp"
 
@@ -126,6 +127,30 @@ TEST(Incumbent, KeepsTheBestInTheOrderOfSolutionsAndReportsImprovements) {
   EXPECT_EQ(none.result(SolveStatus::Infeasible, StopReason::Completed).status, SolveStatus::Infeasible);
   EXPECT_EQ(none.result(SolveStatus::Timeout, StopReason::TimeLimit).stats.stoppedBy, StopReason::TimeLimit);
   EXPECT_LT(none.stats().firstSolutionSeconds, 0.0);
+}
+
+}  // namespace
+}  // namespace sbcorla
+
+namespace sbcorla {
+namespace {
+
+TEST(RelativeGap, ABoundWithinRoundingOfTheCostIsNoGap) {
+  // An A-like team of 10: the exact solver ended at the optimum with a gap of 1.8e-16, as
+  // the bound and the cost were sums of decimal fractions taken in different orders.
+  SolutionFigures f;
+  f.assigned = {0, 1, 2};
+  f.cost = 0.1 + 0.2 + 41.7;  // 42.00000000000001
+  SolutionBound b;
+  b.assignedUpper = 3;
+  b.costLower = 41.7 + 0.2 + 0.1;
+  EXPECT_EQ(relativeGap(f, b), 0.0);
+  b.costLower = 42 - 42e-9 * 0.9;  // within 1e-9 of the cost: equal, as docs/model.md 3.7 says
+  EXPECT_EQ(relativeGap(f, b), 0.0);
+  b.costLower = 41.5;
+  EXPECT_NEAR(*relativeGap(f, b), 0.5 / 42, 1e-12);
+  b.assignedUpper = 4;  // a bound that allows more robots says nothing of the cost
+  EXPECT_FALSE(relativeGap(f, b).has_value());
 }
 
 }  // namespace

@@ -338,7 +338,7 @@ class ExactRun {
     // gap as an absolute one on a cost it cannot beat (the start's, or a lower bound).
     double referenceCost = best_.figures().complete ? best_.figures().cost : completeCostLowerBound(problem_);
     if (!std::isfinite(referenceCost)) referenceCost = 0;
-    detail::MilpOptions options{secondsLeft(), params_.gap * referenceCost, {}, &termination_};
+    detail::MilpOptions options{secondsLeft(), std::max(params_.gap * referenceCost, latticeGap()), {}, &termination_};
     if (cutoff) options.cutoff = *cutoff - relativeSlack(*cutoff, kCutoffTolerance);
     ++step_;
     stageOne_.bound = -std::numeric_limits<double>::infinity();
@@ -353,8 +353,19 @@ class ExactRun {
     }
     if (lagrangian_) stageOne_.bound = std::max(stageOne_.bound, *lagrangian_);
     if (stageOne_.found()) offer(model_->extract(stageOne_.values));
+    // A bound within the lattice gap of the incumbent proves it, also when CBC stopped
+    // (its clock, or a root within its allowable gap of the cutoff) before it said so.
+    if (params_.gap == 0 && best_.has() &&
+        stageOne_.bound >= objectiveOf(best_.figures()) -
+                               std::max(latticeGap(), relativeSlack(objectiveOf(best_.figures()), kObjectiveTolerance)))
+      stageOne_.proven = true;
     proven_ = stageOne_.proven && flows_.complete;
   }
+
+  /// How far below the incumbent's stage-1 objective a better solution must be: every cost
+  /// is a multiple of the unit, and a robot more served is worth the weight, which exceeds
+  /// every cost by at least 1. A bound closer than this proves the incumbent (0: no unit).
+  [[nodiscard]] double latticeGap() const { return unit_ > 0 ? std::min(unit_, 1.0) * (1 - 1e-6) : 0.0; }
 
   /// Stage 2, success probability at the proven robots and cost.
   void stageTwo() {
@@ -393,6 +404,8 @@ class ExactRun {
     result.bound = bound;
     const auto& m = model_->milp();
     result.stats.extra = {{"proven_optimal", optimal},
+                          // robots and cost proven; the success probability (the order's last key) may not be
+                          {"cost_proven_optimal", proven_ && (params_.gap == 0 || gap <= kObjectiveTolerance)},
                           {"enumeration_complete", flows_.complete},
                           {"model_cut", modelCut_},
                           {"enumeration_s", enumerationSeconds_},

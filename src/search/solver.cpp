@@ -39,6 +39,9 @@ std::string Solver::summary(const SolveResult& result) const {
 std::optional<double> relativeGap(const SolutionFigures& figures, const std::optional<SolutionBound>& bound) {
   if (!bound || !bound->costLower || bound->assignedUpper != figures.assigned.size()) return std::nullopt;
   if (figures.cost <= 0) return 0.0;
+  // Costs within 1e-9 of the larger are equal (docs/model.md, 3.7): sums in another order
+  // must not leave a gap of 1e-16.
+  if (figures.cost - *bound->costLower <= 1e-9 * std::max(1.0, figures.cost)) return 0.0;
   return std::max(0.0, (figures.cost - *bound->costLower) / figures.cost);
 }
 
