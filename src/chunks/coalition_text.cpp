@@ -131,6 +131,8 @@ std::vector<CoalitionTemplate> coalitionsFromText(const std::string& text, const
       std::sort(c.goals.begin(), c.goals.end(), [](const CoalitionGoal& a, const CoalitionGoal& b) {
         return std::tie(a.robot, a.info, a.node) < std::tie(b.robot, b.info, b.node);
       });
+      if (const auto defect = coalitionDefect(c))
+        p.fail("the coalition template is not one harvesting makes: " + *defect);
       out.push_back(std::exchange(c, {}));
       state = Outside;
       continue;

@@ -38,17 +38,24 @@ void onlyKeys(const nlohmann::json& j, std::initializer_list<std::string_view> a
       throw std::invalid_argument(fmt::format("{}: unknown key '{}'", where, item.key()));
 }
 
-/// The keys of a first-level chunk as chunkExchangeJson writes it, at every level; the counts
-/// it writes (`schemas`, `robots`) must agree with the chunk.
-void checkChunkKeys(const nlohmann::json& c, std::size_t index) {
-  const std::string where = fmt::format("chunk {}", index);
-  onlyKeys(c, {"output", "robot_types", "nodes", "edges", "cost", "schemas", "robots", "fingerprint", "usage"}, where);
+/// The keys of a first-level chunk (or, `coalition`, of a coalition template) as
+/// chunkExchangeJson writes it, at every level; the counts it writes (`schemas`, `robots`)
+/// must agree with it.
+void checkKeys(const nlohmann::json& c, const std::string& where, bool coalition) {
+  if (coalition)
+    onlyKeys(c, {"robot_types", "nodes", "edges", "cost", "schemas", "robots", "fingerprint", "goals"}, where);
+  else
+    onlyKeys(c, {"output", "robot_types", "nodes", "edges", "cost", "schemas", "robots", "fingerprint", "usage"},
+             where);
   if (c.contains("nodes") && c.at("nodes").is_array())
     for (std::size_t i = 0; i < c.at("nodes").size(); ++i)
       onlyKeys(c.at("nodes")[i], {"schema", "robot", "role", "about"}, fmt::format("{} node {}", where, i));
   if (c.contains("edges") && c.at("edges").is_array())
     for (std::size_t i = 0; i < c.at("edges").size(); ++i)
       onlyKeys(c.at("edges")[i], {"from", "to", "info"}, fmt::format("{} edge {}", where, i));
+  if (c.contains("goals") && c.at("goals").is_array())
+    for (std::size_t i = 0; i < c.at("goals").size(); ++i)
+      onlyKeys(c.at("goals")[i], {"node", "robot", "info"}, fmt::format("{} goal {}", where, i));
   if (c.contains("usage"))
     onlyKeys(c.at("usage"), {"harvested", "used", "last_used", "trials", "successes"}, where + " usage");
   for (const char* count : {"schemas", "robots"}) {
@@ -59,6 +66,13 @@ void checkChunkKeys(const nlohmann::json& c, std::size_t index) {
       throw std::invalid_argument(
           fmt::format("{}: '{}' must be the number of its {}, got {}", where, count, of, v.dump()));
   }
+}
+
+/// `e`'s message with its subject ("chunk: ...", "coalition goal: ...") replaced by `where`.
+std::string located(const std::string& where, const std::invalid_argument& e) {
+  const std::string why = e.what();
+  const std::size_t colon = why.find(": ");
+  return where + ": " + (colon == std::string::npos ? why : why.substr(colon + 2));
 }
 
 }  // namespace
@@ -109,7 +123,7 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
       throw InputError(source, 0, 0, std::string("format must be '") + kChunkExchangeFormat + "'");
     onlyKeys(j, {"format", "chunks", "coalitions"}, "the document");
     for (const auto& c : j.at("chunks")) {
-      checkChunkKeys(c, out.chunks.size());
+      checkKeys(c, fmt::format("chunk {}", out.chunks.size()), false);
       try {
         out.chunks.push_back(chunkFromJson(c));
       } catch (const std::invalid_argument& e) {  // which chunk: "chunk 3: ..."
@@ -120,8 +134,19 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
       const ChunkRecord r = recordFromJson(c);
       if (r.trials > 0) out.records.push_back({out.chunks.back(), r.trials, r.successes});
     }
+    // Coalition templates are checked as the chunks are, before anything is stored.
     if (j.contains("coalitions"))
-      for (const auto& c : j.at("coalitions")) out.coalitions.push_back(coalitionFromJson(c));
+      for (const auto& c : j.at("coalitions")) {
+        const std::string where = fmt::format("coalition {}", out.coalitions.size());
+        checkKeys(c, where, true);
+        try {
+          out.coalitions.push_back(coalitionFromJson(c));
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(located(where, e));
+        }
+        if (const auto defect = coalitionDefect(out.coalitions.back()))
+          throw std::invalid_argument(where + ": " + *defect);
+      }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, 0, 0, std::string("not valid chunk JSON: ") + e.what());
   } catch (const std::invalid_argument& e) {

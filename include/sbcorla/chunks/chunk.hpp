@@ -52,7 +52,8 @@ struct FirstLevelChunk {
 };
 
 /// @brief The rule `c` breaks, as a message, or nullopt for a chunk harvesting could have
-/// made: names (output type, robot types, schemas, edge types) not empty; cost finite and
+/// made: names (output type, schemas, edge types) not empty (a robot type may be: a robot
+/// without sensors or type label has the type ""); cost finite and
 /// >= 0; a fingerprint of 16 lower-case hex digits; at least one node; edges between nodes
 /// that exist, none from a node to itself, no cycle; one edge to the output, of the output
 /// type; every node on a path to the output. Every reader of chunks (JSON, the text format,

@@ -8,6 +8,7 @@
 /// itself, so templates on disjoint robots never interfere.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,16 @@ struct CoalitionTemplate {
   /// @brief A canonical text of everything but the cost.
   [[nodiscard]] std::string key() const;
 };
+
+/// @brief The rule `t` breaks, as a message, or nullopt for a template harvesting could have
+/// made: no output type and no output edge (its outputs are its goals); at least one goal,
+/// each from a node that exists on the role it gives (goals never cross roles), each
+/// (role, type) once, types not empty; and the graph's rules of chunkDefect (chunk.hpp):
+/// names, cost, fingerprint, nodes on roles that exist, edges between nodes that exist,
+/// none from a node to itself, no cycle, every node on a path to some goal. A template need
+/// not be connected (an older sbcorla harvested parts that fall apart). Every reader of
+/// templates (JSON, the text format, a repository's rows) refuses one that breaks a rule.
+std::optional<std::string> coalitionDefect(const CoalitionTemplate& t);
 
 /// @brief The distinct coalition templates of a valid solution (throws
 /// std::invalid_argument for an invalid one), largest first, then by key: every coalition
