@@ -46,6 +46,7 @@ struct ChunksOptions {
   std::size_t index = 0;
   std::optional<std::size_t> capacity;  // prune
   bool dryRun = false;
+  bool skipUnreadable = false;  // export
 };
 
 std::optional<std::string> opt(const std::string& s) { return s.empty() ? std::nullopt : std::optional(s); }
@@ -85,10 +86,12 @@ int runHarvest(const ChunksOptions& o) {
   const TeamSolution solution = resolveSolution(p, doc).solution;
   const auto chunks = harvestChunks(p, solution);
   const auto templates = harvestCoalitions(p, solution);
-  const auto r = onRepository(o.repo, [&] { return repo->storeChunks(chunks); });
+  // One transaction: another writer's lock taken between the levels cannot leave half stored.
+  const auto stored = onRepository(o.repo, [&] { return repo->storeLearned(chunks, {}, templates); });
+  const StoreResult& r = stored.chunks;
+  const StoreResult& c = stored.coalitions;
   fmt::print("harvested {} distinct chunks: {} new, {} already in {} ({} in all)\n", chunks.size(), r.added, r.present,
              o.repo, repo->chunkCount());
-  const auto c = onRepository(o.repo, [&] { return repo->storeCoalitions(templates); });
   fmt::print("harvested {} coalition templates: {} new, {} already in {} ({} in all)\n", templates.size(), c.added,
              c.present, o.repo, repo->coalitionCount());
   return kOk;
@@ -101,14 +104,23 @@ std::shared_ptr<LearnedStore> readRepository(const ChunksOptions& o) {
   return openRepository(o.repo, false);
 }
 
-/// The chunks a read command shows, with their usage figures.
-std::vector<StoredChunk> queriedStored(const ChunksOptions& o, const LearnedStore& repo) {
-  return onRepository(o.repo, [&] { return repo.queryStored(opt(o.output), opt(o.robotType)); });
+/// The chunks a read command shows, with their usage figures; rows that cannot be read go to
+/// `skipped`.
+std::vector<StoredChunk> queriedStored(const ChunksOptions& o, const LearnedStore& repo, SkippedRows& skipped) {
+  return onRepository(o.repo, [&] { return repo.queryStored(opt(o.output), opt(o.robotType), &skipped); });
+}
+
+/// One warning per row a read command left out.
+void warnSkipped(const ChunksOptions& o, const SkippedRows& skipped) {
+  for (const SkippedRow& row : skipped)
+    fmt::print(stderr, "warning: {}: {}; skipped (written by another program?)\n", o.repo, skippedRowText(row));
 }
 
 std::vector<FirstLevelChunk> queried(const ChunksOptions& o) {
   std::vector<FirstLevelChunk> out;
-  for (StoredChunk& s : queriedStored(o, *readRepository(o))) out.push_back(std::move(s.chunk));
+  SkippedRows skipped;
+  for (StoredChunk& s : queriedStored(o, *readRepository(o), skipped)) out.push_back(std::move(s.chunk));
+  warnSkipped(o, skipped);
   return out;
 }
 
@@ -132,7 +144,9 @@ int runList(const ChunksOptions& o) {
     }
   }
   const std::shared_ptr<LearnedStore> repo = readRepository(o);
-  const auto chunks = queriedStored(o, *repo);
+  SkippedRows skipped;
+  const auto chunks = queriedStored(o, *repo, skipped);
+  warnSkipped(o, skipped);
   std::size_t shown = 0;
   for (std::size_t i = 0; i < chunks.size(); ++i) {
     std::string roles;
@@ -151,7 +165,9 @@ int runList(const ChunksOptions& o) {
     fmt::print("{} of {} chunks can use robot {} (type {})\n", shown, chunks.size(), o.robot,
                p->team.robot(*robot).type);
   else
-    fmt::print("{} chunks\n", chunks.size());
+    fmt::print(
+        "{} chunks{}\n", chunks.size(),
+        skipped.empty() ? std::string() : fmt::format(" ({} stored rows that cannot be read skipped)", skipped.size()));
   if (repo->schemaVersion() < LearnedStore::kSchemaVersion)
     fmt::print(
         "note: {} has schema version {}, without some usage figures (shown as 0); any command that writes it "
@@ -203,9 +219,21 @@ int runExport(const ChunksOptions& o) {
     files.output("--out", o.file);
   }
   const std::shared_ptr<LearnedStore> repo = readRepository(o);
-  const auto stored = queriedStored(o, *repo);
-  const std::string text = o.format == "text" ? service::chunkExchangeText(stored, repo->allCoalitions())
-                                              : service::chunkExchangeJson(stored, repo->allCoalitions());
+  SkippedRows skipped;
+  const auto stored = queriedStored(o, *repo, skipped);
+  const auto coalitions = onRepository(o.repo, [&] { return repo->allCoalitions(&skipped); });
+  // An export is a copy: one that leaves rows out says so, and is only written when asked.
+  if (!skipped.empty() && !o.skipUnreadable) {
+    std::string rows;
+    for (const SkippedRow& row : skipped) rows += (rows.empty() ? "" : "; ") + skippedRowText(row);
+    throw InputError(o.repo, 0, 0,
+                     fmt::format("--repo: {} stored rows cannot be read, nothing exported ({}); --skip-unreadable "
+                                 "exports the others",
+                                 skipped.size(), rows));
+  }
+  warnSkipped(o, skipped);
+  const std::string text = o.format == "text" ? service::chunkExchangeText(stored, coalitions)
+                                              : service::chunkExchangeJson(stored, coalitions);
   if (o.file.empty() || o.file == "-")
     fmt::print("{}", text);
   else
@@ -228,15 +256,13 @@ int runImport(const ChunksOptions& o) {
   const auto& records = exchange.records;
   const auto& templates = exchange.coalitions;
   const std::shared_ptr<LearnedStore> repo = openRepository(o.repo, true);
-  const auto r = onRepository(o.repo, [&] {
-    const auto stored = repo->storeChunks(chunks);
-    repo->recordOutcomes(records);
-    return stored;
-  });
+  // One transaction: all of the file or nothing, whatever another writer does meanwhile.
+  const auto stored = onRepository(o.repo, [&] { return repo->storeLearned(chunks, records, templates); });
+  const StoreResult& r = stored.chunks;
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
              repo->chunkCount(), o.repo);
   if (!templates.empty()) {
-    const auto c = onRepository(o.repo, [&] { return repo->storeCoalitions(templates); });
+    const StoreResult& c = stored.coalitions;
     fmt::print("imported {} coalition templates: {} new, {} already present ({} in {})\n", templates.size(), c.added,
                c.present, repo->coalitionCount(), o.repo);
   }
@@ -251,6 +277,7 @@ Command addChunksCommand(CLI::App& root) {
   app->require_subcommand(1);
   app->fallthrough();  // `chunks list --repo R` as well as `chunks --repo R list`
   app->add_option("--repo", o->repo, "Repository file (SQLite)")->capture_default_str();
+  addLockTimeoutOption(app);
   auto filters = [&](CLI::App* sub) {
     sub->add_option("--output", o->output, "Only chunks providing this information type");
     sub->add_option("--robot-type", o->robotType, "Only chunks for this receiving robot type");
@@ -274,6 +301,9 @@ Command addChunksCommand(CLI::App& root) {
       ->check(CLI::IsMember({"json", "text"}))
       ->capture_default_str();
   exp->add_option("--out", o->file, "File to write (default: standard output)");
+  exp->add_flag("--skip-unreadable", o->skipUnreadable,
+                "Export the other rows when some stored rows cannot be read (written by another program), each "
+                "named in a warning; without it such a repository is not exported (exit 2)");
   auto* imp = app->add_subcommand("import", "Add the chunks of an exported file");
   imp->add_option("file", o->file, "An exported file: JSON (sbcorla-chunks/1) or text (Figure 4.2), detected")
       ->required()

@@ -68,6 +68,7 @@ int runLearn(const LearnOptions& o) {
   const bool el = entry->can.reportsGenerations;
   service::LearnRequest request;
   request.repository = o.repo;
+  request.storeOptions = repositoryOptions();
   service::SolveRequest& teacher = request.teacher;
   teacher.problem = withLimits(input, o.el.maxSubteam, o.el.maxHelp);
   teacher.algorithm = o.algo;
@@ -161,6 +162,7 @@ Command addLearnCommand(CLI::App& root) {
   app->add_option("--team", o->team, "Team YAML file (or team + task)")->required()->check(CLI::ExistingFile);
   app->add_option("--task", o->task, "Task YAML file")->check(CLI::ExistingFile);
   app->add_option("--repo", o->repo, "SCS repository (SQLite file, created when missing)")->capture_default_str();
+  addLockTimeoutOption(app);
   app->add_option("--trace", o->trace,
                   "Write one CSV row per generation: generation, best fitness, its cost, complexity, assigned "
                   "robots, fulfilled types, elapsed seconds, mean fitness");

@@ -149,6 +149,7 @@ Command addOnlineCommand(CLI::App& root) {
       "online", "Plan for a team that changes: events in as JSON lines on stdin, plans out as JSON lines on stdout.");
   app->add_option("--team", o->team, "Team YAML file (or team + task)")->required()->check(CLI::ExistingFile);
   app->add_option("--task", o->task, "Task YAML file")->check(CLI::ExistingFile);
+  addLockTimeoutOption(app);
   app->add_option("--repo", o->repo,
                   "Repository: its chunks serve the improvement's chunk searches, and what accommodation learns "
                   "is loaded from and added to it (table online_evidence); created when missing");

@@ -104,6 +104,7 @@ int runSolve(const SolveOptionsCli& o) {
   }
   if (entry->store != StoreUse::None) {
     request.repository = o.repo.value_or(entry->defaultStore);
+    request.storeOptions = repositoryOptions();
     if (!request.repository.empty() && repositoryExists(request.repository))
       planRepository(files, "--repo", request.repository, false);
   }
@@ -167,6 +168,7 @@ Command addSolveCommand(CLI::App& root) {
                   "orderings; sensors: CA's orderings per sensor set, default 50)")
       ->check(nonNegativeInteger());
   app->add_option("--seed", o->seed, "Random seed (RA, EL, ERA, sensors; default 1)")->check(nonNegativeInteger());
+  addLockTimeoutOption(app);
   app->add_option("--repo", o->repo,
                   "SCS repository the chunk searches read (ECA, ERA: default scs.db; hybrid: ECA joins when given)");
   app->add_option("--gap", o->gap, "Exact (and hybrid): stop within this relative cost gap of the bound (default 0)")

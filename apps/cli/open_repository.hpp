@@ -1,11 +1,15 @@
 #pragma once
 // Opening the learned store a command names with --repo (a location: a file path or
-// SCHEME:..., store_factory.hpp), with every failure reported as bad input that names it.
+// SCHEME:..., store_factory.hpp), with every failure reported as bad input that names it;
+// how long it waits for another writer's lock (--lock-timeout).
 
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "file_plan.hpp"
 #include "sbcorla/chunks/learned_store.hpp"
@@ -14,6 +18,12 @@
 
 namespace sbcorla::cli {
 
+/// --lock-timeout SECONDS on a command that opens a repository (every one sets the same value;
+/// a new parse starts from the default, kDefaultLockTimeoutSeconds).
+void addLockTimeoutOption(CLI::App* command);
+/// How the command's repositories are opened (the lock timeout given).
+[[nodiscard]] StoreOptions repositoryOptions();
+
 /// Runs `f` (a store operation), reporting its failure as InputError naming the location.
 template <typename F>
 auto onRepository(const std::string& location, F&& f) -> decltype(f()) {
@@ -21,6 +31,11 @@ auto onRepository(const std::string& location, F&& f) -> decltype(f()) {
     return std::forward<F>(f)();
   } catch (const InputError&) {
     throw;
+  } catch (const StoreLocked& e) {  // nothing was done: another writer holds the repository
+    throw InputError(redactedLocation(location), 0, 0,
+                     fmt::format("--repo: the repository is locked by another writer (gave up after waiting {:g} s; "
+                                 "--lock-timeout SECONDS waits longer)",
+                                 e.waitedSeconds()));
   } catch (const std::invalid_argument& e) {  // a location that names no store
     const std::string named = redactedLocation(location);
     std::string why = e.what();

@@ -294,11 +294,13 @@ class Repository:
     ``sqlite:PATH`` (``sbcorla learn --repo`` takes the same). ``writable=True`` creates a
     missing one and upgrades an older one; ``writable=False`` never writes nor creates.
     Give it to :func:`solve` (``repo=``), :func:`learn` and :func:`online_session`.
-    A location that names no store raises :class:`ValueError`; a file that is not a
-    repository, or is of a newer schema, raises :class:`RuntimeError`."""
+    A location that names no store, or a negative ``lock_timeout``, raises
+    :class:`ValueError`; a file that is not a repository, or is of a newer schema, or that
+    another writer held for longer than ``lock_timeout`` seconds (default 5; a write waits
+    that long for another writer, a read never), raises :class:`RuntimeError`."""
 
-    def __init__(self, location: PathLike, writable: bool = True) -> None:
-        self._store = _sbcorla.Repository(_path(location, "location"), bool(writable))
+    def __init__(self, location: PathLike, writable: bool = True, lock_timeout: float = 5.0) -> None:
+        self._store = _sbcorla.Repository(_path(location, "location"), bool(writable), float(lock_timeout))
 
     @property
     def location(self) -> str:

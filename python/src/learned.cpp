@@ -126,10 +126,13 @@ py::dict episodeDict(const EpisodeRow& r) {
 
 void bindLearned(py::module_& m) {
   py::class_<PyRepository>(m, "Repository")
-      .def(py::init([](const std::string& location, bool writable) {
-             return PyRepository{openStore(location, writable ? StoreAccess::ReadWrite : StoreAccess::ReadOnly)};
+      .def(py::init([](const std::string& location, bool writable, double lockTimeout) {
+             StoreOptions options;
+             options.lockTimeoutSeconds = lockTimeout;
+             return PyRepository{
+                 openStore(location, writable ? StoreAccess::ReadWrite : StoreAccess::ReadOnly, options), options};
            }),
-           py::arg("location"), py::arg("writable"))
+           py::arg("location"), py::arg("writable"), py::arg("lock_timeout") = kDefaultLockTimeoutSeconds)
       .def_property_readonly("location", [](const PyRepository& r) { return r.store->location(); })
       .def_property_readonly("writable",
                              [](const PyRepository& r) { return r.store->access() == StoreAccess::ReadWrite; })
@@ -140,8 +143,10 @@ void bindLearned(py::module_& m) {
            [](PyRepository& r, const PyProblem& problem, const PySolution& solution) {
              const TeamSolution s = validSolution(problem, solution);
              py::dict d;
-             d["chunks"] = stored(r.store->storeChunks(harvestChunks(*problem.problem, s)));
-             d["coalitions"] = stored(r.store->storeCoalitions(harvestCoalitions(*problem.problem, s)));
+             const LearnedResult done =
+                 r.store->storeLearned(harvestChunks(*problem.problem, s), {}, harvestCoalitions(*problem.problem, s));
+             d["chunks"] = stored(done.chunks);
+             d["coalitions"] = stored(done.coalitions);
              return d;
            })
       .def("chunks",
@@ -182,9 +187,9 @@ void bindLearned(py::module_& m) {
       .def("import_text", [](PyRepository& r, const std::string& text, const std::string& source) {
         const service::ChunkExchange x = service::parseChunkExchange(text, source);
         py::dict d;
-        d["chunks"] = stored(r.store->storeChunks(x.chunks));
-        r.store->recordOutcomes(x.records);
-        d["coalitions"] = stored(r.store->storeCoalitions(x.coalitions));
+        const LearnedResult done = r.store->storeLearned(x.chunks, x.records, x.coalitions);
+        d["chunks"] = stored(done.chunks);
+        d["coalitions"] = stored(done.coalitions);
         return d;
       });
 
@@ -192,6 +197,7 @@ void bindLearned(py::module_& m) {
                     std::optional<double> timeLimit) {
     service::LearnRequest request;
     request.repository = repo.store->location();
+    request.storeOptions = repo.options;
     request.teacher.problem = *problem.problem;
     request.teacher.algorithm = algo;
     if (!params.is_none()) request.teacher.parameters = fromPython(params, "params");

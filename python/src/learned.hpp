@@ -14,6 +14,7 @@ namespace sbcorla::python {
 /// A learned store, opened once and shared by the searches given it.
 struct PyRepository {
   std::shared_ptr<LearnedStore> store;
+  StoreOptions options;  ///< as opened: learn() opens it again for writing with them
 };
 
 /// Adds Repository, learn, OnlineSession and simulate to the module.

@@ -251,6 +251,8 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   std::set<std::string> required;
   for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
   double opened = 0.0;
+  std::size_t malformed = 0;  // templates that break coalitionDefect's rules, rows that cannot be read
+  SkippedRows unreadable;
   if (!templates_ && store_) {  // templates are parsed when first laid
     CoalitionFilter filter;
     for (TypeId t : problem.task.required) filter.required.push_back(team.infoType(t).name);
@@ -271,10 +273,15 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     offered = found.kept;
     read = found.read;
     sameShape = found.sameShape;
+    unreadable = found.skipped;
   }
   const double loaded = termination.elapsed();
   for (std::size_t i = 0; i < templates.size(); ++i) {
     const CoalitionTemplate& t = templates[i];
+    if (coalitionDefect(t)) {  // the packing below relies on what harvesting guarantees
+      ++malformed;
+      continue;
+    }
     std::set<std::string> outputs;
     for (const CoalitionGoal& g : t.goals) outputs.insert(g.info);
     if (outputs != required || !everyServedRoleGetsAll(t) || !definitions.matches(t.graph)) continue;
@@ -349,8 +356,14 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
         if (!bound) continue;
         if (!u.checked) {  // the team's limits may be tighter than the learned team's
           if (!u.t) {
-            auto t = store_->coalitionById(u.row);
-            if (!t) {  // pruned by another process since it was read
+            const std::size_t skippedBefore = unreadable.size();
+            auto t = store_->coalitionById(u.row, &unreadable);
+            // Gone (pruned by another process since it was read), unreadable, or not a
+            // template harvesting makes, or its body does not match its row's roles: dropped.
+            const bool bad = unreadable.size() > skippedBefore ||
+                             (t && (coalitionDefect(*t) || t->robotCount() != u.playedBy.size()));
+            if (!t || bad) {
+              if (t && bad) ++malformed;
               free.untake(*bound);
               u.dropped = true;
               continue;
@@ -398,11 +411,21 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     }
   }
   if (packings == orderings) stopped = StopReason::IterationLimit;
+  malformed += unreadable.size();
+  if (malformed > 0 && hooks_.warning) {
+    std::string rows;
+    for (const SkippedRow& row : unreadable) rows += (rows.empty() ? ": " : "; ") + skippedRowText(row);
+    hooks_.warning(
+        fmt::format("{} coalition templates were skipped: not templates harvesting makes (a cycle, an edge "
+                    "out of range, ...; written by another program?) or stored rows that cannot be read{}",
+                    malformed, rows));
+  }
   SolveResult result = best.result(SolveStatus::Timeout, stopped);
   result.stats.extra = {{"templates_read", templates_ ? templates.size() : read},
                         {"templates_same_shape", sameShape},
                         {"templates_offered", offered},
                         {"templates_relevant", usables.size()},
+                        {"templates_rejected_malformed", malformed},
                         {"packings", packings},
                         {"template_assigned", templateAssigned},
                         {"best_from", from},

@@ -70,22 +70,27 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
                                      const ProgressFn& progress) {
   const Team& team = problem.team;
   std::vector<FirstLevelChunk> chunks;
+  SkippedRows unreadable;  // stored rows that are not even chunks (not JSON, fields of the wrong type)
   ChunkRanking ranking{records_, params_.priorStrength};
   if (chunks_) {
     chunks = *chunks_;
   } else if (store_) {
-    chunks = store_->relevantTo(problem);  // through the indexes: required outputs, roles the team can play
+    chunks = store_->relevantTo(problem, &unreadable);  // through the indexes: required outputs, playable roles
     ranking.records = store_->records();
   }
   const double loaded = termination.elapsed();
-  const std::size_t offered = chunks.size();
+  const std::size_t offered = chunks.size() + unreadable.size();
   const ChunkLibrary library(problem, std::move(chunks), params_.limits, ranking);
   const double built = termination.elapsed();
-  if (library.rejectedMalformed() > 0 && hooks_.warning)
+  const std::size_t malformed = library.rejectedMalformed() + unreadable.size();
+  if (malformed > 0 && hooks_.warning) {
+    std::string rows;
+    for (const SkippedRow& row : unreadable) rows += (rows.empty() ? ": " : "; ") + skippedRowText(row);
     hooks_.warning(
         fmt::format("{} of the {} chunks read are not chunks harvesting makes (a cycle, an edge out of "
-                    "range, ...; written by another program?) and were skipped",
-                    library.rejectedMalformed(), offered));
+                    "range, ...; written by another program?) and were skipped{}",
+                    malformed, offered, rows));
+  }
 
   // The ordering: one entry per robot that some chunk covers, its type's index; the k-th
   // occurrence of a type is the k-th robot of that type (ids ascending).
@@ -161,7 +166,7 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
                         {"chunks_relevant", library.relevant().size()},
                         {"chunks_rejected_definitions", library.rejectedDefinitions()},
                         {"chunks_rejected_by_record", library.rejectedByRecord()},
-                        {"chunks_rejected_malformed", library.rejectedMalformed()},
+                        {"chunks_rejected_malformed", malformed},
                         {"second_level_chunks", library.secondLevelCount()},
                         {"load_s", loaded},
                         {"second_level_s", built - loaded},

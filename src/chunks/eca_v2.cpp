@@ -54,6 +54,7 @@ SolveResult EcaV2Solver::solve(const Problem& problem, const Termination& termin
     const Termination chunkStop = termination.child(params_.chunkShare);
     const auto eca = chunks_ ? std::make_unique<ChunkSearchSolver>(params_.eca, false, *chunks_)
                              : std::make_unique<ChunkSearchSolver>(params_.eca, false, store_);
+    eca->setHooks({hooks_.warning, {}});
     chunked = eca->solve(problem, chunkStop, progress);
   }
   // The phases report their own progress; the incumbent keeps the best of them.

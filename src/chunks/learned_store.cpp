@@ -6,7 +6,20 @@
 #include <chrono>
 #include <set>
 
+#include <fmt/format.h>
+
 namespace sbcorla {
+
+StoreLocked::StoreLocked(const std::string& location, double waitedSeconds)
+    : std::runtime_error(fmt::format("{}: the repository is locked by another writer (gave up after waiting {:g} s)",
+                                     location, waitedSeconds)),
+      location_(location),
+      waited_(waitedSeconds) {}
+
+std::string skippedRowText(const SkippedRow& row) {
+  return fmt::format("{} row {} cannot be read ({})", row.table == "coalitions" ? "coalition" : "chunk", row.id,
+                     row.why);
+}
 
 std::vector<FirstLevelChunk> LearnedStore::query(const std::optional<std::string>& outputType,
                                                  const std::optional<std::string>& robotType) const {
@@ -15,7 +28,7 @@ std::vector<FirstLevelChunk> LearnedStore::query(const std::optional<std::string
   return out;
 }
 
-std::vector<FirstLevelChunk> LearnedStore::relevantTo(const Problem& problem) const {
+std::vector<FirstLevelChunk> LearnedStore::relevantTo(const Problem& problem, SkippedRows* skipped) const {
   const Team& team = problem.team;
   std::vector<std::string> outputs;
   for (const TypeId t : problem.task.required) outputs.push_back(team.infoType(t).name);
@@ -26,7 +39,7 @@ std::vector<FirstLevelChunk> LearnedStore::relevantTo(const Problem& problem) co
     std::sort(names.begin(), names.end());
     sets.insert(std::move(names));
   }
-  return relevantTo(outputs, {sets.begin(), sets.end()});
+  return relevantTo(outputs, {sets.begin(), sets.end()}, skipped);
 }
 
 std::size_t LearnedStore::recordUse(const std::vector<std::string>& keys) {
@@ -35,13 +48,23 @@ std::size_t LearnedStore::recordUse(const std::vector<std::string>& keys) {
   return recordUse(keys, now.count());
 }
 
+LearnedResult LearnedStore::storeLearned(const std::vector<FirstLevelChunk>& chunks,
+                                         const std::vector<ChunkOutcomes>& outcomes,
+                                         const std::vector<CoalitionTemplate>& templates) {
+  LearnedResult r;
+  r.chunks = storeChunks(chunks);
+  if (!outcomes.empty()) recordOutcomes(outcomes);
+  if (!templates.empty()) r.coalitions = storeCoalitions(templates);
+  return r;
+}
+
 CoalitionFound LearnedStore::serving(const CoalitionFilter& filter) const {
   std::vector<std::pair<double, std::int64_t>> kept;
   CoalitionFound found = visitServing(filter, [&](const CoalitionCandidate& c) { kept.emplace_back(c.cost, c.id); });
   std::sort(kept.begin(), kept.end());
   found.templates.reserve(kept.size());
   for (const auto& [cost, id] : kept)
-    if (auto t = coalitionById(id)) found.templates.push_back(std::move(*t));
+    if (auto t = coalitionById(id, &found.skipped)) found.templates.push_back(std::move(*t));
   return found;
 }
 

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "sqlite/sqlite_store.hpp"
 
@@ -89,7 +92,10 @@ void registerStoreBackend(const std::string& scheme,
                           std::function<std::shared_ptr<LearnedStore>(const std::string&, StoreAccess)> open) {
   StoreBackend b;
   b.scheme = scheme;
-  b.open = std::move(open);
+  if (open)
+    b.open = [open = std::move(open)](const std::string& location, StoreAccess access, const StoreOptions&) {
+      return open(location, access);
+    };
   registerStoreBackend(std::move(b));
 }
 
@@ -97,8 +103,11 @@ std::vector<std::string> storeBackends() { return backends().schemes(); }
 
 std::string storeScheme(const std::string& location) { return backends().of(location).scheme; }
 
-std::shared_ptr<LearnedStore> openStore(const std::string& location, StoreAccess access) {
-  std::shared_ptr<LearnedStore> store = backends().of(location).open(location, access);
+std::shared_ptr<LearnedStore> openStore(const std::string& location, StoreAccess access, const StoreOptions& options) {
+  if (!std::isfinite(options.lockTimeoutSeconds) || options.lockTimeoutSeconds < 0)
+    throw std::invalid_argument(
+        fmt::format("store lock timeout must be finite and >= 0 seconds, got {}", options.lockTimeoutSeconds));
+  std::shared_ptr<LearnedStore> store = backends().of(location).open(location, access, options);
   if (!store) throw std::runtime_error(redactedLocation(location) + ": the store backend opened nothing");
   return store;
 }
@@ -107,7 +116,7 @@ bool storeExists(const std::string& location) {
   const StoreBackend b = backends().of(location);
   if (b.exists) return b.exists(location);
   try {
-    return b.open(location, StoreAccess::ReadOnly) != nullptr;
+    return b.open(location, StoreAccess::ReadOnly, StoreOptions{}) != nullptr;
   } catch (const std::runtime_error&) {
     return false;
   }

@@ -116,8 +116,9 @@ void addRepositoryRoutes(ServerState& s) {
     } catch (const std::exception& e) {
       throw HttpError(500, fmt::format("repository {}: {}", r.name, e.what()));
     }
-    const StoreResult c = store->storeChunks(chunks);
-    const StoreResult t = store->storeCoalitions(templates);
+    const LearnedResult stored = store->storeLearned(chunks, {}, templates);
+    const StoreResult& c = stored.chunks;
+    const StoreResult& t = stored.coalitions;
     replyJson(
         res,
         {{"chunks",

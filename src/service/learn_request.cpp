@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "sbcorla/chunks/harvest.hpp"
 #include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -12,13 +14,19 @@ namespace sbcorla::service {
 
 namespace {
 
-/// Opens the store for writing, every failure (not a repository, newer, read-only, locked)
-/// as bad input naming it.
-std::shared_ptr<LearnedStore> openForLearning(const std::string& location) {
+/// Runs `f` (a store operation), every failure (not a repository, newer, read-only, locked)
+/// as bad input naming the store.
+template <class F>
+auto onStore(const std::string& location, F&& f) -> decltype(f()) {
   try {
-    return openStore(location, StoreAccess::ReadWrite);
+    return std::forward<F>(f)();
   } catch (const InputError&) {
     throw;
+  } catch (const StoreLocked& e) {
+    throw InputError(redactedLocation(location), 0, 0,
+                     fmt::format("--repo: the repository is locked by another writer (gave up after waiting {:g} s; a "
+                                 "longer lock timeout waits longer)",
+                                 e.waitedSeconds()));
   } catch (const std::runtime_error& e) {
     throw InputError(redactedLocation(location), 0, 0, std::string("--repo: cannot use the repository: ") + e.what());
   }
@@ -39,7 +47,8 @@ SolveRequest teacherRequest(LearnRequest& r, const std::shared_ptr<LearnedStore>
 }  // namespace
 
 LearnJob::LearnJob(LearnRequest request)
-    : store_(openForLearning(request.repository)),
+    : store_(onStore(request.repository,
+                     [&] { return openStore(request.repository, StoreAccess::ReadWrite, request.storeOptions); })),
       teacher_(teacherRequest(request, store_)),
       location_(std::move(request.repository)) {}
 
@@ -54,18 +63,11 @@ LearnOutcome LearnJob::run() {
   out.harvestSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.chunksHarvested = chunks.size();
   out.coalitionsHarvested = coalitions.size();
-  const auto onStore = [&](auto&& f) {
-    try {
-      return f();
-    } catch (const std::runtime_error& e) {
-      throw InputError(redactedLocation(location_), 0, 0,
-                       std::string("--repo: cannot use the repository: ") + e.what());
-    }
-  };
-  out.chunks = onStore([&] { return store_->storeChunks(chunks); });
-  out.chunkTotal = store_->chunkCount();
-  out.coalitions = onStore([&] { return store_->storeCoalitions(coalitions); });
-  out.coalitionTotal = store_->coalitionCount();
+  const LearnedResult stored = onStore(location_, [&] { return store_->storeLearned(chunks, {}, coalitions); });
+  out.chunks = stored.chunks;
+  out.coalitions = stored.coalitions;
+  out.chunkTotal = onStore(location_, [&] { return store_->chunkCount(); });
+  out.coalitionTotal = onStore(location_, [&] { return store_->coalitionCount(); });
   return out;
 }
 

@@ -113,7 +113,7 @@ SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
       warnings_.push_back(fmt::format("{}: --repo: no such repository; {} runs without chunks", shown, entry_->name));
     } else {
       try {  // its schema checked before the search, which only reads
-        context.store = openStore(r.repository, StoreAccess::ReadOnly);
+        context.store = openStore(r.repository, StoreAccess::ReadOnly, r.storeOptions);
       } catch (const std::runtime_error& e) {
         throw InputError(shown, 0, 0, std::string("--repo: cannot use the repository: ") + e.what());
       }
@@ -186,7 +186,7 @@ SolveOutcome SolveJob::run() {
   out.stats = result.stats.toJson();
   out.stats["status"] = std::string(statusName(result.status));
   if (!chunkRepository_.empty() && r.countChunkUse)
-    out.stats["chunk_use"] = recordChunkUse(chunkRepository_, p, result.solution);
+    out.stats["chunk_use"] = recordChunkUse(chunkRepository_, p, result.solution, r.storeOptions);
   out.summary = solver_->summary(result);
   for (const UncoveredRobots& gap : result.stats.uncovered)
     out.warnings.push_back(fmt::format("no chunk gives robot type {} ({}) {}: those robots are not assigned",

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sbcorla/chunks/store_types.hpp"
 #include "sbcorla/model/task.hpp"
 #include "sbcorla/model/team_solution.hpp"
 
@@ -15,8 +16,9 @@ namespace sbcorla {
 /// chunk the plan is made of (the plan's harvested chunks whose keys are in the store at
 /// `location`). Never throws: a store that cannot be written is left alone and the answer
 /// says why. The answer goes into the solution's stats ("chunk_use"): {"recorded": n,
-/// "plan_chunks": k} or {"recorded": false, "why": ...}.
+/// "plan_chunks": k} or {"recorded": false, "why": ...}. A store another writer holds is
+/// waited for up to `options`' lock timeout.
 [[nodiscard]] nlohmann::json recordChunkUse(const std::string& location, const Problem& problem,
-                                            const TeamSolution& solution);
+                                            const TeamSolution& solution, const StoreOptions& options = {});
 
 }  // namespace sbcorla

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sbcorla/chunks/coalition.hpp"
@@ -43,11 +44,15 @@ class CoalitionSearchSolver final : public Solver {
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
   /// @brief Stats: `templates_offered`, `templates_relevant`, `packings`,
   /// `template_assigned` (robots the best packing's templates serve), `best_from`
-  /// ("templates" or "templates+schemas").
+  /// ("templates" or "templates+schemas"), `templates_rejected_malformed` (templates that
+  /// break coalitionDefect's rules, or stored rows that cannot be read: skipped, with a
+  /// warning).
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+  void setHooks(SearchHooks hooks) override { hooks_ = std::move(hooks); }
 
  private:
   Eca3Params params_;
+  SearchHooks hooks_;
   std::shared_ptr<const LearnedStore> store_;
   std::optional<std::vector<CoalitionTemplate>> templates_;
 };

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "sbcorla/chunks/chunk.hpp"
@@ -42,9 +43,12 @@ class EcaV2Solver final : public Solver {
   /// ECA's own figures under `eca`, `repository_found` (whether it had chunks or a store).
   /// No store means no chunks, not an error.
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+  /// @brief ECA's warnings (chunks skipped) are passed on.
+  void setHooks(SearchHooks hooks) override { hooks_ = std::move(hooks); }
 
  private:
   EcaV2Params params_;
+  SearchHooks hooks_;
   std::shared_ptr<const LearnedStore> store_;
   std::optional<std::vector<FirstLevelChunk>> chunks_;
 };

@@ -16,7 +16,12 @@
 /// Threads: an opened store may be used from several threads at once (the portfolio's chunk
 /// searches share one); each call is atomic with respect to the others on the same object.
 /// Several stores (and processes) may open one location at once: each sees what the others
-/// committed.
+/// committed. A write waits for another writer's lock up to the lock timeout it was opened
+/// with (StoreOptions), then throws StoreLocked, having done nothing.
+///
+/// Rows that cannot be read (SkippedRow: an older or foreign writer's) are left out by the
+/// reads given a SkippedRows to fill, and told of there; the others throw
+/// std::runtime_error naming the row.
 
 #include <cstdint>
 #include <optional>
@@ -60,10 +65,11 @@ class LearnedStore {
   /// goes up by one, new or present (identical chunks are stored once, by key).
   virtual StoreResult storeChunks(const std::vector<FirstLevelChunk>& chunks) = 0;
   /// @brief Chunks with the given output type and/or receiving robot type (all when both
-  /// are empty), in the order they were stored, with row ids and usage figures.
+  /// are empty), in the order they were stored, with row ids and usage figures. Rows that
+  /// cannot be read go to `skipped` (none given: std::runtime_error naming the first).
   [[nodiscard]] virtual std::vector<StoredChunk> queryStored(
       const std::optional<std::string>& outputType = std::nullopt,
-      const std::optional<std::string>& robotType = std::nullopt) const = 0;
+      const std::optional<std::string>& robotType = std::nullopt, SkippedRows* skipped = nullptr) const = 0;
   /// @brief queryStored() without ids and figures.
   [[nodiscard]] std::vector<FirstLevelChunk> query(const std::optional<std::string>& outputType = std::nullopt,
                                                    const std::optional<std::string>& robotType = std::nullopt) const;
@@ -71,12 +77,17 @@ class LearnedStore {
   /// of whose roles needs (capability.hpp: roleNeeds) a subset of the schema names of some
   /// entry of `robotSchemaSets` (one per distinct robot; sorted or not). The fingerprint is
   /// not checked (ChunkLibrary does). Equal to that filter over query(); a backend finds
-  /// them through its indexes.
+  /// them through its indexes. Rows that cannot be read go to `skipped` (null: throws).
   [[nodiscard]] virtual std::vector<FirstLevelChunk> relevantTo(
-      const std::vector<std::string>& outputTypes,
-      const std::vector<std::vector<std::string>>& robotSchemaSets) const = 0;
+      const std::vector<std::string>& outputTypes, const std::vector<std::vector<std::string>>& robotSchemaSets,
+      SkippedRows* skipped) const = 0;
+  /// @brief relevantTo that throws for a row it cannot read.
+  [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(
+      const std::vector<std::string>& outputTypes, const std::vector<std::vector<std::string>>& robotSchemaSets) const {
+    return relevantTo(outputTypes, robotSchemaSets, nullptr);
+  }
   /// @brief relevantTo for the task's required types and the team's distinct schema sets.
-  [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(const Problem& problem) const;
+  [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(const Problem& problem, SkippedRows* skipped = nullptr) const;
   [[nodiscard]] virtual std::size_t chunkCount() const = 0;
   /// @brief Counts one use, at `unixSeconds`, of each stored chunk named by key (each key
   /// once; one transaction); keys not stored are ignored. Returns how many were counted.
@@ -100,22 +111,36 @@ class LearnedStore {
   ///    signature) pair is never removed by this step.
   virtual PruneResult prune(std::optional<std::size_t> capacity, bool dryRun) = 0;
 
+  // --- everything one harvest or import gives ---
+  /// @brief storeChunks(chunks), recordOutcomes(outcomes) and storeCoalitions(templates) in
+  /// one transaction: all or none (a lock another writer takes between them cannot leave
+  /// half of it stored); no outcomes or no templates: those calls are not made. The default
+  /// calls them in turn, for a backend that cannot.
+  virtual LearnedResult storeLearned(const std::vector<FirstLevelChunk>& chunks,
+                                     const std::vector<ChunkOutcomes>& outcomes,
+                                     const std::vector<CoalitionTemplate>& templates);
+
   // --- coalition templates ---
   /// @brief Stores the templates in one transaction (all or none), each once (by key).
   virtual StoreResult storeCoalitions(const std::vector<CoalitionTemplate>& templates) = 0;
-  /// @brief Every template, in the order first stored.
-  [[nodiscard]] virtual std::vector<CoalitionTemplate> allCoalitions() const = 0;
+  /// @brief Every template, in the order first stored; rows that cannot be read go to
+  /// `skipped` (none given: throws).
+  [[nodiscard]] virtual std::vector<CoalitionTemplate> allCoalitions(SkippedRows* skipped = nullptr) const = 0;
   /// @brief The templates the filter accepts that give exactly the required types and whose
   /// served roles each get all of them; of templates with the same shape (the same
   /// definitions and, role by role, the same needs and whether the role is served) only the
-  /// cheapest (the oldest on a tie), which does everything the others do for less.
+  /// cheapest (the oldest on a tie), which does everything the others do for less. Rows
+  /// that cannot be read are left out (CoalitionFound::skipped).
   [[nodiscard]] CoalitionFound serving(const CoalitionFilter& filter) const;
   /// @brief serving() without reading the templates' bodies: each is told of as a candidate
   /// (a search parses only the few it lays, with coalitionById()). One consistent read.
+  /// Rows it had to read and could not are left out (CoalitionFound::skipped).
   virtual CoalitionFound visitServing(const CoalitionFilter& filter, const CoalitionVisit& visit) const = 0;
   /// @brief The template of a candidate, read again by id; nullopt when it has gone since
-  /// (another process pruned it).
-  [[nodiscard]] virtual std::optional<CoalitionTemplate> coalitionById(std::int64_t id) const = 0;
+  /// (another process pruned it), or when it cannot be read and `skipped` is given (it is
+  /// told of there; none given: throws).
+  [[nodiscard]] virtual std::optional<CoalitionTemplate> coalitionById(std::int64_t id,
+                                                                       SkippedRows* skipped = nullptr) const = 0;
   [[nodiscard]] virtual std::size_t coalitionCount() const = 0;
   /// @brief Removes (or with `dryRun` counts) every template that is not the cheapest of its
   /// shape among those giving the same types (the oldest wins a tie): no search reads them.

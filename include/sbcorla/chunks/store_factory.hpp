@@ -11,8 +11,9 @@
 ///   backend registers `my`).
 /// SQLite is always registered (by the factory itself, not by a static initialiser, which
 /// a static library's linker would drop). Errors are std::runtime_error (a store that cannot
-/// be opened) or std::invalid_argument (a location that cannot name one), with the location
-/// named as redactedLocation() gives it.
+/// be opened; StoreLocked when another writer held it past the lock timeout) or
+/// std::invalid_argument (a location that cannot name one), with the location named as
+/// redactedLocation() gives it.
 
 #include <filesystem>
 #include <functional>
@@ -30,7 +31,9 @@ namespace sbcorla {
 struct StoreBackend {
   std::string scheme;  ///< letters, digits, '+', '-', '.'; first a letter; matched ignoring case
   /// Opens (ReadWrite: creating when missing) the store; throws as the factory documents.
-  std::function<std::shared_ptr<LearnedStore>(const std::string& location, StoreAccess access)> open;
+  std::function<std::shared_ptr<LearnedStore>(const std::string& location, StoreAccess access,
+                                              const StoreOptions& options)>
+      open;
   /// Whether a store exists there (empty: opening it ReadOnly succeeds).
   std::function<bool(const std::string& location)> exists;
   /// The file that holds the store, for a backend that keeps one (empty, or nullopt: none).
@@ -40,7 +43,7 @@ struct StoreBackend {
 /// @brief Registers a backend; std::invalid_argument for a bad or already registered scheme
 /// or a missing `open`. Thread-safe.
 void registerStoreBackend(StoreBackend backend);
-/// @brief registerStoreBackend with only an opener.
+/// @brief registerStoreBackend with only an opener, which takes no options.
 void registerStoreBackend(const std::string& scheme,
                           std::function<std::shared_ptr<LearnedStore>(const std::string&, StoreAccess)> open);
 
@@ -50,8 +53,10 @@ std::vector<std::string> storeBackends();
 /// @brief The scheme of the backend that opens `location` ("sqlite" for a path).
 std::string storeScheme(const std::string& location);
 
-/// @brief Opens the store at `location`.
-std::shared_ptr<LearnedStore> openStore(const std::string& location, StoreAccess access = StoreAccess::ReadWrite);
+/// @brief Opens the store at `location`. std::invalid_argument for a negative or non-finite
+/// lock timeout.
+std::shared_ptr<LearnedStore> openStore(const std::string& location, StoreAccess access = StoreAccess::ReadWrite,
+                                        const StoreOptions& options = {});
 
 /// @brief Whether a store exists at `location` (a read needs one; ReadOnly never creates).
 bool storeExists(const std::string& location);

@@ -2,12 +2,13 @@
 /// @file store_types.hpp
 /// @brief The values a learned store (learned_store.hpp) takes and gives: usage figures and
 /// execution evidence of chunks, what a store or a prune did, what a search asks of the
-/// coalition templates, and one row of accommodation's evidence. Plain values, whatever the
-/// backend.
+/// coalition templates, and one row of accommodation's evidence; how a store is opened and
+/// what it throws when another writer holds it. Plain values, whatever the backend.
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,43 @@ namespace sbcorla {
 /// @brief How a store is opened. ReadWrite creates a missing store and upgrades an older one
 /// in place; ReadOnly never writes and never creates (an older store is read as it is).
 enum class StoreAccess { ReadWrite, ReadOnly };
+
+/// @brief How long a store waits, by default, for a lock another writer holds (seconds).
+inline constexpr double kDefaultLockTimeoutSeconds = 5;
+
+/// @brief How a store is opened, besides its access.
+struct StoreOptions {
+  /// How long an operation waits for a lock another writer holds before it fails with
+  /// StoreLocked (>= 0; 0: not at all). Writes wait for each other; in SQLite's WAL mode a
+  /// read never waits for a writer.
+  double lockTimeoutSeconds = kDefaultLockTimeoutSeconds;
+};
+
+/// @brief An operation on a store gave up waiting for a lock another writer holds: nothing
+/// of it was done. `what()` names the store and the wait.
+class StoreLocked : public std::runtime_error {
+ public:
+  StoreLocked(const std::string& location, double waitedSeconds);
+  [[nodiscard]] const std::string& location() const { return location_; }
+  [[nodiscard]] double waitedSeconds() const { return waited_; }
+
+ private:
+  std::string location_;
+  double waited_;
+};
+
+/// @brief A stored row that cannot be read as what it holds (a body that is not JSON or not
+/// the backend's text, a field of the wrong type: written by an older or foreign program).
+/// A search skips it and says so; a reader given no list to fill throws naming it.
+struct SkippedRow {
+  std::string table;  ///< "chunks" or "coalitions"
+  std::int64_t id = 0;
+  std::string why;
+};
+using SkippedRows = std::vector<SkippedRow>;
+
+/// @brief "chunk row 7 cannot be read (WHY)" ("coalition row ..." for a template).
+std::string skippedRowText(const SkippedRow& row);
 
 /// @brief How often a stored chunk was harvested and used, and how it fared when executed.
 struct ChunkUsage {
@@ -57,6 +95,11 @@ struct StoreResult {
   std::size_t present = 0;  ///< identical ones already stored
 };
 
+/// @brief What storing a harvest or an import did.
+struct LearnedResult {
+  StoreResult chunks, coalitions;
+};
+
 /// @brief What a search asks of the coalition templates it reads.
 struct CoalitionFilter {
   std::vector<std::string> required;  ///< the task's types: a template must give exactly these
@@ -73,6 +116,7 @@ struct CoalitionFound {
   std::size_t read = 0;                      ///< rows with the required outputs
   std::size_t sameShape = 0;                 ///< left out: a cheaper template has the same shape
   std::size_t kept = 0;                      ///< the filter accepted (serving() returns these)
+  SkippedRows skipped;                       ///< rows that could not be read, left out
 };
 
 /// @brief What a search needs of a template before its body: its id (for coalitionById()),

@@ -3,7 +3,7 @@
 /// @brief Offline learning as a front end asks for it (`sbcorla learn`, the Python module):
 /// a teacher search plans for one team (a solve request), its best solution is validated,
 /// its first-level chunks and coalition templates are harvested and stored in a repository,
-/// each kind in one transaction. The repository is opened for writing before the teacher
+/// both in one transaction. The repository is opened for writing before the teacher
 /// runs, so that one that cannot take the chunks is known before any work.
 
 #include <memory>
@@ -21,7 +21,8 @@ struct LearnRequest {
   /// The teacher's request; its `repository` is ignored: a teacher that reads a store reads
   /// `repository` below. Its time limit may be none (EL ends by its own budget).
   SolveRequest teacher;
-  std::string repository;  ///< the store the chunks go to (created when missing)
+  std::string repository;     ///< the store the chunks go to (created when missing)
+  StoreOptions storeOptions;  ///< how it is opened (the lock timeout: learning writes it)
 };
 
 /// @brief What learning gave.
@@ -36,8 +37,8 @@ struct LearnOutcome {
 /// @brief A checked learning request: the store opened for writing and the teacher built.
 class LearnJob {
  public:
-  /// @brief Throws RequestError (the teacher's request, or a store that cannot be written)
-  /// and InputError as SolveJob does.
+  /// @brief Throws RequestError (the teacher's request) and InputError (as SolveJob does, and
+  /// for a store that cannot be written or that another writer held past the lock timeout).
   explicit LearnJob(LearnRequest request);
   [[nodiscard]] const SolveJob& teacher() const { return teacher_; }
   [[nodiscard]] const std::shared_ptr<LearnedStore>& store() const { return store_; }

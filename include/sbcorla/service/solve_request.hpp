@@ -51,6 +51,8 @@ struct SolveRequest {
   std::string repository;
   /// An opened store, used instead of `repository` (a front end that keeps one open).
   std::shared_ptr<LearnedStore> store;
+  /// How `repository` is opened (the lock timeout of counting chunk uses, a write).
+  StoreOptions storeOptions;
   /// A solution file to start from (the startable solvers); it must be a valid solution of
   /// the problem ("": none).
   std::string startFile;

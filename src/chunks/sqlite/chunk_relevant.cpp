@@ -40,8 +40,9 @@ class ReadSnapshot {
 
 }  // namespace
 
-std::vector<FirstLevelChunk> SqliteChunkTables::relevantTo(
-    const std::vector<std::string>& outputTypes, const std::vector<std::vector<std::string>>& robotSchemaSets) const {
+std::vector<FirstLevelChunk> SqliteChunkTables::relevantTo(const std::vector<std::string>& outputTypes,
+                                                           const std::vector<std::vector<std::string>>& robotSchemaSets,
+                                                           SkippedRows* skipped) const {
   std::set<std::vector<std::string>> distinct;
   for (std::vector<std::string> names : robotSchemaSets) {
     std::sort(names.begin(), names.end());
@@ -53,7 +54,7 @@ std::vector<FirstLevelChunk> SqliteChunkTables::relevantTo(
   std::vector<FirstLevelChunk> out;
   const ReadSnapshot snapshot(*db_);
   if (!indexed()) {  // an older file opened read-only: every chunk's roles read from its body
-    for (StoredChunk& s : queryStored()) {
+    for (StoredChunk& s : queryStored(std::nullopt, std::nullopt, skipped)) {
       if (!outputs.contains(s.chunk.outputType)) continue;
       bool playable = true;
       for (std::size_t role = 0; role < s.chunk.robotCount() && playable; ++role)
@@ -111,7 +112,8 @@ std::vector<FirstLevelChunk> SqliteChunkTables::relevantTo(
   SqliteStatement body(db_->handle(), "SELECT body FROM chunks WHERE id = ?");
   for (const std::int64_t id : relevant) {
     body.bind(1, id);
-    if (body.step()) out.push_back(chunkFromJson(nlohmann::json::parse(body.text(0))));
+    if (body.step())
+      if (auto chunk = chunkOfRow(id, body.textView(0), skipped)) out.push_back(std::move(*chunk));
     body.reset();
   }
   return out;

@@ -6,11 +6,30 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/learned_store.hpp"
+#include "sbcorla/io/input_error.hpp"
+#include "sbcorla/io/json_text.hpp"
 #include "sqlite/chunk_schema.hpp"
 
 namespace sbcorla {
 
 using repository_detail::needsText;
+
+std::optional<FirstLevelChunk> chunkOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped) {
+  std::string why;
+  try {
+    // UTF-8 and depth checked first (a foreign body nested 100,000 deep would crash the parser).
+    return chunkFromJson(parseJsonText(body, "body"));
+  } catch (const nlohmann::json::exception& e) {
+    why = e.what();
+  } catch (const std::invalid_argument& e) {
+    why = e.what();
+  } catch (const InputError& e) {
+    why = e.message();
+  }
+  if (!skipped) throw std::runtime_error("chunk row " + std::to_string(id) + " cannot be read: " + why);
+  skipped->push_back({"chunks", id, why});
+  return std::nullopt;
+}
 
 SqliteChunkTables::SqliteChunkTables(SqliteDatabase& db, const std::string& location, StoreAccess access) : db_(&db) {
   if (access == StoreAccess::ReadOnly) {
@@ -68,7 +87,8 @@ StoreResult SqliteChunkTables::store(const std::vector<FirstLevelChunk>& chunks)
 }
 
 std::vector<StoredChunk> SqliteChunkTables::queryStored(const std::optional<std::string>& outputType,
-                                                        const std::optional<std::string>& robotType) const {
+                                                        const std::optional<std::string>& robotType,
+                                                        SkippedRows* skipped) const {
   const bool recorded = version_ >= 4;
   std::string sql = recorded    ? "SELECT id, body, harvested, used, last_used, trials, successes FROM chunks"
                     : indexed() ? "SELECT id, body, harvested, used, last_used FROM chunks"
@@ -83,7 +103,9 @@ std::vector<StoredChunk> SqliteChunkTables::queryStored(const std::optional<std:
   if (robotType) q.bind(2, *robotType);
   std::vector<StoredChunk> out;
   while (q.step()) {
-    StoredChunk s{q.integer(0), chunkFromJson(nlohmann::json::parse(q.text(1))), {}};
+    auto chunk = chunkOfRow(q.integer(0), q.textView(1), skipped);
+    if (!chunk) continue;
+    StoredChunk s{q.integer(0), std::move(*chunk), {}};
     if (indexed()) s.usage = {q.integer(2), q.integer(3), q.integer(4)};
     if (recorded) {
       s.usage.trials = q.integer(5);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sbcorla/chunks/chunk.hpp"
@@ -18,6 +19,11 @@ namespace sbcorla {
 
 class SqliteDatabase;
 class SqliteStatement;
+
+/// The chunk a row's body holds; nullopt, told of in `skipped`, for one that cannot be read
+/// (not JSON, or a field missing or of the wrong type); none given: std::runtime_error naming
+/// the row.
+std::optional<FirstLevelChunk> chunkOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped);
 
 class SqliteChunkTables {
  public:
@@ -30,9 +36,11 @@ class SqliteChunkTables {
 
   StoreResult store(const std::vector<FirstLevelChunk>& chunks);
   [[nodiscard]] std::vector<StoredChunk> queryStored(const std::optional<std::string>& outputType = std::nullopt,
-                                                     const std::optional<std::string>& robotType = std::nullopt) const;
-  [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(
-      const std::vector<std::string>& outputTypes, const std::vector<std::vector<std::string>>& robotSchemaSets) const;
+                                                     const std::optional<std::string>& robotType = std::nullopt,
+                                                     SkippedRows* skipped = nullptr) const;
+  [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(const std::vector<std::string>& outputTypes,
+                                                        const std::vector<std::vector<std::string>>& robotSchemaSets,
+                                                        SkippedRows* skipped) const;
   std::size_t recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds);
   void recordOutcomes(const std::vector<ChunkOutcomes>& outcomes);
   [[nodiscard]] ChunkRecords records() const;

@@ -1,6 +1,7 @@
 #include "sqlite/coalition_tables.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -11,6 +12,18 @@
 namespace sbcorla {
 
 namespace {
+/// The template a row's body holds; nullopt, told of in `skipped`, for one that cannot be
+/// parsed; none given: std::runtime_error naming the row.
+std::optional<CoalitionTemplate> templateOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped) {
+  try {
+    return coalitionFromText(body);
+  } catch (const std::invalid_argument& e) {
+    if (!skipped) throw std::runtime_error("coalition row " + std::to_string(id) + " cannot be read: " + e.what());
+    skipped->push_back({"coalitions", id, e.what()});
+    return std::nullopt;
+  }
+}
+
 /// The distinct types the template's goals give, sorted, joined by ','.
 std::string outputsText(const CoalitionTemplate& c) {
   std::set<std::string> types;
@@ -95,7 +108,9 @@ constexpr const char* kCheapestTable =
     "NULL, id INTEGER NOT NULL, served INTEGER NOT NULL, whole INTEGER NOT NULL, rows INTEGER NOT NULL, fingerprint "
     "TEXT NOT NULL, roles TEXT NOT NULL, types TEXT NOT NULL, PRIMARY KEY (outputs, shape_key)) WITHOUT ROWID";
 
-/// Fills coalition_cheapest again from every keyed row.
+/// Fills coalition_cheapest again from every keyed row. A row whose body cannot be read is
+/// counted in its shape's rows but never its cheapest; a shape with no readable row gets one
+/// that no search takes (not whole, infinitely dear: any new template of it replaces it).
 void rebuildCheapest(SqliteDatabase& db) {
   db.exec(kCheapestTable);
   db.exec("DELETE FROM coalition_cheapest");
@@ -106,27 +121,48 @@ void rebuildCheapest(SqliteDatabase& db) {
   SqliteStatement insert(db.handle(),
                          "INSERT INTO coalition_cheapest (outputs, shape_key, cost, id, served, whole, rows, "
                          "fingerprint, roles, types) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  SqliteStatement placeholder(db.handle(),
+                              "INSERT OR IGNORE INTO coalition_cheapest (outputs, shape_key, cost, id, served, whole, "
+                              "rows, fingerprint, roles, types) VALUES (?, ?, ?, ?, 0, 0, ?, '', '', '')");
+  SqliteStatement drop(db.handle(), "DELETE FROM coalition_cheapest WHERE outputs = ? AND shape_key = ?");
   std::string outputs;
   std::int64_t key = 0;
-  bool first = true;
+  bool first = true, done = false;  // done: the shape's cheapest readable row is in
   while (q.step()) {
-    if (!first && q.integer(1) == key && q.textView(0) == outputs) continue;
-    first = false;
-    outputs = q.text(0);
-    key = q.integer(1);
-    const CoalitionTemplate c = coalitionFromText(q.textView(7));
+    if (first || q.integer(1) != key || q.textView(0) != outputs) {
+      first = false;
+      done = false;
+      outputs = q.text(0);
+      key = q.integer(1);
+    }
+    if (done) continue;
+    SkippedRows unreadable;
+    const auto c = templateOfRow(q.integer(3), q.textView(7), &unreadable);
+    if (!c) {  // held for the shape until a readable row comes (INSERT OR IGNORE: the first only)
+      placeholder.bind(1, outputs)
+          .bind(2, key)
+          .bind(3, std::numeric_limits<double>::infinity())
+          .bind(4, q.integer(3))
+          .bind(5, q.integer(8));
+      placeholder.step();
+      placeholder.reset();
+      continue;
+    }
+    drop.bind(1, outputs).bind(2, key).step();  // a placeholder of unreadable cheaper rows
+    drop.reset();
     insert.bind(1, outputs)
         .bind(2, key)
         .bind(3, q.real(2))
         .bind(4, q.integer(3))
         .bind(5, q.integer(4))
-        .bind(6, static_cast<std::int64_t>(everyServedRoleGetsAll(c)))
+        .bind(6, static_cast<std::int64_t>(everyServedRoleGetsAll(*c)))
         .bind(7, q.integer(8))
         .bind(8, q.textView(5))
         .bind(9, q.textView(6))
-        .bind(10, coalitionTypesText(c));
+        .bind(10, coalitionTypesText(*c));
     insert.step();
     insert.reset();
+    done = true;
   }
 }
 
@@ -174,6 +210,13 @@ bool SqliteCoalitionTables::haveTable() const {
 }
 
 SqliteCoalitionTables::~SqliteCoalitionTables() = default;
+
+void SqliteCoalitionTables::forgetTables() {
+  byId_.reset();
+  table_ = false;
+  cheapest_ = false;
+  haveTable();
+}
 
 StoreResult SqliteCoalitionTables::store(const std::vector<CoalitionTemplate>& templates) {
   if (access_ == StoreAccess::ReadOnly) throw std::logic_error("the coalition store was opened read-only");
@@ -245,11 +288,12 @@ StoreResult SqliteCoalitionTables::store(const std::vector<CoalitionTemplate>& t
   return r;
 }
 
-std::vector<CoalitionTemplate> SqliteCoalitionTables::all() const {
+std::vector<CoalitionTemplate> SqliteCoalitionTables::all(SkippedRows* skipped) const {
   std::vector<CoalitionTemplate> out;
   if (!haveTable()) return out;
-  SqliteStatement q(db_->handle(), "SELECT body FROM coalitions ORDER BY id");
-  while (q.step()) out.push_back(coalitionFromText(q.text(0)));
+  SqliteStatement q(db_->handle(), "SELECT id, body FROM coalitions ORDER BY id");
+  while (q.step())
+    if (auto t = templateOfRow(q.integer(0), q.textView(1), skipped)) out.push_back(std::move(*t));
   return out;
 }
 
@@ -345,27 +389,40 @@ CoalitionFound SqliteCoalitionTables::visitServing(const CoalitionFilter& filter
                       "ORDER BY shape, cost, id");
     q.bind(1, outputs);
     std::string shape;
+    bool taken = false;  // the shape's cheapest readable row was offered
     while (q.step()) {
       ++found.read;
-      std::string rowShape = q.text(0);
-      if (found.read > 1 && rowShape == shape) continue;
-      shape = std::move(rowShape);
-      ++shapes;
-      const CoalitionTemplate c = coalitionFromText(q.textView(5));
-      const std::string types = coalitionTypesText(c);
-      offer({q.integer(1), q.real(2), c.servedCount(), q.textView(4), types}, everyServedRoleGetsAll(c), q.textView(3));
+      if (found.read == 1 || q.textView(0) != shape) {
+        shape = q.text(0);
+        ++shapes;
+        taken = false;
+      }
+      if (taken) continue;
+      // A row that cannot be read is left out, and the shape's next row taken instead, as the
+      // table of the cheapest does.
+      const auto c = templateOfRow(q.integer(1), q.textView(5), &found.skipped);
+      if (!c) continue;
+      taken = true;
+      const std::string types = coalitionTypesText(*c);
+      offer({q.integer(1), q.real(2), c->servedCount(), q.textView(4), types}, everyServedRoleGetsAll(*c),
+            q.textView(3));
     }
   }
   found.sameShape = found.read - shapes;
   return found;
 }
 
-std::optional<CoalitionTemplate> SqliteCoalitionTables::byId(std::int64_t id) const {
+std::optional<CoalitionTemplate> SqliteCoalitionTables::byId(std::int64_t id, SkippedRows* skipped) const {
   if (!haveTable()) return std::nullopt;
   if (!byId_) byId_ = std::make_unique<SqliteStatement>(db_->handle(), "SELECT body FROM coalitions WHERE id = ?");
   byId_->bind(1, id);
   std::optional<CoalitionTemplate> t;
-  if (byId_->step()) t = coalitionFromText(byId_->textView(0));
+  try {
+    if (byId_->step()) t = templateOfRow(id, byId_->textView(0), skipped);
+  } catch (...) {
+    byId_->reset();
+    throw;
+  }
   byId_->reset();
   return t;
 }

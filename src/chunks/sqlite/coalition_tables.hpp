@@ -4,7 +4,9 @@
 // `coalition_shapes` (an exact id per shape) and `coalition_cheapest` (the cheapest of each
 // shape, clustered by the types it gives). A file without the table simply has no
 // coalitions; the table is created by the first store. Used by SqliteStore, which holds the
-// connection and serialises the calls; the contracts are LearnedStore's.
+// connection and serialises the calls; the contracts are LearnedStore's. A body that cannot
+// be parsed (an older or foreign writer's row) is a SkippedRow; the table of the cheapest
+// never makes one the cheapest of its shape.
 
 #include <cstdint>
 #include <memory>
@@ -31,11 +33,13 @@ class SqliteCoalitionTables {
   SqliteCoalitionTables& operator=(const SqliteCoalitionTables&) = delete;
 
   StoreResult store(const std::vector<CoalitionTemplate>& templates);
-  [[nodiscard]] std::vector<CoalitionTemplate> all() const;
+  [[nodiscard]] std::vector<CoalitionTemplate> all(SkippedRows* skipped) const;
   CoalitionFound visitServing(const CoalitionFilter& filter, const CoalitionVisit& visit) const;
-  [[nodiscard]] std::optional<CoalitionTemplate> byId(std::int64_t id) const;
+  [[nodiscard]] std::optional<CoalitionTemplate> byId(std::int64_t id, SkippedRows* skipped) const;
   [[nodiscard]] std::size_t size() const;
   std::size_t pruneSameShape(bool dryRun);
+  /// Looks the tables up again (a transaction that created them was rolled back).
+  void forgetTables();
 
  private:
   /// Whether the file has the table (looked up again until it has: another store on the same

@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <climits>
+#include <cmath>
 #include <stdexcept>
 
 #include "sbcorla/util/sqlite.hpp"
@@ -12,7 +15,6 @@
 namespace sbcorla {
 
 namespace {
-constexpr int kBusyTimeoutMs = 30000;  // another process's write waits, never fails at once
 
 bool startsWithScheme(const std::string& location) {
   constexpr std::string_view kScheme = "sqlite:";
@@ -40,122 +42,153 @@ std::filesystem::path sqlitePathOf(const std::string& location) {
 StoreBackend sqliteBackend() {
   StoreBackend b;
   b.scheme = "sqlite";
-  b.open = [](const std::string& location, StoreAccess access) -> std::shared_ptr<LearnedStore> {
-    return std::make_shared<SqliteStore>(sqlitePathOf(location), redactedLocation(location), access);
+  b.open = [](const std::string& location, StoreAccess access,
+              const StoreOptions& options) -> std::shared_ptr<LearnedStore> {
+    return std::make_shared<SqliteStore>(sqlitePathOf(location), redactedLocation(location), access, options);
   };
   b.exists = [](const std::string& location) { return std::filesystem::exists(sqlitePathOf(location)); };
   b.file = [](const std::string& location) { return std::optional<std::filesystem::path>(sqlitePathOf(location)); };
   return b;
 }
 
-SqliteStore::SqliteStore(std::filesystem::path file, std::string location, Access access)
+template <class F>
+auto SqliteStore::locked(F&& f) const -> decltype(f()) {
+  const std::lock_guard lock(mutex_);
+  try {
+    return std::forward<F>(f)();
+  } catch (const SqliteBusy&) {
+    throw StoreLocked(location_, lockTimeoutSeconds_);
+  }
+}
+
+SqliteStore::SqliteStore(std::filesystem::path file, std::string location, Access access, const StoreOptions& options,
+                         bool immutable)
     : location_(std::move(location)),
       file_(std::move(file)),
       access_(access),
-      db_(std::make_unique<SqliteDatabase>(file_, kBusyTimeoutMs, access == Access::ReadOnly)),
-      chunks_(std::make_unique<SqliteChunkTables>(*db_, location_, access)),
-      coalitions_(std::make_unique<SqliteCoalitionTables>(*db_, access)) {}
+      lockTimeoutSeconds_(options.lockTimeoutSeconds) {
+  const auto mode = access == Access::ReadWrite ? SqliteMode::ReadWrite
+                    : immutable                 ? SqliteMode::Immutable
+                                                : SqliteMode::ReadOnly;
+  const double ms = std::min(options.lockTimeoutSeconds * 1000.0, static_cast<double>(INT_MAX));
+  locked([&] {
+    db_ = std::make_unique<SqliteDatabase>(file_, static_cast<int>(std::lround(ms)), mode);
+    chunks_ = std::make_unique<SqliteChunkTables>(*db_, location_, access);
+    coalitions_ = std::make_unique<SqliteCoalitionTables>(*db_, access);
+  });
+}
 
 SqliteStore::~SqliteStore() = default;
 
 bool SqliteStore::writable() const {
   const std::lock_guard lock(mutex_);
   if (access_ == Access::ReadWrite) return !db_->readOnly();
-  // Opened read-only: whether the file's permissions would let a ReadWrite open write it.
-  return ::access(file_.c_str(), W_OK) == 0;
+  // Opened read-only: whether a ReadWrite open would be allowed, i.e. whether the file can be
+  // written and its directory too (SQLite writes its -wal and -shm files beside it).
+  const std::filesystem::path dir = file_.has_parent_path() ? file_.parent_path() : std::filesystem::path(".");
+  return !db_->immutable() && ::access(file_.c_str(), W_OK) == 0 && ::access(dir.c_str(), W_OK | X_OK) == 0;
+}
+
+bool SqliteStore::immutable() const {
+  const std::lock_guard lock(mutex_);
+  return db_->immutable();
 }
 
 int SqliteStore::schemaVersion() const {
-  const std::lock_guard lock(mutex_);
-  return chunks_->fileVersion();
+  return locked([&] { return chunks_->fileVersion(); });
 }
 
 bool SqliteStore::integrityOk() const {
-  const std::lock_guard lock(mutex_);
-  return chunks_->integrityOk();
+  return locked([&] { return chunks_->integrityOk(); });
 }
 
 StoreResult SqliteStore::storeChunks(const std::vector<FirstLevelChunk>& chunks) {
-  const std::lock_guard lock(mutex_);
-  return chunks_->store(chunks);
+  return locked([&] { return chunks_->store(chunks); });
 }
 
 std::vector<StoredChunk> SqliteStore::queryStored(const std::optional<std::string>& outputType,
-                                                  const std::optional<std::string>& robotType) const {
-  const std::lock_guard lock(mutex_);
-  return chunks_->queryStored(outputType, robotType);
+                                                  const std::optional<std::string>& robotType,
+                                                  SkippedRows* skipped) const {
+  return locked([&] { return chunks_->queryStored(outputType, robotType, skipped); });
 }
 
-std::vector<FirstLevelChunk> SqliteStore::relevantTo(
-    const std::vector<std::string>& outputTypes, const std::vector<std::vector<std::string>>& robotSchemaSets) const {
-  const std::lock_guard lock(mutex_);
-  return chunks_->relevantTo(outputTypes, robotSchemaSets);
+std::vector<FirstLevelChunk> SqliteStore::relevantTo(const std::vector<std::string>& outputTypes,
+                                                     const std::vector<std::vector<std::string>>& robotSchemaSets,
+                                                     SkippedRows* skipped) const {
+  return locked([&] { return chunks_->relevantTo(outputTypes, robotSchemaSets, skipped); });
 }
 
 std::size_t SqliteStore::chunkCount() const {
-  const std::lock_guard lock(mutex_);
-  return chunks_->size();
+  return locked([&] { return chunks_->size(); });
 }
 
 std::size_t SqliteStore::recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds) {
-  const std::lock_guard lock(mutex_);
-  return chunks_->recordUse(keys, unixSeconds);
+  return locked([&] { return chunks_->recordUse(keys, unixSeconds); });
 }
 
 void SqliteStore::recordOutcomes(const std::vector<ChunkOutcomes>& outcomes) {
-  const std::lock_guard lock(mutex_);
-  chunks_->recordOutcomes(outcomes);
+  locked([&] { chunks_->recordOutcomes(outcomes); });
 }
 
 ChunkRecords SqliteStore::records() const {
-  const std::lock_guard lock(mutex_);
-  return chunks_->records();
+  return locked([&] { return chunks_->records(); });
 }
 
 PruneResult SqliteStore::prune(std::optional<std::size_t> capacity, bool dryRun) {
-  const std::lock_guard lock(mutex_);
-  return chunks_->prune(capacity, dryRun);
+  return locked([&] { return chunks_->prune(capacity, dryRun); });
 }
 
 StoreResult SqliteStore::storeCoalitions(const std::vector<CoalitionTemplate>& templates) {
-  const std::lock_guard lock(mutex_);
-  return coalitions_->store(templates);
+  return locked([&] { return coalitions_->store(templates); });
 }
 
-std::vector<CoalitionTemplate> SqliteStore::allCoalitions() const {
-  const std::lock_guard lock(mutex_);
-  return coalitions_->all();
+LearnedResult SqliteStore::storeLearned(const std::vector<FirstLevelChunk>& chunks,
+                                        const std::vector<ChunkOutcomes>& outcomes,
+                                        const std::vector<CoalitionTemplate>& templates) {
+  return locked([&] {
+    if (access_ == Access::ReadOnly) throw std::logic_error("the repository was opened read-only");
+    LearnedResult r;
+    try {
+      SqliteTransaction t(*db_);  // each table's own transaction is a savepoint of this one
+      r.chunks = chunks_->store(chunks);
+      if (!outcomes.empty()) chunks_->recordOutcomes(outcomes);
+      if (!templates.empty()) r.coalitions = coalitions_->store(templates);
+      t.commit();
+    } catch (...) {
+      coalitions_->forgetTables();  // the tables the first templates create are rolled back too
+      throw;
+    }
+    return r;
+  });
+}
+
+std::vector<CoalitionTemplate> SqliteStore::allCoalitions(SkippedRows* skipped) const {
+  return locked([&] { return coalitions_->all(skipped); });
 }
 
 CoalitionFound SqliteStore::visitServing(const CoalitionFilter& filter, const CoalitionVisit& visit) const {
-  const std::lock_guard lock(mutex_);
-  return coalitions_->visitServing(filter, visit);
+  return locked([&] { return coalitions_->visitServing(filter, visit); });
 }
 
-std::optional<CoalitionTemplate> SqliteStore::coalitionById(std::int64_t id) const {
-  const std::lock_guard lock(mutex_);
-  return coalitions_->byId(id);
+std::optional<CoalitionTemplate> SqliteStore::coalitionById(std::int64_t id, SkippedRows* skipped) const {
+  return locked([&] { return coalitions_->byId(id, skipped); });
 }
 
 std::size_t SqliteStore::coalitionCount() const {
-  const std::lock_guard lock(mutex_);
-  return coalitions_->size();
+  return locked([&] { return coalitions_->size(); });
 }
 
 std::size_t SqliteStore::pruneSameShape(bool dryRun) {
-  const std::lock_guard lock(mutex_);
-  return coalitions_->pruneSameShape(dryRun);
+  return locked([&] { return coalitions_->pruneSameShape(dryRun); });
 }
 
 std::vector<EvidenceRow> SqliteStore::evidence() const {
-  const std::lock_guard lock(mutex_);
-  return readEvidence(*db_);
+  return locked([&] { return readEvidence(*db_); });
 }
 
 void SqliteStore::addEvidence(const std::vector<EvidenceRow>& delta) {
-  const std::lock_guard lock(mutex_);
   if (access_ == Access::ReadOnly) throw std::logic_error("the evidence store was opened read-only");
-  sbcorla::addEvidence(*db_, delta);
+  locked([&] { sbcorla::addEvidence(*db_, delta); });
 }
 
 }  // namespace sbcorla

@@ -3,7 +3,9 @@
 // holding the chunk tables (chunk_tables.hpp), the coalition tables (coalition_tables.hpp)
 // and accommodation's evidence (evidence_table.hpp), through one connection. A mutex per
 // store serialises the calls, so that threads may share it (the connection's prepared
-// statements are reused from call to call).
+// statements are reused from call to call). A lock another writer held past the lock
+// timeout (StoreOptions) is thrown as StoreLocked naming the store; a repository in a place
+// that cannot be written is read as SqliteMode::ReadOnly says (util/sqlite.hpp).
 
 #include <filesystem>
 #include <memory>
@@ -30,7 +32,10 @@ StoreBackend sqliteBackend();
 class SqliteStore final : public LearnedStore {
  public:
   /// Opens `file` (ReadWrite: creating or upgrading it); `location` names it in messages.
-  SqliteStore(std::filesystem::path file, std::string location, Access access);
+  /// `immutable` (ReadOnly only) reads it as a file nothing changes, as SqliteDatabase does by
+  /// itself where the file cannot be written (tests force it).
+  SqliteStore(std::filesystem::path file, std::string location, Access access, const StoreOptions& options = {},
+              bool immutable = false);
   ~SqliteStore() override;
 
   [[nodiscard]] std::string location() const override { return location_; }
@@ -41,11 +46,12 @@ class SqliteStore final : public LearnedStore {
 
   StoreResult storeChunks(const std::vector<FirstLevelChunk>& chunks) override;
   [[nodiscard]] std::vector<StoredChunk> queryStored(const std::optional<std::string>& outputType,
-                                                     const std::optional<std::string>& robotType) const override;
+                                                     const std::optional<std::string>& robotType,
+                                                     SkippedRows* skipped) const override;
   using LearnedStore::relevantTo;
-  [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(
-      const std::vector<std::string>& outputTypes,
-      const std::vector<std::vector<std::string>>& robotSchemaSets) const override;
+  [[nodiscard]] std::vector<FirstLevelChunk> relevantTo(const std::vector<std::string>& outputTypes,
+                                                        const std::vector<std::vector<std::string>>& robotSchemaSets,
+                                                        SkippedRows* skipped) const override;
   [[nodiscard]] std::size_t chunkCount() const override;
   using LearnedStore::recordUse;
   std::size_t recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds) override;
@@ -54,21 +60,30 @@ class SqliteStore final : public LearnedStore {
   PruneResult prune(std::optional<std::size_t> capacity, bool dryRun) override;
 
   StoreResult storeCoalitions(const std::vector<CoalitionTemplate>& templates) override;
-  [[nodiscard]] std::vector<CoalitionTemplate> allCoalitions() const override;
+  LearnedResult storeLearned(const std::vector<FirstLevelChunk>& chunks, const std::vector<ChunkOutcomes>& outcomes,
+                             const std::vector<CoalitionTemplate>& templates) override;
+  [[nodiscard]] std::vector<CoalitionTemplate> allCoalitions(SkippedRows* skipped) const override;
   CoalitionFound visitServing(const CoalitionFilter& filter, const CoalitionVisit& visit) const override;
-  [[nodiscard]] std::optional<CoalitionTemplate> coalitionById(std::int64_t id) const override;
+  [[nodiscard]] std::optional<CoalitionTemplate> coalitionById(std::int64_t id, SkippedRows* skipped) const override;
   [[nodiscard]] std::size_t coalitionCount() const override;
   std::size_t pruneSameShape(bool dryRun) override;
 
   [[nodiscard]] std::vector<EvidenceRow> evidence() const override;
   void addEvidence(const std::vector<EvidenceRow>& delta) override;
 
+  /// Whether the file is read as immutable (a place that cannot be written).
+  [[nodiscard]] bool immutable() const;
+
  private:
+  /// Runs `f` under the mutex, a lock that outlasted the timeout thrown as StoreLocked.
+  template <class F>
+  auto locked(F&& f) const -> decltype(f());
   // Recursive: a visitor of visitServing may call back into the store (coalitionById).
   mutable std::recursive_mutex mutex_;
   std::string location_;
   std::filesystem::path file_;
   Access access_;
+  double lockTimeoutSeconds_;
   std::unique_ptr<SqliteDatabase> db_;
   std::unique_ptr<SqliteChunkTables> chunks_;
   std::unique_ptr<SqliteCoalitionTables> coalitions_;
