@@ -43,6 +43,10 @@ sbcorla_test(test_chunks test_chunks.cpp)
 sbcorla_test(test_repository test_repository.cpp)
 sbcorla_test(test_store_contract test_store_contract.cpp test_store_factory.cpp)
 sbcorla_test(test_repository_index test_repository_index.cpp test_repository_prune.cpp)
+# Read-only and locked repositories, rows of foreign writers (issue 36); SqliteStore itself to
+# force an immutable open.
+sbcorla_test(test_repository_access test_repository_access.cpp test_stored_rows.cpp)
+target_include_directories(test_repository_access PRIVATE ${PROJECT_SOURCE_DIR}/src/chunks)
 sbcorla_test(test_evolve_operators test_evolve_operators.cpp)
 sbcorla_test(test_el test_el.cpp)
 sbcorla_test(test_el_equivalence test_el_equivalence.cpp)

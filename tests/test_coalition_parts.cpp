@@ -33,6 +33,7 @@ std::size_t expectSameTemplates(const Problem& p, const TeamSolution& s, const s
   for (std::size_t i = 0; i < std::min(fast.size(), every.size()); ++i) {
     EXPECT_EQ(fast[i].key(), every[i].key()) << what << ", template " << i;
     EXPECT_DOUBLE_EQ(fast[i].cost(), every[i].cost()) << what << ", template " << i;
+    EXPECT_EQ(coalitionDefect(fast[i]), std::nullopt) << what << ", template " << i;  // import and ECA3 take it
   }
   return fast.size();
 }

@@ -50,13 +50,13 @@ std::string readText(const std::filesystem::path& path) {
 
 CliResult runCli(const std::vector<std::string>& args) { return runCliWithInput(args, std::nullopt); }
 
-CliResult runCliWithInput(const std::vector<std::string>& args, const std::optional<std::string>& standardInput) {
+namespace {
+
+CliResult run(std::vector<std::string> all, const std::optional<std::string>& standardInput) {
   TempDir tmp;
   const auto outPath = tmp.path() / "out";
   const auto errPath = tmp.path() / "err";
   const auto inPath = standardInput ? tmp.write("in", *standardInput) : std::filesystem::path("/dev/null");
-  std::vector<std::string> all{cliPath().string()};
-  all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -66,9 +66,9 @@ CliResult runCliWithInput(const std::vector<std::string>& args, const std::optio
   posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot run " + all[0]);
+  if (rc != 0) return {127, "", "cannot run " + all[0]};
   int status = 0;
   waitpid(pid, &status, 0);
   CliResult r;
@@ -77,6 +77,16 @@ CliResult runCliWithInput(const std::vector<std::string>& args, const std::optio
   r.err = readText(errPath);
   return r;
 }
+
+}  // namespace
+
+CliResult runCliWithInput(const std::vector<std::string>& args, const std::optional<std::string>& standardInput) {
+  std::vector<std::string> all{cliPath().string()};
+  all.insert(all.end(), args.begin(), args.end());
+  return run(std::move(all), standardInput);
+}
+
+CliResult runProgram(const std::vector<std::string>& argv) { return run(argv, std::nullopt); }
 
 SpecExample specExample() {
   const auto dir = sourceDir() / "tests" / "data" / "spec_example";

@@ -40,6 +40,9 @@ struct CliResult {
 CliResult runCli(const std::vector<std::string>& args);
 /// The same with `standardInput` as the command's standard input (nullopt: /dev/null).
 CliResult runCliWithInput(const std::vector<std::string>& args, const std::optional<std::string>& standardInput);
+/// Runs `argv[0]` (found on PATH when it has no '/') with the rest as its arguments, standard
+/// input /dev/null; exit code 127 when it cannot be run.
+CliResult runProgram(const std::vector<std::string>& argv);
 
 /// The specification's example team, task and solution (tests/data/spec_example, docs/model.md).
 struct SpecExample {
