@@ -79,7 +79,7 @@ void planLog(FilePlan& files, const std::filesystem::path& out) {
   if (::stat(out.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
     throw InputError(
         out.string(), 0, 0,
-        "--out must be a regular file (the CSV is read back to resume the study), got " + kindOf(st.st_mode));
+        "--out must be a regular file (the CSV is read back to resume the study), got " + fileKind(st.st_mode));
   const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
   if (files.directory("--out's directory", dir.string()).empty()) files.output("--out", out.string());
 }

@@ -34,15 +34,6 @@ std::filesystem::path directoryOf(const std::filesystem::path& p) {
 
 }  // namespace
 
-std::string kindOf(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 void addMaxInputOption(CLI::App& root) {
   maxInputMb = kDefaultMaxInputMb;  // a new parse starts from the default (the fuzz target parses many)
   root.add_option("--max-input-mb", maxInputMb,
@@ -57,7 +48,7 @@ FilePlan& FilePlan::input(std::string_view flag, const std::string& path) {
   if (path.empty()) return *this;
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) refuse(path, fmt::format("{}: cannot read: {}", flag, std::strerror(errno)));
-  if (!S_ISREG(st.st_mode)) refuse(path, fmt::format("{} must be a regular file, got {}", flag, kindOf(st.st_mode)));
+  if (!S_ISREG(st.st_mode)) refuse(path, fmt::format("{} must be a regular file, got {}", flag, fileKind(st.st_mode)));
   if (static_cast<std::uint64_t>(st.st_size) > maxInputBytes())
     refuse(path, fmt::format("{} is larger than --max-input-mb {:g}, got {:.1f} MB", flag, maxInputMb,
                              static_cast<double>(st.st_size) / (1024.0 * 1024.0)));
@@ -121,7 +112,7 @@ std::vector<std::string> FilePlan::directory(std::string_view flag, const std::s
   }
   if (!S_ISDIR(st.st_mode))
     refuse(path, missing.empty() ? fmt::format("{} must be a directory, got {}", flag,
-                                               S_ISREG(st.st_mode) ? "a file" : kindOf(st.st_mode))
+                                               S_ISREG(st.st_mode) ? "a file" : fileKind(st.st_mode))
                                  : fmt::format("{}: {} is not a directory", flag, dir.string()));
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     refuse(path, missing.empty() ? fmt::format("{}: cannot create files in directory {}: {}", flag, dir.string(),
@@ -139,7 +130,8 @@ FilePlan& FilePlan::repository(std::string_view flag, const std::string& path, b
              fmt::format("{}: no such repository (sbcorla learn, chunks harvest and chunks import create one)", flag));
     return output(flag, path);
   }
-  if (!S_ISREG(st.st_mode)) refuse(path, fmt::format("{} must be a repository file, got {}", flag, kindOf(st.st_mode)));
+  if (!S_ISREG(st.st_mode))
+    refuse(path, fmt::format("{} must be a repository file, got {}", flag, fileKind(st.st_mode)));
   if (::access(path.c_str(), R_OK) != 0) refuse(path, fmt::format("{}: cannot read: {}", flag, std::strerror(errno)));
   if (!written) {
     Entry e{std::string(flag), path, st.st_dev, st.st_ino, {}, false};

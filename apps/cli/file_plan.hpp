@@ -13,9 +13,6 @@
 
 namespace sbcorla::cli {
 
-/// What a file of this mode is, for a message: "a directory", "a FIFO", "a character device"...
-[[nodiscard]] std::string kindOf(mode_t mode);
-
 /// The input size limit (--max-input-mb), shared by every command.
 void addMaxInputOption(CLI::App& root);
 [[nodiscard]] std::uint64_t maxInputBytes();

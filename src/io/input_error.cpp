@@ -28,8 +28,8 @@ InputError::InputError(std::string file, int line, int column, std::string messa
       column_(column),
       message_(std::move(message)) {}
 
-namespace {
-std::string kindOf(mode_t mode) {
+std::string fileKind(mode_t mode) {
+  if (S_ISREG(mode)) return "a regular file";
   if (S_ISDIR(mode)) return "a directory";
   if (S_ISCHR(mode)) return "a character device";
   if (S_ISBLK(mode)) return "a block device";
@@ -37,7 +37,6 @@ std::string kindOf(mode_t mode) {
   if (S_ISSOCK(mode)) return "a socket";
   return "not a regular file";
 }
-}  // namespace
 
 std::string readInputText(const std::filesystem::path& path) {
   // Opened without blocking and checked before any read: a FIFO would wait for a writer,
@@ -52,7 +51,8 @@ std::string readInputText(const std::filesystem::path& path) {
   struct stat st {};
   if (::fstat(in.fd, &st) != 0)
     throw InputError(path.string(), 0, 0, std::string("cannot read file: ") + std::strerror(errno));
-  if (!S_ISREG(st.st_mode)) throw InputError(path.string(), 0, 0, "must be a regular file, got " + kindOf(st.st_mode));
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path.string(), 0, 0, "must be a regular file, got " + fileKind(st.st_mode));
   std::string text;
   text.reserve(static_cast<std::size_t>(st.st_size));
   std::array<char, 1 << 16> buffer{};

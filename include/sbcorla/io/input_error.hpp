@@ -2,6 +2,8 @@
 /// @file input_error.hpp
 /// @brief The error raised for bad input files: it names the file, the line and the value.
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -25,6 +27,10 @@ class InputError : public std::runtime_error {
   int column_;
   std::string message_;
 };
+
+/// @brief What a file of `mode` is, for messages: "a directory", "a FIFO", "a character
+/// device", ... ("a regular file" for one).
+[[nodiscard]] std::string fileKind(mode_t mode);
 
 /// @brief The whole content of an input file; throws InputError naming it when it cannot be
 /// read or is not a regular file (a directory, a FIFO, a device such as /dev/zero: checked
