@@ -412,14 +412,11 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   }
   if (packings == orderings) stopped = StopReason::IterationLimit;
   malformed += unreadable.size();
-  if (malformed > 0 && hooks_.warning) {
-    std::string rows;
-    for (const SkippedRow& row : unreadable) rows += (rows.empty() ? ": " : "; ") + skippedRowText(row);
+  if (malformed > 0 && hooks_.warning)
     hooks_.warning(
         fmt::format("{} coalition templates were skipped: not templates harvesting makes (a cycle, an edge "
                     "out of range, ...; written by another program?) or stored rows that cannot be read{}",
-                    malformed, rows));
-  }
+                    malformed, skippedRowsSuffix(unreadable)));
   SolveResult result = best.result(SolveStatus::Timeout, stopped);
   result.stats.extra = {{"templates_read", templates_ ? templates.size() : read},
                         {"templates_same_shape", sameShape},

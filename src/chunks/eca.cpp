@@ -83,14 +83,11 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
   const ChunkLibrary library(problem, std::move(chunks), params_.limits, ranking);
   const double built = termination.elapsed();
   const std::size_t malformed = library.rejectedMalformed() + unreadable.size();
-  if (malformed > 0 && hooks_.warning) {
-    std::string rows;
-    for (const SkippedRow& row : unreadable) rows += (rows.empty() ? ": " : "; ") + skippedRowText(row);
+  if (malformed > 0 && hooks_.warning)
     hooks_.warning(
         fmt::format("{} of the {} chunks read are not chunks harvesting makes (a cycle, an edge out of "
                     "range, ...; written by another program?) and were skipped{}",
-                    malformed, offered, rows));
-  }
+                    malformed, offered, skippedRowsSuffix(unreadable)));
 
   // The ordering: one entry per robot that some chunk covers, its type's index; the k-th
   // occurrence of a type is the k-th robot of that type (ids ascending).

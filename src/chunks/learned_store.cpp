@@ -21,6 +21,12 @@ std::string skippedRowText(const SkippedRow& row) {
                      row.why);
 }
 
+std::string skippedRowsSuffix(const SkippedRows& rows) {
+  std::string out;
+  for (const SkippedRow& row : rows) out += (out.empty() ? ": " : "; ") + skippedRowText(row);
+  return out;
+}
+
 std::vector<FirstLevelChunk> LearnedStore::query(const std::optional<std::string>& outputType,
                                                  const std::optional<std::string>& robotType) const {
   std::vector<FirstLevelChunk> out;

@@ -58,6 +58,8 @@ using SkippedRows = std::vector<SkippedRow>;
 
 /// @brief "chunk row 7 cannot be read (WHY)" ("coalition row ..." for a template).
 std::string skippedRowText(const SkippedRow& row);
+/// @brief ": TEXT; TEXT; ..." of every row, to end a warning ("" for none).
+std::string skippedRowsSuffix(const SkippedRows& rows);
 
 /// @brief How often a stored chunk was harvested and used, and how it fared when executed.
 struct ChunkUsage {
