@@ -10,6 +10,7 @@ set(SBCORLA_FUZZ_COVERAGE all CACHE STRING
     "What the fuzz targets see coverage of: all (every project target) or inputs (the readers and the command)")
 set_property(CACHE SBCORLA_FUZZ_COVERAGE PROPERTY STRINGS all inputs)
 set(SBCORLA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(SBCORLA_WITH_MPI "Spread studies and EL's islands over MPI ranks (needs OpenMPI: Debian's libopenmpi-dev)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -29,6 +30,14 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)  # COIN-OR CBC (Debian: coinor-libcbc-dev), the exact solver
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)  # cpp-httplib (Debian: libcpp-httplib-dev), the server
+if(SBCORLA_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C interface, from C++: not the removed C++ bindings
+  find_package(MPI COMPONENTS CXX)  # OpenMPI (Debian: libopenmpi-dev), `mpirun ... sbcorla experiment`
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "sbcorla: no MPI found: built without it (studies and islands run in one process)")
+    set(SBCORLA_WITH_MPI OFF)
+  endif()
+endif()
 
 # Warnings and sanitizers are applied through an interface target so that every
 # project target (library, CLI, tests, benches) is built the same way.

@@ -15,6 +15,7 @@ packages=(
   libsqlite3-dev                            # the chunk repository
   libcpp-httplib-dev                        # the planning server (sbcorla serve)
   coinor-libcbc-dev                         # CBC, the MILP solver behind --algo exact
+  libopenmpi-dev openmpi-bin                # studies and EL's islands over MPI ranks (mpirun)
   libgtest-dev libgmock-dev libbenchmark-dev                   # tests and benchmarks
   clang libclang-rt-14-dev                  # libFuzzer targets
   clang-format clang-tidy                   # scripts/format.sh, scripts/tidy.sh

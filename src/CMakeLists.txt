@@ -16,6 +16,7 @@
 #   experiment studies of chapter 5
 #   service    what every front end does around the library: solve requests, the online driver,
 #              the chunk exchange format
+#   cluster    the processes of one mpirun: a study's runs and EL's islands spread over ranks
 #   server     the planning server (`sbcorla serve`): jobs, sessions and the HTTP routes on cpp-httplib
 function(sbcorla_layer name)
   cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
@@ -104,6 +105,14 @@ sbcorla_layer(service
   SOURCES service/online_driver.cpp service/solve_request.cpp service/chunk_exchange.cpp service/learn_request.cpp
   DEPENDS online experiment io
   PRIVATE_LIBS Threads::Threads)
+
+sbcorla_layer(cluster
+  SOURCES cluster/mpi_world.cpp
+  DEPENDS experiment evolve
+  PRIVATE_LIBS $<$<BOOL:${SBCORLA_WITH_MPI}>:MPI::MPI_CXX>)
+if(SBCORLA_WITH_MPI)
+  target_compile_definitions(sbcorla_cluster PRIVATE SBCORLA_WITH_MPI)
+endif()
 
 sbcorla_layer(server
   SOURCES server/event_log.cpp server/problem_store.cpp server/job_board.cpp server/session_board.cpp

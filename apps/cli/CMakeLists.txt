@@ -4,7 +4,7 @@ add_library(sbcorla_cli_lib STATIC run_cli.cpp interrupt.cpp file_plan.cpp open_
             cmd_experiment.cpp cmd_params.cpp cmd_online.cpp cmd_simulate.cpp cmd_serve.cpp solver_flags.cpp run_guard.cpp solver_options.cpp
             draw_solution.cpp)
 target_include_directories(sbcorla_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sbcorla_cli_lib PUBLIC sbcorla sbcorla_server CLI11::CLI11 fmt::fmt)
+target_link_libraries(sbcorla_cli_lib PUBLIC sbcorla sbcorla_server sbcorla_cluster CLI11::CLI11 fmt::fmt)
 target_compile_definitions(sbcorla_cli_lib PRIVATE SBCORLA_VERSION="${PROJECT_VERSION}"
                            SBCORLA_WEB_ROOT="${CMAKE_BINARY_DIR}/web")  # where the web page is bundled
 add_executable(sbcorla_cli main.cpp)
