@@ -67,4 +67,8 @@ std::vector<const RunSpec*> pendingRuns(const Study& study, const std::vector<st
 /// @brief Runs the pending runs of `study` into `log` (whose header must be recordColumns()).
 StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& options);
 
+/// @brief What runs a study's pending runs into a log: runStudy (this process's threads) or,
+/// from the cluster layer, the ranks of an mpirun. Whatever runs them, the rows are the same.
+using StudyExecutor = std::function<StudySummary(const Study& study, CsvLog& log, const RunnerOptions& options)>;
+
 }  // namespace sbcorla
