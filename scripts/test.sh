@@ -30,10 +30,11 @@ if [ -z "${SBCORLA_SKIP_SANITIZERS:-}" ]; then
   for t in "${threaded[@]}"; do
     TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/bin/"$t" --gtest_brief=1
   done
-  # One tree holds the tests and the fuzz targets: the library is compiled once for both.
+  # One tree holds the tests and the fuzz targets: the library is compiled once for both. It is
+  # built without MPI: its tests cover that build (the normal one covers mpirun).
   phase "tests under AddressSanitizer + UndefinedBehaviorSanitizer"
   cmake -S . -B build-asan "${sanitizer_flags[@]}" -DSBCORLA_SANITIZE=address,undefined \
-    -DSBCORLA_BUILD_FUZZ=ON -DSBCORLA_FUZZ_COVERAGE=inputs >/dev/null
+    -DSBCORLA_BUILD_FUZZ=ON -DSBCORLA_FUZZ_COVERAGE=inputs -DSBCORLA_WITH_MPI=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   # Allocation stacks of 10 frames, not 30: a tenth less time in the allocator's unwinding.
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1:malloc_context_size=10 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -107,7 +107,7 @@ sbcorla_layer(service
   PRIVATE_LIBS Threads::Threads)
 
 sbcorla_layer(cluster
-  SOURCES cluster/mpi_world.cpp
+  SOURCES cluster/mpi_world.cpp cluster/distributed_study.cpp
   DEPENDS experiment evolve
   PRIVATE_LIBS $<$<BOOL:${SBCORLA_WITH_MPI}>:MPI::MPI_CXX>)
 if(SBCORLA_WITH_MPI)

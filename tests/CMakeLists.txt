@@ -137,6 +137,19 @@ if(EXISTS /usr/bin/python3)
   set_tests_properties(server.load_quick PROPERTIES TIMEOUT 300)
 endif()
 
+# Studies over MPI ranks (tests/cluster): mpirun against one process, with Debian's python3;
+# in a build without MPI, the refusal to run as one of several ranks.
+if(EXISTS /usr/bin/python3 AND NOT no_system_pytest)
+  set(with_mpi 0)
+  if(SBCORLA_WITH_MPI)
+    set(with_mpi 1)
+  endif()
+  add_test(NAME cluster.mpi_study COMMAND /usr/bin/python3 -m pytest -q -rs -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_mpi_study.py)
+  set_tests_properties(cluster.mpi_study PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "SBCORLA_CLI=$<TARGET_FILE:sbcorla_cli>;SBCORLA_WITH_MPI=${with_mpi};PYTHONDONTWRITEBYTECODE=1")
+endif()
+
 # The web page's browser tests (tests/browser, web/README.md), one test per file: node's test
 # runner drives Debian's Chromium, headless, through playwright-core (web/node_modules), each
 # file against a server of its own. The normal build only (not the sanitizer trees); skipped

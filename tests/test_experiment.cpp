@@ -154,6 +154,32 @@ TEST(Study, OptionalAlgorithmsMissingFromTheBuildAreLeftOutWithAWarning) {
   EXPECT_THAT(s.warnings[0], HasSubstr("opt.yaml:7: optional algorithm 'no_such_solver' is not in this build"));
 }
 
+// What rank 0 sends another rank (cluster/distributed_study.cpp): every field, exactly, for
+// every run of the project's studies and of the tiny one.
+TEST(RunSpec, JsonRoundTripsEveryField) {
+  std::vector<RunSpec> runs = parseStudy(kTinyStudy, "tiny.yaml", "quick").runs;
+  for (const auto& file : std::filesystem::directory_iterator(test::sourceDir() / "experiments"))
+    if (file.path().extension() == ".yaml")
+      for (const char* variant : {"quick", "full"})
+        for (const RunSpec& r : loadStudy(file.path(), variant).runs) runs.push_back(r);
+  ASSERT_GT(runs.size(), 100U);
+  std::set<std::string> options;
+  for (const RunSpec& r : runs) {
+    const RunSpec back = runSpecFromJson(nlohmann::json::parse(toJson(r).dump()));
+    EXPECT_EQ(back.key(), r.key());
+    EXPECT_EQ(back.timeLimit, r.timeLimit);
+    EXPECT_EQ(back.onlineTimeLimit, r.onlineTimeLimit);
+    EXPECT_EQ(back.params, r.params);
+    EXPECT_EQ(back.testSeed(), r.testSeed());
+    options.insert(r.optionsText());
+  }
+  EXPECT_GE(options.size(), 3U);  // first, trace, other, online=...: the options are exercised
+  EXPECT_THROW((void)runSpecFromJson(nlohmann::json{{"kind", "solve"}}), std::invalid_argument);
+  nlohmann::json wrong = toJson(runs.front());
+  wrong["app"] = "Z";
+  EXPECT_THROW((void)runSpecFromJson(wrong), std::invalid_argument);
+}
+
 TEST(CsvLog, QuotesRoundTripAndHalfWrittenLinesAreDropped) {
   for (const std::string cell : {"plain", "a,b", R"({"k":1,"m":"x"})", "say \"hi\"", ""})
     EXPECT_EQ(parseCsvLine(csvEscape(cell) + "," + csvEscape(cell)), (std::vector<std::string>{cell, cell}));

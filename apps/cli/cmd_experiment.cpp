@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "sbcorla/cluster/distributed_study.hpp"
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/study.hpp"
 #include "sbcorla/io/input_error.hpp"
@@ -85,6 +86,16 @@ void planLog(FilePlan& files, const std::filesystem::path& out) {
 }
 
 int runExperiment(const ExperimentOptions& o) {
+  // Under mpirun: every rank but 0 runs what rank 0 hands out, and nothing else (rank 0
+  // alone reads the CSV and writes it). Rank 0's pool is made first, so that whatever stops
+  // it (a bad file, a signal) tells the others to stop too.
+  const MpiWorld world;
+  if (!world.leader()) {
+    const StopOnSignal signals;
+    serveRuns(world, signals.flag());
+    return kOk;
+  }
+  RankPool ranks(world);
   FilePlan files;
   files.input("--study", o.study);
   const Study study = loadStudy(o.study, o.variant);  // InputError: exit 2 (main)
@@ -113,8 +124,9 @@ int runExperiment(const ExperimentOptions& o) {
   }
   if (log->truncatedPartialLine()) fmt::print(stderr, "note: {}: dropped a half-written last row\n", out.string());
   const auto pending = pendingRuns(study, log->existingRows());
-  fmt::print("study {} ({}): {} runs, {} already in {}, {} to run\n", study.name, o.variant, study.runs.size(),
-             study.runs.size() - pending.size(), out.string(), pending.size());
+  fmt::print("study {} ({}): {} runs, {} already in {}, {} to run{}\n", study.name, o.variant, study.runs.size(),
+             study.runs.size() - pending.size(), out.string(), pending.size(),
+             world.distributed() ? fmt::format(" on {} MPI ranks", world.size() - 1) : "");
   std::fflush(stdout);
   RunnerOptions options;
   options.jobs = o.jobs;
@@ -124,7 +136,7 @@ int runExperiment(const ExperimentOptions& o) {
   {
     const StopOnSignal signals;
     options.cancel = signals.flag();
-    s = runStudy(study, *log, options);
+    s = ranks.run(study, *log, options);
   }
   display.finish();
   fmt::print("{} runs written to {} in {}{}\n", s.progress.done, out.string(), clock(s.progress.elapsedSeconds),
@@ -156,8 +168,12 @@ Command addExperimentCommand(CLI::App& root) {
   app->footer(
       "A rerun skips the runs already in the CSV; Ctrl-C abandons the runs in flight (they are not "
       "written) so that the same command resumes. EL traces of runs with `trace: true` go to "
-      "STUDY-VARIANT-traces/ beside the CSV. Exit status 4 when a run's solution fails validation.");
-  return {app, [o] { return runExperiment(*o); }};
+      "STUDY-VARIANT-traces/ beside the CSV. Exit status 4 when a run's solution fails validation.\n"
+      "Under mpirun (mpirun -np N sbcorla experiment ...), rank 0 hands the runs out to the N-1 others, "
+      "one run per rank at a time, and writes the CSV; --jobs is then ignored. The rows are those of a "
+      "run in one process (times aside), so a study started under mpirun can be resumed without it and "
+      "the other way round.");
+  return {app, [o] { return runExperiment(*o); }, /*usesRanks=*/true};
 }
 
 }  // namespace sbcorla::cli

@@ -14,6 +14,9 @@ enum Exit : int { kOk = 0, kInvalid = 1, kBadInput = 2, kSolverInput = 3, kFailu
 struct Command {
   CLI::App* app;
   std::function<int()> run;
+  /// Whether it shares its work among the ranks of an mpirun; the others refuse to be run
+  /// under one, where each rank would do the whole work.
+  bool usesRanks = false;
 };
 
 Command addCheckCommand(CLI::App& root);

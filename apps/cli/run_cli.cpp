@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "file_plan.hpp"
+#include "sbcorla/cluster/mpi_world.hpp"
 #include "sbcorla/io/input_error.hpp"
 
 namespace {
@@ -54,8 +55,18 @@ int runCli(int argc, char** argv) {
     return rc == 0 ? kOk : kBadInput;
   }
   try {
-    for (const auto& c : commands)
-      if (c.app->parsed()) return c.run();
+    for (const auto& c : commands) {
+      if (!c.app->parsed()) continue;
+      if (!c.usesRanks && MpiWorld::launchedRanks() > 1) {
+        if (MpiWorld::launchedRank() == 0)
+          fmt::print(stderr,
+                     "error: sbcorla {} does not share its work among MPI ranks: each of the {} would do it "
+                     "whole; run it without mpirun (commands that use ranks: experiment)\n",
+                     c.app->get_name(), MpiWorld::launchedRanks());
+        return kBadInput;
+      }
+      return c.run();
+    }
   } catch (const sbcorla::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;

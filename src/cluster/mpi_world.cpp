@@ -3,6 +3,7 @@
 #include <chrono>
 #include <climits>
 #include <cstdlib>
+#include <initializer_list>
 #include <stdexcept>
 #include <string_view>
 #include <thread>
@@ -17,15 +18,21 @@ namespace sbcorla {
 
 namespace {
 
-/// A launcher's count of ranks, from the variable it sets in every process it starts.
-std::optional<int> rankCountFromEnvironment() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"}) {
+/// The first of the variables that holds a number in [low, INT_MAX].
+std::optional<int> numberFromEnvironment(std::initializer_list<const char*> names, long low) {
+  for (const char* name : names) {
     const char* value = std::getenv(name);
     if (!value || !*value) continue;
     char* end = nullptr;
     const long n = std::strtol(value, &end, 10);
-    if (*end == '\0' && n >= 1 && n <= INT_MAX) return static_cast<int>(n);
+    if (*end == '\0' && n >= low && n <= INT_MAX) return static_cast<int>(n);
   }
+  return std::nullopt;
+}
+
+/// A launcher's count of ranks, from the variable it sets in every process it starts.
+std::optional<int> rankCountFromEnvironment() {
+  if (auto n = numberFromEnvironment({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"}, 1)) return n;
   // A PMIx launcher that did not say how many: at least this one.
   if (std::getenv("PMIX_RANK")) return 1;
   return std::nullopt;
@@ -34,6 +41,10 @@ std::optional<int> rankCountFromEnvironment() {
 }  // namespace
 
 int MpiWorld::launchedRanks() { return rankCountFromEnvironment().value_or(1); }
+
+int MpiWorld::launchedRank() {
+  return numberFromEnvironment({"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}, 0).value_or(0);
+}
 
 #ifdef SBCORLA_WITH_MPI
 

@@ -1,5 +1,7 @@
 #include "sbcorla/experiment/run_spec.hpp"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 namespace sbcorla {
@@ -64,6 +66,46 @@ std::string joinKey(const std::vector<std::string>& cells) {
 }
 
 std::string RunSpec::key() const { return joinKey(identityCells()); }
+
+nlohmann::json toJson(const RunSpec& spec) {
+  nlohmann::json j{{"kind", runKindName(spec.kind)},
+                   {"series", spec.series},
+                   {"app", applicationInfo(spec.app).letter},
+                   {"robots", spec.robots},
+                   {"seed", spec.seed},
+                   {"algorithm", spec.algorithm},
+                   {"params", spec.params},
+                   {"time_limit", spec.timeLimit},
+                   {"stop_at_first", spec.stopAtFirst},
+                   {"trace", spec.trace},
+                   {"eca_team", spec.ecaTeam == EcaTeam::Same ? "same" : "other"}};
+  if (spec.onlineTimeLimit) j["online_time_limit"] = *spec.onlineTimeLimit;
+  return j;
+}
+
+RunSpec runSpecFromJson(const nlohmann::json& j) {
+  try {
+    RunSpec spec;
+    const auto kind = parseRunKind(j.at("kind").get<std::string>());
+    const auto app = parseApplication(j.at("app").get<std::string>());
+    if (!kind || !app) throw std::invalid_argument("unknown kind or application");
+    spec.kind = *kind;
+    spec.app = *app;
+    spec.series = j.at("series").get<std::string>();
+    spec.robots = j.at("robots").get<int>();
+    spec.seed = j.at("seed").get<std::uint64_t>();
+    spec.algorithm = j.at("algorithm").get<std::string>();
+    spec.params = j.at("params");
+    spec.timeLimit = j.at("time_limit").get<double>();
+    spec.stopAtFirst = j.at("stop_at_first").get<bool>();
+    spec.trace = j.at("trace").get<bool>();
+    spec.ecaTeam = j.at("eca_team").get<std::string>() == "other" ? EcaTeam::Other : EcaTeam::Same;
+    if (j.contains("online_time_limit")) spec.onlineTimeLimit = j.at("online_time_limit").get<double>();
+    return spec;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("not a run: ") + e.what());
+  }
+}
 
 std::string RunSpec::label() const {
   std::string s =

@@ -20,6 +20,14 @@ std::vector<const RunSpec*> pendingRuns(const Study& study, const std::vector<st
   return pending;
 }
 
+RunContext studyRunContext(const CsvLog& log, const RunnerOptions& options) {
+  RunContext context;
+  context.traceDir =
+      options.traceDir.empty() ? log.file().parent_path() / (log.file().stem().string() + "-traces") : options.traceDir;
+  context.scratchDir = options.scratchDir.empty() ? std::filesystem::temp_directory_path() : options.scratchDir;
+  return context;
+}
+
 StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -30,10 +38,7 @@ StudySummary runStudy(const Study& study, CsvLog& log, const RunnerOptions& opti
 
   unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size())));
-  RunContext base;
-  base.traceDir =
-      options.traceDir.empty() ? log.file().parent_path() / (log.file().stem().string() + "-traces") : options.traceDir;
-  base.scratchDir = options.scratchDir.empty() ? std::filesystem::temp_directory_path() : options.scratchDir;
+  RunContext base = studyRunContext(log, options);
 
   const auto cancelled = [&] { return options.cancel && options.cancel->load(); };
   // Every run's termination is a child of the study's, so a cancellation reaches it at once.

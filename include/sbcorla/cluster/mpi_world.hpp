@@ -38,6 +38,9 @@ class MpiWorld {
   /// @brief How many ranks the launcher that started this process started (1 when none did),
   /// from its environment: known before MPI is initialised.
   static int launchedRanks();
+  /// @brief This process's rank among them (0 when no launcher started it), from the same
+  /// environment.
+  static int launchedRank();
 
   [[nodiscard]] int rank() const { return rank_; }
   [[nodiscard]] int size() const { return size_; }

@@ -76,6 +76,12 @@ const std::vector<std::string>& identityColumns();
 /// @brief The key of identity cells read back from a CSV row.
 std::string joinKey(const std::vector<std::string>& identityCells);
 
+/// @brief Every field of a run, for another process to run it (runSpecFromJson reads it back
+/// exactly).
+nlohmann::json toJson(const RunSpec& spec);
+/// @brief A run from toJson's object; std::invalid_argument for anything else.
+RunSpec runSpecFromJson(const nlohmann::json& json);
+
 /// @brief The canonical text of a time limit in keys and CSV cells ("%.6g").
 std::string formatSeconds(double seconds);
 

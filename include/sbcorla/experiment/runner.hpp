@@ -60,6 +60,11 @@ struct StudySummary {
   bool cancelled = false;  ///< stopped before every run was done
 };
 
+/// @brief Where the runs of a study into `log` write: the options' directories, or their
+/// defaults (the traces beside the CSV, the scratch repositories in the system's temporary
+/// directory). No stop flag and no study termination yet.
+RunContext studyRunContext(const CsvLog& log, const RunnerOptions& options);
+
 /// @brief The runs of `study` whose key is not among `rows` (a CSV's rows, identity cells
 /// first), in study order.
 std::vector<const RunSpec*> pendingRuns(const Study& study, const std::vector<std::vector<std::string>>& rows);
