@@ -62,10 +62,10 @@ sbcorla_layer(generators
   DEPENDS model util)
 sbcorla_layer(search
   SOURCES search/termination.cpp search/solver.cpp search/incumbent.cpp search/potential_solution.cpp
-          search/team_assembler.cpp search/helper_sends.cpp search/role_binding.cpp search/asymtre.cpp search/sensor_search.cpp
+          search/team_assembler.cpp search/helper_sends.cpp search/role_binding.cpp search/asymtre.cpp search/sensor_search.cpp search/sensor_moves.cpp
   DEPENDS io model util)
 sbcorla_layer(evolve
-  SOURCES evolve/el_params.cpp evolve/genome_space.cpp evolve/genome.cpp evolve/fitness.cpp evolve/pruning_tables.cpp evolve/link_senders.cpp evolve/pruning.cpp
+  SOURCES evolve/el_params.cpp evolve/el_estimate.cpp evolve/genome_space.cpp evolve/genome.cpp evolve/fitness.cpp evolve/pruning_tables.cpp evolve/link_senders.cpp evolve/pruning.cpp
           evolve/selection.cpp evolve/duplicate_genomes.cpp evolve/el_solver.cpp evolve/el_trace.cpp
   DEPENDS search
   PRIVATE_LIBS Threads::Threads)

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "duplicate_genomes.hpp"
+#include "sbcorla/evolve/el_estimate.hpp"
 #include "sbcorla/evolve/fitness.hpp"
 #include "sbcorla/evolve/genome.hpp"
 #include "sbcorla/evolve/genome_space.hpp"
@@ -73,38 +74,83 @@ std::string ElSolver::summary(const SolveResult& r) const {
 
 ElSolver::ElSolver(ElParams params) : params_(params) { params_.validate(); }
 
+std::size_t ElSolver::workers() const {
+  return std::max<std::size_t>(
+      1, params_.threads > 0 ? static_cast<std::size_t>(params_.threads) : std::thread::hardware_concurrency());
+}
+
+std::optional<std::string> ElSolver::cannotFit(const Problem& input, const ResourceBudget& budget) const {
+  const Problem problem = withLimits(input, params_.maxSubteam, params_.maxHelp);
+  if (auto why = elMisfit(estimateEl(problem, workers()), static_cast<std::size_t>(params_.population), budget))
+    return "el: " + *why;
+  return std::nullopt;
+}
+
 SolveResult ElSolver::solve(const Problem& input, const Termination& termination, const ProgressFn& progress) {
-  const ElParams& P = params_;
+  ElParams P = params_;
   const Problem problem = withLimits(input, P.maxSubteam, P.maxHelp);
   const std::size_t n = problem.team.robotCount();
-  const GenomeSpace space(problem);
-  const std::size_t workers = std::max<std::size_t>(
-      1, P.threads > 0 ? static_cast<std::size_t>(P.threads) : std::thread::hardware_concurrency());
-  std::vector<Pruner> pruners;
-  for (std::size_t w = 0; w < workers; ++w) pruners.emplace_back(space, problem.team.limits());
+  const std::size_t workers = this->workers();
   const auto warn = [&](const std::string& message) {
     if (hooks_.warning) hooks_.warning(message);
   };
+  trace_.clear();
+  // The estimate before anything is built: a population that cannot fit the memory left,
+  // or whose first generation cannot end in the time left, shrinks to what fits; a space
+  // that leaves room for no two individuals is not built at all.
+  const ElEstimate estimate = estimateEl(problem, workers);
+  const ResourceBudget budget = budgetOf(termination);
+  // Half the time for the first generation, when it can have it: the generations after it
+  // are where EL improves.
+  constexpr double kFirstGenerationShare = 0.5;
+  ResourceBudget firstGeneration = budget;
+  if (firstGeneration.seconds) *firstGeneration.seconds *= kFirstGenerationShare;
+  std::string limitedBy;
+  const auto pop0 = static_cast<std::size_t>(P.population);
+  if (const auto why = elMisfit(estimate, pop0, firstGeneration)) {
+    constexpr std::size_t kFewest = 2;
+    const std::size_t fit = std::max(estimate.fittingPopulation(pop0, firstGeneration),
+                                     std::min(estimate.fittingPopulation(pop0, budget), kFewest));
+    if (fit == 0) {
+      Incumbent none(problem, termination, progress);
+      SolveResult skipped = none.result(SolveStatus::Timeout, StopReason::Completed);
+      skipped.stats.skipped.push_back("el: " + *why + "; not even two individuals fit");
+      skipped.stats.extra = {{"generations", 0},
+                             {"stop", "skipped"},
+                             {"population", 0},
+                             {"seed", P.seed},
+                             {"genome_connections", estimate.connections}};
+      skipped.stats.evolution = EvolutionFigures{0, "skipped", 0.0};
+      return skipped;
+    }
+    limitedBy = fmt::format("population {} instead of {}: {}", fit, P.population, *why);
+    warn("el: " + limitedBy);
+    P.population = static_cast<int>(fit);
+  }
+  const GenomeSpace space(problem);
+  std::vector<Pruner> pruners;
+  for (std::size_t w = 0; w < workers; ++w) pruners.emplace_back(space, problem.team.limits());
   for (const Sensor& s : problem.team.sensors())
     if (s.cost > P.maxSensorCost)
       warn(fmt::format("sensor '{}' costs {}, more than MAX_SENSOR_COST (-e {})", s.name, s.cost, P.maxSensorCost));
 
   Incumbent incumbent(problem, termination, progress);
-  trace_.clear();
   const Rng seedRng(P.seed);
   Rng breed = seedRng.split(kBreedStream);
   const auto pop = static_cast<std::size_t>(P.population);
   std::vector<Genome> population(pop);
   // Each genome from a stream of its own: the same population whatever the threads. At a
   // thousand robots this takes seconds (n(n-1) links per channel), so it polls the
-  // termination between genomes.
+  // termination between genomes and within each.
+  const std::function<bool()> stopDrawing = [&] { return termination.shouldStop(0); };
   const bool populated = parallelFor(
-      pop, workers,
-      [&](std::size_t i, std::size_t) {
-        Rng r = seedRng.split(i);
-        population[i] = randomGenome(space, P.connectRate, P.csConnectRate, r);
-      },
-      [&] { return termination.shouldStop(0); });
+                             pop, workers,
+                             [&](std::size_t i, std::size_t) {
+                               Rng r = seedRng.split(i);
+                               population[i] = randomGenome(space, P.connectRate, P.csConnectRate, r, stopDrawing);
+                             },
+                             stopDrawing) &&
+                         !termination.shouldStop(0);
 
   std::vector<Evaluated> evaluated(pop);
   // The last generation, whose evaluations identical genomes (the elite, parents copied
@@ -270,6 +316,7 @@ SolveResult ElSolver::solve(const Problem& input, const Termination& termination
                         {"threads", workers},
                         {"genome_nodes", space.nodeCount()},
                         {"genome_connections", space.connectionCount()}};
+  if (!limitedBy.empty()) result.stats.extra["population_limited"] = limitedBy;
   result.stats.evolution =
       EvolutionFigures{trace_.empty() ? 0 : trace_.back().generation, stop, trace_.empty() ? 0.0 : bestFitnessSoFar};
   return result;

@@ -49,10 +49,14 @@ std::vector<std::uint32_t> Genome::ids() const {
   return out;
 }
 
-Genome randomGenome(const GenomeSpace& space, double connectRate, double csConnectRate, Rng& rng) {
+Genome randomGenome(const GenomeSpace& space, double connectRate, double csConnectRate, Rng& rng,
+                    const std::function<bool()>& stop) {
+  constexpr std::uint32_t kPollEvery = 1u << 16;  // about a millisecond of draws
   Genome g(space.connectionCount());
-  for (std::uint32_t c = 0; c < space.connectionCount(); ++c)
+  for (std::uint32_t c = 0; c < space.connectionCount(); ++c) {
+    if ((c & (kPollEvery - 1)) == 0 && c > 0 && stop && stop()) return g;
     if (rng.chance(c < space.linkBegin() ? connectRate : csConnectRate)) g.set(c);
+  }
   return g;
 }
 

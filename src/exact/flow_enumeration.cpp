@@ -1,11 +1,14 @@
 #include "sbcorla/exact/flow_enumeration.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <optional>
 #include <set>
 #include <tuple>
 #include <unordered_map>
+
+#include <fmt/format.h>
 
 namespace sbcorla {
 
@@ -26,15 +29,82 @@ class Enumerator {
 
   void run() {
     out_.flows.assign(n_, std::vector<std::vector<Flow>>(p_.task.required.size()));
-    for (RobotId r = 0; r < n_ && !stopped_; ++r)
+    const bool probed = n_ > limits_.probeAbove && limits_.probeRobots > 0;
+    if (limits_.probeOnly && !probed) return;
+    const auto probe = static_cast<RobotId>(std::min<std::size_t>(n_, limits_.probeRobots));
+    const auto started = Termination::Clock::now();
+    // The probe's robots may take their share of the time, no more: past it the whole
+    // cannot finish either, and the rest of the time is the other phases'.
+    if (probed && stop_)
+      if (const auto left = stop_->remainingSeconds())
+        probeDeadline_ = started + std::chrono::duration_cast<Termination::Clock::duration>(
+                                       std::chrono::duration<double>(*left * probe / n_));
+    bool judged = false;
+    for (RobotId r = 0; r < n_ && !stopped_; ++r) {
+      if (probed && r == probe) {
+        judged = true;
+        probeDeadline_.reset();
+        judgeProbe(r, std::chrono::duration<double>(Termination::Clock::now() - started).count());
+        if (stopped_ || limits_.probeOnly) break;
+      }
       for (std::size_t k = 0; k < p_.task.required.size() && !stopped_; ++k) {
         const TypeId t = p_.task.required[k];
         out_.flows[r][k] = demand(r, t, team_.isOther(t) ? kAny : r).flows;
+        for (const Flow& f : out_.flows[r][k]) keptBytes_ += flowBytes(f);
+        if (keptBytes_ + kPlacedBytes * out_.placed.size() > limits_.bytes) stopped_ = true;
       }
-    if (stopped_) out_.complete = false;
+    }
+    // A probe cut short (by the termination or a limit) is a probe that did not fit.
+    if (probed && !judged && n_ > probe && stopped_) judgeProbe(0, 0);
+    if (stopped_ || limits_.probeOnly) out_.complete = false;
   }
 
  private:
+  // ---- the probe -------------------------------------------------------------------
+  /// Bytes of a flow kept: its two vectors and their elements.
+  static std::uint64_t flowBytes(const Flow& f) {
+    return sizeof(Flow) + 2 * kAllocationBytes + sizeof(std::uint32_t) * f.placed.size() +
+           sizeof(RobotId) * f.robots.size();
+  }
+  static constexpr std::uint64_t kAllocationBytes = 16;  // malloc's header per vector
+  static constexpr std::uint64_t kPlacedBytes = 300;     // a placed node, its feeds and its key
+
+  /// After the first `done` robots (in `seconds`): whether the whole team's enumeration,
+  /// extrapolated (each robot's flows are its own, so they grow with the robots), passes a
+  /// limit; if so it stops with the reason. done == 0: the probe itself did not finish.
+  void judgeProbe(RobotId done, double seconds) {
+    if (done == 0) {
+      out_.skipped = fmt::format("the first {} robots alone took more than their share of the time, or passed a limit",
+                                 limits_.probeRobots);
+      stopped_ = true;
+      return;
+    }
+    const double scale = static_cast<double>(n_) / done;
+    std::uint64_t bytes = 0;
+    for (RobotId r = 0; r < done; ++r)
+      for (const auto& perType : out_.flows[r])
+        for (const Flow& f : perType) bytes += flowBytes(f);
+    const double placed = scale * static_cast<double>(out_.placed.size());
+    const double projectedBytes = scale * static_cast<double>(bytes + kPlacedBytes * out_.placed.size());
+    const double projectedSeconds = scale * seconds;
+    const auto limit = stop_ ? stop_->remainingSeconds() : std::nullopt;
+    const std::string from = fmt::format("extrapolated from the first {} robots", done);
+    const auto gb = [](double b) { return b / (1024.0 * 1024.0 * 1024.0); };
+    if (placed > static_cast<double>(limits_.total))
+      out_.skipped = fmt::format("about {:.2g} placed nodes at {} robots ({}), more than max_placed {}", placed, n_,
+                                 from, limits_.total);
+    else if (projectedBytes > static_cast<double>(limits_.bytes))
+      out_.skipped = fmt::format("about {:.2f} GB of flows at {} robots ({}), more than max_flow_bytes {}",
+                                 gb(projectedBytes), n_, from, limits_.bytes);
+    else if (limits_.budgetBytes && projectedBytes > static_cast<double>(*limits_.budgetBytes))
+      out_.skipped = fmt::format("about {:.2f} GB of flows at {} robots ({}), more than the {:.2f} GB of memory left",
+                                 gb(projectedBytes), n_, from, gb(static_cast<double>(*limits_.budgetBytes)));
+    else if (limit && projectedSeconds > *limit)
+      out_.skipped =
+          fmt::format("about {:.1f} s at {} robots ({}), more than its {:.1f} s", projectedSeconds, n_, from, *limit);
+    if (!out_.skipped.empty()) stopped_ = true;
+  }
+
   // ---- tables ----------------------------------------------------------------------
   std::uint32_t instanceId(const SchemaInstance& i) {
     const auto key = std::make_tuple(i.robot, i.schema, i.role, i.about);
@@ -110,7 +180,10 @@ class Enumerator {
 
   /// Counts a unit of work; true once the termination has fired (then everything unwinds).
   bool tick() {
-    if ((++out_.combinations & 255u) == 0 && stop_ && stop_->shouldStop(0)) stopped_ = true;
+    if ((++out_.combinations & 255u) == 0 && stop_ &&
+        (stop_->shouldStop(0) || stop_->memoryPressure() ||
+         (probeDeadline_ && Termination::Clock::now() >= *probeDeadline_)))
+      stopped_ = true;
     return stopped_;
   }
 
@@ -319,6 +392,8 @@ class Enumerator {
   FlowLimits limits_;
   const Termination* stop_;
   bool stopped_ = false;
+  std::uint64_t keptBytes_ = 0;                                  // of the flows kept in out_.flows
+  std::optional<Termination::Clock::time_point> probeDeadline_;  // while the probe runs
   FlowSet& out_;
   std::map<std::tuple<RobotId, SchemaId, Role, RobotId>, std::uint32_t> instanceIds_;
   std::map<std::vector<std::uint32_t>, std::uint32_t> placedIds_;

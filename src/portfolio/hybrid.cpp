@@ -75,6 +75,7 @@ struct Member {
   SolveResult result;
   std::exception_ptr error;
   bool outOfMemory = false;  // its best so far is what it offered to the shared best
+  std::string skipped;       // why its estimate did not fit the budget (then it did not run)
 };
 
 /// The portfolio's shared best, the log of its improvements, and progress to the caller.
@@ -140,10 +141,17 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     if (auto start = start_(); start && validate(problem, *start).valid())
       shared.offer("start", computeFigures(problem, *start), &*start);
   for (Member& m : members) m.solver->setIncumbentSource([&shared] { return shared.solution(); });
+  // A member whose estimate from the team's size does not fit the time or memory left is
+  // not started, rather than started and stopped: it would take a core and memory the
+  // others use (EL's population at thousands of robots).
+  const ResourceBudget budget = budgetOf(termination);
+  for (Member& m : members)
+    if (const auto why = m.solver->cannotFit(problem, budget)) m.skipped = *why;
   std::atomic<bool> stop{false};  // a member proved optimality, or failed
   {
     std::vector<std::jthread> threads;
     for (Member& m : members) {
+      if (!m.skipped.empty()) continue;
       threads.emplace_back([&, mp = &m] {
         Termination t = termination.child();
         t.cancelOn(&stop);
@@ -179,6 +187,12 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
                        {"cost", m.result.figures.cost},
                        {"first_solution_s", first >= 0 ? nlohmann::json(first) : nlohmann::json()}};
     if (m.outOfMemory) summary[m.name]["stopped_by"] = std::string(stopReasonName(StopReason::MemoryLimit));
+    if (!m.skipped.empty()) {
+      summary[m.name]["status"] = "skipped";
+      summary[m.name]["skipped"] = m.skipped;
+      best.stats.skipped.push_back(m.skipped);
+    }
+    for (const std::string& phase : m.result.stats.skipped) best.stats.skipped.push_back(phase);
     anyOptimal = anyOptimal || m.result.status == SolveStatus::Optimal;
     allInfeasible = allInfeasible && m.result.status == SolveStatus::Infeasible;
     if (!m.result.figures.assigned.empty() && (from.empty() || isBetter(m.result.figures, best.figures))) {

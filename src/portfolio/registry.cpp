@@ -34,6 +34,10 @@ class MinSuccessGuard final : public Solver {
   void setIncumbentSource(IncumbentSource source) override { inner_->setIncumbentSource(std::move(source)); }
   void setHooks(SearchHooks hooks) override { inner_->setHooks(std::move(hooks)); }
   [[nodiscard]] bool provesUnderMinSuccess() const override { return inner_->provesUnderMinSuccess(); }
+  [[nodiscard]] std::optional<std::string> cannotFit(const Problem& problem,
+                                                     const ResourceBudget& budget) const override {
+    return inner_->cannotFit(problem, budget);
+  }
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) override {
     SolveResult r = inner_->solve(problem, termination, progress);
     if (problem.task.minSuccess && !inner_->provesUnderMinSuccess()) {

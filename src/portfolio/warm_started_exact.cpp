@@ -115,6 +115,7 @@ SolveResult WarmStartedExactSolver::solve(const Problem& problem, const Terminat
   result.bound = proved.bound;
   result.stats.iterations = proved.stats.iterations;
   result.stats.extra = proved.stats.extra;
+  result.stats.skipped = proved.stats.skipped;
   result.stats.extra["sensor_sets"] = sensorSets;
   result.stats.extra["gap"] =
       result.status == SolveStatus::Optimal ? 0.0 : relativeGap(result.figures, proved.bound).value_or(1.0);

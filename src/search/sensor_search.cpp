@@ -13,6 +13,7 @@
 #include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/search/incumbent.hpp"
 #include "sbcorla/util/random.hpp"
+#include "sensor_moves.hpp"
 
 namespace sbcorla {
 
@@ -98,7 +99,13 @@ class SensorSets {
         }
   }
   [[nodiscard]] std::size_t size() const { return keys_.size(); }
-  [[nodiscard]] SensorId kind(std::size_t i) const { return keys_[i].second; }
+  /// The sensor kind of each unit, in unit order.
+  [[nodiscard]] std::vector<std::uint32_t> kinds() const {
+    std::vector<std::uint32_t> out;
+    out.reserve(keys_.size());
+    for (const auto& key : keys_) out.push_back(key.second);
+    return out;
+  }
 
   [[nodiscard]] std::vector<char> usedBy(const TeamSolution& s) const {
     std::vector<char> on(keys_.size(), 0);
@@ -124,33 +131,6 @@ class SensorSets {
   std::vector<std::pair<RobotId, SensorId>> keys_;
   std::map<std::pair<RobotId, SensorId>, std::size_t> index_;
 };
-
-/// Drops first (they save a sensor outright), then swaps within a kind, then adds, each
-/// group in a seeded random order.
-std::vector<std::vector<char>> neighbours(const SensorSets& sets, const std::vector<char>& on, Rng& rng) {
-  std::vector<std::vector<char>> drops, swaps, adds;
-  for (std::size_t u = 0; u < on.size(); ++u) {
-    auto next = on;
-    next[u] = static_cast<char>(!on[u]);
-    if (!on[u]) {
-      adds.push_back(std::move(next));
-      continue;
-    }
-    for (std::size_t v = 0; v < on.size(); ++v)
-      if (!on[v] && sets.kind(v) == sets.kind(u)) {
-        auto swapped = next;
-        swapped[v] = 1;
-        swaps.push_back(std::move(swapped));
-      }
-    drops.push_back(std::move(next));
-  }
-  std::vector<std::vector<char>> all;
-  for (auto* group : {&drops, &swaps, &adds}) {
-    rng.shuffle(*group);
-    for (auto& n : *group) all.push_back(std::move(n));
-  }
-  return all;
-}
 
 /// Two to four random sensors switched on or off.
 std::vector<char> kick(std::vector<char> on, Rng& rng) {
@@ -231,6 +211,7 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
       current.figures = best.figures();
     }
     std::set<std::vector<char>> tried;
+    const std::vector<std::uint32_t> kinds = sets->kinds();
     std::uint64_t fruitless = 0, phaseKicks = 0, improvementsAtKick = best.stats().improvements;
     while (!current.figures.assigned.empty() && !(stop = termination.check(evaluations))) {
       // Local search: the first better neighbour of the current solution's sensors, until none.
@@ -238,10 +219,11 @@ SolveResult SensorSearchSolver::solve(const Problem& problem, const Termination&
         moved = false;
         const std::vector<char> on = sets->usedBy(current.solution);
         tried.insert(on);
-        for (const auto& next : neighbours(*sets, on, rng)) {
+        detail::SensorMoves moves(on, kinds, rng);
+        while (const auto next = moves.next()) {
           if ((stop = termination.check(evaluations))) break;
-          if (!tried.insert(next).second) continue;
-          if (auto found = judge(sets, &next); found && isBetter(found->figures, current.figures)) {
+          if (!tried.insert(*next).second) continue;
+          if (auto found = judge(sets, &*next); found && isBetter(found->figures, current.figures)) {
             current = std::move(*found);
             moved = true;
             break;

@@ -1,5 +1,7 @@
 #include "sbcorla/search/solver.hpp"
 
+#include "sbcorla/util/memory.hpp"
+
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -54,7 +56,19 @@ nlohmann::json SolveStats::toJson() const {
   j["improvements"] = improvements;
   j["stopped_by"] = std::string(stopReasonName(stoppedBy));
   for (const auto& [k, v] : extra.items()) j[k] = v;
+  if (!skipped.empty()) j["skipped"] = skipped;
   return j;
+}
+
+ResourceBudget budgetOf(const Termination& termination) {
+  ResourceBudget b;
+  b.seconds = termination.remainingSeconds();
+  if (const auto limit = termination.memoryLimitBytes()) {
+    const auto usable = static_cast<std::uint64_t>(termination.pressureShare() * static_cast<double>(*limit));
+    const std::uint64_t held = residentMemoryBytes();
+    b.bytes = usable > held ? usable - held : 0;
+  }
+  return b;
 }
 
 }  // namespace sbcorla

@@ -43,10 +43,25 @@ Termination& Termination::memoryLimit(std::uint64_t bytes, double pressureShare)
   return *this;
 }
 
-bool Termination::memoryPast(const double* share) const {
+const Termination* Termination::nearestMemoryLimit() const {
   const Termination* nearest = nullptr;
   for (const Termination* t = this; t; t = t->parent_)
     if (t->memoryLimit_ && (!nearest || t->memoryLimit_ < nearest->memoryLimit_)) nearest = t;
+  return nearest;
+}
+
+std::optional<std::uint64_t> Termination::memoryLimitBytes() const {
+  const Termination* nearest = nearestMemoryLimit();
+  return nearest ? std::optional(nearest->memoryLimit_) : std::nullopt;
+}
+
+double Termination::pressureShare() const {
+  const Termination* nearest = nearestMemoryLimit();
+  return nearest ? nearest->pressureShare_ : kPressureShare;
+}
+
+bool Termination::memoryPast(const double* share) const {
+  const Termination* nearest = nearestMemoryLimit();
   if (!nearest) return false;
   const double fraction = share ? *share : nearest->pressureShare_;
   return static_cast<double>(residentMemoryBytes()) > fraction * static_cast<double>(nearest->memoryLimit_);

@@ -191,6 +191,9 @@ SolveOutcome SolveJob::run() {
   for (const UncoveredRobots& gap : result.stats.uncovered)
     out.warnings.push_back(fmt::format("no chunk gives robot type {} ({}) {}: those robots are not assigned",
                                        gap.robotType, fmt::join(gap.robots, " "), fmt::join(gap.missingTypes, ", ")));
+  for (const std::string& phase : result.stats.skipped)
+    out.warnings.push_back(
+        fmt::format("skipped {} (its estimate at {} robots does not fit the limits)", phase, p.team.robotCount()));
   out.unserved = unservedText(p, result);
   return out;
 }

@@ -45,11 +45,17 @@ class ElSolver final : public Solver {
   void setHooks(SearchHooks hooks) override { hooks_ = std::move(hooks); }
 
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+  /// @brief Whether the genome space and a first generation of the whole population fit
+  /// `budget` (el_estimate.hpp). Run alone, EL instead shrinks its population to what fits,
+  /// and is skipped only when not even two individuals do.
+  [[nodiscard]] std::optional<std::string> cannotFit(const Problem& problem,
+                                                     const ResourceBudget& budget) const override;
 
   /// @brief The trace of the last solve, one row per generation.
   [[nodiscard]] const std::vector<ElGeneration>& trace() const { return trace_; }
 
  private:
+  [[nodiscard]] std::size_t workers() const;
   ElParams params_;
   SearchHooks hooks_;
   std::vector<ElGeneration> trace_;

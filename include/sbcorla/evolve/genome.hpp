@@ -5,6 +5,7 @@
 /// crossover, single-connection mutation, delete_alternate_ways).
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -79,8 +80,11 @@ class Genome {
 };
 
 /// @brief Algorithm 3, step 2: every local and goal connection present with probability
-/// `connectRate` (κ), every link with probability `csConnectRate` (ρ).
-Genome randomGenome(const GenomeSpace& space, double connectRate, double csConnectRate, Rng& rng);
+/// `connectRate` (κ), every link with probability `csConnectRate` (ρ). `stop`, when given,
+/// is polled every few thousand connections (at ten thousand robots one genome takes
+/// seconds); once it says yes the genome is returned unfinished.
+Genome randomGenome(const GenomeSpace& space, double connectRate, double csConnectRate, Rng& rng,
+                    const std::function<bool()>& stop = {});
 
 /// @brief Figure 4.1's crossover at connection `point` (S_i -> S_j) of `first`: the
 /// connection itself and every connection leaving S_j or a node downstream of S_j in

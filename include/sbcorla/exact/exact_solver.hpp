@@ -68,6 +68,10 @@ class ExactSolver final : public Solver {
   /// @brief Throws std::invalid_argument when the start solution is not valid for `problem`,
   /// InputError when its file cannot be read.
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+  /// @brief Above FlowLimits::probeAbove robots: whether the flow enumeration, probed on its
+  /// first robots and extrapolated, passes a limit, the memory or the time `budget` leaves.
+  [[nodiscard]] std::optional<std::string> cannotFit(const Problem& problem,
+                                                     const ResourceBudget& budget) const override;
 
  private:
   ExactParams params_;

@@ -11,7 +11,9 @@
 /// consumer of the outer one at lower cost), so the enumeration stays finite and exact.
 
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "sbcorla/model/task.hpp"
@@ -38,8 +40,16 @@ struct Flow {
 
 /// @brief Bounds on the enumeration; hitting one makes it incomplete (no proof of optimality).
 struct FlowLimits {
-  std::size_t perDemand = 200000;  ///< flows kept for one (robot, type, subject) demand
-  std::size_t total = 1000000;     ///< placed nodes in all (about 300 bytes each)
+  std::size_t perDemand = 200000;                ///< flows kept for one (robot, type, subject) demand
+  std::size_t total = 1000000;                   ///< placed nodes in all (about 300 bytes each)
+  std::uint64_t bytes = std::uint64_t{2} << 30;  ///< the flows and placed nodes kept, in bytes
+  /// Above this many robots the enumeration first enumerates `probeRobots` robots and
+  /// extrapolates to the team: when the whole would pass a limit, the memory budget or the
+  /// time left, it stops there and says why (FlowSet::skipped) instead of starting it.
+  std::size_t probeAbove = 1000;
+  std::size_t probeRobots = 16;
+  std::optional<std::uint64_t> budgetBytes;  ///< memory the enumeration may add (none: no limit)
+  bool probeOnly = false;                    ///< stop after the probe (an estimate, no flows kept)
 };
 
 /// @brief All flows of a problem.
@@ -50,6 +60,9 @@ struct FlowSet {
   std::vector<std::vector<std::vector<Flow>>> flows;
   bool complete = true;            ///< false when a limit cut the enumeration
   std::uint64_t combinations = 0;  ///< sub-flow combinations examined
+  /// Why the probe found that the whole enumeration would not fit (then it is incomplete
+  /// and holds only the probe's flows); empty when it was not probed or fits.
+  std::string skipped;
 };
 
 /// @brief The robot sending to a receive node: the owner of its single feed.

@@ -55,6 +55,11 @@ class WarmStartedExactSolver final : public Solver {
   void setIncumbentSource(IncumbentSource source) override { external_ = std::move(source); }
   /// @brief Stats: the exact solver's, with `sensor_sets` (sensor sets the warm starts judged).
   SolveResult solve(const Problem& problem, const Termination& termination, const ProgressFn& progress = {}) override;
+  /// @brief The exact solver's (its warm start, CA and the sensor search, always fits).
+  [[nodiscard]] std::optional<std::string> cannotFit(const Problem& problem,
+                                                     const ResourceBudget& budget) const override {
+    return ExactSolver(params_.exact).cannotFit(problem, budget);
+  }
 
  private:
   WarmStartParams params_;

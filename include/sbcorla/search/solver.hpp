@@ -64,6 +64,9 @@ struct SolveStats {
   std::optional<EvolutionFigures> evolution;
   /// The portfolios: the member whose solution was returned (empty: none, or not a portfolio).
   std::string bestFrom;
+  /// Phases (or portfolio members) not started because their estimate from the problem's
+  /// size did not fit the time or memory left, each "name: why" (`skipped`).
+  std::vector<std::string> skipped;
 
   /// @brief All of it as JSON (the solution file's `stats`).
   [[nodiscard]] nlohmann::json toJson() const;
@@ -130,6 +133,16 @@ struct SearchHooks {
   std::function<void(const GenerationReport&, const TeamSolution&)> generation;
 };
 
+/// @brief The time and memory a search may still take: what the size estimates are held to.
+struct ResourceBudget {
+  std::optional<double> seconds;       ///< nullopt: no time limit
+  std::optional<std::uint64_t> bytes;  ///< more resident memory it may add; nullopt: no limit
+};
+
+/// @brief The budget `termination` leaves now: its time left, and its memory limit's
+/// pressure share less what the process holds already.
+ResourceBudget budgetOf(const Termination& termination);
+
 /// @brief A search. Parameters are given (and validated) at construction.
 class Solver {
  public:
@@ -148,6 +161,15 @@ class Solver {
   /// a search with no warnings and no generations).
   virtual void setHooks(SearchHooks hooks) {  // NOLINT(performance-unnecessary-value-param)
     static_cast<void>(hooks);
+  }
+  /// @brief Why this search cannot fit `budget` at this problem's size, estimated from the
+  /// team's size before anything is built (e.g. EL's population of n(n-1) links per
+  /// channel), or nullopt when it may run. A portfolio does not start a member that says so.
+  /// The default: every search fits.
+  [[nodiscard]] virtual std::optional<std::string> cannotFit(const Problem& problem,
+                                                             const ResourceBudget& budget) const {
+    static_cast<void>(problem), static_cast<void>(budget);
+    return std::nullopt;
   }
   /// @brief Whether the status and bound of this search stay honest under a task's
   /// min_success (its proofs account for the floor). The registry's guard turns the

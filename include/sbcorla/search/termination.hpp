@@ -38,6 +38,10 @@ class Termination {
   /// of this one or its ancestors (false without one): where a phase gives up its
   /// structure before the whole search must stop.
   [[nodiscard]] bool memoryPressure() const;
+  /// @brief The nearest memory limit of this one or its ancestors, or nullopt without one.
+  [[nodiscard]] std::optional<std::uint64_t> memoryLimitBytes() const;
+  /// @brief The pressure share of that nearest limit (kPressureShare without one).
+  [[nodiscard]] double pressureShare() const;
   /// @brief The default share of the memory limit at which memoryPressure() says yes.
   static constexpr double kPressureShare = 0.75;
   /// @brief Stop (as cancelled) as soon as `predicate` returns true. It is polled wherever
@@ -74,6 +78,8 @@ class Termination {
   std::function<bool()> predicate_;
   std::uint64_t memoryLimit_ = 0;
   double pressureShare_ = kPressureShare;
+  /// The one of this one and its ancestors with the smallest memory limit (null: none).
+  [[nodiscard]] const Termination* nearestMemoryLimit() const;
   /// Resident memory past `share` (or, when null, the pressure share) of the nearest limit.
   [[nodiscard]] bool memoryPast(const double* share) const;
   const Termination* parent_ = nullptr;
