@@ -7,7 +7,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-#include <set>
+#include <string_view>
+#include <unordered_set>
 
 #include "../src/search/sensor_moves.hpp"
 #include "sbcorla/evolve/el_estimate.hpp"
@@ -94,7 +95,9 @@ TEST(ScaleBudget, FlowProbeSaysSkipForABigTeamWithoutEnumeratingIt) {
   limits.probeAbove = 100;
   limits.total = 1000;  // far fewer placed nodes than 2,000 robots need
   const Problem p = generateApplication(Application::A, 2000, 1);
-  const FlowSet probe = enumerateFlows(p, limits);
+  Termination t;
+  t.timeLimit(1);  // the probe's 16 robots get 16/2000 of it
+  const FlowSet probe = enumerateFlows(p, limits, &t);
   EXPECT_FALSE(probe.skipped.empty());
   EXPECT_FALSE(probe.complete);
   std::size_t robotsWithFlows = 0;
@@ -119,7 +122,7 @@ TEST(ScaleBudget, ExactWhoseEnumerationCannotFitSaysSoAndStillAnswers) {
   params.limits.total = 50;  // the probe's robots alone pass it
   ExactSolver exact(params);
   Termination t;
-  t.timeLimit(30);
+  t.timeLimit(2);
   const SolveResult r = exact.solve(p, t);
   expectValid(p, r);
   EXPECT_EQ(r.stats.extra["enumeration_complete"], false);
@@ -142,20 +145,20 @@ TEST(ScaleBudget, HybridWithATinyMemoryLimitSkipsWhatCannotFitAndStaysValid) {
 }
 
 TEST(ScaleBudget, SensorMovesListEveryNeighbourOnceInBothModes) {
-  for (const std::size_t units : {40u, 3000u}) {  // 3,000 units of one kind: past kListedSwaps
+  for (const std::size_t units : {40u, 2100u}) {  // 2,100 units of one kind: past kListedSwaps
     std::vector<char> on(units, 0);
     std::vector<std::uint32_t> kinds(units, 0);
     for (std::size_t u = 0; u < units; u += 2) on[u] = 1;
     const std::size_t half = units / 2;
     const std::size_t expected = half + half * half + half;  // drops, swaps, adds
-    ASSERT_EQ(half * half > detail::SensorMoves::kListedSwaps, units == 3000u);
+    ASSERT_EQ(half * half > detail::SensorMoves::kListedSwaps, units == 2100u);
     Rng rng(7);
     detail::SensorMoves moves(on, kinds, rng);
-    std::set<std::vector<char>> seen;
+    std::unordered_set<std::size_t> seen;  // hashes: a million sets of 2,100 bytes do not fit a test
     std::size_t count = 0;
     while (const auto next = moves.next()) {
       ++count;
-      seen.insert(*next);
+      seen.insert(std::hash<std::string_view>{}(std::string_view(next->data(), next->size())));
       if (count > expected) break;
     }
     EXPECT_EQ(count, expected);

@@ -64,7 +64,14 @@ struct Evaluated {
 
 }  // namespace
 
-std::size_t schemaNodeCount(const Problem& problem) { return GenomeSpace(problem).schemaNodeCount(); }
+std::size_t schemaNodeCount(const Problem& problem) {
+  // Counted, not built: the space holds n(n-1) links per channel (minutes at 10,000 robots).
+  const Team& team = problem.team;
+  std::size_t nodes = 0;
+  for (RobotId r = 0; r < team.robotCount(); ++r)
+    for (SchemaId s : team.schemasOf(r)) nodes += team.schema(s).isCommunication() ? 2 : 1;
+  return nodes;
+}
 
 std::string ElSolver::summary(const SolveResult& r) const {
   const EvolutionFigures e = r.stats.evolution.value_or(EvolutionFigures{0, "?", 0.0});

@@ -65,7 +65,16 @@ SolveResult WarmStartedExactSolver::solve(const Problem& problem, const Terminat
     if (params_.warmStartTrials > 0) {
       CaParams ca;
       ca.trials = params_.warmStartTrials;
-      take(CaSolver(ca).solve(problem, warm));
+      const SolveResult first = CaSolver(ca).solve(problem, warm);
+      take(first);
+      // At thousands of robots one ordering can take longer than the share (A at 10,000:
+      // half a second): CA's first ordering then gets the time it needs, for everything
+      // after builds on a complete start.
+      if (first.figures.assigned.size() < n && first.stats.iterations <= 1 &&
+          first.stats.stoppedBy == StopReason::TimeLimit && !termination.shouldStop(0)) {
+        ca.trials = 1;
+        take(CaSolver(ca).solve(problem, termination));
+      }
     }
     if (params_.warmStartRandomTrials > 0 && best.figures().assigned.size() < n) {
       RaParams ra;
