@@ -66,7 +66,8 @@ sbcorla_layer(search
   DEPENDS io model util)
 sbcorla_layer(evolve
   SOURCES evolve/el_params.cpp evolve/genome_space.cpp evolve/genome.cpp evolve/fitness.cpp evolve/pruning_tables.cpp evolve/link_senders.cpp evolve/pruning.cpp
-          evolve/selection.cpp evolve/duplicate_genomes.cpp evolve/el_solver.cpp evolve/el_trace.cpp
+          evolve/selection.cpp evolve/duplicate_genomes.cpp evolve/island.cpp evolve/island_ring.cpp evolve/island_codec.cpp
+          evolve/el_solver.cpp evolve/el_trace.cpp
   DEPENDS search
   PRIVATE_LIBS Threads::Threads)
 sbcorla_layer(chunks
@@ -107,7 +108,7 @@ sbcorla_layer(service
   PRIVATE_LIBS Threads::Threads)
 
 sbcorla_layer(cluster
-  SOURCES cluster/mpi_world.cpp
+  SOURCES cluster/mpi_world.cpp cluster/mpi_island_exchange.cpp
   DEPENDS experiment evolve
   PRIVATE_LIBS $<$<BOOL:${SBCORLA_WITH_MPI}>:MPI::MPI_CXX>)
 if(SBCORLA_WITH_MPI)

@@ -49,6 +49,8 @@ sbcorla_test(test_repository_access test_repository_access.cpp test_stored_rows.
 target_include_directories(test_repository_access PRIVATE ${PROJECT_SOURCE_DIR}/src/chunks)
 sbcorla_test(test_evolve_operators test_evolve_operators.cpp)
 sbcorla_test(test_el test_el.cpp)
+sbcorla_test(test_el_islands test_el_islands.cpp support/el_one_population.cpp)
+target_include_directories(test_el_islands PRIVATE ${PROJECT_SOURCE_DIR}/src/evolve)
 sbcorla_test(test_el_equivalence test_el_equivalence.cpp)
 target_include_directories(test_el_equivalence PRIVATE ${PROJECT_SOURCE_DIR}/src/evolve)
 sbcorla_test(test_eca test_eca.cpp)
@@ -87,6 +89,14 @@ foreach(probe search_includes_model search_includes_exact)
   set_tests_properties(Layers.${probe} PROPERTIES RESOURCE_LOCK layer_probes)
 endforeach()
 set_tests_properties(Layers.search_includes_exact PROPERTIES WILL_FAIL TRUE)
+
+# EL's islands over MPI ranks: `mpirun -np 2|3 sbcorla solve/learn --islands 4` against one
+# process (skipped without mpirun or in a build without MPI).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME mpi_islands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_islands_test.py
+           $<TARGET_FILE:sbcorla_cli> "${SBCORLA_WITH_MPI}")
+  set_tests_properties(mpi_islands PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK mpirun)
+endif()
 
 # The experiment plots (Debian's python3 with python3-matplotlib; skipped without matplotlib).
 if(EXISTS /usr/bin/python3)

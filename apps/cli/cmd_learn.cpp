@@ -46,14 +46,44 @@ struct LearnOptions {
   SolverFlags el;
 };
 
+/// A rank other than 0 under mpirun: the teacher's islands that live here, and nothing
+/// written (rank 0 has the repository).
+int runTeacherOnly(const IslandRanks& ranks, service::SolveRequest teacher) {
+  std::optional<service::SolveJob> job;
+  bool refused = false;
+  try {
+    job.emplace(std::move(teacher));
+  } catch (const service::RequestError&) {
+    refused = true;  // rank 0 says why
+  }
+  if (anyRankFailed(ranks, refused)) return kBadInput;
+  try {
+    job->run();
+  } catch (const std::logic_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kFailure;
+  }
+  return kOk;
+}
+
 int runLearn(const LearnOptions& o) {
+  // Under mpirun every rank runs the teacher's islands; rank 0 alone harvests, writes and
+  // prints.
+  IslandRanks ranks;
+  try {
+    ranks = islandRanks();
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kFailure;
+  }
   FilePlan files;
   files.input("--team", o.team).input("--task", o.task);
   const Problem input =
       readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
-    fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
-               input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
+    if (ranks.leader())
+      fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
+                 input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
     return kOk;
   }
   planRepository(files, "--repo", o.repo, true);
@@ -94,9 +124,10 @@ int runLearn(const LearnOptions& o) {
     return kBadInput;
   }
   const Problem& p = teacher.problem;
-  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
+  const bool showProgress = ranks.leader() && (o.progress || ::isatty(STDERR_FILENO));
   std::vector<GenerationReport> trace;
-  teacher.hooks = reportingHooks(p.team, showProgress, o.trace.empty() ? nullptr : &trace);
+  if (ranks.leader()) teacher.hooks = reportingHooks(p.team, showProgress, o.trace.empty() ? nullptr : &trace);
+  teacher.islands = ranks.exchange;
   if (showProgress && !el) teacher.progress = progressLines(p.team);
   teacher.timeLimitSeconds = el ? o.timeLimit : o.timeLimit.value_or(kDefaultTeacherSeconds);
   teacher.memoryLimitMb = o.memoryLimitMb;
@@ -104,11 +135,19 @@ int runLearn(const LearnOptions& o) {
   teacher.cancel = {signals.flag()};
   // The repository is opened for writing now, so that one that cannot take the chunks is
   // known before the teacher runs.
+  if (!ranks.leader()) return runTeacherOnly(ranks, std::move(request.teacher));
   std::optional<service::LearnJob> job;
+  std::optional<std::string> refused;
   try {
     job.emplace(std::move(request));
   } catch (const service::RequestError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    refused = e.what();
+  } catch (...) {
+    anyRankFailed(ranks, true);  // the other ranks must not wait for this one's islands
+    throw;
+  }
+  if (anyRankFailed(ranks, refused.has_value())) {
+    if (refused) fmt::print(stderr, "error: {}\n", *refused);
     return kBadInput;
   }
   service::LearnOutcome learned;

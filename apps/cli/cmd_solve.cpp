@@ -52,13 +52,23 @@ int runSolve(const SolveOptionsCli& o) {
   // --time-limit bounds the whole command: reading a thousand robots of YAML takes a third
   // of a second, which the search then does not get.
   const auto started = Termination::Clock::now();
+  // Under mpirun every rank runs this command: EL's islands are spread over the ranks, and
+  // rank 0 alone writes and prints.
+  IslandRanks ranks;
+  try {
+    ranks = islandRanks();
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kFailure;
+  }
   FilePlan files;
   files.input("--team", o.team).input("--task", o.task).input("--start", o.start.value_or(""));
   const Problem input =
       readProblem(o.team, o.task.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.task));
   if (o.el.needSumSchema) {
-    fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
-               input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
+    if (ranks.leader())
+      fmt::print("{} schema instances (SUM_SCHEMA, with the {} goal nodes: {})\n", schemaNodeCount(input),
+                 input.team.robotCount(), schemaNodeCount(input) + input.team.robotCount());
     return kOk;
   }
   if (o.out.empty()) {
@@ -111,19 +121,25 @@ int runSolve(const SolveOptionsCli& o) {
   request.startFile = o.start.value_or("");
   request.timeLimitSeconds = o.timeLimit;
   request.memoryLimitMb = o.memoryLimitMb;
-  const bool showProgress = o.progress || ::isatty(STDERR_FILENO);
-  request.hooks = reportingHooks(request.problem.team, showProgress);
+  request.islands = ranks.exchange;
+  const bool showProgress = ranks.leader() && (o.progress || ::isatty(STDERR_FILENO));
+  if (ranks.leader()) request.hooks = reportingHooks(request.problem.team, showProgress);
   if (showProgress && !entry->can.reportsGenerations) request.progress = progressLines(request.problem.team);
   const StopOnSignal signals;
   request.cancel = {signals.flag()};
   std::optional<service::SolveJob> job;
+  std::optional<std::string> refused;
   try {
     job.emplace(std::move(request));
   } catch (const service::RequestError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    refused = e.what();
+  }
+  if (anyRankFailed(ranks, refused.has_value())) {
+    if (refused) fmt::print(stderr, "error: {}\n", *refused);
     return kBadInput;
   }
-  for (const std::string& w : job->warnings()) fmt::print(stderr, "warning: {}\n", w);
+  if (ranks.leader())
+    for (const std::string& w : job->warnings()) fmt::print(stderr, "warning: {}\n", w);
   service::SolveOutcome outcome;
   try {
     outcome = job->run();
@@ -131,6 +147,7 @@ int runSolve(const SolveOptionsCli& o) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kFailure;
   }
+  if (!ranks.leader()) return kOk;
   if (outcome.outOfMemory) fmt::print(stderr, "error: {}\n", *outcome.outOfMemory);
   const Problem& p = job->request().problem;
   const SolveResult& result = outcome.result;

@@ -4,7 +4,21 @@
 
 #include <fmt/format.h>
 
+#include "sbcorla/cluster/mpi_island_exchange.hpp"
+
 namespace sbcorla::cli {
+
+IslandRanks islandRanks() {
+  IslandRanks ranks;
+  if (MpiWorld::launchedRanks() <= 1) return ranks;
+  ranks.world = std::make_unique<MpiWorld>();
+  ranks.exchange = std::make_shared<MpiIslandExchange>(*ranks.world);
+  return ranks;
+}
+
+bool anyRankFailed(const IslandRanks& ranks, bool failed) {
+  return ranks.world ? ranks.world->anyTrue(failed) : failed;
+}
 
 std::optional<std::string> applySettings(const SolverEntry& entry, const std::vector<std::string>& settings,
                                          nlohmann::json& params) {

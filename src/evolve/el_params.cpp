@@ -87,6 +87,22 @@ const ParamTable<ElParams>& elParamTable() {
     t.add("threads", SBCORLA_FIELD(threads), atLeast(0),
           "evaluation threads (0: all cores); results do not depend on it")
         .flag("--threads", FlagKind::Value, "evaluation threads (0: all cores); results do not depend on it");
+    t.add("islands", SBCORLA_FIELD(islands), atLeast(1),
+          "K: populations (islands) evolved side by side, -p individuals each, with migration along a ring; 1: "
+          "Algorithm 3's single population",
+          "islands (--islands)")
+        .flag("--islands", FlagKind::Value,
+              "K: populations of -p individuals each, evolved side by side (threads, or MPI ranks under mpirun); 1: "
+              "one population");
+    t.add("migration_interval", SBCORLA_FIELD(migrationInterval), atLeast(1),
+          "M: generations between migrations of the islands (islands > 1)", "migration interval (--migration-interval)")
+        .flag("--migration-interval", FlagKind::Value, "M: generations between migrations (--islands > 1)");
+    t.add("migrants", SBCORLA_FIELD(migrants), atLeast(0),
+          "individuals each island sends to the next every M generations: its fittest replace the receiver's least "
+          "fit (0: no migration)",
+          "migrants (--migrants)")
+        .flag("--migrants", FlagKind::Value,
+              "fittest individuals each island sends to the next of the ring every M generations (0: none)");
     t.rule([](const ElParams& p) {
       if (p.selected == 1)
         throw std::invalid_argument(fmt::format(
@@ -94,6 +110,11 @@ const ParamTable<ElParams>& elParamTable() {
       if (p.selected > p.population)
         throw std::invalid_argument(
             fmt::format("individuals selected for reproduction ({}) must not exceed the population (-p {})", p.selected,
+                        p.population));
+      // The receiver keeps at least its own fittest: migrants replace the least fit only.
+      if (p.islands > 1 && p.migrants >= p.population)
+        throw std::invalid_argument(
+            fmt::format("migrants (--migrants {}) must be fewer than the population of an island (-p {})", p.migrants,
                         p.population));
     });
     return t;

@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <stdexcept>
+#include <utility>
 
 namespace sbcorla {
 
@@ -32,6 +33,18 @@ void Genome::assignRange(const Genome& source, std::uint32_t first, std::uint32_
     const std::uint64_t mask = rangeMask(w, first, last);
     words_[w] = (words_[w] & ~mask) | (source.words_[w] & mask);
   }
+}
+
+Genome Genome::fromWords(std::size_t connections, std::vector<std::uint64_t> words) {
+  if (words.size() != (connections + 63) / 64)
+    throw std::invalid_argument("Genome::fromWords: the number of words does not fit the connections");
+  // Bits past the last connection would make equal genomes compare unequal.
+  if (connections % 64 != 0 && (words.back() >> (connections % 64)) != 0)
+    throw std::invalid_argument("Genome::fromWords: a bit past the last connection is set");
+  Genome g;
+  g.words_ = std::move(words);
+  g.size_ = connections;
+  return g;
 }
 
 std::uint64_t Genome::hash() const {

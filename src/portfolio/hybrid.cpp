@@ -131,7 +131,8 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     if (entry.accepts("start") && !params_.startFile.empty()) p["start"] = params_.startFile;
     if (entry.accepts("prior_strength")) p["prior_strength"] = params_.priorStrength;
     if (const auto own = params_.memberParams.find(name); own != params_.memberParams.end()) p.update(*own);
-    const SolverContext context{entry.store != StoreUse::None ? store_ : nullptr};
+    SolverContext context;  // a member never gets the islands of the run around it
+    context.store = entry.store != StoreUse::None ? store_ : nullptr;
     members.push_back({name, entry.make(p, context), {}, nullptr});
   }
 

@@ -72,12 +72,13 @@ std::deque<SolverEntry> buildRegistry() {
       "with only those sensors; seeded",
       sensorSearchParamTable(), [](const SensorSearchParams& p) { return std::make_unique<SensorSearchSolver>(p); },
       {.seeded = true, .startable = true}));
-  all.push_back(
-      makeSolverEntry("el",
-                      "Evolutionary learning (Algorithm 3): genetic algorithm over schema connections, seeded; may be "
-                      "partial",
-                      elParamTable(), [](const ElParams& p) { return std::make_unique<ElSolver>(p); },
-                      {.seeded = true, .reportsGenerations = true}));
+  all.push_back(makeSolverEntry(
+      "el",
+      "Evolutionary learning (Algorithm 3): genetic algorithm over schema connections, seeded; may be "
+      "partial",
+      elParamTable(),
+      [](const ElParams& p, const SolverContext& context) { return std::make_unique<ElSolver>(p, context.islands); },
+      {.seeded = true, .reportsGenerations = true}));
   // In a portfolio, the portfolio's threads are the parallelism, and EL keeps evolving
   // after a complete solution, for cheaper ones.
   all.back().asMember = {{"threads", 1}, {"stop_when_complete", false}};

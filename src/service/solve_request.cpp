@@ -98,6 +98,15 @@ SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
     throw RequestError(
         fmt::format("--algo {} needs a chunk repository (learn chunks first: sbcorla learn --repo R)", entry_->name));
   context.store = r.store;
+  if (r.islands && !entry_->accepts("islands")) {
+    std::vector<std::string> spread;  // the algorithms that can
+    for (const SolverEntry& e : solverRegistry())
+      if (e.accepts("islands")) spread.push_back(e.name);
+    throw RequestError(
+        fmt::format("--algo {} cannot be spread over MPI ranks (--algo {} can, with --islands); run it without mpirun",
+                    entry_->name, fmt::join(spread, ", ")));
+  }
+  context.islands = r.islands;
   if (!context.store && !r.repository.empty()) {
     const std::string shown = redactedLocation(r.repository);
     bool exists = false;

@@ -45,6 +45,14 @@ struct ElParams {
   bool stopWhenComplete = true;
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores; results do not depend on it
+  /// K: populations evolved side by side (the island model), each of `population`
+  /// individuals from a random stream of its own; 1 is the single population of Algorithm 3.
+  /// Results depend on the seed and K, not on the threads or MPI ranks that run them.
+  int islands = 1;
+  int migrationInterval = 10;  ///< M: generations between migrations (islands > 1)
+  /// Individuals each island sends to the next one of the ring every M generations: its
+  /// fittest, replacing the receiver's least fit (islands > 1; 0: islands never exchange).
+  int migrants = 2;
 
   /// @brief Throws std::invalid_argument naming the parameter, its range and the value
   /// ("mutation rate (-m) must be in [0, 1], got 1.3").

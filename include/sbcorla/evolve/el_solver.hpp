@@ -15,13 +15,27 @@
 /// Randomness: initialisation draws individual i from stream i of the seed, breeding uses
 /// its own stream, and delete_alternate_ways draws per (generation, individual); results
 /// are gathered by index, so the thread count never changes the outcome.
+///
+/// Islands (`islands` K > 1): K populations of `population` individuals each evolve as
+/// above, island k from streams of its own (island 0's are the seed's), and meet every
+/// `migration_interval` generations (island_exchange.hpp): each sends its `migrants` fittest
+/// to the next island of the ring, where they replace the least fit before the next
+/// generation is bred. An island stops itself as one population would (-g, -j, a complete
+/// solution); the run stops at a meeting where an island served every robot, where every
+/// island stopped, or where the termination stopped one. The trace's row of a generation is
+/// the fittest over the islands, its mean the mean over them; the answer is the best in the
+/// order of solutions over all islands (the lower island first on ties). Islands run on
+/// min(threads, K) threads, or spread over processes by an IslandExchange (MPI ranks); the
+/// result depends on the seed and K only. K = 1 is exactly the EL of one population.
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "sbcorla/evolve/el_params.hpp"
+#include "sbcorla/evolve/island_exchange.hpp"
 #include "sbcorla/search/solver.hpp"
 
 namespace sbcorla {
@@ -32,7 +46,9 @@ using ElGeneration = GenerationReport;
 /// @brief The EL search. Parameters are validated at construction (std::invalid_argument).
 class ElSolver final : public Solver {
  public:
-  explicit ElSolver(ElParams params);
+  /// @brief `exchange` spreads the islands over processes (every process builds the solver
+  /// alike and calls solve() with the same problem); null: this process runs them all.
+  explicit ElSolver(ElParams params, std::shared_ptr<IslandExchange> exchange = nullptr);
 
   [[nodiscard]] std::string_view name() const override { return "el"; }
   [[nodiscard]] std::string summary(const SolveResult& result) const override;
@@ -51,6 +67,7 @@ class ElSolver final : public Solver {
 
  private:
   ElParams params_;
+  std::shared_ptr<IslandExchange> exchange_;
   SearchHooks hooks_;
   std::vector<ElGeneration> trace_;
 };

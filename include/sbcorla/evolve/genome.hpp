@@ -65,6 +65,14 @@ class Genome {
   [[nodiscard]] std::uint64_t hash() const;
   friend bool operator==(const Genome&, const Genome&) = default;
 
+  /// @brief The bits as stored, connection c at bit c mod 64 of word c / 64 (for sending a
+  /// genome to another process, island_codec.hpp).
+  [[nodiscard]] const std::vector<std::uint64_t>& words() const { return words_; }
+  /// @brief The genome of `connections` connections whose bits are `words` (as words()
+  /// gives them); std::invalid_argument when their number does not fit or a bit past the
+  /// last connection is set.
+  static Genome fromWords(std::size_t connections, std::vector<std::uint64_t> words);
+
  private:
   /// The bits of word w that lie in [first, last), which must overlap it.
   static std::uint64_t rangeMask(std::size_t w, std::uint32_t first, std::uint32_t last) {

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sbcorla/chunks/learned_store.hpp"
+#include "sbcorla/evolve/island_exchange.hpp"
 #include "sbcorla/search/solver.hpp"
 #include "sbcorla/util/param_table.hpp"
 
@@ -41,6 +42,9 @@ struct SolverContext {
   /// The learned store the solver reads (null: none). Shared: the portfolio's members read
   /// one store from several threads (learned_store.hpp allows it).
   std::shared_ptr<LearnedStore> store;
+  /// The processes EL's islands are spread over (null: this process runs them all). Only
+  /// the solver a front end runs gets one, never a portfolio's members.
+  std::shared_ptr<IslandExchange> islands;
 };
 
 /// @brief How a solver uses a learned store.

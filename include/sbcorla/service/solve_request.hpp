@@ -68,6 +68,10 @@ struct SolveRequest {
   ProgressFn progress;        ///< improvements and periodic reports
   SearchHooks hooks;          ///< warnings, generations
   bool countChunkUse = true;  ///< count the uses of the stored chunks the plan is made of
+  /// The processes the islands of `--algo el` are spread over (MPI ranks; every process makes
+  /// the same request). Null: this process runs them all. Only for an algorithm that has
+  /// `islands` (RequestError otherwise).
+  std::shared_ptr<IslandExchange> islands;
 };
 
 /// @brief What a request gave.
