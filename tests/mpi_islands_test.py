@@ -20,7 +20,7 @@ def stripped(value):
     """The solution file without what may differ between equal runs: times, threads."""
     if isinstance(value, dict):
         return {k: stripped(v) for k, v in value.items()
-                if not k.endswith("_seconds") and k not in ("threads", "elapsed_s")}
+                if not k.endswith(("_s", "_seconds")) and k != "threads"}
     if isinstance(value, list):
         return [stripped(v) for v in value]
     return value

@@ -62,7 +62,7 @@ TEST(ElIslands, BadParametersAreRejectedWithTheValue) {
   EXPECT_EQ(elParamsFromJson({{"islands", 4}, {"migration_interval", 5}, {"migrants", 3}}).migrants, 3);
 }
 
-struct Run {
+struct ElRun {
   SolveResult result;
   std::vector<GenerationReport> trace;
   std::vector<std::string> warnings;
@@ -70,8 +70,8 @@ struct Run {
 };
 
 template <class Solver>
-Run run(Solver& solver, const Problem& p, const Termination& termination = Termination{}) {
-  Run r;
+ElRun run(Solver& solver, const Problem& p, const Termination& termination = Termination{}) {
+  ElRun r;
   solver.setHooks({.warning = [&](const std::string& w) { r.warnings.push_back(w); },
                    .generation = [&](const GenerationReport&, const TeamSolution& s) { r.hooked.push_back(s); }});
   r.result = solver.solve(p, termination);
@@ -94,7 +94,7 @@ void expectSameTrace(const std::vector<GenerationReport>& a, const std::vector<G
 }
 
 /// The same run: trace, answer, figures and statistics (times and threads aside).
-void expectSameRun(const Run& a, const Run& b, const std::string& what) {
+void expectSameRun(const ElRun& a, const ElRun& b, const std::string& what) {
   expectSameTrace(a.trace, b.trace, what);
   EXPECT_EQ(a.result.solution.nodes, b.result.solution.nodes) << what;
   EXPECT_EQ(a.result.solution.edges, b.result.solution.edges) << what;
@@ -158,11 +158,11 @@ TEST(ElIslands, SameSeedAndIslandsGiveTheSameRunWithOneTwoOrThreeThreads) {
     ElParams params = small(5, 4);
     params.stopWhenComplete = false;
     params.deleteAlternateWays = app == Application::C;
-    std::optional<Run> first;
+    std::optional<ElRun> first;
     for (int threads : {1, 2, 3}) {
       params.threads = threads;
       ElSolver el(params);
-      Run r = run(el, p);
+      ElRun r = run(el, p);
       EXPECT_EQ(r.result.stats.extra["islands"], 4);
       if (!first)
         first = std::move(r);
@@ -181,7 +181,7 @@ TEST(ElIslands, ADifferentNumberOfIslandsIsADifferentRun) {
   ElSolver one(params);
   params.islands = 3;
   ElSolver three(params);
-  const Run a = run(one, p), b = run(three, p);
+  const ElRun a = run(one, p), b = run(three, p);
   bool differ = false;
   for (std::size_t g = 0; g < std::min(a.trace.size(), b.trace.size()); ++g)
     differ = differ || a.trace[g].meanFitness != b.trace[g].meanFitness;
@@ -197,7 +197,7 @@ TEST(ElIslands, EveryAnswerAndEveryGenerationsFittestIsValid) {
       params.migrants = static_cast<int>(seed);
       params.connectRate = params.csConnectRate = 0.4;
       ElSolver el(params);
-      const Run r = run(el, p);
+      const ElRun r = run(el, p);
       const std::string what = std::string(applicationInfo(app).letter) + " seed " + std::to_string(seed);
       const ValidationReport report = validate(p, r.result.solution);
       ASSERT_TRUE(report.valid()) << what << "\n" << test::dump(report);
@@ -376,10 +376,10 @@ TEST(ElIslands, SpreadOverProcessesGiveTheRunOfOneProcess) {
   params.stopWhenComplete = false;
   params.threads = 1;
   ElSolver alone(params);
-  const Run expected = run(alone, p);
+  const ElRun expected = run(alone, p);
   for (int processes : {2, 3, 5}) {
     ThreadWorld world(processes);
-    std::vector<Run> runs(static_cast<std::size_t>(processes));
+    std::vector<ElRun> runs(static_cast<std::size_t>(processes));
     std::vector<std::jthread> ranks;
     for (int rank = 0; rank < processes; ++rank)
       ranks.emplace_back([&, rank] {

@@ -135,7 +135,7 @@ int runSolve(const SolveOptionsCli& o) {
     refused = e.what();
   }
   if (anyRankFailed(ranks, refused.has_value())) {
-    if (refused) fmt::print(stderr, "error: {}\n", *refused);
+    if (refused && ranks.leader()) fmt::print(stderr, "error: {}\n", *refused);  // once, not per rank
     return kBadInput;
   }
   if (ranks.leader())
