@@ -97,7 +97,9 @@ sbcorla_layer(online
   PRIVATE_LIBS yaml-cpp)
 sbcorla_layer(experiment
   SOURCES experiment/run_spec.cpp experiment/study.cpp experiment/csv_log.cpp experiment/run_record.cpp
-          experiment/execute_run.cpp experiment/runner.cpp
+          experiment/execute_run.cpp experiment/runner.cpp experiment/yaml_json.cpp
+          experiment/tune_spec.cpp experiment/tune_plan.cpp experiment/tune_score.cpp experiment/tune.cpp
+          experiment/tune_report.cpp
   DEPENDS portfolio generators
   PRIVATE_LIBS yaml-cpp Threads::Threads)
 

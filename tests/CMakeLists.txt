@@ -68,6 +68,7 @@ target_include_directories(test_charged_bound PRIVATE ${PROJECT_SOURCE_DIR}/src/
 sbcorla_test(test_eca_v2 test_eca_v2.cpp)
 sbcorla_test(test_sensor_search test_sensor_search.cpp)
 sbcorla_test(test_experiment test_experiment.cpp)
+sbcorla_test(test_tune test_tune.cpp)
 sbcorla_test(test_online test_online.cpp test_online_cli.cpp)
 sbcorla_test(test_simulate test_simulate.cpp)
 sbcorla_test(test_chunk_evidence test_chunk_evidence.cpp)

@@ -27,6 +27,7 @@ Command addParamsCommand(CLI::App& root);
 Command addOnlineCommand(CLI::App& root);
 Command addSimulateCommand(CLI::App& root);
 Command addServeCommand(CLI::App& root);
+Command addTuneCommand(CLI::App& root);
 
 /// The whole command: parses `argv`, runs the subcommand and returns the exit status. It
 /// never calls exit(), so that the fuzz target can run it again and again.

@@ -45,7 +45,7 @@ int runCli(int argc, char** argv) {
   std::vector<Command> commands{addGenerateCommand(app),   addCheckCommand(app),  addPotentialCommand(app),
                                 addSolveCommand(app),      addLearnCommand(app),  addChunksCommand(app),
                                 addExperimentCommand(app), addParamsCommand(app), addOnlineCommand(app),
-                                addSimulateCommand(app),   addServeCommand(app)};
+                                addSimulateCommand(app),   addServeCommand(app),  addTuneCommand(app)};
   addVersionFlags(app);
   try {
     app.parse(argc, argv);
