@@ -13,6 +13,7 @@ import json
 import os
 
 from results_common import APPS, images, mean, ms, num, param, sel, sizes, table  # noqa: E402
+from tuning_md import section_tuned  # noqa: E402
 
 
 def section_time(rows, figs, say):
@@ -383,6 +384,7 @@ def main():
               [[k, v[0], v[1], f"{secs[k]} s" if k in secs else ""] for k, v in sorted(counts.items())]))
     for s in (section_time, section_el_time, section_trace, section_assigned, section_costs, section_sensitivity):
         s(rows, figs, say)
+    section_tuned(rows, say)  # experiments/tuned_vs_default.yaml's rows, docs/results/el_tune-quick-report.json
     with open(a.out, "w") as f:
         f.write("\n".join(parts))
 

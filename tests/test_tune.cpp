@@ -125,7 +125,8 @@ TEST(TuneSpec, RejectsBadFilesWithTheirLine) {
   EXPECT_THAT(parseError("  apps: [A]\n  robots: [5]\n  seeds: [1, 1]\n"), HasSubstr("1 is listed twice"));
   EXPECT_THAT(parseError(kTeams + "  time_limit: 0\n"), HasSubstr("time_limit must be > 0"));
   EXPECT_THROW((void)parseTuneSpec(kTinyTune, "tiny.yaml", "medium"), InputError);
-  EXPECT_THAT(parseError(kTeams).substr(0, 9), "bad.yaml:");
+  EXPECT_EQ(parseError(kTeams), "(no error)");
+  EXPECT_THAT(parseError(kTeams + "  eta: 0\n"), HasSubstr("bad.yaml:6:"));
 }
 
 TEST(TuneSchedule, HalvesAsWorkedByHand) {
@@ -180,15 +181,17 @@ TEST(TuneCandidates, DefaultsFirstAndAFunctionOfTheSeedAlone) {
 }
 
 /// A stand-in for EL: the cost is a function of the settings and the team, so that the
-/// tuning's choice is known; mutation_rate above 0.1 leaves a robot unserved.
-StudySummary fakeExecutor(const Study& study, CsvLog& log, const RunnerOptions& options, std::size_t stopAfter) {
+/// tuning's choice is known; mutation_rate above 0.1 leaves a robot unserved. It stops
+/// (cancelled) once `budget` runs are written, counting down across calls.
+StudySummary fakeExecutor(const Study& study, CsvLog& log, const RunnerOptions& options, std::size_t& budget) {
   StudySummary s;
   s.progress.total = study.runs.size();
   for (const RunSpec* r : pendingRuns(study, readCsv(log.file()).rows)) {
-    if (s.progress.done == stopAfter) {
+    if (budget == 0) {
       s.cancelled = true;
       return s;
     }
+    --budget;
     RunRecord rec;
     rec.spec = *r;
     const double x = r->params.value("crossover_rate", 0.6), m = r->params.value("mutation_rate", 0.005);
@@ -216,8 +219,9 @@ TEST(Tune, FakeExecutorPicksTheKnownBestNeverWorseThanTheDefaults) {
   hooks.phaseStarted = [&](const std::string&, const Study& p, std::size_t) {
     pendingPerRound.push_back(p.runs.size());
   };
-  const StudyExecutor exec = [](const Study& st, CsvLog& l, const RunnerOptions& o) {
-    return fakeExecutor(st, l, o, SIZE_MAX);
+  std::size_t unlimited = SIZE_MAX;
+  const StudyExecutor exec = [&](const Study& st, CsvLog& l, const RunnerOptions& o) {
+    return fakeExecutor(st, l, o, unlimited);
   };
   const TuneResult r = tune(s, log, {}, exec, hooks);
   ASSERT_FALSE(r.cancelled);
@@ -264,8 +268,9 @@ TEST(Tune, ResumingAfterAnInterruptionGivesTheSameResult) {
   TuneSpec s = tiny();
   s.candidates = 8;
   s.train.seeds = {1, 2, 3, 4};
-  const StudyExecutor whole = [](const Study& st, CsvLog& l, const RunnerOptions& o) {
-    return fakeExecutor(st, l, o, SIZE_MAX);
+  std::size_t unlimited = SIZE_MAX;
+  const StudyExecutor whole = [&](const Study& st, CsvLog& l, const RunnerOptions& o) {
+    return fakeExecutor(st, l, o, unlimited);
   };
   nlohmann::json once;
   std::size_t rowsOnce = 0;
@@ -274,15 +279,17 @@ TEST(Tune, ResumingAfterAnInterruptionGivesTheSameResult) {
     once = tuneReportJson(s, tune(s, log, {}, whole));
     rowsOnce = readCsv(dir.path() / "once.csv").rows.size();
   }
-  for (std::size_t stop : {0u, 3u, 11u, 17u}) {
+  ASSERT_GT(rowsOnce, 12u);
+  for (std::size_t stop : {std::size_t{0}, std::size_t{3}, std::size_t{11}, rowsOnce - 1}) {
     const auto file = dir.path() / fmt::format("twice-{}.csv", stop);
     std::atomic<bool> cancel{false};
     RunnerOptions o;
     o.cancel = &cancel;
     {
       CsvLog log(file, recordColumns());
+      std::size_t budget = stop;
       const StudyExecutor interrupted = [&](const Study& st, CsvLog& l, const RunnerOptions& opt) {
-        StudySummary sum = fakeExecutor(st, l, opt, stop);
+        StudySummary sum = fakeExecutor(st, l, opt, budget);
         if (sum.cancelled) cancel = true;
         return sum;
       };
