@@ -321,6 +321,8 @@ TEST(Tune, RealElSameResultWhateverTheJobs) {
       v.erase("test");
       v["train"]["best"].erase("mean_seconds");
       v["train"]["defaults"].erase("mean_seconds");
+      v["train"]["comparison"].erase("default_seconds");
+      v["train"]["comparison"].erase("tuned_seconds");
       for (auto& round : v["rounds"])
         for (auto& sc : round["scores"]) sc.erase("mean_seconds");
     }

@@ -76,6 +76,12 @@ class Tuner {
           a.bestScore = round.scores.front();
           for (const CandidateScore& s : round.scores)
             if (s.candidate == 0) a.defaultScore = s;
+          const auto row = [&](int id) {
+            return table[static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin())];
+          };
+          std::vector<int> robots;
+          for (const Team& t : teams) robots.push_back(t.robots);
+          a.train = compareOutcomes(row(0), row(a.best), robots);
         }
         a.rounds.push_back(std::move(round));
       }
@@ -147,39 +153,14 @@ class Tuner {
     if (!execute("test", study)) return false;
     const auto outcomes = outcomesByKey(readCsv(log_.file()));
     for (TuneAppResult& a : apps) {
-      TuneComparison c;
-      c.teams = teams.size();
-      double ratio = 0, robots = 0;
-      std::size_t ratios = 0;
+      std::vector<RunOutcome> d, u;
+      std::vector<int> robots;
       for (const Team& t : teams) {
-        const RunOutcome d = lookup(outcomes, run(a, false, t)), u = lookup(outcomes, run(a, true, t));
-        robots += t.robots;
-        c.defaultServed +=
-            static_cast<double>(t.robots) - static_cast<double>(std::min<std::size_t>(d.unserved, t.robots));
-        c.tunedServed +=
-            static_cast<double>(t.robots) - static_cast<double>(std::min<std::size_t>(u.unserved, t.robots));
-        c.defaultComplete += d.complete ? 1 : 0;
-        c.tunedComplete += u.complete ? 1 : 0;
-        c.defaultSeconds += d.seconds;
-        c.tunedSeconds += u.seconds;
-        if (d.complete && u.complete) {
-          ++c.bothComplete;
-          c.defaultCost += d.cost;
-          c.tunedCost += u.cost;
-          if (d.cost > 0) ratio += u.cost / d.cost, ++ratios;
-        }
+        d.push_back(lookup(outcomes, run(a, false, t)));
+        u.push_back(lookup(outcomes, run(a, true, t)));
+        robots.push_back(t.robots);
       }
-      const auto n = static_cast<double>(std::max<std::size_t>(1, teams.size()));
-      c.defaultSeconds /= n;
-      c.tunedSeconds /= n;
-      c.defaultServed /= std::max(1.0, robots);
-      c.tunedServed /= std::max(1.0, robots);
-      if (c.bothComplete) {
-        c.defaultCost /= static_cast<double>(c.bothComplete);
-        c.tunedCost /= static_cast<double>(c.bothComplete);
-      }
-      if (ratios) c.costRatio = ratio / static_cast<double>(ratios);
-      a.test = c;
+      a.test = compareOutcomes(d, u, robots);
     }
     return true;
   }

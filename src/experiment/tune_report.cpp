@@ -28,6 +28,27 @@ nlohmann::json scoreJson(const CandidateScore& s) {
           {"complete", s.complete}};
 }
 
+nlohmann::json comparisonJson(const TuneComparison& c) {
+  return {{"teams", c.teams},
+          {"both_complete", c.bothComplete},
+          {"cost_ratio", c.costRatio ? nlohmann::json(*c.costRatio) : nlohmann::json()},
+          {"default_cost", c.defaultCost},
+          {"tuned_cost", c.tunedCost},
+          {"default_served", c.defaultServed},
+          {"tuned_served", c.tunedServed},
+          {"default_complete", c.defaultComplete},
+          {"tuned_complete", c.tunedComplete},
+          {"default_seconds", c.defaultSeconds},
+          {"tuned_seconds", c.tunedSeconds}};
+}
+
+/// "0.953 (9), 100%/97%, 0.01/0.46 s": cost ratio (teams both complete), served, time.
+std::string comparisonText(const TuneComparison& c) {
+  return fmt::format("{} ({}), {:.0f}%/{:.0f}%, {:.2f}/{:.2f} s",
+                     c.costRatio ? fmt::format("{:.3f}", *c.costRatio) : "-", c.bothComplete, 100 * c.tunedServed,
+                     100 * c.defaultServed, c.tunedSeconds, c.defaultSeconds);
+}
+
 std::string yamlList(const auto& values) {
   std::string out;
   for (const auto& v : values) out += (out.empty() ? "" : ", ") + fmt::format("{}", v);
@@ -112,20 +133,8 @@ nlohmann::json tuneReportJson(const TuneSpec& spec, const TuneResult& result) {
       for (const auto& [label, mean] : p.bins) imp["bins"].push_back({{"values", label}, {"mean_rank", mean}});
       app["importance"].push_back(imp);
     }
-    if (a.test) {
-      const TuneComparison& c = *a.test;
-      app["test"] = {{"teams", c.teams},
-                     {"both_complete", c.bothComplete},
-                     {"cost_ratio", c.costRatio ? nlohmann::json(*c.costRatio) : nlohmann::json()},
-                     {"default_cost", c.defaultCost},
-                     {"tuned_cost", c.tunedCost},
-                     {"default_served", c.defaultServed},
-                     {"tuned_served", c.tunedServed},
-                     {"default_complete", c.defaultComplete},
-                     {"tuned_complete", c.tunedComplete},
-                     {"default_seconds", c.defaultSeconds},
-                     {"tuned_seconds", c.tunedSeconds}};
-    }
+    app["train"]["comparison"] = comparisonJson(a.train);
+    if (a.test) app["test"] = comparisonJson(*a.test);
     j["apps"][letter(a.app)] = app;
   }
   return j;
@@ -136,23 +145,15 @@ std::string tuneSummaryText(const TuneSpec& spec, const TuneResult& result) {
       fmt::format("tune {} ({}): {} candidates, rounds", spec.name, spec.variant, result.candidates.size());
   for (const TuneRound& r : result.schedule) out += fmt::format(" {}x{}", r.candidates, r.seeds);
   out += fmt::format(" (candidates x seeds, {} sizes each)\n\n", spec.train.robots.size());
-  out += fmt::format("{:<4}{:>5}  {:>17}  {:>17}  {:>17}  {:>10}  {:>13}  {:>17}\n", "app", "best", "train rank t/d",
-                     "train cost t/d", "train time t/d", "test cost", "test served", "test time t/d");
-  for (const TuneAppResult& a : result.apps) {
-    const CandidateScore &b = a.bestScore, &d = a.defaultScore;
-    std::string ratio = "-", served = "-", time = "-";
-    if (a.test) {
-      const TuneComparison& c = *a.test;
-      if (c.costRatio) ratio = fmt::format("{:.3f}", *c.costRatio);
-      served = fmt::format("{:.0f}%/{:.0f}%", 100 * c.tunedServed, 100 * c.defaultServed);
-      time = fmt::format("{:.2f}/{:.2f} s", c.tunedSeconds, c.defaultSeconds);
-    }
-    out += fmt::format("{:<4}{:>5}  {:>17}  {:>17}  {:>17}  {:>10}  {:>13}  {:>17}\n", letter(a.app), a.best,
-                       fmt::format("{:.2f}/{:.2f}", b.meanRank, d.meanRank),
-                       fmt::format("{:.2f}/{:.2f}", b.meanCost, d.meanCost),
-                       fmt::format("{:.2f}/{:.2f} s", b.meanSeconds, d.meanSeconds), ratio, served, time);
-  }
-  out += "\n(t/d: tuned/defaults; test cost: mean tuned/default cost ratio over the unseen teams both served)\n";
+  out += fmt::format("{:<4}{:>5}  {:>11}  {:<36}  {}\n", "app", "best", "train rank", "training teams",
+                     "unseen test teams");
+  for (const TuneAppResult& a : result.apps)
+    out += fmt::format("{:<4}{:>5}  {:>11}  {:<36}  {}\n", letter(a.app), a.best,
+                       fmt::format("{:.2f}/{:.2f}", a.bestScore.meanRank, a.defaultScore.meanRank),
+                       comparisonText(a.train), a.test ? comparisonText(*a.test) : "-");
+  out +=
+      "\n(tuned/defaults. Teams: mean tuned/default cost ratio over the teams both served completely (how many), "
+      "robots served, EL's mean time)\n";
   for (const TuneAppResult& a : result.apps) {
     out += fmt::format("\n{}: {}\n", letter(a.app),
                        a.best == 0 ? std::string("the defaults (Table A.3) stay best")

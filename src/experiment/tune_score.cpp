@@ -95,6 +95,44 @@ bool betterScore(const CandidateScore& a, const CandidateScore& b) {
   return a.candidate < b.candidate;
 }
 
+TuneComparison compareOutcomes(const std::vector<RunOutcome>& defaults, const std::vector<RunOutcome>& tuned,
+                               const std::vector<int>& robots) {
+  TuneComparison c;
+  c.teams = robots.size();
+  double ratio = 0, all = 0;
+  std::size_t ratios = 0;
+  const auto served = [](const RunOutcome& o, int n) {
+    return static_cast<double>(n) - static_cast<double>(std::min<std::size_t>(o.unserved, static_cast<std::size_t>(n)));
+  };
+  for (std::size_t t = 0; t < robots.size(); ++t) {
+    const RunOutcome &d = defaults[t], &u = tuned[t];
+    all += robots[t];
+    c.defaultServed += served(d, robots[t]);
+    c.tunedServed += served(u, robots[t]);
+    c.defaultComplete += d.complete ? 1 : 0;
+    c.tunedComplete += u.complete ? 1 : 0;
+    c.defaultSeconds += d.seconds;
+    c.tunedSeconds += u.seconds;
+    if (d.complete && u.complete) {
+      ++c.bothComplete;
+      c.defaultCost += d.cost;
+      c.tunedCost += u.cost;
+      if (d.cost > 0) ratio += u.cost / d.cost, ++ratios;
+    }
+  }
+  const auto n = static_cast<double>(std::max<std::size_t>(1, robots.size()));
+  c.defaultSeconds /= n;
+  c.tunedSeconds /= n;
+  c.defaultServed /= std::max(1.0, all);
+  c.tunedServed /= std::max(1.0, all);
+  if (c.bothComplete) {
+    c.defaultCost /= static_cast<double>(c.bothComplete);
+    c.tunedCost /= static_cast<double>(c.bothComplete);
+  }
+  if (ratios) c.costRatio = ratio / static_cast<double>(ratios);
+  return c;
+}
+
 namespace {
 
 /// Ranks of `v` (0-based, ties averaged).

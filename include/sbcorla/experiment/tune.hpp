@@ -26,19 +26,6 @@ struct TuneRoundResult {
   std::vector<int> kept;               ///< the ids going on to the next round (the defaults always do)
 };
 
-/// @brief The tuned settings against the defaults on the unseen test teams of one application.
-struct TuneComparison {
-  std::size_t teams = 0;         ///< test teams (sizes × seeds)
-  std::size_t bothComplete = 0;  ///< teams both settings served completely (the cost ratio's)
-  /// @brief Mean over those teams of tuned cost / default cost (below 1: the tuned settings
-  /// found cheaper solutions); nullopt when there is no such team.
-  std::optional<double> costRatio;
-  double defaultCost = 0, tunedCost = 0;      ///< mean cost over the same teams
-  double defaultServed = 0, tunedServed = 0;  ///< share of the robots served, over every team
-  std::size_t defaultComplete = 0, tunedComplete = 0;
-  double defaultSeconds = 0, tunedSeconds = 0;  ///< EL's mean time per team
-};
-
 /// @brief What the tuning found for one application.
 struct TuneAppResult {
   Application app = Application::A;
@@ -46,6 +33,7 @@ struct TuneAppResult {
   int best = 0;                 ///< the chosen candidate (0: the defaults stayed best)
   CandidateScore bestScore;     ///< on the last round's teams (every training team)
   CandidateScore defaultScore;  ///< the defaults on the same teams
+  TuneComparison train;         ///< the choice against the defaults, paired, on every training team
   /// @brief From round 0, where every candidate ran on the same teams: each parameter's
   /// importance for the candidates' mean rank.
   std::vector<ParamImportance> importance;

@@ -53,6 +53,25 @@ std::vector<CandidateScore> rankCandidates(const std::vector<int>& ids,
 /// the lower candidate id (the defaults win a tie: no change without evidence).
 bool betterScore(const CandidateScore& a, const CandidateScore& b);
 
+/// @brief Tuned settings against the defaults, paired team by team (the test teams, or the
+/// training teams of the last round).
+struct TuneComparison {
+  std::size_t teams = 0;         ///< teams (sizes × seeds)
+  std::size_t bothComplete = 0;  ///< teams both settings served completely (the cost ratio's)
+  /// @brief Mean over those teams of tuned cost / default cost (below 1: the tuned settings
+  /// found cheaper solutions); nullopt when there is no such team.
+  std::optional<double> costRatio;
+  double defaultCost = 0, tunedCost = 0;      ///< mean cost over the same teams
+  double defaultServed = 0, tunedServed = 0;  ///< share of the robots served, over every team
+  std::size_t defaultComplete = 0, tunedComplete = 0;
+  double defaultSeconds = 0, tunedSeconds = 0;  ///< EL's mean time per team
+};
+
+/// @brief The defaults' and the tuned settings' outcomes on the same teams (`robots[t]` robots
+/// on team t) compared.
+TuneComparison compareOutcomes(const std::vector<RunOutcome>& defaults, const std::vector<RunOutcome>& tuned,
+                               const std::vector<int>& robots);
+
 /// @brief How much one parameter mattered among the evaluated candidates.
 struct ParamImportance {
   std::string key;
