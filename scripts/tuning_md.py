@@ -14,7 +14,7 @@ import json
 import os
 import statistics
 
-from results_common import APPS, sel, table  # noqa: E402
+from results_common import APPS, ms, sel, table  # noqa: E402
 
 REPORT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "results",
                       "el_tune-quick-report.json")
@@ -30,6 +30,17 @@ def _fmt(v, digits=3):
 
 def _setting(v):
     return ("true" if v else "false") if isinstance(v, bool) else f"{v:.3g}" if isinstance(v, float) else str(v)
+
+
+def _same(report):
+    """Which applications chose the same candidate: how much their traits changed the answer."""
+    by = {}
+    for a in APPS:
+        if a in report["apps"]:
+            by.setdefault(report["apps"][a]["best"], []).append(a)
+    kappa = {k: _setting(report["apps"][v[0]]["params_spelled_out"].get("connect_rate")) for k, v in by.items()}
+    groups = "; ".join(f"{', '.join(v)}: candidate {k} (κ = {kappa[k]})" for k, v in by.items())
+    return f"The applications chose {len(by)} different candidates ({groups})."
 
 
 def section_tuned(rows, say, report_path=REPORT):
@@ -72,12 +83,21 @@ def section_tuned(rows, say, report_path=REPORT):
         tt = statistics.mean(float(y["total_s"]) for _, y in pairs)
         best = report["apps"].get(app, {}).get("best") if report else None
         lines.append([app, "defaults" if best == 0 else (f"#{best}" if best is not None else "?"), len(pairs),
-                      len(both), _fmt(ratio), f"{st}/{sd} of {robots}", f"{ct}/{cd}", f"{tt:.2f} s / {td:.2f} s",
+                      len(both), _fmt(ratio), f"{st}/{sd} of {robots}", f"{ct}/{cd}", f"{ms(tt)} / {ms(td)}",
                       _fmt(tt / td if td > 0 else None)])
     say("Tuned against the defaults on the unseen teams (tuned/default; cost ratio: mean over the teams both "
         "served completely of tuned cost / default cost, below 1 is cheaper; time: EL's mean time a team):\n")
     say(table(["app", "tuned", "teams", "both complete", "cost ratio", "robots served", "complete", "time",
                "time ratio"], lines))
+    cheaper = [line[0] for line in lines if line[4] != "–" and float(line[4]) < 1]
+    served = [line[0] for line in lines if int(line[5].split("/")[0]) >= int(line[5].split("/")[1].split(" ")[0])]
+    say(f"- Cheaper solutions with the tuned settings (cost ratio below 1) for {', '.join(cheaper) or 'none'} of "
+        f"{len(lines)} applications; at least as many robots served for {', '.join(served) or 'none'}. Times are of "
+        "one evaluation thread on a 2-core machine that other builds shared: noisy in absolute terms; the ratio "
+        "compares runs made side by side in the same study.\n")
+    gens = {s_: sum(int(r["iterations"]) == 1 for r in rs) for s_, rs in (("tuned", t), ("default", d))}
+    say(f"- EL stopped in its initial population (no generation: a complete solution among the random genomes) in "
+        f"{gens['tuned']} of {len(t)} tuned runs and {gens['default']} of {len(d)} default ones.\n")
     if not report:
         return
     defaults = report["defaults"]
@@ -94,7 +114,8 @@ def section_tuned(rows, say, report_path=REPORT):
     say(table(["parameter", "Table A.3", "A", "B", "C", "D"], rows_))
     say("How much each parameter mattered (round 1, every candidate on the same teams): the spread of the "
         "binned mean rank as a share of all candidates' spread (Spearman ρ of value and rank: positive, higher "
-        "values ranked worse). Indications from 16 candidates, not effects measured one at a time:\n")
+        f"values ranked worse). Indications from {len(report['candidates'])} candidates, not effects measured "
+        "one at a time:\n")
     imp = []
     for k in keys:
         cells = []
@@ -105,6 +126,19 @@ def section_tuned(rows, say, report_path=REPORT):
         imp.append([f"`{k}`"] + cells)
     imp.sort(key=lambda line: -max(float(c.split(" ")[0]) if c else 0 for c in line[1:]))
     say(table(["parameter", "A", "B", "C", "D"], imp))
+    top = {a: report["apps"][a]["importance"][0] for a in APPS if report["apps"].get(a, {}).get("importance")}
+    say("- Mattered most: " + "; ".join(f"{a}: `{p['key']}` ({p['spread']:.2f}, ρ {p['spearman']:+.2f})"
+                                       if p["spearman"] is not None else f"{a}: `{p['key']}`"
+                                       for a, p in top.items()) + ".\n")
+    say("- Why (hand-written, from this run): the intra-robot connection rate κ decides. Near 1 a random genome "
+        "connects almost every schema within each robot, so pruning finds a complete solution in the initial "
+        "population, and a small population then suffices: EL stops at once, faster and, here, cheaper. At "
+        "Table A.3's κ = 0.8 robots' own chains of schemas are often broken and EL has to evolve them "
+        "(compare the sensitivity figures 5.25-5.28, where κ = 0.1 leaves robots unserved everywhere and "
+        "the most robots are served at 0.8 or more, and the dissertation's best rate 0.9). The other "
+        "parameters' spreads are of the size random candidates give; the fitness weights matter little "
+        "because the cost and complexity terms saturate at these sizes (MAX_COST 30, docs/evolve.md). "
+        f"{_same(report)}\n" if top and all(p["key"] == "connect_rate" for p in top.values()) else "")
 
 
 def main():
