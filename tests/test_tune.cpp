@@ -125,6 +125,16 @@ TEST(TuneSpec, RejectsBadFilesWithTheirLine) {
   EXPECT_THAT(parseError("  apps: [A]\n  robots: [5]\n  seeds: [1, 1]\n"), HasSubstr("1 is listed twice"));
   EXPECT_THAT(parseError(kTeams + "  time_limit: 0\n"), HasSubstr("time_limit must be > 0"));
   EXPECT_THROW((void)parseTuneSpec(kTinyTune, "tiny.yaml", "medium"), InputError);
+  EXPECT_THROW(
+      {
+        try {
+          (void)parseTuneSpec("study: costs\nquick: []\n", "costs.yaml", "quick");
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("this is a study (key 'study'): run it with `sbcorla experiment"));
+          throw;
+        }
+      },
+      InputError);
   EXPECT_EQ(parseError(kTeams), "(no error)");
   EXPECT_THAT(parseError(kTeams + "  eta: 0\n"), HasSubstr("bad.yaml:6:"));
 }

@@ -60,6 +60,10 @@ class TuneParser {
 
   TuneSpec parse(const std::string& text, const std::string& variant) {
     const YAML::Node root = y_.load(text);
+    if (root.IsMap() && YamlFields::get(root, "study").IsDefined() && !YamlFields::get(root, "tune").IsDefined())
+      y_.fail(YamlFields::get(root, "study"),
+              "this is a study (key 'study'): run it with `sbcorla experiment --study`; a tune file "
+              "starts with 'tune:' (docs/tuning.md)");
     y_.checkMap(root, "tune file", {"tune", "description", "quick", "full"});
     TuneSpec s;
     s.variant = variant;
@@ -128,7 +132,7 @@ class TuneParser {
       for (Application app : apps) try {
           (void)generateApplication(app, static_cast<int>(n), 1);
         } catch (const std::invalid_argument& e) {
-          y_.fail(r, fmt::format("{}robots: application {}: {}", prefix, applicationInfo(app).letter, e.what()));
+          y_.fail(r, fmt::format("{}robots: {}", prefix, e.what()));
         }
       t.robots.push_back(static_cast<int>(n));
     }
