@@ -4,6 +4,7 @@
 # (tune el_tune, variant quick); docs/tuning.md. Both variants are the same runs.
 study: tuned_vs_default
 description: EL tuned (sbcorla tune) against Table A.3's defaults on unseen teams
+figures: ["Table A.3"]  # the parameters tuned (the dissertation's future work; no figure of its own)
 quick:
   - {kind: solve, series: test-default, apps: [A], robots: [10, 15, 20, 25], seeds: [101, 102, 103, 104, 105], algorithms: [el], time_limit: 10,
      params: {threads: 1}}

@@ -184,6 +184,7 @@ std::string comparisonStudyYaml(const TuneSpec& spec, const TuneResult& result, 
       "# (tune {}, variant {}); docs/tuning.md. Both variants are the same runs.\n"
       "study: tuned_vs_default\n"
       "description: EL tuned (sbcorla tune) against Table A.3's defaults on unseen teams\n"
+      "figures: [\"Table A.3\"]  # the parameters tuned (the dissertation's future work; no figure of its own)\n"
       "quick:\n{}full:\n{}",
       yamlList(spec.test.seeds), command, spec.name, spec.variant, blocks, blocks);
 }
