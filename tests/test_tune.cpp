@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -411,6 +412,25 @@ TEST(TuneCli, HelpDryRunBadFileAndATinyRun) {
   EXPECT_THAT(again.out, HasSubstr("0 runs this time"));
   const Study cmp = loadStudy(dir.path() / "t-study.yaml", "full");
   EXPECT_TRUE(pendingRuns(cmp, readCsv(dir.path() / "t.csv").rows).empty());
+  // The best settings' `set` flags are what `solve --algo el` takes.
+  const nlohmann::json report = nlohmann::json::parse(test::readText(dir.path() / "t-report.json"));
+  ASSERT_EQ(
+      test::runCli({"generate", "--app", "A", "--robots", "5", "--seed", "99", "--out", (dir.path() / "team").string()})
+          .exitCode,
+      0);
+  std::vector<std::string> solve{"solve",
+                                 "--team",
+                                 (dir.path() / "team" / "team.yaml").string(),
+                                 "--task",
+                                 (dir.path() / "team" / "task.yaml").string(),
+                                 "--algo",
+                                 "el",
+                                 "--out",
+                                 (dir.path() / "sol.json").string()};
+  std::istringstream flags(report["apps"]["A"]["set"].get<std::string>());
+  for (std::string word; flags >> word;) solve.push_back(word);
+  const auto solved = test::runCli(solve);
+  EXPECT_EQ(solved.exitCode, 0) << solved.err;
 }
 
 }  // namespace
