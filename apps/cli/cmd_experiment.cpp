@@ -4,13 +4,10 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -21,6 +18,7 @@
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/study.hpp"
 #include "sbcorla/io/input_error.hpp"
+#include "study_progress.hpp"
 #include "validators.hpp"
 
 namespace sbcorla::cli {
@@ -31,44 +29,6 @@ struct ExperimentOptions {
   std::string study, variant = "quick", out;
   unsigned jobs = 0;
   bool dryRun = false;
-};
-
-std::string clock(double seconds) {
-  const long s = std::lround(seconds);
-  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
-                   : fmt::format("{}:{:02}", s / 60, s % 60);
-}
-
-/// A bar redrawn in place on a terminal; otherwise a line at most every 10 s and at the end.
-class ProgressDisplay {
- public:
-  explicit ProgressDisplay(bool tty) : tty_(tty) {}
-
-  void update(const StudyProgress& p) {
-    const std::size_t todo = p.total - p.skipped;
-    const double eta = p.done ? p.elapsedSeconds / static_cast<double>(p.done) * static_cast<double>(todo - p.done) : 0;
-    const std::string last = p.last ? p.last->spec.label() : std::string();
-    if (tty_) {
-      constexpr int width = 30;
-      const int filled = todo ? static_cast<int>(width * p.done / todo) : width;
-      fmt::print(stderr, "\r\033[K[{}{}] {}/{} runs{} {} elapsed, ~{} left  {}", std::string(filled, '#'),
-                 std::string(width - filled, '.'), p.done, todo,
-                 p.invalid ? fmt::format(" ({} INVALID)", p.invalid) : "", clock(p.elapsedSeconds), clock(eta),
-                 last.substr(0, 60));
-      std::fflush(stderr);
-    } else if (p.done == todo || p.elapsedSeconds >= nextLine_) {
-      nextLine_ = p.elapsedSeconds + 10;
-      fmt::print(stderr, "[{}] {}/{} runs done{}, ~{} left; last: {}\n", clock(p.elapsedSeconds), p.done, todo,
-                 p.invalid ? fmt::format(" ({} invalid)", p.invalid) : "", clock(eta), last);
-    }
-  }
-  void finish() const {
-    if (tty_) fmt::print(stderr, "\n");
-  }
-
- private:
-  bool tty_;
-  double nextLine_ = 0;
 };
 
 /// The CSV, checked before any run (the default one too): it is read back to resume, so an
@@ -130,7 +90,7 @@ int runExperiment(const ExperimentOptions& o) {
   std::fflush(stdout);
   RunnerOptions options;
   options.jobs = o.jobs;
-  ProgressDisplay display(::isatty(STDERR_FILENO) != 0);
+  StudyProgressDisplay display(::isatty(STDERR_FILENO) != 0);
   options.progress = [&](const StudyProgress& p) { display.update(p); };
   StudySummary s;
   {
@@ -139,7 +99,7 @@ int runExperiment(const ExperimentOptions& o) {
     s = ranks.run(study, *log, options);
   }
   display.finish();
-  fmt::print("{} runs written to {} in {}{}\n", s.progress.done, out.string(), clock(s.progress.elapsedSeconds),
+  fmt::print("{} runs written to {} in {}{}\n", s.progress.done, out.string(), clockText(s.progress.elapsedSeconds),
              s.cancelled ? "; interrupted: run the same command again to resume" : "");
   if (s.progress.invalid) {
     fmt::print(stderr,

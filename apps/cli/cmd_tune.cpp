@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "sbcorla/cluster/distributed_study.hpp"
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/tune.hpp"
 #include "sbcorla/experiment/tune_report.hpp"
@@ -80,6 +81,14 @@ void printPlan(const TuneSpec& spec) {
 }
 
 int runTune(const TuneOptions& o) {
+  // Under mpirun, as `experiment`: rank 0 tunes and hands each round's runs to the others.
+  const MpiWorld world;
+  if (!world.leader()) {
+    const StopOnSignal signals;
+    serveRuns(world, signals.flag());
+    return kOk;
+  }
+  RankPool ranks(world);
   FilePlan plan;
   plan.input("--study", o.study);
   const TuneSpec spec = loadTuneSpec(o.study, o.variant);  // InputError: exit 2 (main)
@@ -121,8 +130,9 @@ int runTune(const TuneOptions& o) {
     if (display) display->finish();
     display.reset();
   };
-  // The threads of this process; under mpirun the cluster layer's executor takes its place.
-  const StudyExecutor executor = runStudy;
+  // The threads of this process, or under mpirun the other ranks (RankPool::run calls runStudy
+  // in a world of one).
+  const StudyExecutor executor = ranks.executor();
   TuneResult result;
   {
     const StopOnSignal signals;
@@ -176,9 +186,10 @@ Command addTuneCommand(CLI::App& root) {
       "1/eta by mean rank, team by team (fewer robots unserved first, then the lower cost), and runs them on "
       "eta times the seeds; the defaults run every round, so the last round compares the choice with them on "
       "every training team. Then the best and the defaults run on the unseen test teams. Every run is a row of "
-      "one CSV: a rerun (after Ctrl-C, say) skips the runs already there and gives the same result. Exit "
-      "status 4 when interrupted or a run's solution fails validation.");
-  return {app, [o] { return runTune(*o); }};
+      "one CSV: a rerun (after Ctrl-C, say) skips the runs already there and gives the same result. Under "
+      "mpirun, rank 0 tunes and hands every round's runs out to the other ranks (as `experiment` does; "
+      "--jobs is then ignored). Exit status 4 when interrupted or a run's solution fails validation.");
+  return {app, [o] { return runTune(*o); }, /*usesRanks=*/true};
 }
 
 }  // namespace sbcorla::cli

@@ -61,7 +61,8 @@ int runCli(int argc, char** argv) {
         if (MpiWorld::launchedRank() == 0)
           fmt::print(stderr,
                      "error: sbcorla {} does not share its work among MPI ranks: each of the {} would do it "
-                     "whole; run it without mpirun (commands that use ranks: experiment, solve --algo el and learn with --islands)\n",
+                     "whole; run it without mpirun (commands that use ranks: experiment, tune, solve --algo el and "
+                     "learn with --islands)\n",
                      c.app->get_name(), MpiWorld::launchedRanks());
         return kBadInput;
       }

@@ -101,6 +101,20 @@ def test_an_interrupted_study_resumes_over_ranks_or_in_one_process(tmp_path):
 
 
 @pytest.mark.skipif(not WITH_MPI, reason="this sbcorla was built without MPI")
+def test_a_tune_over_ranks_chooses_and_reports_as_in_one_process(tmp_path):
+    tune = DATA / "mpi_tune.yaml"
+    one = single("tune", "--study", str(tune), "--out", str(tmp_path / "one" / "t.csv"), "--jobs", "1")
+    assert one.returncode == 0, one.stderr
+    ranks = mpirun(3, "tune", "--study", str(tune), "--out", str(tmp_path / "mpi" / "t.csv"))
+    assert ranks.returncode == 0, ranks.stdout + ranks.stderr
+    _, rows1, n1 = read(tmp_path / "one" / "t.csv")
+    _, rows2, n2 = read(tmp_path / "mpi" / "t.csv")
+    assert n1 == n2 > 0 and rows1 == rows2
+    for name in ("t-best.yaml", "t-summary.txt", "t-study.yaml"):
+        assert (tmp_path / "one" / name).read_text() == (tmp_path / "mpi" / name).read_text(), name
+
+
+@pytest.mark.skipif(not WITH_MPI, reason="this sbcorla was built without MPI")
 def test_a_bad_study_ends_every_rank(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("study: bad\nquick:\n  - kind: solve\n    apps: [Z]\n")
