@@ -29,6 +29,14 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)  # COIN-OR CBC (Debian: coinor-libcbc-dev), the exact solver
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)  # cpp-httplib (Debian: libcpp-httplib-dev), the server
+# The learned store's PostgreSQL backend (postgresql:// locations), on libpqxx (Debian:
+# libpqxx-dev): built when it is found, unless turned off.
+pkg_check_modules(PQXX IMPORTED_TARGET GLOBAL libpqxx)
+option(SBCORLA_WITH_POSTGRESQL "Build the learned store's PostgreSQL backend (needs libpqxx)" ${PQXX_FOUND})
+if(SBCORLA_WITH_POSTGRESQL AND NOT PQXX_FOUND)
+  message(FATAL_ERROR "SBCORLA_WITH_POSTGRESQL needs libpqxx (Debian: libpqxx-dev)")
+endif()
+message(STATUS "sbcorla: PostgreSQL backend ${SBCORLA_WITH_POSTGRESQL}")
 
 # Warnings and sanitizers are applied through an interface target so that every
 # project target (library, CLI, tests, benches) is built the same way.

@@ -13,6 +13,8 @@ packages=(
   build-essential cmake pkg-config          # compiler and build
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev   # library and CLI
   libsqlite3-dev                            # the chunk repository
+  libpqxx-dev                               # its PostgreSQL backend (postgresql:// locations)
+  postgresql                                # the server the PostgreSQL tests start for themselves
   libcpp-httplib-dev                        # the planning server (sbcorla serve)
   coinor-libcbc-dev                         # CBC, the MILP solver behind --algo exact
   libgtest-dev libgmock-dev libbenchmark-dev                   # tests and benchmarks

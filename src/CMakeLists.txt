@@ -9,7 +9,7 @@
 #   generators the four applications of chapter 5
 #   search     the solver interface, termination, incumbent bookkeeping, CA, RA, sensor search
 #   evolve     EL (Algorithm 3)
-#   chunks     harvesting, the learned store and its SQLite backend, ECA/ERA, ECA v.2, ECA3
+#   chunks     harvesting, the learned store and its SQLite and PostgreSQL backends, ECA/ERA, ECA v.2, ECA3
 #   exact      the flow model and CBC
 #   portfolio  the registry of solvers, the hybrid portfolio, the exact solver's warm starts
 #   online     a team that changes while it works: repair, accommodation, the session
@@ -73,11 +73,20 @@ sbcorla_layer(chunks
           chunks/learned_store.cpp chunks/store_factory.cpp chunks/chunk_use.cpp
           chunks/sqlite/sqlite_store.cpp chunks/sqlite/chunk_tables.cpp chunks/sqlite/chunk_schema.cpp
           chunks/sqlite/chunk_relevant.cpp chunks/sqlite/chunk_prune.cpp chunks/sqlite/coalition_tables.cpp
-          chunks/sqlite/evidence_table.cpp
+          chunks/sqlite/evidence_table.cpp chunks/store_rows.cpp chunks/store_prune.cpp
           chunks/capability.cpp chunks/coalition.cpp chunks/coalition_parts.cpp chunks/coalition_text.cpp chunks/coalition_roles.cpp
           chunks/coalition_search.cpp chunks/chunk_library.cpp chunks/chunk_assembler.cpp chunks/eca.cpp
           chunks/eca_v2.cpp chunks/learning.cpp
   DEPENDS search)
+# The PostgreSQL backend (SBCORLA_WITH_POSTGRESQL, CMakeLists.txt), registered by the factory
+# when built; without it a postgresql:// location is refused with a message saying so.
+if(SBCORLA_WITH_POSTGRESQL)
+  target_sources(sbcorla_chunks PRIVATE chunks/postgres/pg_store.cpp chunks/postgres/pg_location.cpp
+                 chunks/postgres/pg_session.cpp chunks/postgres/pg_schema.cpp chunks/postgres/pg_chunks.cpp
+                 chunks/postgres/pg_coalitions.cpp)
+  target_compile_definitions(sbcorla_chunks PRIVATE SBCORLA_WITH_POSTGRESQL=1)
+  target_link_libraries(sbcorla_chunks PRIVATE PkgConfig::PQXX)
+endif()
 sbcorla_layer(exact
   SOURCES exact/flow_enumeration.cpp exact/exact_solver.cpp exact/flow_model.cpp exact/solution_flows.cpp
           exact/milp.cpp exact/lagrangian_bound.cpp exact/flow_rounding.cpp exact/restricted_flows.cpp

@@ -6,6 +6,11 @@ add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem
             support/store_locations.cpp)
 target_link_libraries(sbcorla_test_support PUBLIC sbcorla GTest::gtest fmt::fmt)
 target_include_directories(sbcorla_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(SBCORLA_WITH_POSTGRESQL)
+  target_sources(sbcorla_test_support PRIVATE support/pg_scratch.cpp)
+  target_link_libraries(sbcorla_test_support PUBLIC PkgConfig::PQXX)
+  target_compile_definitions(sbcorla_test_support PUBLIC SBCORLA_WITH_POSTGRESQL=1)
+endif()
 target_compile_definitions(sbcorla_test_support PUBLIC
   SBCORLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SBCORLA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
@@ -16,6 +21,31 @@ function(sbcorla_test name)
   target_link_libraries(${name} PRIVATE sbcorla_test_support GTest::gtest_main GTest::gmock fmt::fmt)
   add_dependencies(${name} sbcorla_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# The PostgreSQL server of the tests (support/pg_server.sh): started once by the fixture
+# pg_server before the tests that need it (ctest -R selects it too), on a free port of
+# 127.0.0.1 in a temporary directory, and stopped after them, also when they fail. Without
+# a server binary it starts none and the tests skip, printing why.
+set(SBCORLA_PG_STATE ${CMAKE_BINARY_DIR}/test-pg)
+if(SBCORLA_WITH_POSTGRESQL)
+  add_test(NAME pg_server.start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/pg_server.sh start ${SBCORLA_PG_STATE})
+  add_test(NAME pg_server.stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/pg_server.sh stop ${SBCORLA_PG_STATE})
+  set_tests_properties(pg_server.start PROPERTIES FIXTURES_SETUP pg_server TIMEOUT 120)
+  set_tests_properties(pg_server.stop PROPERTIES FIXTURES_CLEANUP pg_server TIMEOUT 120)
+endif()
+
+# A test executable some of whose tests use the tests' PostgreSQL server.
+function(sbcorla_pg_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sbcorla_test_support GTest::gtest_main GTest::gmock fmt::fmt)
+  add_dependencies(${name} sbcorla_cli)
+  if(SBCORLA_WITH_POSTGRESQL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED pg_server
+                         ENVIRONMENT "SBCORLA_TEST_PG_STATE=${SBCORLA_PG_STATE}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 sbcorla_test(test_model test_model.cpp)
@@ -41,7 +71,7 @@ sbcorla_test(test_team_assembler test_team_assembler.cpp)
 sbcorla_test(test_el_params test_el_params.cpp)
 sbcorla_test(test_chunks test_chunks.cpp)
 sbcorla_test(test_repository test_repository.cpp)
-sbcorla_test(test_store_contract test_store_contract.cpp test_store_factory.cpp)
+sbcorla_pg_test(test_store_contract test_store_contract.cpp test_store_factory.cpp)
 sbcorla_test(test_repository_index test_repository_index.cpp test_repository_prune.cpp)
 # Read-only and locked repositories, rows of foreign writers (issue 36); SqliteStore itself to
 # force an immutable open.

@@ -51,8 +51,8 @@ TEST(StoreFactory, APathAndTheSqliteSchemesNameOneFile) {
 }
 
 TEST(StoreFactory, AnUnknownSchemeWithSlashesIsRefusedAndAnyOtherTextIsAPath) {
-  const std::string why = messageOf([] { (void)openStore("postgresql://user:secret@db.example/sbcorla"); });
-  EXPECT_NE(why.find("no store backend for scheme 'postgresql'"), std::string::npos) << why;
+  const std::string why = messageOf([] { (void)openStore("mongodb://user:secret@db.example/sbcorla"); });
+  EXPECT_NE(why.find("no store backend for scheme 'mongodb'"), std::string::npos) << why;
   EXPECT_NE(why.find("known: sqlite"), std::string::npos) << why;
   EXPECT_EQ(why.find("secret"), std::string::npos) << "a password in a message: " << why;
   EXPECT_THROW((void)storeExists("nosuch://x"), std::invalid_argument);
@@ -90,6 +90,23 @@ TEST(StoreFactory, ARegisteredBackendGetsItsLocationsWhole) {
   EXPECT_THROW(registerStoreBackend("9lives", [](const std::string&, StoreAccess) { return nullptr; }),
                std::invalid_argument);
   EXPECT_THROW(registerStoreBackend(StoreBackend{"empty", {}, {}, {}}), std::invalid_argument);
+}
+
+TEST(StoreFactory, PostgresqlLocationsAreTheirBackendsOrRefusedSayingWhy) {
+  const auto schemes = storeBackends();
+  EXPECT_EQ(std::count(schemes.begin(), schemes.end(), "postgres"), 0) << "an alias is not listed";
+#ifdef SBCORLA_WITH_POSTGRESQL
+  EXPECT_EQ(std::count(schemes.begin(), schemes.end(), "postgresql"), 1);
+  EXPECT_EQ(storeScheme("postgres://h/db"), "postgresql");
+  EXPECT_EQ(storeScheme("PostgreSQL://h/db"), "postgresql");
+  EXPECT_FALSE(storeFile("postgresql://h/db").has_value());  // no file for the commands' file checks
+  EXPECT_THROW((void)openStore("postgresql:dbname=x"), std::invalid_argument);
+  EXPECT_THROW((void)openStore("postgresql://h/db?schema=a;b"), std::invalid_argument);
+#else
+  const std::string why = messageOf([] { (void)openStore("postgresql://user:secret@h/db"); });
+  EXPECT_NE(why.find("built without PostgreSQL support"), std::string::npos) << why;
+  EXPECT_EQ(why.find("secret"), std::string::npos) << why;
+#endif
 }
 
 TEST(StoreFactory, RedactedLocationHidesPasswordsOnly) {

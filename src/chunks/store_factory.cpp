@@ -11,6 +11,9 @@
 #include <fmt/format.h>
 
 #include "sqlite/sqlite_store.hpp"
+#ifdef SBCORLA_WITH_POSTGRESQL
+#include "postgres/pg_store.hpp"
+#endif
 
 namespace sbcorla {
 
@@ -29,11 +32,28 @@ bool isScheme(std::string_view text) {
                      [](unsigned char c) { return std::isalnum(c) != 0 || c == '+' || c == '-' || c == '.'; });
 }
 
+std::vector<std::string> schemesOf(const StoreBackend& b) {
+  std::vector<std::string> out{b.scheme};
+  out.insert(out.end(), b.aliases.begin(), b.aliases.end());
+  return out;
+}
+
+bool opens(const StoreBackend& b, const std::string& scheme) {
+  return b.scheme == scheme || std::find(b.aliases.begin(), b.aliases.end(), scheme) != b.aliases.end();
+}
+
 class Backends {
  public:
   // SQLite is registered here, not by a static initialiser: the linker drops an object file
   // of a static library that nothing names, and its initialiser with it.
-  Backends() { all_.push_back(sqliteBackend()); }
+  Backends() {
+    all_.push_back(sqliteBackend());
+#ifdef SBCORLA_WITH_POSTGRESQL
+    StoreBackend pg = postgresBackend();
+    pg.aliases = {"postgres"};  // libpq's two spellings of its URIs
+    all_.push_back(std::move(pg));
+#endif
+  }
 
   void add(StoreBackend backend) {
     if (!isScheme(backend.scheme))
@@ -41,10 +61,15 @@ class Backends {
                                   "' (a letter, then letters, digits, '+', '-' or '.')");
     if (!backend.open) throw std::invalid_argument("store backend " + backend.scheme + ": no opener");
     backend.scheme = lower(backend.scheme);
+    for (std::string& alias : backend.aliases) {
+      if (!isScheme(alias))
+        throw std::invalid_argument("store backend " + backend.scheme + ": bad alias '" + alias + "'");
+      alias = lower(alias);
+    }
     const std::lock_guard lock(mutex_);
     for (const StoreBackend& b : all_)
-      if (b.scheme == backend.scheme)
-        throw std::invalid_argument("store backend " + backend.scheme + ": already registered");
+      for (const std::string& name : schemesOf(backend))
+        if (opens(b, name)) throw std::invalid_argument("store backend " + name + ": already registered");
     all_.push_back(std::move(backend));
   }
 
@@ -63,7 +88,11 @@ class Backends {
     if (colon != std::string::npos && isScheme(std::string_view(location).substr(0, colon))) {
       const std::string scheme = lower(location.substr(0, colon));
       for (const StoreBackend& b : all_)
-        if (b.scheme == scheme) return b;
+        if (opens(b, scheme)) return b;
+      if (scheme == "postgresql" || scheme == "postgres")
+        throw std::invalid_argument(redactedLocation(location) +
+                                    ": this sbcorla was built without PostgreSQL support (SBCORLA_WITH_POSTGRESQL, "
+                                    "which needs libpqxx)");
       if (location.compare(colon, 3, "://") == 0) {
         std::string known;
         for (const StoreBackend& b : all_) known += (known.empty() ? "" : ", ") + b.scheme;

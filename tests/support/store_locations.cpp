@@ -4,6 +4,10 @@
 #include <map>
 #include <mutex>
 
+#ifdef SBCORLA_WITH_POSTGRESQL
+#include "support/pg_scratch.hpp"
+#endif
+
 namespace sbcorla::test {
 
 namespace {
@@ -23,6 +27,12 @@ void registerScratchMaker(const std::string& scheme, ScratchMaker maker) {
 }
 
 ScratchStore::ScratchStore(const std::string& scheme) {
+#ifdef SBCORLA_WITH_POSTGRESQL
+  // Registered on first use (not by a static initialiser, which the linker drops from a
+  // static library nothing else names): only a test that asks for it finds the server.
+  static std::once_flag pg;
+  if (scheme == "postgresql") std::call_once(pg, registerPgScratchMaker);
+#endif
   static std::atomic<std::size_t> counter{0};
   const std::size_t n = counter.fetch_add(1);
   if (scheme == "sqlite") {

@@ -9,8 +9,11 @@
 ///   listing the known schemes);
 /// - anything else: a path, opened by the SQLite backend (so `my:file.db` is a file unless a
 ///   backend registers `my`).
-/// SQLite is always registered (by the factory itself, not by a static initialiser, which
-/// a static library's linker would drop). Errors are std::runtime_error (a store that cannot
+/// - `postgresql://...` or `postgres://...`: a repository in a PostgreSQL database (the
+///   PostgreSQL backend, docs/postgresql.md), when sbcorla was built with it
+///   (SBCORLA_WITH_POSTGRESQL); else std::invalid_argument saying so.
+/// SQLite is always registered, and PostgreSQL when built (by the factory itself, not by a
+/// static initialiser, which a static library's linker would drop). Errors are std::runtime_error (a store that cannot
 /// be opened; StoreLocked when another writer held it past the lock timeout) or
 /// std::invalid_argument (a location that cannot name one), with the location named as
 /// redactedLocation() gives it.
@@ -38,6 +41,8 @@ struct StoreBackend {
   std::function<bool(const std::string& location)> exists;
   /// The file that holds the store, for a backend that keeps one (empty, or nullopt: none).
   std::function<std::optional<std::filesystem::path>(const std::string& location)> file;
+  /// Other schemes it opens too (as `scheme`; storeBackends() lists the backend once, by `scheme`).
+  std::vector<std::string> aliases;
 };
 
 /// @brief Registers a backend; std::invalid_argument for a bad or already registered scheme

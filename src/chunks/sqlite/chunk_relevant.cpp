@@ -8,17 +8,11 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sqlite/chunk_schema.hpp"
+#include "store_rows.hpp"
 
 namespace sbcorla {
 
 namespace {
-
-/// Whether some robot's (sorted) schema names include every name of `needs` (sorted).
-bool satisfiable(const std::vector<std::string>& needs, const std::vector<std::vector<std::string>>& robots) {
-  return std::any_of(robots.begin(), robots.end(), [&](const std::vector<std::string>& has) {
-    return std::includes(has.begin(), has.end(), needs.begin(), needs.end());
-  });
-}
 
 /// A read transaction: one snapshot for every statement of a lookup (and one lock, not one
 /// per statement). Works on a read-only connection.
@@ -43,23 +37,14 @@ class ReadSnapshot {
 std::vector<FirstLevelChunk> SqliteChunkTables::relevantTo(const std::vector<std::string>& outputTypes,
                                                            const std::vector<std::vector<std::string>>& robotSchemaSets,
                                                            SkippedRows* skipped) const {
-  std::set<std::vector<std::string>> distinct;
-  for (std::vector<std::string> names : robotSchemaSets) {
-    std::sort(names.begin(), names.end());
-    names.erase(std::unique(names.begin(), names.end()), names.end());
-    distinct.insert(std::move(names));
-  }
-  const std::vector<std::vector<std::string>> robots(distinct.begin(), distinct.end());
+  const std::vector<std::vector<std::string>> robots = store_rows::distinctSchemaSets(robotSchemaSets);
   const std::set<std::string> outputs(outputTypes.begin(), outputTypes.end());
   std::vector<FirstLevelChunk> out;
   const ReadSnapshot snapshot(*db_);
   if (!indexed()) {  // an older file opened read-only: every chunk's roles read from its body
     for (StoredChunk& s : queryStored(std::nullopt, std::nullopt, skipped)) {
-      if (!outputs.contains(s.chunk.outputType)) continue;
-      bool playable = true;
-      for (std::size_t role = 0; role < s.chunk.robotCount() && playable; ++role)
-        playable = satisfiable(roleNeeds(s.chunk, static_cast<ChunkRole>(role)), robots);
-      if (playable) out.push_back(std::move(s.chunk));
+      if (outputs.contains(s.chunk.outputType) && store_rows::playableBy(s.chunk, robots))
+        out.push_back(std::move(s.chunk));
     }
     return out;
   }

@@ -109,12 +109,6 @@ void createOrUpgrade(SqliteDatabase& db, const std::string& location) {
   if (version != LearnedStore::kSchemaVersion) setVersion(db, LearnedStore::kSchemaVersion);
 }
 
-std::string needsText(const std::vector<std::string>& needs) { return nlohmann::json(needs).dump(); }
-
-std::vector<std::string> needsFromText(const std::string& text) {
-  return nlohmann::json::parse(text).get<std::vector<std::string>>();
-}
-
 RoleIndexer::RoleIndexer(SqliteDatabase& db)
     : addSignature_(db.handle(), "INSERT OR IGNORE INTO signatures (needs) VALUES (?)"),
       findSignature_(db.handle(), "SELECT id FROM signatures WHERE needs = ?"),

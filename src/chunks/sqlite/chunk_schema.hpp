@@ -8,17 +8,9 @@
 
 #include "sbcorla/util/sqlite.hpp"
 #include "sqlite/chunk_tables.hpp"
+#include "store_rows.hpp"
 
 namespace sbcorla {
-
-/// One stored chunk without its body: what pruning and the scans of old files need.
-struct SqliteChunkTables::Row {
-  std::int64_t id = 0;
-  std::string key, outputType, fingerprint;
-  double cost = 0;
-  std::vector<std::string> signatures;  ///< needsText of each role, in role order
-  ChunkUsage usage;
-};
 
 namespace repository_detail {
 
@@ -30,10 +22,8 @@ void refuseNewer(const std::string& location, int version);
 /// caller holds the transaction.
 void createOrUpgrade(SqliteDatabase& db, const std::string& location);
 
-/// The canonical text of a role's needs in the signatures table: a JSON array of the sorted
-/// distinct schema names (exact for any name, unlike the comma-joined capabilitySignature).
-std::string needsText(const std::vector<std::string>& needs);
-std::vector<std::string> needsFromText(const std::string& text);
+using store_rows::needsFromText;
+using store_rows::needsText;
 
 /// Writes the chunk_roles rows of a stored chunk (and the signatures they name).
 class RoleIndexer {

@@ -6,30 +6,10 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/learned_store.hpp"
-#include "sbcorla/io/input_error.hpp"
-#include "sbcorla/io/json_text.hpp"
 #include "sqlite/chunk_schema.hpp"
+#include "store_rows.hpp"
 
 namespace sbcorla {
-
-using repository_detail::needsText;
-
-std::optional<FirstLevelChunk> chunkOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped) {
-  std::string why;
-  try {
-    // UTF-8 and depth checked first (a foreign body nested 100,000 deep would crash the parser).
-    return chunkFromJson(parseJsonText(body, "body"));
-  } catch (const nlohmann::json::exception& e) {
-    why = e.what();
-  } catch (const std::invalid_argument& e) {
-    why = e.what();
-  } catch (const InputError& e) {
-    why = e.message();
-  }
-  if (!skipped) throw std::runtime_error("chunk row " + std::to_string(id) + " cannot be read: " + why);
-  skipped->push_back({"chunks", id, why});
-  return std::nullopt;
-}
 
 SqliteChunkTables::SqliteChunkTables(SqliteDatabase& db, const std::string& location, StoreAccess access) : db_(&db) {
   if (access == StoreAccess::ReadOnly) {
@@ -120,10 +100,8 @@ std::vector<SqliteChunkTables::Row> SqliteChunkTables::rows() const {
   std::vector<Row> out;
   if (!indexed()) {  // an older file opened read-only: the roles come from the bodies
     for (const StoredChunk& s : queryStored()) {
-      Row r{s.id, s.chunk.key(), s.chunk.outputType, s.chunk.fingerprint, s.chunk.cost, {}, s.usage};
-      for (std::size_t role = 0; role < s.chunk.robotCount(); ++role)
-        r.signatures.push_back(needsText(roleNeeds(s.chunk, static_cast<ChunkRole>(role))));
-      out.push_back(std::move(r));
+      out.push_back({s.id, s.chunk.key(), s.chunk.outputType, s.chunk.fingerprint, s.chunk.cost,
+                     store_rows::roleSignatures(s.chunk), s.usage});
     }
     return out;
   }

@@ -14,16 +14,12 @@
 #include "sbcorla/chunks/chunk.hpp"
 #include "sbcorla/chunks/chunk_record.hpp"
 #include "sbcorla/chunks/store_types.hpp"
+#include "store_prune.hpp"
 
 namespace sbcorla {
 
 class SqliteDatabase;
 class SqliteStatement;
-
-/// The chunk a row's body holds; nullopt, told of in `skipped`, for one that cannot be read
-/// (not JSON, or a field missing or of the wrong type); none given: std::runtime_error naming
-/// the row.
-std::optional<FirstLevelChunk> chunkOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped);
 
 class SqliteChunkTables {
  public:
@@ -50,7 +46,7 @@ class SqliteChunkTables {
   [[nodiscard]] int fileVersion() const { return version_; }
   [[nodiscard]] bool integrityOk() const;
 
-  struct Row;
+  using Row = PruneRow;
 
  private:
   [[nodiscard]] std::vector<Row> rows() const;

@@ -8,49 +8,13 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/coalition_roles.hpp"
 #include "sbcorla/util/sqlite.hpp"
+#include "store_rows.hpp"
 
 namespace sbcorla {
 
 namespace {
-/// The template a row's body holds; nullopt, told of in `skipped`, for one that cannot be
-/// parsed; none given: std::runtime_error naming the row.
-std::optional<CoalitionTemplate> templateOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped) {
-  try {
-    return coalitionFromText(body);
-  } catch (const std::invalid_argument& e) {
-    if (!skipped) throw std::runtime_error("coalition row " + std::to_string(id) + " cannot be read: " + e.what());
-    skipped->push_back({"coalitions", id, e.what()});
-    return std::nullopt;
-  }
-}
-
-/// The distinct types the template's goals give, sorted, joined by ','.
-std::string outputsText(const CoalitionTemplate& c) {
-  std::set<std::string> types;
-  for (const CoalitionGoal& g : c.goals) types.insert(g.info);
-  std::string text;
-  for (const auto& t : types) text += (text.empty() ? "" : ",") + t;
-  return text;
-}
-
-}  // namespace
-
-namespace {
-/// The fingerprint and the roles' texts (coalitionRolesText) sorted: templates of one shape need the
-/// same robots and serve the same of them.
-std::string shapeText(const CoalitionTemplate& c) {
-  const std::string roles = coalitionRolesText(c);
-  std::vector<std::string> parts;
-  for (std::size_t at = 0; at <= roles.size();) {
-    const std::size_t end = std::min(roles.find(';', at), roles.size());
-    parts.push_back(roles.substr(at, end - at));
-    at = end + 1;
-  }
-  std::sort(parts.begin(), parts.end());
-  std::string text = c.graph.fingerprint;
-  for (const auto& p : parts) text += ";" + p;
-  return text;
-}
+using store_rows::outputsText;
+using store_rows::shapeText;
 
 bool hasTable(const SqliteDatabase& db, const char* name) {
   SqliteStatement q(db.handle(), "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
@@ -317,48 +281,16 @@ class ReadSnapshot {
   SqliteDatabase& db_;
 };
 
-/// Whether some robot type can play each role of `roles` (rolesText), served or not.
-bool everyRolePlayable(const CoalitionFilter& filter, std::string_view roles) {
-  for (std::size_t at = 0; at <= roles.size();) {
-    const std::size_t end = std::min(roles.find(';', at), roles.size());
-    const std::size_t from = at < roles.size() && roles[at] == '*' ? at + 1 : at;
-    if (!filter.playable(roles.substr(from, end - from))) return false;
-    at = end + 1;
-  }
-  return true;
-}
-
-/// The distinct schema names of a roles text (coalitionRolesText), sorted, joined by ',': the
-/// template's schema set (every node is on some role).
-std::string schemasOfRoles(std::string_view roles) {
-  std::set<std::string_view> names;
-  for (std::size_t at = 0; at <= roles.size();) {
-    const std::size_t end = std::min(roles.find_first_of(",;", at), roles.size());
-    std::string_view name = roles.substr(at, end - at);
-    if (!name.empty() && name.front() == '*') name.remove_prefix(1);
-    if (!name.empty()) names.insert(name);
-    at = end + 1;
-  }
-  std::string text;
-  for (const std::string_view name : names) (text += text.empty() ? "" : ",") += name;
-  return text;
-}
 }  // namespace
 
 CoalitionFound SqliteCoalitionTables::visitServing(const CoalitionFilter& filter, const CoalitionVisit& visit) const {
   CoalitionFound found;
   if (!haveTable()) return found;
-  std::vector<std::string> sorted = filter.required;
-  std::sort(sorted.begin(), sorted.end());
-  std::string outputs;
-  for (const auto& t : sorted) outputs += (outputs.empty() ? "" : ",") + t;
+  const std::string outputs = store_rows::requiredOutputsText(filter.required);
   std::size_t shapes = 0;
   const ReadSnapshot snapshot(*db_);
   const auto offer = [&](const CoalitionCandidate& c, bool whole, std::string_view fingerprint) {
-    // Playability first: it is cached per role's needs, while a definitions check hashes the
-    // texts of a schema set, and sets are often all distinct (C-100: 577 of 577).
-    if (whole && everyRolePlayable(filter, c.roles) &&
-        (!filter.definitionsOk || filter.definitionsOk(schemasOfRoles(c.roles), std::string(fingerprint)))) {
+    if (store_rows::servingAccepts(filter, c.roles, whole, fingerprint)) {
       ++found.kept;
       visit(c);
     }
