@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One executable per area keeps rebuilds small; every test gets the paths it reads.
 add_library(sbcorla_test_support STATIC support/paths.cpp support/random_problem.cpp support/brute_force.cpp support/fixtures.cpp
-            support/store_locations.cpp)
+            support/store_locations.cpp support/child_process.cpp)
 target_link_libraries(sbcorla_test_support PUBLIC sbcorla GTest::gtest fmt::fmt)
 target_include_directories(sbcorla_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(SBCORLA_WITH_POSTGRESQL)
@@ -72,6 +72,20 @@ sbcorla_test(test_el_params test_el_params.cpp)
 sbcorla_test(test_chunks test_chunks.cpp)
 sbcorla_test(test_repository test_repository.cpp)
 sbcorla_pg_test(test_store_contract test_store_contract.cpp test_store_factory.cpp)
+# PostgreSQL repositories beyond the contract: errors, schema versions, locks (also in the
+# sanitizer trees), and many learner processes, one killed, the server restarted (the
+# normal build only: processes and a server of their own take time under the sanitizers).
+if(SBCORLA_WITH_POSTGRESQL)
+  sbcorla_pg_test(test_pg_store test_pg_store.cpp)
+  if(NOT SBCORLA_SANITIZE)
+    add_executable(pg_learner pg_learner.cpp)
+    target_link_libraries(pg_learner PRIVATE sbcorla)
+    target_include_directories(pg_learner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    sbcorla_pg_test(test_pg_learners test_pg_learners.cpp)
+    add_dependencies(test_pg_learners pg_learner)
+    target_compile_definitions(test_pg_learners PRIVATE SBCORLA_PG_LEARNER="$<TARGET_FILE:pg_learner>")
+  endif()
+endif()
 sbcorla_test(test_repository_index test_repository_index.cpp test_repository_prune.cpp)
 # Read-only and locked repositories, rows of foreign writers (issue 36); SqliteStore itself to
 # force an immutable open.

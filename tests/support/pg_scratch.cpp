@@ -112,10 +112,28 @@ std::string pgQuery(const std::string& base, const std::string& sql) {
   return r.empty() || r[0][0].is_null() ? std::string() : r[0][0].as<std::string>();
 }
 
-bool restartPgTestServer() {
-  const Server& s = server();
-  if (s.state.empty()) return false;
-  const std::string command = fmt::format("bash '{}' restart '{}'", kScript.string(), s.state.string());
+PgServerProcess::PgServerProcess() {
+  static std::atomic<int> n{0};
+  state_ = (std::filesystem::temp_directory_path() / fmt::format("sbcorla-pg-own-{}-{}", ::getpid(), n++)).string();
+  const std::string command = fmt::format("bash '{}' start '{}' >/dev/null", kScript.string(), state_);
+  if (std::system(command.c_str()) != 0) {
+    why_ = "tests/support/pg_server.sh could not start a PostgreSQL server";
+    return;
+  }
+  Server s;
+  readState(s, state_);
+  location_ = s.location;
+  why_ = s.why;
+}
+
+PgServerProcess::~PgServerProcess() {
+  const std::string command = fmt::format("bash '{}' stop '{}' >/dev/null 2>&1", kScript.string(), state_);
+  if (std::system(command.c_str()) != 0) std::fputs("pg_server.sh stop failed\n", stderr);
+}
+
+bool PgServerProcess::restart() {
+  if (!location_) return false;
+  const std::string command = fmt::format("bash '{}' restart '{}'", kScript.string(), state_);
   return std::system(command.c_str()) == 0;
 }
 

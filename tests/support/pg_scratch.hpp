@@ -25,9 +25,25 @@ void pgExec(const std::string& base, const std::string& sql);
 /// The first column of the first row of a query, as text ("" for none or NULL).
 std::string pgQuery(const std::string& base, const std::string& sql);
 
-/// Stops and starts the server again (the state's pg_server.sh restart); false when the
-/// tests did not start it (SBCORLA_TEST_POSTGRES), so cannot.
-bool restartPgTestServer();
+/// A PostgreSQL server of one test's own (pg_server.sh in a temporary state directory),
+/// for a test that stops or restarts it; stopped and removed by the destructor.
+class PgServerProcess {
+ public:
+  PgServerProcess();
+  ~PgServerProcess();
+  PgServerProcess(const PgServerProcess&) = delete;
+  PgServerProcess& operator=(const PgServerProcess&) = delete;
+  /// Its location; nullopt, with the reason in why(), when none could start.
+  [[nodiscard]] const std::optional<std::string>& location() const { return location_; }
+  [[nodiscard]] const std::string& why() const { return why_; }
+  /// pg_ctl restart (stop -m fast, start on the same port); whether it worked.
+  bool restart();
+
+ private:
+  std::string state_;
+  std::optional<std::string> location_;
+  std::string why_;
+};
 
 /// Registers the scratch maker of the `postgresql` backend (store_locations.hpp).
 void registerPgScratchMaker();
