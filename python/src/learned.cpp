@@ -130,7 +130,8 @@ void bindLearned(py::module_& m) {
              StoreOptions options;
              options.lockTimeoutSeconds = lockTimeout;
              return PyRepository{
-                 openStore(location, writable ? StoreAccess::ReadWrite : StoreAccess::ReadOnly, options), options};
+                 openStore(location, writable ? StoreAccess::ReadWrite : StoreAccess::ReadOnly, options), options,
+                 location};
            }),
            py::arg("location"), py::arg("writable"), py::arg("lock_timeout") = kDefaultLockTimeoutSeconds)
       .def_property_readonly("location", [](const PyRepository& r) { return r.store->location(); })
@@ -196,7 +197,7 @@ void bindLearned(py::module_& m) {
   m.def("learn", [](const PyProblem& problem, PyRepository& repo, const std::string& algo, const py::object& params,
                     std::optional<double> timeLimit) {
     service::LearnRequest request;
-    request.repository = repo.store->location();
+    request.repository = repo.location;
     request.storeOptions = repo.options;
     request.teacher.problem = *problem.problem;
     request.teacher.algorithm = algo;

@@ -15,6 +15,8 @@ namespace sbcorla::python {
 struct PyRepository {
   std::shared_ptr<LearnedStore> store;
   StoreOptions options;  ///< as opened: learn() opens it again for writing with them
+  /// As given (store->location() hides a password, which opening it again needs).
+  std::string location;
 };
 
 /// Adds Repository, learn, OnlineSession and simulate to the module.

@@ -155,10 +155,12 @@ py::tuple solve(const PyProblem& problem, const std::string& algo, const py::obj
   request.memoryLimitMb = memoryLimitMb;
   request.startFile = std::move(startFile);
   if (start) request.start = forProblem(problem, *start).graph;
-  if (py::isinstance<PyRepository>(repo))
+  if (py::isinstance<PyRepository>(repo)) {
     request.store = repo.cast<PyRepository&>().store;
-  else if (!repo.is_none())
+    request.repository = repo.cast<PyRepository&>().location;  // where its chunks' uses are counted
+  } else if (!repo.is_none()) {
     request.repository = repo.cast<std::string>();
+  }
 
   std::mutex mutex;
   std::condition_variable wake;

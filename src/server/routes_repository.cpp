@@ -17,7 +17,13 @@ namespace {
 
 /// The repository of the path, opened to read (404 when it does not exist yet).
 std::shared_ptr<LearnedStore> readable(const NamedRepository& r) {
-  if (!storeExists(r.location))
+  bool exists = false;
+  try {  // a server's repository (PostgreSQL) may not be reachable: a 500 naming it
+    exists = storeExists(r.location);
+  } catch (const std::exception& e) {
+    throw HttpError(500, fmt::format("repository {}: {}", r.name, e.what()));
+  }
+  if (!exists)
     throw HttpError(404, fmt::format("repository {} is empty: nothing was harvested into it yet", r.name), "name");
   try {
     return openStore(r.location, StoreAccess::ReadOnly);

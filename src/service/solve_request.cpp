@@ -119,7 +119,9 @@ SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
       }
     }
   }
-  if (context.store && entry_->can.recordsChunkUse) chunkRepository_ = r.store ? r.store->location() : r.repository;
+  // The location as given, when there is one: the store's own hides a password.
+  if (context.store && entry_->can.recordsChunkUse)
+    chunkRepository_ = r.repository.empty() ? r.store->location() : r.repository;
   if (!r.startFile.empty()) {
     if (!entry_->can.startable) throw RequestError(fmt::format("--algo {} takes no start solution", entry_->name));
     try {
