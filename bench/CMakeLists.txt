@@ -13,3 +13,7 @@ add_executable(bench_repository bench_repository.cpp)
 target_link_libraries(bench_repository PRIVATE sbcorla benchmark::benchmark)
 add_executable(bench_online bench_online.cpp)
 target_link_libraries(bench_online PRIVATE sbcorla fmt::fmt)
+# SQLite against PostgreSQL (docs/postgresql.md); PostgreSQL left out of a build without it.
+add_executable(bench_store_backends bench_store_backends.cpp)
+target_link_libraries(bench_store_backends PRIVATE sbcorla fmt::fmt Threads::Threads)
+target_compile_definitions(bench_store_backends PRIVATE SBCORLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "postgres/pg_session.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "store_prune.hpp"
@@ -14,6 +16,12 @@ namespace sbcorla::pg_chunks {
 namespace {
 
 std::string_view textOf(const pqxx::field& f) { return {f.c_str(), f.size()}; }
+
+std::string join(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) (out += out.empty() ? "" : ",") += p;
+  return out;
+}
 
 void checkOutcome(const ChunkOutcomes& o) {
   if (o.trials < 0 || o.successes < 0 || o.successes > o.trials)
@@ -27,7 +35,7 @@ bool insertNew(pqxx::work& t, const SignatureIds& signatures, const FirstLevelCh
   const pqxx::result r = t.exec_params(
       "INSERT INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body) VALUES ($1, $2, $3, "
       "$4, $5, $6, $7, $8) ON CONFLICT ((md5(key))) DO NOTHING RETURNING id",
-      key, c.outputType, c.receiverType(), c.cost, static_cast<std::int64_t>(c.schemaCount()),
+      key, c.outputType, c.receiverType(), fmt::format("{}", c.cost), static_cast<std::int64_t>(c.schemaCount()),
       static_cast<std::int64_t>(c.robotCount()), c.fingerprint, chunkToJson(c).dump());
   if (r.empty()) return false;
   const auto id = r[0][0].as<std::int64_t>();
@@ -91,16 +99,68 @@ SignatureIds lockForWrite(pqxx::work& t, const std::string& lockSpace,
 }
 
 StoreResult insert(pqxx::work& t, const SignatureIds& signatures, const std::vector<FirstLevelChunk>& chunks) {
-  StoreResult r;
+  // The batch in a few statements, whatever its size (a round trip per chunk would cost more
+  // than the writes): the new chunks inserted in the batch's order (their ids in it), then
+  // one harvest counted for each other occurrence, then the new chunks' roles.
+  std::map<std::string, std::int64_t> occurrences;
+  std::vector<const FirstLevelChunk*> firsts;
+  std::vector<std::string> keys, outputs, receivers, fingerprints, bodies, costs;
+  std::vector<std::int64_t> schemas, robots;
   for (const FirstLevelChunk& c : chunks) {
-    const std::string key = c.key();
-    if (insertNew(t, signatures, c, key)) {
-      ++r.added;
-    } else {
-      t.exec_params("UPDATE chunks SET harvested = harvested + 1 WHERE md5(key) = md5($1) AND key = $1", key);
-      ++r.present;
+    std::string key = c.key();
+    if (occurrences[key]++ > 0) continue;
+    firsts.push_back(&c);
+    outputs.push_back(c.outputType);
+    receivers.push_back(c.receiverType());
+    costs.push_back(fmt::format("{}", c.cost));  // the shortest text that reads back as the same double
+    schemas.push_back(static_cast<std::int64_t>(c.schemaCount()));
+    robots.push_back(static_cast<std::int64_t>(c.robotCount()));
+    fingerprints.push_back(c.fingerprint);
+    bodies.push_back(chunkToJson(c).dump());
+    keys.push_back(std::move(key));
+  }
+  StoreResult r;
+  if (keys.empty()) return r;
+  const pqxx::result added = t.exec_params(
+      "INSERT INTO chunks (key, output_type, robot_type, cost, schemas, robots, fingerprint, body) SELECT k, o, rt, c, "
+      "s, r, f, b FROM unnest($1::text[], $2::text[], $3::text[], $4::float8[], $5::int[], $6::int[], $7::text[], "
+      "$8::text[]) WITH ORDINALITY AS u(k, o, rt, c, s, r, f, b, ord) ORDER BY ord ON CONFLICT DO NOTHING RETURNING "
+      "id, key",
+      pgArray(keys), pgArray(outputs), pgArray(receivers), "{" + join(costs) + "}", pgArray(schemas), pgArray(robots),
+      pgArray(fingerprints), pgArray(bodies));
+  std::map<std::string, std::int64_t> ids;
+  for (const auto& row : added) ids[row[1].as<std::string>()] = row[0].as<std::int64_t>();
+  r.added = ids.size();
+  r.present = chunks.size() - r.added;
+  std::vector<std::string> harvestedKeys;
+  std::vector<std::int64_t> harvests;
+  for (const std::string& key : keys) {
+    const std::int64_t more = occurrences.at(key) - (ids.contains(key) ? 1 : 0);
+    if (more == 0) continue;
+    harvestedKeys.push_back(key);
+    harvests.push_back(more);
+  }
+  if (!harvestedKeys.empty())
+    t.exec_params(
+        "UPDATE chunks c SET harvested = c.harvested + u.n FROM unnest($1::text[], $2::bigint[]) AS u(k, n) WHERE "
+        "md5(c.key) = md5(u.k) AND c.key = u.k",
+        pgArray(harvestedKeys), pgArray(harvests));
+  std::vector<std::int64_t> roleChunks, roleNumbers, roleSignatures;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const auto it = ids.find(keys[i]);
+    if (it == ids.end()) continue;
+    const std::vector<std::string> needs = store_rows::roleSignatures(*firsts[i]);
+    for (std::size_t role = 0; role < needs.size(); ++role) {
+      roleChunks.push_back(it->second);
+      roleNumbers.push_back(static_cast<std::int64_t>(role));
+      roleSignatures.push_back(signatures.at(needs[role]));
     }
   }
+  if (!roleChunks.empty())
+    t.exec_params(
+        "INSERT INTO chunk_roles (chunk_id, role, signature_id) SELECT * FROM unnest($1::bigint[], $2::int[], "
+        "$3::bigint[])",
+        pgArray(roleChunks), pgArray(roleNumbers), pgArray(roleSignatures));
   return r;
 }
 
@@ -165,16 +225,8 @@ std::vector<FirstLevelChunk> relevantTo(pqxx::transaction_base& t, const std::ve
   // signatures some robot satisfies (it has all k names of one: k hits; or a role needing
   // nothing), the roles of those counted per chunk, and the chunks of the required outputs
   // all of whose roles were counted.
-  const pqxx::result rows = t.exec_params(
-      "WITH team (robot, schema) AS (SELECT * FROM unnest($1::bigint[], $2::text[])), "
-      "usable AS (SELECT s.signature_id FROM team JOIN signature_schemas s ON s.schema = team.schema "
-      "GROUP BY team.robot, s.signature_id, s.size HAVING COUNT(*) = s.size "
-      "UNION SELECT id FROM signatures WHERE md5(needs) = md5($3) AND needs = $3), "
-      "playable AS (SELECT r.chunk_id, COUNT(*) AS roles FROM chunk_roles r JOIN usable u ON u.signature_id = "
-      "r.signature_id GROUP BY r.chunk_id) "
-      "SELECT c.id, c.body FROM chunks c JOIN playable p ON p.chunk_id = c.id AND p.roles = c.robots "
-      "WHERE c.output_type = ANY($4::text[]) ORDER BY c.id",
-      pgArray(robot), pgArray(schema), store_rows::needsText({}), pgArray(outputTypes));
+  const pqxx::result rows = t.exec_prepared("sbcorla_relevant", pgArray(robot), pgArray(schema),
+                                            store_rows::needsText({}), pgArray(outputTypes));
   for (const auto& row : rows)
     if (auto chunk = chunkOfRow(row[0].as<std::int64_t>(), textOf(row[1]), skipped)) out.push_back(std::move(*chunk));
   return out;
@@ -233,6 +285,20 @@ PruneResult prune(pqxx::transaction_base& t, std::optional<std::size_t> capacity
     t.exec("DELETE FROM signature_schemas x WHERE NOT EXISTS (SELECT 1 FROM signatures s WHERE s.id = x.signature_id)");
   }
   return r;
+}
+
+std::vector<std::pair<std::string, std::string>> statements() {
+  // The relevant chunks' look-up: planned once per connection (its planning took as long as
+  // running it on 10^4 chunks).
+  return {{"sbcorla_relevant",
+           "WITH team (robot, schema) AS (SELECT * FROM unnest($1::bigint[], $2::text[])), "
+           "usable AS (SELECT s.signature_id FROM team JOIN signature_schemas s ON s.schema = team.schema "
+           "GROUP BY team.robot, s.signature_id, s.size HAVING COUNT(*) = s.size "
+           "UNION SELECT id FROM signatures WHERE md5(needs) = md5($3) AND needs = $3), "
+           "playable AS (SELECT r.chunk_id, COUNT(*) AS roles FROM chunk_roles r JOIN usable u ON u.signature_id = "
+           "r.signature_id GROUP BY r.chunk_id) "
+           "SELECT c.id, c.body FROM chunks c JOIN playable p ON p.chunk_id = c.id AND p.roles = c.robots "
+           "WHERE c.output_type = ANY($4::text[]) ORDER BY c.id"}};
 }
 
 }  // namespace sbcorla::pg_chunks

@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pqxx/pqxx>
@@ -50,6 +51,9 @@ std::size_t count(pqxx::transaction_base& t);
 ChunkRecords records(pqxx::transaction_base& t);
 /// Every chunk has its roles indexed, each under a signature that exists.
 bool consistent(pqxx::transaction_base& t);
+
+/// The statements prepared on every connection (PgSession::prepare).
+std::vector<std::pair<std::string, std::string>> statements();
 
 /// Takes a transaction advisory lock per key, in sorted order (`space` 1: chunks, 2: coalitions).
 void lockKeys(pqxx::work& t, const std::string& lockSpace, int space, const std::vector<std::string>& keys);

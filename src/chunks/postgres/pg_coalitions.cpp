@@ -4,6 +4,8 @@
 #include <set>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "postgres/pg_chunks.hpp"
 #include "postgres/pg_session.hpp"
 #include "sbcorla/chunks/capability.hpp"
@@ -51,9 +53,9 @@ StoreResult store(pqxx::work& t, const std::string& lockSpace, const std::vector
         "INSERT INTO coalitions (key, robots, served, cost, fingerprint, outputs, schemas, roles, shape, shape_key, "
         "whole, types, body) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13) ON CONFLICT DO NOTHING "
         "RETURNING id",
-        keys[i], static_cast<std::int64_t>(c.robotCount()), static_cast<std::int64_t>(c.servedCount()), c.cost(),
-        c.graph.fingerprint, o, schemaSetText(c.graph), coalitionRolesText(c), shape, shapeIds.at({o, shape}),
-        everyServedRoleGetsAll(c), coalitionTypesText(c), coalitionToText(c));
+        keys[i], static_cast<std::int64_t>(c.robotCount()), static_cast<std::int64_t>(c.servedCount()),
+        fmt::format("{}", c.cost()), c.graph.fingerprint, o, schemaSetText(c.graph), coalitionRolesText(c), shape,
+        shapeIds.at({o, shape}), everyServedRoleGetsAll(c), coalitionTypesText(c), coalitionToText(c));
     if (!added.empty()) {
       ++r.added;
     } else {

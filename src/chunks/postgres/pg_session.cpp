@@ -214,6 +214,15 @@ void PgSession::read(const std::function<void(pqxx::transaction_base&)>& work) {
       nullptr);
 }
 
+void PgSession::readOne(const std::function<void(pqxx::transaction_base&)>& work) {
+  retried(
+      [&](pqxx::connection& conn) {
+        pqxx::nontransaction n(conn);
+        work(n);
+      },
+      nullptr);
+}
+
 void PgSession::setUp(const std::function<void(pqxx::work&)>& work) {
   try {
     pqxx::work w(connection());

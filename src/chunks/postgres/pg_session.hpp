@@ -41,6 +41,9 @@ class PgSession {
   /// Runs `work` in one read-only transaction (repeatable read: one snapshot), retried on a
   /// lost connection.
   void read(const std::function<void(pqxx::transaction_base&)>& work);
+  /// Runs `work`, which must be one statement (atomic and consistent by itself), outside a
+  /// transaction block: one round trip instead of three. Retried on a lost connection.
+  void readOne(const std::function<void(pqxx::transaction_base&)>& work);
   /// Runs `work` outside the retry rules and the write tokens (the schema's creation, which
   /// makes the token table), in a transaction of its own; errors translated all the same.
   void setUp(const std::function<void(pqxx::work&)>& work);

@@ -50,6 +50,7 @@ PgStore::PgStore(const std::string& location, Access access, const StoreOptions&
     : session_(std::make_unique<PgSession>(parsePgLocation(location), options)), access_(access) {
   lockSpace_ = session_->where().schema + ":";
   version_ = openPgSchema(*session_, access);
+  session_->prepare(pg_chunks::statements());
 }
 
 PgStore::~PgStore() = default;
@@ -85,7 +86,7 @@ std::vector<StoredChunk> PgStore::queryStored(const std::optional<std::string>& 
                                               const std::optional<std::string>& robotType, SkippedRows* skipped) const {
   const std::lock_guard lock(mutex_);
   std::vector<StoredChunk> out;
-  session_->read([&](pqxx::transaction_base& t) {
+  session_->readOne([&](pqxx::transaction_base& t) {
     SkippedRows rows;
     out = pg_chunks::queryStored(t, outputType, robotType, skipped ? &rows : nullptr);
     if (skipped) skipped->insert(skipped->end(), rows.begin(), rows.end());
@@ -98,7 +99,7 @@ std::vector<FirstLevelChunk> PgStore::relevantTo(const std::vector<std::string>&
                                                  SkippedRows* skipped) const {
   const std::lock_guard lock(mutex_);
   std::vector<FirstLevelChunk> out;
-  session_->read([&](pqxx::transaction_base& t) {
+  session_->readOne([&](pqxx::transaction_base& t) {
     SkippedRows rows;  // an attempt that is retried must not tell of its rows twice
     out = pg_chunks::relevantTo(t, outputTypes, robotSchemaSets, skipped ? &rows : nullptr);
     if (skipped) skipped->insert(skipped->end(), rows.begin(), rows.end());
@@ -109,7 +110,7 @@ std::vector<FirstLevelChunk> PgStore::relevantTo(const std::vector<std::string>&
 std::size_t PgStore::chunkCount() const {
   const std::lock_guard lock(mutex_);
   std::size_t n = 0;
-  session_->read([&](pqxx::transaction_base& t) { n = pg_chunks::count(t); });
+  session_->readOne([&](pqxx::transaction_base& t) { n = pg_chunks::count(t); });
   return n;
 }
 
@@ -126,7 +127,7 @@ void PgStore::recordOutcomes(const std::vector<ChunkOutcomes>& outcomes) { store
 ChunkRecords PgStore::records() const {
   const std::lock_guard lock(mutex_);
   ChunkRecords out;
-  session_->read([&](pqxx::transaction_base& t) { out = pg_chunks::records(t); });
+  session_->readOne([&](pqxx::transaction_base& t) { out = pg_chunks::records(t); });
   return out;
 }
 
@@ -168,7 +169,7 @@ LearnedResult PgStore::storeLearned(const std::vector<FirstLevelChunk>& chunks,
 std::vector<CoalitionTemplate> PgStore::allCoalitions(SkippedRows* skipped) const {
   const std::lock_guard lock(mutex_);
   std::vector<CoalitionTemplate> out;
-  session_->read([&](pqxx::transaction_base& t) {
+  session_->readOne([&](pqxx::transaction_base& t) {
     SkippedRows rows;
     out = pg_coalitions::all(t, skipped ? &rows : nullptr);
     if (skipped) skipped->insert(skipped->end(), rows.begin(), rows.end());
@@ -181,7 +182,7 @@ CoalitionFound PgStore::visitServing(const CoalitionFilter& filter, const Coalit
   CoalitionFound found;
   std::vector<CoalitionCandidate> candidates;
   std::vector<std::string> texts;
-  session_->read([&](pqxx::transaction_base& t) { found = pg_coalitions::serving(t, filter, candidates, texts); });
+  session_->readOne([&](pqxx::transaction_base& t) { found = pg_coalitions::serving(t, filter, candidates, texts); });
   for (const CoalitionCandidate& c : candidates) visit(c);  // the transaction is over: a visitor may read again
   return found;
 }
@@ -189,7 +190,7 @@ CoalitionFound PgStore::visitServing(const CoalitionFilter& filter, const Coalit
 std::optional<CoalitionTemplate> PgStore::coalitionById(std::int64_t id, SkippedRows* skipped) const {
   const std::lock_guard lock(mutex_);
   std::optional<CoalitionTemplate> out;
-  session_->read([&](pqxx::transaction_base& t) {
+  session_->readOne([&](pqxx::transaction_base& t) {
     SkippedRows rows;
     out = pg_coalitions::byId(t, id, skipped ? &rows : nullptr);
     if (skipped) skipped->insert(skipped->end(), rows.begin(), rows.end());
@@ -200,7 +201,7 @@ std::optional<CoalitionTemplate> PgStore::coalitionById(std::int64_t id, Skipped
 std::size_t PgStore::coalitionCount() const {
   const std::lock_guard lock(mutex_);
   std::size_t n = 0;
-  session_->read([&](pqxx::transaction_base& t) { n = pg_coalitions::count(t); });
+  session_->readOne([&](pqxx::transaction_base& t) { n = pg_coalitions::count(t); });
   return n;
 }
 
@@ -218,7 +219,7 @@ std::size_t PgStore::pruneSameShape(bool dryRun) {
 std::vector<EvidenceRow> PgStore::evidence() const {
   const std::lock_guard lock(mutex_);
   std::vector<EvidenceRow> out;
-  session_->read([&](pqxx::transaction_base& t) {
+  session_->readOne([&](pqxx::transaction_base& t) {
     out.clear();
     for (const auto& row : t.exec("SELECT schema, robot_type, robot, trials, successes FROM online_evidence"))
       out.push_back({row[0].as<std::string>(), row[1].as<std::string>(), row[2].as<std::string>(),
