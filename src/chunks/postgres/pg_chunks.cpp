@@ -275,7 +275,7 @@ PruneResult prune(pqxx::transaction_base& t, std::optional<std::size_t> capacity
     all[at].signatures.push_back(row[1].as<std::string>());
   }
   std::vector<bool> removed;
-  const PruneResult r = choosePruned(all, capacity, removed);
+  PruneResult r = choosePruned(all, capacity, removed);
   if (!dryRun) {
     std::vector<std::int64_t> ids;
     for (std::size_t i = 0; i < all.size(); ++i)

@@ -14,7 +14,7 @@ PruneResult SqliteChunkTables::prune(std::optional<std::size_t> capacity, bool d
   if (insert_) t.emplace(*db_);  // a dry run on a writable file reads what a real one would
   const std::vector<Row> all = rows();
   std::vector<bool> removed;
-  const PruneResult r = choosePruned(all, capacity, removed);
+  PruneResult r = choosePruned(all, capacity, removed);
 
   if (t && !dryRun) {
     SqliteStatement dropRoles(db_->handle(), "DELETE FROM chunk_roles WHERE chunk_id = ?");
