@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
         const SolveResult learned = ElSolver(params).solve(training, Termination{}.timeLimit(60));
         openStore(repo)->storeChunks(harvestChunks(training, learned.solution));
       }
-      const SolverContext withStore{openStore(repo, StoreAccess::ReadOnly)};
+      SolverContext withStore;
+      withStore.store = openStore(repo, StoreAccess::ReadOnly);
       run("eca", nlohmann::json::object(), heuristicLimit, withStore);
       run("hybrid", nlohmann::json::object(), heuristicLimit, withStore);
     }

@@ -132,7 +132,9 @@ TEST_P(StoreContract, ChunksRoundTripEachStoredOnce) {
   for (std::size_t i = 0; i < stored.size(); ++i) {
     EXPECT_EQ(stored[i].usage.harvested, 2);  // new or present, each store counts
     EXPECT_EQ(stored[i].usage.used, 0);
-    if (i > 0) EXPECT_LT(stored[i - 1].id, stored[i].id);
+    if (i > 0) {
+      EXPECT_LT(stored[i - 1].id, stored[i].id);
+    }
   }
   for (const auto& c : chunks) {
     std::vector<std::string> expected;
