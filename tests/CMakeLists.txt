@@ -71,7 +71,7 @@ sbcorla_test(test_team_assembler test_team_assembler.cpp)
 sbcorla_test(test_el_params test_el_params.cpp)
 sbcorla_test(test_chunks test_chunks.cpp)
 sbcorla_test(test_repository test_repository.cpp)
-sbcorla_pg_test(test_store_contract test_store_contract.cpp test_store_factory.cpp)
+sbcorla_pg_test(test_store_contract test_store_contract.cpp test_store_import.cpp test_store_factory.cpp)
 # PostgreSQL repositories beyond the contract: errors, schema versions, locks (also in the
 # sanitizer trees), and many learner processes, one killed, the server restarted (the
 # normal build only: processes and a server of their own take time under the sanitizers).

@@ -1,8 +1,14 @@
 // The command with a PostgreSQL repository (--repo postgresql://...): learn, then solve from
 // it, list it; `chunks export` and `import` moving a repository SQLite -> PostgreSQL ->
-// SQLite with everything the exchange format holds (issue 34).
+// SQLite with everything the exchange format holds, usage figures and evidence included
+// (issue 34).
 
 #include <gtest/gtest.h>
+
+#include <set>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -64,7 +70,22 @@ TEST_F(PgCli, ExportAndImportMoveARepositoryBetweenTheBackendsAndBack) {
     const auto store = openStore(from);
     const auto chunks = harvestChunks(p, test::dissertationSolution(p));
     store->storeLearned(chunks, {{chunks[1], 5, 4}}, harvestCoalitions(p, test::dissertationSolution(p)));
+    store->storeChunks({chunks[0], chunks[2]});  // harvested twice
+    store->recordUse({chunks[0].key(), chunks[2].key()}, 1700000000);
+    store->recordUse({chunks[2].key()}, 1700000100);
+    store->addEvidence({{"ps1_gps", "5", "r3", 4, 1}, {"ps_cam", "2", "", 2, 2}, {"ps_cam", "2", "r1", 7, 6}});
   }
+  // Every figure and the evidence, to compare the stores.
+  const auto figures = [](const std::string& repo) {
+    const auto store = openStore(repo, StoreAccess::ReadOnly);
+    std::vector<std::vector<std::int64_t>> out;
+    for (const StoredChunk& s : store->queryStored())
+      out.push_back({s.usage.harvested, s.usage.used, s.usage.lastUsed, s.usage.trials, s.usage.successes});
+    std::set<std::tuple<std::string, std::string, std::string, std::int64_t, std::int64_t>> evidence;
+    for (const EvidenceRow& e : store->evidence())
+      evidence.emplace(e.schema, e.robotType, e.robot, e.trials, e.successes);
+    return std::pair(out, evidence);
+  };
   const auto exported = [&](const std::string& repo, const std::string& name) {
     const std::string file = (dir.path() / name).string();
     const auto r = test::runCli({"chunks", "export", "--repo", repo, "--out", file});
@@ -78,14 +99,19 @@ TEST_F(PgCli, ExportAndImportMoveARepositoryBetweenTheBackendsAndBack) {
   r = test::runCli({"chunks", "import", middle, "--repo", back});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string last = exported(back, "back.json");
-  // Each import is one harvest of a new chunk, and keeps the order, the bodies, the trials
-  // and successes and the templates: the three exports are the same document.
+  // Each import into an empty repository restores the figures, and keeps the order, the
+  // bodies, the templates and the evidence: the three exports are the same document.
   EXPECT_EQ(test::readText(middle), test::readText(first));
   EXPECT_EQ(test::readText(last), test::readText(first));
+  EXPECT_EQ(figures(location_), figures(from));
+  EXPECT_EQ(figures(back), figures(from));
+  EXPECT_EQ(figures(from).first.at(2), (std::vector<std::int64_t>{2, 2, 1700000100, 0, 0}));
+  EXPECT_EQ(figures(from).second.size(), 3u);
   const auto doc = nlohmann::json::parse(test::readText(last));
   EXPECT_EQ(doc.at("chunks").size(), 3u);
   EXPECT_GT(doc.at("coalitions").size(), 0u);
   EXPECT_EQ(doc.at("chunks").at(1).at("usage").at("trials").get<int>(), 5);
+  EXPECT_EQ(doc.at("evidence").size(), 3u);
 }
 
 }  // namespace

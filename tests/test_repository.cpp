@@ -7,7 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/chunk_text.hpp"
@@ -187,6 +192,90 @@ TEST(Repository, WriterKilledMidwayLeavesEveryCommittedChunk) {
   EXPECT_TRUE(repo->integrityOk());
   EXPECT_GE(repo->chunkCount(), static_cast<std::size_t>(last));      // every reported commit is there
   EXPECT_LE(repo->chunkCount(), static_cast<std::size_t>(last) + 1);  // at most the one in flight
+}
+
+/// Every chunk's key and figures, in storage order, and the evidence, as one text to compare.
+std::string figuresText(const std::string& location) {
+  const auto store = openStore(location, StoreAccess::ReadOnly);
+  std::string out;
+  for (const StoredChunk& s : store->queryStored()) {
+    const ChunkUsage& u = s.usage;
+    out += fmt::format("{} {} {} {} {} {}\n", s.chunk.key(), u.harvested, u.used, u.lastUsed, u.trials, u.successes);
+  }
+  std::vector<std::string> rows;
+  for (const EvidenceRow& e : store->evidence())
+    rows.push_back(fmt::format("{}/{}/{} {} {}", e.schema, e.robotType, e.robot, e.trials, e.successes));
+  std::sort(rows.begin(), rows.end());
+  for (const std::string& row : rows) out += row + "\n";
+  return out;
+}
+
+TEST(ChunksCommand, ExportImportIsLosslessAndMergesIntoAStoreThatHasIt) {
+  test::TempDir dir;
+  const auto ex = test::sourceDir() / "examples" / "dissertation";
+  const std::string team = (ex / "team.yaml").string(), task = (ex / "task.yaml").string();
+  const std::string from = (dir.path() / "from.db").string(), to = (dir.path() / "to.db").string();
+  const std::vector<std::string> harvest{"chunks", "harvest", "--repo", from,         "--team",
+                                         team,     "--task",  task,     "--solution", (ex / "solution.json").string()};
+  ASSERT_EQ(test::runCli(harvest).exitCode, 0);
+  ASSERT_EQ(test::runCli(harvest).exitCode, 0);  // harvested twice
+  const auto solved = test::runCli({"solve", "--algo", "eca", "--repo", from, "--team", team, "--task", task, "--out",
+                                    (dir.path() / "eca.json").string()});
+  ASSERT_EQ(solved.exitCode, 0) << solved.err;
+  {
+    const auto store = openStore(from);
+    const auto chunks = store->query();
+    store->recordOutcomes({{chunks.at(1), 5, 4}});
+    store->addEvidence({{"ps1_gps", "5", "r3", 4, 1}, {"ps_cam", "2", "r1", 2, 2}});
+  }
+  const std::string figures = figuresText(from);
+  std::int64_t used = 0;
+  for (const StoredChunk& s : openStore(from, StoreAccess::ReadOnly)->queryStored()) used += s.usage.used;
+  ASSERT_GT(used, 0) << "the solve's uses were not counted:\n" << figures;
+  const auto exported = [&](const std::string& repo, const std::string& name) {
+    const std::string file = (dir.path() / name).string();
+    const auto r = test::runCli({"chunks", "export", "--repo", repo, "--out", file});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return file;
+  };
+  const std::string first = exported(from, "from.json");
+  auto r = test::runCli({"chunks", "import", first, "--repo", to});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("imported 2 rows of accommodation's evidence"), std::string::npos) << r.out;
+  EXPECT_EQ(figuresText(to), figures);
+  EXPECT_EQ(test::readText(exported(to, "to.json")), test::readText(first));
+  const auto doc = nlohmann::json::parse(test::readText(first));
+  EXPECT_EQ(doc.at("format"), "sbcorla-chunks/2");
+  EXPECT_EQ(doc.at("evidence").size(), 2u);
+  // Again into the store that has it all: the counts add up, the last use stays.
+  ASSERT_EQ(test::runCli({"chunks", "import", first, "--repo", to}).exitCode, 0);
+  const auto twice = openStore(to, StoreAccess::ReadOnly);
+  const auto once = openStore(from, StoreAccess::ReadOnly)->queryStored();
+  const auto both = twice->queryStored();
+  ASSERT_EQ(both.size(), once.size());
+  for (std::size_t i = 0; i < once.size(); ++i) {
+    EXPECT_EQ(both[i].usage.harvested, 2 * once[i].usage.harvested);
+    EXPECT_EQ(both[i].usage.used, 2 * once[i].usage.used);
+    EXPECT_EQ(both[i].usage.lastUsed, once[i].usage.lastUsed);
+    EXPECT_EQ(both[i].usage.successes, 2 * once[i].usage.successes);
+  }
+  EXPECT_EQ(twice->coalitionCount(), openStore(from, StoreAccess::ReadOnly)->coalitionCount());
+  // An older export (sbcorla-chunks/1, no evidence) imports as it always did: one harvest
+  // each, no uses, the trials and successes kept.
+  auto older = doc;
+  older["format"] = "sbcorla-chunks/1";
+  older.erase("evidence");
+  const std::string olderFile = dir.write("older.json", older.dump()).string(), third = (dir.path() / "c.db").string();
+  ASSERT_EQ(test::runCli({"chunks", "import", olderFile, "--repo", third}).exitCode, 0);
+  const auto old = openStore(third, StoreAccess::ReadOnly);
+  for (const StoredChunk& s : old->queryStored()) {
+    EXPECT_EQ(s.usage.harvested, 1);
+    EXPECT_EQ(s.usage.used, 0);
+  }
+  const ChunkRecords kept = old->records(), had = openStore(from, StoreAccess::ReadOnly)->records();
+  ASSERT_EQ(kept.size(), had.size());
+  for (const auto& [key, record] : had) EXPECT_EQ(kept.at(key).successes, record.successes);
+  EXPECT_TRUE(old->evidence().empty());
 }
 
 TEST(ChunksCommand, HarvestListExportImport) {

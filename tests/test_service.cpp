@@ -292,6 +292,34 @@ TEST(ChunkExchange, AChunkHarvestingCouldNotHaveMadeIsRefusedNamingTheRule) {
   }
 }
 
+TEST(ChunkExchange, VersionTwoCarriesTheFiguresAndTheEvidenceAndRefusesBadOnes) {
+  nlohmann::json doc = exportedChunks();
+  EXPECT_EQ(doc.at("format"), service::kChunkExchangeFormat);
+  doc["chunks"][0]["usage"] = {{"harvested", 3}, {"used", 2}, {"last_used", 99}, {"trials", 4}, {"successes", 1}};
+  doc["evidence"] = {{{"schema", "s"}, {"robot_type", "t"}, {"robot", "r"}, {"trials", 2}, {"successes", 1}}};
+  const service::ChunkExchange x = service::parseChunkExchange(doc.dump(), "in.json");
+  EXPECT_EQ(x.version, 2);
+  ASSERT_EQ(x.usage.size(), x.chunks.size());
+  EXPECT_EQ(x.usage[0].harvested, 3);
+  EXPECT_EQ(x.usage[0].lastUsed, 99);
+  ASSERT_EQ(x.evidence.size(), 1u);
+  EXPECT_EQ(x.evidence[0].robot, "r");
+  nlohmann::json older = doc;  // version 1: no evidence key, and only trials/successes count
+  older["format"] = service::kChunkExchangeFormatV1;
+  EXPECT_THROW(static_cast<void>(service::parseChunkExchange(older.dump(), "in.json")), InputError);
+  older.erase("evidence");
+  const service::ChunkExchange v1 = service::parseChunkExchange(older.dump(), "in.json");
+  EXPECT_EQ(v1.version, 1);
+  EXPECT_TRUE(v1.usage.empty());
+  EXPECT_EQ(v1.records.at(0).trials, 4);
+  for (const auto& [where, bad] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"/chunks/0/usage/used", -1}, {"/evidence/0/successes", 3}, {"/evidence/0/extra", 1}}) {
+    nlohmann::json wrong = doc;
+    wrong[nlohmann::json::json_pointer(where)] = bad;
+    EXPECT_THROW(static_cast<void>(service::parseChunkExchange(wrong.dump(), "in.json")), InputError) << where;
+  }
+}
+
 TEST(ChunkExchange, BadDocumentsNameTheSourceAndLine) {
   try {
     static_cast<void>(

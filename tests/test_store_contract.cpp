@@ -1,5 +1,6 @@
 // The contract of a learned store (chunks/learned_store.hpp), run unchanged against every
-// registered backend: each test gets a fresh scratch location (support/store_locations.hpp)
+// registered backend (the fixture: support/store_contract.hpp; more of it in
+// test_store_import.cpp): each test gets a fresh scratch location (support/store_locations.hpp)
 // and is skipped, with the reason, on a backend that has none here. The chunks and
 // templates are real: harvested from the dissertation's optimum and from CA on generated teams.
 
@@ -18,7 +19,7 @@
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/portfolio/registry.hpp"
 #include "support/fixtures.hpp"
-#include "support/store_locations.hpp"
+#include "support/store_contract.hpp"
 
 namespace sbcorla {
 namespace {
@@ -94,21 +95,6 @@ FirstLevelChunk made(const std::string& output, const std::vector<std::string>& 
   c.fingerprint = "fp";
   return c;
 }
-
-class StoreContract : public ::testing::TestWithParam<std::string> {
- protected:
-  void SetUp() override {
-    scratch_ = std::make_unique<test::ScratchStore>(GetParam());
-    if (!scratch_->available()) GTEST_SKIP() << scratch_->why();
-  }
-  [[nodiscard]] const std::string& location() const { return scratch_->location(); }
-  [[nodiscard]] std::shared_ptr<LearnedStore> open(StoreAccess access = StoreAccess::ReadWrite) const {
-    return openStore(location(), access);
-  }
-
- private:
-  std::unique_ptr<test::ScratchStore> scratch_;
-};
 
 TEST_P(StoreContract, ChunksRoundTripEachStoredOnce) {
   const auto chunks = dissertationChunks();

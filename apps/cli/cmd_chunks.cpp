@@ -222,6 +222,7 @@ int runExport(const ChunksOptions& o) {
   SkippedRows skipped;
   const auto stored = queriedStored(o, *repo, skipped);
   const auto coalitions = onRepository(o.repo, [&] { return repo->allCoalitions(&skipped); });
+  const auto evidence = onRepository(o.repo, [&] { return repo->evidence(); });
   // An export is a copy: one that leaves rows out says so, and is only written when asked.
   if (!skipped.empty() && !o.skipUnreadable) {
     std::string rows;
@@ -233,7 +234,7 @@ int runExport(const ChunksOptions& o) {
   }
   warnSkipped(o, skipped);
   const std::string text = o.format == "text" ? service::chunkExchangeText(stored, coalitions)
-                                              : service::chunkExchangeJson(stored, coalitions);
+                                              : service::chunkExchangeJson(stored, coalitions, evidence);
   if (o.file.empty() || o.file == "-")
     fmt::print("{}", text);
   else
@@ -250,14 +251,11 @@ int runImport(const ChunksOptions& o) {
   std::stringstream ss;
   ss << in.rdbuf();
   const service::ChunkExchange exchange = service::parseChunkExchange(ss.str(), o.file);
-  // Named references, not a structured binding: the lambdas below capture them (clang 14
-  // cannot capture a structured binding).
   const auto& chunks = exchange.chunks;
-  const auto& records = exchange.records;
   const auto& templates = exchange.coalitions;
   const std::shared_ptr<LearnedStore> repo = openRepository(o.repo, true);
   // One transaction: all of the file or nothing, whatever another writer does meanwhile.
-  const auto stored = onRepository(o.repo, [&] { return repo->storeLearned(chunks, records, templates); });
+  const auto stored = onRepository(o.repo, [&] { return service::importChunkExchange(*repo, exchange); });
   const StoreResult& r = stored.chunks;
   fmt::print("imported {} chunks: {} new, {} already present ({} in {})\n", chunks.size(), r.added, r.present,
              repo->chunkCount(), o.repo);
@@ -266,6 +264,8 @@ int runImport(const ChunksOptions& o) {
     fmt::print("imported {} coalition templates: {} new, {} already present ({} in {})\n", templates.size(), c.added,
                c.present, repo->coalitionCount(), o.repo);
   }
+  if (!exchange.evidence.empty())
+    fmt::print("imported {} rows of accommodation's evidence (added to {})\n", exchange.evidence.size(), o.repo);
   return kOk;
 }
 
@@ -295,7 +295,9 @@ Command addChunksCommand(CLI::App& root) {
   auto* show = app->add_subcommand("show", "One chunk as JSON");
   filters(show);
   show->add_option("index", o->index, "Position in the (filtered) list")->required();
-  auto* exp = app->add_subcommand("export", "Chunks as JSON (sbcorla-chunks/1) or in Figure 4.2's text format");
+  auto* exp = app->add_subcommand(
+      "export",
+      "Chunks as JSON (sbcorla-chunks/2: with usage figures, templates and evidence) or in Figure 4.2's text format");
   filters(exp);
   exp->add_option("--format", o->format, "json or text (Figure 4.2)")
       ->check(CLI::IsMember({"json", "text"}))
@@ -305,7 +307,7 @@ Command addChunksCommand(CLI::App& root) {
                 "Export the other rows when some stored rows cannot be read (written by another program), each "
                 "named in a warning; without it such a repository is not exported (exit 2)");
   auto* imp = app->add_subcommand("import", "Add the chunks of an exported file");
-  imp->add_option("file", o->file, "An exported file: JSON (sbcorla-chunks/1) or text (Figure 4.2), detected")
+  imp->add_option("file", o->file, "An exported file: JSON (sbcorla-chunks/2 or /1) or text (Figure 4.2), detected")
       ->required()
       ->check(CLI::ExistingFile);
   auto* prune = app->add_subcommand("prune", "Remove dominated chunks, and the least useful beyond a capacity");

@@ -349,15 +349,18 @@ class Repository:
         return self._store.prune(_count(capacity, "capacity"), bool(dry_run))
 
     def export(self, format: str = "json") -> str:
-        """The whole repository in the exchange format: JSON (``sbcorla-chunks/1``) or ``text``
-        (the dissertation's Figure 4.2), as ``sbcorla chunks export`` writes it."""
+        """The whole repository in the exchange format: JSON (``sbcorla-chunks/2``: the chunks
+        with their usage figures, the coalitions and accommodation's evidence) or ``text`` (the
+        dissertation's Figure 4.2), as ``sbcorla chunks export`` writes it."""
         if format not in ("json", "text"):
             raise ValueError(f"format must be json or text, got {format!r}")
         return self._store.export_text(format)
 
     def import_(self, text: str, source: str = "<string>") -> dict[str, dict[str, int]]:
-        """Adds the chunks, their evidence and the coalitions of an exported document (either
-        format); a bad document raises :class:`InputError` naming ``source`` and the line."""
+        """Adds the chunks, their usage figures, the coalitions and the evidence of an exported
+        document (either format; as ``sbcorla chunks import``: into an empty repository the
+        figures are restored, into one that has a chunk they add, the last use the later); a
+        bad document raises :class:`InputError` naming ``source`` and the line."""
         return self._store.import_text(_text(text, "text"), _text(source, "source"))
 
     def __repr__(self) -> str:

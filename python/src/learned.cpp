@@ -183,12 +183,12 @@ void bindLearned(py::module_& m) {
              const auto chunks = r.store->queryStored();
              const auto coalitions = r.store->allCoalitions();
              return format == "text" ? service::chunkExchangeText(chunks, coalitions)
-                                     : service::chunkExchangeJson(chunks, coalitions);
+                                     : service::chunkExchangeJson(chunks, coalitions, r.store->evidence());
            })
       .def("import_text", [](PyRepository& r, const std::string& text, const std::string& source) {
         const service::ChunkExchange x = service::parseChunkExchange(text, source);
         py::dict d;
-        const LearnedResult done = r.store->storeLearned(x.chunks, x.records, x.coalitions);
+        const LearnedResult done = service::importChunkExchange(*r.store, x);
         d["chunks"] = stored(done.chunks);
         d["coalitions"] = stored(done.coalitions);
         return d;

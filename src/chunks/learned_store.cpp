@@ -27,6 +27,16 @@ std::string skippedRowsSuffix(const SkippedRows& rows) {
   return out;
 }
 
+std::string usageDefect(const ChunkUsage& u) {
+  if (u.harvested < 0 || u.used < 0 || u.lastUsed < 0 || u.trials < 0 || u.successes < 0)
+    return fmt::format(
+        "usage figures cannot be negative, got harvested {}, used {}, last_used {}, trials {}, "
+        "successes {}",
+        u.harvested, u.used, u.lastUsed, u.trials, u.successes);
+  if (u.successes > u.trials) return fmt::format("need 0 <= successes <= trials, got {} of {}", u.successes, u.trials);
+  return {};
+}
+
 std::vector<FirstLevelChunk> LearnedStore::query(const std::optional<std::string>& outputType,
                                                  const std::optional<std::string>& robotType) const {
   std::vector<FirstLevelChunk> out;

@@ -43,6 +43,16 @@ std::optional<CoalitionTemplate> templateOfRow(std::int64_t id, std::string_view
 
 namespace store_rows {
 
+void checkImport(const std::vector<ChunkWithUsage>& chunks, const std::vector<EvidenceRow>& evidence) {
+  for (std::size_t i = 0; i < chunks.size(); ++i)
+    if (const std::string why = usageDefect(chunks[i].usage); !why.empty())
+      throw std::invalid_argument("chunk " + std::to_string(i) + " usage: " + why);
+  for (const EvidenceRow& e : evidence)
+    if (e.trials < 0 || e.successes < 0 || e.successes > e.trials)
+      throw std::invalid_argument("evidence: need 0 <= successes <= trials, got " + std::to_string(e.successes) +
+                                  " of " + std::to_string(e.trials));
+}
+
 std::string needsText(const std::vector<std::string>& needs) { return nlohmann::json(needs).dump(); }
 
 std::vector<std::string> needsFromText(const std::string& text) {

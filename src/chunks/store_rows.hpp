@@ -27,6 +27,10 @@ std::optional<CoalitionTemplate> templateOfRow(std::int64_t id, std::string_view
 
 namespace store_rows {
 
+/// Refuses (std::invalid_argument naming the chunk or row) an import's figures that
+/// usageDefect refuses, or an evidence row without 0 <= successes <= trials.
+void checkImport(const std::vector<ChunkWithUsage>& chunks, const std::vector<EvidenceRow>& evidence);
+
 /// The canonical text of a role's needs in the signatures table: a JSON array of the sorted
 /// distinct schema names (exact for any name, unlike the comma-joined capabilitySignature).
 std::string needsText(const std::vector<std::string>& needs);

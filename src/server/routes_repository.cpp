@@ -144,7 +144,7 @@ void addRepositoryRoutes(ServerState& s) {
     if (format == "text")
       res.set_content(service::chunkExchangeText(stored, store->allCoalitions()), "text/plain; charset=utf-8");
     else
-      res.set_content(service::chunkExchangeJson(stored, store->allCoalitions()), kJsonType);
+      res.set_content(service::chunkExchangeJson(stored, store->allCoalitions(), store->evidence()), kJsonType);
   });
 }
 

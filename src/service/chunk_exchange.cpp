@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -18,24 +19,47 @@ namespace sbcorla::service {
 
 namespace {
 
-/// The execution record of an imported chunk entry's "usage" (absent: none). Only trials and
-/// successes are imported: they are evidence, which adds up; an import is one harvest.
-ChunkRecord recordFromJson(const nlohmann::json& entry) {
-  if (!entry.contains("usage")) return {};
-  const auto& u = entry.at("usage");
-  ChunkRecord r{u.value("trials", std::int64_t{0}), u.value("successes", std::int64_t{0})};
-  if (r.trials < 0 || r.successes < 0 || r.successes > r.trials)
-    throw std::invalid_argument("chunk usage: need 0 <= successes <= trials, got " + std::to_string(r.successes) +
-                                " of " + std::to_string(r.trials));
-  return r;
-}
-
 /// Refuses a key of `j` (an object) that is not in `allowed`, naming `where`.
 void onlyKeys(const nlohmann::json& j, std::initializer_list<std::string_view> allowed, const std::string& where) {
   if (!j.is_object()) throw std::invalid_argument(where + " must be an object, got " + j.dump());
   for (const auto& item : j.items())
     if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
       throw std::invalid_argument(fmt::format("{}: unknown key '{}'", where, item.key()));
+}
+
+/// The figures of an imported chunk entry's "usage" (no usage, or no harvest figure: one
+/// harvest; another figure left out: 0). Version 1 imports only the trials and successes.
+ChunkUsage usageFromJson(const nlohmann::json& entry, std::size_t index, int version) {
+  if (!entry.contains("usage")) return {1, 0, 0, 0, 0};
+  const auto& u = entry.at("usage");
+  ChunkUsage out{1, 0, 0, u.value("trials", std::int64_t{0}), u.value("successes", std::int64_t{0})};
+  if (version >= 2) {
+    out.harvested = u.value("harvested", std::int64_t{1});
+    out.used = u.value("used", std::int64_t{0});
+    out.lastUsed = u.value("last_used", std::int64_t{0});
+  }
+  if (const std::string why = usageDefect(out); !why.empty())
+    throw std::invalid_argument(fmt::format("chunk {} usage: {}", index, why));
+  return out;
+}
+
+nlohmann::ordered_json evidenceToJson(const EvidenceRow& e) {
+  return {{"schema", e.schema},
+          {"robot_type", e.robotType},
+          {"robot", e.robot},
+          {"trials", e.trials},
+          {"successes", e.successes}};
+}
+
+EvidenceRow evidenceFromJson(const nlohmann::json& j, const std::string& where) {
+  onlyKeys(j, {"schema", "robot_type", "robot", "trials", "successes"}, where);
+  EvidenceRow e{j.at("schema").get<std::string>(), j.at("robot_type").get<std::string>(),
+                j.value("robot", std::string()), j.at("trials").get<std::int64_t>(),
+                j.at("successes").get<std::int64_t>()};
+  if (e.trials < 0 || e.successes < 0 || e.successes > e.trials)
+    throw std::invalid_argument(
+        fmt::format("{}: need 0 <= successes <= trials, got {} of {}", where, e.successes, e.trials));
+  return e;
 }
 
 /// The keys of a first-level chunk (or, `coalition`, of a coalition template) as
@@ -85,8 +109,8 @@ nlohmann::ordered_json usageToJson(const ChunkUsage& u) {
           {"successes", u.successes}};
 }
 
-std::string chunkExchangeJson(const std::vector<StoredChunk>& chunks,
-                              const std::vector<CoalitionTemplate>& coalitions) {
+std::string chunkExchangeJson(const std::vector<StoredChunk>& chunks, const std::vector<CoalitionTemplate>& coalitions,
+                              const std::vector<EvidenceRow>& evidence) {
   nlohmann::ordered_json j;
   j["format"] = kChunkExchangeFormat;
   j["chunks"] = nlohmann::ordered_json::array();
@@ -98,6 +122,12 @@ std::string chunkExchangeJson(const std::vector<StoredChunk>& chunks,
   // The third level, unfiltered (a template has no single output or receiving type).
   j["coalitions"] = nlohmann::ordered_json::array();
   for (const auto& c : coalitions) j["coalitions"].push_back(coalitionToJson(c));
+  std::vector<EvidenceRow> rows = evidence;  // a store gives them in no set order
+  std::sort(rows.begin(), rows.end(), [](const EvidenceRow& a, const EvidenceRow& b) {
+    return std::tie(a.schema, a.robotType, a.robot) < std::tie(b.schema, b.robotType, b.robot);
+  });
+  j["evidence"] = nlohmann::ordered_json::array();
+  for (const EvidenceRow& e : rows) j["evidence"].push_back(evidenceToJson(e));
   return j.dump(1) + "\n";
 }
 
@@ -121,9 +151,16 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
   }
   const nlohmann::json j = parseJsonText(content, source);  // InputError names the line
   try {
-    if (!j.is_object() || j.value("format", "") != kChunkExchangeFormat)
-      throw InputError(source, 0, 0, std::string("format must be '") + kChunkExchangeFormat + "'");
-    onlyKeys(j, {"format", "chunks", "coalitions"}, "the document");
+    const std::string format = j.is_object() ? j.value("format", "") : "";
+    if (format != kChunkExchangeFormat && format != kChunkExchangeFormatV1)
+      throw InputError(
+          source, 0, 0,
+          fmt::format("format must be '{}' (or the older '{}')", kChunkExchangeFormat, kChunkExchangeFormatV1));
+    out.version = format == kChunkExchangeFormat ? 2 : 1;
+    if (out.version == 2)
+      onlyKeys(j, {"format", "chunks", "coalitions", "evidence"}, "the document");
+    else
+      onlyKeys(j, {"format", "chunks", "coalitions"}, "the document");
     for (const auto& c : j.at("chunks")) {
       checkKeys(c, fmt::format("chunk {}", out.chunks.size()), false);
       try {
@@ -133,8 +170,9 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
       }
       if (const auto defect = chunkDefect(out.chunks.back()))
         throw std::invalid_argument(fmt::format("chunk {}: {}", out.chunks.size() - 1, *defect));
-      const ChunkRecord r = recordFromJson(c);
-      if (r.trials > 0) out.records.push_back({out.chunks.back(), r.trials, r.successes});
+      const ChunkUsage u = usageFromJson(c, out.chunks.size() - 1, out.version);
+      if (u.trials > 0) out.records.push_back({out.chunks.back(), u.trials, u.successes});
+      if (out.version == 2) out.usage.push_back(u);
     }
     // Coalition templates are checked as the chunks are, before anything is stored.
     if (j.contains("coalitions"))
@@ -149,12 +187,22 @@ ChunkExchange parseChunkExchange(const std::string& content, const std::string& 
         if (const auto defect = coalitionDefect(out.coalitions.back()))
           throw std::invalid_argument(where + ": " + *defect);
       }
+    if (j.contains("evidence"))
+      for (const auto& e : j.at("evidence"))
+        out.evidence.push_back(evidenceFromJson(e, fmt::format("evidence row {}", out.evidence.size())));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, 0, 0, std::string("not valid chunk JSON: ") + e.what());
   } catch (const std::invalid_argument& e) {
     throw InputError(source, 0, 0, e.what());
   }
   return out;
+}
+
+LearnedResult importChunkExchange(LearnedStore& store, const ChunkExchange& exchange) {
+  if (exchange.version < 2) return store.storeLearned(exchange.chunks, exchange.records, exchange.coalitions);
+  std::vector<ChunkWithUsage> chunks;
+  for (std::size_t i = 0; i < exchange.chunks.size(); ++i) chunks.push_back({exchange.chunks[i], exchange.usage.at(i)});
+  return store.importLearned(chunks, exchange.coalitions, exchange.evidence);
 }
 
 }  // namespace sbcorla::service

@@ -92,8 +92,9 @@ def test_the_exchange_format_moves_a_repository_losslessly(learned, tmp_path):
             return [json.dumps({k: (sorted(v, key=json.dumps) if k == "edges" else v)
                                 for k, v in c.items() if k != "usage"}, sort_keys=True) for c in r.chunks()]
         assert bodies(copy) == bodies(repo)
-        if fmt == "json":  # the evidence travels with the JSON
-            assert [c["usage"]["trials"] for c in copy.chunks()] == [c["usage"]["trials"] for c in repo.chunks()]
+        if fmt == "json":  # every usage figure travels with the JSON (sbcorla-chunks/2)
+            assert [c["usage"] for c in copy.chunks()] == [c["usage"] for c in repo.chunks()]
+            assert copy.export("json") == repo.export("json")
     with pytest.raises(sbcorla.InputError, match=r"bad.json:1"):
         sbcorla.Repository(tmp_path / "bad.db").import_("{not json", source="bad.json")
 

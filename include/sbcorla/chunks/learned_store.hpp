@@ -120,6 +120,16 @@ class LearnedStore {
                                      const std::vector<ChunkOutcomes>& outcomes,
                                      const std::vector<CoalitionTemplate>& templates);
 
+  /// @brief An import's storeLearned that keeps the figures: in one transaction (all or none;
+  /// std::invalid_argument, before anything is written, for figures usageDefect refuses or a
+  /// bad evidence row), each chunk in turn is stored with its figures when new, and when
+  /// present gets them merged: harvested, used, trials and successes add, last_used is the
+  /// later of the two; then the templates are stored (storeCoalitions) and the evidence rows
+  /// added (addEvidence). Into an empty store it reproduces the figures exactly.
+  virtual LearnedResult importLearned(const std::vector<ChunkWithUsage>& chunks,
+                                      const std::vector<CoalitionTemplate>& templates,
+                                      const std::vector<EvidenceRow>& evidence) = 0;
+
   // --- coalition templates ---
   /// @brief Stores the templates in one transaction (all or none), each once (by key).
   virtual StoreResult storeCoalitions(const std::vector<CoalitionTemplate>& templates) = 0;

@@ -76,6 +76,16 @@ struct ChunkOutcomes {
   std::int64_t trials = 0, successes = 0;
 };
 
+/// @brief A chunk with the usage figures an import restores (LearnedStore::importLearned).
+struct ChunkWithUsage {
+  FirstLevelChunk chunk;
+  ChunkUsage usage;
+};
+
+/// @brief Why `usage` cannot be a chunk's figures (a figure below 0, or successes above
+/// trials), or empty when it can.
+std::string usageDefect(const ChunkUsage& usage);
+
 /// @brief A stored chunk with its row id (the storage order) and usage figures.
 struct StoredChunk {
   std::int64_t id = 0;

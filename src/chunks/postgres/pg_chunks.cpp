@@ -175,6 +175,36 @@ void addOutcomes(pqxx::work& t, const SignatureIds& signatures, const std::vecto
   }
 }
 
+void mergeUsage(pqxx::work& t, const std::vector<ChunkWithUsage>& chunks) {
+  // By key first: one UPDATE ... FROM changes a row once, and a batch may name a chunk twice.
+  std::map<std::string, ChunkUsage> merged;
+  for (const ChunkWithUsage& c : chunks) {
+    ChunkUsage& m = merged[c.chunk.key()];
+    m.harvested += c.usage.harvested - 1;
+    m.used += c.usage.used;
+    m.lastUsed = std::max(m.lastUsed, c.usage.lastUsed);
+    m.trials += c.usage.trials;
+    m.successes += c.usage.successes;
+  }
+  if (merged.empty()) return;
+  std::vector<std::string> keys;
+  std::vector<std::int64_t> harvested, used, lastUsed, trials, successes;
+  for (const auto& [key, u] : merged) {
+    keys.push_back(key);
+    harvested.push_back(u.harvested);
+    used.push_back(u.used);
+    lastUsed.push_back(u.lastUsed);
+    trials.push_back(u.trials);
+    successes.push_back(u.successes);
+  }
+  t.exec_params(
+      "UPDATE chunks c SET harvested = c.harvested + u.h, used = c.used + u.n, last_used = GREATEST(c.last_used, "
+      "u.l), trials = c.trials + u.t, successes = c.successes + u.s FROM unnest($1::text[], $2::bigint[], "
+      "$3::bigint[], $4::bigint[], $5::bigint[], $6::bigint[]) AS u(k, h, n, l, t, s) WHERE md5(c.key) = md5(u.k) "
+      "AND c.key = u.k",
+      pgArray(keys), pgArray(harvested), pgArray(used), pgArray(lastUsed), pgArray(trials), pgArray(successes));
+}
+
 std::size_t recordUse(pqxx::work& t, const std::string& lockSpace, const std::vector<std::string>& keys,
                       std::int64_t unixSeconds) {
   const std::set<std::string> distinct(keys.begin(), keys.end());

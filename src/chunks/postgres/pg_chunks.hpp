@@ -38,6 +38,10 @@ StoreResult insert(pqxx::work& t, const SignatureIds& signatures, const std::vec
 /// Adds the outcomes (their chunks locked by lockForWrite); std::invalid_argument for a
 /// bad one, before anything is written.
 void addOutcomes(pqxx::work& t, const SignatureIds& signatures, const std::vector<ChunkOutcomes>& outcomes);
+/// Merges each entry's figures into its chunk, which insert() has just stored or counted (one
+/// harvest each, which the entry's own harvest figure replaces); the rule is
+/// LearnedStore::importLearned's.
+void mergeUsage(pqxx::work& t, const std::vector<ChunkWithUsage>& chunks);
 std::size_t recordUse(pqxx::work& t, const std::string& lockSpace, const std::vector<std::string>& keys,
                       std::int64_t unixSeconds);
 PruneResult prune(pqxx::transaction_base& t, std::optional<std::size_t> capacity, bool dryRun);

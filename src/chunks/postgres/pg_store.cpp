@@ -8,6 +8,7 @@
 #include "postgres/pg_coalitions.hpp"
 #include "postgres/pg_schema.hpp"
 #include "postgres/pg_session.hpp"
+#include "store_rows.hpp"
 
 namespace sbcorla {
 
@@ -26,6 +27,34 @@ void checkEvidence(const std::vector<EvidenceRow>& delta) {
     if (e.trials < 0 || e.successes < 0 || e.successes > e.trials)
       throw std::invalid_argument("evidence: need 0 <= successes <= trials, got " + std::to_string(e.successes) +
                                   " of " + std::to_string(e.trials));
+}
+
+/// Adds the rows (checked) to online_evidence: summed by row first (one upsert cannot touch a
+/// row twice) and sorted, so that writers take the rows' locks in one order.
+void upsertEvidence(pqxx::work& t, const std::vector<EvidenceRow>& delta) {
+  std::map<std::tuple<std::string, std::string, std::string>, std::pair<std::int64_t, std::int64_t>> sums;
+  for (const EvidenceRow& e : delta) {
+    if (e.trials == 0) continue;
+    auto& [trials, successes] = sums[{e.schema, e.robotType, e.robot}];
+    trials += e.trials;
+    successes += e.successes;
+  }
+  if (sums.empty()) return;
+  std::vector<std::string> schemas, types, robots;
+  std::vector<std::int64_t> trials, successes;
+  for (const auto& [key, figures] : sums) {
+    schemas.push_back(std::get<0>(key));
+    types.push_back(std::get<1>(key));
+    robots.push_back(std::get<2>(key));
+    trials.push_back(figures.first);
+    successes.push_back(figures.second);
+  }
+  t.exec_params(
+      "INSERT INTO online_evidence (schema, robot_type, robot, trials, successes) SELECT * FROM unnest($1::text[], "
+      "$2::text[], $3::text[], $4::bigint[], $5::bigint[]) ON CONFLICT (schema, robot_type, robot) DO UPDATE SET "
+      "trials = online_evidence.trials + EXCLUDED.trials, successes = online_evidence.successes + "
+      "EXCLUDED.successes",
+      pgArray(schemas), pgArray(types), pgArray(robots), pgArray(trials), pgArray(successes));
 }
 
 }  // namespace
@@ -166,6 +195,30 @@ LearnedResult PgStore::storeLearned(const std::vector<FirstLevelChunk>& chunks,
   return r;
 }
 
+LearnedResult PgStore::importLearned(const std::vector<ChunkWithUsage>& chunks,
+                                     const std::vector<CoalitionTemplate>& templates,
+                                     const std::vector<EvidenceRow>& evidence) {
+  mustWrite("repository");
+  store_rows::checkImport(chunks, evidence);  // before anything is written
+  std::vector<FirstLevelChunk> plain;
+  for (const ChunkWithUsage& c : chunks) plain.push_back(c.chunk);
+  std::vector<const FirstLevelChunk*> all;
+  for (const FirstLevelChunk& c : plain) all.push_back(&c);
+  const std::lock_guard lock(mutex_);
+  LearnedResult r;
+  session_->write([&](pqxx::work& t) {
+    r = {};
+    if (!plain.empty()) {
+      const pg_chunks::SignatureIds ids = pg_chunks::lockForWrite(t, lockSpace_, all);
+      r.chunks = pg_chunks::insert(t, ids, plain);
+      pg_chunks::mergeUsage(t, chunks);
+    }
+    if (!templates.empty()) r.coalitions = pg_coalitions::store(t, lockSpace_, templates);
+    upsertEvidence(t, evidence);
+  });
+  return r;
+}
+
 std::vector<CoalitionTemplate> PgStore::allCoalitions(SkippedRows* skipped) const {
   const std::lock_guard lock(mutex_);
   std::vector<CoalitionTemplate> out;
@@ -231,34 +284,8 @@ std::vector<EvidenceRow> PgStore::evidence() const {
 void PgStore::addEvidence(const std::vector<EvidenceRow>& delta) {
   mustWrite("evidence store");
   checkEvidence(delta);
-  // Summed by row first (one upsert cannot touch a row twice) and sorted: writers take the
-  // rows' locks in one order.
-  std::map<std::tuple<std::string, std::string, std::string>, std::pair<std::int64_t, std::int64_t>> sums;
-  for (const EvidenceRow& e : delta) {
-    if (e.trials == 0) continue;
-    auto& [trials, successes] = sums[{e.schema, e.robotType, e.robot}];
-    trials += e.trials;
-    successes += e.successes;
-  }
-  if (sums.empty()) return;
-  std::vector<std::string> schemas, types, robots;
-  std::vector<std::int64_t> trials, successes;
-  for (const auto& [key, figures] : sums) {
-    schemas.push_back(std::get<0>(key));
-    types.push_back(std::get<1>(key));
-    robots.push_back(std::get<2>(key));
-    trials.push_back(figures.first);
-    successes.push_back(figures.second);
-  }
   const std::lock_guard lock(mutex_);
-  session_->write([&](pqxx::work& t) {
-    t.exec_params(
-        "INSERT INTO online_evidence (schema, robot_type, robot, trials, successes) SELECT * FROM unnest($1::text[], "
-        "$2::text[], $3::text[], $4::bigint[], $5::bigint[]) ON CONFLICT (schema, robot_type, robot) DO UPDATE SET "
-        "trials = online_evidence.trials + EXCLUDED.trials, successes = online_evidence.successes + "
-        "EXCLUDED.successes",
-        pgArray(schemas), pgArray(types), pgArray(robots), pgArray(trials), pgArray(successes));
-  });
+  session_->write([&](pqxx::work& t) { upsertEvidence(t, delta); });
 }
 
 }  // namespace sbcorla

@@ -170,6 +170,21 @@ void SqliteChunkTables::recordOutcomes(const std::vector<ChunkOutcomes>& outcome
   t.commit();
 }
 
+void SqliteChunkTables::mergeUsage(const std::vector<ChunkWithUsage>& chunks) {
+  if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
+  SqliteTransaction t(*db_);
+  SqliteStatement merge(db_->handle(),
+                        "UPDATE chunks SET harvested = harvested - 1 + ?, used = used + ?, last_used = MAX(last_used, "
+                        "?), trials = trials + ?, successes = successes + ? WHERE key = ?");
+  for (const ChunkWithUsage& c : chunks) {
+    const ChunkUsage& u = c.usage;
+    merge.bind(1, u.harvested).bind(2, u.used).bind(3, u.lastUsed).bind(4, u.trials).bind(5, u.successes);
+    merge.bind(6, c.chunk.key()).step();
+    merge.reset();
+  }
+  t.commit();
+}
+
 ChunkRecords SqliteChunkTables::records() const {
   ChunkRecords out;
   if (version_ < 4) return out;

@@ -39,6 +39,10 @@ class SqliteChunkTables {
                                                         SkippedRows* skipped) const;
   std::size_t recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds);
   void recordOutcomes(const std::vector<ChunkOutcomes>& outcomes);
+  /// Merges each entry's figures into its chunk, which store() has just stored or counted
+  /// (one harvest each, which the entry's own harvest figure replaces); the merge rule is
+  /// LearnedStore::importLearned's.
+  void mergeUsage(const std::vector<ChunkWithUsage>& chunks);
   [[nodiscard]] ChunkRecords records() const;
   PruneResult prune(std::optional<std::size_t> capacity, bool dryRun);
   [[nodiscard]] std::size_t size() const;

@@ -11,6 +11,7 @@
 #include "sqlite/chunk_tables.hpp"
 #include "sqlite/coalition_tables.hpp"
 #include "sqlite/evidence_table.hpp"
+#include "store_rows.hpp"
 
 namespace sbcorla {
 
@@ -156,6 +157,30 @@ LearnedResult SqliteStore::storeLearned(const std::vector<FirstLevelChunk>& chun
       t.commit();
     } catch (...) {
       coalitions_->forgetTables();  // the tables the first templates create are rolled back too
+      throw;
+    }
+    return r;
+  });
+}
+
+LearnedResult SqliteStore::importLearned(const std::vector<ChunkWithUsage>& chunks,
+                                         const std::vector<CoalitionTemplate>& templates,
+                                         const std::vector<EvidenceRow>& evidence) {
+  store_rows::checkImport(chunks, evidence);  // before anything is written
+  std::vector<FirstLevelChunk> plain;
+  for (const ChunkWithUsage& c : chunks) plain.push_back(c.chunk);
+  return locked([&] {
+    if (access_ == Access::ReadOnly) throw std::logic_error("the repository was opened read-only");
+    LearnedResult r;
+    try {
+      SqliteTransaction t(*db_);
+      r.chunks = chunks_->store(plain);
+      chunks_->mergeUsage(chunks);
+      if (!templates.empty()) r.coalitions = coalitions_->store(templates);
+      if (!evidence.empty()) sbcorla::addEvidence(*db_, evidence);
+      t.commit();
+    } catch (...) {
+      coalitions_->forgetTables();
       throw;
     }
     return r;

@@ -62,6 +62,9 @@ class SqliteStore final : public LearnedStore {
   StoreResult storeCoalitions(const std::vector<CoalitionTemplate>& templates) override;
   LearnedResult storeLearned(const std::vector<FirstLevelChunk>& chunks, const std::vector<ChunkOutcomes>& outcomes,
                              const std::vector<CoalitionTemplate>& templates) override;
+  LearnedResult importLearned(const std::vector<ChunkWithUsage>& chunks,
+                              const std::vector<CoalitionTemplate>& templates,
+                              const std::vector<EvidenceRow>& evidence) override;
   [[nodiscard]] std::vector<CoalitionTemplate> allCoalitions(SkippedRows* skipped) const override;
   CoalitionFound visitServing(const CoalitionFilter& filter, const CoalitionVisit& visit) const override;
   [[nodiscard]] std::optional<CoalitionTemplate> coalitionById(std::int64_t id, SkippedRows* skipped) const override;
