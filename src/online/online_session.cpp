@@ -256,7 +256,9 @@ std::size_t OnlineSession::improve(const Termination& termination,
   // The chunk searches weigh chunk records with accommodation's prior strength.
   if (entry->accepts("prior_strength") && !p.contains("prior_strength"))
     p["prior_strength"] = params_.accommodation.priorStrength;
-  auto solver = entry->make(p, {entry->store != StoreUse::None ? params_.store : nullptr});
+  SolverContext context;
+  if (entry->store != StoreUse::None) context.store = params_.store;
+  auto solver = entry->make(p, context);
   const Problem problem = problem_;
   const TeamSolution start = plan().solution;
   const PlanVersion base = plan();
