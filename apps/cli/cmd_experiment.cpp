@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "rank_service.hpp"
 #include "sbcorla/cluster/distributed_study.hpp"
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/study.hpp"
@@ -50,11 +51,7 @@ int runExperiment(const ExperimentOptions& o) {
   // alone reads the CSV and writes it). Rank 0's pool is made first, so that whatever stops
   // it (a bad file, a signal) tells the others to stop too.
   const MpiWorld world;
-  if (!world.leader()) {
-    const StopOnSignal signals;
-    serveRuns(world, signals.flag());
-    return kOk;
-  }
+  if (servedRankZero(world)) return kOk;
   RankPool ranks(world);
   FilePlan files;
   files.input("--study", o.study);

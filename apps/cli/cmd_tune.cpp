@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "file_plan.hpp"
 #include "interrupt.hpp"
+#include "rank_service.hpp"
 #include "sbcorla/cluster/distributed_study.hpp"
 #include "sbcorla/experiment/runner.hpp"
 #include "sbcorla/experiment/tune.hpp"
@@ -83,11 +84,7 @@ void printPlan(const TuneSpec& spec) {
 int runTune(const TuneOptions& o) {
   // Under mpirun, as `experiment`: rank 0 tunes and hands each round's runs to the others.
   const MpiWorld world;
-  if (!world.leader()) {
-    const StopOnSignal signals;
-    serveRuns(world, signals.flag());
-    return kOk;
-  }
+  if (servedRankZero(world)) return kOk;
   RankPool ranks(world);
   FilePlan plan;
   plan.input("--study", o.study);
