@@ -38,6 +38,14 @@ if(SBCORLA_WITH_MPI)
     set(SBCORLA_WITH_MPI OFF)
   endif()
 endif()
+# The learned store's PostgreSQL backend (postgresql:// locations), on libpqxx (Debian:
+# libpqxx-dev): built when it is found, unless turned off.
+pkg_check_modules(PQXX IMPORTED_TARGET GLOBAL libpqxx)
+option(SBCORLA_WITH_POSTGRESQL "Build the learned store's PostgreSQL backend (needs libpqxx)" ${PQXX_FOUND})
+if(SBCORLA_WITH_POSTGRESQL AND NOT PQXX_FOUND)
+  message(FATAL_ERROR "SBCORLA_WITH_POSTGRESQL needs libpqxx (Debian: libpqxx-dev)")
+endif()
+message(STATUS "sbcorla: PostgreSQL backend ${SBCORLA_WITH_POSTGRESQL}")
 
 # Warnings and sanitizers are applied through an interface target so that every
 # project target (library, CLI, tests, benches) is built the same way.

@@ -69,7 +69,11 @@ TEST(ScaleBudget, ElWhosePopulationCannotFitShrinksItAndSaysSo) {
   Termination t;
   t.memoryLimit(static_cast<std::uint64_t>(static_cast<double>(bytes) / Termination::kPressureShare) + 1);
   t.iterationLimit(2);
-  ElSolver el(ElParams{.population = 500, .generations = 1, .threads = 1});
+  ElParams params;
+  params.population = 500;
+  params.generations = 1;
+  params.threads = 1;
+  ElSolver el(params);
   const SolveResult r = el.solve(p, t);
   expectValid(p, r);
   ASSERT_TRUE(r.stats.extra.contains("population_limited"));
@@ -80,7 +84,9 @@ TEST(ScaleBudget, ElWithNoRoomIsSkippedAndReturnsTheEmptyPlan) {
   const Problem p = generateApplication(Application::A, 200, 1);
   Termination t;
   t.memoryLimit(1);  // nothing fits
-  ElSolver el(ElParams{.threads = 1});
+  ElParams params;
+  params.threads = 1;
+  ElSolver el(params);
   const SolveResult r = el.solve(p, t);
   expectValid(p, r);
   ASSERT_EQ(r.stats.skipped.size(), 1u);

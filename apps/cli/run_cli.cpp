@@ -46,7 +46,7 @@ int runCli(int argc, char** argv) {
   std::vector<Command> commands{addGenerateCommand(app),   addCheckCommand(app),  addPotentialCommand(app),
                                 addSolveCommand(app),      addLearnCommand(app),  addChunksCommand(app),
                                 addExperimentCommand(app), addParamsCommand(app), addOnlineCommand(app),
-                                addSimulateCommand(app),   addServeCommand(app)};
+                                addSimulateCommand(app),   addServeCommand(app),  addTuneCommand(app)};
   addVersionFlags(app);
   try {
     app.parse(argc, argv);
@@ -61,7 +61,8 @@ int runCli(int argc, char** argv) {
         if (MpiWorld::launchedRank() == 0)
           fmt::print(stderr,
                      "error: sbcorla {} does not share its work among MPI ranks: each of the {} would do it "
-                     "whole; run it without mpirun (commands that use ranks: experiment)\n",
+                     "whole; run it without mpirun (commands that use ranks: experiment, tune, solve --algo el and "
+                     "learn with --islands)\n",
                      c.app->get_name(), MpiWorld::launchedRanks());
         return kBadInput;
       }

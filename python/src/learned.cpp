@@ -130,7 +130,8 @@ void bindLearned(py::module_& m) {
              StoreOptions options;
              options.lockTimeoutSeconds = lockTimeout;
              return PyRepository{
-                 openStore(location, writable ? StoreAccess::ReadWrite : StoreAccess::ReadOnly, options), options};
+                 openStore(location, writable ? StoreAccess::ReadWrite : StoreAccess::ReadOnly, options), options,
+                 location};
            }),
            py::arg("location"), py::arg("writable"), py::arg("lock_timeout") = kDefaultLockTimeoutSeconds)
       .def_property_readonly("location", [](const PyRepository& r) { return r.store->location(); })
@@ -182,12 +183,12 @@ void bindLearned(py::module_& m) {
              const auto chunks = r.store->queryStored();
              const auto coalitions = r.store->allCoalitions();
              return format == "text" ? service::chunkExchangeText(chunks, coalitions)
-                                     : service::chunkExchangeJson(chunks, coalitions);
+                                     : service::chunkExchangeJson(chunks, coalitions, r.store->evidence());
            })
       .def("import_text", [](PyRepository& r, const std::string& text, const std::string& source) {
         const service::ChunkExchange x = service::parseChunkExchange(text, source);
         py::dict d;
-        const LearnedResult done = r.store->storeLearned(x.chunks, x.records, x.coalitions);
+        const LearnedResult done = service::importChunkExchange(*r.store, x);
         d["chunks"] = stored(done.chunks);
         d["coalitions"] = stored(done.coalitions);
         return d;
@@ -196,7 +197,7 @@ void bindLearned(py::module_& m) {
   m.def("learn", [](const PyProblem& problem, PyRepository& repo, const std::string& algo, const py::object& params,
                     std::optional<double> timeLimit) {
     service::LearnRequest request;
-    request.repository = repo.store->location();
+    request.repository = repo.location;
     request.storeOptions = repo.options;
     request.teacher.problem = *problem.problem;
     request.teacher.algorithm = algo;

@@ -99,6 +99,15 @@ SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
     throw RequestError(
         fmt::format("--algo {} needs a chunk repository (learn chunks first: sbcorla learn --repo R)", entry_->name));
   context.store = r.store;
+  if (r.islands && !entry_->accepts("islands")) {
+    std::vector<std::string> spread;  // the algorithms that can
+    for (const SolverEntry& e : solverRegistry())
+      if (e.accepts("islands")) spread.push_back(e.name);
+    throw RequestError(
+        fmt::format("--algo {} cannot be spread over MPI ranks (--algo {} can, with --islands); run it without mpirun",
+                    entry_->name, fmt::join(spread, ", ")));
+  }
+  context.islands = r.islands;
   if (!context.store && !r.repository.empty()) {
     const std::string shown = redactedLocation(r.repository);
     bool exists = false;
@@ -120,7 +129,9 @@ SolveJob::SolveJob(SolveRequest request) : request_(std::move(request)) {
       }
     }
   }
-  if (context.store && entry_->can.recordsChunkUse) chunkRepository_ = r.store ? r.store->location() : r.repository;
+  // The location as given, when there is one: the store's own hides a password.
+  if (context.store && entry_->can.recordsChunkUse)
+    chunkRepository_ = r.repository.empty() ? r.store->location() : r.repository;
   if (!r.startFile.empty()) {
     if (!entry_->can.startable) throw RequestError(fmt::format("--algo {} takes no start solution", entry_->name));
     try {

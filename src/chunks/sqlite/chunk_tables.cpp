@@ -6,30 +6,10 @@
 #include "sbcorla/chunks/capability.hpp"
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/learned_store.hpp"
-#include "sbcorla/io/input_error.hpp"
-#include "sbcorla/io/json_text.hpp"
 #include "sqlite/chunk_schema.hpp"
+#include "store_rows.hpp"
 
 namespace sbcorla {
-
-using repository_detail::needsText;
-
-std::optional<FirstLevelChunk> chunkOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped) {
-  std::string why;
-  try {
-    // UTF-8 and depth checked first (a foreign body nested 100,000 deep would crash the parser).
-    return chunkFromJson(parseJsonText(body, "body"));
-  } catch (const nlohmann::json::exception& e) {
-    why = e.what();
-  } catch (const std::invalid_argument& e) {
-    why = e.what();
-  } catch (const InputError& e) {
-    why = e.message();
-  }
-  if (!skipped) throw std::runtime_error("chunk row " + std::to_string(id) + " cannot be read: " + why);
-  skipped->push_back({"chunks", id, why});
-  return std::nullopt;
-}
 
 SqliteChunkTables::SqliteChunkTables(SqliteDatabase& db, const std::string& location, StoreAccess access) : db_(&db) {
   if (access == StoreAccess::ReadOnly) {
@@ -120,10 +100,8 @@ std::vector<SqliteChunkTables::Row> SqliteChunkTables::rows() const {
   std::vector<Row> out;
   if (!indexed()) {  // an older file opened read-only: the roles come from the bodies
     for (const StoredChunk& s : queryStored()) {
-      Row r{s.id, s.chunk.key(), s.chunk.outputType, s.chunk.fingerprint, s.chunk.cost, {}, s.usage};
-      for (std::size_t role = 0; role < s.chunk.robotCount(); ++role)
-        r.signatures.push_back(needsText(roleNeeds(s.chunk, static_cast<ChunkRole>(role))));
-      out.push_back(std::move(r));
+      out.push_back({s.id, s.chunk.key(), s.chunk.outputType, s.chunk.fingerprint, s.chunk.cost,
+                     store_rows::roleSignatures(s.chunk), s.usage});
     }
     return out;
   }
@@ -188,6 +166,21 @@ void SqliteChunkTables::recordOutcomes(const std::vector<ChunkOutcomes>& outcome
     roles.index(db_->lastInsertRowid(), o.chunk);
     add.bind(1, o.trials).bind(2, o.successes).bind(3, key).step();
     add.reset();
+  }
+  t.commit();
+}
+
+void SqliteChunkTables::mergeUsage(const std::vector<ChunkWithUsage>& chunks) {
+  if (!insert_) throw std::logic_error("the chunk repository was opened read-only");
+  SqliteTransaction t(*db_);
+  SqliteStatement merge(db_->handle(),
+                        "UPDATE chunks SET harvested = harvested - 1 + ?, used = used + ?, last_used = MAX(last_used, "
+                        "?), trials = trials + ?, successes = successes + ? WHERE key = ?");
+  for (const ChunkWithUsage& c : chunks) {
+    const ChunkUsage& u = c.usage;
+    merge.bind(1, u.harvested).bind(2, u.used).bind(3, u.lastUsed).bind(4, u.trials).bind(5, u.successes);
+    merge.bind(6, c.chunk.key()).step();
+    merge.reset();
   }
   t.commit();
 }

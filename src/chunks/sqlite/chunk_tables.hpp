@@ -14,16 +14,12 @@
 #include "sbcorla/chunks/chunk.hpp"
 #include "sbcorla/chunks/chunk_record.hpp"
 #include "sbcorla/chunks/store_types.hpp"
+#include "store_prune.hpp"
 
 namespace sbcorla {
 
 class SqliteDatabase;
 class SqliteStatement;
-
-/// The chunk a row's body holds; nullopt, told of in `skipped`, for one that cannot be read
-/// (not JSON, or a field missing or of the wrong type); none given: std::runtime_error naming
-/// the row.
-std::optional<FirstLevelChunk> chunkOfRow(std::int64_t id, std::string_view body, SkippedRows* skipped);
 
 class SqliteChunkTables {
  public:
@@ -43,6 +39,10 @@ class SqliteChunkTables {
                                                         SkippedRows* skipped) const;
   std::size_t recordUse(const std::vector<std::string>& keys, std::int64_t unixSeconds);
   void recordOutcomes(const std::vector<ChunkOutcomes>& outcomes);
+  /// Merges each entry's figures into its chunk, which store() has just stored or counted
+  /// (one harvest each, which the entry's own harvest figure replaces); the merge rule is
+  /// LearnedStore::importLearned's.
+  void mergeUsage(const std::vector<ChunkWithUsage>& chunks);
   [[nodiscard]] ChunkRecords records() const;
   PruneResult prune(std::optional<std::size_t> capacity, bool dryRun);
   [[nodiscard]] std::size_t size() const;
@@ -50,7 +50,7 @@ class SqliteChunkTables {
   [[nodiscard]] int fileVersion() const { return version_; }
   [[nodiscard]] bool integrityOk() const;
 
-  struct Row;
+  using Row = PruneRow;
 
  private:
   [[nodiscard]] std::vector<Row> rows() const;
