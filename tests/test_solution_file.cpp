@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/json_text.hpp"
 #include "sbcorla/io/problem_reader.hpp"
 #include "sbcorla/io/solution_file.hpp"
+#include "sbcorla/search/asymtre.hpp"
 #include "support/paths.hpp"
 #include "support/solution_builder.hpp"
 
@@ -63,6 +65,38 @@ TEST(SolutionFile, EmptySolutionIsWrittenAsTheSpecSays) {
   EXPECT_EQ(j.at("cost"), 0.0);
   EXPECT_EQ(j.at("success_probability"), 1.0);
   EXPECT_EQ(j.at("format"), kSolutionFormat);
+}
+
+// The file is written without building the document tree: the same bytes as the library's
+// dump of it, whatever the solution holds.
+void expectTextIsTheDocumentsDump(const Problem& p, const TeamSolution& s, const nlohmann::json& stats) {
+  EXPECT_EQ(solutionText(p, s, "ca", stats), solutionToJson(p, s, "ca", stats).dump(1) + "\n");
+}
+
+TEST(SolutionFile, TextIsTheDocumentsDumpByteForByte) {
+  Problem spec = specProblem();
+  const auto resolved = resolveSolution(spec, parseSolutionText(test::specExample().solution, "sol.json"));
+  const nlohmann::json stats = {{"iterations", 3}, {"nested", {{"a", {1, 2.5, "x\"y"}}}}, {"empty", nlohmann::json::array()}};
+  expectTextIsTheDocumentsDump(spec, resolved.solution, stats);
+  expectTextIsTheDocumentsDump(spec, TeamSolution{}, nlohmann::json::object());
+  // A goal edge without instances' labels, and judged_with with a floor and estimates.
+  spec.task.minSuccess = 0.5;
+  spec.estimates.set(0, resolved.solution.nodes.front().schema, 0.75);
+  expectTextIsTheDocumentsDump(spec, resolved.solution, stats);
+  for (const Application app : {Application::A, Application::B, Application::C, Application::D}) {
+    Problem p = generateApplication(app, 8, 3);
+    CaParams one;
+    one.trials = 1;
+    const SolveResult r = CaSolver(one).solve(p, Termination{});
+    ASSERT_FALSE(r.solution.nodes.empty());
+    expectTextIsTheDocumentsDump(p, r.solution, r.stats.toJson());
+    // Labels (a start file's node ids) the escaping must get right: quotes, backslashes,
+    // control and non-ASCII characters.
+    TeamSolution labelled = r.solution;
+    for (std::size_t i = 0; i < labelled.nodes.size(); ++i)
+      labelled.labels.push_back("n\"" + std::to_string(i) + "\\\t\u00e9\x01");
+    expectTextIsTheDocumentsDump(p, labelled, r.stats.toJson());
+  }
 }
 
 TEST(SolutionFile, GeneratedIdsAreUniqueAndRoleAboutOnlyWhereDefined) {

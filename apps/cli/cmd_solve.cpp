@@ -151,13 +151,20 @@ int runSolve(const SolveOptionsCli& o) {
   if (outcome.outOfMemory) fmt::print(stderr, "error: {}\n", *outcome.outOfMemory);
   const Problem& p = job->request().problem;
   const SolveResult& result = outcome.result;
-  writeSolutionFile(o.out, p, result.solution, o.algo, outcome.stats);
+  writeSolutionFile(o.out, p, result.solution, result.figures, o.algo, outcome.stats);
   fmt::print("{}: {}, {}\n", o.algo, statusName(result.status), figuresLine(p.team, result.figures));
   for (const std::string& w : outcome.warnings) fmt::print(stderr, "warning: {}\n", w);
   fmt::print("{}\n", outcome.summary);
   if (!outcome.unserved.empty()) fmt::print(stderr, "note: {}\n", outcome.unserved);
   std::fflush(stdout);
   if (!o.draw.dot.empty()) drawSolution(p, result.solution, o.draw);
+  // After a signal the user waits for the process to end (0.2 s promised): the plan is
+  // written and the output flushed, so a large team's memory is left to the system to
+  // reclaim rather than freed object by object (tens of milliseconds at 10,000 robots).
+  if (signals.flag()->load()) {
+    std::fflush(nullptr);
+    std::_Exit(kOk);
+  }
   return kOk;
 }
 

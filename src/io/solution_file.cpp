@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -290,9 +291,115 @@ nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution
   return j;
 }
 
+namespace {
+
+/// A JSON string as nlohmann's dump writes it (its escaping, UTF-8 kept); names that need
+/// no escaping, as every valid name, are only quoted.
+std::string quoted(const std::string& s) {
+  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x80 && c != '"' && c != '\\';
+  });
+  if (!plain) return nlohmann::json(s).dump();
+  std::string out;
+  out.reserve(s.size() + 2);
+  out += '"';
+  out += s;
+  out += '"';
+  return out;
+}
+
+}  // namespace
+
+std::string solutionText(const Problem& problem, const TeamSolution& solution, const std::string& algorithm,
+                         const nlohmann::json& stats) {
+  return solutionText(problem, solution, computeFigures(problem, solution), algorithm, stats);
+}
+
+std::string solutionText(const Problem& problem, const TeamSolution& solution, const SolutionFigures& f,
+                         const std::string& algorithm, const nlohmann::json& stats) {
+  // The bytes of solutionToJson(...).dump(1) + "\n", written straight into one string: at
+  // ten thousand robots building the document tree took a third of a second, which a
+  // signal's 0.2 s cannot wait for. Each name is escaped once.
+  const Team& team = problem.team;
+  std::vector<std::string> robots(team.robotCount()), goals(team.robotCount()), schemas(team.schemas().size()),
+      infos(team.infoTypes().size()), labels;
+  for (RobotId r = 0; r < team.robotCount(); ++r) {
+    robots[r] = quoted(team.robot(r).id);
+    goals[r] = quoted(solution.name(team, NodeRef::goal(r)));
+  }
+  for (SchemaId sc = 0; sc < schemas.size(); ++sc) schemas[sc] = quoted(team.schema(sc).name);
+  for (TypeId t = 0; t < infos.size(); ++t) infos[t] = quoted(team.infoType(t).name);
+  for (const std::string& label : solution.labels) labels.push_back(quoted(label));
+  std::string out;
+  out.reserve(64 + solution.nodes.size() * 96 + solution.edges.size() * 80 + f.assigned.size() * 12);
+  const auto put = [&](std::string_view a, std::string_view b = {}, std::string_view c = {}) {
+    out.append(a).append(b).append(c);
+  };
+  // A node's name as TeamSolution::name gives it: its label, else "n" and its index.
+  const auto putName = [&](NodeRef ref) {
+    if (ref.isGoal()) {
+      if (ref.index < goals.size()) return put(goals[ref.index]);
+      return put(quoted(solution.name(team, ref)));
+    }
+    if (ref.index < labels.size()) return put(labels[ref.index]);
+    fmt::format_to(std::back_inserter(out), "\"n{}\"", ref.index);
+  };
+  put("{\n \"format\": ", quoted(kSolutionFormat), ",\n");
+  put(" \"algorithm\": ", quoted(algorithm), ",\n");
+  put(" \"nodes\": [");
+  for (std::uint32_t i = 0; i < solution.nodes.size(); ++i) {
+    const SchemaInstance& n = solution.nodes[i];
+    put(i ? ",\n  {\n   \"id\": " : "\n  {\n   \"id\": ");
+    putName(NodeRef::instance(i));
+    put(",\n   \"robot\": ", robots[n.robot]);
+    put(",\n   \"schema\": ", schemas[n.schema]);
+    if (n.role != Role::None) put(",\n   \"role\": \"", roleName(n.role), "\"");
+    if (n.about != kNoId) put(",\n   \"about\": ", robots[n.about]);
+    put("\n  }");
+  }
+  put(solution.nodes.empty() ? "],\n" : "\n ],\n");
+  put(" \"edges\": [");
+  for (std::size_t i = 0; i < solution.edges.size(); ++i) {
+    const SolutionEdge& e = solution.edges[i];
+    put(i ? ",\n  {\n   \"from\": " : "\n  {\n   \"from\": ");
+    putName(e.from);
+    put(",\n   \"to\": ");
+    putName(e.to);
+    put(",\n   \"info\": ", infos[e.info], "\n  }");
+  }
+  put(solution.edges.empty() ? "],\n" : "\n ],\n");
+  put(" \"assigned\": [");
+  for (std::size_t i = 0; i < f.assigned.size(); ++i) put(i ? ",\n  " : "\n  ", robots[f.assigned[i]]);
+  put(f.assigned.empty() ? "],\n" : "\n ],\n");
+  put(" \"complete\": ", f.complete ? "true" : "false", ",\n");
+  put(" \"cost\": ", nlohmann::json(f.cost).dump(), ",\n");
+  put(" \"success_probability\": ", nlohmann::json(f.successProbability).dump(), ",\n");
+  // What remains is small: the judged_with record and the stats, as the library dumps them.
+  nlohmann::ordered_json rest = nlohmann::ordered_json::object();
+  if (problem.task.minSuccess || !problem.estimates.empty()) {
+    nlohmann::ordered_json judged = nlohmann::ordered_json::object();
+    if (problem.task.minSuccess) judged["min_success"] = *problem.task.minSuccess;
+    judged["estimates"] = nlohmann::ordered_json::array();
+    for (const auto& [key, p] : problem.estimates.overrides())
+      judged["estimates"].push_back(
+          {{"robot", team.robot(key.first).id}, {"schema", team.schema(key.second).name}, {"success", p}});
+    rest["judged_with"] = std::move(judged);
+  }
+  rest["stats"] = stats;
+  const std::string tail = rest.dump(1);  // "{\n \"judged_with\": ..., \"stats\": ...\n}"
+  out.append(tail, 2, std::string::npos);
+  out += '\n';
+  return out;
+}
+
 void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,
                        const std::string& algorithm, const nlohmann::json& stats) {
-  writeFileAtomically(path, solutionToJson(problem, solution, algorithm, stats).dump(1) + "\n");
+  writeFileAtomically(path, solutionText(problem, solution, algorithm, stats));
+}
+
+void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,
+                       const SolutionFigures& figures, const std::string& algorithm, const nlohmann::json& stats) {
+  writeFileAtomically(path, solutionText(problem, solution, figures, algorithm, stats));
 }
 
 TeamSolution readStartSolution(const Problem& problem, const std::string& path) {

@@ -88,7 +88,7 @@ class SharedBest {
     const std::lock_guard lock(mutex_);
     if (have_ && !isBetter(figures, figures_)) return;
     figures_ = figures;
-    if (solution) solution_ = *solution, source_ = source;
+    if (solution) solution_ = *solution, solutionFigures_ = figures, source_ = source;
     have_ = true;
     const double t = termination_.elapsed();
     log_.push_back({{"t", t}, {"source", source}, {"assigned", figures.assigned.size()}, {"cost", figures.cost}});
@@ -106,6 +106,9 @@ class SharedBest {
     return solution_;
   }
 
+  /// The figures of solution() as offered with it (after the members have ended).
+  [[nodiscard]] const SolutionFigures& solutionFigures() const { return solutionFigures_; }
+
   [[nodiscard]] const nlohmann::json& log() const { return log_; }  // after the members have ended
 
  private:
@@ -114,6 +117,7 @@ class SharedBest {
   mutable std::mutex mutex_;
   SolutionFigures figures_;
   TeamSolution solution_;
+  SolutionFigures solutionFigures_;
   std::string source_;  // who offered solution_
   bool have_ = false;
   nlohmann::json log_ = nlohmann::json::array();
@@ -204,7 +208,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
   }
   // A member that ran out of memory has no result of its own: its best is the shared one.
   if (const auto sharedBest = shared.solution()) {
-    const SolutionFigures f = computeFigures(problem, *sharedBest);
+    const SolutionFigures& f = shared.solutionFigures();
     if (!f.assigned.empty() && (from.empty() || isBetter(f, best.figures))) {
       best.solution = *sharedBest;
       best.figures = f;

@@ -191,10 +191,12 @@ SolveOutcome SolveJob::run() {
           entry_->name, termination.elapsed());
     }
   }
-  const SolveResult& result = out.result;
-  if (const ValidationReport check = validate(p, result.solution); !check.valid())
+  ValidationReport check = validate(p, out.result.solution);
+  if (!check.valid())
     throw std::logic_error(
         fmt::format("internal: {} produced an invalid solution ({})", entry_->name, check.violations.front().message));
+  out.result.figures = std::move(check.figures);  // the validator's, which the file reports
+  const SolveResult& result = out.result;
   out.stats = result.stats.toJson();
   out.stats["status"] = std::string(statusName(result.status));
   if (!chunkRepository_.empty() && r.countChunkUse)

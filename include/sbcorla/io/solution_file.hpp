@@ -82,8 +82,19 @@ ValidationReport checkSolution(const Problem& problem, const SolutionDocument& d
 nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution,
                                       const std::string& algorithm,
                                       const nlohmann::json& stats = nlohmann::json::object());
-/// @brief Writes solutionToJson(...) to `path` atomically.
+/// @brief The text of solutionToJson(...).dump(1) and a newline, byte for byte, written
+/// without building the document (a large team's file is written in a fraction of the time).
+std::string solutionText(const Problem& problem, const TeamSolution& solution, const std::string& algorithm,
+                         const nlohmann::json& stats = nlohmann::json::object());
+/// @brief The same with `figures` as the validator computed them for `solution` (a caller
+/// that has just validated it need not compute them again).
+std::string solutionText(const Problem& problem, const TeamSolution& solution, const SolutionFigures& figures,
+                         const std::string& algorithm, const nlohmann::json& stats);
+/// @brief Writes solutionText(...) to `path` atomically.
 void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,
                        const std::string& algorithm, const nlohmann::json& stats = nlohmann::json::object());
+/// @brief Writes solutionText(problem, solution, figures, ...) to `path` atomically.
+void writeSolutionFile(const std::filesystem::path& path, const Problem& problem, const TeamSolution& solution,
+                       const SolutionFigures& figures, const std::string& algorithm, const nlohmann::json& stats);
 
 }  // namespace sbcorla
