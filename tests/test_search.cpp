@@ -63,6 +63,25 @@ TEST(PotentialSolutions, DissertationExample) {
   EXPECT_DOUBLE_EQ(all[3].localCost, 4.5);  // ps4 1 + ps5 1 + camera 2 + receive 0.5
 }
 
+TEST(PotentialSolutions, TheIndexGivesEachRobotWhatTheScanGives) {
+  // potentialSolutionsByRobot finds through its index what checking every potential
+  // solution against every robot finds (Algorithm 1, step 2), in the same order.
+  std::vector<Problem> problems{dissertation()};
+  for (const Application app : {Application::A, Application::B, Application::C, Application::D})
+    problems.push_back(generateApplication(app, 12, 4));
+  for (const Problem& p : problems) {
+    const auto all = enumeratePotentialSolutions(p);
+    const auto byRobot = potentialSolutionsByRobot(p.team, all);
+    ASSERT_EQ(byRobot.size(), p.team.robotCount());
+    std::size_t listed = 0;
+    for (RobotId r = 0; r < p.team.robotCount(); ++r) {
+      EXPECT_EQ(byRobot[r], potentialSolutionsFor(p.team, r, all)) << p.team.name() << " robot " << r;
+      listed += byRobot[r].size();
+    }
+    EXPECT_GT(listed, 0u) << p.team.name();
+  }
+}
+
 TEST(PotentialSolutions, SubjectsForbidLaundering) {
   // No potential solution lets a robot take a teammate's own position as its own: every
   // cs_other receive must be fed with f2 about the receiver.

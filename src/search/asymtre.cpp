@@ -70,14 +70,7 @@ class AsymtreRun {
         listed_(given ? std::move(given)
                       : std::make_shared<const std::vector<PotentialSolution>>(enumeratePotentialSolutions(p, po))),
         all_(*listed_) {
-    perRobot_.resize(team_.robotCount());
-    // Robots with the same schemas can run the same potential solutions: listed once per schema set.
-    std::map<std::vector<SchemaId>, RobotId> bySchemas;
-    for (RobotId r = 0; r < team_.robotCount(); ++r) {
-      const auto [it, fresh] =
-          bySchemas.try_emplace(std::vector<SchemaId>(team_.schemasOf(r).begin(), team_.schemasOf(r).end()), r);
-      perRobot_[r] = fresh ? potentialSolutionsFor(team_, r, all_) : perRobot_[it->second];
-    }
+    perRobot_ = potentialSolutionsByRobot(team_, all_);
     // Robots with fewer schemas first (the less capable must be served before resources run
     // out); the same order is the helper preference.
     order_.resize(team_.robotCount());

@@ -1,6 +1,7 @@
 #include "sbcorla/search/team_assembler.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "assembler_constants.hpp"
 
@@ -64,19 +65,28 @@ std::optional<std::uint32_t> TeamAssembler::existingProducer(RobotId robot, Type
 }
 
 std::size_t TeamAssembler::memoSlot(TypeId type, RobotId subject, int depth) const {
-  const std::size_t who = subject == kNoId ? team_.robotCount() : subject;
-  return (type * (team_.robotCount() + 1) + who) * (kHelperDepth + 1) + static_cast<std::size_t>(depth);
+  // planCostMemo's recursion passes on the step's robot, its subject or none, nothing else.
+  std::size_t who = 0;
+  if (subject == kNoId)
+    who = 2;
+  else if (subject == planSubject_)
+    who = 1;
+  else if (subject != planRobot_)
+    throw std::logic_error("TeamAssembler: a plan step met a subject other than its robot's and its own");
+  return (type * 3 + who) * (kHelperDepth + 1) + static_cast<std::size_t>(depth);
 }
 
-void TeamAssembler::newPlan() const {
-  const std::size_t size = team_.infoTypes().size() * (team_.robotCount() + 1) * (kHelperDepth + 1);
+void TeamAssembler::newPlan(RobotId robot, RobotId subject) const {
+  planRobot_ = robot;
+  planSubject_ = subject;
+  const std::size_t size = team_.infoTypes().size() * 3 * (kHelperDepth + 1);
   if (memoStamp_.size() != size)
     memoStamp_.assign(size, 0), memoValue_.assign(size, 0), memoChoice_.assign(size, kNoId), memoGeneration_ = 0;
   if (++memoGeneration_ == 0) std::fill(memoStamp_.begin(), memoStamp_.end(), 0), memoGeneration_ = 1;
 }
 
 double TeamAssembler::planCost(RobotId robot, TypeId type, RobotId subject, int depth) const {
-  newPlan();
+  newPlan(robot, subject);
   return planCostMemo(robot, type, subject, depth);
 }
 

@@ -1,6 +1,7 @@
 #include "sbcorla/search/potential_solution.hpp"
 
 #include <algorithm>
+#include <map>
 #include <limits>
 #include <set>
 #include <tuple>
@@ -40,7 +41,17 @@ class Enumerator {
         task_(p.task),
         options_(o),
         maxRoles_(static_cast<RoleIndex>(std::min(p.team.limits().maxSubteam, 200))),
-        bound_(cheapestProduction(p.team)) {}
+        bound_(cheapestProduction(p.team)),
+        makers_(p.team.infoTypes().size()) {
+    // Per type, the schemas that output or receive it, in schema order: a need looks at
+    // those only (with a schema per robot, as in application C, a scan of every schema per
+    // need made the enumeration quadratic in the team's size).
+    for (SchemaId sc = 0; sc < team_.schemas().size(); ++sc) {
+      const Schema& schema = team_.schema(sc);
+      const TypeId made = schema.isCommunication() ? schema.receive : schema.output;
+      if (made < makers_.size()) makers_[made].push_back(sc);
+    }
+  }
 
   std::vector<PotentialSolution> run() {
     Partial start;
@@ -135,10 +146,11 @@ class Enumerator {
       expand(std::move(q));
     }
     if (static_cast<int>(s.nodes.size()) >= options_.maxLocalNodes) return;
-    for (SchemaId sc = 0; sc < team_.schemas().size(); ++sc) {
-      const Schema& schema = team_.schema(sc);
-      if (!schema.isCommunication() && schema.output == need.type) newPlain(p, need, sc);
-      if (schema.isCommunication() && schema.receive == need.type) newReceive(p, need, sc);
+    for (SchemaId sc : makers_[need.type]) {
+      if (team_.schema(sc).isCommunication())
+        newReceive(p, need, sc);
+      else
+        newPlain(p, need, sc);
     }
   }
 
@@ -277,6 +289,7 @@ class Enumerator {
   PotentialOptions options_;
   RoleIndex maxRoles_;
   std::vector<double> bound_;
+  std::vector<std::vector<SchemaId>> makers_;  ///< per type: the schemas that output or receive it
   std::vector<PotentialSolution> out_;
   std::set<std::string> seen_;
 };
@@ -296,6 +309,45 @@ std::vector<std::uint32_t> potentialSolutionsFor(const Team& team, RobotId robot
   for (std::uint32_t i = 0; i < all.size(); ++i)
     if (std::includes(mine.begin(), mine.end(), all[i].localSchemas.begin(), all[i].localSchemas.end()))
       out.push_back(i);
+  return out;
+}
+
+std::vector<std::vector<std::uint32_t>> potentialSolutionsByRobot(const Team& team,
+                                                                  const std::vector<PotentialSolution>& all) {
+  const std::size_t schemas = team.schemas().size();
+  std::vector<std::size_t> holders(schemas, 0);
+  for (RobotId r = 0; r < team.robotCount(); ++r)
+    for (SchemaId s : team.schemasOf(r)) ++holders[s];
+  // Each potential solution under its rarest local schema; those with none suit everyone.
+  std::vector<std::vector<std::uint32_t>> byKey(schemas);
+  std::vector<std::uint32_t> everyone;
+  for (std::uint32_t i = 0; i < all.size(); ++i) {
+    const auto& local = all[i].localSchemas;
+    if (local.empty()) {
+      everyone.push_back(i);
+      continue;
+    }
+    const SchemaId key = *std::min_element(local.begin(), local.end(),
+                                           [&](SchemaId a, SchemaId b) { return holders[a] < holders[b]; });
+    byKey[key].push_back(i);
+  }
+  std::vector<std::vector<std::uint32_t>> out(team.robotCount());
+  std::map<std::vector<SchemaId>, RobotId> bySchemas;  // robots with one schema set share a list
+  for (RobotId r = 0; r < team.robotCount(); ++r) {
+    const auto mine = team.schemasOf(r);
+    const auto [it, fresh] = bySchemas.try_emplace(std::vector<SchemaId>(mine.begin(), mine.end()), r);
+    if (!fresh) {
+      out[r] = out[it->second];
+      continue;
+    }
+    std::vector<std::uint32_t>& list = out[r];
+    list = everyone;
+    for (SchemaId s : mine)
+      for (std::uint32_t i : byKey[s])
+        if (std::includes(mine.begin(), mine.end(), all[i].localSchemas.begin(), all[i].localSchemas.end()))
+          list.push_back(i);
+    std::sort(list.begin(), list.end());  // in the order of `all`
+  }
   return out;
 }
 

@@ -211,7 +211,12 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
     }
     return false;
   }
-  for (RobotId r : helperOrder) {
+  // A robot without a channel the role sends on fails it whatever the plan holds, and so
+  // does its class: where few robots have the channels (application C's links, two robots
+  // each), only they are walked, in the helper order, which keeps one ordering of ten
+  // thousand robots from trying every robot for every robot.
+  const std::vector<RobotId>* few = sends ? channelHolders(static_cast<RoleIndex>(role), helperOrder) : nullptr;
+  for (RobotId r : few ? *few : helperOrder) {
     if (bound(r)) continue;
     const bool isFresh = fresh(r);
     if (isFresh && classFailed(r)) continue;
@@ -222,10 +227,36 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
   return false;
 }
 
+const std::vector<RobotId>* TeamAssembler::channelHolders(RoleIndex role, const std::vector<RobotId>& helperOrder) {
+  constexpr std::size_t kFewShare = 8;  // walk the holders when fewer than 1/8 of the order
+  std::vector<SchemaId> channels;
+  for (const auto& d : ps_->demands)
+    if (d.sender == role) channels.push_back(ps_->nodes[d.receiveNode].schema);
+  if (channels.empty()) return nullptr;
+  const SchemaId rarest = *std::min_element(channels.begin(), channels.end(), [&](SchemaId a, SchemaId b) {
+    return schemaHolders_[a].size() < schemaHolders_[b].size();
+  });
+  if (schemaHolders_[rarest].size() * kFewShare >= helperOrder.size()) return nullptr;
+  const std::vector<std::size_t>& pos = orderPositions(helperOrder);
+  if (roleHolders_.size() <= role) roleHolders_.resize(role + 1);
+  std::vector<RobotId>& out = roleHolders_[role];
+  out.clear();
+  for (RobotId r : schemaHolders_[rarest])
+    if (pos[r] < helperOrder.size() &&
+        std::all_of(channels.begin(), channels.end(), [&](SchemaId c) { return team_.hasSchema(r, c); }))
+      out.push_back(r);
+  std::sort(out.begin(), out.end(), [&](RobotId a, RobotId b) { return pos[a] < pos[b]; });
+  return &out;
+}
+
 const std::vector<std::size_t>& TeamAssembler::orderPositions(const std::vector<RobotId>& helperOrder) {
+  // Computed again only for another order (callers pass the same one assign after assign).
   if (!orderPositionsValid_) {
-    orderPositions_.assign(team_.robotCount(), helperOrder.size());
-    for (std::size_t i = 0; i < helperOrder.size(); ++i) orderPositions_[helperOrder[i]] = i;
+    if (orderPositionsOf_ != helperOrder) {
+      orderPositions_.assign(team_.robotCount(), helperOrder.size());
+      for (std::size_t i = 0; i < helperOrder.size(); ++i) orderPositions_[helperOrder[i]] = i;
+      orderPositionsOf_ = helperOrder;
+    }
     orderPositionsValid_ = true;
   }
   return orderPositions_;

@@ -4,6 +4,8 @@
 #include <map>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "assembler_constants.hpp"
 
 // The graph, its undo log, materialising a potential solution, and assign().
@@ -17,7 +19,6 @@ TeamAssembler::TeamAssembler(const Problem& problem)
     : team_(problem.team),
       byRobot_(problem.team.robotCount()),
       targets_(problem.team.robotCount()),
-      sensorUse_(problem.team.robotCount() * problem.team.sensors().size(), 0),
       served_(problem.team.robotCount(), false),
       sensorClass_(problem.team.robotCount()),
       aboutCount_(problem.team.robotCount(), 0),
@@ -25,6 +26,13 @@ TeamAssembler::TeamAssembler(const Problem& problem)
       robotStamp_(problem.team.robotCount(), 0),
       minSuccess_(problem.task.minSuccess),
       estimates_(problem.estimates) {
+  sensorOffset_.reserve(team_.robotCount());
+  std::size_t slots = 0;
+  for (RobotId r = 0; r < team_.robotCount(); ++r) sensorOffset_.push_back(slots), slots += team_.robot(r).sensors.size();
+  sensorUse_.assign(slots, 0);
+  schemaHolders_.resize(team_.schemas().size());
+  for (RobotId r = 0; r < team_.robotCount(); ++r)
+    for (SchemaId s : team_.schemasOf(r)) schemaHolders_[s].push_back(r);
   std::map<std::vector<SensorId>, std::uint32_t> classes;
   for (RobotId r = 0; r < team_.robotCount(); ++r)
     sensorClass_[r] =
@@ -37,6 +45,14 @@ TeamAssembler::TeamAssembler(const Problem& problem)
   RobotId last = kNoId;
   for (const auto& [key, p] : estimates_.overrides())
     if (key.first != last && key.first < sensorClass_.size()) sensorClass_[last = key.first] = next++;
+}
+
+std::size_t TeamAssembler::usedSensorSlot(RobotId robot, SensorId sensor) const {
+  const std::size_t slot = sensorSlot(robot, sensor);
+  if (slot == kNoSlot)
+    throw std::logic_error(fmt::format("TeamAssembler: robot {} runs a schema needing sensor {} it does not have",
+                                       team_.robot(robot).id, team_.sensor(sensor).name));
+  return slot;
 }
 
 std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
@@ -54,7 +70,7 @@ std::uint32_t TeamAssembler::addNode(const SchemaInstance& n) {
   const Schema& s = team_.schema(n.schema);
   cost_ += s.cost;
   for (SensorId x : s.sensors)
-    if (sensorUse_[n.robot * team_.sensors().size() + x]++ == 0) cost_ += team_.sensor(x).cost;
+    if (sensorUse_[usedSensorSlot(n.robot, x)]++ == 0) cost_ += team_.sensor(x).cost;
   log_.push_back({Op::Node, id, 0});
   version_ = ++versions_;
   return id;
@@ -104,7 +120,7 @@ void TeamAssembler::rollback(Mark m) {
         const Schema& s = team_.schema(n.schema);
         cost_ -= s.cost;
         for (SensorId x : s.sensors)
-          if (--sensorUse_[n.robot * team_.sensors().size() + x] == 0) cost_ -= team_.sensor(x).cost;
+          if (--sensorUse_[usedSensorSlot(n.robot, x)] == 0) cost_ -= team_.sensor(x).cost;
         solution_.nodes.pop_back();
         break;
       }

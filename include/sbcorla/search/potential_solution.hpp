@@ -70,4 +70,10 @@ std::vector<PotentialSolution> enumeratePotentialSolutions(const Problem& proble
 std::vector<std::uint32_t> potentialSolutionsFor(const Team& team, RobotId robot,
                                                  const std::vector<PotentialSolution>& all);
 
+/// @brief potentialSolutionsFor every robot, found through an index: each potential
+/// solution is looked up from the local schema fewest robots have, so a team where every
+/// robot has schemas of its own (application C) is not n robots times n potential solutions.
+std::vector<std::vector<std::uint32_t>> potentialSolutionsByRobot(const Team& team,
+                                                                  const std::vector<PotentialSolution>& all);
+
 }  // namespace sbcorla

@@ -71,8 +71,19 @@ class TeamAssembler {
   [[nodiscard]] bool canTarget(RobotId sender, RobotId receiver) const;  ///< addTarget would succeed
   std::optional<std::uint32_t> find(const SchemaInstance& n) const;
   [[nodiscard]] bool sensorActive(RobotId robot, SensorId sensor) const {
-    return sensorUse_[robot * team_.sensors().size() + sensor] > 0;
+    const std::size_t slot = sensorSlot(robot, sensor);
+    return slot != kNoSlot && sensorUse_[slot] > 0;
   }
+  static constexpr std::size_t kNoSlot = ~std::size_t{0};
+  /// Where (robot, sensor) is counted in sensorUse_; kNoSlot when the robot lacks the sensor.
+  [[nodiscard]] std::size_t sensorSlot(RobotId robot, SensorId sensor) const {
+    const auto& mine = team_.robot(robot).sensors;
+    for (std::size_t i = 0; i < mine.size(); ++i)
+      if (mine[i] == sensor) return sensorOffset_[robot] + i;
+    return kNoSlot;
+  }
+  /// sensorSlot for a sensor a node uses: its robot must have it.
+  [[nodiscard]] std::size_t usedSensorSlot(RobotId robot, SensorId sensor) const;
 
   // Materialising a potential solution on robot `self_` under `binding_`.
   std::optional<std::uint32_t> materialize(std::uint16_t templateNode);
@@ -81,7 +92,7 @@ class TeamAssembler {
   /// what it holds already (no further help): cost, or +inf.
   double planCost(RobotId robot, TypeId type, RobotId subject, int depth) const;
   double planCostMemo(RobotId robot, TypeId type, RobotId subject, int depth) const;
-  void newPlan() const;
+  void newPlan(RobotId robot, RobotId subject) const;
   std::optional<std::uint32_t> produce(RobotId robot, TypeId type, RobotId subject, int depth);
   std::optional<std::uint32_t> build(RobotId robot, TypeId type, RobotId subject, int depth);
   std::size_t memoSlot(TypeId type, RobotId subject, int depth) const;
@@ -122,14 +133,21 @@ class TeamAssembler {
   mutable std::vector<std::uint32_t> visitStamp_, visitStack_;
   mutable std::uint32_t visitGeneration_ = 0;
   std::vector<std::set<RobotId>> targets_;
-  std::vector<int> sensorUse_;  ///< nodes using each (robot, sensor), robot * sensors + sensor
+  // Nodes using each sensor of each robot: robot r's sensors from sensorOffset_[r] on, in
+  // the order the robot lists them (by team it was robots x sensors, 800 MB at 10,000
+  // robots of application C, where every robot has sensors of its own).
+  std::vector<std::size_t> sensorOffset_;
+  std::vector<int> sensorUse_;
   std::vector<bool> served_;
   std::vector<std::uint32_t> sensorClass_;  ///< robots with the same sensors share a class
   std::vector<std::uint32_t> aboutCount_;   ///< per robot, the instances about it
   std::vector<double> cheapestProducer_;    ///< per type, the cheapest schema (not a channel) making it
   std::vector<LogEntry> log_;
   double cost_ = 0;
-  // Memo of planCost within one planning step, reset by bumping the generation.
+  // Memo of planCost within one planning step, reset by bumping the generation. A step's
+  // subjects are its robot, its subject or none, so the memo is types x 3 x depths (by
+  // robot it was types x robots x depths: 6 GB at 10,000 robots of application C).
+  mutable RobotId planRobot_ = kNoId, planSubject_ = kNoId;
   mutable std::vector<double> memoValue_;
   mutable std::vector<std::uint32_t> memoStamp_;
   mutable std::vector<SchemaId> memoChoice_;
@@ -199,8 +217,14 @@ class TeamAssembler {
   bool trialsExact_ = false;
   std::vector<RobotId> subteam_;             ///< robots certainly in the subteam of the binding so far
   std::vector<std::size_t> orderPositions_;  ///< each robot's place in the helper order of this assign()
+  std::vector<RobotId> orderPositionsOf_;    ///< the helper order orderPositions_ holds
   bool orderPositionsValid_ = false;
   const std::vector<std::size_t>& orderPositions(const std::vector<RobotId>& helperOrder);
+  std::vector<std::vector<RobotId>> schemaHolders_;  ///< per schema: the robots that have it
+  std::vector<std::vector<RobotId>> roleHolders_;    ///< per helper role: channelHolders' answer
+  /// The robots that have every channel `role` sends on, in the helper order: nullptr when
+  /// a large share of the team has them (then the whole order is walked).
+  const std::vector<RobotId>* channelHolders(RoleIndex role, const std::vector<RobotId>& helperOrder);
   std::vector<std::optional<std::uint32_t>> memo_;
 };
 
