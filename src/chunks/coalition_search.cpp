@@ -1,6 +1,8 @@
 #include "sbcorla/chunks/coalition_search.hpp"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_map>
 #include <deque>
 #include <functional>
 #include <map>
@@ -181,54 +183,73 @@ void layOnto(TeamSolution& s, const Usable& u, const std::vector<RobotId>& robot
   }
 }
 
-/// Robots not yet in a template, by robot type (each list descending, taken from the back).
+/// Robots not yet in a template, by robot type: each list descending, so its back is the
+/// type's free robot with the lowest id. A robot taken out of turn is only marked (found
+/// and erased, it made a packing of ten thousand robots quadratic) and leaves its list
+/// when it reaches the back.
 class FreeRobots {
  public:
-  FreeRobots(const Team& team, const std::vector<std::size_t>& typeOf) : byType_(team.robotTypes().size()) {
-    for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;) byType_[typeOf[r]].push_back(r);
+  FreeRobots(const Team& team, const std::vector<std::size_t>& typeOf)
+      : byType_(team.robotTypes().size()),
+        free_(team.robotCount(), 1),
+        listed_(team.robotCount(), 1),
+        count_(team.robotTypes().size(), 0),
+        typeOf_(typeOf) {
+    for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;) byType_[typeOf[r]].push_back(r), ++count_[typeOf[r]];
   }
   /// Distinct free robots for the roles, `robot` (free, of type `type`) in role `role`, the
   /// others of the role's own type when one is free, else of the capable type with the most
   /// free robots; nullopt, with nothing taken, when some role finds none.
   std::optional<std::vector<RobotId>> take(const Usable& u, std::size_t role, RobotId robot, std::size_t type) {
-    auto& mine = byType_[type];
-    mine.erase(std::find(mine.begin(), mine.end(), robot));
+    mark(robot, type);
     std::vector<RobotId> robots(u.playedBy.size(), kNoId);
-    std::vector<std::size_t> from(u.playedBy.size(), type);
     robots[role] = robot;
     for (std::size_t k = 0; k < u.playedBy.size(); ++k) {
       if (k == role) continue;
       const auto& types = u.playedBy[k];
       std::optional<std::size_t> pick;
-      if (!byType_[types.front()].empty())
+      if (count_[types.front()] > 0)
         pick = types.front();
       else
         for (std::size_t ti : types)
-          if (!byType_[ti].empty() && (!pick || byType_[ti].size() > byType_[*pick].size())) pick = ti;
+          if (count_[ti] > 0 && (!pick || count_[ti] > count_[*pick])) pick = ti;
       if (!pick) {
-        giveBack(robots, from);
+        giveBack(robots);
         return std::nullopt;
       }
-      robots[k] = byType_[*pick].back();
-      byType_[*pick].pop_back();
-      from[k] = *pick;
+      robots[k] = lowestFree(*pick);
+      mark(robots[k], *pick);
     }
-    from_ = std::move(from);
     return robots;
   }
   /// Frees the robots of the last successful take() again.
-  void untake(const std::vector<RobotId>& robots) { giveBack(robots, from_); }
+  void untake(const std::vector<RobotId>& robots) { giveBack(robots); }
 
  private:
-  void giveBack(const std::vector<RobotId>& robots, const std::vector<std::size_t>& from) {
-    for (std::size_t k = 0; k < robots.size(); ++k)
-      if (robots[k] != kNoId) {
-        auto& list = byType_[from[k]];
-        list.insert(std::upper_bound(list.begin(), list.end(), robots[k], std::greater<>()), robots[k]);
-      }
+  void mark(RobotId r, std::size_t type) {
+    free_[r] = 0;
+    --count_[type];
+  }
+  RobotId lowestFree(std::size_t type) {
+    auto& list = byType_[type];
+    while (!free_[list.back()]) listed_[list.back()] = 0, list.pop_back();
+    return list.back();
+  }
+  void giveBack(const std::vector<RobotId>& robots) {
+    for (RobotId r : robots) {
+      if (r == kNoId) continue;
+      free_[r] = 1;
+      ++count_[typeOf_[r]];
+      if (listed_[r]) continue;
+      auto& list = byType_[typeOf_[r]];
+      list.insert(std::upper_bound(list.begin(), list.end(), r, std::greater<>()), r);
+      listed_[r] = 1;
+    }
   }
   std::vector<std::vector<RobotId>> byType_;
-  std::vector<std::size_t> from_;
+  std::vector<char> free_, listed_;  // per robot: not in a template; still in its type's list
+  std::vector<std::size_t> count_;   // per type: its free robots
+  const std::vector<std::size_t>& typeOf_;
 };
 
 }  // namespace
@@ -242,11 +263,20 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   std::size_t read = 0, sameShape = 0, offered = templates.size();
   std::vector<Usable> usables;
   std::deque<CoalitionTemplate> parsed;  // those, at stable addresses
-  std::vector<RobotId> representative(team.robotTypes().size(), kNoId);
-  for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;)
-    representative[static_cast<std::size_t>(
-        std::find(team.robotTypes().begin(), team.robotTypes().end(), team.robot(r).type) -
-        team.robotTypes().begin())] = r;
+  // Each robot's type by its index in robotTypes(), looked up by name (every robot is a
+  // type of its own in application C: a search per robot was n x n).
+  const auto& types = team.robotTypes();
+  std::vector<std::size_t> typeOf(team.robotCount());
+  {
+    std::unordered_map<std::string_view, std::size_t> typeIndex;
+    for (std::size_t i = 0; i < types.size(); ++i) typeIndex.try_emplace(types[i], i);
+    for (RobotId r = 0; r < team.robotCount(); ++r) {
+      const auto it = typeIndex.find(team.robot(r).type);
+      typeOf[r] = it == typeIndex.end() ? types.size() : it->second;
+    }
+  }
+  std::vector<RobotId> representative(types.size(), kNoId);
+  for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;) representative[typeOf[r]] = r;
   RolePlayers players(team, representative);
   std::set<std::string> required;
   for (TypeId type : problem.task.required) required.insert(team.infoType(type).name);
@@ -305,10 +335,6 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
 
   // What each robot type can be served by: (template, served role it can play), the
   // cheapest per robot served first.
-  const auto& types = team.robotTypes();
-  std::vector<std::size_t> typeOf(team.robotCount());
-  for (RobotId r = 0; r < team.robotCount(); ++r)
-    typeOf[r] = static_cast<std::size_t>(std::find(types.begin(), types.end(), team.robot(r).type) - types.begin());
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> options(types.size());
   for (std::size_t i = 0; i < usables.size(); ++i)
     for (const ChunkRole role : usables[i].servedRoles)
@@ -319,6 +345,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
   std::string from;
   std::size_t templateAssigned = 0;
   std::uint64_t packings = 0;
+  double firstPacking = -1;  // when the first whole packing was laid and offered
   StopReason stopped = StopReason::Completed;
   std::vector<double> priority(usables.size()), urgency(team.robotCount());
   std::vector<RobotId> robots(team.robotCount());
@@ -387,6 +414,9 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
         layOnto(packed, u, *bound);
         for (RobotId b : *bound) taken[b] = 1;
         served += u.served;
+        // The first template laid is the first plan (anytime), as CA's first ordering offers
+        // what it has served: the whole packing of ten thousand robots takes milliseconds.
+        if (!best.has() && best.offer(packed)) from = "templates", templateAssigned = served;
         break;
       }
     }
@@ -394,6 +424,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
       from = "templates";
       templateAssigned = served;
     }
+    if (packings == 0) firstPacking = termination.elapsed();
     if (served < team.robotCount()) {
       CaParams ca;
       ca.trials = params_.caTrials;
@@ -429,6 +460,7 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
                         {"open_s", opened},
                         {"load_s", loaded},
                         {"prepare_s", prepared - loaded}};
+  if (firstPacking >= 0) result.stats.extra["first_packing_s"] = firstPacking;
   result.stats.extra["seed"] = params_.seed;
   result.stats.bestFrom = from;
   result.stats.preprocessSeconds = loaded;

@@ -23,10 +23,11 @@ namespace sbcorla::service {
 namespace {
 
 /// Seconds kept from the search for validating and writing the solution and for the
-/// process to end: about 0.15 ms per robot (B at 1,000 robots: 0.16 s; A at 10,000 ended
-/// 0.3-0.4 s past a 0.2 s reserve here), at most 5% of the time limit.
+/// process to end: about 25 us per robot since the file is written without a document
+/// tree (B at 10,000 robots: validation 27 ms, text 50 ms, write and fsync 50 ms, exit
+/// 30-50 ms), at most 5% of the time limit.
 double writeReserve(const Problem& p, double timeLimit) {
-  constexpr double kSecondsPerRobot = 1.5e-4;
+  constexpr double kSecondsPerRobot = 2.5e-5;
   constexpr double kMostOfTheLimit = 0.05;
   return std::min(kSecondsPerRobot * static_cast<double>(p.team.robotCount()), kMostOfTheLimit * timeLimit);
 }
