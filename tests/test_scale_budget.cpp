@@ -13,6 +13,7 @@
 #include "../src/search/sensor_moves.hpp"
 #include "sbcorla/evolve/el_estimate.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
+#include "../src/exact/charged_bound.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/exact/flow_enumeration.hpp"
 #include "sbcorla/generators/application.hpp"
@@ -135,6 +136,38 @@ TEST(ScaleBudget, ExactWhoseEnumerationCannotFitSaysSoAndStillAnswers) {
   ASSERT_EQ(r.stats.skipped.size(), 1u);
   EXPECT_NE(r.stats.skipped.front().find("flow enumeration"), std::string::npos) << r.stats.skipped.front();
   EXPECT_TRUE(exact.cannotFit(p, {}).has_value());
+}
+
+TEST(ScaleBudget, ChargedCandidatesGrowAsTheSquareOfTheTeam) {
+  // One per schema and robot, n - 1 for each relational one: doubling the team about
+  // quadruples them, and at 10,000 robots of A they are hundreds of millions.
+  const auto at = [](std::size_t n) {
+    return static_cast<double>(detail::chargedCandidateCount(generateApplication(Application::A, n, 1).team));
+  };
+  EXPECT_GT(at(400) / at(200), 3.5);
+  EXPECT_GT(detail::chargedCandidateCount(tenThousand().team), 100'000'000u);
+}
+
+TEST(ScaleBudget, ExactSkipsAChargedBoundWhoseCandidatesCannotFitAndSaysSo) {
+  const Problem p = generateApplication(Application::A, 300, 1);
+  ExactParams params;
+  params.limits.probeAbove = 100;
+  params.limits.total = 50;  // no flows: the charged bound would be the bound
+  ExactSolver exact(params);
+  Termination t;
+  t.timeLimit(2);
+  // Room for 10 MB more: its candidates need about 160 bytes each, 300 x 300 x some.
+  const double candidatesBytes =
+      static_cast<double>(detail::kChargedBytesPerCandidate * detail::chargedCandidateCount(p.team));
+  ASSERT_GT(candidatesBytes, 20e6);
+  t.memoryLimit(static_cast<std::uint64_t>(static_cast<double>(residentMemoryBytes() + 10'000'000) /
+                                           Termination::kPressureShare));
+  const SolveResult r = exact.solve(p, t);
+  expectValid(p, r);
+  ASSERT_TRUE(std::any_of(r.stats.skipped.begin(), r.stats.skipped.end(),
+                          [](const std::string& s) { return s.find("charged bound") != std::string::npos; }))
+      << r.stats.toJson().dump();
+  EXPECT_NE(r.stats.extra["charged_cost_bound"].get<std::string>().find("candidate instances"), std::string::npos);
 }
 
 TEST(ScaleBudget, HybridWithATinyMemoryLimitSkipsWhatCannotFitAndStaysValid) {

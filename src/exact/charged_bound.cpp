@@ -33,6 +33,12 @@ class Candidates {
   Candidates(const Problem& p, const Termination* stop) : team_(p.team), n_(static_cast<RobotId>(p.team.robotCount())) {
     constexpr std::size_t kCheckEvery = 1024;  // instances expanded between checks
     for (RobotId r = 0; r < n_; ++r) {
+      // Each robot's goal producers are n instances when they are about anyone: the
+      // first loop already grows as n^2, so it asks the stop too.
+      if (stop && r % 64 == 0 && (stop->checkInherited() || stop->memoryPressure())) {
+        stoppedBy_ = stop->memoryPressure() ? StopReason::MemoryLimit : StopReason::Cancelled;
+        return;
+      }
       goals_.emplace_back(&arena_);
       for (TypeId t : p.task.required) goals_[r].push_back(producers(r, t, team_.isOther(t) ? kAny : r));
     }
@@ -221,6 +227,19 @@ class Candidates;
 void fillBound(const Problem& problem, const Candidates& candidates, const Termination* stop, ChargedBound& b);
 
 }  // namespace
+
+std::uint64_t chargedCandidateCount(const Team& team) {
+  const std::uint64_t n = team.robotCount();
+  std::uint64_t count = 0;
+  for (RobotId h = 0; h < team.robotCount(); ++h)
+    for (SchemaId s : team.schemasOf(h)) {
+      const Schema& schema = team.schema(s);
+      const bool aboutEach = schema.isCommunication() ? team.isOther(schema.receive)
+                                                      : team.isRelational(s, Role::None);
+      count += aboutEach && n > 0 ? n - 1 : 1;
+    }
+  return count;
+}
 
 ChargedBound chargedCostLowerBound(const Problem& problem, const Termination* stop) {
   ChargedBound b;

@@ -10,6 +10,7 @@
 // Charges are disjoint, so these minima add up to a bound. The minimum is relaxed (no
 // acyclicity, MSS or MTH) and found by CBC, one small model per robot.
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -29,5 +30,13 @@ struct ChargedBound {
 
 /// Infinite (per robot and in all) when some robot cannot be served at all.
 ChargedBound chargedCostLowerBound(const Problem& problem, const Termination* stop = nullptr);
+
+/// The candidate instances chargedCostLowerBound lists before any model, at least: one per
+/// schema of each robot, and n - 1 (one about each teammate) per relational one. They grow
+/// as n^2 (A at 10,000 robots: about 4e8), so the caller can tell beforehand what fits.
+std::uint64_t chargedCandidateCount(const Team& team);
+
+/// Bytes of memory a candidate instance takes with its needs (measured: docs/scale.md).
+inline constexpr std::uint64_t kChargedBytesPerCandidate = 160;
 
 }  // namespace sbcorla::detail

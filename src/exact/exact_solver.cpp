@@ -220,6 +220,20 @@ class ExactRun {
   /// all enumerated the model bounds nothing, and where they are it comes before the model's.
   void chargedBound() {
     if (termination_.shouldStop(0)) return;
+    // Its candidates grow as n^2: where they cannot fit the memory left, or be listed in
+    // the time left, it is not started (A at 10,000 robots: 4e8 candidates, 6 s and 1.3 GB
+    // before it stopped, past the time limit).
+    const std::uint64_t candidates = detail::chargedCandidateCount(problem_.team);
+    const ResourceBudget budget = budgetOf(termination_);
+    constexpr double kSecondsPerCandidate = 1e-6;
+    const double seconds = kSecondsPerCandidate * static_cast<double>(candidates);
+    const double bytes = static_cast<double>(detail::kChargedBytesPerCandidate) * static_cast<double>(candidates);
+    if ((budget.bytes && bytes > static_cast<double>(*budget.bytes)) || (budget.seconds && seconds > *budget.seconds)) {
+      chargedSkipped_ = fmt::format("skipped: about {:.2g} candidate instances, {:.1f} GB and {:.1f} s, do not fit",
+                                    static_cast<double>(candidates), bytes / 1e9, seconds);
+      skipped_.push_back("exact: the charged bound: " + chargedSkipped_.substr(std::string("skipped: ").size()));
+      return;
+    }
     const detail::ChargedBound b = detail::chargedCostLowerBound(problem_, &termination_);
     if (b.stoppedBy == StopReason::MemoryLimit) {
       chargedSkipped_ = "skipped: its candidates passed the memory budget";
