@@ -15,7 +15,7 @@
 # A plot beside the CSV (scale.png) shows served robots and the overrun per solver.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-sizes=25,100,250,500,1000 apps=ABCD algos=ca,ra,sensors,el,eca,exact,hybrid limit=10
+sizes=25,100,250,500,1000 apps=ABCD algos=ca,ra,sensors,el,eca,eca3,exact,hybrid limit=10
 out=out/bench/scale.csv sb=build/bin/sbcorla memlimit="" capgb=6 sigterm=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -41,7 +41,7 @@ for app in $(echo "$apps" | grep -o .); do
   for n in ${sizes//,/ }; do
     d="$work/$app$n"; "$sb" generate --app "$app" --robots "$n" --seed 1 --out "$d" >/dev/null
     for algo in ${algos//,/ }; do
-      extra=(); [ "$algo" = eca ] || [ "$algo" = hybrid ] && extra=(--repo "$work/$app.db")
+      extra=(); case "$algo" in eca | eca3 | hybrid) extra=(--repo "$work/$app.db") ;; esac
       sol="$d/$algo.json"; rm -f "$sol"
       set +e
       /usr/bin/time -f "%e %M" -o "$d/time" "${cap[@]}" "$sb" solve --team "$d/team.yaml" --task "$d/task.yaml" \

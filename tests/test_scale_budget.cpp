@@ -10,10 +10,10 @@
 #include <string_view>
 #include <unordered_set>
 
+#include "../src/exact/charged_bound.hpp"
 #include "../src/search/sensor_moves.hpp"
 #include "sbcorla/evolve/el_estimate.hpp"
 #include "sbcorla/evolve/el_solver.hpp"
-#include "../src/exact/charged_bound.hpp"
 #include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/exact/flow_enumeration.hpp"
 #include "sbcorla/generators/application.hpp"
@@ -164,9 +164,9 @@ TEST(ScaleBudget, ExactSkipsAChargedBoundWhoseCandidatesCannotFitAndSaysSo) {
                                            Termination::kPressureShare));
   const SolveResult r = exact.solve(p, t);
   expectValid(p, r);
-  ASSERT_TRUE(std::any_of(r.stats.skipped.begin(), r.stats.skipped.end(),
-                          [](const std::string& s) { return s.find("charged bound") != std::string::npos; }))
-      << r.stats.toJson().dump();
+  ASSERT_TRUE(std::any_of(r.stats.skipped.begin(), r.stats.skipped.end(), [](const std::string& s) {
+    return s.find("charged bound") != std::string::npos;
+  })) << r.stats.toJson().dump();
   EXPECT_NE(r.stats.extra["charged_cost_bound"].get<std::string>().find("candidate instances"), std::string::npos);
 }
 

@@ -76,7 +76,8 @@ void expectTextIsTheDocumentsDump(const Problem& p, const TeamSolution& s, const
 TEST(SolutionFile, TextIsTheDocumentsDumpByteForByte) {
   Problem spec = specProblem();
   const auto resolved = resolveSolution(spec, parseSolutionText(test::specExample().solution, "sol.json"));
-  const nlohmann::json stats = {{"iterations", 3}, {"nested", {{"a", {1, 2.5, "x\"y"}}}}, {"empty", nlohmann::json::array()}};
+  const nlohmann::json stats = {
+      {"iterations", 3}, {"nested", {{"a", {1, 2.5, "x\"y"}}}}, {"empty", nlohmann::json::array()}};
   expectTextIsTheDocumentsDump(spec, resolved.solution, stats);
   expectTextIsTheDocumentsDump(spec, TeamSolution{}, nlohmann::json::object());
   // A goal edge without instances' labels, and judged_with with a floor and estimates.

@@ -1,14 +1,14 @@
 #include "sbcorla/chunks/coalition_search.hpp"
 
 #include <algorithm>
-#include <string_view>
-#include <unordered_map>
 #include <deque>
 #include <functional>
 #include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
+#include <string_view>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -195,7 +195,8 @@ class FreeRobots {
         listed_(team.robotCount(), 1),
         count_(team.robotTypes().size(), 0),
         typeOf_(typeOf) {
-    for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;) byType_[typeOf[r]].push_back(r), ++count_[typeOf[r]];
+    for (auto r = static_cast<RobotId>(team.robotCount()); r-- > 0;)
+      byType_[typeOf[r]].push_back(r), ++count_[typeOf[r]];
   }
   /// Distinct free robots for the roles, `robot` (free, of type `type`) in role `role`, the
   /// others of the role's own type when one is free, else of the capable type with the most

@@ -1,8 +1,8 @@
 #include "island.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <atomic>
+#include <functional>
 #include <numeric>
 
 #include "duplicate_genomes.hpp"

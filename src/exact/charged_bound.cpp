@@ -234,8 +234,7 @@ std::uint64_t chargedCandidateCount(const Team& team) {
   for (RobotId h = 0; h < team.robotCount(); ++h)
     for (SchemaId s : team.schemasOf(h)) {
       const Schema& schema = team.schema(s);
-      const bool aboutEach = schema.isCommunication() ? team.isOther(schema.receive)
-                                                      : team.isRelational(s, Role::None);
+      const bool aboutEach = schema.isCommunication() ? team.isOther(schema.receive) : team.isRelational(s, Role::None);
       count += aboutEach && n > 0 ? n - 1 : 1;
     }
   return count;

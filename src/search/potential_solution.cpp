@@ -1,8 +1,8 @@
 #include "sbcorla/search/potential_solution.hpp"
 
 #include <algorithm>
-#include <map>
 #include <limits>
+#include <map>
 #include <set>
 #include <tuple>
 
@@ -327,8 +327,8 @@ std::vector<std::vector<std::uint32_t>> potentialSolutionsByRobot(const Team& te
       everyone.push_back(i);
       continue;
     }
-    const SchemaId key = *std::min_element(local.begin(), local.end(),
-                                           [&](SchemaId a, SchemaId b) { return holders[a] < holders[b]; });
+    const SchemaId key =
+        *std::min_element(local.begin(), local.end(), [&](SchemaId a, SchemaId b) { return holders[a] < holders[b]; });
     byKey[key].push_back(i);
   }
   std::vector<std::vector<std::uint32_t>> out(team.robotCount());

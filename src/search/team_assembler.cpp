@@ -28,7 +28,8 @@ TeamAssembler::TeamAssembler(const Problem& problem)
       estimates_(problem.estimates) {
   sensorOffset_.reserve(team_.robotCount());
   std::size_t slots = 0;
-  for (RobotId r = 0; r < team_.robotCount(); ++r) sensorOffset_.push_back(slots), slots += team_.robot(r).sensors.size();
+  for (RobotId r = 0; r < team_.robotCount(); ++r)
+    sensorOffset_.push_back(slots), slots += team_.robot(r).sensors.size();
   sensorUse_.assign(slots, 0);
   schemaHolders_.resize(team_.schemas().size());
   for (RobotId r = 0; r < team_.robotCount(); ++r)
