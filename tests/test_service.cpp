@@ -12,11 +12,13 @@
 
 #include "sbcorla/chunks/chunk_json.hpp"
 #include "sbcorla/chunks/harvest.hpp"
+#include "sbcorla/chunks/store_factory.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/io/input_error.hpp"
 #include "sbcorla/io/solution_file.hpp"
 #include "sbcorla/model/validator.hpp"
 #include "sbcorla/portfolio/registry.hpp"
+#include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/service/chunk_exchange.hpp"
 #include "sbcorla/service/online_driver.hpp"
 #include "sbcorla/service/solve_request.hpp"
@@ -117,6 +119,31 @@ TEST(SolveRequest, ACancelledRequestEndsWithItsBestValidSolution) {
   EXPECT_FALSE(out.result.figures.assigned.empty());
   EXPECT_LT(out.result.stats.iterations, 1000000U);
   EXPECT_TRUE(validate(p, out.result.solution).valid());
+}
+
+TEST(SolveRequest, ACancelledRunDoesNotHarvestItsPlanToCountChunkUses) {
+  // Counting uses harvests the whole plan (0.2 s at 10,000 robots): a cancelled run, which
+  // must end at once, says it did not count them; a run that ends by itself counts them.
+  const Problem p = generateApplication(Application::A, 8, 2);
+  const test::TempDir dir;
+  const std::string repo = (dir.path() / "chunks.db").string();
+  CaParams one;
+  one.trials = 1;
+  openStore(repo)->storeChunks(harvestChunks(p, CaSolver(one).solve(p, Termination{}).solution));
+  for (const bool cancelIt : {true, false}) {
+    std::atomic<bool> cancel{cancelIt};
+    service::SolveRequest r = request(p, "eca");
+    r.repository = repo;
+    r.cancel = {&cancel};
+    const service::SolveOutcome out = service::solve(std::move(r));
+    const auto& use = out.stats.at("chunk_use");
+    if (cancelIt) {
+      EXPECT_EQ(use.at("recorded"), false) << use.dump();
+      EXPECT_THAT(use.value("why", ""), HasSubstr("cancelled"));
+    } else {
+      EXPECT_TRUE(use.at("recorded").is_number()) << use.dump();
+    }
+  }
 }
 
 TEST(SolveRequest, SaysWhichRobotsAreLeftAndWhy) {

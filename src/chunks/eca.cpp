@@ -128,7 +128,16 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
     if (randomised_) rng.shuffle(order);
     assembler.reset();
     std::fill(next.begin(), next.end(), 0);
+    // One ordering of ten thousand robots takes seconds: the stop is asked every few robots,
+    // and an ordering cut short offers what it has placed (the loop's check then ends it).
+    constexpr std::size_t kPollEvery = 16;
+    std::size_t placed = 0;
+    bool cut = false;
     for (std::size_t t : order) {
+      if (++placed % kPollEvery == 0 && termination.checkInherited()) {
+        cut = true;
+        break;
+      }
       const RobotId robot = robotsOf[t][next[t]++];
       const auto& options = library.forType(types[t]);
       tryOrder.resize(options.size());
@@ -139,6 +148,7 @@ SolveResult ChunkSearchSolver::solve(const Problem& problem, const Termination& 
     }
     best.setIterations(++iterations);
     if (!best.offer(assembler.solution()) && iterations % kReportEveryOrderings == 0) best.report(false);
+    if (cut) continue;  // neither exhausted nor advanced: the check above ends the run
     if (best.figures().complete && !randomised_ && types.size() <= 1) {
       exhausted = true;  // one type: every ordering is the same
       break;

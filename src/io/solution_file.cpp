@@ -1,9 +1,10 @@
 #include "sbcorla/io/solution_file.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -342,7 +343,9 @@ std::string solutionText(const Problem& problem, const TeamSolution& solution, c
       return put(quoted(solution.name(team, ref)));
     }
     if (ref.index < labels.size()) return put(labels[ref.index]);
-    fmt::format_to(std::back_inserter(out), "\"n{}\"", ref.index);
+    std::array<char, 16> digits{};
+    const auto end = std::to_chars(digits.data(), digits.data() + digits.size(), ref.index).ptr;
+    put("\"n", std::string_view(digits.data(), static_cast<std::size_t>(end - digits.data())), "\"");
   };
   put("{\n \"format\": ", quoted(kSolutionFormat), ",\n");
   put(" \"algorithm\": ", quoted(algorithm), ",\n");

@@ -165,7 +165,12 @@ bool TeamAssembler::bindRoles(std::size_t role, const std::vector<RobotId>& help
   const auto attempt = [&](RobotId r, bool isFresh) {
     binding_[role] = r;
     RoleVerdict* known = verdicts ? &(*verdicts)[r] : nullptr;
-    if (known && known->state == 0) judge(role, sends, *known);
+    if (known && known->state == 0) {
+      judge(role, sends, *known);
+      // A judgement may build and undo a helper's sends (milliseconds on a large team's
+      // plan): it counts towards the next clock read as much as a cached verdict does.
+      if (poll()) return false;
+    }
     if (known && known->state == 2) {
       if (isFresh) failedClasses.push_back(sensorClass_[r]);
       return false;

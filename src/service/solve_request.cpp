@@ -26,10 +26,14 @@ namespace {
 /// process to end: about 25 us per robot since the file is written without a document
 /// tree (B at 10,000 robots: validation 27 ms, text 50 ms, write and fsync 50 ms, exit
 /// 30-50 ms), at most 5% of the time limit.
-double writeReserve(const Problem& p, double timeLimit) {
+/// Counting the plan's chunk uses harvests it first: about 20 us per robot more (B at
+/// 10,000 robots: 0.2 s).
+double writeReserve(const Problem& p, double timeLimit, bool countsChunkUse) {
   constexpr double kSecondsPerRobot = 2.5e-5;
+  constexpr double kHarvestSecondsPerRobot = 2e-5;
   constexpr double kMostOfTheLimit = 0.05;
-  return std::min(kSecondsPerRobot * static_cast<double>(p.team.robotCount()), kMostOfTheLimit * timeLimit);
+  const double perRobot = kSecondsPerRobot + (countsChunkUse ? kHarvestSecondsPerRobot : 0.0);
+  return std::min(perRobot * static_cast<double>(p.team.robotCount()), kMostOfTheLimit * timeLimit);
 }
 
 /// The last improvement a search reported through its progress events (thread-safe), kept
@@ -173,7 +177,9 @@ SolveOutcome SolveJob::run() {
     // search gets the last.
     std::deque<Termination> chain(1);
     if (r.timeLimitSeconds) {
-      const double reserve = r.reserveForWriting ? writeReserve(p, *r.timeLimitSeconds) : 0.0;
+      const double reserve = r.reserveForWriting
+                                 ? writeReserve(p, *r.timeLimitSeconds, !chunkRepository_.empty() && r.countChunkUse)
+                                 : 0.0;
       chain.front().timeLimit(std::max(0.0, *r.timeLimitSeconds - spent - reserve));
     }
     for (std::size_t i = 0; i < r.cancel.size(); ++i) {
@@ -200,7 +206,13 @@ SolveOutcome SolveJob::run() {
   const SolveResult& result = out.result;
   out.stats = result.stats.toJson();
   out.stats["status"] = std::string(statusName(result.status));
-  if (!chunkRepository_.empty() && r.countChunkUse)
+  // A cancelled run (a signal, the server's cancel) ends at once: the uses are not harvested
+  // and counted then (0.2 s at 10,000 robots, the whole of what a signal may take).
+  const bool cancelled = std::any_of(r.cancel.begin(), r.cancel.end(),
+                                     [](const std::atomic<bool>* f) { return f != nullptr && f->load(); });
+  if (!chunkRepository_.empty() && r.countChunkUse && cancelled)
+    out.stats["chunk_use"] = {{"recorded", false}, {"why", "the run was cancelled; uses not counted"}};
+  else if (!chunkRepository_.empty() && r.countChunkUse)
     out.stats["chunk_use"] = recordChunkUse(chunkRepository_, p, result.solution, r.storeOptions);
   out.summary = solver_->summary(result);
   for (const UncoveredRobots& gap : result.stats.uncovered)
