@@ -6,22 +6,23 @@
 # test verdicts.
 #   scripts/scale.sh [--sizes 25,100,250,500,1000] [--apps ABCD] [--algos ca,ra,...]
 #                    [--time-limit 10] [--out out/bench/scale.csv] [--sbcorla build/bin/sbcorla]
-#                    [--memory-limit MB] [--cap-gb 6] [--sigterm SECONDS]
+#                    [--memory-limit MB] [--cap-gb 6] [--sigterm SECONDS] [--learn-time 60]
 # --memory-limit passes --memory-limit to every run. --cap-gb caps each run's virtual memory
 # with prlimit (default 6 GB: a run that ignores its budget fails instead of taking the
 # machine down). --sigterm sends SIGTERM that many seconds into each run and records how long
 # after it the command ended (signal_to_exit_s) and whether the plan written is valid
-# (`sbcorla check`). Sizes up to 10,000: scripts/scale.sh --sizes 2500,5000,10000.
+# (`sbcorla check`). --learn-time is the seconds EL learns ECA's and ECA3's repository
+# from a 15-robot team. Sizes up to 10,000: scripts/scale.sh --sizes 2500,5000,10000.
 # A plot beside the CSV (scale.png) shows served robots and the overrun per solver.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sizes=25,100,250,500,1000 apps=ABCD algos=ca,ra,sensors,el,eca,eca3,exact,hybrid limit=10
-out=out/bench/scale.csv sb=build/bin/sbcorla memlimit="" capgb=6 sigterm=""
+out=out/bench/scale.csv sb=build/bin/sbcorla memlimit="" capgb=6 sigterm="" learntime=60
 while [ $# -gt 0 ]; do
   case "$1" in
     --sizes) sizes=$2 ;; --apps) apps=$2 ;; --algos) algos=$2 ;; --time-limit) limit=$2 ;;
     --out) out=$2 ;; --sbcorla) sb=$2 ;; --memory-limit) memlimit=$2 ;; --cap-gb) capgb=$2 ;;
-    --sigterm) sigterm=$2 ;;
+    --sigterm) sigterm=$2 ;; --learn-time) learntime=$2 ;;
     *) echo "error: unknown option $1 (see the comment at the top of $0)" >&2; exit 2 ;;
   esac
   shift 2
@@ -37,7 +38,7 @@ for app in $(echo "$apps" | grep -o .); do
   # A repository for ECA, learned from a 15-robot team of the same application.
   "$sb" generate --app "$app" --robots 15 --seed 3 --out "$work/learn$app" >/dev/null
   "$sb" learn --team "$work/learn$app/team.yaml" --task "$work/learn$app/task.yaml" --repo "$work/$app.db" \
-    --out "$work/learn$app/el.json" --seed 1 --time-limit 60 >/dev/null 2>&1 || true
+    --out "$work/learn$app/el.json" --seed 1 --time-limit "$learntime" >/dev/null 2>&1 || true
   for n in ${sizes//,/ }; do
     d="$work/$app$n"; "$sb" generate --app "$app" --robots "$n" --seed 1 --out "$d" >/dev/null
     for algo in ${algos//,/ }; do
