@@ -163,6 +163,9 @@ SolveJob::~SolveJob() = default;
 SolveJob::SolveJob(SolveJob&&) noexcept = default;
 
 SolveOutcome SolveJob::run() {
+  // What reading the input freed (a YAML tree: 300 MB at 10,000 robots of application C)
+  // goes back to the system first, so that the memory limit measures the search.
+  releaseFreedMemory();
   const SolveRequest& r = request_;
   const Problem& p = r.problem;
   SolveOutcome out;
