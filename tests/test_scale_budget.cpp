@@ -141,7 +141,7 @@ TEST(ScaleBudget, ExactWhoseEnumerationCannotFitSaysSoAndStillAnswers) {
 TEST(ScaleBudget, ChargedCandidatesGrowAsTheSquareOfTheTeam) {
   // One per schema and robot, n - 1 for each relational one: doubling the team about
   // quadruples them, and at 10,000 robots of A they are hundreds of millions.
-  const auto at = [](std::size_t n) {
+  const auto at = [](int n) {
     return static_cast<double>(detail::chargedCandidateCount(generateApplication(Application::A, n, 1).team));
   };
   EXPECT_GT(at(400) / at(200), 3.5);
