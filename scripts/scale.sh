@@ -2,7 +2,8 @@
 # The scale benchmark: every solver on applications A-D at 25 to 1,000 robots under one time
 # limit, through the command a user runs. One CSV row per (application, robots, solver): wall
 # time against the limit, time to the first solution, peak resident memory, robots served,
-# cost and why it stopped. Timings are measurements of this machine, not test verdicts.
+# cost, the lower bound on that cost a solver proved and its gap, and why it stopped.
+# Timings are measurements of this machine, not test verdicts.
 #   scripts/scale.sh [--sizes 25,100,250,500,1000] [--apps ABCD] [--algos ca,ra,...]
 #                    [--time-limit 10] [--out out/bench/scale.csv] [--sbcorla build/bin/sbcorla]
 # A plot beside the CSV (scale.png) shows served robots and the overrun per solver.
@@ -22,7 +23,7 @@ done
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 mkdir -p "$(dirname "$out")"
 tmp="$out.part"
-echo "app,robots,algo,time_limit_s,wall_s,overrun_s,first_solution_s,peak_rss_mb,assigned,robots_total,cost,stopped_by,exit" > "$tmp"
+echo "app,robots,algo,time_limit_s,wall_s,overrun_s,first_solution_s,peak_rss_mb,assigned,robots_total,cost,cost_lower_bound,gap,stopped_by,exit" > "$tmp"
 for app in $(echo "$apps" | grep -o .); do
   # A repository for ECA, learned from a 15-robot team of the same application.
   "$sb" generate --app "$app" --robots 15 --seed 3 --out "$work/learn$app" >/dev/null
@@ -45,10 +46,12 @@ sol, app, n, algo, limit, wall, rss, code = sys.argv[1:]
 try:
     d = json.load(open(sol)); st = d.get("stats", {})
     first = st.get("first_solution_s"); first = "" if first is None else f"{first:.4f}"
+    # The bound and gap of the solvers that prove one (exact, hybrid); empty for the others.
+    bound, gap = st.get("cost_lower_bound"), st.get("gap")
     row = [first, f"{int(rss) / 1024:.1f}", str(len(d.get("assigned", []))), n, f"{d.get('cost', 0):.6g}",
-           st.get("stopped_by", "")]
+           "" if bound is None else f"{bound:.6g}", "" if gap is None else f"{gap:.4f}", st.get("stopped_by", "")]
 except (OSError, ValueError):
-    row = ["", f"{int(rss) / 1024:.1f}", "", n, "", "no_file"]
+    row = ["", f"{int(rss) / 1024:.1f}", "", n, "", "", "", "no_file"]
 print(",".join([app, n, algo, limit, wall, f"{float(wall) - float(limit):.3f}"] + row + [code]))
 PY
       echo "$app$n $algo: $(tail -1 "$tmp")" >&2

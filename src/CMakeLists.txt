@@ -92,7 +92,8 @@ endif()
 sbcorla_layer(exact
   SOURCES exact/flow_enumeration.cpp exact/exact_solver.cpp exact/flow_model.cpp exact/solution_flows.cpp
           exact/milp.cpp exact/lagrangian_bound.cpp exact/flow_rounding.cpp exact/restricted_flows.cpp
-          exact/cost_unit.cpp exact/charged_bound.cpp
+          exact/cost_unit.cpp exact/charged_bound.cpp exact/charge_candidates.cpp exact/charged_robot_model.cpp
+          exact/team_orbits.cpp
   DEPENDS search
   PRIVATE_LIBS PkgConfig::CBC)
 sbcorla_layer(portfolio

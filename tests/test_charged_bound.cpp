@@ -15,6 +15,8 @@
 #include "sbcorla/util/random.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_problem.hpp"
+#include "support/stop_at_poll.hpp"
+#include "team_orbits.hpp"
 
 namespace sbcorla {
 namespace {
@@ -38,6 +40,85 @@ TEST(ChargedBound, NeverAboveTheCheapestCompleteSolution) {
   std::printf("charged bound <= cheapest complete solution on %d random problems (%d without one)\n", compared,
               infeasible);
   EXPECT_GE(compared, 20);
+}
+
+/// A random problem with copies of its robots (same sensors, so the orbits have several
+/// members) and MSS 2, so that the reduced teams of the orbit bound are smaller than the team.
+Problem withCopies(std::uint64_t stream) {
+  Problem p = test::randomProblem(stream, 2, 3);
+  const std::size_t n = p.team.robotCount();
+  for (std::size_t r = 0; r < n && p.team.robotCount() < 4; ++r) {
+    Robot copy = p.team.robot(static_cast<RobotId>(r));
+    copy.id += "-copy";
+    copy.type.clear();
+    p.team.addRobot(std::move(copy));
+  }
+  p.team.setLimits({2, p.team.limits().maxHelp});
+  return p;
+}
+
+// With copies, orbits and MSS 2: each variant of the bound (orbits or the whole team, with
+// and without the cycle rows, each rule) stays below the exhaustive optimum, and so do the
+// per-robot minima for the robots an optimal partial solution serves.
+TEST(ChargedBound, EveryVariantBelowTheOptimumOfTeamsWithCopies) {
+  int complete = 0, partial = 0, reduced = 0;
+  for (int seed = 1; seed <= 12; ++seed) {
+    const Problem p = withCopies(static_cast<std::uint64_t>(seed) * 104729);
+    const auto orbits = detail::robotOrbits(p.team);
+    for (RobotId r = 0; r < p.team.robotCount(); ++r)
+      if (detail::reducedTeamFor(p, orbits, r).problem.team.robotCount() < p.team.robotCount() + 1) ++reduced;
+    const auto brute = test::bruteForceOptimum(p, false, 1'000'000);
+    if (!brute.exhausted || brute.figures.assigned.empty()) continue;
+    const bool all = brute.figures.assigned.size() == p.team.robotCount();
+    for (const bool orbitsOn : {true, false}) {
+      detail::ChargedBoundParams params;
+      params.orbits = orbitsOn;
+      if (all) EXPECT_LE(detail::chargedCostLowerBound(p, nullptr, params).cost, brute.figures.cost + 1e-9) << seed;
+    }
+    // Without prices each robot's share is its own minimum: those of the served robots add
+    // up to a bound on serving them, whoever else is served (each rule, with its cycle rows).
+    detail::ChargedBoundParams params;
+    params.lagrangianIterations = 0;
+    for (std::size_t k = 0; k < params.rules.size(); ++k) {
+      detail::ChargedBoundParams one = params;
+      one.rules = {params.rules[k]};
+      const detail::ChargedBound b = detail::chargedCostLowerBound(p, nullptr, one);
+      double served = 0;
+      for (RobotId r : brute.figures.assigned) served += b.perRobot[r];
+      EXPECT_LE(served, brute.figures.cost + 1e-9) << "seed " << seed << " rule " << k;
+    }
+    ++(all ? complete : partial);
+  }
+  std::printf("charged bounds <= optimum: %d complete, %d partial optima; %d robots on reduced teams\n", complete,
+              partial, reduced);
+  EXPECT_GE(complete, 5);
+  EXPECT_GE(partial, 2);
+  EXPECT_GT(reduced, 0);
+}
+
+// Stopped at any poll of its termination, the bound is still a bound, and the same input
+// gives the same bound.
+TEST(ChargedBound, ValidWhenCancelledAtAnyPollAndDeterministic) {
+  const Problem p = generateApplication(Application::D, 6, 106);
+  const SolveResult optimum = WarmStartedExactSolver().solve(p, Termination{}.timeLimit(60));
+  ASSERT_EQ(optimum.status, SolveStatus::Optimal);
+  test::PollCounter count;
+  Termination counting;
+  counting.stopWhen(count.predicate());
+  const detail::ChargedBound full = detail::chargedCostLowerBound(p, &counting);
+  ASSERT_TRUE(full.complete);
+  EXPECT_LE(full.cost, optimum.figures.cost + 1e-9);
+  EXPECT_EQ(detail::chargedCostLowerBound(p).cost, full.cost);
+  const std::uint64_t polls = count.polls();
+  ASSERT_GT(polls, 10u);
+  for (std::uint64_t k = 1; k <= polls; k += std::max<std::uint64_t>(1, polls / 40)) {
+    test::PollCounter at(k);
+    Termination t;
+    t.stopWhen(at.predicate());
+    const detail::ChargedBound b = detail::chargedCostLowerBound(p, &t);
+    EXPECT_GE(b.cost, 0) << "poll " << k;
+    EXPECT_LE(b.cost, optimum.figures.cost + 1e-9) << "poll " << k;
+  }
 }
 
 TEST(ChargedBound, HoldsOnTheApplicationsAndLiftsBsBound) {

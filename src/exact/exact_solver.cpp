@@ -82,6 +82,12 @@ constexpr std::size_t kLpOutOfReach = 400000;
 /// is out of reach (CBC would add nothing).
 constexpr double kLagrangianShareOutOfReach = 0.9;
 constexpr double kRestrictedShareOutOfReach = 0.95;
+/// Of the time left, the most the charged bound may take: with its cycle rows and MTH prices
+/// it takes 0.2-7 s at 100-1,000 robots (docs/exact.md).
+constexpr double kChargedShare = 0.5;
+/// Robots from which the charged bound comes before the enumeration (with kChargedShare of
+/// the whole time): from 100 robots the enumeration of A and B is never complete.
+constexpr std::size_t kChargedFirstRobots = 50;
 /// Relative tolerances: a cutoff or a reduced-cost limit is moved by this much so that a
 /// solution at the incumbent's objective is not cut off by rounding.
 constexpr double kCutoffTolerance = 1e-7;
@@ -120,8 +126,12 @@ class ExactRun {
 
   SolveResult run() {
     offerGivenStart();
+    // On large teams the flows are rarely all enumerated and the charged bound is the one
+    // that counts: it comes first, with its share of the whole time.
+    const bool chargedFirst = n_ >= kChargedFirstRobots;
+    if (chargedFirst) chargedBound();
     enumerate();
-    chargedBound();
+    if (!chargedFirst) chargedBound();
     collectStarts();
     buildModel();
     lagrangianPhase();
@@ -211,12 +221,20 @@ class ExactRun {
   /// all enumerated the model bounds nothing, and where they are it comes before the model's.
   void chargedBound() {
     if (termination_.shouldStop(0)) return;
-    const detail::ChargedBound b = detail::chargedCostLowerBound(problem_, &termination_);
+    detail::ChargedBoundParams params;
+    if (best_.has() && best_.figures().complete) params.upperBound = best_.figures().cost;
+    const double started = termination_.elapsed();
+    // A share of what is left, so that the flows' model still has time where it is complete.
+    const Termination stop = termination_.child(kChargedShare);
+    const detail::ChargedBound b = detail::chargedCostLowerBound(problem_, &stop, params);
+    chargedSeconds_ = termination_.elapsed() - started;
     if (b.stoppedBy == StopReason::MemoryLimit) {
       chargedSkipped_ = "skipped: its candidates passed the memory budget";
       return;
     }
     if (std::isfinite(b.cost)) charged_ = b.cost;
+    chargedRule_ = b.rule;
+    chargedPriceGain_ = b.priceGain;
   }
 
   /// The model of the flows, unless the run stops first: then the model of no flow, which
@@ -424,7 +442,12 @@ class ExactRun {
                           {"restricted_models", restricted_.models},
                           {"restricted_flows_per_demand", restricted_.largestPerDemand}};
     if (lagrangianCost_) result.stats.extra["lagrangian_cost_bound"] = *lagrangianCost_;
-    if (charged_) result.stats.extra["charged_cost_bound"] = *charged_;
+    if (charged_) {
+      result.stats.extra["charged_cost_bound"] = *charged_;
+      result.stats.extra["charged_rule"] = chargedRule_;
+      result.stats.extra["charged_price_gain"] = chargedPriceGain_;
+      result.stats.extra["charged_bound_s"] = chargedSeconds_;
+    }
     if (!chargedSkipped_.empty()) result.stats.extra["charged_cost_bound"] = chargedSkipped_;
     // The root LP's bound on the cost of serving every robot (what the relaxation gives).
     if (flows_.complete && std::isfinite(stageOne_.rootBound))
@@ -447,6 +470,9 @@ class ExactRun {
   double enumerationSeconds_ = 0;
   std::optional<double> charged_;
   std::string chargedSkipped_;  // why the charged bound was given up, if it was
+  int chargedRule_ = -1;        // the charge rule that gave it
+  double chargedPriceGain_ = 0;  // what its MTH prices added
+  double chargedSeconds_ = 0;
   std::unique_ptr<const FlowModel> model_;
   bool modelCut_ = false;  // the run stopped while the model was built
 

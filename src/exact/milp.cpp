@@ -98,6 +98,19 @@ MilpResult solveMilp(const Milp& m, const MilpOptions& options) {
     r.bound = rootBound;
     return r;
   }
+  // An integral root (small models, the charged bound's in the main) is the optimum: CBC's
+  // start-up would cost more than the model.
+  if (solver.isProvenOptimal() && !options.cutoff) {
+    const double* x = solver.getColSolution();
+    if (std::all_of(x, x + n, [](double v) { return std::abs(v - std::round(v)) <= 1e-9; })) {
+      MilpResult r;
+      r.values.assign(x, x + n);
+      for (double& v : r.values) v = std::round(v);
+      r.objective = r.bound = r.rootBound = rootBound;
+      r.proven = true;
+      return r;
+    }
+  }
   // Within the gap of the cutoff (a known solution) already: CBC, which only looks below
   // the cutoff, would never see that it may stop.
   if (options.cutoff && options.absoluteGap > 0 && rootBound >= *options.cutoff - options.absoluteGap) {
