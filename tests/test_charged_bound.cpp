@@ -12,6 +12,7 @@
 #include "sbcorla/exact/exact_solver.hpp"
 #include "sbcorla/generators/application.hpp"
 #include "sbcorla/portfolio/warm_started_exact.hpp"
+#include "sbcorla/search/asymtre.hpp"
 #include "sbcorla/util/random.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_problem.hpp"
@@ -119,6 +120,28 @@ TEST(ChargedBound, ValidWhenCancelledAtAnyPollAndDeterministic) {
     EXPECT_GE(b.cost, 0) << "poll " << k;
     EXPECT_LE(b.cost, optimum.figures.cost + 1e-9) << "poll " << k;
   }
+}
+
+// At 100 robots (D, seed 1), where help is short: the bound holds against a plan, and the
+// MTH prices bring it within 2 % of the optimum the exact solver proves there in 30 s (525,
+// docs/exact.md), where it is 245 without them (every robot helped for 2.5).
+TEST(ChargedBound, PricesBoundTheLimitedHelpOfAHundredRobots) {
+  const Problem p = generateApplication(Application::D, 100, 1);
+  const SolveResult plan = RaSolver().solve(p, Termination{}.timeLimit(1));
+  ASSERT_EQ(plan.figures.assigned.size(), 100u);
+  detail::ChargedBoundParams params;
+  params.upperBound = plan.figures.cost;
+  const detail::ChargedBound b = detail::chargedCostLowerBound(p, nullptr, params);
+  EXPECT_LE(b.cost, plan.figures.cost + 1e-9);
+  EXPECT_LE(b.cost, 525 + 1e-9);
+  EXPECT_GE(b.cost, 0.98 * 525);
+  EXPECT_GT(b.priceGain, 0);
+  params.lagrangianIterations = 0;
+  EXPECT_NEAR(detail::chargedCostLowerBound(p, nullptr, params).cost, 245, 1e-9);
+  double shares = 0;
+  for (double v : b.perRobot) shares += v;
+  EXPECT_NEAR(shares, b.cost, 1e-6);
+  std::printf("D-100: charged bound %.3f (prices add %.3f), RA's plan %.1f\n", b.cost, b.priceGain, plan.figures.cost);
 }
 
 TEST(ChargedBound, HoldsOnTheApplicationsAndLiftsBsBound) {

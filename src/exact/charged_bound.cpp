@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "charge_candidates.hpp"
-#include "team_orbits.hpp"
 #include "sbcorla/util/memory.hpp"
+#include "team_orbits.hpp"
 
 namespace sbcorla::detail {
 
@@ -27,8 +27,8 @@ void ChargedBoundParams::validate() const {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-/// The step factor below which the subgradient steps stop (after four halvings).
-constexpr double kSmallestStep = 0.1;
+/// The step factor below which the subgradient steps stop (after five halvings).
+constexpr double kSmallestStep = 0.05;
 
 /// One robot model: robot `robot` of `problem` (the whole team or an orbit's reduced one),
 /// standing for `robots` of the original team.
@@ -108,8 +108,9 @@ class Bound {
     // Larger orbits first: a run stopped early has the robots that weigh most.
     std::vector<std::size_t> order(orbits_.members.size());
     for (std::size_t o = 0; o < order.size(); ++o) order[o] = o;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t c) { return orbits_.members[a].size() > orbits_.members[c].size(); });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) {
+      return orbits_.members[a].size() > orbits_.members[c].size();
+    });
     for (std::size_t o : order) {
       const RobotId j = orbits_.members[o].front();
       ReducedTeam reduced = reducedTeamFor(p_, orbits_, j);
@@ -143,8 +144,7 @@ class Bound {
       std::vector<double> linkPrice;
       if (prices)
         for (std::uint32_t o : s.orbitOf) linkPrice.push_back(o == kNoId ? 0.0 : (*prices)[o]);
-      const RobotMinimum m =
-          chargedRobotMinimum(*s.problem, *s.candidates, s.robot, rule, linkPrice, acyclic, stop_);
+      const RobotMinimum m = chargedRobotMinimum(*s.problem, *s.candidates, s.robot, rule, linkPrice, acyclic, stop_);
       ++b.models;
       e.values.push_back(m.value);
       const double weight = static_cast<double>(s.robots.size());
@@ -177,8 +177,10 @@ class Bound {
         norm += g[o] * g[o];
       }
       if (norm == 0) return;  // every sender within MTH: the prices cannot help here
-      const double target = params_.upperBound ? *params_.upperBound : 1.1 * best.total + 1;
-      if (target <= best.total) return;
+      // Towards the known cost, or else half above the best bound so far (a step too long
+      // costs an evaluation; too short ones, many: D's prices climb from 0 to 4).
+      const double target = params_.upperBound ? *params_.upperBound : 1.5 * best.total + 1;
+      if (target <= best.total + 1e-9) return;
       const double step = theta * (target - current.total) / norm;
       for (std::size_t o = 0; o < g.size(); ++o) prices[o] = std::max(0.0, prices[o] + step * g[o]);
       current = evaluate(rule, &prices, params_.acyclic, b);
@@ -186,7 +188,7 @@ class Bound {
       if (!current.complete) return;
       if (current.total > best.total + 1e-9) {
         best = current, bestPrices = prices, stale = 0;
-      } else if (++stale >= 2) {
+      } else if (++stale >= 3) {
         theta /= 2, stale = 0;
         if (theta < kSmallestStep) return;  // no longer moving the bound
       }

@@ -35,7 +35,7 @@ struct ChargedBoundParams {
   std::vector<ChargeRule> rules{{true, false}, {false, true}, {false, false}, {true, true}};
   /// The rules (best first without cycle rows) that are computed again with them.
   int acyclicRules = 1;
-  int lagrangianIterations = 20;    ///< subgradient steps on the MTH prices at most (0: no prices)
+  int lagrangianIterations = 30;     ///< subgradient steps on the MTH prices at most (0: no prices)
   std::optional<double> upperBound;  ///< the cost of a known complete solution: the steps' target
   /// @brief Throws std::invalid_argument naming the parameter that is out of range.
   void validate() const;

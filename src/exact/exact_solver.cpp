@@ -85,9 +85,12 @@ constexpr double kRestrictedShareOutOfReach = 0.95;
 /// Of the time left, the most the charged bound may take: with its cycle rows and MTH prices
 /// it takes 0.2-7 s at 100-1,000 robots (docs/exact.md).
 constexpr double kChargedShare = 0.5;
+/// The same after a complete enumeration, where the flows' bounds come next.
+constexpr double kChargedShareComplete = 0.1;
 /// Robots from which the charged bound comes before the enumeration (with kChargedShare of
-/// the whole time): from 100 robots the enumeration of A and B is never complete.
-constexpr std::size_t kChargedFirstRobots = 50;
+/// the whole time): from 100 robots the enumeration of A and B is never complete. (From 50,
+/// D-50's proof took 7.17 s instead of 6.93 s: its flows are complete and prove it.)
+constexpr std::size_t kChargedFirstRobots = 100;
 /// Relative tolerances: a cutoff or a reduced-cost limit is moved by this much so that a
 /// solution at the incumbent's objective is not cut off by rounding.
 constexpr double kCutoffTolerance = 1e-7;
@@ -129,9 +132,9 @@ class ExactRun {
     // On large teams the flows are rarely all enumerated and the charged bound is the one
     // that counts: it comes first, with its share of the whole time.
     const bool chargedFirst = n_ >= kChargedFirstRobots;
-    if (chargedFirst) chargedBound();
+    if (chargedFirst) chargedBound(kChargedShare);
     enumerate();
-    if (!chargedFirst) chargedBound();
+    if (!chargedFirst) chargedBound(flows_.complete ? kChargedShareComplete : kChargedShare);
     collectStarts();
     buildModel();
     lagrangianPhase();
@@ -219,13 +222,26 @@ class ExactRun {
 
   /// The charged bound on complete solutions (charged_bound.hpp): where the flows are not
   /// all enumerated the model bounds nothing, and where they are it comes before the model's.
-  void chargedBound() {
+  void chargedBound(double share) {
     if (termination_.shouldStop(0)) return;
     detail::ChargedBoundParams params;
+    // After a complete enumeration the flows' bounds come next, and are stronger where they
+    // prove (C and D): the quick rules only, without cycle rows or prices (D-25's proof took
+    // 2.1 s with them, 1.5 s without).
+    if (flows_.complete && !flows_.flows.empty()) {
+      params.acyclicRules = 0;
+      params.lagrangianIterations = 0;
+    }
+    // A known cost is the target of the bound's price steps: the incumbent's, or the source's.
     if (best_.has() && best_.figures().complete) params.upperBound = best_.figures().cost;
+    if (source_)
+      if (const auto s = source_(); s && validate(problem_, *s).valid())
+        if (const SolutionFigures f = computeFigures(problem_, *s); f.complete)
+          params.upperBound = std::min(params.upperBound.value_or(f.cost), f.cost);
     const double started = termination_.elapsed();
-    // A share of what is left, so that the flows' model still has time where it is complete.
-    const Termination stop = termination_.child(kChargedShare);
+    // A share of what is left, so that the flows' model still has time where it is complete
+    // (and usually the stronger bound there: A at 10 robots, 40.76 against 40).
+    const Termination stop = termination_.child(share);
     const detail::ChargedBound b = detail::chargedCostLowerBound(problem_, &stop, params);
     chargedSeconds_ = termination_.elapsed() - started;
     if (b.stoppedBy == StopReason::MemoryLimit) {
@@ -469,8 +485,8 @@ class ExactRun {
   FlowSet flows_;
   double enumerationSeconds_ = 0;
   std::optional<double> charged_;
-  std::string chargedSkipped_;  // why the charged bound was given up, if it was
-  int chargedRule_ = -1;        // the charge rule that gave it
+  std::string chargedSkipped_;   // why the charged bound was given up, if it was
+  int chargedRule_ = -1;         // the charge rule that gave it
   double chargedPriceGain_ = 0;  // what its MTH prices added
   double chargedSeconds_ = 0;
   std::unique_ptr<const FlowModel> model_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <string>
 
 namespace sbcorla::detail {
@@ -16,6 +17,18 @@ RobotOrbits robotOrbits(const Team& team) {
     o.of.push_back(it->second);
     o.members[it->second].push_back(r);
   }
+  // Orbits by communication schema, then the pairs each schema links (formation teams have
+  // a schema per pair of neighbours: a thousand orbits, each linked to two).
+  std::map<SchemaId, std::vector<std::uint32_t>> bySchema;
+  for (std::uint32_t k = 0; k < o.members.size(); ++k)
+    for (SchemaId s : team.schemasOf(o.members[k].front()))
+      if (team.schema(s).isCommunication()) bySchema[s].push_back(k);
+  std::vector<std::set<std::uint32_t>> linked(o.members.size());
+  for (const auto& [schema, orbits] : bySchema)
+    for (std::uint32_t a : orbits)
+      for (std::uint32_t b : orbits)
+        if (a != b) linked[a].insert(b);
+  for (const auto& l : linked) o.linked.emplace_back(l.begin(), l.end());
   return o;
 }
 
@@ -24,24 +37,14 @@ namespace {
 /// The orbits from which a robot can own a node upstream of a goal of orbit `target`: a
 /// chain of at most MSS - 1 links, each between robots sharing a communication schema.
 std::vector<char> orbitsInReach(const Team& team, const RobotOrbits& orbits, std::uint32_t target) {
-  const std::size_t n = orbits.members.size();
-  std::vector<std::vector<SchemaId>> comm(n);
-  for (std::size_t o = 0; o < n; ++o)
-    for (SchemaId s : team.schemasOf(orbits.members[o].front()))
-      if (team.schema(s).isCommunication()) comm[o].push_back(s);  // ascending, as schemasOf
-  const auto linked = [&](std::size_t a, std::size_t b) {
-    std::vector<SchemaId> common;
-    std::set_intersection(comm[a].begin(), comm[a].end(), comm[b].begin(), comm[b].end(), std::back_inserter(common));
-    return !common.empty();
-  };
-  std::vector<char> reached(n, 0);
+  std::vector<char> reached(orbits.members.size(), 0);
   reached[target] = 1;
-  std::vector<std::size_t> frontier{target};
+  std::vector<std::uint32_t> frontier{target};
   for (int depth = 1; depth < team.limits().maxSubteam && !frontier.empty(); ++depth) {
-    std::vector<std::size_t> next;
-    for (std::size_t a : frontier)
-      for (std::size_t b = 0; b < n; ++b)
-        if (!reached[b] && linked(a, b)) reached[b] = 1, next.push_back(b);
+    std::vector<std::uint32_t> next;
+    for (std::uint32_t a : frontier)
+      for (std::uint32_t b : orbits.linked[a])
+        if (!reached[b]) reached[b] = 1, next.push_back(b);
     frontier = std::move(next);
   }
   return reached;

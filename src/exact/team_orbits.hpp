@@ -23,6 +23,8 @@ namespace sbcorla::detail {
 struct RobotOrbits {
   std::vector<std::uint32_t> of;              ///< the orbit of each robot
   std::vector<std::vector<RobotId>> members;  ///< each orbit's robots, ascending
+  /// The orbits sharing a communication schema with each orbit (a link is possible).
+  std::vector<std::vector<std::uint32_t>> linked;
 };
 
 /// @brief The orbits of a team's robots.
