@@ -232,9 +232,10 @@ class ExactRun {
       params.acyclicRules = 0;
       params.lagrangianIterations = 0;
     }
-    // A known cost is the target of the bound's price steps: the incumbent's, or the source's.
+    // A known cost is the target of the bound's price steps: the incumbent's, or the source's
+    // (asked only when there are steps: the source is asked once more after the enumeration).
     if (best_.has() && best_.figures().complete) params.upperBound = best_.figures().cost;
-    if (source_)
+    if (source_ && params.lagrangianIterations > 0)
       if (const auto s = source_(); s && validate(problem_, *s).valid())
         if (const SolutionFigures f = computeFigures(problem_, *s); f.complete)
           params.upperBound = std::min(params.upperBound.value_or(f.cost), f.cost);
