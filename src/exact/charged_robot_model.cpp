@@ -13,9 +13,9 @@ namespace sbcorla::detail {
 namespace {
 
 constexpr double kInf = 1e30;
-/// Rounds of cycle rows at most: each round cuts off the solution before it, and a
-/// derivation that supports itself rarely needs more than a few (the value of the last
-/// round is a bound in any case).
+/// Rounds of cycle rows at most: each round cuts off the solution before it (with its images
+/// through other robots); on A at 100 robots six rounds reach the acyclic minimum of every
+/// orbit (4), and the value of the last round is a bound in any case.
 constexpr int kMaxCutRounds = 6;
 constexpr std::size_t kMaxCutsPerRound = 256;
 
