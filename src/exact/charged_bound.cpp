@@ -83,7 +83,7 @@ class Bound {
       b.priceGain = std::max(0.0, best.total - before);
     }
     b.cost = std::max(0.0, best.total);
-    b.complete = best.complete;
+    b.complete = best.complete && !stopped_;
     b.perRobot.assign(p_.team.robotCount(), 0.0);
     for (std::size_t s = 0; s < subs_.size(); ++s)
       for (RobotId r : subs_[s].robots)
@@ -112,6 +112,12 @@ class Bound {
       return orbits_.members[a].size() > orbits_.members[c].size();
     });
     for (std::size_t o : order) {
+      // Stopped while building (C at 1,000 robots has a thousand orbits): the orbits left
+      // count 0, the others still bound.
+      if (stop_ && stop_->checkInherited()) {
+        stopped_ = true;
+        break;
+      }
       const RobotId j = orbits_.members[o].front();
       ReducedTeam reduced = reducedTeamFor(p_, orbits_, j);
       Subproblem s;
@@ -120,9 +126,13 @@ class Bound {
       for (RobotId r : reduced.original) s.orbitOf.push_back(r == kNoId ? kNoId : orbits_.of[r]);
       s.problem = std::make_shared<const Problem>(std::move(reduced.problem));
       s.candidates = std::make_shared<const ChargeCandidates>(*s.problem, stop_);
-      if (!s.candidates->complete()) {
+      if (s.candidates->stoppedBy() == StopReason::MemoryLimit) {
         b.stoppedBy = s.candidates->stoppedBy();
         return false;
+      }
+      if (!s.candidates->complete()) {
+        stopped_ = true;
+        break;
       }
       subs_.push_back(std::move(s));
     }
@@ -200,6 +210,7 @@ class Bound {
   const ChargedBoundParams& params_;
   RobotOrbits orbits_;
   std::vector<Subproblem> subs_;
+  bool stopped_ = false;  // some orbits have no model (they count 0)
 };
 
 }  // namespace
