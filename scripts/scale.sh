@@ -2,8 +2,8 @@
 # The scale benchmark: every solver on applications A-D at 25 to 10,000 robots under one time
 # limit, through the command a user runs. One CSV row per (application, robots, solver): wall
 # time against the limit, time to the first solution, peak resident memory, robots served,
-# cost, why it stopped and what it skipped. Timings are measurements of this machine, not
-# test verdicts.
+# cost, the lower bound on that cost a solver proved and its gap, why it stopped and what it
+# skipped. Timings are measurements of this machine, not test verdicts.
 #   scripts/scale.sh [--sizes 25,100,250,500,1000] [--apps ABCD] [--algos ca,ra,...]
 #                    [--time-limit 10] [--out out/bench/scale.csv] [--sbcorla build/bin/sbcorla]
 #                    [--memory-limit MB] [--cap-gb 6] [--sigterm SECONDS] [--learn-time 60]
@@ -31,7 +31,7 @@ done
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 mkdir -p "$(dirname "$out")"
 tmp="$out.part"
-echo "app,robots,algo,time_limit_s,wall_s,overrun_s,first_solution_s,peak_rss_mb,assigned,robots_total,cost,stopped_by,exit,skipped,signal_to_exit_s,valid" > "$tmp"
+echo "app,robots,algo,time_limit_s,wall_s,overrun_s,first_solution_s,peak_rss_mb,assigned,robots_total,cost,cost_lower_bound,gap,stopped_by,exit,skipped,signal_to_exit_s,valid" > "$tmp"
 cap=(); [ "$capgb" = 0 ] || cap=(prlimit --as=$((capgb * 1024 * 1024 * 1024)) --)
 limits=(); [ -z "$memlimit" ] || limits=(--memory-limit "$memlimit")
 for app in $(echo "$apps" | grep -o .); do
@@ -73,10 +73,12 @@ try:
     d = json.load(open(sol)); st = d.get("stats", {})
     first = st.get("first_solution_s"); first = "" if first is None else f"{first:.4f}"
     skipped = " | ".join(st.get("skipped", [])).replace(",", ";")
+    # The bound and gap of the solvers that prove one (exact, hybrid); empty for the others.
+    bound, gap = st.get("cost_lower_bound"), st.get("gap")
     row = [first, f"{int(rss) / 1024:.1f}", str(len(d.get("assigned", []))), n, f"{d.get('cost', 0):.6g}",
-           st.get("stopped_by", "")]
+           "" if bound is None else f"{bound:.6g}", "" if gap is None else f"{gap:.4f}", st.get("stopped_by", "")]
 except (OSError, ValueError):
-    row, skipped = ["", f"{int(rss) / 1024:.1f}", "", n, "", "no_file"], ""
+    row, skipped = ["", f"{int(rss) / 1024:.1f}", "", n, "", "", "", "no_file"], ""
 after = f"{float(ended) - float(signalled):.3f}" if signalled else ""
 print(",".join([app, n, algo, limit, wall, f"{float(wall) - float(limit):.3f}"] + row + [code, f'"{skipped}"', after,
                                                                                           valid]))

@@ -32,8 +32,6 @@ const ParamTable<ExactParams>& exactParamTable() {
           "flows enumerated per (robot, required type) at most", "flow limits");
     t.add("max_placed", SBCORLA_FIELD(limits.total), atLeast<std::size_t>(1), "placed nodes enumerated in all at most",
           "flow limits");
-    t.add("max_flow_bytes", SBCORLA_FIELD(limits.bytes), atLeast<std::uint64_t>(1),
-          "bytes of flows and placed nodes enumerated at most", "flow limits");
     t.add("enumeration_share", SBCORLA_FIELD(enumerationShare), between(0.0, 1.0, true),
           "of the time left, the most the flow enumeration may take", "enumeration share");
     t.addText("start", SBCORLA_FIELD(startFile), "a solution file to start from (empty: none)");
@@ -84,6 +82,15 @@ constexpr std::size_t kLpOutOfReach = 400000;
 /// is out of reach (CBC would add nothing).
 constexpr double kLagrangianShareOutOfReach = 0.9;
 constexpr double kRestrictedShareOutOfReach = 0.95;
+/// Of the time left, the most the charged bound may take: with its cycle rows and MTH prices
+/// it takes 0.2-7 s at 100-1,000 robots (docs/exact.md).
+constexpr double kChargedShare = 0.5;
+/// The same after a complete enumeration, where the flows' bounds come next.
+constexpr double kChargedShareComplete = 0.1;
+/// Robots from which the charged bound comes before the enumeration (with kChargedShare of
+/// the whole time): from 100 robots the enumeration of A and B is never complete. (From 50,
+/// D-50's proof took 7.17 s instead of 6.93 s: its flows are complete and prove it.)
+constexpr std::size_t kChargedFirstRobots = 100;
 /// Relative tolerances: a cutoff or a reduced-cost limit is moved by this much so that a
 /// solution at the incumbent's objective is not cut off by rounding.
 constexpr double kCutoffTolerance = 1e-7;
@@ -122,8 +129,12 @@ class ExactRun {
 
   SolveResult run() {
     offerGivenStart();
+    // On large teams the flows are rarely all enumerated and the charged bound is the one
+    // that counts: it comes first, with its share of the whole time.
+    const bool chargedFirst = n_ >= kChargedFirstRobots;
+    if (chargedFirst) chargedBound(kChargedShare);
     enumerate();
-    chargedBound();
+    if (!chargedFirst) chargedBound(flows_.complete ? kChargedShareComplete : kChargedShare);
     collectStarts();
     buildModel();
     lagrangianPhase();
@@ -195,14 +206,7 @@ class ExactRun {
   /// columns), only the starts' flows are modelled.
   void enumerate() {
     const Termination stop = termination_.child(params_.enumerationShare);
-    FlowLimits limits = params_.limits;
-    limits.budgetBytes = budgetOf(termination_).bytes;
-    flows_ = enumerateFlows(problem_, limits, &stop);
-    if (!flows_.skipped.empty()) {
-      skipped_.push_back("exact: the flow enumeration: " + flows_.skipped);
-      for (auto& perRobot : flows_.flows)
-        for (auto& perType : perRobot) perType.clear();
-    }
+    flows_ = enumerateFlows(problem_, params_.limits, &stop);
     enumerationSeconds_ = termination_.elapsed();
     std::size_t flowNodes = 0;
     for (const auto& perRobot : flows_.flows)
@@ -218,28 +222,36 @@ class ExactRun {
 
   /// The charged bound on complete solutions (charged_bound.hpp): where the flows are not
   /// all enumerated the model bounds nothing, and where they are it comes before the model's.
-  void chargedBound() {
+  void chargedBound(double share) {
     if (termination_.shouldStop(0)) return;
-    // Its candidates grow as n^2: where they cannot fit the memory left, or be listed in
-    // the time left, it is not started (A at 10,000 robots: 4e8 candidates, 6 s and 1.3 GB
-    // before it stopped, past the time limit).
-    const std::uint64_t candidates = detail::chargedCandidateCount(problem_.team);
-    const ResourceBudget budget = budgetOf(termination_);
-    constexpr double kSecondsPerCandidate = 1e-6;
-    const double seconds = kSecondsPerCandidate * static_cast<double>(candidates);
-    const double bytes = static_cast<double>(detail::kChargedBytesPerCandidate) * static_cast<double>(candidates);
-    if ((budget.bytes && bytes > static_cast<double>(*budget.bytes)) || (budget.seconds && seconds > *budget.seconds)) {
-      chargedSkipped_ = fmt::format("skipped: about {:.2g} candidate instances, {:.1f} GB and {:.1f} s, do not fit",
-                                    static_cast<double>(candidates), bytes / 1e9, seconds);
-      skipped_.push_back("exact: the charged bound: " + chargedSkipped_.substr(std::string("skipped: ").size()));
-      return;
+    detail::ChargedBoundParams params;
+    // After a complete enumeration the flows' bounds come next, and are stronger where they
+    // prove (C and D): the quick rules only, without cycle rows or prices (D-25's proof took
+    // 2.1 s with them, 1.5 s without).
+    if (flows_.complete && !flows_.flows.empty()) {
+      params.acyclicRules = 0;
+      params.lagrangianIterations = 0;
     }
-    const detail::ChargedBound b = detail::chargedCostLowerBound(problem_, &termination_);
+    // A known cost is the target of the bound's price steps: the incumbent's, or the source's
+    // (asked only when there are steps: the source is asked once more after the enumeration).
+    if (best_.has() && best_.figures().complete) params.upperBound = best_.figures().cost;
+    if (source_ && params.lagrangianIterations > 0)
+      if (const auto s = source_(); s && validate(problem_, *s).valid())
+        if (const SolutionFigures f = computeFigures(problem_, *s); f.complete)
+          params.upperBound = std::min(params.upperBound.value_or(f.cost), f.cost);
+    const double started = termination_.elapsed();
+    // A share of what is left, so that the flows' model still has time where it is complete
+    // (and usually the stronger bound there: A at 10 robots, 40.76 against 40).
+    const Termination stop = termination_.child(share);
+    const detail::ChargedBound b = detail::chargedCostLowerBound(problem_, &stop, params);
+    chargedSeconds_ = termination_.elapsed() - started;
     if (b.stoppedBy == StopReason::MemoryLimit) {
       chargedSkipped_ = "skipped: its candidates passed the memory budget";
       return;
     }
     if (std::isfinite(b.cost)) charged_ = b.cost;
+    chargedRule_ = b.rule;
+    chargedPriceGain_ = b.priceGain;
   }
 
   /// The model of the flows, unless the run stops first: then the model of no flow, which
@@ -425,7 +437,6 @@ class ExactRun {
                                       termination_.check(0).value_or(StopReason::Completed));
     if (optimal && assigned > 0) result.status = SolveStatus::Optimal;
     result.bound = bound;
-    result.stats.skipped = skipped_;
     const auto& m = model_->milp();
     result.stats.extra = {{"proven_optimal", optimal},
                           // robots and cost proven; the success probability (the order's last key) may not be
@@ -448,7 +459,12 @@ class ExactRun {
                           {"restricted_models", restricted_.models},
                           {"restricted_flows_per_demand", restricted_.largestPerDemand}};
     if (lagrangianCost_) result.stats.extra["lagrangian_cost_bound"] = *lagrangianCost_;
-    if (charged_) result.stats.extra["charged_cost_bound"] = *charged_;
+    if (charged_) {
+      result.stats.extra["charged_cost_bound"] = *charged_;
+      result.stats.extra["charged_rule"] = chargedRule_;
+      result.stats.extra["charged_price_gain"] = chargedPriceGain_;
+      result.stats.extra["charged_bound_s"] = chargedSeconds_;
+    }
     if (!chargedSkipped_.empty()) result.stats.extra["charged_cost_bound"] = chargedSkipped_;
     // The root LP's bound on the cost of serving every robot (what the relaxation gives).
     if (flows_.complete && std::isfinite(stageOne_.rootBound))
@@ -465,13 +481,15 @@ class ExactRun {
   const double unit_;
   std::uint64_t step_ = 0;
 
-  std::vector<std::string> skipped_;  // phases not started, each with why
   std::vector<TeamSolution> starts_;
   std::vector<std::vector<std::vector<int>>> startFlows_;
   FlowSet flows_;
   double enumerationSeconds_ = 0;
   std::optional<double> charged_;
-  std::string chargedSkipped_;  // why the charged bound was given up, if it was
+  std::string chargedSkipped_;   // why the charged bound was given up, if it was
+  int chargedRule_ = -1;         // the charge rule that gave it
+  double chargedPriceGain_ = 0;  // what its MTH prices added
+  double chargedSeconds_ = 0;
   std::unique_ptr<const FlowModel> model_;
   bool modelCut_ = false;  // the run stopped while the model was built
 
@@ -501,19 +519,6 @@ std::string exactSummary(const SolveResult& r) {
 }
 
 std::string ExactSolver::summary(const SolveResult& result) const { return exactSummary(result); }
-
-std::optional<std::string> ExactSolver::cannotFit(const Problem& problem, const ResourceBudget& budget) const {
-  // The probe alone (flow_enumeration.hpp), on the enumeration's share of the time: without
-  // all the flows the exact solver models only the starts' and proves nothing.
-  FlowLimits limits = params_.limits;
-  limits.probeOnly = true;
-  limits.budgetBytes = budget.bytes;
-  Termination clock;
-  if (budget.seconds) clock.timeLimit(params_.enumerationShare * *budget.seconds);
-  const FlowSet probe = enumerateFlows(problem, limits, &clock);
-  if (probe.skipped.empty()) return std::nullopt;
-  return "exact: the flow enumeration: " + probe.skipped;
-}
 
 SolveResult ExactSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
   return ExactRun(params_, incumbent_, problem, termination, progress).run();
