@@ -316,8 +316,8 @@ SolveResult CoalitionSearchSolver::solve(const Problem& problem, const Terminati
     std::set<std::string> outputs;
     for (const CoalitionGoal& g : t.goals) outputs.insert(g.info);
     if (outputs != required || !everyServedRoleGetsAll(t) || !definitions.matches(t.graph)) continue;
-    const std::string roles = coalitionRolesText(t), types = coalitionTypesText(t);
-    if (auto u = usable(team, {0, t.cost(), t.servedCount(), roles, types}, players)) {
+    const std::string roles = coalitionRolesText(t), roleTypes = coalitionTypesText(t);
+    if (auto u = usable(team, {0, t.cost(), t.servedCount(), roles, roleTypes}, players)) {
       u->t = &t;
       u->order = static_cast<double>(i);
       if (!resolve(team, *u)) continue;

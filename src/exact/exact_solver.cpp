@@ -32,6 +32,8 @@ const ParamTable<ExactParams>& exactParamTable() {
           "flows enumerated per (robot, required type) at most", "flow limits");
     t.add("max_placed", SBCORLA_FIELD(limits.total), atLeast<std::size_t>(1), "placed nodes enumerated in all at most",
           "flow limits");
+    t.add("max_flow_bytes", SBCORLA_FIELD(limits.bytes), atLeast<std::uint64_t>(1),
+          "bytes of flows and placed nodes enumerated at most", "flow limits");
     t.add("enumeration_share", SBCORLA_FIELD(enumerationShare), between(0.0, 1.0, true),
           "of the time left, the most the flow enumeration may take", "enumeration share");
     t.addText("start", SBCORLA_FIELD(startFile), "a solution file to start from (empty: none)");
@@ -206,7 +208,14 @@ class ExactRun {
   /// columns), only the starts' flows are modelled.
   void enumerate() {
     const Termination stop = termination_.child(params_.enumerationShare);
-    flows_ = enumerateFlows(problem_, params_.limits, &stop);
+    FlowLimits limits = params_.limits;
+    limits.budgetBytes = budgetOf(termination_).bytes;
+    flows_ = enumerateFlows(problem_, limits, &stop);
+    if (!flows_.skipped.empty()) {
+      skipped_.push_back("exact: the flow enumeration: " + flows_.skipped);
+      for (auto& perRobot : flows_.flows)
+        for (auto& perType : perRobot) perType.clear();
+    }
     enumerationSeconds_ = termination_.elapsed();
     std::size_t flowNodes = 0;
     for (const auto& perRobot : flows_.flows)
@@ -437,6 +446,7 @@ class ExactRun {
                                       termination_.check(0).value_or(StopReason::Completed));
     if (optimal && assigned > 0) result.status = SolveStatus::Optimal;
     result.bound = bound;
+    result.stats.skipped = skipped_;
     const auto& m = model_->milp();
     result.stats.extra = {{"proven_optimal", optimal},
                           // robots and cost proven; the success probability (the order's last key) may not be
@@ -481,6 +491,7 @@ class ExactRun {
   const double unit_;
   std::uint64_t step_ = 0;
 
+  std::vector<std::string> skipped_;  // phases not started, each with why
   std::vector<TeamSolution> starts_;
   std::vector<std::vector<std::vector<int>>> startFlows_;
   FlowSet flows_;
@@ -519,6 +530,19 @@ std::string exactSummary(const SolveResult& r) {
 }
 
 std::string ExactSolver::summary(const SolveResult& result) const { return exactSummary(result); }
+
+std::optional<std::string> ExactSolver::cannotFit(const Problem& problem, const ResourceBudget& budget) const {
+  // The probe alone (flow_enumeration.hpp), on the enumeration's share of the time: without
+  // all the flows the exact solver models only the starts' and proves nothing.
+  FlowLimits limits = params_.limits;
+  limits.probeOnly = true;
+  limits.budgetBytes = budget.bytes;
+  Termination clock;
+  if (budget.seconds) clock.timeLimit(params_.enumerationShare * *budget.seconds);
+  const FlowSet probe = enumerateFlows(problem, limits, &clock);
+  if (probe.skipped.empty()) return std::nullopt;
+  return "exact: the flow enumeration: " + probe.skipped;
+}
 
 SolveResult ExactSolver::solve(const Problem& problem, const Termination& termination, const ProgressFn& progress) {
   return ExactRun(params_, incumbent_, problem, termination, progress).run();
