@@ -15,8 +15,9 @@ namespace {
 constexpr double kSecondsPerConnectionAndGenome = 2e-8;
 // Building the space (connections, their in/out indexes, sorted), the pruners' tables and
 // the first pruning's memo: A at 2,500 robots (1.25e7 connections) took 16 s on this
-// machine under a load of 7 on its two cores, about 5 s quiet.
-constexpr double kSpaceSecondsPerConnection = 4e-7;
+// machine under a load of 7 on its two cores, about 5 s quiet; B at 2,500 robots (2e7)
+// took about 17 s quiet, where 4e-7 per connection had let it start and end 8.8 s late.
+constexpr double kSpaceSecondsPerConnection = 8.5e-7;
 // The connection (16 bytes), its two index entries (8), the vector's growth while built.
 constexpr double kSpaceBytesPerConnection = 48;
 // A pruner's tables per worker (its bounds and memo over the space's nodes and links).

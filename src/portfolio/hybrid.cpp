@@ -138,7 +138,7 @@ SolveResult HybridSolver::solve(const Problem& problem, const Termination& termi
     if (const auto own = params_.memberParams.find(name); own != params_.memberParams.end()) p.update(*own);
     SolverContext context;  // a member never gets the islands of the run around it
     context.store = entry.store != StoreUse::None ? store_ : nullptr;
-    members.push_back({name, entry.make(p, context), {}, nullptr});
+    members.push_back({name, entry.make(p, context), {}, nullptr, false, {}});
   }
 
   SharedBest shared(termination, progress);
