@@ -251,6 +251,25 @@ ValidationReport checkSolution(const Problem& given, const SolutionDocument& doc
   return report;
 }
 
+namespace {
+
+/// The document's last keys: `judged_with` (a min_success or estimates) and `stats`.
+void addJudgedWithAndStats(nlohmann::ordered_json& j, const Problem& problem, const nlohmann::json& stats) {
+  const Team& team = problem.team;
+  if (problem.task.minSuccess || !problem.estimates.empty()) {
+    nlohmann::ordered_json judged = nlohmann::ordered_json::object();
+    if (problem.task.minSuccess) judged["min_success"] = *problem.task.minSuccess;
+    judged["estimates"] = nlohmann::ordered_json::array();
+    for (const auto& [key, p] : problem.estimates.overrides())
+      judged["estimates"].push_back(
+          {{"robot", team.robot(key.first).id}, {"schema", team.schema(key.second).name}, {"success", p}});
+    j["judged_with"] = std::move(judged);
+  }
+  j["stats"] = stats;
+}
+
+}  // namespace
+
 nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution& solution,
                                       const std::string& algorithm, const nlohmann::json& stats) {
   const Team& team = problem.team;
@@ -279,16 +298,7 @@ nlohmann::ordered_json solutionToJson(const Problem& problem, const TeamSolution
   j["complete"] = f.complete;
   j["cost"] = f.cost;
   j["success_probability"] = f.successProbability;
-  if (problem.task.minSuccess || !problem.estimates.empty()) {
-    nlohmann::ordered_json judged = nlohmann::ordered_json::object();
-    if (problem.task.minSuccess) judged["min_success"] = *problem.task.minSuccess;
-    judged["estimates"] = nlohmann::ordered_json::array();
-    for (const auto& [key, p] : problem.estimates.overrides())
-      judged["estimates"].push_back(
-          {{"robot", team.robot(key.first).id}, {"schema", team.schema(key.second).name}, {"success", p}});
-    j["judged_with"] = std::move(judged);
-  }
-  j["stats"] = stats;
+  addJudgedWithAndStats(j, problem, stats);
   return j;
 }
 
@@ -379,16 +389,7 @@ std::string solutionText(const Problem& problem, const TeamSolution& solution, c
   put(" \"success_probability\": ", nlohmann::json(f.successProbability).dump(), ",\n");
   // What remains is small: the judged_with record and the stats, as the library dumps them.
   nlohmann::ordered_json rest = nlohmann::ordered_json::object();
-  if (problem.task.minSuccess || !problem.estimates.empty()) {
-    nlohmann::ordered_json judged = nlohmann::ordered_json::object();
-    if (problem.task.minSuccess) judged["min_success"] = *problem.task.minSuccess;
-    judged["estimates"] = nlohmann::ordered_json::array();
-    for (const auto& [key, p] : problem.estimates.overrides())
-      judged["estimates"].push_back(
-          {{"robot", team.robot(key.first).id}, {"schema", team.schema(key.second).name}, {"success", p}});
-    rest["judged_with"] = std::move(judged);
-  }
-  rest["stats"] = stats;
+  addJudgedWithAndStats(rest, problem, stats);
   const std::string tail = rest.dump(1);  // "{\n \"judged_with\": ..., \"stats\": ...\n}"
   out.append(tail, 2, std::string::npos);
   out += '\n';
