@@ -64,20 +64,25 @@ TEST(ScaleBudget, ElEstimateFitsASmallTeam) {
 TEST(ScaleBudget, ElWhosePopulationCannotFitShrinksItAndSaysSo) {
   const Problem p = generateApplication(Application::A, 200, 1);
   const ElEstimate e = estimateEl(p, 1);
-  // Memory for the space and about ten individuals beyond what the process holds now.
-  const std::uint64_t bytes = residentMemoryBytes() + e.spaceBytes + 10 * e.genomeBytes;
+  // Memory for the space and some individuals beyond what the process holds now (with a
+  // slack that allocators such as ASan's, which hold freed blocks back, need), and a
+  // population four times what that room holds.
+  constexpr std::uint64_t kSlack = 16u << 20;
+  const std::uint64_t room = kSlack + 10 * e.genomeBytes;
+  const std::uint64_t bytes = residentMemoryBytes() + e.spaceBytes + room;
   Termination t;
   t.memoryLimit(static_cast<std::uint64_t>(static_cast<double>(bytes) / Termination::kPressureShare) + 1);
   t.iterationLimit(2);
   ElParams params;
-  params.population = 500;
+  const int population = static_cast<int>(std::min<std::uint64_t>(4 * (room / e.genomeBytes), 20000));
+  params.population = population;
   params.generations = 1;
   params.threads = 1;
   ElSolver el(params);
   const SolveResult r = el.solve(p, t);
   expectValid(p, r);
-  ASSERT_TRUE(r.stats.extra.contains("population_limited"));
-  EXPECT_LT(r.stats.extra["population"].get<int>(), 500);
+  ASSERT_TRUE(r.stats.extra.contains("population_limited")) << r.stats.toJson().dump();
+  EXPECT_LT(r.stats.extra["population"].get<int>(), population);
 }
 
 TEST(ScaleBudget, ElWithNoRoomIsSkippedAndReturnsTheEmptyPlan) {
